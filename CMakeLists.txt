@@ -1,0 +1,28 @@
+# SketchBench: sketch-based 3D character modelling workbench (C++17).
+# Dependency traps of Debian 12 are handled in cmake/SbDependencies.cmake
+# (../shared/docs/PLATFORM.md, "CMake traps").
+cmake_minimum_required(VERSION 3.22)
+# C is needed: Debian's VTK links VTK::mpi to MPI::MPI_C (trap 2).
+project(SketchBench VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "" FORCE)
+endif()
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(SbDependencies)
+include(SbTargets)
+
+enable_testing()
+
+add_subdirectory(algorithms)
+add_subdirectory(workbench/filters)
+add_subdirectory(datasets)
+add_subdirectory(evaluation)
+add_subdirectory(workbench/app)
+add_subdirectory(workbench/cli)
+add_subdirectory(tests)

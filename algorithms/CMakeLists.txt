@@ -1,0 +1,17 @@
+# sb_algorithms: the methods themselves. No VTK, no Qt (ARCHITECTURE.md, Layers).
+sb_library(sb_algorithms
+  SOURCES
+    core/error.cpp
+    core/tri_mesh.cpp
+    core/camera.cpp
+    core/sketch.cpp
+    core/project.cpp
+    core/file_util.cpp
+    core/mesh_validation.cpp
+  PUBLIC
+    Eigen3::Eigen
+    nlohmann_json::nlohmann_json
+    ${OpenCV_LIBS}
+  PRIVATE
+    PkgConfig::FLANN)
+target_include_directories(sb_algorithms SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})

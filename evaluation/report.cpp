@@ -1,0 +1,169 @@
+#include "evaluation/report.h"
+
+#include <chrono>
+#include <ctime>
+#include <filesystem>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "algorithms/core/error.h"
+#include "algorithms/core/file_util.h"
+#include "workbench/filters/offscreen_renderer.h"
+
+namespace sb {
+
+namespace fs = std::filesystem;
+
+const std::vector<ReportSection>& reportSections() {
+  static const std::vector<ReportSection> sections = {
+      {"environment", "Environment", environmentSection},
+      {"mesh_io", "Mesh I/O throughput", meshIoSection},
+  };
+  return sections;
+}
+
+namespace {
+
+std::string htmlEscape(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    switch (c) {
+    case '&': out += "&amp;"; break;
+    case '<': out += "&lt;"; break;
+    case '>': out += "&gt;"; break;
+    case '"': out += "&quot;"; break;
+    default: out += c;
+    }
+  }
+  return out;
+}
+
+std::string nowIso() {
+  const std::time_t t = std::time(nullptr);
+  char buf[64];
+  std::strftime(buf, sizeof(buf), "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
+  return buf;
+}
+
+std::string markdownTable(const ResultsTable& t) {
+  std::ostringstream md;
+  md << "|";
+  for (const auto& c : t.columns) md << " " << c.name << (c.unit.empty() ? "" : " (" + c.unit + ")") << " |";
+  md << "\n|";
+  for (std::size_t i = 0; i < t.columns.size(); ++i) md << "---|";
+  md << "\n";
+  for (const auto& r : t.rows) {
+    md << "|";
+    for (const auto& c : r) md << " " << cellToString(c) << " |";
+    md << "\n";
+  }
+  return md.str();
+}
+
+std::string htmlTable(const ResultsTable& t) {
+  std::ostringstream h;
+  h << "<table><thead><tr>";
+  for (const auto& c : t.columns)
+    h << "<th>" << htmlEscape(c.name) << (c.unit.empty() ? "" : "<br><small>" + htmlEscape(c.unit) + "</small>") << "</th>";
+  h << "</tr></thead><tbody>";
+  for (const auto& r : t.rows) {
+    h << "<tr>";
+    for (const auto& c : r)
+      h << (std::holds_alternative<std::string>(c) ? "<td>" : "<td class=n>") << htmlEscape(cellToString(c)) << "</td>";
+    h << "</tr>";
+  }
+  h << "</tbody></table>";
+  return h.str();
+}
+
+const char* kCss =
+    "body{font-family:system-ui,sans-serif;max-width:1100px;margin:2em auto;color:#222;padding:0 1em}"
+    "h1{border-bottom:2px solid #0072b2}h2{margin-top:2em;color:#0072b2}"
+    "table{border-collapse:collapse;margin:1em 0;font-size:13px}th,td{border:1px solid #ccc;padding:3px 8px}"
+    "th{background:#eef4fa;text-align:left}td.n{text-align:right;font-variant-numeric:tabular-nums}"
+    "img{max-width:100%;border:1px solid #ddd;margin:.5em 0}code{background:#f4f4f4;padding:1px 4px}"
+    ".err{color:#b00;font-weight:bold}";
+
+} // namespace
+
+ReportOutcome writeReport(const ReportOptions& options, const ProgressFn& progress) {
+  fs::create_directories(options.outDir);
+  ReportContext ctx;
+  ctx.outDir = options.outDir;
+  ctx.quick = options.quick;
+  ctx.command = options.command;
+  ctx.progress = progress;
+
+  ReportOutcome outcome;
+  nlohmann::ordered_json results;
+  results["meta"] = {{"generator", "sketchbench report"},
+                     {"date", nowIso()},
+                     {"quick", options.quick},
+                     {"command", options.command}};
+  results["sections"] = nlohmann::ordered_json::object();
+  std::ostringstream md, html;
+  md << "# SketchBench benchmark report\n\nGenerated " << nowIso() << " by `" << options.command << "`"
+     << (options.quick ? " (quick mode: fewer meshes and repeats)" : "") << ".\n";
+  html << "<!doctype html><html><head><meta charset=utf-8><title>SketchBench report</title><style>" << kCss
+       << "</style></head><body><h1>SketchBench benchmark report</h1><p>Generated " << nowIso() << " by <code>"
+       << htmlEscape(options.command) << "</code>" << (options.quick ? " (quick mode)" : "") << ".</p>";
+
+  const auto& sections = reportSections();
+  std::vector<const ReportSection*> chosen;
+  for (const auto& s : sections)
+    if (options.only.empty() || std::find(options.only.begin(), options.only.end(), s.id) != options.only.end())
+      chosen.push_back(&s);
+  for (const auto& id : options.only)
+    if (std::none_of(sections.begin(), sections.end(), [&](const ReportSection& s) { return s.id == id; }))
+      throw Error(ErrorCode::InvalidArgument, "unknown report section '" + id + "'");
+
+  for (std::size_t i = 0; i < chosen.size(); ++i) {
+    const ReportSection& sec = *chosen[i];
+    reportProgress(progress, static_cast<double>(i) / chosen.size(), "section " + sec.id);
+    md << "\n## " << sec.title << "\n\n";
+    html << "<h2 id=\"" << sec.id << "\">" << htmlEscape(sec.title) << "</h2>";
+    nlohmann::ordered_json jsec = {{"title", sec.title}};
+    jsec["tables"] = nlohmann::ordered_json::object();
+    jsec["charts"] = nlohmann::ordered_json::array();
+    try {
+      SectionResult r = sec.run(ctx);
+      if (!r.summary.empty()) {
+        md << r.summary << "\n\n";
+        html << "<p>" << htmlEscape(r.summary) << "</p>";
+      }
+      for (const auto& t : r.tables) {
+        const std::string csv = sec.id + "_" + t.name + ".csv";
+        atomicWriteFile((fs::path(options.outDir) / csv).string(), t.toCsv());
+        outcome.files.push_back(csv);
+        jsec["tables"][t.name] = nlohmann::ordered_json::parse(t.toJsonText());
+        md << "### " << t.title << "\n\n" << markdownTable(t) << "\nSource: `" << t.source << "` ([CSV](" << csv << "))\n\n";
+        html << "<h3>" << htmlEscape(t.title) << "</h3>" << htmlTable(t) << "<p><small>Source: <code>" << htmlEscape(t.source)
+             << "</code> · <a href=\"" << csv << "\">CSV</a></small></p>";
+      }
+      for (const auto& c : r.charts) {
+        renderChartPng(c.spec, (fs::path(options.outDir) / c.file).string());
+        outcome.files.push_back(c.file);
+        jsec["charts"].push_back(c.file);
+        md << "![" << c.spec.title << "](" << c.file << ")\n\n";
+        html << "<img src=\"" << c.file << "\" alt=\"" << htmlEscape(c.spec.title) << "\">";
+      }
+    } catch (const Error& e) {
+      if (e.code() == ErrorCode::Cancelled) throw;
+      outcome.failedSections.push_back(sec.id + ": " + e.what());
+      jsec["error"] = e.what();
+      md << "**Section failed:** " << e.what() << "\n\n";
+      html << "<p class=err>Section failed: " << htmlEscape(e.what()) << "</p>";
+    }
+    results["sections"][sec.id] = jsec;
+  }
+  html << "</body></html>\n";
+  atomicWriteFile((fs::path(options.outDir) / "results.json").string(), results.dump(1) + "\n");
+  atomicWriteFile((fs::path(options.outDir) / "report.md").string(), md.str());
+  atomicWriteFile((fs::path(options.outDir) / "index.html").string(), html.str());
+  outcome.files.insert(outcome.files.end(), {"results.json", "report.md", "index.html"});
+  reportProgress(progress, 1.0, "report written");
+  return outcome;
+}
+
+} // namespace sb

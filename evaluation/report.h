@@ -1,0 +1,64 @@
+#pragma once
+// The benchmark report (sketchbench report): sections registered by the
+// capabilities, each returning tables and charts; written as index.html
+// (self-contained apart from its PNGs), report.md, results.json and CSVs.
+// results.json: {"meta": {...}, "sections": {id: {"title", "tables":
+// {name: {"columns": {col: unit}, "rows": [...], "source"}}, "charts": [png]}}}.
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "algorithms/core/progress.h"
+#include "evaluation/charts.h"
+#include "evaluation/results_table.h"
+
+namespace sb {
+
+struct ReportContext {
+  std::string outDir;
+  bool quick = false;      // fewer meshes and repeats: CI-sized
+  std::string command;     // the command line, recorded as provenance
+  ProgressFn progress;
+};
+
+struct SectionChart {
+  ChartSpec spec;
+  std::string file; // PNG name inside the report folder
+};
+
+struct SectionResult {
+  std::string summary; // a paragraph (markdown) under the section title
+  std::vector<ResultsTable> tables;
+  std::vector<SectionChart> charts;
+};
+
+struct ReportSection {
+  std::string id;    // e.g. "mesh_io"
+  std::string title; // e.g. "Mesh I/O throughput"
+  std::function<SectionResult(const ReportContext&)> run;
+};
+
+// The sections in report order. The foundation registers "environment" and
+// "mesh_io"; each capability adds its own in registerReportSections().
+const std::vector<ReportSection>& reportSections();
+
+struct ReportOptions {
+  std::string outDir = "reports/latest";
+  bool quick = false;
+  std::vector<std::string> only; // section ids; empty = all
+  std::string command;
+};
+
+struct ReportOutcome {
+  std::vector<std::string> files;        // written, relative to outDir
+  std::vector<std::string> failedSections; // id: error (the rest of the report is still written)
+};
+
+// Runs the sections and writes the report; charts need an X display.
+ReportOutcome writeReport(const ReportOptions& options, const ProgressFn& progress = {});
+
+// Section runners, also used by `sketchbench bench ...` and the GUI panels.
+SectionResult environmentSection(const ReportContext& ctx);
+SectionResult meshIoSection(const ReportContext& ctx);
+
+} // namespace sb

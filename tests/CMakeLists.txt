@@ -1,0 +1,41 @@
+# Tests: GoogleTest units mirroring the source tree, CLI end-to-end tests,
+# a Qt GUI test under Xvfb, and the Qt 5 link guard (PLATFORM.md, trap 5).
+include(GoogleTest)
+
+set(SB_TEST_ENV "SKETCHBENCH_STATE_DIR=${CMAKE_BINARY_DIR}/test-state")
+
+add_executable(sb_unit_tests
+  algorithms/test_core.cpp
+  algorithms/test_mesh_validation.cpp
+  filters/test_mesh_io.cpp
+  filters/test_conversions.cpp
+  filters/test_image_io.cpp
+  filters/test_property_table.cpp
+  filters/test_rendering.cpp
+  evaluation/test_results.cpp)
+target_link_libraries(sb_unit_tests PRIVATE sb_evaluation GIF::GIF GTest::gtest_main)
+target_compile_definitions(sb_unit_tests PRIVATE SB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+sb_warnings(sb_unit_tests)
+vtk_module_autoinit(TARGETS sb_unit_tests MODULES ${SB_VTK_AUTOINIT_MODULES})
+gtest_discover_tests(sb_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${SB_TEST_ENV}")
+
+add_executable(sb_cli_tests cli/test_cli.cpp)
+target_link_libraries(sb_cli_tests PRIVATE sb_algorithms GTest::gtest_main)
+target_compile_definitions(sb_cli_tests PRIVATE
+  SB_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SB_CLI="$<TARGET_FILE:sketchbench>")
+add_dependencies(sb_cli_tests sketchbench)
+sb_warnings(sb_cli_tests)
+gtest_discover_tests(sb_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${SB_TEST_ENV}")
+
+set(CMAKE_AUTOMOC ON)
+add_executable(sb_gui_tests gui/test_gui.cpp)
+target_link_libraries(sb_gui_tests PRIVATE sb_app Qt6::Test)
+target_compile_definitions(sb_gui_tests PRIVATE SB_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SB_BINARY_DIR="${CMAKE_BINARY_DIR}")
+sb_warnings(sb_gui_tests)
+vtk_module_autoinit(TARGETS sb_gui_tests MODULES ${SB_VTK_AUTOINIT_MODULES})
+add_test(NAME gui.workbench COMMAND sb_gui_tests)
+set_tests_properties(gui.workbench PROPERTIES ENVIRONMENT "${SB_TEST_ENV}_gui" TIMEOUT 300)
+
+# Debian's VTK Qt module is Qt 5: the GUI binary must link Qt 6 and never Qt 5.
+add_test(NAME build.no_qt5_linked
+  COMMAND sh -c "out=$(ldd \"$1\") || exit 2; echo \"$out\" | grep -q libQt6Widgets || { echo 'Qt 6 not linked'; exit 1; }; if echo \"$out\" | grep libQt5; then echo 'Qt 5 is linked'; exit 1; fi" sh $<TARGET_FILE:sketchbench>)

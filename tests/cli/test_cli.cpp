@@ -1,0 +1,151 @@
+// End-to-end tests of the sketchbench command: real processes, real files.
+#include <array>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <memory>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <sys/wait.h>
+
+#include "algorithms/core/file_util.h"
+#include "tests/test_util.h"
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+struct CliRun {
+  int status = -1;
+  std::string out, err;
+};
+
+// Runs sketchbench with `args` (a fixed, test-controlled string), capturing stdout and stderr.
+CliRun sketchbench(const std::string& args, const sb::test::TempDir& dir) {
+  const std::string errFile = dir.file("stderr.txt");
+  const std::string cmd = std::string(SB_CLI) + " " + args + " 2>" + errFile;
+  CliRun r;
+  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(cmd.c_str(), "r"), pclose);
+  std::array<char, 4096> buf;
+  std::size_t n;
+  while ((n = std::fread(buf.data(), 1, buf.size(), pipe.get())) > 0) r.out.append(buf.data(), n);
+  const int st = pclose(pipe.release());
+  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  r.err = sb::readFile(errFile);
+  return r;
+}
+
+std::string cgal(const std::string& name) { return std::string(SB_SOURCE_DIR) + "/datasets/cache/cgal/" + name; }
+
+#define SB_REQUIRE_CGAL() \
+  if (!fs::exists(cgal("man.off"))) GTEST_SKIP() << "CGAL demo meshes absent: run ./run setup"
+
+} // namespace
+
+TEST(Cli, HelpListsTheSubcommands) {
+  sb::test::TempDir dir;
+  const CliRun r = sketchbench("--help", dir);
+  EXPECT_EQ(r.status, 0);
+  for (const char* sub : {"gui", "info", "convert", "render", "report", "bench"})
+    EXPECT_NE(r.out.find(sub), std::string::npos) << sub;
+  EXPECT_EQ(sketchbench("render --help", dir).status, 0);
+}
+
+TEST(Cli, InfoOnTheCgalMan) {
+  SB_REQUIRE_CGAL();
+  sb::test::TempDir dir;
+  const CliRun r = sketchbench("info " + cgal("man.off"), dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = json::parse(r.out);
+  EXPECT_EQ(j["vertices"], 17495);
+  EXPECT_EQ(j["triangles"], 34986);
+  EXPECT_EQ(j["manifold"], true);
+  EXPECT_EQ(j["closed"], true);
+  EXPECT_EQ(j["components"], 1);
+  EXPECT_NEAR(j["bounding_box"]["max"][2].get<double>(), 0.5, 1e-6);
+}
+
+TEST(Cli, InfoReportsTheOpenMannequin) {
+  SB_REQUIRE_CGAL();
+  sb::test::TempDir dir;
+  const CliRun r = sketchbench("info " + cgal("mannequin-devil.off"), dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = json::parse(r.out);
+  EXPECT_EQ(j["boundary_edges"], 64); // PLATFORM.md, Data facts
+  EXPECT_EQ(j["closed"], false);
+  EXPECT_GE(j["boundary_loops"].get<int>(), 1);
+}
+
+TEST(Cli, ConvertWithCleanMergesASoup) {
+  sb::test::TempDir dir;
+  const std::string in = dir.write("soup.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3\nf 4 5 6\n");
+  const CliRun r = sketchbench("convert " + in + " " + dir.file("out.ply") + " --clean", dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = json::parse(r.out);
+  EXPECT_EQ(j["vertices"], 4);
+  EXPECT_EQ(j["changes"].size(), 1u);
+  const CliRun info = sketchbench("info " + dir.file("out.ply"), dir);
+  ASSERT_EQ(info.status, 0) << info.err;
+  EXPECT_EQ(json::parse(info.out)["boundary_loops"], 1);
+}
+
+TEST(Cli, ErrorsAreOneLineOnStderrWithNonZeroExit) {
+  sb::test::TempDir dir;
+  const CliRun missing = sketchbench("info " + dir.file("missing.obj"), dir);
+  EXPECT_NE(missing.status, 0);
+  EXPECT_TRUE(missing.out.empty());
+  EXPECT_NE(missing.err.find("sketchbench: error: file not found"), std::string::npos) << missing.err;
+  EXPECT_EQ(std::count(missing.err.begin(), missing.err.end(), '\n'), 1);
+  const CliRun broken = sketchbench("info " + dir.write("b.off", "OFF\n3 1 0\n0 0 0\n"), dir);
+  EXPECT_NE(broken.status, 0);
+  EXPECT_NE(broken.err.find("b.off"), std::string::npos);
+  const CliRun usage = sketchbench("render", dir);
+  EXPECT_NE(usage.status, 0);
+  const CliRun badView = sketchbench("render " + dir.write("t.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n") +
+                                      " --view 10 --out " + dir.file("x.png"),
+                                  dir);
+  EXPECT_NE(badView.status, 0);
+}
+
+TEST(Cli, RenderWritesAPngOfTheRequestedSize) {
+  SB_REQUIRE_DISPLAY();
+  SB_REQUIRE_CGAL();
+  sb::test::TempDir dir;
+  const CliRun r = sketchbench("render " + cgal("man.off") + " --view 0,-90 --size 200 --style lines --out " + dir.file("m.png"), dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string png = sb::readFile(dir.file("m.png"));
+  ASSERT_GT(png.size(), 100u);
+  EXPECT_EQ(png.substr(1, 3), "PNG");
+  EXPECT_EQ(json::parse(r.out)["size"], 200);
+}
+
+TEST(Cli, RenderWithoutDisplaySaysHowToRunIt) {
+  // The display is checked before the mesh is read, so no files are needed.
+  const std::string cmd = std::string("env -u DISPLAY ") + SB_CLI + " render x.obj --out y.png 2>&1";
+  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(cmd.c_str(), "r"), pclose);
+  std::string out;
+  char buf[512];
+  while (std::fgets(buf, sizeof(buf), pipe.get())) out += buf;
+  EXPECT_NE(out.find("xvfb-run"), std::string::npos) << out;
+  EXPECT_NE(pclose(pipe.release()), 0);
+}
+
+TEST(Cli, QuickReportWritesHtmlJsonAndCharts) {
+  SB_REQUIRE_DISPLAY();
+  SB_REQUIRE_CGAL();
+  sb::test::TempDir dir;
+  const CliRun r = sketchbench("report --quick --out " + dir.file("rep"), dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const char* f : {"index.html", "report.md", "results.json", "mesh_io_read.png", "mesh_io_write.png",
+                        "mesh_io_throughput.csv", "environment_machine.csv"})
+    EXPECT_TRUE(fs::exists(dir.file(std::string("rep/") + f))) << f;
+  const json j = json::parse(sb::readFile(dir.file("rep/results.json")));
+  const json& t = j["sections"]["mesh_io"]["tables"]["throughput"];
+  EXPECT_EQ(t["columns"]["mb_per_s"], "MB/s");
+  EXPECT_EQ(t["rows"].size(), 2u * 5u * 2u); // 2 meshes x 5 formats x read/write
+  for (const auto& row : t["rows"]) EXPECT_GT(row["mb_per_s"].get<double>(), 0.0);
+  EXPECT_FALSE(j["sections"]["environment"]["tables"]["machine"]["rows"].empty());
+  EXPECT_EQ(j["sections"]["mesh_io"]["charts"].size(), 2u);
+}

@@ -1,0 +1,131 @@
+// Results tables, the benchmark harness, mesh quality and chart rendering.
+#include <filesystem>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "algorithms/core/error.h"
+#include "algorithms/core/file_util.h"
+#include "evaluation/benchmark.h"
+#include "evaluation/charts.h"
+#include "evaluation/mesh_quality.h"
+#include "evaluation/report.h"
+#include "evaluation/results_table.h"
+#include "workbench/filters/image_io.h"
+#include "tests/test_util.h"
+
+using namespace sb;
+
+namespace {
+ResultsTable sampleTable() {
+  ResultsTable t;
+  t.name = "timings";
+  t.title = "Timings";
+  t.source = "sketchbench bench test";
+  t.addColumn("mesh").addColumn("method").addColumn("ms", "ms");
+  t.addRow({{"mesh", std::string("man")}, {"method", std::string("lme")}, {"ms", 12.5}});
+  t.addRow({{"mesh", std::string("man, big")}, {"method", std::string("mvc")}, {"ms", 20LL}});
+  return t;
+}
+} // namespace
+
+TEST(ResultsTable, JsonKeepsColumnOrderUnitsAndSource) {
+  const auto j = nlohmann::ordered_json::parse(sampleTable().toJsonText());
+  std::vector<std::string> cols;
+  for (auto& [k, v] : j["columns"].items()) cols.push_back(k);
+  EXPECT_EQ(cols, (std::vector<std::string>{"mesh", "method", "ms"}));
+  EXPECT_EQ(j["columns"]["ms"], "ms");
+  EXPECT_EQ(j["rows"][0]["ms"], 12.5);
+  EXPECT_EQ(j["rows"][1]["ms"], 20);
+  EXPECT_EQ(j["source"], "sketchbench bench test");
+}
+
+TEST(ResultsTable, CsvQuotesAndUnits) {
+  EXPECT_EQ(sampleTable().toCsv(), "mesh,method,ms [ms]\nman,lme,12.5\n\"man, big\",mvc,20\n");
+}
+
+TEST(ResultsTable, UnknownColumnsAndNonNumbersAreErrors) {
+  ResultsTable t = sampleTable();
+  EXPECT_THROW(t.addRow({{"nope", 1.0}}), Error);
+  EXPECT_THROW(t.number(0, "mesh"), Error);
+  EXPECT_DOUBLE_EQ(t.number(1, "ms"), 20.0);
+  t.addRow({{"mesh", std::string("m")}}); // missing cells are null
+  EXPECT_EQ(cellToString(t.at(2, "ms")), "");
+}
+
+TEST(Benchmark, MedianMinMax) {
+  EXPECT_DOUBLE_EQ(median({3, 1, 2}), 2);
+  EXPECT_DOUBLE_EQ(median({4, 1, 2, 3}), 2.5);
+  EXPECT_THROW(median({}), Error);
+  int calls = 0;
+  const TimingStats s = measure([&] { ++calls; }, 5, 2);
+  EXPECT_EQ(calls, 7);
+  EXPECT_EQ(s.samplesMs.size(), 5u);
+  EXPECT_LE(s.minMs, s.medianMs);
+  EXPECT_LE(s.medianMs, s.maxMs);
+  EXPECT_GT(peakMemoryMb(), 1.0);
+}
+
+TEST(MeshQuality, RightIsoscelesTrianglesHave45Degrees) {
+  const TriMesh sq = test::unitSquare();
+  const auto a = minAnglesDeg(sq);
+  ASSERT_EQ(a.size(), 2u);
+  EXPECT_NEAR(a[0], 45.0, 1e-9);
+  const MeshQuality q = meshQuality(sq, "square");
+  // 45 degrees falls in the 45-50 bin (index 9) and holds 100% of the triangles.
+  EXPECT_DOUBLE_EQ(q.minAngleHistogram.series[0].y[9], 100.0);
+  EXPECT_EQ(q.summary.rows.size(), 9u);
+}
+
+TEST(Charts, BarChartFromTableGroupsBySeries) {
+  const ChartSpec c = barChartFromTable(sampleTable(), "mesh", "method", "ms", "t");
+  EXPECT_EQ(c.categories, (std::vector<std::string>{"man", "man, big"}));
+  ASSERT_EQ(c.series.size(), 2u);
+  EXPECT_EQ(c.series[0].y, (std::vector<double>{12.5, 0}));
+  EXPECT_EQ(c.series[1].y, (std::vector<double>{0, 20}));
+  ChartSpec bad;
+  EXPECT_THROW(validateChart(bad), Error);
+  bad.series.push_back({"s", {1, 2}, {1}, {}});
+  EXPECT_THROW(validateChart(bad), Error);
+}
+
+TEST(Charts, EveryChartTypeRendersToAPng) {
+  SB_REQUIRE_DISPLAY();
+  test::TempDir dir;
+  std::vector<ChartSpec> specs(4);
+  specs[0].type = ChartType::Line;
+  specs[0].series.push_back({"a", {0, 1, 2}, {1, 3, 2}, {}});
+  specs[1] = barChartFromTable(sampleTable(), "mesh", "method", "ms", "bars");
+  specs[2].type = ChartType::Scatter;
+  specs[2].series.push_back({"pts", {0, 1, 2}, {1, 2, 3}, {0.1, 0.2, 0.3}});
+  specs[3].type = ChartType::HeatMap;
+  specs[3].heat = Eigen::MatrixXd::Random(4, 5);
+  for (std::size_t i = 0; i < specs.size(); ++i) {
+    const std::string p = dir.file("c" + std::to_string(i) + ".png");
+    renderChartPng(specs[i], p, 400, 300);
+    const cv::Mat img = readImage(p, ImageReadMode::Gray8);
+    EXPECT_EQ(img.cols, 400);
+    EXPECT_EQ(img.rows, 300);
+    cv::Scalar mean, sd;
+    cv::meanStdDev(img, mean, sd);
+    EXPECT_GT(sd[0], 5.0) << "chart " << i << " is blank";
+  }
+}
+
+TEST(Report, EnvironmentSectionWritesAllFiles) {
+  SB_REQUIRE_DISPLAY();
+  test::TempDir dir;
+  ReportOptions o;
+  o.outDir = dir.file("r");
+  o.only = {"environment"};
+  o.command = "test";
+  const ReportOutcome out = writeReport(o);
+  EXPECT_TRUE(out.failedSections.empty());
+  for (const char* f : {"index.html", "report.md", "results.json", "environment_machine.csv"})
+    EXPECT_TRUE(std::filesystem::exists(dir.file(std::string("r/") + f))) << f;
+  const auto j = nlohmann::json::parse(readFile(dir.file("r/results.json")));
+  EXPECT_TRUE(j["sections"]["environment"]["tables"]["machine"]["rows"].size() >= 10);
+  EXPECT_EQ(j["sections"]["environment"]["tables"]["machine"]["columns"]["value"], "");
+  o.only = {"nope"};
+  EXPECT_THROW(writeReport(o), Error);
+}

@@ -1,0 +1,163 @@
+// Mesh I/O: round trips on hand-made meshes and on the CGAL demo meshes, and
+// malformed files that must give an sb::Error naming the file and problem.
+#include <cstring>
+#include <filesystem>
+
+#include <gtest/gtest.h>
+
+#include "algorithms/core/error.h"
+#include "algorithms/core/file_util.h"
+#include "datasets/dataset_paths.h"
+#include "workbench/filters/mesh_io.h"
+#include "tests/test_util.h"
+
+using namespace sb;
+
+namespace {
+
+void expectSameMesh(const TriMesh& a, const TriMesh& b, double tol) {
+  ASSERT_EQ(a.vertexCount(), b.vertexCount());
+  ASSERT_EQ(a.faceCount(), b.faceCount());
+  EXPECT_LE((a.V - b.V).cwiseAbs().maxCoeff(), tol);
+  EXPECT_EQ(a.F, b.F);
+}
+
+// Expects readMesh(path) to fail with a message containing the file name and `needle`.
+void expectReadError(const std::string& path, const std::string& needle) {
+  try {
+    readMesh(path);
+    ADD_FAILURE() << "accepted " << path;
+  } catch (const Error& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find(std::filesystem::path(path).filename().string()), std::string::npos) << msg;
+    EXPECT_NE(msg.find(needle), std::string::npos) << msg;
+  }
+}
+
+} // namespace
+
+class MeshRoundTrip : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(MeshRoundTrip, CubeSurvivesWriteAndRead) {
+  test::TempDir dir;
+  const TriMesh cube = test::unitCube();
+  const std::string path = dir.file("cube." + GetParam());
+  writeMesh(cube, path);
+  const TriMesh back = readMesh(path);
+  if (GetParam() == "stl") {
+    // STL stores triangle soups: the reader merges exact duplicates back.
+    EXPECT_EQ(back.vertexCount(), 8);
+    EXPECT_EQ(back.faceCount(), 12);
+    EXPECT_NEAR(surfaceArea(back), 6.0, 1e-6);
+  } else {
+    expectSameMesh(cube, back, 1e-7);
+  }
+}
+INSTANTIATE_TEST_SUITE_P(Formats, MeshRoundTrip, ::testing::Values("obj", "off", "ply", "stl", "vtp"));
+
+TEST(MeshIo, GltfIsWrittenAsJson) {
+  test::TempDir dir;
+  writeMesh(test::unitCube(), dir.file("cube.gltf"));
+  const std::string text = readFile(dir.file("cube.gltf"));
+  EXPECT_NE(text.find("\"asset\""), std::string::npos);
+  EXPECT_NE(text.find("\"meshes\""), std::string::npos);
+}
+
+TEST(MeshIo, ObjQuadsNegativeIndicesAndSlashesAreRead) {
+  test::TempDir dir;
+  const std::string path = dir.write("q.obj",
+                                     "# quad with texture/normal indices\n"
+                                     "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nvn 0 0 1\n"
+                                     "f 1/1/1 2/1/1 3/1/1 4/1/1\n"
+                                     "v 2 0 0\nf -4 -1 -3\n");
+  MeshReadInfo info;
+  const TriMesh m = readMesh(path, &info);
+  EXPECT_EQ(m.vertexCount(), 5);
+  EXPECT_EQ(m.faceCount(), 3);
+  EXPECT_EQ(info.polygonsTriangulated, 1);
+  EXPECT_EQ(m.F.row(2), Eigen::RowVector3i(1, 4, 2));
+}
+
+TEST(MeshIo, OffWithCommentsColoursAndPolygons) {
+  test::TempDir dir;
+  const std::string path = dir.write("c.off",
+                                     "OFF # header comment\n# a comment line\n4 1 0\n"
+                                     "0 0 0\n1 0 0 \n1 1 0\n0 1 0\n4 0 1 2 3 255 0 0\n");
+  const TriMesh m = readMesh(path);
+  EXPECT_EQ(m.faceCount(), 2);
+  EXPECT_NEAR(surfaceArea(m), 1.0, 1e-12);
+}
+
+TEST(MeshIo, AsciiPlyAndAsciiStl) {
+  test::TempDir dir;
+  const std::string ply = dir.write("a.ply",
+                                    "ply\nformat ascii 1.0\ncomment x\nelement vertex 3\nproperty float x\n"
+                                    "property float y\nproperty float z\nproperty uchar red\nelement face 1\n"
+                                    "property list uchar int vertex_indices\nend_header\n"
+                                    "0 0 0 1\n1 0 0 2\n0 1 0 3\n3 0 1 2\n");
+  EXPECT_EQ(readMesh(ply).faceCount(), 1);
+  const std::string stl = dir.write("a.stl",
+                                    "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\n"
+                                    "vertex 0 1 0\nendloop\nendfacet\nendsolid t\n");
+  const TriMesh m = readMesh(stl);
+  EXPECT_EQ(m.vertexCount(), 3);
+  EXPECT_EQ(m.faceCount(), 1);
+}
+
+TEST(MeshIo, MalformedFilesGiveNamedErrors) {
+  test::TempDir dir;
+  expectReadError(dir.write("empty.obj", ""), "empty file");
+  expectReadError(dir.write("nofaces.obj", "v 0 0 0\n"), "no faces");
+  expectReadError(dir.write("range.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n"), "uses vertex 3");
+  expectReadError(dir.write("nan.obj", "v 0 nan 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"), "NaN");
+  expectReadError(dir.write("short.obj", "v 0 0\nf 1 2 3\n"), "three numbers");
+  expectReadError(dir.write("bin.obj", std::string("v 0 0 0\n\0\0\x01garbage", 18)), "binary");
+  expectReadError(dir.write("head.off", "PFF\n"), "does not start with OFF");
+  expectReadError(dir.write("huge.off", "OFF\n2000000000 2000000000 0\n0 0 0\n"), "more than a file");
+  expectReadError(dir.write("trunc.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n0 0 0\n1 0 0\n0 1 0\n1 0 0\n"),
+                  "face corner count");
+  expectReadError(dir.write("idx.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 5\n"), "out of range");
+  expectReadError(dir.write("huge.ply", "ply\nformat binary_little_endian 1.0\nelement vertex 100000000\n"
+                                        "property float x\nproperty float y\nproperty float z\nend_header\n"),
+                  "truncated");
+  expectReadError(dir.write("noend.ply", "ply\nformat ascii 1.0\nelement vertex 1\n"), "end_header");
+  expectReadError(dir.write("bad.stl", "not an stl at all, and not the right size either........"), "neither ascii");
+  expectReadError(dir.write("bad.vtp", "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\"><broken"), "VTK XML");
+  expectReadError(dir.write("x.xyz", "1 2 3"), "unsupported mesh format");
+  try {
+    readMesh(dir.file("missing.obj"));
+    ADD_FAILURE();
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::FileNotFound);
+  }
+}
+
+TEST(MeshIo, TruncatedBinaryPlyIsCaught) {
+  test::TempDir dir;
+  writeMesh(test::unitCube(), dir.file("c.ply"));
+  std::string bytes = readFile(dir.file("c.ply"));
+  const std::string cut = dir.write("cut.ply", bytes.substr(0, bytes.size() - 20));
+  EXPECT_THROW(readMesh(cut), Error);
+}
+
+TEST(MeshIo, WritingAnEmptyMeshFailsWithoutCreatingTheFile) {
+  test::TempDir dir;
+  EXPECT_THROW(writeMesh(TriMesh{}, dir.file("e.obj")), Error);
+  EXPECT_FALSE(std::filesystem::exists(dir.file("e.obj")));
+  EXPECT_THROW(writeMesh(test::unitCube(), dir.file("e.xyz")), Error);
+}
+
+TEST(MeshIo, CgalDemoMeshesRoundTrip) {
+  const std::string man = cgalDataDir() + "/man.off";
+  if (!std::filesystem::exists(man)) GTEST_SKIP() << "CGAL demo meshes absent: run ./run setup";
+  const TriMesh m = readMesh(man);
+  EXPECT_EQ(m.vertexCount(), 17495);
+  EXPECT_EQ(m.faceCount(), 34986);
+  test::TempDir dir;
+  for (const char* ext : {"obj", "ply", "vtp"}) {
+    const std::string p = dir.file(std::string("man.") + ext);
+    writeMesh(m, p);
+    expectSameMesh(m, readMesh(p), 1e-6 * boundingBox(m).diagonal());
+  }
+  for (const auto& path : cgalDemoMeshes()) EXPECT_GT(readMesh(path).faceCount(), 0) << path;
+}

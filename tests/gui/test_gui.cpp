@@ -1,0 +1,189 @@
+// The workbench under Xvfb, driven with QTest: the default project opens,
+// strokes are drawn and erased with the mouse, every change is undoable,
+// properties come from the property table, projects save and load, bad
+// files change nothing, and the 3D view is not blank.
+#include <QApplication>
+#include <QDir>
+#include <QDoubleSpinBox>
+#include <QMouseEvent>
+#include <QTemporaryDir>
+#include <QTreeWidget>
+#include <QUndoStack>
+#include <QtTest>
+
+#include "datasets/dataset_paths.h"
+#include "workbench/app/chart_view.h"
+#include "workbench/app/document.h"
+#include "workbench/app/gui_main.h"
+#include "workbench/app/main_window.h"
+#include "workbench/app/property_panel.h"
+#include "workbench/app/sketch_pane.h"
+#include "workbench/app/vtk_view_widget.h"
+
+using namespace sb::app;
+
+namespace {
+void send(QWidget* w, QEvent::Type type, const QPointF& pos, Qt::MouseButtons buttons) {
+  QMouseEvent e(type, pos, w->mapToGlobal(pos), type == QEvent::MouseMove ? Qt::NoButton : Qt::LeftButton, buttons,
+                Qt::NoModifier);
+  QApplication::sendEvent(w, &e);
+}
+
+// A mouse drag in widget coordinates, as a user draws a stroke.
+void drag(QWidget* w, const QPointF& from, const QPointF& to, int steps = 12) {
+  send(w, QEvent::MouseButtonPress, from, Qt::LeftButton);
+  for (int i = 1; i <= steps; ++i) send(w, QEvent::MouseMove, from + (to - from) * (double(i) / steps), Qt::LeftButton);
+  send(w, QEvent::MouseButtonRelease, to, Qt::NoButton);
+}
+
+double grayVariance(const QImage& img) {
+  double sum = 0, sum2 = 0;
+  const int n = img.width() * img.height();
+  for (int y = 0; y < img.height(); ++y)
+    for (int x = 0; x < img.width(); ++x) {
+      const double g = qGray(img.pixel(x, y));
+      sum += g;
+      sum2 += g * g;
+    }
+  const double mean = sum / n;
+  return sum2 / n - mean * mean;
+}
+} // namespace
+
+class WorkbenchTest : public QObject {
+  Q_OBJECT
+  MainWindow* w = nullptr;
+  int initialStrokes = 0;
+
+private slots:
+  void initTestCase() {
+    if (!QFile::exists(QString::fromStdString(sb::cgalDataDir() + "/man.off")))
+      QSKIP("CGAL demo meshes absent: run ./run setup");
+    w = new MainWindow;
+    w->setInteractive(false);
+    w->show();
+    QVERIFY(QTest::qWaitForWindowExposed(w));
+    QVERIFY(w->openProject(QString::fromStdString(sb::defaultProjectPath())));
+    initialStrokes = static_cast<int>(w->document()->sketch().strokes.size());
+    QCOMPARE(initialStrokes, 9); // the sample sketch
+    QVERIFY(w->document()->hasMesh());
+    QCOMPARE(w->document()->sourceMesh().faceCount(), 34986);
+    QCOMPARE(w->undoStack()->count(), 0);
+  }
+
+  void drawStrokeIsUndoable() {
+    SketchPane* pane = w->sketchPane();
+    pane->setTool(SketchPane::Tool::Draw);
+    drag(pane, QPointF(pane->width() * 0.2, pane->height() * 0.8), QPointF(pane->width() * 0.4, pane->height() * 0.85));
+    QCOMPARE(int(w->document()->sketch().strokes.size()), initialStrokes + 1);
+    QCOMPARE(w->undoStack()->count(), 1);
+    const auto& s = w->document()->sketch().strokes.back();
+    QVERIFY(s.points.size() >= 10);
+    QVERIFY(s.points.back().time >= s.points.front().time);
+    w->undoStack()->undo();
+    QCOMPARE(int(w->document()->sketch().strokes.size()), initialStrokes);
+    w->undoStack()->redo();
+    QCOMPARE(int(w->document()->sketch().strokes.size()), initialStrokes + 1);
+  }
+
+  void clickIsNotAStroke() {
+    SketchPane* pane = w->sketchPane();
+    const int before = int(w->document()->sketch().strokes.size());
+    send(pane, QEvent::MouseButtonPress, QPointF(30, 30), Qt::LeftButton);
+    send(pane, QEvent::MouseButtonRelease, QPointF(30, 30), Qt::NoButton);
+    QCOMPARE(int(w->document()->sketch().strokes.size()), before);
+  }
+
+  void eraseStrokeIsUndoable() {
+    SketchPane* pane = w->sketchPane();
+    const auto& last = w->document()->sketch().strokes.back();
+    const QPointF onStroke = pane->toWidget(last.points[last.points.size() / 2].position);
+    const int before = int(w->document()->sketch().strokes.size());
+    pane->setTool(SketchPane::Tool::Erase);
+    send(pane, QEvent::MouseButtonPress, onStroke, Qt::LeftButton);
+    send(pane, QEvent::MouseButtonRelease, onStroke, Qt::NoButton);
+    QCOMPARE(int(w->document()->sketch().strokes.size()), before - 1);
+    w->undoStack()->undo();
+    QCOMPARE(int(w->document()->sketch().strokes.size()), before);
+    pane->setTool(SketchPane::Tool::Draw);
+  }
+
+  void propertyPanelIsGeneratedAndEditsAreUndoable() {
+    QTreeWidget* tree = w->pipelineBrowser();
+    QTreeWidgetItem* clean = tree->topLevelItem(0)->child(0);
+    QVERIFY(clean);
+    tree->setCurrentItem(clean);
+    QCOMPARE(w->propertyPanel()->editorCount(), 4);
+    auto* spin = w->propertyPanel()->findChild<QDoubleSpinBox*>("property_MergeTolerance");
+    QVERIFY(spin);
+    const int before = w->undoStack()->index();
+    spin->setValue(0.02);
+    QCOMPARE(w->undoStack()->index(), before + 1);
+    auto& table = w->document()->pipeline()[0].provider->properties();
+    QCOMPARE(std::get<double>(table.get("MergeTolerance")), 0.02);
+    // A 2% merge tolerance really changes the mesh shown.
+    const int cleanedVertices = w->document()->displayedTriMesh().vertexCount();
+    QVERIFY(cleanedVertices < w->document()->sourceMesh().vertexCount());
+    w->undoStack()->undo();
+    QCOMPARE(std::get<double>(table.get("MergeTolerance")), 0.0);
+    QCOMPARE(spin->value(), 0.0); // the panel follows undo
+    QCOMPARE(w->document()->displayedTriMesh().vertexCount(), w->document()->sourceMesh().vertexCount());
+  }
+
+  void saveLoadAndCorruptFilesLoseNothing() {
+    QTemporaryDir dir;
+    const QString path = dir.filePath("p.sbproj");
+    QVERIFY(w->saveProjectAs(path));
+    QVERIFY(w->undoStack()->isClean());
+    const int strokes = int(w->document()->sketch().strokes.size());
+    QFile bad(dir.filePath("bad.sbproj"));
+    QVERIFY(bad.open(QIODevice::WriteOnly));
+    bad.write("{\"format\":\"sketchbench-project\",\"version\":1,\"meshes\":[{\"path\":\"missing.off\"}]}");
+    bad.close();
+    QVERIFY(!w->openProject(bad.fileName()));
+    QCOMPARE(int(w->document()->sketch().strokes.size()), strokes); // unchanged
+    QVERIFY(w->document()->hasMesh());
+    QVERIFY(!w->openMesh(dir.filePath("nope.obj")));
+    QVERIFY(w->document()->hasMesh());
+    QVERIFY(w->openProject(path));
+    QCOMPARE(int(w->document()->sketch().strokes.size()), strokes);
+    QCOMPARE(w->document()->sourceMesh().faceCount(), 34986);
+    // Autosave writes a loadable project.
+    QVERIFY(w->writeAutosave());
+    QVERIFY(QFile::exists(w->autosavePath()));
+    QVERIFY(sb::loadProject(w->autosavePath().toStdString()).sketch.strokes.size() == std::size_t(strokes));
+    // Export writes the pipeline's output.
+    QVERIFY(w->exportMesh(dir.filePath("out.obj")));
+    QVERIFY(QFileInfo(dir.filePath("out.obj")).size() > 1000);
+  }
+
+  void screenshotShowsSketchAndModel() {
+    QTest::qWait(300);
+    const QImage view = w->modelView()->grabFramebuffer();
+    QVERIFY(!view.isNull());
+    const double var = grayVariance(view);
+    QVERIFY2(var > 50.0, qPrintable(QString("3D view looks blank (variance %1)").arg(var)));
+    // The character is drawn in the middle of the view: its colour differs from the background gradient.
+    const QColor centre = view.pixelColor(view.width() / 2, view.height() / 2);
+    QVERIFY2(qAbs(centre.red() - centre.blue()) > 10, "no mesh at the centre of the 3D view");
+    QVERIFY(w->qualityChart()->plotCount() >= 1);
+    const QImage shot = w->grab().toImage();
+    const QString out = QString(SB_BINARY_DIR) + "/gui-test-screenshot.png";
+    QVERIFY(shot.save(out));
+    QVERIFY(grayVariance(w->sketchPane()->grab().toImage()) > 10.0);
+  }
+
+  void cleanupTestCase() {
+    delete w;
+    w = nullptr;
+  }
+};
+
+int main(int argc, char** argv) {
+  setDefaultSurfaceFormat();
+  QApplication app(argc, argv);
+  WorkbenchTest t;
+  return QTest::qExec(&t, argc, argv);
+}
+
+#include "test_gui.moc"

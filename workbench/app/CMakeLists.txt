@@ -1,0 +1,17 @@
+# sb_app: the Qt 6 workbench. The only library that links Qt.
+set(CMAKE_AUTOMOC ON)
+sb_library(sb_app
+  SOURCES
+    vtk_view_widget.cpp
+    chart_view.cpp
+    document.cpp
+    commands.cpp
+    sketch_pane.cpp
+    property_panel.cpp
+    main_window.cpp
+    gui_main.cpp
+  PUBLIC
+    sb_evaluation
+    Qt6::Core Qt6::Gui Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets
+    VTK::InteractionStyle VTK::RenderingOpenGL2 VTK::ViewsContext2D)
+vtk_module_autoinit(TARGETS sb_app MODULES ${SB_VTK_AUTOINIT_MODULES})

@@ -1,0 +1,75 @@
+#include "workbench/app/commands.h"
+
+#include <algorithm>
+
+#include <vtkAlgorithm.h>
+
+#include "workbench/app/document.h"
+
+namespace sb::app {
+
+AddStrokeCommand::AddStrokeCommand(Document* doc, sb::Stroke stroke)
+    : QUndoCommand(QObject::tr("Draw stroke")), doc_(doc), stroke_(std::move(stroke)) {}
+void AddStrokeCommand::redo() {
+  index_ = static_cast<int>(doc_->sketch().strokes.size());
+  doc_->addStroke(stroke_);
+}
+void AddStrokeCommand::undo() { doc_->removeStroke(index_); }
+
+EraseStrokesCommand::EraseStrokesCommand(Document* doc, std::vector<int> indices)
+    : QUndoCommand(QObject::tr("Erase %n stroke(s)", nullptr, static_cast<int>(indices.size()))), doc_(doc),
+      indices_(std::move(indices)) {
+  std::sort(indices_.rbegin(), indices_.rend());
+  indices_.erase(std::unique(indices_.begin(), indices_.end()), indices_.end());
+}
+void EraseStrokesCommand::redo() {
+  removed_.clear();
+  for (int i : indices_) removed_.push_back(doc_->removeStroke(i));
+}
+void EraseStrokesCommand::undo() {
+  for (std::size_t k = removed_.size(); k-- > 0;) doc_->insertStroke(indices_[k], removed_[k]);
+}
+
+SetSketchCommand::SetSketchCommand(Document* doc, sb::Sketch after, const QString& text)
+    : QUndoCommand(text), doc_(doc), before_(doc->sketch()), after_(std::move(after)) {}
+void SetSketchCommand::redo() { doc_->setSketch(after_); }
+void SetSketchCommand::undo() { doc_->setSketch(before_); }
+
+SetReferenceImageCommand::SetReferenceImageCommand(Document* doc, QString path)
+    : QUndoCommand(QObject::tr("Set reference image")), doc_(doc),
+      before_(QString::fromStdString(doc->sketch().referenceImage)), after_(std::move(path)) {}
+void SetReferenceImageCommand::redo() { doc_->setReferenceImage(after_); }
+void SetReferenceImageCommand::undo() { doc_->setReferenceImage(before_); }
+
+ReplaceMeshCommand::ReplaceMeshCommand(Document* doc, sb::TriMesh mesh, QString name, QString path)
+    : QUndoCommand(QObject::tr("Open mesh %1").arg(name)), doc_(doc), before_(doc->sourceMesh()), after_(std::move(mesh)),
+      beforeName_(doc->meshName()), afterName_(std::move(name)), beforePath_(doc->meshPath()), afterPath_(std::move(path)) {}
+void ReplaceMeshCommand::redo() { doc_->setMesh(after_, afterName_, afterPath_); }
+void ReplaceMeshCommand::undo() { doc_->setMesh(before_, beforeName_, beforePath_); }
+
+SetPropertyCommand::SetPropertyCommand(Document* doc, int stage, std::string name, sb::PropertyValue value)
+    : QUndoCommand(QObject::tr("Set %1").arg(QString::fromStdString(name))), doc_(doc), stage_(stage),
+      name_(std::move(name)), before_(doc->pipeline().at(static_cast<std::size_t>(stage)).provider->properties().get(name_)),
+      after_(std::move(value)) {}
+void SetPropertyCommand::redo() {
+  doc_->pipeline().at(static_cast<std::size_t>(stage_)).provider->properties().set(name_, after_);
+  doc_->pipelineChanged();
+}
+void SetPropertyCommand::undo() {
+  doc_->pipeline().at(static_cast<std::size_t>(stage_)).provider->properties().set(name_, before_);
+  doc_->pipelineChanged();
+}
+bool SetPropertyCommand::mergeWith(const QUndoCommand* other) {
+  const auto* o = dynamic_cast<const SetPropertyCommand*>(other);
+  if (!o || o->stage_ != stage_ || o->name_ != name_) return false;
+  after_ = o->after_;
+  return true;
+}
+
+SetStageEnabledCommand::SetStageEnabledCommand(Document* doc, int stage, bool enabled)
+    : QUndoCommand(enabled ? QObject::tr("Enable filter") : QObject::tr("Disable filter")), doc_(doc), stage_(stage),
+      enabled_(enabled) {}
+void SetStageEnabledCommand::redo() { doc_->setStageEnabled(stage_, enabled_); }
+void SetStageEnabledCommand::undo() { doc_->setStageEnabled(stage_, !enabled_); }
+
+} // namespace sb::app

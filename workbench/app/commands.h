@@ -1,0 +1,100 @@
+#pragma once
+// Undo commands: every action that changes the sketch, the mesh or the
+// pipeline is one QUndoCommand, so Edit > Undo always works.
+#include <QUndoCommand>
+
+#include "algorithms/core/sketch.h"
+#include "algorithms/core/tri_mesh.h"
+#include "workbench/filters/property_table.h"
+
+namespace sb::app {
+
+class Document;
+
+class AddStrokeCommand : public QUndoCommand {
+public:
+  AddStrokeCommand(Document* doc, sb::Stroke stroke);
+  void redo() override;
+  void undo() override;
+
+private:
+  Document* doc_;
+  sb::Stroke stroke_;
+  int index_ = -1;
+};
+
+class EraseStrokesCommand : public QUndoCommand {
+public:
+  // `indices` in any order; erased together, restored at their places.
+  EraseStrokesCommand(Document* doc, std::vector<int> indices);
+  void redo() override;
+  void undo() override;
+
+private:
+  Document* doc_;
+  std::vector<int> indices_; // descending
+  std::vector<sb::Stroke> removed_;
+};
+
+class SetSketchCommand : public QUndoCommand {
+public:
+  SetSketchCommand(Document* doc, sb::Sketch after, const QString& text);
+  void redo() override;
+  void undo() override;
+
+private:
+  Document* doc_;
+  sb::Sketch before_, after_;
+};
+
+class SetReferenceImageCommand : public QUndoCommand {
+public:
+  SetReferenceImageCommand(Document* doc, QString path);
+  void redo() override;
+  void undo() override;
+
+private:
+  Document* doc_;
+  QString before_, after_;
+};
+
+class ReplaceMeshCommand : public QUndoCommand {
+public:
+  ReplaceMeshCommand(Document* doc, sb::TriMesh mesh, QString name, QString path);
+  void redo() override;
+  void undo() override;
+
+private:
+  Document* doc_;
+  sb::TriMesh before_, after_;
+  QString beforeName_, afterName_, beforePath_, afterPath_;
+};
+
+class SetPropertyCommand : public QUndoCommand {
+public:
+  SetPropertyCommand(Document* doc, int stage, std::string name, sb::PropertyValue value);
+  void redo() override;
+  void undo() override;
+  int id() const override { return 1; }
+  bool mergeWith(const QUndoCommand* other) override; // spin-box drags become one step
+
+private:
+  Document* doc_;
+  int stage_;
+  std::string name_;
+  sb::PropertyValue before_, after_;
+};
+
+class SetStageEnabledCommand : public QUndoCommand {
+public:
+  SetStageEnabledCommand(Document* doc, int stage, bool enabled);
+  void redo() override;
+  void undo() override;
+
+private:
+  Document* doc_;
+  int stage_;
+  bool enabled_;
+};
+
+} // namespace sb::app

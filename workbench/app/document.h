@@ -1,0 +1,94 @@
+#pragma once
+// The workbench's model: the project (sketch, meshes, camera), the loaded mesh
+// and the VTK pipeline that displays it. Views observe it through signals;
+// every change a user makes goes through an undo command (commands.h).
+#include <QImage>
+#include <QObject>
+#include <QString>
+#include <vtkSmartPointer.h>
+
+#include "algorithms/core/project.h"
+#include "algorithms/core/tri_mesh.h"
+
+class vtkPolyData;
+class vtkAlgorithm;
+class vtkTrivialProducer;
+class vtkSbMeshClean;
+
+namespace sb {
+class PropertyProvider;
+}
+
+namespace sb::app {
+
+// One filter stage of the mesh pipeline, as the pipeline browser lists it.
+struct PipelineStage {
+  vtkSmartPointer<vtkAlgorithm> algorithm;
+  sb::PropertyProvider* provider = nullptr;
+  std::string type; // class name, stored in project files
+  bool enabled = true;
+};
+
+class Document : public QObject {
+  Q_OBJECT
+public:
+  explicit Document(QObject* parent = nullptr);
+  ~Document() override;
+
+  // --- project (throws sb::Error and leaves the document unchanged on failure)
+  void loadProject(const QString& path);
+  void saveProject(const QString& path); // atomic
+  void newProject();
+  sb::Project snapshotProject() const; // the project as it would be saved now
+  const QString& projectPath() const { return projectPath_; }
+  // The 3D view's camera, stored in the project (not an undoable change).
+  const std::optional<sb::Camera>& viewCamera() const { return project_.camera; }
+  void setViewCamera(const sb::Camera& camera) { project_.camera = camera; }
+
+  // --- sketch
+  const sb::Sketch& sketch() const { return project_.sketch; }
+  void addStroke(const sb::Stroke& stroke);
+  void insertStroke(int index, const sb::Stroke& stroke);
+  sb::Stroke removeStroke(int index);
+  void setSketch(const sb::Sketch& sketch);
+  const QImage& referenceImage() const { return reference_; }
+  // Loads (throws sb::Error naming the file) and sets the reference image; "" clears it.
+  void setReferenceImage(const QString& path);
+
+  // --- mesh
+  bool hasMesh() const { return !mesh_.empty(); }
+  const sb::TriMesh& sourceMesh() const { return mesh_; }
+  const QString& meshName() const { return meshName_; }
+  const QString& meshPath() const { return meshPath_; }
+  void setMesh(const sb::TriMesh& mesh, const QString& name, const QString& path);
+  static sb::TriMesh readMesh(const QString& path); // validating reader
+  // The pipeline's output (what the 3D view shows and "export" writes).
+  vtkPolyData* displayedMesh();
+  sb::TriMesh displayedTriMesh();
+
+  // --- pipeline
+  std::vector<PipelineStage>& pipeline() { return stages_; }
+  void setStageEnabled(int stage, bool enabled);
+  void pipelineChanged(); // after a property change: re-run and notify
+
+signals:
+  void sketchChanged();
+  void referenceImageChanged();
+  void meshChanged(bool resetCamera);
+  void projectLoaded();
+  void message(const QString& text);
+
+private:
+  void rebuildPipeline();
+  void applyProjectFilters(const sb::Project& project);
+
+  sb::Project project_;
+  QString projectPath_;
+  QImage reference_;
+  sb::TriMesh mesh_;
+  QString meshName_, meshPath_;
+  vtkSmartPointer<vtkTrivialProducer> source_;
+  std::vector<PipelineStage> stages_;
+};
+
+} // namespace sb::app

@@ -1,0 +1,102 @@
+#include "workbench/app/gui_main.h"
+
+#include <QApplication>
+#include <QFileInfo>
+#include <QMessageBox>
+#include <QSurfaceFormat>
+#include <QTimer>
+#include <cstdio>
+
+#include <vtkObjectFactory.h>
+#include <vtkOutputWindow.h>
+
+#include "datasets/dataset_paths.h"
+#include "workbench/app/main_window.h"
+
+namespace sb::app {
+
+namespace {
+
+// Sends VTK's warnings and errors to the workbench log instead of a console window.
+class LogOutputWindow : public vtkOutputWindow {
+public:
+  static LogOutputWindow* New();
+  vtkTypeMacro(LogOutputWindow, vtkOutputWindow);
+  void DisplayText(const char* text) override {
+    if (window && text) window->log(QString::fromUtf8(text).trimmed(), true);
+    else if (text) std::fputs(text, stderr);
+  }
+  MainWindow* window = nullptr;
+};
+vtkStandardNewMacro(LogOutputWindow);
+
+} // namespace
+
+void setDefaultSurfaceFormat() {
+  QSurfaceFormat fmt;
+  fmt.setRenderableType(QSurfaceFormat::OpenGL);
+  fmt.setVersion(3, 2);
+  fmt.setProfile(QSurfaceFormat::CoreProfile);
+  fmt.setSwapBehavior(QSurfaceFormat::DoubleBuffer);
+  fmt.setRedBufferSize(8);
+  fmt.setGreenBufferSize(8);
+  fmt.setBlueBufferSize(8);
+  fmt.setDepthBufferSize(24);
+  fmt.setAlphaBufferSize(8);
+  fmt.setStencilBufferSize(0);
+  fmt.setSamples(0);
+  QSurfaceFormat::setDefaultFormat(fmt);
+}
+
+int runGui(const GuiOptions& options, int argc, char** argv) {
+  setDefaultSurfaceFormat();
+  QApplication app(argc, argv);
+  QApplication::setApplicationName("SketchBench");
+  QApplication::setOrganizationName("SketchBench");
+
+  MainWindow window;
+  const bool scripted = !options.screenshot.empty() || options.quitAfterMs >= 0;
+  window.setInteractive(!scripted);
+  vtkNew<LogOutputWindow> out;
+  out->window = &window;
+  vtkOutputWindow::SetInstance(out);
+
+  // An autosave left behind means the last session did not close cleanly.
+  const QString autosave = window.autosavePath();
+  QString toOpen = QString::fromStdString(options.project.empty() ? sb::defaultProjectPath() : options.project);
+  if (QFileInfo::exists(autosave) && !options.noRecover) {
+    if (scripted) {
+      window.log(QObject::tr("an autosave from an earlier session exists at %1 (not recovered in a scripted run)").arg(autosave));
+    } else if (QMessageBox::question(nullptr, QObject::tr("SketchBench"),
+                                     QObject::tr("SketchBench did not close cleanly last time. Recover the autosaved project?"),
+                                     QMessageBox::Yes | QMessageBox::No) == QMessageBox::Yes) {
+      toOpen = autosave;
+    }
+  }
+  window.show();
+  if (!window.openProject(toOpen) && !options.project.empty()) {
+    std::fprintf(stderr, "sketchbench: error: cannot open project %s (see the log panel)\n", options.project.c_str());
+  }
+  if (toOpen == autosave) window.log(QObject::tr("recovered the autosave; save it to keep it"));
+
+  int exitCode = 0;
+  if (!options.screenshot.empty()) {
+    const int delay = options.quitAfterMs >= 0 ? options.quitAfterMs : 1500;
+    QTimer::singleShot(delay, &window, [&] {
+      QApplication::processEvents();
+      const QImage shot = window.grab().toImage();
+      if (shot.isNull() || !shot.save(QString::fromStdString(options.screenshot))) {
+        std::fprintf(stderr, "sketchbench: error: cannot write screenshot %s\n", options.screenshot.c_str());
+        exitCode = 1;
+      }
+      window.close();
+    });
+  } else if (options.quitAfterMs >= 0) {
+    QTimer::singleShot(options.quitAfterMs, &window, [&] { window.close(); });
+  }
+  const int rc = app.exec();
+  vtkOutputWindow::SetInstance(nullptr);
+  return exitCode ? exitCode : rc;
+}
+
+} // namespace sb::app

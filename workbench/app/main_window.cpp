@@ -1,0 +1,492 @@
+#include "workbench/app/main_window.h"
+
+#include <QAction>
+#include <QActionGroup>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QDateTime>
+#include <QDir>
+#include <QDockWidget>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QHeaderView>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QPlainTextEdit>
+#include <QSplitter>
+#include <QStandardPaths>
+#include <QStatusBar>
+#include <QTabWidget>
+#include <QTableWidget>
+#include <QToolBar>
+#include <QTreeWidget>
+#include <QUndoStack>
+#include <QUndoView>
+
+#include <vtkActor.h>
+#include <vtkCamera.h>
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkRenderer.h>
+
+#include "algorithms/core/error.h"
+#include "evaluation/mesh_quality.h"
+#include "workbench/app/chart_view.h"
+#include "workbench/app/commands.h"
+#include "workbench/app/document.h"
+#include "workbench/app/property_panel.h"
+#include "workbench/app/sketch_pane.h"
+#include "workbench/app/vtk_view_widget.h"
+#include "workbench/filters/mesh_io.h"
+#include "workbench/filters/vtk_camera.h"
+#include "workbench/filters/vtk_conversions.h"
+
+namespace sb::app {
+
+MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
+  setObjectName("SketchBenchMainWindow");
+  doc_ = new Document(this);
+  undo_ = new QUndoStack(this);
+
+  sketch_ = new SketchPane(doc_);
+  sketch_->setObjectName("sketchPane");
+  view_ = new VtkViewWidget;
+  view_->setObjectName("modelView");
+  auto* split = new QSplitter(Qt::Horizontal);
+  split->addWidget(sketch_);
+  split->addWidget(view_);
+  split->setStretchFactor(0, 1);
+  split->setStretchFactor(1, 1);
+  setCentralWidget(split);
+
+  mapper_ = vtkSmartPointer<vtkPolyDataMapper>::New();
+  mapper_->ScalarVisibilityOff();
+  actor_ = vtkSmartPointer<vtkActor>::New();
+  actor_->SetMapper(mapper_);
+  actor_->GetProperty()->SetColor(0.80, 0.74, 0.66);
+  actor_->GetProperty()->SetSpecular(0.25);
+  actor_->GetProperty()->SetSpecularPower(20);
+  actor_->VisibilityOff();
+  view_->renderer()->AddActor(actor_);
+
+  buildDocks();
+  buildActions();
+
+  connect(sketch_, &SketchPane::strokeDrawn, this, [this](const sb::Stroke& s) { undo_->push(new AddStrokeCommand(doc_, s)); });
+  connect(sketch_, &SketchPane::eraseRequested, this,
+          [this](const std::vector<int>& idx) { undo_->push(new EraseStrokesCommand(doc_, idx)); });
+  connect(doc_, &Document::meshChanged, this, [this](bool reset) {
+    refreshMeshView(reset);
+    refreshEvaluation();
+  });
+  connect(doc_, &Document::sketchChanged, this, [this] { refreshSketchChart(); });
+  connect(doc_, &Document::projectLoaded, this, [this] {
+    refreshPipelineBrowser();
+    refreshTitle();
+  });
+  connect(undo_, &QUndoStack::indexChanged, this, [this] {
+    properties_->refresh();
+    refreshPipelineBrowser();
+    refreshTitle();
+  });
+  connect(undo_, &QUndoStack::cleanChanged, this, [this] { refreshTitle(); });
+  connect(view_, &VtkViewWidget::surfaceClicked, this, [this](double x, double y, double z) {
+    log(tr("picked surface point (%1, %2, %3)").arg(x, 0, 'g', 5).arg(y, 0, 'g', 5).arg(z, 0, 'g', 5));
+  });
+
+  // Periodic autosave (SKETCHBENCH_AUTOSAVE_MS, default one minute) while there are unsaved changes.
+  bool ok = false;
+  const int ms = qEnvironmentVariableIntValue("SKETCHBENCH_AUTOSAVE_MS", &ok);
+  autosave_.setInterval(ok && ms > 0 ? ms : 60000);
+  connect(&autosave_, &QTimer::timeout, this, [this] {
+    if (!undo_->isClean()) writeAutosave();
+  });
+  autosave_.start();
+
+  refreshPipelineBrowser();
+  refreshTitle();
+  resize(1500, 950);
+}
+
+MainWindow::~MainWindow() = default;
+
+void MainWindow::buildDocks() {
+  setDockNestingEnabled(true);
+  pipeline_ = new QTreeWidget;
+  pipeline_->setObjectName("pipelineBrowser");
+  pipeline_->setHeaderLabels({tr("Pipeline"), tr("Output")});
+  pipeline_->header()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  auto* pipeDock = new QDockWidget(tr("Pipeline browser"), this);
+  pipeDock->setObjectName("pipelineDock");
+  pipeDock->setWidget(pipeline_);
+  addDockWidget(Qt::LeftDockWidgetArea, pipeDock);
+
+  properties_ = new PropertyPanel;
+  properties_->setObjectName("propertyPanel");
+  auto* propDock = new QDockWidget(tr("Properties"), this);
+  propDock->setObjectName("propertiesDock");
+  propDock->setWidget(properties_);
+  addDockWidget(Qt::LeftDockWidgetArea, propDock);
+
+  auto* history = new QUndoView(undo_);
+  history->setEmptyLabel(tr("<opened project>"));
+  auto* histDock = new QDockWidget(tr("Undo history"), this);
+  histDock->setObjectName("historyDock");
+  histDock->setWidget(history);
+  addDockWidget(Qt::LeftDockWidgetArea, histDock);
+  tabifyDockWidget(propDock, histDock);
+  propDock->raise();
+
+  evaluation_ = new QTabWidget;
+  evaluation_->setObjectName("evaluationTabs");
+  auto* quality = new QSplitter(Qt::Horizontal);
+  qualityChart_ = new ChartView;
+  qualityChart_->setObjectName("qualityChart");
+  qualityTable_ = new QTableWidget(0, 3);
+  qualityTable_->setHorizontalHeaderLabels({tr("measure"), tr("value"), tr("unit")});
+  qualityTable_->horizontalHeader()->setStretchLastSection(true);
+  qualityTable_->verticalHeader()->hide();
+  quality->addWidget(qualityChart_);
+  quality->addWidget(qualityTable_);
+  quality->setStretchFactor(0, 3);
+  quality->setStretchFactor(1, 2);
+  evaluation_->addTab(quality, tr("Mesh quality"));
+  sketchChart_ = new ChartView;
+  sketchChart_->setObjectName("sketchChart");
+  evaluation_->addTab(sketchChart_, tr("Sketch strokes"));
+  auto* evalDock = new QDockWidget(tr("Evaluation"), this);
+  evalDock->setObjectName("evaluationDock");
+  evalDock->setWidget(evaluation_);
+  addDockWidget(Qt::BottomDockWidgetArea, evalDock);
+
+  log_ = new QPlainTextEdit;
+  log_->setObjectName("logPanel");
+  log_->setReadOnly(true);
+  log_->setMaximumBlockCount(5000);
+  auto* logDock = new QDockWidget(tr("Log"), this);
+  logDock->setObjectName("logDock");
+  logDock->setWidget(log_);
+  addDockWidget(Qt::BottomDockWidgetArea, logDock);
+  splitDockWidget(evalDock, logDock, Qt::Horizontal);
+  resizeDocks({evalDock, logDock}, {700, 400}, Qt::Horizontal);
+  resizeDocks({evalDock}, {260}, Qt::Vertical);
+
+  connect(pipeline_, &QTreeWidget::currentItemChanged, this, [this](QTreeWidgetItem* item) {
+    selectedStage_ = item ? item->data(0, Qt::UserRole).toInt() : -1;
+    if (selectedStage_ >= 0) {
+      auto& st = doc_->pipeline().at(static_cast<std::size_t>(selectedStage_));
+      properties_->setTable(&st.provider->properties(), QString::fromStdString(st.provider->displayName()));
+    } else {
+      properties_->setTable(nullptr, {});
+    }
+  });
+  connect(pipeline_, &QTreeWidget::itemChanged, this, [this](QTreeWidgetItem* item, int column) {
+    const int stage = item->data(0, Qt::UserRole).toInt();
+    if (column != 0 || stage < 0) return;
+    const bool on = item->checkState(0) == Qt::Checked;
+    if (on != doc_->pipeline().at(static_cast<std::size_t>(stage)).enabled)
+      undo_->push(new SetStageEnabledCommand(doc_, stage, on));
+  });
+  connect(properties_, &PropertyPanel::edited, this, [this](const std::string& name, const sb::PropertyValue& v) {
+    if (selectedStage_ < 0) return;
+    guarded(tr("Set %1").arg(QString::fromStdString(name)),
+            [&] { undo_->push(new SetPropertyCommand(doc_, selectedStage_, name, v)); });
+  });
+}
+
+void MainWindow::buildActions() {
+  QMenu* file = menuBar()->addMenu(tr("&File"));
+  file->addAction(tr("&New project"), QKeySequence::New, this, [this] {
+    doc_->newProject();
+    undo_->clear();
+  });
+  file->addAction(tr("&Open project..."), QKeySequence::Open, this, [this] {
+    const QString p = QFileDialog::getOpenFileName(this, tr("Open project"), {}, tr("SketchBench projects (*.sbproj *.json)"));
+    if (!p.isEmpty()) openProject(p);
+  });
+  file->addAction(tr("&Save project"), QKeySequence::Save, this, [this] {
+    QString p = doc_->projectPath();
+    if (p.isEmpty()) p = QFileDialog::getSaveFileName(this, tr("Save project"), {}, tr("SketchBench projects (*.sbproj)"));
+    if (!p.isEmpty()) saveProjectAs(p);
+  });
+  file->addAction(tr("Save project &as..."), QKeySequence::SaveAs, this, [this] {
+    const QString p = QFileDialog::getSaveFileName(this, tr("Save project"), {}, tr("SketchBench projects (*.sbproj)"));
+    if (!p.isEmpty()) saveProjectAs(p);
+  });
+  file->addSeparator();
+  file->addAction(tr("Open &mesh..."), this, [this] {
+    const QString p = QFileDialog::getOpenFileName(this, tr("Open mesh"), {}, tr("Meshes (*.obj *.ply *.stl *.off *.vtp)"));
+    if (!p.isEmpty()) openMesh(p);
+  });
+  file->addAction(tr("Open reference &image..."), this, [this] {
+    const QString p = QFileDialog::getOpenFileName(this, tr("Open image"), {}, tr("Images (*.png *.pgm *.tif *.tiff *.gif *.jpg)"));
+    if (!p.isEmpty()) openReferenceImage(p);
+  });
+  file->addAction(tr("&Export mesh..."), this, [this] {
+    const QString p = QFileDialog::getSaveFileName(this, tr("Export mesh"), {}, tr("Meshes (*.obj *.ply *.stl *.off *.vtp *.gltf)"));
+    if (!p.isEmpty()) exportMesh(p);
+  });
+  file->addSeparator();
+  file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
+
+  QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+  QAction* undo = undo_->createUndoAction(this, tr("&Undo"));
+  undo->setShortcut(QKeySequence::Undo);
+  QAction* redo = undo_->createRedoAction(this, tr("&Redo"));
+  redo->setShortcut(QKeySequence::Redo);
+  edit->addAction(undo);
+  edit->addAction(redo);
+  edit->addSeparator();
+  edit->addAction(tr("Erase selected strokes"), QKeySequence::Delete, this, [this] {
+    if (!sketch_->selection().empty()) {
+      undo_->push(new EraseStrokesCommand(doc_, sketch_->selection()));
+      sketch_->clearSelection();
+    }
+  });
+  edit->addAction(tr("Clear sketch"), this, [this] {
+    sb::Sketch s = doc_->sketch();
+    s.strokes.clear();
+    undo_->push(new SetSketchCommand(doc_, s, tr("Clear sketch")));
+  });
+  edit->addAction(tr("Remove reference image"), this, [this] { undo_->push(new SetReferenceImageCommand(doc_, {})); });
+
+  QToolBar* tools = addToolBar(tr("Tools"));
+  tools->setObjectName("toolsToolbar");
+  auto* group = new QActionGroup(this);
+  auto addTool = [&](const QString& text, SketchPane::Tool tool, const QString& key) {
+    QAction* a = tools->addAction(text, this, [this, tool] { sketch_->setTool(tool); });
+    a->setCheckable(true);
+    a->setShortcut(QKeySequence(key));
+    a->setToolTip(tr("%1 (%2)").arg(text, key));
+    group->addAction(a);
+    return a;
+  };
+  addTool(tr("Draw"), SketchPane::Tool::Draw, "D")->setChecked(true);
+  addTool(tr("Select"), SketchPane::Tool::Select, "S");
+  addTool(tr("Erase"), SketchPane::Tool::Erase, "E");
+  tools->addSeparator();
+  tools->addAction(undo);
+  tools->addAction(redo);
+  tools->addSeparator();
+  QMenu* viewMenu = menuBar()->addMenu(tr("&View"));
+  QAction* reset = viewMenu->addAction(tr("Reset camera"), this, [this] { refreshMeshView(true); });
+  tools->addAction(reset);
+  QAction* edges = viewMenu->addAction(tr("Show triangle edges"));
+  edges->setCheckable(true);
+  connect(edges, &QAction::toggled, this, [this](bool on) {
+    actor_->GetProperty()->SetEdgeVisibility(on);
+    actor_->GetProperty()->SetEdgeColor(0.3, 0.3, 0.35);
+    view_->update();
+  });
+  QMenu* help = menuBar()->addMenu(tr("&Help"));
+  help->addAction(tr("About SketchBench"), this, [this] {
+    QMessageBox::about(this, tr("About SketchBench"),
+                       tr("SketchBench: a research workbench for sketch-based 3D character modelling "
+                          "(after Kazmi, \"Efficient Sketch-Based 3D Character Modelling\"). See docs/user-guide.md."));
+  });
+}
+
+template <class Fn> bool MainWindow::guarded(const QString& what, Fn&& fn) {
+  try {
+    fn();
+    return true;
+  } catch (const std::exception& e) {
+    reportError(what, e);
+    return false;
+  }
+}
+
+void MainWindow::reportError(const QString& what, const std::exception& e) {
+  const QString msg = tr("%1 failed: %2").arg(what, QString::fromUtf8(e.what()));
+  log(msg, true);
+  if (interactive_) QMessageBox::warning(this, tr("SketchBench"), msg);
+}
+
+void MainWindow::log(const QString& text, bool error) {
+  const QString line = QDateTime::currentDateTime().toString("HH:mm:ss ") + (error ? tr("error: ") : QString()) + text;
+  log_->appendPlainText(line);
+  if (error) statusBar()->showMessage(text, 8000);
+}
+
+bool MainWindow::openProject(const QString& path) {
+  return guarded(tr("Open project %1").arg(path), [&] {
+    doc_->loadProject(path);
+    undo_->clear();
+    log(tr("opened project %1").arg(path));
+  });
+}
+
+bool MainWindow::saveProjectAs(const QString& path) {
+  return guarded(tr("Save project %1").arg(path), [&] {
+    storeViewCamera();
+    doc_->saveProject(path);
+    undo_->setClean();
+    QFile::remove(autosavePath()); // the saved file is now the newest state
+    log(tr("saved project %1").arg(path));
+    refreshTitle();
+  });
+}
+
+bool MainWindow::openMesh(const QString& path) {
+  return guarded(tr("Open mesh %1").arg(path), [&] {
+    sb::TriMesh mesh = Document::readMesh(path);
+    const QString name = QFileInfo(path).fileName();
+    undo_->push(new ReplaceMeshCommand(doc_, std::move(mesh), name, QFileInfo(path).absoluteFilePath()));
+    log(tr("opened mesh %1 (%2 vertices, %3 triangles)")
+            .arg(path)
+            .arg(doc_->sourceMesh().vertexCount())
+            .arg(doc_->sourceMesh().faceCount()));
+  });
+}
+
+bool MainWindow::openReferenceImage(const QString& path) {
+  return guarded(tr("Open image %1").arg(path), [&] {
+    undo_->push(new SetReferenceImageCommand(doc_, QFileInfo(path).absoluteFilePath()));
+    log(tr("reference image %1").arg(path));
+  });
+}
+
+bool MainWindow::exportMesh(const QString& path) {
+  return guarded(tr("Export mesh %1").arg(path), [&] {
+    if (!doc_->hasMesh()) throw sb::Error(sb::ErrorCode::InvalidMesh, "there is no mesh to export");
+    sb::writeMesh(doc_->displayedTriMesh(), path.toStdString());
+    log(tr("exported %1").arg(path));
+  });
+}
+
+void MainWindow::storeViewCamera() {
+  if (doc_->hasMesh())
+    doc_->setViewCamera(sb::cameraFromVtk(view_->renderer()->GetActiveCamera(), view_->width(), view_->height()));
+}
+
+QString MainWindow::autosavePath() const {
+  QString dir = qEnvironmentVariable("SKETCHBENCH_STATE_DIR");
+  if (dir.isEmpty()) dir = QStandardPaths::writableLocation(QStandardPaths::AppLocalDataLocation);
+  QDir().mkpath(dir);
+  return QDir(dir).filePath("autosave.sbproj");
+}
+
+bool MainWindow::writeAutosave() {
+  return guarded(tr("Autosave"), [&] {
+    storeViewCamera();
+    sb::saveProject(doc_->snapshotProject(), autosavePath().toStdString());
+    log(tr("autosaved to %1").arg(autosavePath()));
+  });
+}
+
+void MainWindow::closeEvent(QCloseEvent* e) {
+  if (interactive_ && !undo_->isClean()) {
+    const auto answer = QMessageBox::question(this, tr("SketchBench"), tr("Save the changes to the project?"),
+                                              QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
+    if (answer == QMessageBox::Cancel) return e->ignore();
+    if (answer == QMessageBox::Save) {
+      QString p = doc_->projectPath();
+      if (p.isEmpty()) p = QFileDialog::getSaveFileName(this, tr("Save project"), {}, tr("SketchBench projects (*.sbproj)"));
+      if (p.isEmpty() || !saveProjectAs(p)) return e->ignore();
+    }
+  }
+  QFile::remove(autosavePath()); // a clean exit: nothing to recover
+  e->accept();
+}
+
+void MainWindow::refreshMeshView(bool resetCamera) {
+  vtkPolyData* pd = doc_->displayedMesh();
+  const bool has = pd && pd->GetNumberOfPoints() > 0;
+  mapper_->SetInputData(has ? pd : nullptr);
+  actor_->SetVisibility(has);
+  if (has && resetCamera) {
+    vtkCamera* cam = view_->renderer()->GetActiveCamera();
+    if (doc_->viewCamera()) {
+      // The project's camera gives the direction and up vector (e.g. Z-up CGAL meshes).
+      const sb::Camera& c = *doc_->viewCamera();
+      cam->SetPosition(c.position.data());
+      cam->SetFocalPoint(c.focalPoint.data());
+      cam->SetViewUp(c.up.data());
+    } else {
+      cam->SetPosition(0, 0, 1);
+      cam->SetFocalPoint(0, 0, 0);
+      cam->SetViewUp(0, 1, 0);
+    }
+    view_->renderer()->ResetCamera();
+  }
+  view_->renderer()->ResetCameraClippingRange();
+  view_->update();
+  refreshPipelineBrowser();
+  statusBar()->showMessage(has ? tr("%1: %2 vertices, %3 triangles")
+                                     .arg(doc_->meshName())
+                                     .arg(pd->GetNumberOfPoints())
+                                     .arg(pd->GetNumberOfPolys())
+                               : tr("no mesh"));
+}
+
+void MainWindow::refreshPipelineBrowser() {
+  QSignalBlocker block(pipeline_);
+  const int keep = selectedStage_;
+  pipeline_->clear();
+  auto* source = new QTreeWidgetItem(pipeline_, {doc_->hasMesh() ? doc_->meshName() : tr("(no mesh)"),
+                                                 tr("%1 triangles").arg(doc_->sourceMesh().faceCount())});
+  source->setData(0, Qt::UserRole, -1);
+  source->setToolTip(0, doc_->meshPath());
+  QTreeWidgetItem* parent = source;
+  for (std::size_t i = 0; i < doc_->pipeline().size(); ++i) {
+    auto& st = doc_->pipeline()[i];
+    auto* item = new QTreeWidgetItem(parent, {QString::fromStdString(st.provider->displayName()), QString()});
+    item->setData(0, Qt::UserRole, static_cast<int>(i));
+    item->setFlags(item->flags() | Qt::ItemIsUserCheckable);
+    item->setCheckState(0, st.enabled ? Qt::Checked : Qt::Unchecked);
+    if (auto* pd = vtkPolyData::SafeDownCast(st.algorithm->GetOutputDataObject(0)); pd && st.enabled)
+      item->setText(1, tr("%1 triangles").arg(pd->GetNumberOfPolys()));
+    if (static_cast<int>(i) == keep) pipeline_->setCurrentItem(item);
+    parent = item;
+  }
+  pipeline_->expandAll();
+}
+
+void MainWindow::refreshEvaluation() {
+  if (!doc_->hasMesh()) {
+    qualityTable_->setRowCount(0);
+    return;
+  }
+  guarded(tr("Mesh quality"), [&] {
+    const sb::TriMesh m = doc_->displayedTriMesh();
+    const sb::MeshQuality q = sb::meshQuality(m, doc_->meshName().toStdString());
+    qualityChart_->setChart(q.minAngleHistogram);
+    const auto& t = q.summary;
+    qualityTable_->setRowCount(static_cast<int>(t.rows.size()));
+    for (int r = 0; r < static_cast<int>(t.rows.size()); ++r)
+      for (int c = 0; c < 3; ++c)
+        qualityTable_->setItem(r, c, new QTableWidgetItem(QString::fromStdString(sb::cellToString(t.rows[r][c]))));
+  });
+}
+
+void MainWindow::refreshSketchChart() {
+  const auto& strokes = doc_->sketch().strokes;
+  sb::ChartSpec c;
+  c.type = sb::ChartType::Bar;
+  c.title = "Stroke lengths";
+  c.xLabel = "stroke";
+  c.yLabel = "length (px)";
+  sb::ChartSeries s;
+  s.name = "length";
+  for (std::size_t i = 0; i < strokes.size(); ++i) {
+    s.x.push_back(static_cast<double>(i));
+    s.y.push_back(strokes[i].length());
+    c.categories.push_back(std::to_string(i + 1));
+  }
+  if (s.x.empty()) {
+    s.x.push_back(0);
+    s.y.push_back(0);
+    c.categories.push_back("-");
+  }
+  c.series.push_back(s);
+  guarded(tr("Sketch chart"), [&] { sketchChart_->setChart(c); });
+}
+
+void MainWindow::refreshTitle() {
+  const QString name = doc_->projectPath().isEmpty() ? tr("Untitled") : QFileInfo(doc_->projectPath()).fileName();
+  setWindowTitle(tr("%1%2 - SketchBench").arg(name, undo_->isClean() ? QString() : QStringLiteral(" *")));
+}
+
+} // namespace sb::app

@@ -1,0 +1,89 @@
+#pragma once
+// The workbench window: sketch pane and 3D view side by side, dockable
+// pipeline browser, generated property panel, evaluation charts, undo
+// history and log. Owns no algorithm code: it assembles pipelines and turns
+// user actions into undo commands.
+#include <QMainWindow>
+#include <QTimer>
+#include <vtkSmartPointer.h>
+
+class QUndoStack;
+class QTreeWidget;
+class QTreeWidgetItem;
+class QPlainTextEdit;
+class QTableWidget;
+class QTabWidget;
+class QActionGroup;
+class vtkActor;
+class vtkPolyDataMapper;
+
+namespace sb::app {
+
+class Document;
+class SketchPane;
+class VtkViewWidget;
+class PropertyPanel;
+class ChartView;
+
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+public:
+  explicit MainWindow(QWidget* parent = nullptr);
+  ~MainWindow() override;
+
+  // false: errors go to the log only (tests, --screenshot runs); no modal dialogs.
+  void setInteractive(bool interactive) { interactive_ = interactive; }
+
+  // Each returns false (and reports why) when it failed; nothing is lost then.
+  bool openProject(const QString& path);
+  bool saveProjectAs(const QString& path);
+  bool openMesh(const QString& path);
+  bool openReferenceImage(const QString& path);
+  bool exportMesh(const QString& path);
+
+  void log(const QString& text, bool error = false);
+
+  Document* document() const { return doc_; }
+  QUndoStack* undoStack() const { return undo_; }
+  SketchPane* sketchPane() const { return sketch_; }
+  VtkViewWidget* modelView() const { return view_; }
+  PropertyPanel* propertyPanel() const { return properties_; }
+  QTreeWidget* pipelineBrowser() const { return pipeline_; }
+  ChartView* qualityChart() const { return qualityChart_; }
+  QString autosavePath() const;
+  bool writeAutosave(); // public for tests: what the timer does
+
+protected:
+  void closeEvent(QCloseEvent* e) override;
+
+private:
+  void buildActions();
+  void buildDocks();
+  void refreshMeshView(bool resetCamera);
+  void refreshPipelineBrowser();
+  void refreshEvaluation();
+  void refreshSketchChart();
+  void refreshTitle();
+  void storeViewCamera();
+  void reportError(const QString& what, const std::exception& e);
+  template <class Fn> bool guarded(const QString& what, Fn&& fn);
+
+  Document* doc_;
+  QUndoStack* undo_;
+  SketchPane* sketch_;
+  VtkViewWidget* view_;
+  PropertyPanel* properties_;
+  QTreeWidget* pipeline_;
+  QPlainTextEdit* log_;
+  QTabWidget* evaluation_;
+  ChartView* qualityChart_;
+  QTableWidget* qualityTable_;
+  ChartView* sketchChart_;
+  QTimer autosave_;
+  bool interactive_ = true;
+  int selectedStage_ = -1;
+  vtkSmartPointer<vtkActor> actor_;
+  vtkSmartPointer<vtkPolyDataMapper> mapper_;
+};
+
+} // namespace sb::app

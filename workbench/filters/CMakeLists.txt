@@ -1,0 +1,21 @@
+# sb_vtk: algorithms wrapped as VTK filters, conversions, I/O, offscreen
+# rendering. VTK yes, Qt no (ARCHITECTURE.md, Layers).
+sb_library(sb_vtk
+  SOURCES
+    vtk_conversions.cpp
+    vtk_camera.cpp
+    mesh_io.cpp
+    image_io.cpp
+    property_table.cpp
+    vtkSbMeshClean.cpp
+    offscreen_renderer.cpp
+  PUBLIC
+    sb_algorithms
+    VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
+    VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersHybrid
+    VTK::IOGeometry VTK::IOPLY VTK::IOXML
+    VTK::RenderingCore VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::RenderingFreeType
+    VTK::RenderingContextOpenGL2
+  PRIVATE
+    GIF::GIF)
+vtk_module_autoinit(TARGETS sb_vtk MODULES ${SB_VTK_AUTOINIT_MODULES})

@@ -1,0 +1,130 @@
+#include "workbench/filters/image_io.h"
+
+#include <cstring>
+#include <filesystem>
+#include <vector>
+
+#include <gif_lib.h>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "algorithms/core/error.h"
+#include "algorithms/core/file_util.h"
+
+namespace sb {
+
+namespace {
+
+struct GifBuffer {
+  const std::string* data;
+  std::size_t pos = 0;
+};
+
+int gifRead(GifFileType* gif, GifByteType* out, int n) {
+  auto* buf = static_cast<GifBuffer*>(gif->UserData);
+  const std::size_t avail = buf->data->size() - buf->pos;
+  const std::size_t take = std::min<std::size_t>(avail, static_cast<std::size_t>(n));
+  std::memcpy(out, buf->data->data() + buf->pos, take);
+  buf->pos += take;
+  return static_cast<int>(take);
+}
+
+// First frame of a GIF as 8-bit BGR (palette applied, transparent -> background).
+cv::Mat readGif(const std::string& path, const std::string& data) {
+  GifBuffer buf{&data};
+  int err = 0;
+  GifFileType* gif = DGifOpen(&buf, gifRead, &err);
+  if (!gif) throw Error(ErrorCode::FileFormat, path + ": not a GIF image (" + GifErrorString(err) + ")");
+  struct Closer {
+    GifFileType* g;
+    ~Closer() {
+      int e = 0;
+      DGifCloseFile(g, &e);
+    }
+  } closer{gif};
+  if (DGifSlurp(gif) != GIF_OK || gif->ImageCount < 1)
+    throw Error(ErrorCode::FileFormat, path + ": corrupt GIF (" + GifErrorString(gif->Error) + ")");
+  const int W = gif->SWidth, H = gif->SHeight;
+  if (W <= 0 || H <= 0 || static_cast<long long>(W) * H > (1LL << 28))
+    throw Error(ErrorCode::FileFormat, path + ": GIF has an invalid size");
+  const SavedImage& frame = gif->SavedImages[0];
+  const GifImageDesc& d = frame.ImageDesc;
+  const ColorMapObject* cmap = d.ColorMap ? d.ColorMap : gif->SColorMap;
+  if (!cmap) throw Error(ErrorCode::FileFormat, path + ": GIF has no colour map");
+  if (d.Left < 0 || d.Top < 0 || d.Width <= 0 || d.Height <= 0 || d.Left + d.Width > W || d.Top + d.Height > H)
+    throw Error(ErrorCode::FileFormat, path + ": GIF frame lies outside the image");
+  int transparent = -1;
+  GraphicsControlBlock gcb;
+  if (DGifSavedExtensionToGCB(gif, 0, &gcb) == GIF_OK) transparent = gcb.TransparentColor;
+  cv::Mat out(H, W, CV_8UC3);
+  const int bg = gif->SBackGroundColor < cmap->ColorCount ? gif->SBackGroundColor : 0;
+  const GifColorType bgc = gif->SColorMap && bg < gif->SColorMap->ColorCount ? gif->SColorMap->Colors[bg] : GifColorType{0, 0, 0};
+  out.setTo(cv::Scalar(bgc.Blue, bgc.Green, bgc.Red));
+  for (int y = 0; y < d.Height; ++y)
+    for (int x = 0; x < d.Width; ++x) {
+      const int idx = frame.RasterBits[y * d.Width + x];
+      if (idx == transparent || idx >= cmap->ColorCount) continue;
+      const GifColorType c = cmap->Colors[idx];
+      out.at<cv::Vec3b>(d.Top + y, d.Left + x) = cv::Vec3b(c.Blue, c.Green, c.Red);
+    }
+  return out;
+}
+
+cv::Mat convert(const cv::Mat& img, ImageReadMode mode) {
+  if (mode == ImageReadMode::Unchanged) return img;
+  cv::Mat m = img;
+  if (m.depth() != CV_8U) {
+    double lo = 0, hi = 0;
+    cv::minMaxLoc(m.reshape(1), &lo, &hi);
+    const double scale = m.depth() == CV_16U ? 255.0 / 65535.0 : (hi > lo ? 255.0 / (hi - lo) : 1.0);
+    const double shift = m.depth() == CV_16U ? 0.0 : -lo * scale;
+    m.convertTo(m, CV_MAKETYPE(CV_8U, m.channels()), scale, shift);
+  }
+  cv::Mat out;
+  if (mode == ImageReadMode::Gray8) {
+    if (m.channels() == 1) out = m;
+    else cv::cvtColor(m, out, m.channels() == 4 ? cv::COLOR_BGRA2GRAY : cv::COLOR_BGR2GRAY);
+  } else {
+    if (m.channels() == 3) out = m;
+    else cv::cvtColor(m, out, m.channels() == 4 ? cv::COLOR_BGRA2BGR : cv::COLOR_GRAY2BGR);
+  }
+  return out;
+}
+
+} // namespace
+
+cv::Mat readImage(const std::string& path, ImageReadMode mode) {
+  const std::string data = readFile(path);
+  if (data.empty()) throw Error(ErrorCode::FileFormat, path + ": empty file");
+  cv::Mat img;
+  if (data.compare(0, 3, "GIF") == 0) {
+    img = readGif(path, data);
+  } else {
+    const std::vector<uchar> bytes(data.begin(), data.end());
+    try {
+      img = cv::imdecode(bytes, cv::IMREAD_UNCHANGED);
+    } catch (const cv::Exception& e) {
+      throw Error(ErrorCode::FileFormat, path + ": unreadable image (" + e.what() + ")");
+    }
+    if (img.empty())
+      throw Error(ErrorCode::FileFormat, path + ": not a readable image (PNG, PGM, TIFF, JPEG or GIF expected)");
+  }
+  if (img.depth() != CV_8U && img.depth() != CV_16U && img.depth() != CV_32F)
+    throw Error(ErrorCode::FileFormat, path + ": unsupported pixel type (8/16-bit unsigned or 32-bit float expected)");
+  return convert(img, mode);
+}
+
+void writeImage(const std::string& path, const cv::Mat& image) {
+  if (image.empty()) throw Error(ErrorCode::InvalidArgument, "cannot write an empty image to " + path);
+  std::string ext = fileExtension(path);
+  std::vector<uchar> bytes;
+  try {
+    if (!cv::imencode("." + ext, image, bytes))
+      throw Error(ErrorCode::IoError, "cannot encode the image as ." + ext + " for " + path);
+  } catch (const cv::Exception& e) {
+    throw Error(ErrorCode::IoError, "cannot encode the image for " + path + ": " + e.what());
+  }
+  atomicWriteFile(path, std::string(bytes.begin(), bytes.end()));
+}
+
+} // namespace sb

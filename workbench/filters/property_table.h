@@ -1,0 +1,78 @@
+#pragma once
+// Property tables (ARCHITECTURE.md, workbench/filters): each filter publishes
+// its parameters as (name, type, range, default, unit, one-line doc), as
+// ParaView's XML proxies and MeshLab's parameter lists do. The GUI builds its
+// property panel from the table and the CLI/report can list and set them by
+// name, so adding a filter never means writing a dialog by hand.
+#include <functional>
+#include <string>
+#include <variant>
+#include <vector>
+
+namespace sb {
+
+enum class PropertyType { Bool, Int, Double, Enum, String };
+const char* propertyTypeName(PropertyType type);
+
+using PropertyValue = std::variant<bool, long long, double, std::string>;
+std::string toString(const PropertyValue& value);
+
+struct PropertySpec {
+  std::string name;  // identifier, e.g. "MergeTolerance"
+  std::string label; // shown in the GUI, e.g. "Merge tolerance"
+  PropertyType type = PropertyType::Double;
+  double min = 0, max = 0; // inclusive range (Int, Double)
+  PropertyValue defaultValue;
+  std::vector<std::string> choices; // Enum only
+  std::string unit;                 // e.g. "fraction of bbox diagonal"
+  std::string doc;                  // one line
+};
+
+class PropertyTable {
+public:
+  using Getter = std::function<PropertyValue()>;
+  using Setter = std::function<void(const PropertyValue&)>;
+
+  PropertyTable& add(PropertySpec spec, Getter get, Setter set);
+  PropertyTable& addBool(const std::string& name, const std::string& label, bool def, const std::string& doc,
+                         std::function<bool()> get, std::function<void(bool)> set);
+  PropertyTable& addInt(const std::string& name, const std::string& label, long long min, long long max, long long def,
+                        const std::string& unit, const std::string& doc, std::function<long long()> get,
+                        std::function<void(long long)> set);
+  PropertyTable& addDouble(const std::string& name, const std::string& label, double min, double max, double def,
+                           const std::string& unit, const std::string& doc, std::function<double()> get,
+                           std::function<void(double)> set);
+  PropertyTable& addEnum(const std::string& name, const std::string& label, std::vector<std::string> choices,
+                         const std::string& def, const std::string& doc, std::function<std::string()> get,
+                         std::function<void(const std::string&)> set);
+
+  const std::vector<PropertySpec>& specs() const { return specs_; }
+  bool has(const std::string& name) const;
+  const PropertySpec& spec(const std::string& name) const; // throws sb::Error for unknown names
+
+  PropertyValue get(const std::string& name) const;
+  // Checks the type (an Int is accepted for a Double) and the range; throws
+  // sb::Error (InvalidArgument) naming the property and its range, and then
+  // changes nothing.
+  void set(const std::string& name, const PropertyValue& value);
+  // Parses text by the property's type ("true", "3", "0.5", a choice) and sets it.
+  void setFromString(const std::string& name, const std::string& text);
+  void resetToDefaults();
+
+private:
+  std::size_t indexOf(const std::string& name) const;
+  std::vector<PropertySpec> specs_;
+  std::vector<Getter> getters_;
+  std::vector<Setter> setters_;
+};
+
+// Implemented by every SketchBench filter (beside its VTK base class).
+class PropertyProvider {
+public:
+  virtual ~PropertyProvider() = default;
+  virtual PropertyTable& properties() = 0;
+  // A short name for the pipeline browser, e.g. "Mesh clean".
+  virtual std::string displayName() const = 0;
+};
+
+} // namespace sb

@@ -1,0 +1,90 @@
+#include "workbench/filters/vtkSbMeshClean.h"
+
+#include <vtkFieldData.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkIntArray.h>
+#include <vtkObjectFactory.h>
+#include <vtkPolyData.h>
+#include <vtkStringArray.h>
+
+#include "algorithms/core/error.h"
+#include "workbench/filters/vtk_conversions.h"
+
+vtkStandardNewMacro(vtkSbMeshClean);
+
+vtkSbMeshClean::vtkSbMeshClean() {
+  this->Table
+      .addDouble("MergeTolerance", "Merge tolerance", 0.0, 0.1, 0.0, "fraction of bbox diagonal",
+                 "vertices closer than this merge; 0 merges exact duplicates only",
+                 [this] { return this->GetMergeTolerance(); }, [this](double v) { this->SetMergeTolerance(v); })
+      .addBool("RemoveNonManifoldFaces", "Remove non-manifold faces", true,
+               "drop the third and later faces of an edge shared by more than two",
+               [this] { return this->GetRemoveNonManifoldFaces(); },
+               [this](bool v) { this->SetRemoveNonManifoldFaces(v); })
+      .addBool("SplitNonManifoldVertices", "Split non-manifold vertices", true,
+               "give each extra fan of faces around a vertex its own copy of the vertex",
+               [this] { return this->GetSplitNonManifoldVertices(); },
+               [this](bool v) { this->SetSplitNonManifoldVertices(v); })
+      .addBool("RemoveUnreferencedVertices", "Remove unused vertices", true, "drop vertices that no face uses",
+               [this] { return this->GetRemoveUnreferencedVertices(); },
+               [this](bool v) { this->SetRemoveUnreferencedVertices(v); });
+}
+
+void vtkSbMeshClean::PrintSelf(ostream& os, vtkIndent indent) {
+  this->Superclass::PrintSelf(os, indent);
+  for (const auto& s : this->Table.specs())
+    os << indent << s.name << ": " << sb::toString(this->Table.get(s.name)) << "\n";
+}
+
+namespace {
+void addCount(vtkFieldData* fd, const char* name, int value) {
+  vtkNew<vtkIntArray> a;
+  a->SetName(name);
+  a->InsertNextValue(value);
+  fd->AddArray(a);
+}
+} // namespace
+
+int vtkSbMeshClean::RequestData(vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector) {
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector);
+  this->Changes.clear();
+  this->Remaining.clear();
+  try {
+    sb::CleanParams params;
+    params.mergeTolerance = this->MergeTolerance;
+    params.removeNonManifoldFaces = this->RemoveNonManifoldFaces;
+    params.splitNonManifoldVertices = this->SplitNonManifoldVertices;
+    params.removeUnreferencedVertices = this->RemoveUnreferencedVertices;
+    const sb::CleanResult result = sb::cleanMesh(sb::polygonSoupFromPolyData(input), params);
+    const sb::MeshReport after = sb::validateMesh(result.mesh);
+    output->ShallowCopy(sb::toPolyData(result.mesh));
+
+    vtkFieldData* fd = output->GetFieldData();
+    const sb::CleanReport& r = result.report;
+    addCount(fd, "clean.polygons_triangulated", r.polygonsTriangulated);
+    addCount(fd, "clean.non_finite_vertices_removed", r.nonFiniteVerticesRemoved);
+    addCount(fd, "clean.invalid_faces_removed", r.invalidFacesRemoved);
+    addCount(fd, "clean.merged_vertices", r.mergedVertices);
+    addCount(fd, "clean.degenerate_faces_removed", r.degenerateFacesRemoved);
+    addCount(fd, "clean.duplicate_faces_removed", r.duplicateFacesRemoved);
+    addCount(fd, "clean.non_manifold_faces_removed", r.nonManifoldFacesRemoved);
+    addCount(fd, "clean.non_manifold_vertices_split", r.nonManifoldVerticesSplit);
+    addCount(fd, "clean.unreferenced_vertices_removed", r.unreferencedVerticesRemoved);
+    addCount(fd, "validate.boundary_loops", after.boundaryLoops);
+    addCount(fd, "validate.components", after.components);
+    addCount(fd, "validate.non_manifold_edges", after.nonManifoldEdges);
+    addCount(fd, "validate.non_manifold_vertices", after.nonManifoldVertices);
+    this->Changes = r.changes();
+    this->Remaining = after.problems();
+    vtkNew<vtkStringArray> log;
+    log->SetName("clean.changes");
+    for (const auto& c : this->Changes) log->InsertNextValue(c);
+    fd->AddArray(log);
+  } catch (const sb::Error& e) {
+    vtkErrorMacro(<< e.what());
+    return 0;
+  }
+  return 1;
+}
