@@ -2,6 +2,7 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <algorithm>
 #include <map>
 
 #include "algorithms/core/error.h"
@@ -75,6 +76,21 @@ std::vector<std::string> cgalDemoMeshes() {
   std::error_code ec;
   for (const char* name : {"man.off", "homer.off", "mannequin-devil.off", "elephant.off", "bunny00.off", "armadillo.off"})
     if (fs::is_regular_file(fs::path(cgalDataDir()) / name, ec)) out.push_back((fs::path(cgalDataDir()) / name).string());
+  return out;
+}
+
+std::vector<std::string> listMeshFiles(const std::string& dir, std::size_t limit) {
+  std::vector<std::string> out;
+  std::error_code ec;
+  for (fs::recursive_directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    if (!it->is_regular_file(ec)) continue;
+    std::string ext = it->path().extension().string();
+    for (auto& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (ext == ".obj" || ext == ".off" || ext == ".ply" || ext == ".stl" || ext == ".vtp") out.push_back(it->path().string());
+  }
+  if (ec) throw Error(ErrorCode::FileNotFound, "cannot list " + dir + ": " + ec.message());
+  std::sort(out.begin(), out.end());
+  if (out.size() > limit) out.resize(limit);
   return out;
 }
 

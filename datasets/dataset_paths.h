@@ -29,6 +29,9 @@ std::string cgalMesh(const std::string& fileName);
 // The character meshes used as embedded defaults and benchmarks, present ones only.
 std::vector<std::string> cgalDemoMeshes();
 
+// Mesh files (obj, off, ply, stl, vtp) under `dir`, recursively, sorted by path; at most `limit`.
+std::vector<std::string> listMeshFiles(const std::string& dir, std::size_t limit);
+
 // The embedded default project (datasets/default/default.sbproj).
 std::string defaultProjectPath();
 

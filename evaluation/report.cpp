@@ -93,6 +93,7 @@ ReportOutcome writeReport(const ReportOptions& options, const ProgressFn& progre
   ctx.outDir = options.outDir;
   ctx.quick = options.quick;
   ctx.command = options.command;
+  ctx.dataset = options.dataset;
   ctx.progress = progress;
 
   ReportOutcome outcome;

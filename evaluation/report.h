@@ -18,6 +18,7 @@ struct ReportContext {
   std::string outDir;
   bool quick = false;      // fewer meshes and repeats: CI-sized
   std::string command;     // the command line, recorded as provenance
+  std::string dataset;     // optional data set spec (NAME:DIR or short name) for sections that take one
   ProgressFn progress;
 };
 
@@ -47,6 +48,7 @@ struct ReportOptions {
   bool quick = false;
   std::vector<std::string> only; // section ids; empty = all
   std::string command;
+  std::string dataset; // passed to the sections (e.g. mesh_io reads its meshes from it)
 };
 
 struct ReportOutcome {

@@ -1,6 +1,7 @@
 // Report section "environment": the machine and the library versions every
 // figure of the report was measured with.
 #include <cstdio>
+#include <ctime>
 #include <fstream>
 #include <memory>
 #include <string>
@@ -71,6 +72,12 @@ SectionResult environmentSection(const ReportContext&) {
   row("Ceres", SB_CERES_VERSION);
   row("FLANN", SB_FLANN_VERSION);
   row("git commit", gitCommit());
+  {
+    const std::time_t now = std::time(nullptr);
+    char buf[64];
+    std::strftime(buf, sizeof(buf), "%Y-%m-%d %H:%M:%S UTC", std::gmtime(&now));
+    row("date", buf);
+  }
   SectionResult r;
   r.summary = "Every timing below was measured on this machine, in this build.";
   r.tables.push_back(t);

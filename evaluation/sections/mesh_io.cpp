@@ -15,8 +15,17 @@ namespace sb {
 namespace fs = std::filesystem;
 
 SectionResult meshIoSection(const ReportContext& ctx) {
-  std::vector<std::string> meshes = cgalDemoMeshes();
-  if (meshes.empty()) throw Error(ErrorCode::FileNotFound, "no CGAL demo meshes in " + cgalDataDir() + "; run ./run setup");
+  std::vector<std::string> meshes;
+  std::string source = "the CGAL demo meshes";
+  if (ctx.dataset.empty() || ctx.dataset == "cgal") {
+    meshes = cgalDemoMeshes();
+    if (meshes.empty()) throw Error(ErrorCode::FileNotFound, "no CGAL demo meshes in " + cgalDataDir() + "; run ./run setup");
+  } else {
+    const DatasetLocation loc = resolveDataset(ctx.dataset);
+    meshes = listMeshFiles(loc.path, 6);
+    source = "data set " + loc.name + " (" + loc.path + ", first " + std::to_string(meshes.size()) + " meshes)";
+    if (meshes.empty()) throw Error(ErrorCode::FileNotFound, "data set " + ctx.dataset + " has no mesh files");
+  }
   if (ctx.quick && meshes.size() > 2) meshes.resize(2);
   const int repeats = 5;
 
@@ -69,7 +78,7 @@ SectionResult meshIoSection(const ReportContext& ctx) {
 
   SectionResult out;
   out.summary = "Throughput of SketchBench's validating mesh readers and its writers (OBJ/OFF own code, PLY/STL/VTP "
-                "through VTK writers) on Debian's libcgal-demo meshes. Reading includes validation and triangulation.";
+                "through VTK writers) on " + source + ". Reading includes validation and triangulation.";
   out.tables.push_back(t);
   ResultsTable reads = t, writes = t;
   reads.rows.clear();

@@ -149,3 +149,18 @@ TEST(Cli, QuickReportWritesHtmlJsonAndCharts) {
   EXPECT_FALSE(j["sections"]["environment"]["tables"]["machine"]["rows"].empty());
   EXPECT_EQ(j["sections"]["mesh_io"]["charts"].size(), 2u);
 }
+
+TEST(Cli, BenchIoOnAResearchDatasetOrAClearError) {
+  sb::test::TempDir dir;
+  const CliRun bad = sketchbench("bench io --dataset nope", dir);
+  EXPECT_NE(bad.status, 0);
+  EXPECT_NE(bad.err.find("unknown data set 'nope'"), std::string::npos) << bad.err;
+  const std::string psb = std::string(SB_SOURCE_DIR) + "/../shared/datasets/psb-dev";
+  if (!fs::exists(psb)) GTEST_SKIP() << "PSB subset absent (../shared/datasets/psb-dev)";
+  const CliRun r = sketchbench("bench io --dataset psb:" + psb, dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = json::parse(r.out);
+  const json& rows = j["tables"]["throughput"]["rows"];
+  EXPECT_EQ(rows.size(), 6u * 5u * 2u); // 6 meshes x 5 formats x read/write
+  EXPECT_NE(rows[0]["mesh"].get<std::string>().find(".obj"), std::string::npos);
+}

@@ -29,11 +29,12 @@ void send(QWidget* w, QEvent::Type type, const QPointF& pos, Qt::MouseButtons bu
   QApplication::sendEvent(w, &e);
 }
 
-// A mouse drag in widget coordinates, as a user draws a stroke.
+// A mouse drag in widget coordinates, as a user draws a stroke (QTest keeps the
+// pressed button in the move events).
 void drag(QWidget* w, const QPointF& from, const QPointF& to, int steps = 12) {
-  send(w, QEvent::MouseButtonPress, from, Qt::LeftButton);
-  for (int i = 1; i <= steps; ++i) send(w, QEvent::MouseMove, from + (to - from) * (double(i) / steps), Qt::LeftButton);
-  send(w, QEvent::MouseButtonRelease, to, Qt::NoButton);
+  QTest::mousePress(w, Qt::LeftButton, Qt::NoModifier, from.toPoint());
+  for (int i = 1; i <= steps; ++i) QTest::mouseMove(w, (from + (to - from) * (double(i) / steps)).toPoint(), 5);
+  QTest::mouseRelease(w, Qt::LeftButton, Qt::NoModifier, to.toPoint());
 }
 
 double grayVariance(const QImage& img) {

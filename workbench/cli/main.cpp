@@ -145,6 +145,9 @@ int main(int argc, char** argv) {
   auto* cBenchIo = cBench->add_subcommand("io", "mesh read/write throughput on the CGAL demo meshes");
   cBenchIo->add_option("--out", benchOut, "write the JSON here instead of stdout");
   cBenchIo->add_flag("--quick", benchQuick, "two meshes only");
+  std::string benchDataset;
+  cBenchIo->add_option("--dataset", benchDataset, "meshes from a data set: NAME:DIR or a short name (psb, ...); default cgal");
+  cRep->add_option("--dataset", rep.dataset, "data set for the sections that read meshes (default: cgal)");
 
   try {
     app.parse(argc, argv);
@@ -222,6 +225,7 @@ int main(int argc, char** argv) {
     if (*cBenchIo) {
       sb::ReportContext ctx;
       ctx.quick = benchQuick;
+      ctx.dataset = benchDataset;
       ctx.command = commandLine(argc, argv);
       ctx.progress = stderrProgress();
       const sb::SectionResult r = sb::meshIoSection(ctx);
