@@ -8,6 +8,12 @@ sb_library(sb_algorithms
     core/project.cpp
     core/file_util.cpp
     core/mesh_validation.cpp
+    core/mesh_topology.cpp
+    contours/occluding_contours.cpp
+    correspondence/contour_correspondence.cpp
+    deformation/laplacian_editing.cpp
+    deformation/linear_blend_skinning.cpp
+    deformation/mean_value_encoding.cpp
   PUBLIC
     Eigen3::Eigen
     nlohmann_json::nlohmann_json

@@ -7,6 +7,9 @@ set(SB_TEST_ENV "SKETCHBENCH_STATE_DIR=${CMAKE_BINARY_DIR}/test-state")
 add_executable(sb_unit_tests
   algorithms/test_core.cpp
   algorithms/test_mesh_validation.cpp
+  algorithms/test_contours.cpp
+  algorithms/test_deformation.cpp
+  algorithms/test_correspondence.cpp
   filters/test_mesh_io.cpp
   filters/test_conversions.cpp
   filters/test_image_io.cpp

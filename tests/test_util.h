@@ -1,6 +1,7 @@
 #pragma once
 // Small helpers shared by the tests: hand-made meshes whose answers are known,
 // temporary folders, and skipping when optional data or a display is absent.
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -33,6 +34,53 @@ inline TriMesh unitSquare() {
   m.V << 0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0;
   m.F.resize(2, 3);
   m.F << 0, 1, 2, 0, 2, 3;
+  return m;
+}
+
+// A UV sphere of radius r: `stacks` bands between the poles (odd: no vertex
+// ring on the equator), `slices` around, counter-clockwise seen from outside.
+inline TriMesh uvSphere(double r, int stacks, int slices) {
+  TriMesh m;
+  const int rings = stacks - 1;
+  m.V.resize(2 + rings * slices, 3);
+  m.V.row(0) << 0, 0, r;
+  for (int i = 1; i <= rings; ++i) {
+    const double th = M_PI * i / stacks;
+    for (int j = 0; j < slices; ++j) {
+      const double ph = 2 * M_PI * j / slices;
+      m.V.row(1 + (i - 1) * slices + j) << r * std::sin(th) * std::cos(ph), r * std::sin(th) * std::sin(ph), r * std::cos(th);
+    }
+  }
+  const int south = 1 + rings * slices;
+  m.V.row(south) << 0, 0, -r;
+  std::vector<Eigen::Vector3i> f;
+  auto at = [&](int i, int j) { return 1 + (i - 1) * slices + (j % slices); };
+  for (int j = 0; j < slices; ++j) f.emplace_back(0, at(1, j), at(1, j + 1));
+  for (int i = 1; i < rings; ++i)
+    for (int j = 0; j < slices; ++j) {
+      f.emplace_back(at(i, j), at(i + 1, j), at(i + 1, j + 1));
+      f.emplace_back(at(i, j), at(i + 1, j + 1), at(i, j + 1));
+    }
+  for (int j = 0; j < slices; ++j) f.emplace_back(south, at(rings, j + 1), at(rings, j));
+  m.F.resize(static_cast<Eigen::Index>(f.size()), 3);
+  for (std::size_t i = 0; i < f.size(); ++i) m.F.row(static_cast<Eigen::Index>(i)) = f[i];
+  return m;
+}
+
+// A regular n x n grid of unit squares in z = 0 (each split into two triangles).
+inline TriMesh grid(int n) {
+  TriMesh m;
+  m.V.resize((n + 1) * (n + 1), 3);
+  for (int y = 0; y <= n; ++y)
+    for (int x = 0; x <= n; ++x) m.V.row(y * (n + 1) + x) << x, y, 0;
+  m.F.resize(2 * n * n, 3);
+  int k = 0;
+  for (int y = 0; y < n; ++y)
+    for (int x = 0; x < n; ++x) {
+      const int a = y * (n + 1) + x, b = a + 1, c = a + n + 2, d = a + n + 1;
+      m.F.row(k++) << a, b, c;
+      m.F.row(k++) << a, c, d;
+    }
   return m;
 }
 

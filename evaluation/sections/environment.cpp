@@ -21,15 +21,17 @@ namespace sb {
 
 namespace {
 
+// "key : value" (/proc) or "KEY=value" / KEY="value" (/etc/os-release) lines.
 std::string procField(const char* file, const std::string& key) {
   std::ifstream in(file);
   std::string line;
   while (std::getline(in, line))
     if (line.compare(0, key.size(), key) == 0) {
-      auto colon = line.find(':');
+      auto colon = line.find_first_of(":=");
       if (colon == std::string::npos) continue;
       std::string v = line.substr(colon + 1);
-      v.erase(0, v.find_first_not_of(" \t"));
+      v.erase(0, v.find_first_not_of(" \t\""));
+      while (!v.empty() && v.back() == '"') v.pop_back();
       return v;
     }
   return "unknown";

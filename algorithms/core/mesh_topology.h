@@ -1,0 +1,20 @@
+#pragma once
+// Vertex adjacency helpers shared by the deformation methods.
+#include <vector>
+
+#include "algorithms/core/tri_mesh.h"
+
+namespace sb {
+
+// Sorted, unique neighbours of every vertex.
+std::vector<std::vector<int>> vertexNeighbours(const TriMesh& mesh);
+
+// Connected component id per vertex (isolated vertices get their own).
+std::vector<int> vertexComponents(const TriMesh& mesh, int* count = nullptr);
+
+// Ordered one-ring of each vertex: the neighbours in counter-clockwise order
+// around the vertex (as seen from outside). `closed[v]` is false for boundary
+// or non-manifold vertices, whose ring is then the sorted neighbour list.
+void orderedOneRings(const TriMesh& mesh, std::vector<std::vector<int>>& rings, std::vector<char>& closed);
+
+} // namespace sb

@@ -1,0 +1,62 @@
+#pragma once
+// Correspondences between a sketched curve and the guided occluding contour
+// (thesis 3.3.4). Anchor pairs split both curves into sub-curves; each pair of
+// sub-curves is brought to the same number of points with the subdivision
+// rules of the thesis (eq 3.7, 3.8; ALGORITHMS.md, chapter 3 item 8):
+//  - odd rule (4 p_i + 4 p_{i+1}) / 8: a midpoint inserted into the longest
+//    segment of the sub-curve with fewer points, one at a time, until both
+//    counts are equal;
+//  - even rule (p_{i-1} + 6 p_i + p_{i+1}) / 8: then the interior points of
+//    both are repositioned, anchors and sub-curve ends fixed.
+// Points are matched one to one; the mesh vertex of each contour point is its
+// nearest vertex by a FLANN KD-tree, and contour points landing on one vertex
+// become one handle with the mean of their targets.
+#include <vector>
+
+#include "algorithms/core/camera.h"
+#include "algorithms/core/polyline.h"
+#include "algorithms/core/tri_mesh.h"
+
+namespace sb {
+
+struct AnchorPair {
+  int sketchIndex = 0;  // index into the sketch polyline
+  int contourIndex = 0; // index into the contour polyline
+};
+
+struct CorrespondenceParams {
+  int evenRulePasses = 1; // applications of eq 3.8 after the counts are equal (0 = none)
+  int maxAnchors = 10;    // the thesis allows up to 10 anchor pairs
+};
+
+// Both curves resampled to the same count; sketch[i] corresponds to contour[i].
+struct CurveCorrespondence {
+  Polyline2 sketch;
+  Polyline3 contour;
+  std::vector<int> anchorPoints; // indices of the anchors in the resampled curves
+  int insertedSketch = 0, insertedContour = 0; // midpoints added by the odd rule
+};
+
+// Throws sb::Error (InvalidSketch) for empty or one-point curves, more than
+// maxAnchors anchors, anchors out of range or out of order on either curve.
+CurveCorrespondence correspondCurves(const Polyline2& sketch, const Polyline3& contour,
+                                     const std::vector<AnchorPair>& anchors, const CorrespondenceParams& params = {});
+
+// The two subdivision rules, exposed for tests and reuse.
+// Inserts midpoints into the longest segments until the curve has `count` points.
+template <int D> void insertMidpointsTo(Polyline<D>& curve, std::size_t count, int* inserted = nullptr);
+// One pass of the even rule on the interior points (the ends stay).
+template <int D> void evenRule(Polyline<D>& curve);
+
+struct Handles {
+  std::vector<int> vertices;   // unique mesh vertices
+  Eigen::MatrixX3d targets;    // one row per vertex: where it must go
+  int mergedPoints = 0;        // contour points that shared a vertex with an earlier one
+};
+
+// Nearest vertices (FLANN KD-tree) of the contour points; each target is the
+// corresponding sketch point unprojected in `camera` at the depth its handle
+// vertex has in that camera (ALGORITHMS.md, item 11).
+Handles handlesFromCorrespondence(const TriMesh& mesh, const CurveCorrespondence& corr, const Camera& camera);
+
+} // namespace sb

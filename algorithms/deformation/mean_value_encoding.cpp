@@ -1,0 +1,239 @@
+#include "algorithms/deformation/mean_value_encoding.h"
+
+#include <cmath>
+
+#include <Eigen/Geometry>
+#include <Eigen/SparseCholesky>
+
+#include "algorithms/core/error.h"
+#include "algorithms/core/mesh_topology.h"
+#include "algorithms/core/timer.h"
+
+namespace sb {
+
+using SpMat = Eigen::SparseMatrix<double>;
+
+struct MeanValueDeformer::Impl {
+  TriMesh rest;
+  MeanValueParams params;
+  std::vector<int> handles;
+  std::vector<std::vector<int>> rings;
+  std::vector<std::vector<double>> weights; // per vertex, aligned with rings
+  Eigen::MatrixX3d offset;                  // (h, r, s) per vertex in (n, t, b)
+  Eigen::VectorXd heights;
+  std::vector<int> column;                  // vertex -> unknown, -1 when fixed (handle or no-handle component)
+  std::vector<int> unknownVertex;
+  SpMat M;                                  // (I - W) rows of the equations, columns = unknowns
+  SpMat Mfixed;                             // (I - W) columns of the fixed vertices
+  std::vector<int> equationVertex;          // vertex of each equation row
+  Eigen::SimplicialLDLT<SpMat> solver;
+  mutable int iterationsRun = 0;
+  double setupMs = 0;
+
+  // Per-vertex frames of V: normal, tangent towards the first ring neighbour, binormal.
+  void frames(const Eigen::MatrixX3d& V, Eigen::MatrixX3d& n, Eigen::MatrixX3d& t, Eigen::MatrixX3d& b) const {
+    TriMesh m;
+    m.V = V;
+    m.F = rest.F;
+    n = vertexNormals(m);
+    t.resize(V.rows(), 3);
+    b.resize(V.rows(), 3);
+    for (Eigen::Index i = 0; i < V.rows(); ++i) {
+      const Eigen::Vector3d ni = n.row(i);
+      Eigen::Vector3d ti = Eigen::Vector3d::UnitX();
+      if (!rings[static_cast<std::size_t>(i)].empty()) {
+        const Eigen::Vector3d e = V.row(rings[static_cast<std::size_t>(i)][0]) - V.row(i);
+        ti = e - e.dot(ni) * ni;
+      }
+      if (ti.norm() < 1e-300) ti = ni.unitOrthogonal();
+      ti.normalize();
+      t.row(i) = ti;
+      b.row(i) = ni.cross(ti);
+    }
+  }
+};
+
+namespace {
+
+// 2D mean-value coordinates (Floater 2003) of x in the closed polygon p;
+// false when x lies on a vertex or edge (coordinates undefined there).
+bool meanValueCoordinates(const std::vector<Eigen::Vector2d>& p, const Eigen::Vector2d& x, std::vector<double>& w) {
+  const std::size_t k = p.size();
+  std::vector<Eigen::Vector2d> d(k);
+  std::vector<double> r(k), tanHalf(k);
+  for (std::size_t j = 0; j < k; ++j) {
+    d[j] = p[j] - x;
+    r[j] = d[j].norm();
+    if (r[j] < 1e-14) return false;
+  }
+  for (std::size_t j = 0; j < k; ++j) {
+    const Eigen::Vector2d& a = d[j];
+    const Eigen::Vector2d& c = d[(j + 1) % k];
+    const double cross = a.x() * c.y() - a.y() * c.x();
+    const double dot = a.dot(c);
+    const double angle = std::atan2(cross, dot);
+    if (std::abs(std::abs(angle) - M_PI) < 1e-12) return false; // x on the edge
+    tanHalf[j] = std::tan(0.5 * angle);
+  }
+  w.assign(k, 0.0);
+  double sum = 0;
+  for (std::size_t j = 0; j < k; ++j) {
+    w[j] = (tanHalf[(j + k - 1) % k] + tanHalf[j]) / r[j];
+    sum += w[j];
+  }
+  if (!(std::abs(sum) > 1e-300) || !std::isfinite(sum)) return false;
+  for (double& v : w) v /= sum;
+  return true;
+}
+
+} // namespace
+
+MeanValueDeformer::MeanValueDeformer(const TriMesh& rest, std::vector<int> handles, const MeanValueParams& params)
+    : impl_(std::make_unique<Impl>()) {
+  Timer timer;
+  Impl& d = *impl_;
+  d.rest = rest;
+  d.params = params;
+  d.handles = std::move(handles);
+  const int nv = rest.vertexCount();
+  if (rest.empty()) throw Error(ErrorCode::InvalidMesh, "mean-value encoding needs a non-empty mesh");
+  if (d.handles.empty()) throw Error(ErrorCode::InvalidArgument, "mean-value deformation needs at least one handle");
+  if (params.iterations < 1) throw Error(ErrorCode::InvalidArgument, "mean-value deformation needs at least one iteration");
+  for (int h : d.handles)
+    if (h < 0 || h >= nv) throw Error(ErrorCode::InvalidArgument, "handle vertex " + std::to_string(h) + " is out of range");
+
+  std::vector<char> closed;
+  orderedOneRings(rest, d.rings, closed);
+  d.weights.resize(static_cast<std::size_t>(nv));
+  Eigen::MatrixX3d n, t, b;
+  d.frames(rest.V, n, t, b);
+  d.offset.setZero(nv, 3);
+  d.heights.setZero(nv);
+  for (int i = 0; i < nv; ++i) {
+    const auto& ring = d.rings[static_cast<std::size_t>(i)];
+    auto& w = d.weights[static_cast<std::size_t>(i)];
+    if (ring.empty()) continue;
+    bool mvc = false;
+    if (closed[static_cast<std::size_t>(i)] && ring.size() >= 3) {
+      // Project the ring and the vertex onto the plane through the vertex, normal n_i.
+      const Eigen::Vector3d vi = rest.V.row(i), ni = n.row(i), ti = t.row(i), bi = b.row(i);
+      std::vector<Eigen::Vector2d> poly;
+      for (int j : ring) {
+        const Eigen::Vector3d e = Eigen::Vector3d(rest.V.row(j)) - vi;
+        poly.emplace_back(e.dot(ti), e.dot(bi));
+      }
+      mvc = meanValueCoordinates(poly, Eigen::Vector2d::Zero(), w);
+      (void)ni;
+    }
+    if (!mvc) w.assign(ring.size(), 1.0 / ring.size()); // boundary / degenerate rings
+    Eigen::Vector3d avg = Eigen::Vector3d::Zero();
+    for (std::size_t k = 0; k < ring.size(); ++k) avg += w[k] * Eigen::Vector3d(rest.V.row(ring[k]));
+    const Eigen::Vector3d e = Eigen::Vector3d(rest.V.row(i)) - avg;
+    d.offset.row(i) << e.dot(Eigen::Vector3d(n.row(i))), e.dot(Eigen::Vector3d(t.row(i))), e.dot(Eigen::Vector3d(b.row(i)));
+    d.heights[i] = d.offset(i, 0);
+    if (params.fixedHeight) d.offset.row(i) << params.fixedHeightValue, 0, 0;
+  }
+
+  // Unknowns: non-handle vertices of components that hold a handle.
+  const std::vector<int> comp = vertexComponents(rest);
+  std::vector<char> active(static_cast<std::size_t>(nv), 0), isHandle(static_cast<std::size_t>(nv), 0);
+  for (int h : d.handles) {
+    active[comp[h]] = 1;
+    isHandle[h] = 1;
+  }
+  d.column.assign(static_cast<std::size_t>(nv), -1);
+  for (int v = 0; v < nv; ++v)
+    if (active[comp[v]] && !isHandle[v] && !d.rings[v].empty()) {
+      d.column[v] = static_cast<int>(d.unknownVertex.size());
+      d.unknownVertex.push_back(v);
+    }
+  // One equation v_i - sum_j w_ij v_j = c_i per vertex of an active component.
+  std::vector<Eigen::Triplet<double>> tu, tf;
+  for (int v = 0; v < nv; ++v) {
+    if (!active[comp[v]] || d.rings[v].empty()) continue;
+    const int row = static_cast<int>(d.equationVertex.size());
+    d.equationVertex.push_back(v);
+    auto put = [&](int u, double value) {
+      if (d.column[u] >= 0) tu.emplace_back(row, d.column[u], value);
+      else tf.emplace_back(row, u, value);
+    };
+    put(v, 1.0);
+    for (std::size_t k = 0; k < d.rings[v].size(); ++k) put(d.rings[v][k], -d.weights[v][k]);
+  }
+  const int rows = static_cast<int>(d.equationVertex.size());
+  d.M.resize(rows, static_cast<Eigen::Index>(d.unknownVertex.size()));
+  d.M.setFromTriplets(tu.begin(), tu.end());
+  d.Mfixed.resize(rows, nv);
+  d.Mfixed.setFromTriplets(tf.begin(), tf.end());
+  if (!d.unknownVertex.empty()) {
+    const SpMat A = SpMat(d.M.transpose()) * d.M;
+    d.solver.compute(A);
+    if (d.solver.info() != Eigen::Success)
+      throw Error(ErrorCode::NumericalFailure, "mean-value deformation: the LDLT factorisation of the " +
+                                                   std::to_string(d.unknownVertex.size()) + "-unknown system failed");
+  }
+  d.setupMs = timer.milliseconds();
+}
+
+MeanValueDeformer::~MeanValueDeformer() = default;
+MeanValueDeformer::MeanValueDeformer(MeanValueDeformer&&) noexcept = default;
+MeanValueDeformer& MeanValueDeformer::operator=(MeanValueDeformer&&) noexcept = default;
+
+int MeanValueDeformer::iterationsRun() const { return impl_->iterationsRun; }
+double MeanValueDeformer::setupMilliseconds() const { return impl_->setupMs; }
+const Eigen::VectorXd& MeanValueDeformer::heights() const { return impl_->heights; }
+
+Eigen::MatrixX3d MeanValueDeformer::reconstruct(const Eigen::MatrixX3d& V) const {
+  const Impl& d = *impl_;
+  if (V.rows() != d.rest.V.rows()) throw Error(ErrorCode::InvalidArgument, "reconstruct: vertex count differs from the encoding");
+  Eigen::MatrixX3d n, t, b;
+  d.frames(V, n, t, b);
+  Eigen::MatrixX3d out = V;
+  for (Eigen::Index i = 0; i < V.rows(); ++i) {
+    const auto& ring = d.rings[static_cast<std::size_t>(i)];
+    if (ring.empty()) continue;
+    Eigen::Vector3d acc = Eigen::Vector3d::Zero();
+    for (std::size_t k = 0; k < ring.size(); ++k) acc += d.weights[static_cast<std::size_t>(i)][k] * Eigen::Vector3d(V.row(ring[k]));
+    out.row(i) = acc.transpose() + d.offset(i, 0) * n.row(i) + d.offset(i, 1) * t.row(i) + d.offset(i, 2) * b.row(i);
+  }
+  return out;
+}
+
+Eigen::MatrixX3d MeanValueDeformer::solve(const Eigen::MatrixX3d& targets, const Eigen::MatrixX3d* initial) const {
+  const Impl& d = *impl_;
+  if (targets.rows() != static_cast<Eigen::Index>(d.handles.size()))
+    throw Error(ErrorCode::InvalidArgument, "mean-value deformation: " + std::to_string(targets.rows()) + " targets for " +
+                                                std::to_string(d.handles.size()) + " handles");
+  if (!targets.allFinite()) throw Error(ErrorCode::InvalidArgument, "mean-value deformation: a handle target is not finite");
+  if (initial && initial->rows() != d.rest.V.rows())
+    throw Error(ErrorCode::InvalidArgument, "mean-value deformation: the initial mesh has a different vertex count");
+  Eigen::MatrixX3d V = initial ? *initial : d.rest.V;
+  for (std::size_t h = 0; h < d.handles.size(); ++h) V.row(d.handles[h]) = targets.row(static_cast<Eigen::Index>(h));
+  d.iterationsRun = 0;
+  if (d.unknownVertex.empty()) return V;
+  const double diag = boundingBox(d.rest).diagonal();
+  for (int it = 0; it < d.params.iterations; ++it) {
+    Eigen::MatrixX3d n, t, b;
+    d.frames(V, n, t, b); // lagged: fixed during this linear step
+    Eigen::MatrixX3d c(d.equationVertex.size(), 3);
+    for (std::size_t r = 0; r < d.equationVertex.size(); ++r) {
+      const int i = d.equationVertex[r];
+      c.row(static_cast<Eigen::Index>(r)) = d.offset(i, 0) * n.row(i) + d.offset(i, 1) * t.row(i) + d.offset(i, 2) * b.row(i);
+    }
+    const Eigen::MatrixX3d rhs = SpMat(d.M.transpose()) * (c - d.Mfixed * V);
+    const Eigen::MatrixX3d x = d.solver.solve(rhs);
+    if (d.solver.info() != Eigen::Success || !x.allFinite())
+      throw Error(ErrorCode::NumericalFailure, "mean-value deformation: the back-substitution failed");
+    double step = 0;
+    for (std::size_t k = 0; k < d.unknownVertex.size(); ++k) {
+      const int v = d.unknownVertex[k];
+      step = std::max(step, (x.row(static_cast<Eigen::Index>(k)) - V.row(v)).norm());
+      V.row(v) = x.row(static_cast<Eigen::Index>(k));
+    }
+    ++d.iterationsRun;
+    if (step <= d.params.tolerance * diag) break;
+  }
+  return V;
+}
+
+} // namespace sb

@@ -1,0 +1,100 @@
+// Correspondence: the subdivision rules of eq 3.7/3.8 on hand-computed cases,
+// anchors, and nearest-vertex handles.
+#include <gtest/gtest.h>
+
+#include "algorithms/core/error.h"
+#include "algorithms/correspondence/contour_correspondence.h"
+#include "tests/test_util.h"
+
+using namespace sb;
+
+namespace {
+Polyline2 line2(std::initializer_list<std::pair<double, double>> pts) {
+  Polyline2 p;
+  for (auto [x, y] : pts) p.points.emplace_back(x, y);
+  return p;
+}
+Polyline3 line3(std::initializer_list<std::array<double, 3>> pts) {
+  Polyline3 p;
+  for (auto q : pts) p.points.emplace_back(q[0], q[1], q[2]);
+  return p;
+}
+} // namespace
+
+TEST(Correspondence, OddRuleInsertsMidpointsIntoTheLongestSegment) {
+  Polyline2 c = line2({{0, 0}, {4, 0}});
+  int inserted = 0;
+  insertMidpointsTo(c, 4, &inserted);
+  // First (2,0); then [0,2] and [2,4] tie at length 2 and the first wins: (1,0).
+  ASSERT_EQ(c.size(), 4u);
+  EXPECT_EQ(c.points[1], Eigen::Vector2d(1, 0));
+  EXPECT_EQ(c.points[2], Eigen::Vector2d(2, 0));
+  EXPECT_EQ(inserted, 2);
+}
+
+TEST(Correspondence, EvenRuleRepositionsInteriorPointsWithEndsFixed) {
+  Polyline2 c = line2({{0, 0}, {1, 0}, {2, 0}, {4, 0}});
+  evenRule(c);
+  EXPECT_EQ(c.points[0], Eigen::Vector2d(0, 0));
+  EXPECT_DOUBLE_EQ(c.points[1].x(), (0 + 6 * 1 + 2) / 8.0); // 1
+  EXPECT_DOUBLE_EQ(c.points[2].x(), (1 + 6 * 2 + 4) / 8.0); // 2.125
+  EXPECT_EQ(c.points[3], Eigen::Vector2d(4, 0));
+}
+
+TEST(Correspondence, SubCurvesBetweenAnchorsGetEqualCounts) {
+  // Sketch: 3 points then 2; contour: 2 points then 4. Anchor: sketch 2 <-> contour 1.
+  const Polyline2 sketch = line2({{0, 0}, {1, 0}, {2, 0}, {6, 0}});
+  const Polyline3 contour = line3({{0, 0, 0}, {2, 0, 0}, {3, 0, 0}, {4, 0, 0}, {6, 0, 0}});
+  CorrespondenceParams p;
+  p.evenRulePasses = 0;
+  const CurveCorrespondence c = correspondCurves(sketch, contour, {{2, 1}}, p);
+  // Sub-curve 1: 3 vs 2 points -> contour gets (1,0,0). Sub-curve 2: 2 vs 4 -> sketch gets 4, then 3 (2 inserts).
+  ASSERT_EQ(c.sketch.size(), c.contour.size());
+  EXPECT_EQ(c.sketch.size(), 3u + 4u - 1u);
+  EXPECT_EQ(c.insertedContour, 1);
+  EXPECT_EQ(c.insertedSketch, 2);
+  ASSERT_EQ(c.anchorPoints.size(), 1u);
+  EXPECT_EQ(c.anchorPoints[0], 2);
+  EXPECT_EQ(c.sketch.points[2], Eigen::Vector2d(2, 0));   // anchors stay matched
+  EXPECT_EQ(c.contour.points[2], Eigen::Vector3d(2, 0, 0));
+  EXPECT_EQ(c.contour.points[1], Eigen::Vector3d(1, 0, 0));
+  EXPECT_EQ(c.sketch.points[3], Eigen::Vector2d(3, 0));   // midpoints of [2,6]: 4, then 3
+  EXPECT_EQ(c.sketch.points[4], Eigen::Vector2d(4, 0));
+  // With the even rule the anchors and ends still do not move.
+  const CurveCorrespondence s = correspondCurves(sketch, contour, {{2, 1}});
+  EXPECT_EQ(s.sketch.points[2], Eigen::Vector2d(2, 0));
+  EXPECT_EQ(s.sketch.points.front(), Eigen::Vector2d(0, 0));
+  EXPECT_EQ(s.contour.points.back(), Eigen::Vector3d(6, 0, 0));
+}
+
+TEST(Correspondence, DegenerateInputIsRefused) {
+  const Polyline2 sketch = line2({{0, 0}, {1, 0}, {2, 0}});
+  const Polyline3 contour = line3({{0, 0, 0}, {1, 0, 0}, {2, 0, 0}});
+  EXPECT_THROW(correspondCurves(line2({{0, 0}}), contour, {}), Error);
+  EXPECT_THROW(correspondCurves(sketch, Polyline3{}, {}), Error);
+  EXPECT_THROW(correspondCurves(sketch, contour, {{1, 1}, {1, 1}}), Error); // not increasing
+  EXPECT_THROW(correspondCurves(sketch, contour, {{2, 0}}), Error);         // crossed
+  EXPECT_THROW(correspondCurves(sketch, contour, {{5, 1}}), Error);         // out of range
+  std::vector<AnchorPair> many;
+  for (int i = 0; i < 11; ++i) many.push_back({i, i});
+  EXPECT_THROW(correspondCurves(sketch, contour, many), Error);
+}
+
+TEST(Correspondence, HandlesAreNearestVerticesAndSharedVerticesMerge) {
+  const TriMesh g = test::grid(4); // vertices at integer (x, y, 0)
+  const Camera cam = cameraForView({0, 0}, g, 1024);
+  CurveCorrespondence c;
+  c.contour = line3({{0.1, 0.1, 0}, {1.05, 0, 0}, {0.95, 0.02, 0}, {3, 3, 0}});
+  const Eigen::Vector3d t0(0.2, 0.3, 0), t1(1.2, 0.1, 0), t2(1.4, 0.1, 0), t3(3, 4, 0);
+  for (const auto& t : {t0, t1, t2, t3}) c.sketch.points.push_back(cam.project(t));
+  const Handles h = handlesFromCorrespondence(g, c, cam);
+  ASSERT_EQ(h.vertices.size(), 3u);
+  EXPECT_EQ(h.mergedPoints, 1);
+  EXPECT_EQ(h.vertices[0], 0);
+  EXPECT_EQ(h.vertices[1], 1);
+  EXPECT_EQ(h.vertices[2], 3 * 5 + 3);
+  // Targets at the handle's depth (z = 0 here): the unprojected sketch points, merged ones averaged.
+  EXPECT_LT((h.targets.row(0).transpose() - t0).norm(), 1e-9);
+  EXPECT_LT((h.targets.row(1).transpose() - 0.5 * (t1 + t2)).norm(), 1e-9);
+  EXPECT_LT((h.targets.row(2).transpose() - t3).norm(), 1e-9);
+}
