@@ -14,10 +14,14 @@ sb_library(sb_algorithms
     deformation/laplacian_editing.cpp
     deformation/linear_blend_skinning.cpp
     deformation/mean_value_encoding.cpp
+    deformation/arap.cpp
+    deformation/template_deformation.cpp
+    core/session.cpp
   PUBLIC
     Eigen3::Eigen
     nlohmann_json::nlohmann_json
     ${OpenCV_LIBS}
   PRIVATE
-    PkgConfig::FLANN)
+    PkgConfig::FLANN
+    CGAL::CGAL CGAL::Eigen3_support)
 target_include_directories(sb_algorithms SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})

@@ -37,6 +37,7 @@ endforeach()
 # --- CGAL (header-only in 5.5) and Ceres -------------------------------------
 set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
 find_package(CGAL 5.5 REQUIRED)
+include(CGAL_Eigen3_support) # CGAL::Eigen3_support (defines CGAL_EIGEN3_ENABLED)
 find_package(Ceres 2.1 REQUIRED)
 
 # --- VTK: MPI first (trap 2), explicit module targets only (trap 1) -----------

@@ -8,6 +8,8 @@ sb_library(sb_evaluation
     report.cpp
     sections/environment.cpp
     sections/mesh_io.cpp
+    sections/deformation.cpp
+    deformation_metrics.cpp
   PUBLIC
     sb_datasets
     VTK::ChartsCore VTK::ViewsContext2D VTK::RenderingContext2D VTK::RenderingContextOpenGL2

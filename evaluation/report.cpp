@@ -19,6 +19,7 @@ const std::vector<ReportSection>& reportSections() {
   static const std::vector<ReportSection> sections = {
       {"environment", "Environment", environmentSection},
       {"mesh_io", "Mesh I/O throughput", meshIoSection},
+      {"deformation", "Template deformation: MVC vs LME vs ARAP", deformationSection},
   };
   return sections;
 }

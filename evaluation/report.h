@@ -62,5 +62,6 @@ ReportOutcome writeReport(const ReportOptions& options, const ProgressFn& progre
 // Section runners, also used by `sketchbench bench ...` and the GUI panels.
 SectionResult environmentSection(const ReportContext& ctx);
 SectionResult meshIoSection(const ReportContext& ctx);
+SectionResult deformationSection(const ReportContext& ctx);
 
 } // namespace sb

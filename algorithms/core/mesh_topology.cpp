@@ -1,6 +1,8 @@
 #include "algorithms/core/mesh_topology.h"
 
 #include <algorithm>
+#include <cmath>
+#include <queue>
 #include <numeric>
 #include <unordered_map>
 
@@ -40,6 +42,34 @@ std::vector<int> vertexComponents(const TriMesh& mesh, int* count) {
   }
   if (count) *count = n;
   return comp;
+}
+
+std::vector<int> geodesicRegion(const TriMesh& mesh, const std::vector<int>& seeds, double radius) {
+  const auto nb = vertexNeighbours(mesh);
+  std::vector<double> dist(static_cast<std::size_t>(mesh.vertexCount()), HUGE_VAL);
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
+  for (int s : seeds)
+    if (s >= 0 && s < mesh.vertexCount() && dist[s] > 0) {
+      dist[s] = 0;
+      queue.emplace(0.0, s);
+    }
+  while (!queue.empty()) {
+    const auto [d, v] = queue.top();
+    queue.pop();
+    if (d > dist[v] || d > radius) continue;
+    for (int u : nb[v]) {
+      const double nd = d + (mesh.V.row(u) - mesh.V.row(v)).norm();
+      if (nd < dist[u] && nd <= radius) {
+        dist[u] = nd;
+        queue.emplace(nd, u);
+      }
+    }
+  }
+  std::vector<int> out;
+  for (int v = 0; v < mesh.vertexCount(); ++v)
+    if (dist[v] <= radius) out.push_back(v);
+  return out;
 }
 
 void orderedOneRings(const TriMesh& mesh, std::vector<std::vector<int>>& rings, std::vector<char>& closed) {

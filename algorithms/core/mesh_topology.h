@@ -12,6 +12,9 @@ std::vector<std::vector<int>> vertexNeighbours(const TriMesh& mesh);
 // Connected component id per vertex (isolated vertices get their own).
 std::vector<int> vertexComponents(const TriMesh& mesh, int* count = nullptr);
 
+// Vertices whose edge-path (Dijkstra) distance from any seed is at most `radius`, sorted.
+std::vector<int> geodesicRegion(const TriMesh& mesh, const std::vector<int>& seeds, double radius);
+
 // Ordered one-ring of each vertex: the neighbours in counter-clockwise order
 // around the vertex (as seen from outside). `closed[v]` is false for boundary
 // or non-manifold vertices, whose ring is then the sorted neighbour list.

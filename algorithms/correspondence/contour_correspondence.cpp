@@ -101,7 +101,8 @@ CurveCorrespondence correspondCurves(const Polyline2& sketch, const Polyline3& c
   return out;
 }
 
-Handles handlesFromCorrespondence(const TriMesh& mesh, const CurveCorrespondence& corr, const Camera& camera) {
+Handles handlesFromCorrespondence(const TriMesh& mesh, const CurveCorrespondence& corr, const Camera& camera,
+                                  HandleTargets mode) {
   if (mesh.empty()) throw Error(ErrorCode::InvalidMesh, "correspondence needs a non-empty mesh");
   if (corr.sketch.points.size() != corr.contour.points.size() || corr.sketch.points.empty())
     throw Error(ErrorCode::InvalidArgument, "correspondence curves must have the same, non-zero number of points");
@@ -129,7 +130,10 @@ Handles handlesFromCorrespondence(const TriMesh& mesh, const CurveCorrespondence
     const int v = static_cast<int>(idx[i][0]);
     double depth = 0;
     camera.project(mesh.V.row(v).transpose(), &depth);
-    const Eigen::Vector3d target = camera.unproject(corr.sketch.points[i], depth);
+    Eigen::Vector2d pixel = corr.sketch.points[i];
+    if (mode == HandleTargets::ContourOffset)
+      pixel = camera.project(mesh.V.row(v).transpose()) + (corr.sketch.points[i] - camera.project(corr.contour.points[i]));
+    const Eigen::Vector3d target = camera.unproject(pixel, depth);
     auto it = acc.find(v);
     if (it == acc.end()) {
       acc[v] = {target, 1};

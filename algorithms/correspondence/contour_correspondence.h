@@ -54,9 +54,21 @@ struct Handles {
   int mergedPoints = 0;        // contour points that shared a vertex with an earlier one
 };
 
-// Nearest vertices (FLANN KD-tree) of the contour points; each target is the
-// corresponding sketch point unprojected in `camera` at the depth its handle
-// vertex has in that camera (ALGORITHMS.md, item 11).
-Handles handlesFromCorrespondence(const TriMesh& mesh, const CurveCorrespondence& corr, const Camera& camera);
+enum class HandleTargets {
+  // The literal reading: the sketch point itself, unprojected at the handle's depth.
+  SketchPoint,
+  // The handle moved by the 2D offset from its contour point to the sketch
+  // point (at its own depth). The contour runs between vertices, up to an
+  // edge length (several px) from the nearest one; snapping vertices onto the
+  // sketch line folds the faces that straddle the contour, while moving them
+  // by the offset carries the contour itself onto the sketch.
+  ContourOffset
+};
+
+// Nearest vertices (FLANN KD-tree) of the contour points with their targets,
+// unprojected in `camera` at the depth each handle vertex has in that camera
+// (ALGORITHMS.md, item 11).
+Handles handlesFromCorrespondence(const TriMesh& mesh, const CurveCorrespondence& corr, const Camera& camera,
+                                  HandleTargets targets = HandleTargets::ContourOffset);
 
 } // namespace sb

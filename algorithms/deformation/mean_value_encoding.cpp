@@ -141,16 +141,21 @@ MeanValueDeformer::MeanValueDeformer(const TriMesh& rest, std::vector<int> handl
     active[comp[h]] = 1;
     isHandle[h] = 1;
   }
+  std::vector<char> inRegion(static_cast<std::size_t>(nv), params.regionOfInterest.empty() ? 1 : 0);
+  for (int v : params.regionOfInterest) {
+    if (v < 0 || v >= nv) throw Error(ErrorCode::InvalidArgument, "region vertex " + std::to_string(v) + " is out of range");
+    inRegion[static_cast<std::size_t>(v)] = 1;
+  }
   d.column.assign(static_cast<std::size_t>(nv), -1);
   for (int v = 0; v < nv; ++v)
-    if (active[comp[v]] && !isHandle[v] && !d.rings[v].empty()) {
+    if (active[comp[v]] && inRegion[v] && !isHandle[v] && !d.rings[v].empty()) {
       d.column[v] = static_cast<int>(d.unknownVertex.size());
       d.unknownVertex.push_back(v);
     }
   // One equation v_i - sum_j w_ij v_j = c_i per vertex of an active component.
   std::vector<Eigen::Triplet<double>> tu, tf;
   for (int v = 0; v < nv; ++v) {
-    if (!active[comp[v]] || d.rings[v].empty()) continue;
+    if (!active[comp[v]] || d.rings[v].empty() || !inRegion[v]) continue;
     const int row = static_cast<int>(d.equationVertex.size());
     d.equationVertex.push_back(v);
     auto put = [&](int u, double value) {

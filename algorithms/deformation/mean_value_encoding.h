@@ -25,6 +25,8 @@ struct MeanValueParams {
   bool fixedHeight = false;    // the thesis's reading: h_i = fixedHeightValue for every vertex
   double fixedHeightValue = 0.01;
   double tolerance = 1e-9;     // stop when the largest step is below this fraction of the bbox diagonal
+  // Vertices that may move; empty = the components holding handles. Others stay fixed.
+  std::vector<int> regionOfInterest;
 };
 
 class MeanValueDeformer {

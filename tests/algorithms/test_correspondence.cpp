@@ -87,7 +87,7 @@ TEST(Correspondence, HandlesAreNearestVerticesAndSharedVerticesMerge) {
   c.contour = line3({{0.1, 0.1, 0}, {1.05, 0, 0}, {0.95, 0.02, 0}, {3, 3, 0}});
   const Eigen::Vector3d t0(0.2, 0.3, 0), t1(1.2, 0.1, 0), t2(1.4, 0.1, 0), t3(3, 4, 0);
   for (const auto& t : {t0, t1, t2, t3}) c.sketch.points.push_back(cam.project(t));
-  const Handles h = handlesFromCorrespondence(g, c, cam);
+  const Handles h = handlesFromCorrespondence(g, c, cam, HandleTargets::SketchPoint);
   ASSERT_EQ(h.vertices.size(), 3u);
   EXPECT_EQ(h.mergedPoints, 1);
   EXPECT_EQ(h.vertices[0], 0);
@@ -97,4 +97,9 @@ TEST(Correspondence, HandlesAreNearestVerticesAndSharedVerticesMerge) {
   EXPECT_LT((h.targets.row(0).transpose() - t0).norm(), 1e-9);
   EXPECT_LT((h.targets.row(1).transpose() - 0.5 * (t1 + t2)).norm(), 1e-9);
   EXPECT_LT((h.targets.row(2).transpose() - t3).norm(), 1e-9);
+  // ContourOffset moves each vertex by (sketch - contour point): vertex 0 by (0.1, 0.2).
+  const Handles o = handlesFromCorrespondence(g, c, cam);
+  EXPECT_LT((o.targets.row(0).transpose() - Eigen::Vector3d(0.1, 0.2, 0)).norm(), 1e-9);
+  // vertex 1 = (1,0,0): offsets (0.15, 0.1) and (0.45, 0.08) averaged.
+  EXPECT_LT((o.targets.row(1).transpose() - Eigen::Vector3d(1.3, 0.09, 0)).norm(), 1e-9);
 }

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "algorithms/core/error.h"
+#include "algorithms/deformation/arap.h"
 #include "algorithms/deformation/laplacian_editing.h"
 #include "algorithms/deformation/linear_blend_skinning.h"
 #include "algorithms/deformation/mean_value_encoding.h"
@@ -186,4 +187,28 @@ TEST(MeanValueEncoding, GaussNewtonReducesTheEnergyAndFixedHeightIsAnOption) {
   EXPECT_GT((thesis.reconstruct(s.V) - s.V).cwiseAbs().maxCoeff(), 1e-3) << "h = 0.01 does not reproduce the sphere";
   EXPECT_THROW(MeanValueDeformer(s, {}), Error);
   EXPECT_THROW(mvc.solve(Eigen::MatrixX3d::Zero(1, 3)), Error);
+}
+
+TEST(Arap, HandlesAtRestAndATranslationAreReproduced) {
+  const TriMesh s = test::uvSphere(1, 9, 12);
+  ArapDeformer rest(s, kCap);
+  EXPECT_LT((rest.solve(rows(s.V, kCap)) - s.V).cwiseAbs().maxCoeff(), 1e-6);
+  const Eigen::RowVector3d t(0.5, 0, -0.25);
+  ArapDeformer moved(s, kCap);
+  EXPECT_LT((moved.solve(rows(s.V, kCap).rowwise() + t) - (s.V.rowwise() + t)).cwiseAbs().maxCoeff(), 1e-4);
+}
+
+TEST(Arap, RigidRotationOfAllHandlesIsReproduced) {
+  const TriMesh s = test::uvSphere(1, 11, 16);
+  std::vector<int> handles;
+  for (int v = 0; v < s.vertexCount(); ++v)
+    if (std::abs(s.V(v, 2)) > 0.8) handles.push_back(v);
+  const Eigen::Affine3d R(Eigen::AngleAxisd(0.6, Eigen::Vector3d(1, 1, 0).normalized()));
+  const Eigen::MatrixX3d rigid = transformed(s.V, R);
+  ArapParams p;
+  p.iterations = 30;
+  p.tolerance = 0;
+  ArapDeformer arap(s, handles, p);
+  EXPECT_LT((arap.solve(rows(rigid, handles)) - rigid).rowwise().norm().maxCoeff(), 0.02);
+  EXPECT_THROW(ArapDeformer(s, {}), Error);
 }

@@ -7,13 +7,20 @@
 #include <string>
 
 #include <CLI/CLI.hpp>
+#include <opencv2/imgproc.hpp>
 #include <nlohmann/json.hpp>
 #include <unistd.h>
 #include <vtkNew.h>
 #include <vtkOutputWindow.h>
 #include <vtkPolyData.h>
 
+#include "algorithms/contours/occluding_contours.h"
 #include "algorithms/core/camera.h"
+#include "algorithms/core/session.h"
+#include "algorithms/deformation/template_deformation.h"
+#include "datasets/dataset_paths.h"
+#include "datasets/synthetic_session.h"
+#include "evaluation/deformation_metrics.h"
 #include "algorithms/core/error.h"
 #include "algorithms/core/file_util.h"
 #include "algorithms/core/mesh_validation.h"
@@ -81,6 +88,17 @@ ojson meshInfo(const std::string& path) {
           {"problems", problems}};
 }
 
+// "cgal:NAME" names an embedded CGAL demo mesh; anything else is a path.
+std::string meshPath(const std::string& spec) {
+  return spec.rfind("cgal:", 0) == 0 ? sb::cgalMesh(spec.substr(5)) : spec;
+}
+
+ojson polylineJson(const std::vector<Eigen::Vector3d, Eigen::aligned_allocator<Eigen::Vector3d>>& pts) {
+  ojson a = ojson::array();
+  for (const auto& p : pts) a.push_back(vec(p));
+  return a;
+}
+
 std::string commandLine(int argc, char** argv) {
   std::string s = "sketchbench";
   for (int i = 1; i < argc; ++i) s += std::string(" ") + argv[i];
@@ -130,12 +148,46 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"surface", "silhouette", "lines"}));
   cRen->add_option("--out", renOut, "PNG file")->required();
 
+  // contours
+  std::string conMesh, conView = "0,0", conOut;
+  int conSize = 1024;
+  double conBand = 0.3;
+  auto* cCon = app.add_subcommand("contours", "occluding contours of a mesh in a view (thesis 3.3.3) as JSON or PNG");
+  cCon->add_option("MESH", conMesh, "mesh file or cgal:NAME")->required();
+  cCon->add_option("--view", conView, "AZIMUTH,ELEVATION in degrees");
+  cCon->add_option("--size", conSize, "image size of the view in pixels")->check(CLI::Range(16, 8192));
+  cCon->add_option("--band", conBand, "|n.v| threshold of the band of eq 3.6")->check(CLI::Range(0.0, 1.0));
+  cCon->add_option("--out", conOut, "contours.json (curves in 3D and pixels) or contours.png (drawn)")->required();
+
+  // session
+  auto* cSes = app.add_subcommand("session", "template-modelling sessions (sketch, camera, guided contours, anchors)");
+  cSes->require_subcommand(1);
+  std::string synTemplate, synView = "0,0", synOut;
+  sb::SyntheticSessionParams synParams;
+  auto* cSyn = cSes->add_subcommand("synth", "make a synthetic session from a template's own occluding contour");
+  cSyn->add_option("--template", synTemplate, "mesh file or cgal:NAME")->required();
+  cSyn->add_option("--view", synView, "AZIMUTH,ELEVATION of the session camera");
+  cSyn->add_option("--amplitude", synParams.amplitudePx, "largest sideways push of the sketch, px");
+  cSyn->add_option("--fraction", synParams.fraction, "share of the longest contour used")->check(CLI::Range(0.05, 1.0));
+  cSyn->add_option("--centre", synParams.centre, "where along the contour (0..1)")->check(CLI::Range(0.0, 1.0));
+  cSyn->add_option("--seed", synParams.seed, "seed of the hand jitter");
+  cSyn->add_option("--out", synOut, "session JSON")->required();
+
+  // deform
+  std::string defTemplate, defSession, defMethod = "lme", defOut, defMetrics;
+  auto* cDef = app.add_subcommand("deform", "deform a template to a session's sketch (thesis 3.3.4-3.3.5)");
+  cDef->add_option("--template", defTemplate, "mesh file or cgal:NAME (default: the session's template)");
+  cDef->add_option("--session", defSession, "session JSON")->required();
+  cDef->add_option("--method", defMethod, "mvc, lme or arap")->check(CLI::IsMember({"mvc", "lme", "arap"}));
+  cDef->add_option("--out", defOut, "deformed mesh (obj, ply, stl, off, vtp, gltf)")->required();
+  cDef->add_option("--metrics", defMetrics, "write timings and quality figures here as JSON (default: stdout)");
+
   // report
   sb::ReportOptions rep;
   auto* cRep = app.add_subcommand("report", "run the benchmarks and write the report (needs an X display for charts)");
   cRep->add_option("--out", rep.outDir, "report folder");
   cRep->add_flag("--quick", rep.quick, "fewer meshes and repeats (CI-sized)");
-  cRep->add_option("--section", rep.only, "only these sections (repeatable): environment, mesh_io");
+  cRep->add_option("--section", rep.only, "only these sections (repeatable): environment, mesh_io, deformation");
 
   // bench
   auto* cBench = app.add_subcommand("bench", "run one benchmark and print its tables as JSON");
@@ -145,7 +197,13 @@ int main(int argc, char** argv) {
   auto* cBenchIo = cBench->add_subcommand("io", "mesh read/write throughput on the CGAL demo meshes");
   cBenchIo->add_option("--out", benchOut, "write the JSON here instead of stdout");
   cBenchIo->add_flag("--quick", benchQuick, "two meshes only");
-  std::string benchDataset;
+  std::string benchDataset, benchDefOut;
+  bool benchDefQuick = false;
+  auto* cBenchDef = cBench->add_subcommand("deformation", "MVC vs LME vs ARAP timings and quality (needs X for --out charts)");
+  cBenchDef->add_flag("--quick", benchDefQuick, "one template size, 3 repeats");
+  cBenchDef->add_option("--out", benchDefOut, "write a report folder (tables, CSV, charts) instead of JSON on stdout");
+  std::string benchDefDataset;
+  cBenchDef->add_option("--dataset", benchDefDataset, "base template mesh (default: the CGAL man)");
   cBenchIo->add_option("--dataset", benchDataset, "meshes from a data set: NAME:DIR or a short name (psb, ...); default cgal");
   cRep->add_option("--dataset", rep.dataset, "data set for the sections that read meshes (default: cgal)");
 
@@ -210,6 +268,105 @@ int main(int argc, char** argv) {
             {"camera", {{"position", vec(cam.position)}, {"focal_point", vec(cam.focalPoint)}, {"up", vec(cam.up)},
                         {"parallel_scale", cam.parallelScale}}}},
            "");
+      return 0;
+    }
+    if (*cCon) {
+      const sb::TriMesh mesh = sb::readMesh(meshPath(conMesh));
+      const sb::Camera cam = sb::cameraForView(sb::parseViewSpec(conView), mesh, conSize);
+      sb::OccludingContourParams p;
+      p.bandThreshold = conBand;
+      sb::Timer t;
+      const sb::OccludingContours oc = sb::occludingContours(mesh, cam, p);
+      const double ms = t.milliseconds();
+      const auto px = sb::projectCurves(oc.curves, cam);
+      const std::string ext = sb::fileExtension(conOut);
+      if (ext == "png") {
+        cv::Mat img(conSize, conSize, CV_8UC3, cv::Scalar(255, 255, 255));
+        for (const auto& c : px) {
+          std::vector<cv::Point> pts;
+          for (const auto& q : c.points) pts.emplace_back(cvRound(q.x()), cvRound(q.y()));
+          cv::polylines(img, pts, c.closed, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+        }
+        sb::writeImage(conOut, img);
+      } else if (ext == "json") {
+        ojson curves = ojson::array();
+        for (std::size_t i = 0; i < oc.curves.size(); ++i) {
+          ojson p2 = ojson::array();
+          for (const auto& q : px[i].points) p2.push_back({q.x(), q.y()});
+          curves.push_back({{"closed", oc.curves[i].closed}, {"points", polylineJson(oc.curves[i].points)}, {"pixels", p2}});
+        }
+        emit({{"mesh", conMesh}, {"view", conView}, {"camera", nlohmann::ordered_json::parse(sb::toJson(cam).dump())},
+              {"curves", curves}, {"band_vertices", oc.bandVertices.size()}, {"band_threshold", conBand}, {"ms", ms}},
+             conOut);
+      } else {
+        throw sb::Error(sb::ErrorCode::InvalidArgument, "--out must end in .json or .png");
+      }
+      std::cout << ojson({{"out", conOut}, {"curves", oc.curves.size()}, {"band_vertices", oc.bandVertices.size()}, {"ms", ms}}).dump(2) << "\n";
+      return 0;
+    }
+    if (*cSyn) {
+      const std::string path = meshPath(synTemplate);
+      const sb::TriMesh mesh = sb::readMesh(path);
+      synParams.view = sb::parseViewSpec(synView);
+      sb::Session s = sb::syntheticSession(mesh, synParams);
+      s.templateMesh = synTemplate;
+      sb::saveSession(s, synOut);
+      emit({{"out", synOut}, {"template", synTemplate}, {"sketch_points", s.sketch.strokes[0].points.size()},
+            {"contour_points", s.curves[0].guidedContour.size()}, {"anchors", s.curves[0].anchors.size()}},
+           "");
+      return 0;
+    }
+    if (*cDef) {
+      const sb::Session session = sb::loadSession(defSession);
+      std::string tpl = defTemplate.empty() ? session.templateMesh : defTemplate;
+      if (tpl.empty()) throw sb::Error(sb::ErrorCode::InvalidArgument, "no template: pass --template or set \"template\" in the session");
+      const sb::TriMesh mesh = sb::readMesh(meshPath(tpl));
+      sb::TemplateDeformationParams params;
+      params.method = sb::parseDeformationMethod(defMethod);
+      const sb::TemplateDeformationResult r = sb::deformTemplate(mesh, session, params);
+      sb::writeMesh(r.mesh, defOut);
+      const sb::DeformationQuality q = sb::deformationQuality(mesh, r.mesh, session, r.handles.vertices);
+      // How far the sketch asks the handles to move, in the session's pixels.
+      double shiftMean = 0, shiftMax = 0;
+      for (std::size_t h = 0; h < r.handles.vertices.size(); ++h) {
+        const double d = (session.camera.project(r.handles.targets.row(static_cast<Eigen::Index>(h)).transpose()) -
+                          session.camera.project(mesh.V.row(r.handles.vertices[h]).transpose())).norm();
+        shiftMean += d / r.handles.vertices.size();
+        shiftMax = std::max(shiftMax, d);
+      }
+      emit({{"template", tpl}, {"handle_shift_mean_px", shiftMean}, {"handle_shift_max_px", shiftMax},
+            {"region_vertices", r.regionVertices}, {"session", defSession}, {"method", defMethod}, {"out", defOut},
+            {"triangles", mesh.faceCount()}, {"handles", r.handles.vertices.size()}, {"merged_points", r.handles.mergedPoints},
+            {"correspondence_ms", r.correspondenceMs}, {"skeleton_ms", r.skeletonMs},
+            {"skeleton", r.skeletonApplied ? "applied" : "not applied (no joint pairs)"}, {"setup_ms", r.setupMs},
+            {"solve_ms", r.solveMs}, {"total_ms", r.totalMs}, {"fit_mean_px", q.fitMeanPx}, {"fit_max_px", q.fitMaxPx},
+            {"detail_change", q.detailChange}, {"flipped_faces", q.flippedFaces}, {"min_angle_deg", q.minAngleDeg}},
+           defMetrics);
+      return 0;
+    }
+    if (*cBenchDef) {
+      if (!benchDefOut.empty()) {
+        sb::requireDisplay("sketchbench bench deformation --out (its charts)");
+        sb::ReportOptions o;
+        o.outDir = benchDefOut;
+        o.quick = benchDefQuick;
+        o.only = {"deformation"};
+        o.dataset = benchDefDataset;
+        o.command = commandLine(argc, argv);
+        const sb::ReportOutcome r = sb::writeReport(o, stderrProgress());
+        for (const auto& f : r.failedSections) std::fprintf(stderr, "sketchbench: error: section %s\n", f.c_str());
+        emit({{"out", fs::absolute(benchDefOut).string()}, {"files", r.files}}, "");
+        return r.failedSections.empty() ? 0 : 1;
+      }
+      sb::ReportContext ctx;
+      ctx.quick = benchDefQuick;
+      ctx.dataset = benchDefDataset;
+      ctx.command = commandLine(argc, argv);
+      ctx.progress = stderrProgress();
+      const sb::SectionResult r = sb::deformationSection(ctx);
+      ojson tables = ojson::object();
+      for (const auto& t : r.tables) tables[t.name] = ojson::parse(t.toJsonText());
+      emit({{"section", "deformation"}, {"tables", tables}}, "");
       return 0;
     }
     if (*cRep) {

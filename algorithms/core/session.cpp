@@ -1,0 +1,85 @@
+#include "algorithms/core/session.h"
+
+#include <nlohmann/json.hpp>
+
+#include "algorithms/core/error.h"
+#include "algorithms/core/file_util.h"
+#include "algorithms/core/json_util.h"
+
+namespace sb {
+
+using nlohmann::json;
+
+Polyline2 strokePolyline(const Stroke& stroke) {
+  Polyline2 p;
+  for (const auto& q : stroke.points) p.points.push_back(q.position);
+  return p;
+}
+
+json toJson(const Session& s) {
+  json curves = json::array();
+  for (const auto& c : s.curves) {
+    json pts = json::array(), anchors = json::array();
+    for (const auto& p : c.guidedContour.points) pts.push_back(toJson(Eigen::Vector3d(p)));
+    for (const auto& [a, b] : c.anchors) anchors.push_back({a, b});
+    curves.push_back({{"sketch_stroke", c.sketchStroke}, {"guided_contour", pts}, {"anchors", anchors}});
+  }
+  json joints = json::array();
+  for (const auto& jp : s.jointPairs) joints.push_back({{"template_joint", jp.templateJoint}, {"sketch_joint", jp.sketchJoint}});
+  json j = {{"format", "sketchbench-session"}, {"version", kSessionFormatVersion}, {"camera", toJson(s.camera)},
+            {"sketch", toJson(s.sketch)},      {"curves", curves},                  {"joint_pairs", joints}};
+  if (!s.templateMesh.empty()) j["template"] = s.templateMesh;
+  return j;
+}
+
+Session sessionFromJson(const json& j) {
+  if (!j.is_object() || j.value("format", std::string()) != "sketchbench-session")
+    throw Error(ErrorCode::FileFormat, "not a SketchBench session (missing \"format\": \"sketchbench-session\")");
+  const int version = j.value("version", 0);
+  if (version > kSessionFormatVersion)
+    throw Error(ErrorCode::FileFormat, "session format version " + std::to_string(version) + " is newer than this SketchBench");
+  if (version < 1) throw Error(ErrorCode::FileFormat, "session format version " + std::to_string(version) + " is unknown");
+  try {
+    Session s;
+    s.templateMesh = j.value("template", std::string());
+    s.camera = cameraFromJson(j.at("camera"));
+    s.sketch = sketchFromJson(j.at("sketch"));
+    const json& curves = j.at("curves");
+    if (!curves.is_array() || curves.empty()) throw Error(ErrorCode::InvalidSketch, "the session has no curves");
+    for (std::size_t i = 0; i < curves.size(); ++i) {
+      const std::string where = "session.curves[" + std::to_string(i) + "]";
+      SessionCurve c;
+      c.sketchStroke = curves[i].at("sketch_stroke").get<int>();
+      if (c.sketchStroke < 0 || c.sketchStroke >= static_cast<int>(s.sketch.strokes.size()))
+        throw Error(ErrorCode::InvalidSketch, where + ": sketch_stroke " + std::to_string(c.sketchStroke) + " does not exist");
+      for (const auto& p : curves[i].at("guided_contour")) c.guidedContour.points.push_back(vec3FromJson(p, where + ".guided_contour"));
+      if (c.guidedContour.points.size() < 2) throw Error(ErrorCode::InvalidSketch, where + ": the guided contour has fewer than two points");
+      for (const auto& a : curves[i].value("anchors", json::array())) {
+        if (!a.is_array() || a.size() != 2) throw Error(ErrorCode::FileFormat, where + ": an anchor must be [stroke point, contour point]");
+        const int sp = a[0].get<int>(), cp = a[1].get<int>();
+        if (sp < 0 || sp >= static_cast<int>(s.sketch.strokes[static_cast<std::size_t>(c.sketchStroke)].points.size()) || cp < 0 ||
+            cp >= static_cast<int>(c.guidedContour.points.size()))
+          throw Error(ErrorCode::InvalidSketch, where + ": an anchor lies outside its curves");
+        c.anchors.emplace_back(sp, cp);
+      }
+      s.curves.push_back(std::move(c));
+    }
+    for (const auto& jp : j.value("joint_pairs", json::array()))
+      s.jointPairs.push_back({jp.at("template_joint").get<std::string>(), jp.at("sketch_joint").get<std::string>()});
+    return s;
+  } catch (const json::exception& e) {
+    throw Error(ErrorCode::FileFormat, std::string("session JSON has a missing or mistyped field: ") + e.what());
+  }
+}
+
+Session loadSession(const std::string& path) {
+  try {
+    return sessionFromJson(parseJson(readFile(path), "session file"));
+  } catch (const Error& e) {
+    throw Error(e.code(), path + ": " + e.what());
+  }
+}
+
+void saveSession(const Session& s, const std::string& path) { atomicWriteFile(path, toJson(s).dump(1) + "\n"); }
+
+} // namespace sb

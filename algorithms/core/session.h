@@ -1,0 +1,48 @@
+#pragma once
+// A template-modelling session (thesis 3.3, Figs. 34-37) as a repeatable
+// input: the sketch, the camera it was drawn in, and for each sketched curve
+// the guided occluding contour drawn on the template with the anchor pairs
+// that tie them, plus the joint pairs for the skeleton step. JSON,
+// "format": "sketchbench-session", versioned like the sketch and project.
+#include <string>
+#include <vector>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "algorithms/core/camera.h"
+#include "algorithms/core/polyline.h"
+#include "algorithms/core/sketch.h"
+
+namespace sb {
+
+struct SessionCurve {
+  int sketchStroke = 0;                         // index into sketch.strokes
+  Polyline3 guidedContour;                      // on the template surface
+  std::vector<std::pair<int, int>> anchors;     // (stroke point index, contour point index)
+};
+
+struct JointPair {
+  std::string templateJoint; // a joint name of the template's skeleton
+  std::string sketchJoint;   // a joint name of sketch.joints
+};
+
+struct Session {
+  std::string templateMesh; // path or "cgal:NAME" (optional; the CLI's --template wins)
+  Camera camera;
+  Sketch sketch;
+  std::vector<SessionCurve> curves;
+  std::vector<JointPair> jointPairs;
+};
+
+constexpr int kSessionFormatVersion = 1;
+
+nlohmann::json toJson(const Session& session);
+// Validates: stroke indices in range, contours of >= 2 finite points, anchors in range.
+Session sessionFromJson(const nlohmann::json& j);
+Session loadSession(const std::string& path);
+void saveSession(const Session& session, const std::string& path); // atomic
+
+// The stroke's points as a polyline in pixels.
+Polyline2 strokePolyline(const Stroke& stroke);
+
+} // namespace sb

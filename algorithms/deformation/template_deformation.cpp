@@ -1,0 +1,101 @@
+#include "algorithms/deformation/template_deformation.h"
+
+#include "algorithms/core/error.h"
+#include "algorithms/core/mesh_topology.h"
+#include "algorithms/core/timer.h"
+
+namespace sb {
+
+DeformationMethod parseDeformationMethod(const std::string& name) {
+  if (name == "mvc") return DeformationMethod::Mvc;
+  if (name == "lme") return DeformationMethod::Lme;
+  if (name == "arap") return DeformationMethod::Arap;
+  throw Error(ErrorCode::InvalidArgument, "unknown deformation method '" + name + "' (mvc, lme or arap)");
+}
+
+const char* deformationMethodName(DeformationMethod m) {
+  switch (m) {
+  case DeformationMethod::Mvc: return "mvc";
+  case DeformationMethod::Lme: return "lme";
+  case DeformationMethod::Arap: return "arap";
+  }
+  return "?";
+}
+
+Handles sessionHandles(const TriMesh& mesh, const Session& session, const CorrespondenceParams& params,
+                       std::vector<CurveCorrespondence>* curves, HandleTargets targets) {
+  CurveCorrespondence all;
+  for (std::size_t i = 0; i < session.curves.size(); ++i) {
+    const SessionCurve& c = session.curves[i];
+    if (c.sketchStroke < 0 || c.sketchStroke >= static_cast<int>(session.sketch.strokes.size()))
+      throw Error(ErrorCode::InvalidSketch, "curve " + std::to_string(i) + " refers to a missing stroke");
+    std::vector<AnchorPair> anchors;
+    for (const auto& [s, k] : c.anchors) anchors.push_back({s, k});
+    const CurveCorrespondence cc =
+        correspondCurves(strokePolyline(session.sketch.strokes[static_cast<std::size_t>(c.sketchStroke)]), c.guidedContour,
+                         anchors, params);
+    all.sketch.points.insert(all.sketch.points.end(), cc.sketch.points.begin(), cc.sketch.points.end());
+    all.contour.points.insert(all.contour.points.end(), cc.contour.points.begin(), cc.contour.points.end());
+    if (curves) curves->push_back(cc);
+  }
+  if (all.sketch.points.empty()) throw Error(ErrorCode::InvalidSketch, "the session has no curves to correspond");
+  return handlesFromCorrespondence(mesh, all, session.camera, targets);
+}
+
+TemplateDeformationResult deformTemplate(const TriMesh& mesh, const Session& session, const TemplateDeformationParams& params) {
+  Timer total;
+  TemplateDeformationResult r;
+  Timer t;
+  r.handles = sessionHandles(mesh, session, params.correspondence, nullptr, params.targets);
+  r.correspondenceMs = t.milliseconds();
+  if (r.handles.vertices.empty()) throw Error(ErrorCode::InvalidSketch, "the correspondence produced no handles");
+  // The skeleton step (3.3.5.1) needs a template skeleton and joint pairs;
+  // sessions without joint pairs go straight to the final deformation.
+  r.mesh = mesh;
+  t.restart();
+  std::vector<int> roi;
+  if (params.roiRadius > 0) roi = geodesicRegion(mesh, r.handles.vertices, params.roiRadius * boundingBox(mesh).diagonal());
+  const double roiMs = t.milliseconds();
+  r.regionVertices = roi.empty() ? mesh.vertexCount() : static_cast<int>(roi.size());
+  switch (params.method) {
+  case DeformationMethod::Lme: {
+    t.restart();
+    LaplacianEditParams lp = params.lme;
+    if (lp.regionOfInterest.empty()) lp.regionOfInterest = roi;
+    LaplacianEditor ed(mesh, r.handles.vertices, lp);
+    r.setupMs = t.milliseconds();
+    t.restart();
+    r.mesh.V = ed.solve(r.handles.targets);
+    r.solveMs = t.milliseconds();
+    break;
+  }
+  case DeformationMethod::Mvc: {
+    t.restart();
+    MeanValueParams mp = params.mvc;
+    if (mp.regionOfInterest.empty()) mp.regionOfInterest = roi;
+    MeanValueDeformer mvc(mesh, r.handles.vertices, mp);
+    r.setupMs = t.milliseconds();
+    t.restart();
+    r.mesh.V = mvc.solve(r.handles.targets);
+    r.solveMs = t.milliseconds();
+    break;
+  }
+  case DeformationMethod::Arap: {
+    t.restart();
+    ArapParams ap = params.arap;
+    if (ap.regionOfInterest.empty()) ap.regionOfInterest = roi;
+    ArapDeformer arap(mesh, r.handles.vertices, ap);
+    r.setupMs = t.milliseconds();
+    t.restart();
+    r.mesh.V = arap.solve(r.handles.targets);
+    r.solveMs = t.milliseconds();
+    break;
+  }
+  }
+  r.setupMs += roiMs; // the region is part of the set-up
+  r.mesh.N.resize(0, 3); // the rest normals no longer hold
+  r.totalMs = total.milliseconds();
+  return r;
+}
+
+} // namespace sb

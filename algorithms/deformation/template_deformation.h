@@ -1,0 +1,54 @@
+#pragma once
+// The template-based modelling pipeline of thesis 3.3 on a session:
+// correspondences of every sketched curve with its guided contour (3.3.4),
+// then the final deformation by mean-value encoding (MVC), Laplacian editing
+// (LME) or CGAL's ARAP, each timed by stage.
+#include <string>
+
+#include "algorithms/core/session.h"
+#include "algorithms/core/tri_mesh.h"
+#include "algorithms/correspondence/contour_correspondence.h"
+#include "algorithms/deformation/arap.h"
+#include "algorithms/deformation/laplacian_editing.h"
+#include "algorithms/deformation/mean_value_encoding.h"
+
+namespace sb {
+
+enum class DeformationMethod { Mvc, Lme, Arap };
+DeformationMethod parseDeformationMethod(const std::string& name); // "mvc", "lme", "arap"
+const char* deformationMethodName(DeformationMethod method);
+
+struct TemplateDeformationParams {
+  DeformationMethod method = DeformationMethod::Lme;
+  // Region of interest: vertices within this geodesic (edge-path) distance of
+  // a handle, as a fraction of the bounding-box diagonal; the rest stays fixed.
+  // 0 = the whole components holding handles (ALGORITHMS.md, item 11).
+  double roiRadius = 0.15;
+  HandleTargets targets = HandleTargets::ContourOffset;
+  CorrespondenceParams correspondence;
+  LaplacianEditParams lme;
+  MeanValueParams mvc;
+  ArapParams arap;
+};
+
+struct TemplateDeformationResult {
+  TriMesh mesh;
+  Handles handles;
+  int regionVertices = 0;
+  double correspondenceMs = 0;
+  double skeletonMs = 0;  // 0 when the session has no joint pairs (skeleton step not applied)
+  bool skeletonApplied = false;
+  double setupMs = 0;     // factorisation / encoding
+  double solveMs = 0;
+  double totalMs = 0;
+};
+
+// All curves' correspondences and their handles (one KD-tree for all curves).
+Handles sessionHandles(const TriMesh& mesh, const Session& session, const CorrespondenceParams& params,
+                       std::vector<CurveCorrespondence>* curves = nullptr,
+                       HandleTargets targets = HandleTargets::ContourOffset);
+
+// Throws sb::Error for bad sessions (see correspondCurves) or failed solves.
+TemplateDeformationResult deformTemplate(const TriMesh& mesh, const Session& session, const TemplateDeformationParams& params);
+
+} // namespace sb

@@ -1,0 +1,104 @@
+#include "datasets/synthetic_session.h"
+
+#include <cmath>
+#include <random>
+
+#include "algorithms/contours/occluding_contours.h"
+#include "algorithms/core/error.h"
+
+namespace sb {
+
+Session syntheticSession(const TriMesh& mesh, const SyntheticSessionParams& p) {
+  if (!(p.fraction > 0 && p.fraction <= 1) || !(p.spacingPx > 0) || p.imageSize < 16)
+    throw Error(ErrorCode::InvalidArgument, "synthetic session: fraction must be in (0, 1], spacing > 0, size >= 16");
+  Session s;
+  s.camera = cameraForView(p.view, mesh, p.imageSize);
+  s.sketch.canvasWidth = s.sketch.canvasHeight = p.imageSize;
+  s.sketch.camera = s.camera;
+  const OccludingContours oc = occludingContours(mesh, s.camera);
+  // The longest chain in the image.
+  std::size_t best = 0;
+  double bestLen = -1;
+  const auto projected = projectCurves(oc.curves, s.camera);
+  for (std::size_t i = 0; i < projected.size(); ++i)
+    if (projected[i].length() > bestLen) {
+      bestLen = projected[i].length();
+      best = i;
+    }
+  if (bestLen < 20 * p.spacingPx) throw Error(ErrorCode::InvalidSketch, "synthetic session: the view shows no contour long enough");
+  const Polyline3& chain = oc.curves[best];
+  const int n = static_cast<int>(chain.size());
+  const int used = std::max(8, static_cast<int>(std::round(p.fraction * n)));
+  const int start = std::clamp(static_cast<int>(std::round(p.centre * n - used / 2.0)), 0, std::max(0, n - used));
+  // The stretch of the chain, resampled uniformly by its arc length in the
+  // image, as a stroke drawn on the surface in the 3D view and fitted with a
+  // spline would be (edge crossings are spaced very unevenly).
+  Polyline3 raw;
+  for (int i = start; i < std::min(n, start + used); ++i) raw.points.push_back(chain.points[static_cast<std::size_t>(i)]);
+  SessionCurve curve;
+  {
+    std::vector<double> a3(raw.size(), 0.0);
+    for (std::size_t i = 1; i < raw.size(); ++i)
+      a3[i] = a3[i - 1] + (s.camera.project(raw.points[i]) - s.camera.project(raw.points[i - 1])).norm();
+    const double lenPx = a3.back();
+    const int m = std::max(8, static_cast<int>(std::round(p.contourDensity * lenPx / p.spacingPx)));
+    std::size_t seg = 0;
+    for (int k = 0; k < m; ++k) {
+      const double a = a3.back() * k / (m - 1);
+      while (seg + 2 < a3.size() && a3[seg + 1] < a) ++seg;
+      const double len = std::max(1e-300, a3[seg + 1] - a3[seg]);
+      const double t = std::clamp((a - a3[seg]) / len, 0.0, 1.0);
+      curve.guidedContour.points.push_back((1 - t) * raw.points[seg] + t * raw.points[seg + 1]);
+    }
+  }
+  const int nc = static_cast<int>(curve.guidedContour.size());
+
+  // Arc length of the projected stretch.
+  std::vector<Eigen::Vector2d> q;
+  for (const auto& x : curve.guidedContour.points) q.push_back(s.camera.project(x));
+  std::vector<double> arc(q.size(), 0.0);
+  for (std::size_t i = 1; i < q.size(); ++i) arc[i] = arc[i - 1] + (q[i] - q[i - 1]).norm();
+  const double L = arc.back();
+  if (L < 10 * p.spacingPx) throw Error(ErrorCode::InvalidSketch, "synthetic session: the chosen contour is too short in the image");
+  // Push away from the image centre of the mesh.
+  Eigen::Vector3d c3;
+  double r = 0;
+  boundingSphere(mesh, c3, r);
+  const Eigen::Vector2d centre2 = s.camera.project(c3);
+
+  std::mt19937_64 rng(p.seed);
+  std::normal_distribution<double> jitter(0.0, p.jitterPx);
+  Stroke stroke;
+  const int samples = std::max(3, static_cast<int>(std::round(L / p.spacingPx)) + 1);
+  std::size_t seg = 0;
+  for (int k = 0; k < samples; ++k) {
+    const double a = L * k / (samples - 1);
+    while (seg + 2 < arc.size() && arc[seg + 1] < a) ++seg;
+    const double len = std::max(1e-12, arc[seg + 1] - arc[seg]);
+    const double t = std::clamp((a - arc[seg]) / len, 0.0, 1.0);
+    const Eigen::Vector2d pt = (1 - t) * q[seg] + t * q[seg + 1];
+    Eigen::Vector2d tangent = (q[seg + 1] - q[seg]).normalized();
+    Eigen::Vector2d normal(-tangent.y(), tangent.x());
+    if (normal.dot(pt - centre2) < 0) normal = -normal;
+    const double u = a / L;
+    const bool end = k == 0 || k == samples - 1;
+    const Eigen::Vector2d pos = pt + p.amplitudePx * std::sin(M_PI * u) * normal +
+                                (end ? Eigen::Vector2d::Zero() : Eigen::Vector2d(jitter(rng), jitter(rng)));
+    stroke.points.push_back({pos, a / 900.0, 0.8});
+  }
+  s.sketch.strokes.push_back(stroke);
+  curve.sketchStroke = 0;
+  // Anchors evenly spaced by arc length on both curves.
+  if (p.anchors < 0 || p.anchors > 10) throw Error(ErrorCode::InvalidArgument, "synthetic session: 0 to 10 anchors");
+  for (int a = 1; a <= p.anchors; ++a) {
+    const double u = static_cast<double>(a) / (p.anchors + 1);
+    const int si = static_cast<int>(std::round(u * (samples - 1)));
+    int ci = 0;
+    while (ci + 1 < nc && arc[static_cast<std::size_t>(ci)] < u * L) ++ci;
+    curve.anchors.emplace_back(si, std::clamp(ci, 1, nc - 2));
+  }
+  s.curves.push_back(curve);
+  return s;
+}
+
+} // namespace sb

@@ -1,0 +1,125 @@
+// Report section "deformation": MVC vs LME vs ARAP on templates of the sizes
+// of thesis Table 4, driven by synthetic sessions (datasets/synthetic_session),
+// with the thesis's own figures printed beside ours.
+#include <filesystem>
+#include <map>
+
+#include "algorithms/deformation/template_deformation.h"
+#include "datasets/dataset_paths.h"
+#include "datasets/synthetic_session.h"
+#include "datasets/template_meshes.h"
+#include "evaluation/benchmark.h"
+#include "evaluation/deformation_metrics.h"
+#include "evaluation/report.h"
+#include "workbench/filters/mesh_io.h"
+
+namespace sb {
+
+namespace fs = std::filesystem;
+
+SectionResult deformationSection(const ReportContext& ctx) {
+  const std::string basePath = ctx.dataset.empty() || ctx.dataset == "cgal" ? cgalMesh("man.off") : ctx.dataset;
+  const TriMesh base = readMesh(basePath);
+  const std::vector<int> sizes = ctx.quick ? std::vector<int>{base.faceCount()} : std::vector<int>{32000, 39000, 80000};
+  const int repeats = ctx.quick ? 3 : 5;
+  const std::vector<DeformationMethod> methods = {DeformationMethod::Mvc, DeformationMethod::Lme, DeformationMethod::Arap};
+
+  ResultsTable t;
+  t.name = "timings";
+  t.title = "Template deformation: MVC vs LME vs ARAP (median of " + std::to_string(repeats) + " runs after a warm-up)";
+  t.source = ctx.command.empty() ? "sketchbench bench deformation" : ctx.command;
+  t.addColumn("mesh").addColumn("triangles").addColumn("method").addColumn("correspondence")
+      .addColumn("correspondence_ms", "ms").addColumn("skeleton_ms", "ms").addColumn("setup_ms", "ms")
+      .addColumn("solve_ms", "ms").addColumn("total_ms", "ms").addColumn("total_ms_min", "ms").addColumn("total_ms_max", "ms")
+      .addColumn("fit_mean_px", "px@1024").addColumn("fit_max_px", "px@1024").addColumn("detail_change", "ratio")
+      .addColumn("flipped_faces").addColumn("min_angle_deg", "deg").addColumn("peak_mb", "MiB")
+      .addColumn("ratio_to_lme", "x").addColumn("ratio_to_arap", "x");
+
+  const double steps = static_cast<double>(sizes.size() * methods.size());
+  int step = 0;
+  for (int size : sizes) {
+    reportProgress(ctx.progress, step / steps, "deformation: template of " + std::to_string(size) + " triangles");
+    const TriMesh mesh = size == base.faceCount() ? base : templateOfSize(base, size);
+    const std::string name = fs::path(basePath).stem().string() + "-" + std::to_string(mesh.faceCount() / 1000) + "k";
+    SyntheticSessionParams sp;
+    sp.view = {0, -90}; // the CGAL man is Z-up: this is its front view
+    const Session session = syntheticSession(mesh, sp);
+    std::map<DeformationMethod, double> totals;
+    std::vector<std::map<std::string, Cell>> rows;
+    for (DeformationMethod m : methods) {
+      reportProgress(ctx.progress, step++ / steps, std::string("deformation: ") + deformationMethodName(m) + " on " + name);
+      TemplateDeformationParams params;
+      params.method = m;
+      std::vector<double> corr, setup, solve;
+      TemplateDeformationResult last;
+      const TimingStats total = measure(
+          [&] {
+            last = deformTemplate(mesh, session, params);
+            corr.push_back(last.correspondenceMs);
+            setup.push_back(last.setupMs);
+            solve.push_back(last.solveMs);
+          },
+          repeats, 1);
+      // The warm-up run is in the stage vectors too: drop it.
+      corr.erase(corr.begin());
+      setup.erase(setup.begin());
+      solve.erase(solve.begin());
+      const DeformationQuality q = deformationQuality(mesh, last.mesh, session, last.handles.vertices);
+      totals[m] = total.medianMs;
+      rows.push_back({{"mesh", name},
+                      {"triangles", static_cast<long long>(mesh.faceCount())},
+                      {"method", std::string(deformationMethodName(m))},
+                      {"correspondence", std::string("anchors")},
+                      {"correspondence_ms", median(corr)},
+                      {"skeleton_ms", 0.0},
+                      {"setup_ms", median(setup)},
+                      {"solve_ms", median(solve)},
+                      {"total_ms", total.medianMs},
+                      {"total_ms_min", total.minMs},
+                      {"total_ms_max", total.maxMs},
+                      {"fit_mean_px", q.fitMeanPx},
+                      {"fit_max_px", q.fitMaxPx},
+                      {"detail_change", q.detailChange},
+                      {"flipped_faces", static_cast<long long>(q.flippedFaces)},
+                      {"min_angle_deg", q.minAngleDeg},
+                      {"peak_mb", peakMemoryMb()}});
+    }
+    for (auto& r : rows) {
+      const double tot = std::get<double>(r["total_ms"]);
+      r["ratio_to_lme"] = tot / totals[DeformationMethod::Lme];
+      r["ratio_to_arap"] = tot / totals[DeformationMethod::Arap];
+      t.addRow(r);
+    }
+  }
+
+  ResultsTable thesis;
+  thesis.name = "thesis";
+  thesis.title = "Published figures (thesis Tables 3 and 4, Xeon 3.33 GHz, 2015; Kraevoy et al. 2009)";
+  thesis.source = "Kazmi, Efficient Sketch-Based 3D Character Modelling, Tables 3-4";
+  thesis.addColumn("polygons").addColumn("stage").addColumn("ms", "ms");
+  const struct {
+    long long polys;
+    const char* stage;
+    double ms;
+  } published[] = {{39000, "correspondence", 836}, {32000, "correspondence", 810}, {80000, "correspondence", 1108},
+                   {39000, "mvc", 541},           {32000, "mvc", 522},           {80000, "mvc", 825},
+                   {39000, "lme", 769},           {32000, "lme", 637},           {80000, "lme", 1095},
+                   {28000, "kraevoy2009 (whole method)", 600000}};
+  for (const auto& p : published) thesis.addRow({{"polygons", p.polys}, {"stage", std::string(p.stage)}, {"ms", p.ms}});
+
+  SectionResult out;
+  out.summary = "Each run: correspondences from a synthetic session (a stretch of the template's own occluding contour, "
+                "redrawn 12 px fuller, two anchors), then the final deformation. Templates: " + basePath +
+                " brought to the sizes of thesis Table 4 by Loop subdivision and quadric decimation. The skeleton step "
+                "is not applied (no joint pairs in these sessions) and Kraevoy's HMM correspondence baseline is not "
+                "implemented yet. Fit error: sketch points to the deformed model's occluding contour, px of a 1024 px view.";
+  out.tables.push_back(t);
+  out.tables.push_back(thesis);
+  out.charts.push_back({barChartFromTable(t, "mesh", "method", "total_ms", "Total deformation time per method"),
+                        "deformation_total_ms.png"});
+  out.charts.push_back({barChartFromTable(t, "mesh", "method", "fit_mean_px", "Contour fit error (mean)"),
+                        "deformation_fit_px.png"});
+  return out;
+}
+
+} // namespace sb
