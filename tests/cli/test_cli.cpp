@@ -164,3 +164,58 @@ TEST(Cli, BenchIoOnAResearchDatasetOrAClearError) {
   EXPECT_EQ(rows.size(), 6u * 5u * 2u); // 6 meshes x 5 formats x read/write
   EXPECT_NE(rows[0]["mesh"].get<std::string>().find(".obj"), std::string::npos);
 }
+
+TEST(Cli, ContoursOfTheManAsJsonAndPng) {
+  SB_REQUIRE_CGAL();
+  sb::test::TempDir dir;
+  const CliRun r = sketchbench("contours cgal:man.off --view 0,-90 --out " + dir.file("c.json"), dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = json::parse(sb::readFile(dir.file("c.json")));
+  ASSERT_GT(j["curves"].size(), 5u);
+  EXPECT_GT(j["band_vertices"].get<int>(), 1000);
+  for (const auto& c : j["curves"]) EXPECT_EQ(c["points"].size(), c["pixels"].size());
+  const CliRun png = sketchbench("contours cgal:man.off --view 0,-90 --size 256 --out " + dir.file("c.png"), dir);
+  ASSERT_EQ(png.status, 0) << png.err;
+  EXPECT_EQ(sb::readFile(dir.file("c.png")).substr(1, 3), "PNG");
+  EXPECT_NE(sketchbench("contours cgal:man.off --out " + dir.file("c.txt"), dir).status, 0);
+}
+
+TEST(Cli, DeformEveryShippedSessionWithEveryMethodFitsTheSketch) {
+  SB_REQUIRE_CGAL();
+  sb::test::TempDir dir;
+  int sessions = 0;
+  for (const auto& e : fs::directory_iterator(std::string(SB_SOURCE_DIR) + "/datasets/sessions")) {
+    if (e.path().extension() != ".json") continue;
+    ++sessions;
+    for (const char* method : {"mvc", "lme", "arap"}) {
+      const std::string out = dir.file(e.path().stem().string() + "_" + method + ".obj");
+      const CliRun r = sketchbench("deform --session " + e.path().string() + " --method " + method + " --out " + out, dir);
+      ASSERT_EQ(r.status, 0) << e.path() << " " << method << ": " << r.err;
+      const json m = json::parse(r.out);
+      EXPECT_LT(m["fit_mean_px"].get<double>(), 2.0) << e.path() << " " << method; // the bar
+      EXPECT_GT(m["handles"].get<int>(), 10);
+      EXPECT_TRUE(fs::exists(out));
+    }
+  }
+  EXPECT_GE(sessions, 3);
+}
+
+TEST(Cli, SessionSynthThenDeformAndBadSessions) {
+  SB_REQUIRE_CGAL();
+  sb::test::TempDir dir;
+  const CliRun s = sketchbench("session synth --template cgal:homer.off --view 0,0 --out " + dir.file("s.json"), dir);
+  ASSERT_EQ(s.status, 0) << s.err;
+  const CliRun d = sketchbench("deform --session " + dir.file("s.json") + " --method lme --out " + dir.file("d.ply") +
+                                   " --metrics " + dir.file("m.json"),
+                               dir);
+  ASSERT_EQ(d.status, 0) << d.err;
+  const json m = json::parse(sb::readFile(dir.file("m.json")));
+  EXPECT_GT(m["setup_ms"].get<double>(), 0.0);
+  EXPECT_EQ(m["skeleton"], "not applied (no joint pairs)");
+  const CliRun bad = sketchbench("deform --session " + dir.write("b.json", "{\"format\":\"sketchbench-session\",\"version\":1}") +
+                                     " --template cgal:homer.off --out " + dir.file("x.obj"),
+                                 dir);
+  EXPECT_NE(bad.status, 0);
+  EXPECT_NE(bad.err.find("b.json"), std::string::npos) << bad.err;
+  EXPECT_NE(sketchbench("deform --session " + dir.file("s.json") + " --method xyz --out " + dir.file("x.obj"), dir).status, 0);
+}

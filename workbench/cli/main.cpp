@@ -123,7 +123,7 @@ int main(int argc, char** argv) {
   // info
   std::string infoMesh, infoOut;
   auto* cInfo = app.add_subcommand("info", "validate a mesh and print its statistics as JSON");
-  cInfo->add_option("MESH", infoMesh, "mesh file (obj, ply, stl, off, vtp)")->required();
+  cInfo->add_option("MESH", infoMesh, "mesh file (obj, ply, stl, off, vtp) or cgal:NAME")->required();
   cInfo->add_option("--out", infoOut, "write the JSON here instead of stdout");
 
   // convert
@@ -141,7 +141,7 @@ int main(int argc, char** argv) {
   std::string renMesh, renView = "0,0", renOut, renStyle = "surface";
   int renSize = 512;
   auto* cRen = app.add_subcommand("render", "render a mesh offscreen to a PNG (needs an X display)");
-  cRen->add_option("MESH", renMesh, "mesh file")->required();
+  cRen->add_option("MESH", renMesh, "mesh file or cgal:NAME")->required();
   cRen->add_option("--view", renView, "AZIMUTH,ELEVATION in degrees (0,0 looks along -Z)");
   cRen->add_option("--size", renSize, "image width and height in pixels")->check(CLI::Range(16, 8192));
   cRen->add_option("--style", renStyle, "surface, silhouette or lines")
@@ -226,13 +226,13 @@ int main(int argc, char** argv) {
       return sb::app::runGui(gui, argc, argv);
     }
     if (*cInfo) {
-      emit(meshInfo(infoMesh), infoOut);
+      emit(meshInfo(meshPath(infoMesh)), infoOut);
       return 0;
     }
     if (*cConv) {
       sb::Timer t;
       sb::MeshReadInfo info;
-      sb::TriMesh mesh = sb::readMesh(convIn, &info);
+      sb::TriMesh mesh = sb::readMesh(meshPath(convIn), &info);
       ojson changes = ojson::array();
       if (convClean) {
         sb::CleanParams p;
@@ -255,7 +255,7 @@ int main(int argc, char** argv) {
     }
     if (*cRen) {
       sb::requireDisplay("sketchbench render");
-      const sb::TriMesh mesh = sb::readMesh(renMesh);
+      const sb::TriMesh mesh = sb::readMesh(meshPath(renMesh));
       const sb::Camera cam = sb::cameraForView(sb::parseViewSpec(renView), mesh, renSize);
       sb::RenderOptions opt;
       opt.style = renStyle == "silhouette" ? sb::RenderStyle::Silhouette
