@@ -15,6 +15,7 @@ add_executable(sb_unit_tests
   filters/test_image_io.cpp
   filters/test_property_table.cpp
   filters/test_rendering.cpp
+  filters/test_deformation_filters.cpp
   evaluation/test_results.cpp)
 target_link_libraries(sb_unit_tests PRIVATE sb_evaluation GIF::GIF GTest::gtest_main)
 target_compile_definitions(sb_unit_tests PRIVATE SB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,6 +1,7 @@
 #include "algorithms/correspondence/contour_correspondence.h"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 
 #include <flann/flann.hpp>
@@ -123,6 +124,18 @@ Handles handlesFromCorrespondence(const TriMesh& mesh, const CurveCorrespondence
   std::vector<std::vector<double>> dist;
   index.knnSearch(queries, idx, dist, 1, flann::SearchParams(flann::FLANN_CHECKS_UNLIMITED));
 
+  // A guided contour drawn on this mesh lies on its surface: far-away points
+  // mean the session belongs to another template.
+  {
+    std::vector<double> d(nq);
+    for (std::size_t i = 0; i < nq; ++i) d[i] = std::sqrt(dist[i][0]);
+    std::nth_element(d.begin(), d.begin() + static_cast<std::ptrdiff_t>(nq / 2), d.end());
+    const double diag = boundingBox(mesh).diagonal();
+    if (d[nq / 2] > 0.05 * diag)
+      throw Error(ErrorCode::InvalidSketch, "the guided contour does not lie on this mesh (median distance " +
+                                                std::to_string(d[nq / 2] / diag * 100) +
+                                                "% of its size): is the session meant for another template?");
+  }
   Handles h;
   std::map<int, std::pair<Eigen::Vector3d, int>> acc; // vertex -> (sum of targets, count)
   std::vector<int> order;

@@ -39,6 +39,14 @@ Handles sessionHandles(const TriMesh& mesh, const Session& session, const Corres
     if (curves) curves->push_back(cc);
   }
   if (all.sketch.points.empty()) throw Error(ErrorCode::InvalidSketch, "the session has no curves to correspond");
+  // A sketch mostly outside the session camera's image cannot be matched to what it shows.
+  std::size_t outside = 0;
+  const double w = session.camera.width, hgt = session.camera.height;
+  for (const auto& p : all.sketch.points)
+    outside += (p.x() < -0.25 * w || p.x() > 1.25 * w || p.y() < -0.25 * hgt || p.y() > 1.25 * hgt) ? 1 : 0;
+  if (outside * 2 > all.sketch.points.size())
+    throw Error(ErrorCode::InvalidSketch, std::to_string(outside) + " of " + std::to_string(all.sketch.points.size()) +
+                                              " sketch points lie far outside the session's view");
   return handlesFromCorrespondence(mesh, all, session.camera, targets);
 }
 

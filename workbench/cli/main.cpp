@@ -30,7 +30,13 @@
 #include "workbench/filters/image_io.h"
 #include "workbench/filters/mesh_io.h"
 #include "workbench/filters/offscreen_renderer.h"
+#include "workbench/filters/pipeline_util.h"
+#include "workbench/filters/vtkSbContourCorrespondence.h"
+#include "workbench/filters/vtkSbHandleDeform.h"
 #include "workbench/filters/vtk_conversions.h"
+#include <vtkDataArray.h>
+#include <vtkFieldData.h>
+#include <vtkPointData.h>
 
 namespace fs = std::filesystem;
 using ojson = nlohmann::ordered_json;
@@ -321,9 +327,37 @@ int main(int argc, char** argv) {
       std::string tpl = defTemplate.empty() ? session.templateMesh : defTemplate;
       if (tpl.empty()) throw sb::Error(sb::ErrorCode::InvalidArgument, "no template: pass --template or set \"template\" in the session");
       const sb::TriMesh mesh = sb::readMesh(meshPath(tpl));
-      sb::TemplateDeformationParams params;
-      params.method = sb::parseDeformationMethod(defMethod);
-      const sb::TemplateDeformationResult r = sb::deformTemplate(mesh, session, params);
+      // The same pipeline the workbench runs: template -> correspondence -> deformation.
+      sb::Timer total;
+      vtkSmartPointer<vtkPolyData> source = sb::toPolyData(mesh);
+      vtkNew<vtkSbContourCorrespondence> corr;
+      corr->SetInputData(source);
+      corr->SetSession(session);
+      vtkSmartPointer<vtkSbHandleDeform> deform = sb::newHandleDeformFilter(defMethod);
+      deform->SetInputData(0, source);
+      deform->SetInputConnection(1, corr->GetOutputPort());
+      sb::updateOrThrow(deform, defSession);
+      sb::TemplateDeformationResult r;
+      r.totalMs = total.milliseconds();
+      vtkPolyData* handles = corr->GetOutput();
+      auto field = [](vtkPolyData* pd, const char* name) {
+        vtkDataArray* a = pd->GetFieldData()->GetArray(name);
+        return a ? a->GetTuple1(0) : 0.0;
+      };
+      r.correspondenceMs = field(handles, "correspondence_ms");
+      r.handles.mergedPoints = static_cast<int>(field(handles, "merged_points"));
+      r.setupMs = field(deform->GetOutput(), "setup_ms");
+      r.solveMs = field(deform->GetOutput(), "solve_ms");
+      r.regionVertices = static_cast<int>(field(deform->GetOutput(), "region_vertices"));
+      vtkDataArray* ids = handles->GetPointData()->GetArray("vertex_id");
+      r.handles.targets.resize(handles->GetNumberOfPoints(), 3);
+      for (vtkIdType i = 0; i < handles->GetNumberOfPoints(); ++i) {
+        r.handles.vertices.push_back(static_cast<int>(ids->GetTuple1(i)));
+        double p[3];
+        handles->GetPoint(i, p);
+        r.handles.targets.row(i) << p[0], p[1], p[2];
+      }
+      r.mesh = sb::fromPolyData(deform->GetOutput());
       sb::writeMesh(r.mesh, defOut);
       const sb::DeformationQuality q = sb::deformationQuality(mesh, r.mesh, session, r.handles.vertices);
       // How far the sketch asks the handles to move, in the session's pixels.

@@ -8,6 +8,13 @@ sb_library(sb_vtk
     image_io.cpp
     property_table.cpp
     vtkSbMeshClean.cpp
+    vtkSbOccludingContours.cpp
+    vtkSbContourCorrespondence.cpp
+    vtkSbHandleDeform.cpp
+    vtkSbLaplacianDeform.cpp
+    vtkSbMeanValueDeform.cpp
+    vtkSbArapDeform.cpp
+    pipeline_util.cpp
     offscreen_renderer.cpp
   PUBLIC
     sb_algorithms

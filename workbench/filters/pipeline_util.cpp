@@ -1,0 +1,62 @@
+#include "workbench/filters/pipeline_util.h"
+
+#include <vtkAlgorithm.h>
+#include <vtkAlgorithmOutput.h>
+#include <vtkCallbackCommand.h>
+#include <vtkCommand.h>
+#include <vtkExecutive.h>
+#include <vtkInformation.h>
+
+#include "algorithms/core/error.h"
+#include "workbench/filters/vtkSbArapDeform.h"
+#include "workbench/filters/vtkSbLaplacianDeform.h"
+#include "workbench/filters/vtkSbMeanValueDeform.h"
+
+namespace sb {
+
+namespace {
+// Observes the errors of every filter upstream and of their executives (which
+// report "returned failure" after a filter failed): observed errors are not
+// printed by VTK's output window, they become the sb::Error.
+void observeUpstream(vtkAlgorithm* a, vtkCallbackCommand* cb, std::vector<std::pair<vtkObject*, unsigned long>>& tags) {
+  if (!a) return;
+  for (const auto& t : tags)
+    if (t.first == a) return;
+  tags.emplace_back(a, a->AddObserver(vtkCommand::ErrorEvent, cb));
+  tags.emplace_back(a->GetExecutive(), a->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, cb));
+  for (int port = 0; port < a->GetNumberOfInputPorts(); ++port)
+    for (int c = 0; c < a->GetNumberOfInputConnections(port); ++c)
+      if (vtkAlgorithmOutput* in = a->GetInputConnection(port, c)) observeUpstream(in->GetProducer(), cb, tags);
+}
+} // namespace
+
+void updateOrThrow(vtkAlgorithm* algorithm, const std::string& what) {
+  std::string message;
+  vtkNew<vtkCallbackCommand> cb;
+  cb->SetClientData(&message);
+  cb->SetCallback([](vtkObject*, unsigned long, void* client, void* call) {
+    auto* m = static_cast<std::string*>(client);
+    if (m->empty() && call) {
+      std::string text = static_cast<const char*>(call);
+      // VTK prefixes "ERROR: In file, line N\nvtkClass (0x...): " - keep the sentence.
+      const auto colon = text.find("): ");
+      if (colon != std::string::npos) text = text.substr(colon + 3);
+      while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
+      *m = text;
+    }
+  });
+  std::vector<std::pair<vtkObject*, unsigned long>> tags;
+  observeUpstream(algorithm, cb, tags);
+  algorithm->Update();
+  for (const auto& [a, tag] : tags) a->RemoveObserver(tag);
+  if (!message.empty()) throw Error(ErrorCode::NumericalFailure, what + ": " + message);
+}
+
+vtkSmartPointer<vtkSbHandleDeform> newHandleDeformFilter(const std::string& method) {
+  if (method == "lme") return vtkSmartPointer<vtkSbLaplacianDeform>::New();
+  if (method == "mvc") return vtkSmartPointer<vtkSbMeanValueDeform>::New();
+  if (method == "arap") return vtkSmartPointer<vtkSbArapDeform>::New();
+  throw Error(ErrorCode::InvalidArgument, "unknown deformation method '" + method + "' (mvc, lme or arap)");
+}
+
+} // namespace sb

@@ -1,0 +1,53 @@
+#pragma once
+// vtkSbHandleDeform: the base of the handle-driven deformation filters
+// (vtkSbLaplacianDeform, vtkSbMeanValueDeform, vtkSbArapDeform).
+// Port 0: the template mesh. Port 1: handles, as vtkSbContourCorrespondence
+// outputs them (points at the targets, point data "vertex_id").
+// The solver is set up (factorised) once and re-used while the mesh, the
+// handle vertices and the filter's parameters stay the same: moving only the
+// targets (an interactive drag) costs one solve. Field data of the output:
+// "setup_ms", "solve_ms", "region_vertices", "refactored" (1 when set up anew).
+#include <vector>
+
+#include <Eigen/Core>
+#include <vtkPolyDataAlgorithm.h>
+
+#include "algorithms/core/tri_mesh.h"
+#include "workbench/filters/property_table.h"
+
+class vtkSbHandleDeform : public vtkPolyDataAlgorithm, public sb::PropertyProvider {
+public:
+  vtkTypeMacro(vtkSbHandleDeform, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  // Region of interest: geodesic radius around the handles as a fraction of the
+  // bounding-box diagonal (0 = the whole components holding handles).
+  vtkSetClampMacro(RoiRadius, double, 0.0, 10.0);
+  vtkGetMacro(RoiRadius, double);
+
+  void SetHandleConnection(vtkAlgorithmOutput* handles) { this->SetInputConnection(1, handles); }
+  sb::PropertyTable& properties() override { return this->Table; }
+
+  int GetSetupCount() const { return this->SetupCount; } // factorisations so far (for tests and the GUI)
+
+protected:
+  vtkSbHandleDeform();
+  ~vtkSbHandleDeform() override = default;
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  // Implemented by each method: factor for (mesh, handles, roi), then solve.
+  virtual void Setup(const sb::TriMesh& mesh, const std::vector<int>& handles, const std::vector<int>& roi) = 0;
+  virtual Eigen::MatrixX3d Solve(const Eigen::MatrixX3d& targets) = 0;
+
+  double RoiRadius = 0.15;
+  sb::PropertyTable Table;
+
+private:
+  vtkSbHandleDeform(const vtkSbHandleDeform&) = delete;
+  void operator=(const vtkSbHandleDeform&) = delete;
+  vtkMTimeType SetupMeshTime = 0, SetupFilterTime = 0;
+  std::vector<int> SetupHandles;
+  int SetupCount = 0;
+  int RegionVertices = 0;
+};

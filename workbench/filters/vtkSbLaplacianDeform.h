@@ -1,0 +1,38 @@
+#pragma once
+// vtkSbLaplacianDeform: Laplacian mesh editing (thesis 3.3.5.3, eq 3.12;
+// algorithms/deformation/laplacian_editing) as a handle-deformation filter.
+#include <memory>
+
+#include "workbench/filters/vtkSbHandleDeform.h"
+
+namespace sb {
+class LaplacianEditor;
+}
+
+class vtkSbLaplacianDeform : public vtkSbHandleDeform {
+public:
+  static vtkSbLaplacianDeform* New();
+  vtkTypeMacro(vtkSbLaplacianDeform, vtkSbHandleDeform);
+
+  vtkSetMacro(CotangentWeights, bool); // false: uniform weights
+  vtkGetMacro(CotangentWeights, bool);
+  vtkSetClampMacro(HandleWeight, double, 1e-3, 1e6);
+  vtkGetMacro(HandleWeight, double);
+  vtkSetClampMacro(RotationIterations, int, 0, 100); // > 0: the rotation-invariant variant
+  vtkGetMacro(RotationIterations, int);
+
+  std::string displayName() const override { return "Laplacian editing (LME)"; }
+
+protected:
+  vtkSbLaplacianDeform();
+  ~vtkSbLaplacianDeform() override;
+  void Setup(const sb::TriMesh& mesh, const std::vector<int>& handles, const std::vector<int>& roi) override;
+  Eigen::MatrixX3d Solve(const Eigen::MatrixX3d& targets) override;
+
+  bool CotangentWeights = false;
+  double HandleWeight = 10.0;
+  int RotationIterations = 0;
+
+private:
+  std::unique_ptr<sb::LaplacianEditor> Editor;
+};
