@@ -11,6 +11,7 @@ sb_library(sb_algorithms
     core/mesh_topology.cpp
     contours/occluding_contours.cpp
     correspondence/contour_correspondence.cpp
+    correspondence/guided_contour.cpp
     deformation/laplacian_editing.cpp
     deformation/linear_blend_skinning.cpp
     deformation/mean_value_encoding.cpp

@@ -4,6 +4,7 @@
 
 #include "algorithms/core/error.h"
 #include "algorithms/correspondence/contour_correspondence.h"
+#include "algorithms/correspondence/guided_contour.h"
 #include "tests/test_util.h"
 
 using namespace sb;
@@ -102,4 +103,30 @@ TEST(Correspondence, HandlesAreNearestVerticesAndSharedVerticesMerge) {
   EXPECT_LT((o.targets.row(0).transpose() - Eigen::Vector3d(0.1, 0.2, 0)).norm(), 1e-9);
   // vertex 1 = (1,0,0): offsets (0.15, 0.1) and (0.45, 0.08) averaged.
   EXPECT_LT((o.targets.row(1).transpose() - Eigen::Vector3d(1.3, 0.09, 0)).norm(), 1e-9);
+}
+
+TEST(GuidedContour, AStrokeAlongTheSilhouetteFindsThatStretch) {
+  // Sphere seen along -Z: the silhouette is the circle of radius 1/1.05 * 500 px around (500, 500).
+  const TriMesh s = test::uvSphere(1, 15, 48);
+  const Camera cam = cameraForView({0, 0}, Eigen::Vector3d::Zero(), 1.0, 1000);
+  Sketch sk;
+  Stroke st;
+  const double r = 500 / 1.05 + 8; // drawn 8 px outside the silhouette
+  for (int k = 0; k <= 30; ++k) {
+    const double a = M_PI * k / 60.0; // a quarter circle from angle 0 to 90 degrees (image y down)
+    st.points.push_back({{500 + r * std::cos(a), 500 - r * std::sin(a)}, 0.01 * k, 1.0});
+  }
+  sk.strokes.push_back(st);
+  const SessionCurve c = guidedContourForStroke(s, cam, sk, 0);
+  ASSERT_GE(c.guidedContour.size(), 10u);
+  // It starts near angle 0 and ends near 90 degrees, on the equator.
+  const Eigen::Vector2d first = cam.project(c.guidedContour.points.front()), last = cam.project(c.guidedContour.points.back());
+  EXPECT_LT((first - Eigen::Vector2d(500 + 476, 500)).norm(), 12.0);
+  EXPECT_LT((last - Eigen::Vector2d(500, 500 - 476)).norm(), 12.0);
+  for (const auto& p : c.guidedContour.points) EXPECT_NEAR(p.z(), 0.0, 1e-9);
+  // A stroke far from the sphere matches nothing.
+  Sketch far;
+  far.strokes.push_back({{{{10, 10}, 0, 1}, {{20, 12}, 0.1, 1}}});
+  EXPECT_THROW(guidedContourForStroke(s, cam, far, 0), Error);
+  EXPECT_THROW(guidedContourForStroke(s, cam, far, 3), Error);
 }

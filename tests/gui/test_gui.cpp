@@ -13,6 +13,7 @@
 
 #include "datasets/dataset_paths.h"
 #include "workbench/app/chart_view.h"
+#include "workbench/app/commands.h"
 #include "workbench/app/document.h"
 #include "workbench/app/gui_main.h"
 #include "workbench/app/main_window.h"
@@ -156,6 +157,58 @@ private slots:
     // Export writes the pipeline's output.
     QVERIFY(w->exportMesh(dir.filePath("out.obj")));
     QVERIFY(QFileInfo(dir.filePath("out.obj")).size() > 1000);
+  }
+
+  void templateWorkflowDeformsAndUndoes() {
+    QVERIFY(w->useViewAsSketchCamera());
+    QVERIFY(w->document()->sketch().camera.has_value());
+    SketchPane* pane = w->sketchPane();
+    QVERIFY(!pane->guides().empty()); // the silhouette is shown under the sketch
+    // Clear the strokes (undoable) and redraw a stretch of the longest guide 10 px outside it.
+    sb::Sketch cleared = w->document()->sketch();
+    cleared.strokes.clear();
+    w->undoStack()->push(new SetSketchCommand(w->document(), cleared, "clear"));
+    const sb::Polyline2* longest = &pane->guides().front();
+    for (const auto& g : pane->guides())
+      if (g.length() > longest->length()) longest = &g;
+    QVERIFY(longest->size() > 60);
+    const std::size_t from = longest->size() / 3, to = from + 40;
+    const Eigen::Vector2d centre(512, 512);
+    QVector<QPointF> path;
+    for (std::size_t i = from; i <= to; ++i) {
+      const Eigen::Vector2d p = longest->points[i];
+      const Eigen::Vector2d t = (longest->points[i + 1] - longest->points[i - 1]).normalized();
+      Eigen::Vector2d n(-t.y(), t.x());
+      if (n.dot(p - centre) < 0) n = -n;
+      path << pane->toWidget(p + 10.0 * n);
+    }
+    pane->setTool(SketchPane::Tool::Draw);
+    QTest::mousePress(pane, Qt::LeftButton, Qt::NoModifier, path.front().toPoint());
+    for (const auto& q : path) QTest::mouseMove(pane, q.toPoint(), 2);
+    QTest::mouseRelease(pane, Qt::LeftButton, Qt::NoModifier, path.back().toPoint());
+    QCOMPARE(int(w->document()->sketch().strokes.size()), 1);
+
+    const Eigen::MatrixX3d before = w->document()->sourceMesh().V;
+    const int undoIndex = w->undoStack()->index();
+    QVERIFY(w->deformToSketch("lme"));
+    QCOMPARE(w->undoStack()->index(), undoIndex + 1);
+    const double moved = (w->document()->sourceMesh().V - before).rowwise().norm().maxCoeff();
+    QVERIFY2(moved > 1e-3, qPrintable(QString("the mesh did not move (%1)").arg(moved)));
+    w->undoStack()->undo();
+    QCOMPARE((w->document()->sourceMesh().V - before).cwiseAbs().maxCoeff(), 0.0);
+
+    QVERIFY(w->compareDeformations());
+    QVERIFY(w->deformationChart()->plotCount() >= 3);
+    QTest::qWait(200);
+    const QImage cmp = w->comparisonView()->grabFramebuffer();
+    QVERIFY(grayVariance(cmp) > 50.0);
+    QVERIFY(w->grab().toImage().save(QString(SB_BINARY_DIR) + "/gui-test-deformation.png"));
+    // Without a sketch camera the deformation says what to do.
+    w->undoStack()->undo(); // the stroke
+    w->undoStack()->undo(); // the clearing
+    w->undoStack()->undo(); // the sketch camera
+    QVERIFY(!w->document()->sketch().camera.has_value());
+    QVERIFY(!w->deformToSketch("mvc"));
   }
 
   void screenshotShowsSketchAndModel() {

@@ -31,7 +31,21 @@
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
 
+#include "algorithms/contours/occluding_contours.h"
 #include "algorithms/core/error.h"
+#include "algorithms/core/session.h"
+#include "algorithms/core/timer.h"
+#include "algorithms/correspondence/guided_contour.h"
+#include "evaluation/deformation_metrics.h"
+#include "workbench/filters/pipeline_util.h"
+#include "workbench/filters/vtkSbContourCorrespondence.h"
+#include "workbench/filters/vtkSbHandleDeform.h"
+#include <QApplication>
+#include <Eigen/Geometry>
+#include <vtkDataArray.h>
+#include <vtkFieldData.h>
+#include <vtkPointData.h>
+#include <vtkTransform.h>
 #include "evaluation/mesh_quality.h"
 #include "workbench/app/chart_view.h"
 #include "workbench/app/commands.h"
@@ -80,8 +94,12 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connect(doc_, &Document::meshChanged, this, [this](bool reset) {
     refreshMeshView(reset);
     refreshEvaluation();
+    refreshGuides();
   });
-  connect(doc_, &Document::sketchChanged, this, [this] { refreshSketchChart(); });
+  connect(doc_, &Document::sketchChanged, this, [this] {
+    refreshSketchChart();
+    refreshGuides();
+  });
   connect(doc_, &Document::projectLoaded, this, [this] {
     refreshPipelineBrowser();
     refreshTitle();
@@ -110,7 +128,13 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   resize(1500, 950);
 }
 
-MainWindow::~MainWindow() = default;
+MainWindow::~MainWindow() {
+  // Children die in creation order; the undo stack's clear() signals must not
+  // reach panels whose document is already gone.
+  QObject::disconnect(undo_, nullptr, this, nullptr);
+  properties_->setTable(nullptr, {});
+  undo_->clear();
+}
 
 void MainWindow::buildDocks() {
   setDockNestingEnabled(true);
@@ -156,6 +180,18 @@ void MainWindow::buildDocks() {
   sketchChart_ = new ChartView;
   sketchChart_->setObjectName("sketchChart");
   evaluation_->addTab(sketchChart_, tr("Sketch strokes"));
+  auto* deform = new QSplitter(Qt::Horizontal);
+  deformChart_ = new ChartView;
+  deformChart_->setObjectName("deformationChart");
+  deformTable_ = new QTableWidget(0, 6);
+  deformTable_->setHorizontalHeaderLabels({tr("method"), tr("setup ms"), tr("solve ms"), tr("total ms"), tr("fit px"), tr("flipped")});
+  deformTable_->verticalHeader()->hide();
+  compareView_ = new VtkViewWidget;
+  compareView_->setObjectName("comparisonView");
+  deform->addWidget(deformChart_);
+  deform->addWidget(deformTable_);
+  deform->addWidget(compareView_);
+  evaluation_->addTab(deform, tr("Deformation: MVC vs LME vs ARAP"));
   auto* evalDock = new QDockWidget(tr("Evaluation"), this);
   evalDock->setObjectName("evaluationDock");
   evalDock->setWidget(evaluation_);
@@ -280,6 +316,14 @@ void MainWindow::buildActions() {
     actor_->GetProperty()->SetEdgeColor(0.3, 0.3, 0.35);
     view_->update();
   });
+  QMenu* tpl = menuBar()->addMenu(tr("&Template"));
+  tpl->addAction(tr("Sketch in this view"), this, [this] { useViewAsSketchCamera(); });
+  QMenu* deformMenu = tpl->addMenu(tr("Deform to sketch"));
+  deformMenu->addAction(tr("Mean-value encoding (MVC)"), this, [this] { deformToSketch("mvc"); });
+  deformMenu->addAction(tr("Laplacian editing (LME)"), this, [this] { deformToSketch("lme"); });
+  deformMenu->addAction(tr("As-rigid-as-possible (ARAP)"), this, [this] { deformToSketch("arap"); });
+  tpl->addAction(tr("Compare MVC / LME / ARAP"), this, [this] { compareDeformations(); });
+
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   help->addAction(tr("About SketchBench"), this, [this] {
     QMessageBox::about(this, tr("About SketchBench"),
@@ -482,6 +526,156 @@ void MainWindow::refreshSketchChart() {
   }
   c.series.push_back(s);
   guarded(tr("Sketch chart"), [&] { sketchChart_->setChart(c); });
+}
+
+void MainWindow::refreshGuides() {
+  if (!doc_->hasMesh() || !doc_->sketch().camera) {
+    sketch_->setGuides({});
+    return;
+  }
+  guarded(tr("Contour guides"), [&] {
+    vtkPolyData* pd = doc_->displayedMesh();
+    const sb::TriMesh m = sb::fromPolyData(pd);
+    sketch_->setGuides(sb::projectCurves(sb::occludingContours(m, *doc_->sketch().camera).curves, *doc_->sketch().camera));
+  });
+}
+
+bool MainWindow::useViewAsSketchCamera() {
+  return guarded(tr("Sketch in this view"), [&] {
+    if (!doc_->hasMesh()) throw sb::Error(sb::ErrorCode::InvalidMesh, "open a template mesh first");
+    sb::Sketch s = doc_->sketch();
+    view_->renderer()->ResetCameraClippingRange();
+    s.camera = sb::cameraFromVtk(view_->renderer()->GetActiveCamera(), s.canvasWidth, s.canvasHeight);
+    undo_->push(new SetSketchCommand(doc_, s, tr("Sketch in this view")));
+    log(tr("sketch camera set from the 3D view; draw along the blue silhouette to reshape the template"));
+  });
+}
+
+sb::Session MainWindow::sessionFromSketch(const sb::TriMesh& mesh) {
+  const sb::Sketch& sk = doc_->sketch();
+  if (!sk.camera) throw sb::Error(sb::ErrorCode::InvalidSketch, "no sketch camera: use Template > Sketch in this view first");
+  sb::Session session;
+  session.camera = *sk.camera;
+  session.sketch = sk;
+  QStringList skipped;
+  for (int i = 0; i < static_cast<int>(sk.strokes.size()); ++i) {
+    try {
+      session.curves.push_back(sb::guidedContourForStroke(mesh, session.camera, sk, i));
+    } catch (const sb::Error& e) {
+      skipped << QString::number(i + 1);
+    }
+  }
+  if (!skipped.isEmpty()) log(tr("strokes %1 are not near the silhouette and were not used").arg(skipped.join(", ")));
+  if (session.curves.empty())
+    throw sb::Error(sb::ErrorCode::InvalidSketch, "no stroke lies along the template's silhouette in the sketch camera");
+  return session;
+}
+
+struct MainWindow::DeformRun {
+  sb::TriMesh mesh;
+  double setupMs = 0, solveMs = 0, totalMs = 0, correspondenceMs = 0;
+  std::vector<int> handles;
+};
+
+MainWindow::DeformRun MainWindow::runDeformation(const sb::TriMesh& mesh, const sb::Session& session, const QString& method) {
+  // The same pipeline as `sketchbench deform`: template -> correspondence -> deformation filter.
+  sb::Timer total;
+  vtkSmartPointer<vtkPolyData> source = sb::toPolyData(mesh);
+  vtkNew<vtkSbContourCorrespondence> corr;
+  corr->SetInputData(source);
+  corr->SetSession(session);
+  vtkSmartPointer<vtkSbHandleDeform> deform = sb::newHandleDeformFilter(method.toStdString());
+  deform->SetInputData(0, source);
+  deform->SetInputConnection(1, corr->GetOutputPort());
+  sb::updateOrThrow(deform, "deformation (" + method.toStdString() + ")");
+  DeformRun r;
+  r.totalMs = total.milliseconds();
+  auto field = [](vtkPolyData* pd, const char* name) {
+    vtkDataArray* a = pd->GetFieldData()->GetArray(name);
+    return a ? a->GetTuple1(0) : 0.0;
+  };
+  r.setupMs = field(deform->GetOutput(), "setup_ms");
+  r.solveMs = field(deform->GetOutput(), "solve_ms");
+  r.correspondenceMs = field(corr->GetOutput(), "correspondence_ms");
+  vtkDataArray* ids = corr->GetOutput()->GetPointData()->GetArray("vertex_id");
+  for (vtkIdType i = 0; ids && i < ids->GetNumberOfTuples(); ++i) r.handles.push_back(static_cast<int>(ids->GetTuple1(i)));
+  r.mesh = sb::fromPolyData(deform->GetOutput());
+  return r;
+}
+
+bool MainWindow::deformToSketch(const QString& method) {
+  return guarded(tr("Deform to sketch (%1)").arg(method), [&] {
+    if (!doc_->hasMesh()) throw sb::Error(sb::ErrorCode::InvalidMesh, "there is no template mesh");
+    QApplication::setOverrideCursor(Qt::WaitCursor);
+    struct Restore {
+      ~Restore() { QApplication::restoreOverrideCursor(); }
+    } restore;
+    const sb::TriMesh mesh = doc_->displayedTriMesh();
+    const sb::Session session = sessionFromSketch(mesh);
+    const DeformRun r = runDeformation(mesh, session, method);
+    const sb::DeformationQuality q = sb::deformationQuality(mesh, r.mesh, session, r.handles);
+    undo_->push(new ReplaceMeshCommand(doc_, r.mesh, doc_->meshName(), doc_->meshPath()));
+    log(tr("%1: %2 handles, set-up %3 ms, solve %4 ms, contour fit %5 px (mean)")
+            .arg(method.toUpper())
+            .arg(r.handles.size())
+            .arg(r.setupMs, 0, 'f', 1)
+            .arg(r.solveMs, 0, 'f', 1)
+            .arg(q.fitMeanPx, 0, 'f', 2));
+  });
+}
+
+bool MainWindow::compareDeformations() {
+  return guarded(tr("Compare deformations"), [&] {
+    if (!doc_->hasMesh()) throw sb::Error(sb::ErrorCode::InvalidMesh, "there is no template mesh");
+    QApplication::setOverrideCursor(Qt::WaitCursor);
+    struct Restore {
+      ~Restore() { QApplication::restoreOverrideCursor(); }
+    } restore;
+    const sb::TriMesh mesh = doc_->displayedTriMesh();
+    const sb::Session session = sessionFromSketch(mesh);
+    sb::ChartSpec chart;
+    chart.type = sb::ChartType::Bar;
+    chart.title = "Deformation time on " + doc_->meshName().toStdString();
+    chart.yLabel = "ms";
+    chart.categories = {"set-up", "solve", "total"};
+    deformTable_->setRowCount(0);
+    compareView_->renderer()->RemoveAllViewProps();
+    const double width = (sb::boundingBox(mesh).max - sb::boundingBox(mesh).min).maxCoeff() * 1.1;
+    int k = 0;
+    for (const char* m : {"mvc", "lme", "arap"}) {
+      const DeformRun r = runDeformation(mesh, session, m);
+      const sb::DeformationQuality q = sb::deformationQuality(mesh, r.mesh, session, r.handles);
+      chart.series.push_back({m, {0, 1, 2}, {r.setupMs, r.solveMs, r.totalMs}, {}});
+      const int row = deformTable_->rowCount();
+      deformTable_->insertRow(row);
+      const QStringList cells = {QString(m).toUpper(), QString::number(r.setupMs, 'f', 1), QString::number(r.solveMs, 'f', 1),
+                                 QString::number(r.totalMs, 'f', 1), QString::number(q.fitMeanPx, 'f', 2),
+                                 QString::number(q.flippedFaces)};
+      for (int c = 0; c < cells.size(); ++c) deformTable_->setItem(row, c, new QTableWidgetItem(cells[c]));
+      // Side by side: each result shifted along the view's right axis.
+      vtkNew<vtkPolyDataMapper> mapper;
+      mapper->SetInputData(sb::toPolyData(r.mesh));
+      vtkNew<vtkActor> actor;
+      actor->SetMapper(mapper);
+      actor->GetProperty()->SetColor(k == 0 ? 0.0 : k == 1 ? 0.9 : 0.0, k == 0 ? 0.45 : k == 1 ? 0.62 : 0.62,
+                                     k == 0 ? 0.7 : k == 1 ? 0.0 : 0.45);
+      const sb::Camera& c = session.camera;
+      const Eigen::Vector3d right = c.viewDirection().cross(c.up).normalized();
+      const Eigen::Vector3d offset = right * width * (k - 1);
+      actor->SetPosition(offset.x(), offset.y(), offset.z());
+      compareView_->renderer()->AddActor(actor);
+      ++k;
+    }
+    deformChart_->setChart(chart);
+    vtkCamera* cam = compareView_->renderer()->GetActiveCamera();
+    cam->SetPosition(session.camera.position.data());
+    cam->SetFocalPoint(session.camera.focalPoint.data());
+    cam->SetViewUp(session.camera.up.data());
+    compareView_->renderer()->ResetCamera();
+    compareView_->update();
+    evaluation_->setCurrentIndex(evaluation_->count() - 1);
+    log(tr("compared MVC (blue), LME (orange) and ARAP (green) on %1 curve(s)").arg(session.curves.size()));
+  });
 }
 
 void MainWindow::refreshTitle() {

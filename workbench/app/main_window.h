@@ -14,6 +14,10 @@ class QPlainTextEdit;
 class QTableWidget;
 class QTabWidget;
 class QActionGroup;
+namespace sb {
+struct Session;
+struct TriMesh;
+}
 class vtkActor;
 class vtkPolyDataMapper;
 
@@ -43,6 +47,14 @@ public:
 
   void log(const QString& text, bool error = false);
 
+  // Template modelling (thesis 3.3): the sketch camera is the 3D view's camera;
+  // strokes drawn along the silhouette shown under the sketch deform the mesh.
+  bool useViewAsSketchCamera();
+  bool deformToSketch(const QString& method); // "mvc", "lme" or "arap"; undoable
+  bool compareDeformations();                 // all three, side by side, timings in the Deformation tab
+  ChartView* deformationChart() const { return deformChart_; }
+  VtkViewWidget* comparisonView() const { return compareView_; }
+
   Document* document() const { return doc_; }
   QUndoStack* undoStack() const { return undo_; }
   SketchPane* sketchPane() const { return sketch_; }
@@ -65,6 +77,10 @@ private:
   void refreshSketchChart();
   void refreshTitle();
   void storeViewCamera();
+  void refreshGuides();
+  sb::Session sessionFromSketch(const sb::TriMesh& mesh);
+  struct DeformRun;
+  DeformRun runDeformation(const sb::TriMesh& mesh, const sb::Session& session, const QString& method);
   void reportError(const QString& what, const std::exception& e);
   template <class Fn> bool guarded(const QString& what, Fn&& fn);
 
@@ -79,6 +95,9 @@ private:
   ChartView* qualityChart_;
   QTableWidget* qualityTable_;
   ChartView* sketchChart_;
+  ChartView* deformChart_;
+  QTableWidget* deformTable_;
+  VtkViewWidget* compareView_;
   QTimer autosave_;
   bool interactive_ = true;
   int selectedStage_ = -1;

@@ -29,6 +29,11 @@ void SketchPane::setTool(Tool tool) {
   setCursor(tool == Tool::Draw ? Qt::CrossCursor : tool == Tool::Erase ? Qt::PointingHandCursor : Qt::ArrowCursor);
 }
 
+void SketchPane::setGuides(std::vector<Polyline2> guides) {
+  guides_ = std::move(guides);
+  update();
+}
+
 void SketchPane::clearSelection() {
   selection_.clear();
   emit selectionChanged();
@@ -94,6 +99,15 @@ void SketchPane::paintEvent(QPaintEvent*) {
   }
   p.setPen(QPen(QColor(150, 150, 160), 1));
   p.drawRect(r);
+  if (!guides_.empty()) {
+    p.setPen(QPen(QColor(86, 180, 233, 170), 1.5));
+    for (const auto& g : guides_) {
+      QPolygonF poly;
+      for (const auto& q : g.points) poly << toWidget(q);
+      if (g.closed && !poly.isEmpty()) poly << poly.front();
+      p.drawPolyline(poly);
+    }
+  }
   const double scale = r.width() / doc_->sketch().canvasWidth;
   auto drawStroke = [&](const sb::Stroke& s, const QColor& color, double widthScale) {
     if (s.points.size() == 1) {

@@ -7,6 +7,7 @@
 #include <QElapsedTimer>
 #include <QWidget>
 
+#include "algorithms/core/polyline.h"
 #include "algorithms/core/sketch.h"
 
 namespace sb::app {
@@ -31,6 +32,11 @@ public:
   int strokeAt(const QPointF& canvasPos, double radius) const;
 
   QSize sizeHint() const override { return {640, 640}; }
+
+  // Faint guide lines under the strokes (the template's occluding contours in
+  // the sketch camera, thesis Fig. 35), in canvas pixels.
+  void setGuides(std::vector<Polyline2> guides);
+  const std::vector<Polyline2>& guides() const { return guides_; }
 
 signals:
   void strokeDrawn(const sb::Stroke& stroke);
@@ -57,6 +63,7 @@ private:
   sb::Stroke current_;
   QElapsedTimer clock_;
   std::vector<int> selection_;
+  std::vector<Polyline2> guides_;
 };
 
 } // namespace sb::app

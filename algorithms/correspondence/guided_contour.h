@@ -1,0 +1,22 @@
+#pragma once
+// The stretch of a template's occluding contour that a sketched stroke
+// redraws, found automatically: the contour chain nearest to the stroke in
+// the sketch camera, cut between the points nearest to the stroke's ends and
+// resampled uniformly in the image. This stands in for the guided contour the
+// user draws on the mesh (thesis 3.3.3) when they sketch close to the
+// silhouette shown under the sketch pane.
+#include "algorithms/core/session.h"
+#include "algorithms/core/tri_mesh.h"
+
+namespace sb {
+
+struct GuidedContourParams {
+  double maxDistancePx = 60.0; // mean stroke-to-contour distance above which the stroke matches no contour
+  double spacingPx = 3.0;      // resampling step of the guided contour, px
+};
+
+// Throws sb::Error (InvalidSketch) for strokes of fewer than 2 points or far from every contour.
+SessionCurve guidedContourForStroke(const TriMesh& mesh, const Camera& camera, const Sketch& sketch, int strokeIndex,
+                                    const GuidedContourParams& params = {});
+
+} // namespace sb
