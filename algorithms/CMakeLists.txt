@@ -12,6 +12,7 @@ sb_library(sb_algorithms
     contours/occluding_contours.cpp
     correspondence/contour_correspondence.cpp
     correspondence/guided_contour.cpp
+    correspondence/hmm_correspondence.cpp
     deformation/laplacian_editing.cpp
     deformation/linear_blend_skinning.cpp
     deformation/mean_value_encoding.cpp

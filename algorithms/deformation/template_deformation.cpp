@@ -1,5 +1,7 @@
 #include "algorithms/deformation/template_deformation.h"
 
+#include <map>
+
 #include "algorithms/core/error.h"
 #include "algorithms/core/mesh_topology.h"
 #include "algorithms/core/timer.h"
@@ -20,6 +22,44 @@ const char* deformationMethodName(DeformationMethod m) {
   case DeformationMethod::Arap: return "arap";
   }
   return "?";
+}
+
+CorrespondenceMethod parseCorrespondenceMethod(const std::string& name) {
+  if (name == "anchors") return CorrespondenceMethod::Anchors;
+  if (name == "kraevoy-hmm") return CorrespondenceMethod::KraevoyHmm;
+  throw Error(ErrorCode::InvalidArgument, "unknown correspondence method '" + name + "' (anchors or kraevoy-hmm)");
+}
+
+const char* correspondenceMethodName(CorrespondenceMethod m) {
+  return m == CorrespondenceMethod::Anchors ? "anchors" : "kraevoy-hmm";
+}
+
+Handles sessionHandlesHmm(const TriMesh& mesh, const Session& session) {
+  Handles all;
+  std::map<int, std::pair<Eigen::Vector3d, int>> acc;
+  std::vector<int> order;
+  for (const auto& c : session.curves) {
+    const Handles h = hmmCorrespondence(mesh, session.camera,
+                                        strokePolyline(session.sketch.strokes.at(static_cast<std::size_t>(c.sketchStroke))));
+    all.mergedPoints += h.mergedPoints;
+    for (std::size_t i = 0; i < h.vertices.size(); ++i) {
+      const int v = h.vertices[i];
+      auto it = acc.find(v);
+      if (it == acc.end()) {
+        acc[v] = {h.targets.row(static_cast<Eigen::Index>(i)).transpose(), 1};
+        order.push_back(v);
+      } else {
+        it->second.first += h.targets.row(static_cast<Eigen::Index>(i)).transpose();
+        ++it->second.second;
+        ++all.mergedPoints;
+      }
+    }
+  }
+  all.vertices = order;
+  all.targets.resize(static_cast<Eigen::Index>(order.size()), 3);
+  for (std::size_t i = 0; i < order.size(); ++i)
+    all.targets.row(static_cast<Eigen::Index>(i)) = (acc[order[i]].first / acc[order[i]].second).transpose();
+  return all;
 }
 
 Handles sessionHandles(const TriMesh& mesh, const Session& session, const CorrespondenceParams& params,
@@ -54,7 +94,9 @@ TemplateDeformationResult deformTemplate(const TriMesh& mesh, const Session& ses
   Timer total;
   TemplateDeformationResult r;
   Timer t;
-  r.handles = sessionHandles(mesh, session, params.correspondence, nullptr, params.targets);
+  r.handles = params.correspondenceMethod == CorrespondenceMethod::Anchors
+                  ? sessionHandles(mesh, session, params.correspondence, nullptr, params.targets)
+                  : sessionHandlesHmm(mesh, session);
   r.correspondenceMs = t.milliseconds();
   if (r.handles.vertices.empty()) throw Error(ErrorCode::InvalidSketch, "the correspondence produced no handles");
   // The skeleton step (3.3.5.1) needs a template skeleton and joint pairs;

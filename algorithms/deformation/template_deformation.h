@@ -8,6 +8,7 @@
 #include "algorithms/core/session.h"
 #include "algorithms/core/tri_mesh.h"
 #include "algorithms/correspondence/contour_correspondence.h"
+#include "algorithms/correspondence/hmm_correspondence.h"
 #include "algorithms/deformation/arap.h"
 #include "algorithms/deformation/laplacian_editing.h"
 #include "algorithms/deformation/mean_value_encoding.h"
@@ -15,11 +16,17 @@
 namespace sb {
 
 enum class DeformationMethod { Mvc, Lme, Arap };
+// Anchors: the thesis's anchor-based resampling (3.3.4). KraevoyHmm: the
+// anchor-free HMM baseline of Kraevoy et al. 2009 (hmm_correspondence.h).
+enum class CorrespondenceMethod { Anchors, KraevoyHmm };
+CorrespondenceMethod parseCorrespondenceMethod(const std::string& name); // "anchors", "kraevoy-hmm"
+const char* correspondenceMethodName(CorrespondenceMethod method);
 DeformationMethod parseDeformationMethod(const std::string& name); // "mvc", "lme", "arap"
 const char* deformationMethodName(DeformationMethod method);
 
 struct TemplateDeformationParams {
   DeformationMethod method = DeformationMethod::Lme;
+  CorrespondenceMethod correspondenceMethod = CorrespondenceMethod::Anchors;
   // Region of interest: vertices within this geodesic (edge-path) distance of
   // a handle, as a fraction of the bounding-box diagonal; the rest stays fixed.
   // 0 = the whole components holding handles (ALGORITHMS.md, item 11).
@@ -47,6 +54,8 @@ struct TemplateDeformationResult {
 Handles sessionHandles(const TriMesh& mesh, const Session& session, const CorrespondenceParams& params,
                        std::vector<CurveCorrespondence>* curves = nullptr,
                        HandleTargets targets = HandleTargets::ContourOffset);
+// The baseline: every stroke of a curve matched by the HMM (guided contours and anchors unused).
+Handles sessionHandlesHmm(const TriMesh& mesh, const Session& session);
 
 // Throws sb::Error for bad sessions (see correspondCurves) or failed solves.
 TemplateDeformationResult deformTemplate(const TriMesh& mesh, const Session& session, const TemplateDeformationParams& params);

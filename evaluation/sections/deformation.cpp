@@ -35,7 +35,7 @@ SectionResult deformationSection(const ReportContext& ctx) {
       .addColumn("flipped_faces").addColumn("min_angle_deg", "deg").addColumn("peak_mb", "MiB")
       .addColumn("ratio_to_lme", "x").addColumn("ratio_to_arap", "x");
 
-  const double steps = static_cast<double>(sizes.size() * methods.size());
+  const double steps = static_cast<double>(sizes.size() * methods.size() * 2);
   int step = 0;
   for (int size : sizes) {
     reportProgress(ctx.progress, step / steps, "deformation: template of " + std::to_string(size) + " triangles");
@@ -44,12 +44,15 @@ SectionResult deformationSection(const ReportContext& ctx) {
     SyntheticSessionParams sp;
     sp.view = {0, -90}; // the CGAL man is Z-up: this is its front view
     const Session session = syntheticSession(mesh, sp);
+    for (CorrespondenceMethod cm : {CorrespondenceMethod::Anchors, CorrespondenceMethod::KraevoyHmm}) {
     std::map<DeformationMethod, double> totals;
     std::vector<std::map<std::string, Cell>> rows;
     for (DeformationMethod m : methods) {
-      reportProgress(ctx.progress, step++ / steps, std::string("deformation: ") + deformationMethodName(m) + " on " + name);
+      reportProgress(ctx.progress, step++ / steps, std::string("deformation: ") + deformationMethodName(m) + " + " +
+                                                       correspondenceMethodName(cm) + " on " + name);
       TemplateDeformationParams params;
       params.method = m;
+      params.correspondenceMethod = cm;
       std::vector<double> corr, setup, solve;
       TemplateDeformationResult last;
       const TimingStats total = measure(
@@ -69,7 +72,7 @@ SectionResult deformationSection(const ReportContext& ctx) {
       rows.push_back({{"mesh", name},
                       {"triangles", static_cast<long long>(mesh.faceCount())},
                       {"method", std::string(deformationMethodName(m))},
-                      {"correspondence", std::string("anchors")},
+                      {"correspondence", std::string(correspondenceMethodName(cm))},
                       {"correspondence_ms", median(corr)},
                       {"skeleton_ms", 0.0},
                       {"setup_ms", median(setup)},
@@ -89,6 +92,7 @@ SectionResult deformationSection(const ReportContext& ctx) {
       r["ratio_to_lme"] = tot / totals[DeformationMethod::Lme];
       r["ratio_to_arap"] = tot / totals[DeformationMethod::Arap];
       t.addRow(r);
+    }
     }
   }
 
@@ -111,13 +115,22 @@ SectionResult deformationSection(const ReportContext& ctx) {
   out.summary = "Each run: correspondences from a synthetic session (a stretch of the template's own occluding contour, "
                 "redrawn 12 px fuller, two anchors), then the final deformation. Templates: " + basePath +
                 " brought to the sizes of thesis Table 4 by Loop subdivision and quadric decimation. The skeleton step "
-                "is not applied (no joint pairs in these sessions) and Kraevoy's HMM correspondence baseline is not "
-                "implemented yet. Fit error: sketch points to the deformed model's occluding contour, px of a 1024 px view.";
+                "is not applied (no joint pairs in these sessions). Correspondence 'kraevoy-hmm' is the anchor-free HMM "
+                "baseline (Kraevoy et al. 2009, our implementation; the published 600 s is their whole method). Fit error: sketch points to the deformed model's occluding contour, px of a 1024 px view.";
   out.tables.push_back(t);
   out.tables.push_back(thesis);
-  out.charts.push_back({barChartFromTable(t, "mesh", "method", "total_ms", "Total deformation time per method"),
+  ResultsTable anchorsOnly = t;
+  anchorsOnly.rows.clear();
+  for (std::size_t r = 0; r < t.rows.size(); ++r)
+    if (cellToString(t.at(r, "correspondence")) == "anchors") anchorsOnly.rows.push_back(t.rows[r]);
+  out.charts.push_back({barChartFromTable(anchorsOnly, "mesh", "method", "total_ms", "Total deformation time per method (anchors)"),
                         "deformation_total_ms.png"});
-  out.charts.push_back({barChartFromTable(t, "mesh", "method", "fit_mean_px", "Contour fit error (mean)"),
+  ResultsTable lmeOnly = t;
+  lmeOnly.rows.clear();
+  for (std::size_t r = 0; r < t.rows.size(); ++r)
+    if (cellToString(t.at(r, "method")) == "lme") lmeOnly.rows.push_back(t.rows[r]);
+  out.charts.push_back({barChartFromTable(lmeOnly, "mesh", "correspondence", "fit_mean_px",
+                                          "Contour fit error (mean), LME, by correspondence"),
                         "deformation_fit_px.png"});
   return out;
 }

@@ -5,6 +5,7 @@
 #include "algorithms/core/error.h"
 #include "algorithms/correspondence/contour_correspondence.h"
 #include "algorithms/correspondence/guided_contour.h"
+#include "algorithms/correspondence/hmm_correspondence.h"
 #include "tests/test_util.h"
 
 using namespace sb;
@@ -129,4 +130,26 @@ TEST(GuidedContour, AStrokeAlongTheSilhouetteFindsThatStretch) {
   far.strokes.push_back({{{{10, 10}, 0, 1}, {{20, 12}, 0.1, 1}}});
   EXPECT_THROW(guidedContourForStroke(s, cam, far, 0), Error);
   EXPECT_THROW(guidedContourForStroke(s, cam, far, 3), Error);
+}
+
+TEST(HmmCorrespondence, FollowsTheSilhouetteOfASphere) {
+  // A sketch on the silhouette circle of a sphere: every chosen vertex lies in
+  // the contour band and projects close to its sketch point.
+  TriMesh s = test::uvSphere(1, 21, 48);
+  const Camera cam = cameraForView({0, 0}, Eigen::Vector3d::Zero(), 1.0, 1000);
+  Polyline2 sketch;
+  const double r = 500 / 1.05;
+  for (int k = 0; k <= 40; ++k) {
+    const double a = M_PI * k / 80.0;
+    sketch.points.emplace_back(500 + r * std::cos(a), 500 - r * std::sin(a));
+  }
+  const Handles h = hmmCorrespondence(s, cam, sketch);
+  ASSERT_GE(h.vertices.size(), 5u);
+  for (std::size_t i = 0; i < h.vertices.size(); ++i) {
+    EXPECT_LT(std::abs(s.V(h.vertices[i], 2)), 0.35) << "vertex " << h.vertices[i] << " is not near the contour";
+    const Eigen::Vector2d p = cam.project(s.V.row(h.vertices[i]).transpose());
+    EXPECT_LT(std::abs((p - Eigen::Vector2d(500, 500)).norm() - r), 40.0);
+  }
+  EXPECT_EQ(static_cast<int>(h.vertices.size()) + h.mergedPoints, 41);
+  EXPECT_THROW(hmmCorrespondence(s, cam, Polyline2{}), Error);
 }

@@ -187,6 +187,9 @@ int main(int argc, char** argv) {
   cDef->add_option("--method", defMethod, "mvc, lme or arap")->check(CLI::IsMember({"mvc", "lme", "arap"}));
   cDef->add_option("--out", defOut, "deformed mesh (obj, ply, stl, off, vtp, gltf)")->required();
   cDef->add_option("--metrics", defMetrics, "write timings and quality figures here as JSON (default: stdout)");
+  std::string defCorr = "anchors";
+  cDef->add_option("--correspondence", defCorr, "anchors (thesis 3.3.4) or kraevoy-hmm (the baseline)")
+      ->check(CLI::IsMember({"anchors", "kraevoy-hmm"}));
 
   // report
   sb::ReportOptions rep;
@@ -333,6 +336,7 @@ int main(int argc, char** argv) {
       vtkNew<vtkSbContourCorrespondence> corr;
       corr->SetInputData(source);
       corr->SetSession(session);
+      corr->properties().set("Method", defCorr);
       vtkSmartPointer<vtkSbHandleDeform> deform = sb::newHandleDeformFilter(defMethod);
       deform->SetInputData(0, source);
       deform->SetInputConnection(1, corr->GetOutputPort());
@@ -368,7 +372,7 @@ int main(int argc, char** argv) {
         shiftMean += d / r.handles.vertices.size();
         shiftMax = std::max(shiftMax, d);
       }
-      emit({{"template", tpl}, {"handle_shift_mean_px", shiftMean}, {"handle_shift_max_px", shiftMax},
+      emit({{"template", tpl}, {"correspondence", defCorr}, {"handle_shift_mean_px", shiftMean}, {"handle_shift_max_px", shiftMax},
             {"region_vertices", r.regionVertices}, {"session", defSession}, {"method", defMethod}, {"out", defOut},
             {"triangles", mesh.faceCount()}, {"handles", r.handles.vertices.size()}, {"merged_points", r.handles.mergedPoints},
             {"correspondence_ms", r.correspondenceMs}, {"skeleton_ms", r.skeletonMs},

@@ -25,7 +25,11 @@ vtkSbContourCorrespondence::vtkSbContourCorrespondence() {
               [this](long long v) { this->SetEvenRulePasses(static_cast<int>(v)); })
       .addBool("ContourOffsetTargets", "Offset targets", true,
                "move each handle by (sketch - contour point) instead of snapping it onto the sketch",
-               [this] { return this->GetContourOffsetTargets(); }, [this](bool v) { this->SetContourOffsetTargets(v); });
+               [this] { return this->GetContourOffsetTargets(); }, [this](bool v) { this->SetContourOffsetTargets(v); })
+      .addEnum("Method", "Method", {"anchors", "kraevoy-hmm"}, "anchors",
+               "anchor-based resampling (thesis 3.3.4) or the anchor-free HMM baseline (Kraevoy 2009)",
+               [this] { return std::string(this->GetUseHmmBaseline() ? "kraevoy-hmm" : "anchors"); },
+               [this](const std::string& v) { this->SetUseHmmBaseline(v == "kraevoy-hmm"); });
 }
 
 void vtkSbContourCorrespondence::SetSession(const sb::Session& session) {
@@ -51,9 +55,11 @@ int vtkSbContourCorrespondence::RequestData(vtkInformation*, vtkInformationVecto
     const sb::TriMesh mesh = sb::fromPolyData(input);
     sb::CorrespondenceParams p;
     p.evenRulePasses = this->EvenRulePasses;
-    const sb::Handles h = sb::sessionHandles(mesh, *this->Session, p, nullptr,
-                                             this->ContourOffsetTargets ? sb::HandleTargets::ContourOffset
-                                                                        : sb::HandleTargets::SketchPoint);
+    const sb::Handles h = this->UseHmmBaseline
+                              ? sb::sessionHandlesHmm(mesh, *this->Session)
+                              : sb::sessionHandles(mesh, *this->Session, p, nullptr,
+                                                   this->ContourOffsetTargets ? sb::HandleTargets::ContourOffset
+                                                                              : sb::HandleTargets::SketchPoint);
     const double ms = t.milliseconds();
     vtkNew<vtkPoints> pts;
     pts->SetDataTypeToDouble();

@@ -27,6 +27,9 @@ public:
   // true: targets are the handle moved by (sketch - contour point); false: the sketch point itself.
   vtkSetMacro(ContourOffsetTargets, bool);
   vtkGetMacro(ContourOffsetTargets, bool);
+  // false: the thesis's anchor-based correspondence; true: the Kraevoy 2009 HMM baseline.
+  vtkSetMacro(UseHmmBaseline, bool);
+  vtkGetMacro(UseHmmBaseline, bool);
 
   sb::PropertyTable& properties() override { return this->Table; }
   std::string displayName() const override { return "Contour correspondence"; }
@@ -38,6 +41,7 @@ protected:
 
   int EvenRulePasses = 1;
   bool ContourOffsetTargets = true;
+  bool UseHmmBaseline = false;
 
 private:
   vtkSbContourCorrespondence(const vtkSbContourCorrespondence&) = delete;
