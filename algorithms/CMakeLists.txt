@@ -10,6 +10,9 @@ sb_library(sb_algorithms
     core/mesh_validation.cpp
     core/mesh_topology.cpp
     contours/occluding_contours.cpp
+    contours/zero_set.cpp
+    contours/curvature.cpp
+    contours/suggestive_contours.cpp
     correspondence/contour_correspondence.cpp
     correspondence/guided_contour.cpp
     correspondence/hmm_correspondence.cpp

@@ -10,6 +10,7 @@
 
 #include "algorithms/core/camera.h"
 #include "algorithms/core/polyline.h"
+#include "algorithms/contours/zero_set.h"
 #include "algorithms/core/tri_mesh.h"
 
 namespace sb {
@@ -17,11 +18,6 @@ namespace sb {
 struct OccludingContourParams {
   double bandThreshold = 0.3; // eq 3.6: vertices with |n.v| <= this form the band
   int minPoints = 2;          // drop chains shorter than this many points
-};
-
-struct ContourPoint {
-  int edgeA = -1, edgeB = -1; // the mesh edge (vertex pair) the point lies on
-  double t = 0;               // position along it: p = (1-t) V[edgeA] + t V[edgeB]
 };
 
 struct OccludingContours {

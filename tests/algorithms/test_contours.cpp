@@ -3,7 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include "algorithms/contours/curvature.h"
 #include "algorithms/contours/occluding_contours.h"
+#include "algorithms/contours/suggestive_contours.h"
 #include "algorithms/core/error.h"
 #include "tests/test_util.h"
 
@@ -72,4 +74,84 @@ TEST(OccludingContours, BadInput) {
   OccludingContourParams p;
   p.bandThreshold = 2;
   EXPECT_THROW(occludingContours(test::unitCube(), Camera{}, p), Error);
+}
+
+namespace {
+// An open cylinder of radius r along Z (no caps).
+TriMesh cylinder(double r, int slices, int rings, double height) {
+  TriMesh m;
+  m.V.resize(slices * (rings + 1), 3);
+  for (int i = 0; i <= rings; ++i)
+    for (int j = 0; j < slices; ++j) {
+      const double a = 2 * M_PI * j / slices;
+      m.V.row(i * slices + j) << r * std::cos(a), r * std::sin(a), height * i / rings - height / 2;
+    }
+  m.F.resize(2 * slices * rings, 3);
+  int k = 0;
+  for (int i = 0; i < rings; ++i)
+    for (int j = 0; j < slices; ++j) {
+      const int a = i * slices + j, b = i * slices + (j + 1) % slices, c = a + slices, d = b + slices;
+      m.F.row(k++) << a, b, d;
+      m.F.row(k++) << a, d, c;
+    }
+  return m;
+}
+
+// A height field z = h exp(-(x^2 + y^2)) on [-2, 2]^2 (a bump on a plane).
+TriMesh bump(int n, double h) {
+  TriMesh m = test::grid(n);
+  for (int v = 0; v < m.vertexCount(); ++v) {
+    const double x = m.V(v, 0) / n * 4 - 2, y = m.V(v, 1) / n * 4 - 2;
+    m.V.row(v) << x, y, h * std::exp(-(x * x + y * y));
+  }
+  return m;
+}
+} // namespace
+
+TEST(Curvature, SphereHasBothCurvaturesOneOverR) {
+  const TriMesh s = test::uvSphere(2.0, 40, 80);
+  const Curvatures c = principalCurvatures(s);
+  int checked = 0;
+  for (int v = 0; v < s.vertexCount(); ++v) {
+    if (std::abs(s.V(v, 2)) > 1.6) continue; // away from the poles' fans
+    EXPECT_NEAR(c.k1[v], 0.5, 0.02);
+    EXPECT_NEAR(c.k2[v], 0.5, 0.02);
+    EXPECT_LT(c.dcurv.row(v).cwiseAbs().maxCoeff(), 0.02); // constant curvature: no derivative
+    ++checked;
+  }
+  EXPECT_GT(checked, 1000);
+}
+
+TEST(Curvature, CylinderHasOneOverRAroundAndZeroAlong) {
+  const TriMesh cyl = cylinder(1.0, 64, 20, 4.0);
+  const Curvatures c = principalCurvatures(cyl);
+  for (int v = 64 * 5; v < 64 * 15; ++v) { // interior rings
+    EXPECT_NEAR(c.k1[v], 1.0, 0.03);
+    EXPECT_NEAR(c.k2[v], 0.0, 0.03);
+    EXPECT_GT(std::abs(c.d2(v, 2)), 0.99) << "the flat direction is the axis";
+  }
+}
+
+TEST(SuggestiveContours, NoneOnASphereSomeAroundABump) {
+  const TriMesh s = test::uvSphere(1, 30, 60);
+  const Camera cam = cameraForView({20, 10}, Eigen::Vector3d::Zero(), 1.0, 512);
+  EXPECT_TRUE(suggestiveContours(s, cam).curves.empty()) << "kr > 0 everywhere on a sphere";
+  // A Gaussian bump seen obliquely: its suggestive contours lie on the concave
+  // skirt around it (radial inflection of exp(-r^2) at r = 0.71), in front of the eye side.
+  const TriMesh b = bump(80, 1.0);
+  Camera oblique = cameraForView({0, 0}, b, 512);
+  oblique.position = Eigen::Vector3d(0, -6, 4);
+  oblique.focalPoint = Eigen::Vector3d(0, 0, 0);
+  oblique.up = Eigen::Vector3d(0, 0, 1);
+  const SuggestiveContours sc = suggestiveContours(b, oblique);
+  ASSERT_FALSE(sc.curves.empty());
+  std::size_t points = 0;
+  for (const auto& c : sc.curves)
+    for (const auto& p : c.points) {
+      const double r = p.head<2>().norm();
+      EXPECT_GT(r, 0.5);
+      EXPECT_LT(r, 1.9);
+      ++points;
+    }
+  EXPECT_GT(points, 10u);
 }

@@ -178,6 +178,9 @@ TEST(Cli, ContoursOfTheManAsJsonAndPng) {
   ASSERT_EQ(png.status, 0) << png.err;
   EXPECT_EQ(sb::readFile(dir.file("c.png")).substr(1, 3), "PNG");
   EXPECT_NE(sketchbench("contours cgal:man.off --out " + dir.file("c.txt"), dir).status, 0);
+  const CliRun sug = sketchbench("contours cgal:man.off --view 0,-90 --suggestive --out " + dir.file("s.json"), dir);
+  ASSERT_EQ(sug.status, 0) << sug.err;
+  EXPECT_GT(json::parse(sb::readFile(dir.file("s.json")))["suggestive"].size(), 10u);
 }
 
 TEST(Cli, DeformEveryShippedSessionWithEveryMethodFitsTheSketch) {

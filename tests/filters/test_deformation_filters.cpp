@@ -16,6 +16,7 @@
 #include "workbench/filters/vtkSbHandleDeform.h"
 #include "workbench/filters/vtkSbLaplacianDeform.h"
 #include "workbench/filters/vtkSbOccludingContours.h"
+#include "workbench/filters/vtkSbSuggestiveContours.h"
 #include "workbench/filters/vtk_conversions.h"
 #include "tests/test_util.h"
 
@@ -103,4 +104,15 @@ TEST(HandleDeformFilter, EveryMethodFromTheFactoryRunsAndBadHandlesFail) {
     EXPECT_THROW(updateOrThrow(bad, m), Error) << m;
   }
   EXPECT_THROW(newHandleDeformFilter("nope"), Error);
+}
+
+TEST(SuggestiveContoursFilter, NoneOnASphereAndCachedCurvatures) {
+  vtkNew<vtkSbSuggestiveContours> f;
+  f->SetInputData(toPolyData(test::uvSphere(1, 20, 40)));
+  f->properties().set("Azimuth", 30.0);
+  updateOrThrow(f, "suggestive");
+  EXPECT_EQ(f->GetOutput()->GetNumberOfLines(), 0);
+  f->properties().set("Elevation", 20.0); // a new view re-uses the cached curvatures
+  updateOrThrow(f, "suggestive");
+  EXPECT_EQ(f->GetOutput()->GetNumberOfLines(), 0);
 }

@@ -15,6 +15,7 @@
 #include <vtkPolyData.h>
 
 #include "algorithms/contours/occluding_contours.h"
+#include "algorithms/contours/suggestive_contours.h"
 #include "algorithms/core/camera.h"
 #include "algorithms/core/session.h"
 #include "algorithms/deformation/template_deformation.h"
@@ -164,6 +165,8 @@ int main(int argc, char** argv) {
   cCon->add_option("--size", conSize, "image size of the view in pixels")->check(CLI::Range(16, 8192));
   cCon->add_option("--band", conBand, "|n.v| threshold of the band of eq 3.6")->check(CLI::Range(0.0, 1.0));
   cCon->add_option("--out", conOut, "contours.json (curves in 3D and pixels) or contours.png (drawn)")->required();
+  bool conSuggestive = false;
+  cCon->add_flag("--suggestive", conSuggestive, "also the suggestive contours (DeCarlo 2003), drawn in blue");
 
   // session
   auto* cSes = app.add_subcommand("session", "template-modelling sessions (sketch, camera, guided contours, anchors)");
@@ -288,6 +291,12 @@ int main(int argc, char** argv) {
       const sb::OccludingContours oc = sb::occludingContours(mesh, cam, p);
       const double ms = t.milliseconds();
       const auto px = sb::projectCurves(oc.curves, cam);
+      std::vector<sb::Polyline2> spx;
+      std::vector<sb::Polyline3> s3;
+      if (conSuggestive) {
+        s3 = sb::suggestiveContours(mesh, cam).curves;
+        spx = sb::projectCurves(s3, cam);
+      }
       const std::string ext = sb::fileExtension(conOut);
       if (ext == "png") {
         cv::Mat img(conSize, conSize, CV_8UC3, cv::Scalar(255, 255, 255));
@@ -295,6 +304,11 @@ int main(int argc, char** argv) {
           std::vector<cv::Point> pts;
           for (const auto& q : c.points) pts.emplace_back(cvRound(q.x()), cvRound(q.y()));
           cv::polylines(img, pts, c.closed, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+        }
+        for (const auto& c : spx) {
+          std::vector<cv::Point> pts;
+          for (const auto& q : c.points) pts.emplace_back(cvRound(q.x()), cvRound(q.y()));
+          cv::polylines(img, pts, c.closed, cv::Scalar(178, 114, 0), 1, cv::LINE_AA);
         }
         sb::writeImage(conOut, img);
       } else if (ext == "json") {
@@ -304,8 +318,10 @@ int main(int argc, char** argv) {
           for (const auto& q : px[i].points) p2.push_back({q.x(), q.y()});
           curves.push_back({{"closed", oc.curves[i].closed}, {"points", polylineJson(oc.curves[i].points)}, {"pixels", p2}});
         }
+        ojson sug = ojson::array();
+        for (std::size_t i = 0; i < s3.size(); ++i) sug.push_back({{"closed", s3[i].closed}, {"points", polylineJson(s3[i].points)}});
         emit({{"mesh", conMesh}, {"view", conView}, {"camera", nlohmann::ordered_json::parse(sb::toJson(cam).dump())},
-              {"curves", curves}, {"band_vertices", oc.bandVertices.size()}, {"band_threshold", conBand}, {"ms", ms}},
+              {"curves", curves}, {"suggestive", sug}, {"band_vertices", oc.bandVertices.size()}, {"band_threshold", conBand}, {"ms", ms}},
              conOut);
       } else {
         throw sb::Error(sb::ErrorCode::InvalidArgument, "--out must end in .json or .png");
