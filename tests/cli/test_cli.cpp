@@ -222,3 +222,19 @@ TEST(Cli, SessionSynthThenDeformAndBadSessions) {
   EXPECT_NE(bad.err.find("b.json"), std::string::npos) << bad.err;
   EXPECT_NE(sketchbench("deform --session " + dir.file("s.json") + " --method xyz --out " + dir.file("x.obj"), dir).status, 0);
 }
+
+TEST(Cli, MakeHumanTemplatesAreGeneratedAndDeformable) {
+  const std::string mh = std::string(SB_SOURCE_DIR) + "/../shared/datasets/makehuman-hm08";
+  if (!fs::exists(mh)) GTEST_SKIP() << "MakeHuman hm08 data absent (../shared/datasets/makehuman-hm08)";
+  sb::test::TempDir dir;
+  const CliRun r = sketchbench("templates --quick --dataset makehuman:" + mh + " --out " + dir.file("mh"), dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json list = json::parse(sb::readFile(dir.file("mh/templates.json")))["templates"];
+  ASSERT_EQ(list.size(), 2u);
+  EXPECT_EQ(list[0]["triangles"], 26756);
+  const std::string obj = list[1]["file"].get<std::string>();
+  ASSERT_EQ(sketchbench("session synth --template " + obj + " --view 0,0 --out " + dir.file("s.json"), dir).status, 0);
+  const CliRun d = sketchbench("deform --session " + dir.file("s.json") + " --method mvc --out " + dir.file("d.obj"), dir);
+  ASSERT_EQ(d.status, 0) << d.err;
+  EXPECT_LT(json::parse(d.out)["fit_mean_px"].get<double>(), 2.0);
+}

@@ -20,6 +20,7 @@
 #include "algorithms/core/session.h"
 #include "algorithms/deformation/template_deformation.h"
 #include "datasets/dataset_paths.h"
+#include "datasets/makehuman.h"
 #include "datasets/synthetic_session.h"
 #include "evaluation/deformation_metrics.h"
 #include "algorithms/core/error.h"
@@ -193,6 +194,14 @@ int main(int argc, char** argv) {
   std::string defCorr = "anchors";
   cDef->add_option("--correspondence", defCorr, "anchors (thesis 3.3.4) or kraevoy-hmm (the baseline)")
       ->check(CLI::IsMember({"anchors", "kraevoy-hmm"}));
+
+  // templates
+  std::string tplDataset = "makehuman", tplOut;
+  bool tplQuick = false;
+  auto* cTpl = app.add_subcommand("templates", "generate MakeHuman template variants (thesis 3.3.2.1) as OBJ files");
+  cTpl->add_option("--dataset", tplDataset, "makehuman or makehuman:DIR (a MakeHuman hm08 folder)");
+  cTpl->add_option("--out", tplOut, "folder for the OBJ files and templates.json")->required();
+  cTpl->add_flag("--quick", tplQuick, "two variants only");
 
   // report
   sb::ReportOptions rep;
@@ -421,6 +430,30 @@ int main(int argc, char** argv) {
       ojson tables = ojson::object();
       for (const auto& t : r.tables) tables[t.name] = ojson::parse(t.toJsonText());
       emit({{"section", "deformation"}, {"tables", tables}}, "");
+      return 0;
+    }
+    if (*cTpl) {
+      const sb::DatasetLocation loc = sb::resolveDataset(tplDataset);
+      const sb::MakeHumanData data = sb::loadMakeHuman(loc.path);
+      fs::create_directories(tplOut);
+      ojson list = ojson::array();
+      std::vector<sb::HumanVariant> variants;
+      for (double g : {0.0, 1.0})
+        for (double m : {0.5, 1.0})
+          for (double w : {0.0, 0.5, 1.0})
+            for (sb::HumanPose p : {sb::HumanPose::A, sb::HumanPose::T}) variants.push_back({g, m, w, p});
+      if (tplQuick) variants = {{0.0, 0.5, 0.5, sb::HumanPose::A}, {1.0, 1.0, 0.5, sb::HumanPose::T}};
+      for (std::size_t i = 0; i < variants.size(); ++i) {
+        sb::Timer t;
+        const sb::HumanTemplate h = sb::makeHumanTemplate(data, variants[i]);
+        const std::string file = (fs::path(tplOut) / (variants[i].name() + ".obj")).string();
+        sb::writeMesh(h.mesh, file);
+        list.push_back({{"name", variants[i].name()}, {"file", file}, {"vertices", h.mesh.vertexCount()},
+                        {"triangles", h.mesh.faceCount()}, {"bones", h.bones.size()}, {"ms", t.milliseconds()}});
+        stderrProgress()(static_cast<double>(i + 1) / variants.size(), variants[i].name());
+      }
+      emit({{"dataset", loc.path}, {"templates", list}}, (fs::path(tplOut) / "templates.json").string());
+      emit({{"out", tplOut}, {"templates", list.size()}}, "");
       return 0;
     }
     if (*cRep) {

@@ -1,0 +1,85 @@
+// MakeHuman hm08 templates, on ../shared/datasets/makehuman-hm08 (skipped when absent).
+#include <filesystem>
+
+#include <gtest/gtest.h>
+
+#include "algorithms/core/error.h"
+#include "algorithms/core/mesh_validation.h"
+#include "datasets/dataset_paths.h"
+#include "datasets/makehuman.h"
+#include "tests/test_util.h"
+
+using namespace sb;
+
+namespace {
+std::string makehumanDir() {
+  const auto root = datasetsRoot();
+  const std::string d = root ? *root + "/makehuman-hm08" : "";
+  return !d.empty() && std::filesystem::exists(d + "/base/hm08/base.obj") ? d : "";
+}
+#define SB_REQUIRE_MAKEHUMAN()                                                      \
+  const std::string mhDir = makehumanDir();                                         \
+  if (mhDir.empty()) GTEST_SKIP() << "MakeHuman hm08 data absent (../shared/datasets)"
+} // namespace
+
+TEST(MakeHuman, LoadsBaseRigAndNormalisedWeights) {
+  SB_REQUIRE_MAKEHUMAN();
+  const MakeHumanData d = loadMakeHuman(mhDir);
+  EXPECT_EQ(d.fullV.rows(), 19158);
+  EXPECT_EQ(d.bodyFaces.size(), 13378u);
+  EXPECT_EQ(d.boneNames.size(), 163u);
+  int weighted = 0;
+  for (Eigen::Index v = 0; v < d.weights.rows(); ++v) {
+    double s = 0;
+    for (SkinWeights::InnerIterator it(d.weights, v); it; ++it) s += it.value();
+    if (s > 0) {
+      EXPECT_NEAR(s, 1.0, 1e-12);
+      ++weighted;
+    }
+  }
+  EXPECT_GT(weighted, 13000);
+}
+
+TEST(MakeHuman, TemplatesHaveTheBodyTopologyAndThePose) {
+  SB_REQUIRE_MAKEHUMAN();
+  const MakeHumanData d = loadMakeHuman(mhDir);
+  HumanVariant avg; // gender 0.5, average muscle and weight: the base body itself blended 50/50
+  const HumanTemplate rest = makeHumanTemplate(d, avg);
+  EXPECT_EQ(rest.mesh.faceCount(), 26756); // PLATFORM.md
+  EXPECT_EQ(rest.weights.rows(), rest.mesh.vertexCount());
+  const MeshReport r = validateMesh(rest.mesh);
+  EXPECT_EQ(r.outOfRangeFaces, 0);
+  EXPECT_EQ(r.nonFiniteVertices, 0);
+  // Skeleton: the head above the pelvis/root.
+  double headY = 0, rootY = 0;
+  for (const auto& b : rest.bones) {
+    if (b.name == "head") headY = b.head.y();
+    if (b.name == "root") rootY = b.head.y();
+  }
+  EXPECT_GT(headY, rootY + 0.5 * (boundingBox(rest.mesh).max.y() - boundingBox(rest.mesh).min.y()) * 0.5);
+  // Male and max muscle differ from the average; T lifts the hands above A.
+  HumanVariant male = avg;
+  male.gender = 1;
+  male.muscle = 1;
+  const HumanTemplate m = makeHumanTemplate(d, male);
+  EXPECT_GT((m.mesh.V - rest.mesh.V).rowwise().norm().maxCoeff(), 0.1);
+  HumanVariant a = avg, t = avg;
+  a.pose = HumanPose::A;
+  t.pose = HumanPose::T;
+  const HumanTemplate ta = makeHumanTemplate(d, a), tt = makeHumanTemplate(d, t);
+  Eigen::Index hand = 0;
+  rest.mesh.V.col(0).maxCoeff(&hand); // the outermost vertex on +x: a hand
+  EXPECT_GT(tt.mesh.V(hand, 1), ta.mesh.V(hand, 1));
+  EXPECT_EQ(a.name(), "male-averagemuscle-averageweight-A");
+  HumanVariant bad = avg;
+  bad.muscle = 2;
+  EXPECT_THROW(makeHumanTemplate(d, bad), Error);
+}
+
+TEST(MakeHuman, BadTargetFilesAreNamed) {
+  test::TempDir dir;
+  EXPECT_THROW(readTarget(dir.write("a.target", "# c\n12 0 0\n"), 100), Error);
+  EXPECT_THROW(readTarget(dir.write("b.target", "500 0 0 0\n"), 100), Error);
+  EXPECT_EQ(readTarget(dir.write("c.target", "# c\n3 0.1 0.2 0.3\n"), 100).size(), 1u);
+  EXPECT_THROW(loadMakeHuman(dir.file("nowhere")), Error);
+}
