@@ -18,6 +18,7 @@ sb_library(sb_algorithms
     correspondence/hmm_correspondence.cpp
     deformation/laplacian_editing.cpp
     deformation/linear_blend_skinning.cpp
+    skeleton/skeleton.cpp
     deformation/mean_value_encoding.cpp
     deformation/arap.cpp
     deformation/template_deformation.cpp

@@ -11,14 +11,9 @@
 
 #include "algorithms/core/tri_mesh.h"
 #include "algorithms/deformation/linear_blend_skinning.h"
+#include "algorithms/skeleton/skeleton.h"
 
 namespace sb {
-
-struct Bone {
-  std::string name;
-  int parent = -1; // index into the bone list, -1 for the root
-  Eigen::Vector3d head = Eigen::Vector3d::Zero(), tail = Eigen::Vector3d::Zero();
-};
 
 struct MakeHumanData {
   std::string dir;

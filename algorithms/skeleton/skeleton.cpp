@@ -1,0 +1,68 @@
+#include "algorithms/skeleton/skeleton.h"
+
+#include <cmath>
+
+#include "algorithms/core/error.h"
+
+namespace sb {
+
+std::vector<Eigen::Affine3d> alignBonesInView(const std::vector<Bone>& bones, const Camera& camera,
+                                              const JointTargets& targets) {
+  const int n = static_cast<int>(bones.size());
+  std::map<std::string, int> index;
+  for (int b = 0; b < n; ++b) index[bones[static_cast<std::size_t>(b)].name] = b;
+  for (const auto& [key, px] : targets) {
+    const auto colon = key.rfind(':');
+    const std::string bone = colon == std::string::npos ? key : key.substr(0, colon);
+    const std::string end = colon == std::string::npos ? "" : key.substr(colon + 1);
+    if (!index.count(bone) || (end != "head" && end != "tail"))
+      throw Error(ErrorCode::InvalidSketch, "joint '" + key + "' is not BONE:head or BONE:tail of the template's skeleton");
+    if (!px.allFinite()) throw Error(ErrorCode::InvalidSketch, "joint '" + key + "' has a non-finite position");
+  }
+  // Parents first (depth order), refusing cycles.
+  std::vector<int> depth(static_cast<std::size_t>(n), -1);
+  for (int b = 0; b < n; ++b) {
+    int d = 0;
+    for (int a = bones[static_cast<std::size_t>(b)].parent; a >= 0; a = bones[static_cast<std::size_t>(a)].parent) {
+      if (++d > n) throw Error(ErrorCode::InvalidArgument, "the skeleton's hierarchy has a cycle at bone " + bones[static_cast<std::size_t>(b)].name);
+      if (a >= n) throw Error(ErrorCode::InvalidArgument, "bone " + bones[static_cast<std::size_t>(b)].name + " has a missing parent");
+    }
+    depth[static_cast<std::size_t>(b)] = d;
+  }
+  std::vector<int> order(static_cast<std::size_t>(n));
+  for (int b = 0; b < n; ++b) order[static_cast<std::size_t>(b)] = b;
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return depth[static_cast<std::size_t>(a)] < depth[static_cast<std::size_t>(b)]; });
+
+  const Eigen::Vector3d axis = camera.viewDirection();
+  std::vector<Eigen::Affine3d> T(static_cast<std::size_t>(n), Eigen::Affine3d::Identity());
+  for (int b : order) {
+    const Bone& bone = bones[static_cast<std::size_t>(b)];
+    Eigen::Affine3d M = bone.parent >= 0 ? T[static_cast<std::size_t>(bone.parent)] : Eigen::Affine3d::Identity();
+    if (bone.parent < 0) {
+      const auto it = targets.find(bone.name + ":head");
+      if (it != targets.end()) {
+        double depthHead = 0;
+        const Eigen::Vector2d now = camera.project(M * bone.head, &depthHead);
+        const Eigen::Vector3d shift = camera.unproject(it->second, depthHead) - camera.unproject(now, depthHead);
+        M = Eigen::Translation3d(shift) * M;
+      }
+    }
+    const auto it = targets.find(bone.name + ":tail");
+    if (it != targets.end()) {
+      const Eigen::Vector3d head = M * bone.head, tail = M * bone.tail;
+      const Eigen::Vector2d h2 = camera.project(head), t2 = camera.project(tail);
+      const Eigen::Vector2d cur = t2 - h2, want = it->second - h2;
+      if (cur.norm() > 1e-9 && want.norm() > 1e-9) {
+        // Image angles (y down) -> a rotation about the view axis through the head.
+        const double angle = std::atan2(cur.x() * want.y() - cur.y() * want.x(), cur.dot(want));
+        // A positive image angle (clockwise on screen, y down) is a clockwise turn seen from the eye,
+        // i.e. a positive rotation about the view direction.
+        M = Eigen::Translation3d(head) * Eigen::AngleAxisd(angle, axis) * Eigen::Translation3d(-head) * M;
+      }
+    }
+    T[static_cast<std::size_t>(b)] = M;
+  }
+  return T;
+}
+
+} // namespace sb
