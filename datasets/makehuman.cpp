@@ -159,6 +159,37 @@ std::string HumanVariant::name() const {
          (pose == HumanPose::A ? "A" : pose == HumanPose::T ? "T" : "rest");
 }
 
+HumanVariant parseHumanVariant(const std::string& name) {
+  std::vector<std::string> parts;
+  std::stringstream ss(name);
+  for (std::string p; std::getline(ss, p, '-');) parts.push_back(p);
+  auto fail = [&](const std::string& why) -> HumanVariant {
+    throw Error(ErrorCode::InvalidArgument, "MakeHuman variant '" + name + "': " + why +
+                                                " (expected GENDER-LEVELmuscle-LEVELweight-POSE, e.g. male-maxmuscle-averageweight-T)");
+  };
+  if (parts.size() != 4) return fail("four parts needed");
+  HumanVariant v;
+  if (parts[0] == "female") v.gender = 0;
+  else if (parts[0] == "male") v.gender = 1;
+  else return fail("gender must be female or male");
+  auto level = [&](const std::string& p, const std::string& suffix, double& out) {
+    if (p.size() <= suffix.size() || p.compare(p.size() - suffix.size(), suffix.size(), suffix) != 0) return false;
+    const std::string l = p.substr(0, p.size() - suffix.size());
+    if (l == "min") out = 0;
+    else if (l == "average") out = 0.5;
+    else if (l == "max") out = 1;
+    else return false;
+    return true;
+  };
+  if (!level(parts[1], "muscle", v.muscle)) return fail("bad muscle level");
+  if (!level(parts[2], "weight", v.weight)) return fail("bad weight level");
+  if (parts[3] == "A") v.pose = HumanPose::A;
+  else if (parts[3] == "T") v.pose = HumanPose::T;
+  else if (parts[3] == "rest") v.pose = HumanPose::Rest;
+  else return fail("pose must be A, T or rest");
+  return v;
+}
+
 HumanTemplate makeHumanTemplate(const MakeHumanData& d, const HumanVariant& var) {
   for (double x : {var.gender, var.muscle, var.weight})
     if (!(x >= 0 && x <= 1)) throw Error(ErrorCode::InvalidArgument, "MakeHuman macro values must lie in [0, 1]");

@@ -43,6 +43,9 @@ struct HumanVariant {
   std::string name() const; // e.g. "male-maxmuscle-averageweight-T"
 };
 
+// Parses a name() back ("female-minmuscle-maxweight-A"); throws sb::Error naming the bad part.
+HumanVariant parseHumanVariant(const std::string& name);
+
 struct HumanTemplate {
   TriMesh mesh;                // body only, triangulated (26,756 triangles)
   SkinWeights weights;         // mesh vertices x bones

@@ -26,7 +26,7 @@ vtk_module_autoinit(TARGETS sb_unit_tests MODULES ${SB_VTK_AUTOINIT_MODULES})
 gtest_discover_tests(sb_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${SB_TEST_ENV}")
 
 add_executable(sb_cli_tests cli/test_cli.cpp)
-target_link_libraries(sb_cli_tests PRIVATE sb_algorithms GTest::gtest_main)
+target_link_libraries(sb_cli_tests PRIVATE sb_datasets GTest::gtest_main)
 target_compile_definitions(sb_cli_tests PRIVATE
   SB_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SB_CLI="$<TARGET_FILE:sketchbench>")
 add_dependencies(sb_cli_tests sketchbench)

@@ -1,5 +1,6 @@
 #include "algorithms/deformation/template_deformation.h"
 
+#include <algorithm>
 #include <map>
 
 #include "algorithms/core/error.h"
@@ -90,10 +91,39 @@ Handles sessionHandles(const TriMesh& mesh, const Session& session, const Corres
   return handlesFromCorrespondence(mesh, all, session.camera, targets);
 }
 
-TemplateDeformationResult deformTemplate(const TriMesh& mesh, const Session& session, const TemplateDeformationParams& params) {
+TriMesh skeletonDeform(const TriMesh& mesh, const Rig& rig, const Session& session) {
+  if (rig.weights.rows() != mesh.vertexCount())
+    throw Error(ErrorCode::InvalidArgument, "the rig's weights do not match the template's vertices");
+  JointTargets targets;
+  for (const auto& jp : session.jointPairs) {
+    const auto it = std::find_if(session.sketch.joints.begin(), session.sketch.joints.end(),
+                                 [&](const SketchPoint& p) { return p.name == jp.sketchJoint; });
+    if (it == session.sketch.joints.end())
+      throw Error(ErrorCode::InvalidSketch, "joint pair names sketch joint '" + jp.sketchJoint + "', which the sketch lacks");
+    targets[jp.templateJoint] = it->position;
+  }
+  TriMesh out = mesh;
+  out.V = linearBlendSkinning(mesh.V, rig.weights, alignBonesInView(rig.bones, session.camera, targets));
+  out.N.resize(0, 3);
+  return out;
+}
+
+TemplateDeformationResult deformTemplate(const TriMesh& input, const Session& session, const TemplateDeformationParams& params,
+                                         const Rig* rig) {
   Timer total;
   TemplateDeformationResult r;
   Timer t;
+  TriMesh skinned;
+  if (!session.jointPairs.empty()) {
+    if (!rig)
+      throw Error(ErrorCode::InvalidArgument, "the session pairs joints but the template has no rig (MakeHuman templates "
+                                              "have one; the mean-curvature skeleton for other meshes is not built yet)");
+    skinned = skeletonDeform(input, *rig, session);
+    r.skeletonMs = t.milliseconds();
+    r.skeletonApplied = true;
+  }
+  const TriMesh& mesh = r.skeletonApplied ? skinned : input;
+  t.restart();
   r.handles = params.correspondenceMethod == CorrespondenceMethod::Anchors
                   ? sessionHandles(mesh, session, params.correspondence, nullptr, params.targets)
                   : sessionHandlesHmm(mesh, session);

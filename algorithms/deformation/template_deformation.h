@@ -12,6 +12,7 @@
 #include "algorithms/deformation/arap.h"
 #include "algorithms/deformation/laplacian_editing.h"
 #include "algorithms/deformation/mean_value_encoding.h"
+#include "algorithms/skeleton/skeleton.h"
 
 namespace sb {
 
@@ -57,7 +58,16 @@ Handles sessionHandles(const TriMesh& mesh, const Session& session, const Corres
 // The baseline: every stroke of a curve matched by the HMM (guided contours and anchors unused).
 Handles sessionHandlesHmm(const TriMesh& mesh, const Session& session);
 
+// The skeleton step (3.3.5.1): the session's joint pairs ("BONE:head" or
+// "BONE:tail" of the rig <-> a named sketch joint) align the rig in the view
+// plane and skin the mesh (eq 3.9). Throws sb::Error when the session pairs
+// joints the rig lacks or names missing sketch joints.
+TriMesh skeletonDeform(const TriMesh& mesh, const Rig& rig, const Session& session);
+
 // Throws sb::Error for bad sessions (see correspondCurves) or failed solves.
-TemplateDeformationResult deformTemplate(const TriMesh& mesh, const Session& session, const TemplateDeformationParams& params);
+// With joint pairs the session needs a rig; the final deformation then starts
+// from (and is set up on) the skinned mesh.
+TemplateDeformationResult deformTemplate(const TriMesh& mesh, const Session& session, const TemplateDeformationParams& params,
+                                         const Rig* rig = nullptr);
 
 } // namespace sb

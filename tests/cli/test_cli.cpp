@@ -10,6 +10,8 @@
 #include <sys/wait.h>
 
 #include "algorithms/core/file_util.h"
+#include "algorithms/core/session.h"
+#include "datasets/makehuman.h"
 #include "tests/test_util.h"
 
 namespace fs = std::filesystem;
@@ -237,4 +239,24 @@ TEST(Cli, MakeHumanTemplatesAreGeneratedAndDeformable) {
   const CliRun d = sketchbench("deform --session " + dir.file("s.json") + " --method mvc --out " + dir.file("d.obj"), dir);
   ASSERT_EQ(d.status, 0) << d.err;
   EXPECT_LT(json::parse(d.out)["fit_mean_px"].get<double>(), 2.0);
+
+  // The skeleton step: pair the left forearm's tail with a sketch joint a little below it.
+  const sb::HumanTemplate h = sb::makeHumanTemplate(sb::loadMakeHuman(mh), sb::parseHumanVariant("male-maxmuscle-averageweight-T"));
+  sb::Session s = sb::loadSession(dir.file("s.json"));
+  Eigen::Vector3d tail = Eigen::Vector3d::Zero();
+  for (const auto& b : h.bones)
+    if (b.name == "lowerarm01.L") tail = b.tail;
+  s.sketch.joints.push_back({"hand", s.camera.project(tail) + Eigen::Vector2d(0, 25)});
+  s.jointPairs.push_back({"lowerarm01.L:tail", "hand"});
+  sb::saveSession(s, dir.file("sj.json"));
+  const CliRun k = sketchbench("deform --session " + dir.file("sj.json") + " --template makehuman:male-maxmuscle-averageweight-T"
+                               " --method lme --out " + dir.file("k.obj"), dir);
+  ASSERT_EQ(k.status, 0) << k.err;
+  const json km = json::parse(k.out);
+  EXPECT_EQ(km["skeleton"].get<std::string>().rfind("applied", 0), 0u) << km["skeleton"];
+  EXPECT_GT(km["skeleton_ms"].get<double>(), 0.0);
+  // Without a rig, joint pairs are refused with a reason.
+  const CliRun norig = sketchbench("deform --session " + dir.file("sj.json") + " --template " + obj + " --out " + dir.file("n.obj"), dir);
+  EXPECT_NE(norig.status, 0);
+  EXPECT_NE(norig.err.find("no rig"), std::string::npos) << norig.err;
 }

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -354,9 +355,27 @@ int main(int argc, char** argv) {
       const sb::Session session = sb::loadSession(defSession);
       std::string tpl = defTemplate.empty() ? session.templateMesh : defTemplate;
       if (tpl.empty()) throw sb::Error(sb::ErrorCode::InvalidArgument, "no template: pass --template or set \"template\" in the session");
-      const sb::TriMesh mesh = sb::readMesh(meshPath(tpl));
-      // The same pipeline the workbench runs: template -> correspondence -> deformation.
+      // makehuman:VARIANT generates a MakeHuman template with its rig; anything else is a mesh.
+      sb::TriMesh mesh;
+      std::optional<sb::Rig> rig;
+      if (tpl.rfind("makehuman:", 0) == 0) {
+        const sb::HumanTemplate h =
+            sb::makeHumanTemplate(sb::loadMakeHuman(sb::resolveDataset("makehuman").path), sb::parseHumanVariant(tpl.substr(10)));
+        mesh = h.mesh;
+        rig = sb::Rig{h.bones, h.weights};
+      } else {
+        mesh = sb::readMesh(meshPath(tpl));
+      }
+      // The same pipeline the workbench runs: [skeleton step] -> correspondence -> deformation.
       sb::Timer total;
+      double skeletonMs = 0;
+      const bool skeleton = !session.jointPairs.empty();
+      if (skeleton) {
+        if (!rig) throw sb::Error(sb::ErrorCode::InvalidArgument, "the session pairs joints but the template has no rig; use makehuman:VARIANT");
+        sb::Timer st;
+        mesh = sb::skeletonDeform(mesh, *rig, session);
+        skeletonMs = st.milliseconds();
+      }
       vtkSmartPointer<vtkPolyData> source = sb::toPolyData(mesh);
       vtkNew<vtkSbContourCorrespondence> corr;
       corr->SetInputData(source);
@@ -368,6 +387,8 @@ int main(int argc, char** argv) {
       sb::updateOrThrow(deform, defSession);
       sb::TemplateDeformationResult r;
       r.totalMs = total.milliseconds();
+      r.skeletonMs = skeletonMs;
+      r.skeletonApplied = skeleton;
       vtkPolyData* handles = corr->GetOutput();
       auto field = [](vtkPolyData* pd, const char* name) {
         vtkDataArray* a = pd->GetFieldData()->GetArray(name);
@@ -401,7 +422,8 @@ int main(int argc, char** argv) {
             {"region_vertices", r.regionVertices}, {"session", defSession}, {"method", defMethod}, {"out", defOut},
             {"triangles", mesh.faceCount()}, {"handles", r.handles.vertices.size()}, {"merged_points", r.handles.mergedPoints},
             {"correspondence_ms", r.correspondenceMs}, {"skeleton_ms", r.skeletonMs},
-            {"skeleton", r.skeletonApplied ? "applied" : "not applied (no joint pairs)"}, {"setup_ms", r.setupMs},
+            {"skeleton", r.skeletonApplied ? "applied (" + std::to_string(session.jointPairs.size()) + " joint pairs)"
+                                           : std::string("not applied (no joint pairs)")}, {"setup_ms", r.setupMs},
             {"solve_ms", r.solveMs}, {"total_ms", r.totalMs}, {"fit_mean_px", q.fitMeanPx}, {"fit_max_px", q.fitMaxPx},
             {"detail_change", q.detailChange}, {"flipped_faces", q.flippedFaces}, {"min_angle_deg", q.minAngleDeg}},
            defMetrics);
