@@ -19,6 +19,7 @@ sb_library(sb_algorithms
     deformation/laplacian_editing.cpp
     deformation/linear_blend_skinning.cpp
     skeleton/skeleton.cpp
+    skeleton/sketch_skeleton.cpp
     deformation/mean_value_encoding.cpp
     deformation/arap.cpp
     deformation/template_deformation.cpp

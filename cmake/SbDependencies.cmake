@@ -12,7 +12,7 @@ find_package(spdlog REQUIRED)
 find_package(fmt REQUIRED)
 
 # --- OpenCV (core, imgproc, imgcodecs; contrib ximgproc for thinning) ---------
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs ximgproc)
 
 # --- giflib: OpenCV 4.6 cannot read GIF (PLATFORM.md, Packages) --------------
 find_package(GIF REQUIRED)

@@ -3,6 +3,7 @@
 
 #include "algorithms/core/error.h"
 #include "algorithms/skeleton/skeleton.h"
+#include "algorithms/skeleton/sketch_skeleton.h"
 
 using namespace sb;
 
@@ -40,4 +41,67 @@ TEST(Skeleton, UnknownJointsAndCyclesAreRefused) {
   auto cyclic = arm();
   cyclic[0].parent = 1;
   EXPECT_THROW(alignBonesInView(cyclic, cam, {}), Error);
+}
+
+namespace {
+Stroke polyStroke(std::initializer_list<std::pair<double, double>> corners, int perSide = 40) {
+  std::vector<Eigen::Vector2d> c;
+  for (auto [x, y] : corners) c.emplace_back(x, y);
+  Stroke s;
+  double t = 0;
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    const Eigen::Vector2d a = c[i], b = c[(i + 1) % c.size()];
+    for (int k = 0; k < perSide; ++k) s.points.push_back({a + (b - a) * (double(k) / perSide), t += 0.01, 1.0});
+  }
+  s.points.push_back({c.front(), t + 0.01, 1.0});
+  return s;
+}
+} // namespace
+
+TEST(SketchSkeleton, ARectangleGivesOneHorizontalBone) {
+  Sketch sk;
+  sk.strokes.push_back(polyStroke({{100, 400}, {700, 400}, {700, 500}, {100, 500}}));
+  const SketchSkeleton s = sketchSkeleton(sk);
+  ASSERT_GE(s.bones.size(), 1u);
+  // The longest branch runs along the middle (y = 450) over most of the length.
+  std::size_t longest = 0;
+  for (std::size_t i = 1; i < s.branches.size(); ++i)
+    if (s.branches[i].size() > s.branches[longest].size()) longest = i;
+  double minX = 1e9, maxX = -1e9;
+  for (const auto& p : s.branches[longest]) {
+    minX = std::min(minX, p.x());
+    maxX = std::max(maxX, p.x());
+    if (p.x() > 200 && p.x() < 600) {
+      EXPECT_NEAR(p.y(), 450, 3);
+    }
+  }
+  EXPECT_GT(maxX - minX, 400);
+  // Joint radius in the middle of the bar: half its height.
+  for (std::size_t j = 0; j < s.joints.size(); ++j)
+    if (s.joints[j].x() > 300 && s.joints[j].x() < 500) {
+      EXPECT_NEAR(s.jointRadius[j], 50, 5);
+    }
+}
+
+TEST(SketchSkeleton, APlusShapeHasFourEndsAndAJunction) {
+  Sketch sk;
+  sk.strokes.push_back(polyStroke({{450, 100}, {550, 100}, {550, 450}, {900, 450}, {900, 550}, {550, 550}, {550, 900},
+                                   {450, 900}, {450, 550}, {100, 550}, {100, 450}, {450, 450}}, 30));
+  const SketchSkeleton s = sketchSkeleton(sk);
+  int ends = 0, junctions = 0;
+  for (int d : s.jointDegree) {
+    ends += d == 1 ? 1 : 0;
+    junctions += d >= 3 ? 1 : 0;
+  }
+  EXPECT_EQ(ends, 4);
+  EXPECT_GE(junctions, 1);
+}
+
+TEST(SketchSkeleton, OpenStrokesEncloseNothing) {
+  Sketch sk;
+  Stroke line;
+  for (int k = 0; k < 50; ++k) line.points.push_back({{100.0 + 10 * k, 300}, 0.01 * k, 1});
+  sk.strokes.push_back(line);
+  EXPECT_THROW(sketchSkeleton(sk), Error);
+  EXPECT_THROW(sketchSkeleton(Sketch{}), Error);
 }

@@ -67,7 +67,7 @@ private slots:
     QVERIFY(QTest::qWaitForWindowExposed(w));
     QVERIFY(w->openProject(QString::fromStdString(sb::defaultProjectPath())));
     initialStrokes = static_cast<int>(w->document()->sketch().strokes.size());
-    QCOMPARE(initialStrokes, 9); // the sample sketch
+    QCOMPARE(initialStrokes, 2); // the sample sketch: head and body outline
     QVERIFY(w->document()->hasMesh());
     QCOMPARE(w->document()->sourceMesh().faceCount(), 34986);
     QCOMPARE(w->undoStack()->count(), 0);

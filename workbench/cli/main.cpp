@@ -20,6 +20,8 @@
 #include "algorithms/core/camera.h"
 #include "algorithms/core/session.h"
 #include "algorithms/deformation/template_deformation.h"
+#include "algorithms/skeleton/sketch_skeleton.h"
+#include "algorithms/core/project.h"
 #include "datasets/dataset_paths.h"
 #include "datasets/makehuman.h"
 #include "datasets/synthetic_session.h"
@@ -195,6 +197,12 @@ int main(int argc, char** argv) {
   std::string defCorr = "anchors";
   cDef->add_option("--correspondence", defCorr, "anchors (thesis 3.3.4) or kraevoy-hmm (the baseline)")
       ->check(CLI::IsMember({"anchors", "kraevoy-hmm"}));
+
+  // skeleton
+  std::string skIn, skOut;
+  auto* cSk = app.add_subcommand("skeleton", "2D skeleton of a sketch's enclosed region (thesis 3.3.5.1) as JSON or PNG");
+  cSk->add_option("SKETCH", skIn, "sketch JSON, session JSON or project file")->required();
+  cSk->add_option("--out", skOut, "skeleton.json (joints, radii, bones) or skeleton.png (drawn over the strokes)")->required();
 
   // templates
   std::string tplDataset = "makehuman", tplOut;
@@ -452,6 +460,39 @@ int main(int argc, char** argv) {
       ojson tables = ojson::object();
       for (const auto& t : r.tables) tables[t.name] = ojson::parse(t.toJsonText());
       emit({{"section", "deformation"}, {"tables", tables}}, "");
+      return 0;
+    }
+    if (*cSk) {
+      const nlohmann::json j = nlohmann::json::parse(sb::readFile(skIn), nullptr, false);
+      if (j.is_discarded()) throw sb::Error(sb::ErrorCode::FileFormat, skIn + ": not valid JSON");
+      const std::string format = j.value("format", std::string());
+      const sb::Sketch sketch = format == "sketchbench-session" ? sb::sessionFromJson(j).sketch
+                                : format == "sketchbench-project" ? sb::loadProject(skIn).sketch
+                                                                  : sb::sketchFromJson(j);
+      sb::Timer t;
+      const sb::SketchSkeleton s = sb::sketchSkeleton(sketch);
+      const double ms = t.milliseconds();
+      if (sb::fileExtension(skOut) == "png") {
+        cv::Mat img(sketch.canvasHeight, sketch.canvasWidth, CV_8UC3, cv::Scalar(255, 255, 255));
+        for (const auto& st : sketch.strokes) {
+          std::vector<cv::Point> pts;
+          for (const auto& q : st.points) pts.emplace_back(cvRound(q.position.x()), cvRound(q.position.y()));
+          cv::polylines(img, pts, false, cv::Scalar(40, 40, 40), 2, cv::LINE_AA);
+        }
+        for (const auto& b : s.branches)
+          for (std::size_t i = 1; i < b.size(); ++i)
+            cv::line(img, cv::Point(cvRound(b[i - 1].x()), cvRound(b[i - 1].y())), cv::Point(cvRound(b[i].x()), cvRound(b[i].y())),
+                     cv::Scalar(0, 94, 213), 2, cv::LINE_AA);
+        for (const auto& q : s.joints) cv::circle(img, cv::Point(cvRound(q.x()), cvRound(q.y())), 5, cv::Scalar(178, 114, 0), -1);
+        sb::writeImage(skOut, img);
+      } else {
+        ojson joints = ojson::array(), bones = ojson::array();
+        for (std::size_t i = 0; i < s.joints.size(); ++i)
+          joints.push_back({{"position", {s.joints[i].x(), s.joints[i].y()}}, {"radius", s.jointRadius[i]}, {"degree", s.jointDegree[i]}});
+        for (const auto& [a, b] : s.bones) bones.push_back({a, b});
+        emit({{"sketch", skIn}, {"joints", joints}, {"bones", bones}, {"ms", ms}}, skOut);
+      }
+      emit({{"out", skOut}, {"joints", s.joints.size()}, {"bones", s.bones.size()}, {"ms", ms}}, "");
       return 0;
     }
     if (*cTpl) {
