@@ -136,9 +136,8 @@ Handles handlesFromCorrespondence(const TriMesh& mesh, const CurveCorrespondence
                                                 std::to_string(d[nq / 2] / diag * 100) +
                                                 "% of its size): is the session meant for another template?");
   }
-  Handles h;
-  std::map<int, std::pair<Eigen::Vector3d, int>> acc; // vertex -> (sum of targets, count)
-  std::vector<int> order;
+  std::vector<int> vertices(nq);
+  std::vector<Eigen::Vector3d> targets(nq);
   for (std::size_t i = 0; i < nq; ++i) {
     const int v = static_cast<int>(idx[i][0]);
     double depth = 0;
@@ -146,13 +145,24 @@ Handles handlesFromCorrespondence(const TriMesh& mesh, const CurveCorrespondence
     Eigen::Vector2d pixel = corr.sketch.points[i];
     if (mode == HandleTargets::ContourOffset)
       pixel = camera.project(mesh.V.row(v).transpose()) + (corr.sketch.points[i] - camera.project(corr.contour.points[i]));
-    const Eigen::Vector3d target = camera.unproject(pixel, depth);
-    auto it = acc.find(v);
+    vertices[i] = v;
+    targets[i] = camera.unproject(pixel, depth);
+  }
+  return mergeHandleTargets(vertices, targets);
+}
+
+Handles mergeHandleTargets(const std::vector<int>& vertices, const std::vector<Eigen::Vector3d>& targets) {
+  if (vertices.size() != targets.size()) throw Error(ErrorCode::InvalidArgument, "handle vertices and targets differ in number");
+  Handles h;
+  std::map<int, std::pair<Eigen::Vector3d, int>> acc; // vertex -> (sum of targets, count)
+  std::vector<int> order;
+  for (std::size_t i = 0; i < vertices.size(); ++i) {
+    auto it = acc.find(vertices[i]);
     if (it == acc.end()) {
-      acc[v] = {target, 1};
-      order.push_back(v);
+      acc[vertices[i]] = {targets[i], 1};
+      order.push_back(vertices[i]);
     } else {
-      it->second.first += target;
+      it->second.first += targets[i];
       ++it->second.second;
       ++h.mergedPoints;
     }

@@ -65,6 +65,11 @@ enum class HandleTargets {
   ContourOffset
 };
 
+// Handles from (vertex, target) pairs: one handle per distinct vertex, in the
+// order of first appearance, with the mean of its targets; repeats are counted
+// in mergedPoints.
+Handles mergeHandleTargets(const std::vector<int>& vertices, const std::vector<Eigen::Vector3d>& targets);
+
 // Nearest vertices (FLANN KD-tree) of the contour points with their targets,
 // unprojected in `camera` at the depth each handle vertex has in that camera
 // (ALGORITHMS.md, item 11).

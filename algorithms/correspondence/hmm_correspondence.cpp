@@ -1,7 +1,6 @@
 #include "algorithms/correspondence/hmm_correspondence.h"
 
 #include <cmath>
-#include <map>
 
 #include <flann/flann.hpp>
 
@@ -90,29 +89,13 @@ Handles hmmCorrespondence(const TriMesh& mesh, const Camera& camera, const Polyl
     k = back[i][k];
   }
 
-  Handles h;
-  std::map<int, std::pair<Eigen::Vector3d, int>> acc;
-  std::vector<int> order;
+  std::vector<Eigen::Vector3d> targets(static_cast<std::size_t>(m));
   for (int i = 0; i < m; ++i) {
-    const int v = path[i];
     double depth = 0;
-    camera.project(mesh.V.row(v).transpose(), &depth);
-    const Eigen::Vector3d target = camera.unproject(sketch.points[i], depth);
-    auto it = acc.find(v);
-    if (it == acc.end()) {
-      acc[v] = {target, 1};
-      order.push_back(v);
-    } else {
-      it->second.first += target;
-      ++it->second.second;
-      ++h.mergedPoints;
-    }
+    camera.project(mesh.V.row(path[i]).transpose(), &depth);
+    targets[static_cast<std::size_t>(i)] = camera.unproject(sketch.points[i], depth);
   }
-  h.vertices = order;
-  h.targets.resize(static_cast<Eigen::Index>(order.size()), 3);
-  for (std::size_t i = 0; i < order.size(); ++i)
-    h.targets.row(static_cast<Eigen::Index>(i)) = (acc[order[i]].first / acc[order[i]].second).transpose();
-  return h;
+  return mergeHandleTargets(path, targets);
 }
 
 } // namespace sb

@@ -36,30 +36,20 @@ const char* correspondenceMethodName(CorrespondenceMethod m) {
 }
 
 Handles sessionHandlesHmm(const TriMesh& mesh, const Session& session) {
-  Handles all;
-  std::map<int, std::pair<Eigen::Vector3d, int>> acc;
-  std::vector<int> order;
+  std::vector<int> vertices;
+  std::vector<Eigen::Vector3d> targets;
+  int merged = 0;
   for (const auto& c : session.curves) {
     const Handles h = hmmCorrespondence(mesh, session.camera,
                                         strokePolyline(session.sketch.strokes.at(static_cast<std::size_t>(c.sketchStroke))));
-    all.mergedPoints += h.mergedPoints;
+    merged += h.mergedPoints;
     for (std::size_t i = 0; i < h.vertices.size(); ++i) {
-      const int v = h.vertices[i];
-      auto it = acc.find(v);
-      if (it == acc.end()) {
-        acc[v] = {h.targets.row(static_cast<Eigen::Index>(i)).transpose(), 1};
-        order.push_back(v);
-      } else {
-        it->second.first += h.targets.row(static_cast<Eigen::Index>(i)).transpose();
-        ++it->second.second;
-        ++all.mergedPoints;
-      }
+      vertices.push_back(h.vertices[i]);
+      targets.push_back(h.targets.row(static_cast<Eigen::Index>(i)).transpose());
     }
   }
-  all.vertices = order;
-  all.targets.resize(static_cast<Eigen::Index>(order.size()), 3);
-  for (std::size_t i = 0; i < order.size(); ++i)
-    all.targets.row(static_cast<Eigen::Index>(i)) = (acc[order[i]].first / acc[order[i]].second).transpose();
+  Handles all = mergeHandleTargets(vertices, targets);
+  all.mergedPoints += merged;
   return all;
 }
 

@@ -53,17 +53,7 @@ int vtkSbOccludingContours::RequestData(vtkInformation*, vtkInformationVector** 
     sb::OccludingContourParams p;
     p.bandThreshold = this->BandThreshold;
     const sb::OccludingContours oc = sb::occludingContours(mesh, cam, p);
-    vtkNew<vtkPoints> pts;
-    pts->SetDataTypeToDouble();
-    vtkNew<vtkCellArray> cells;
-    for (const auto& c : oc.curves) {
-      std::vector<vtkIdType> ids;
-      for (const auto& q : c.points) ids.push_back(pts->InsertNextPoint(q.x(), q.y(), q.z()));
-      if (c.closed && !ids.empty()) ids.push_back(ids.front());
-      cells->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
-    }
-    lines->SetPoints(pts);
-    lines->SetLines(cells);
+    lines->ShallowCopy(sb::polylinesToPolyData(oc.curves));
     band->ShallowCopy(input);
     vtkNew<vtkDoubleArray> ndotv;
     ndotv->SetName("ndotv");

@@ -55,17 +55,7 @@ int vtkSbSuggestiveContours::RequestData(vtkInformation*, vtkInformationVector**
     p.threshold = this->Threshold;
     p.featureSizeFraction = this->FeatureSize;
     const sb::SuggestiveContours sc = sb::suggestiveContours(mesh, cam, *this->Cached, p);
-    vtkNew<vtkPoints> pts;
-    pts->SetDataTypeToDouble();
-    vtkNew<vtkCellArray> cells;
-    for (const auto& c : sc.curves) {
-      std::vector<vtkIdType> ids;
-      for (const auto& q : c.points) ids.push_back(pts->InsertNextPoint(q.x(), q.y(), q.z()));
-      if (c.closed && !ids.empty()) ids.push_back(ids.front());
-      cells->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
-    }
-    output->SetPoints(pts);
-    output->SetLines(cells);
+    output->ShallowCopy(sb::polylinesToPolyData(sc.curves));
     vtkNew<vtkIntArray> n;
     n->SetName("curves");
     n->InsertNextValue(static_cast<int>(sc.curves.size()));

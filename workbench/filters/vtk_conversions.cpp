@@ -102,6 +102,22 @@ TriMesh fromPolyData(vtkPolyData* pd) {
   return mesh;
 }
 
+vtkSmartPointer<vtkPolyData> polylinesToPolyData(const std::vector<Polyline3>& curves) {
+  auto pd = vtkSmartPointer<vtkPolyData>::New();
+  vtkNew<vtkPoints> pts;
+  pts->SetDataTypeToDouble();
+  vtkNew<vtkCellArray> cells;
+  for (const auto& c : curves) {
+    std::vector<vtkIdType> ids;
+    for (const auto& q : c.points) ids.push_back(pts->InsertNextPoint(q.x(), q.y(), q.z()));
+    if (c.closed && !ids.empty()) ids.push_back(ids.front());
+    cells->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
+  }
+  pd->SetPoints(pts);
+  pd->SetLines(cells);
+  return pd;
+}
+
 vtkSmartPointer<vtkImageData> toImageData(const cv::Mat& image) {
   if (image.empty()) throw Error(ErrorCode::InvalidArgument, "cannot convert an empty image");
   const int channels = image.channels();

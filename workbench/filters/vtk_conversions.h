@@ -8,6 +8,7 @@
 #include <opencv2/core.hpp>
 
 #include "algorithms/core/mesh_validation.h"
+#include "algorithms/core/polyline.h"
 #include "algorithms/core/tri_mesh.h"
 
 class vtkPolyData;
@@ -22,6 +23,9 @@ vtkSmartPointer<vtkPolyData> toPolyData(const TriMesh& mesh);
 PolygonSoup polygonSoupFromPolyData(vtkPolyData* polyData);
 // Triangulated; single-component point-data arrays become fields, "Normals" normals.
 TriMesh fromPolyData(vtkPolyData* polyData);
+
+// Polylines as VTK lines (closed ones repeat their first point).
+vtkSmartPointer<vtkPolyData> polylinesToPolyData(const std::vector<Polyline3>& curves);
 
 // 1-4 channel images of 8/16-bit unsigned or 32-bit float.
 vtkSmartPointer<vtkImageData> toImageData(const cv::Mat& image);
