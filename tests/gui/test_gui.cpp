@@ -194,7 +194,21 @@ private slots:
     QCOMPARE(w->undoStack()->index(), undoIndex + 1);
     const double moved = (w->document()->sourceMesh().V - before).rowwise().norm().maxCoeff();
     QVERIFY2(moved > 1e-3, qPrintable(QString("the mesh did not move (%1)").arg(moved)));
-    w->undoStack()->undo();
+    // LME handles stay editable: drags re-solve from the stored factorisation.
+    QVERIFY(w->handleCount() > 0);
+    QCOMPARE(w->handleFactorisations(), 1);
+    const Eigen::MatrixX3d deformed = w->document()->sourceMesh().V;
+    const Eigen::Vector3d t0 = w->handleTarget(0);
+    QVERIFY(w->dragHandle(0, t0 + Eigen::Vector3d(0.01, 0.0, 0.0)));
+    QVERIFY(w->dragHandle(0, t0 + Eigen::Vector3d(0.02, 0.0, 0.0)));
+    QCOMPARE(w->handleFactorisations(), 1); // no new factorisation for a drag
+    QVERIFY((w->document()->sourceMesh().V - deformed).cwiseAbs().maxCoeff() > 1e-3);
+    QCOMPARE(w->undoStack()->index(), undoIndex + 3);
+    w->undoStack()->undo();                  // one drag
+    QCOMPARE(w->handleCount(), 0);           // undo ends the handle editing
+    w->undoStack()->undo();                  // the other drag
+    QCOMPARE((w->document()->sourceMesh().V - deformed).cwiseAbs().maxCoeff(), 0.0);
+    w->undoStack()->undo();                  // the deformation
     QCOMPARE((w->document()->sourceMesh().V - before).cwiseAbs().maxCoeff(), 0.0);
 
     QVERIFY(w->compareDeformations());

@@ -41,11 +41,13 @@ SetReferenceImageCommand::SetReferenceImageCommand(Document* doc, QString path)
 void SetReferenceImageCommand::redo() { doc_->setReferenceImage(after_); }
 void SetReferenceImageCommand::undo() { doc_->setReferenceImage(before_); }
 
-ReplaceMeshCommand::ReplaceMeshCommand(Document* doc, sb::TriMesh mesh, QString name, QString path)
-    : QUndoCommand(QObject::tr("Open mesh %1").arg(name)), doc_(doc), before_(doc->sourceMesh()), after_(std::move(mesh)),
-      beforeName_(doc->meshName()), afterName_(std::move(name)), beforePath_(doc->meshPath()), afterPath_(std::move(path)) {}
-void ReplaceMeshCommand::redo() { doc_->setMesh(after_, afterName_, afterPath_); }
-void ReplaceMeshCommand::undo() { doc_->setMesh(before_, beforeName_, beforePath_); }
+ReplaceMeshCommand::ReplaceMeshCommand(Document* doc, sb::TriMesh mesh, QString name, QString path, bool resetCamera,
+                                       const QString& text)
+    : QUndoCommand(text.isEmpty() ? QObject::tr("Open mesh %1").arg(name) : text), doc_(doc), before_(doc->sourceMesh()),
+      after_(std::move(mesh)), beforeName_(doc->meshName()), afterName_(std::move(name)), beforePath_(doc->meshPath()),
+      afterPath_(std::move(path)), resetCamera_(resetCamera) {}
+void ReplaceMeshCommand::redo() { doc_->setMesh(after_, afterName_, afterPath_, resetCamera_); }
+void ReplaceMeshCommand::undo() { doc_->setMesh(before_, beforeName_, beforePath_, resetCamera_); }
 
 SetPropertyCommand::SetPropertyCommand(Document* doc, int stage, std::string name, sb::PropertyValue value)
     : QUndoCommand(QObject::tr("Set %1").arg(QString::fromStdString(name))), doc_(doc), stage_(stage),

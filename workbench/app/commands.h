@@ -60,7 +60,9 @@ private:
 
 class ReplaceMeshCommand : public QUndoCommand {
 public:
-  ReplaceMeshCommand(Document* doc, sb::TriMesh mesh, QString name, QString path);
+  // resetCamera false: a deformation of the shown mesh keeps the view.
+  ReplaceMeshCommand(Document* doc, sb::TriMesh mesh, QString name, QString path, bool resetCamera = true,
+                     const QString& text = QString());
   void redo() override;
   void undo() override;
 
@@ -68,6 +70,7 @@ private:
   Document* doc_;
   sb::TriMesh before_, after_;
   QString beforeName_, afterName_, beforePath_, afterPath_;
+  bool resetCamera_;
 };
 
 class SetPropertyCommand : public QUndoCommand {

@@ -65,13 +65,13 @@ void Document::pipelineChanged() { emit meshChanged(false); }
 
 sb::TriMesh Document::readMesh(const QString& path) { return sb::readMesh(path.toStdString()); }
 
-void Document::setMesh(const sb::TriMesh& mesh, const QString& name, const QString& path) {
+void Document::setMesh(const sb::TriMesh& mesh, const QString& name, const QString& path, bool resetCamera) {
   mesh_ = mesh;
   meshName_ = name;
   meshPath_ = path;
   source_->SetOutput(mesh.empty() ? vtkSmartPointer<vtkPolyData>::New() : sb::toPolyData(mesh));
   rebuildPipeline();
-  emit meshChanged(true);
+  emit meshChanged(resetCamera);
 }
 
 void Document::addStroke(const sb::Stroke& stroke) {

@@ -60,7 +60,8 @@ public:
   const sb::TriMesh& sourceMesh() const { return mesh_; }
   const QString& meshName() const { return meshName_; }
   const QString& meshPath() const { return meshPath_; }
-  void setMesh(const sb::TriMesh& mesh, const QString& name, const QString& path);
+  // resetCamera: frame the new mesh (opening one) or keep the view (a deformation of it).
+  void setMesh(const sb::TriMesh& mesh, const QString& name, const QString& path, bool resetCamera = true);
   static sb::TriMesh readMesh(const QString& path); // validating reader
   // The pipeline's output (what the 3D view shows and "export" writes).
   vtkPolyData* displayedMesh();

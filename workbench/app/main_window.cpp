@@ -45,6 +45,8 @@
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
 #include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <QMouseEvent>
 #include <vtkTransform.h>
 #include "evaluation/mesh_quality.h"
 #include "workbench/app/chart_view.h"
@@ -87,6 +89,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
 
   buildDocks();
   buildActions();
+  view_->installEventFilter(this);
 
   connect(sketch_, &SketchPane::strokeDrawn, this, [this](const sb::Stroke& s) { undo_->push(new AddStrokeCommand(doc_, s)); });
   connect(sketch_, &SketchPane::eraseRequested, this,
@@ -110,6 +113,12 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     refreshTitle();
   });
   connect(undo_, &QUndoStack::cleanChanged, this, [this] { refreshTitle(); });
+  connect(undo_, &QUndoStack::indexChanged, this, [this](int index) {
+    // Undo or redo moves the shown mesh away from the handle editor's state: end the editing.
+    if (index != undo_->count() || index < lastUndoIndex_) dropHandleEditor();
+    lastUndoIndex_ = index;
+  });
+  connect(doc_, &Document::projectLoaded, this, [this] { dropHandleEditor(); });
   connect(view_, &VtkViewWidget::surfaceClicked, this, [this](double x, double y, double z) {
     log(tr("picked surface point (%1, %2, %3)").arg(x, 0, 'g', 5).arg(y, 0, 'g', 5).arg(z, 0, 'g', 5));
   });
@@ -573,6 +582,7 @@ sb::Session MainWindow::sessionFromSketch(const sb::TriMesh& mesh) {
 
 struct MainWindow::DeformRun {
   sb::TriMesh mesh;
+  vtkSmartPointer<vtkPolyData> handlesData;
   double setupMs = 0, solveMs = 0, totalMs = 0, correspondenceMs = 0;
   std::vector<int> handles;
 };
@@ -600,7 +610,115 @@ MainWindow::DeformRun MainWindow::runDeformation(const sb::TriMesh& mesh, const 
   vtkDataArray* ids = corr->GetOutput()->GetPointData()->GetArray("vertex_id");
   for (vtkIdType i = 0; ids && i < ids->GetNumberOfTuples(); ++i) r.handles.push_back(static_cast<int>(ids->GetTuple1(i)));
   r.mesh = sb::fromPolyData(deform->GetOutput());
+  r.handlesData = vtkSmartPointer<vtkPolyData>::New();
+  r.handlesData->DeepCopy(corr->GetOutput());
   return r;
+}
+
+void MainWindow::setUpHandleEditor(const sb::TriMesh& rest, vtkPolyData* handles) {
+  editHandles_ = vtkSmartPointer<vtkPolyData>::New();
+  editHandles_->DeepCopy(handles);
+  handleEditor_ = sb::newHandleDeformFilter("lme");
+  handleEditor_->SetInputData(0, sb::toPolyData(rest));
+  handleEditor_->SetInputData(1, editHandles_);
+  sb::updateOrThrow(handleEditor_, "interactive LME");
+  if (!handleActor_) {
+    handleActor_ = vtkSmartPointer<vtkActor>::New();
+    vtkNew<vtkPolyDataMapper> m;
+    handleActor_->SetMapper(m);
+    handleActor_->GetProperty()->SetColor(0.84, 0.37, 0.0);
+    handleActor_->GetProperty()->SetPointSize(6);
+    handleActor_->GetProperty()->SetRepresentationToPoints();
+    view_->renderer()->AddActor(handleActor_);
+  }
+  vtkPolyDataMapper::SafeDownCast(handleActor_->GetMapper())->SetInputData(editHandles_);
+  handleActor_->VisibilityOn();
+  log(tr("%1 handles stay editable: Ctrl+drag one in the 3D view to re-solve from the stored factorisation")
+          .arg(editHandles_->GetNumberOfPoints()));
+}
+
+void MainWindow::dropHandleEditor() {
+  handleEditor_ = nullptr;
+  editHandles_ = nullptr;
+  draggedHandle_ = -1;
+  if (handleActor_) handleActor_->VisibilityOff();
+}
+
+int MainWindow::handleCount() const { return editHandles_ ? static_cast<int>(editHandles_->GetNumberOfPoints()) : 0; }
+
+int MainWindow::handleFactorisations() const { return handleEditor_ ? handleEditor_->GetSetupCount() : 0; }
+
+Eigen::Vector3d MainWindow::handleTarget(int handle) const {
+  double p[3] = {0, 0, 0};
+  if (editHandles_ && handle >= 0 && handle < handleCount()) editHandles_->GetPoint(handle, p);
+  return {p[0], p[1], p[2]};
+}
+
+void MainWindow::moveHandle(int handle, const Eigen::Vector3d& target) {
+  if (!handleEditor_ || handle < 0 || handle >= handleCount())
+    throw sb::Error(sb::ErrorCode::InvalidArgument, "no editable handle " + std::to_string(handle));
+  editHandles_->GetPoints()->SetPoint(handle, target.x(), target.y(), target.z());
+  editHandles_->Modified();
+  sb::updateOrThrow(handleEditor_, "interactive LME");
+  mapper_->SetInputData(handleEditor_->GetOutput());
+  view_->update();
+}
+
+bool MainWindow::dragHandle(int handle, const Eigen::Vector3d& target) {
+  return guarded(tr("Move handle"), [&] {
+    moveHandle(handle, target);
+    undo_->push(new ReplaceMeshCommand(doc_, sb::fromPolyData(handleEditor_->GetOutput()), doc_->meshName(), doc_->meshPath(),
+                                       false, tr("Move handle")));
+  });
+}
+
+bool MainWindow::eventFilter(QObject* watched, QEvent* event) {
+  if (watched != view_ || !handleEditor_ || handleCount() == 0) return QMainWindow::eventFilter(watched, event);
+  auto* me = dynamic_cast<QMouseEvent*>(event);
+  if (!me) return QMainWindow::eventFilter(watched, event);
+  const qreal dpr = view_->devicePixelRatioF();
+  vtkRenderer* ren = view_->renderer();
+  auto toDisplay = [&](const Eigen::Vector3d& w) {
+    ren->SetWorldPoint(w.x(), w.y(), w.z(), 1.0);
+    ren->WorldToDisplay();
+    double d[3];
+    ren->GetDisplayPoint(d);
+    return Eigen::Vector3d(d[0], d[1], d[2]);
+  };
+  const Eigen::Vector2d mouse(me->position().x() * dpr, (view_->height() - 1 - me->position().y()) * dpr);
+  if (event->type() == QEvent::MouseButtonPress && me->button() == Qt::LeftButton && (me->modifiers() & Qt::ControlModifier)) {
+    double best = 15 * dpr; // px
+    draggedHandle_ = -1;
+    for (int h = 0; h < handleCount(); ++h) {
+      const Eigen::Vector3d d = toDisplay(handleTarget(h));
+      const double dist = (d.head<2>() - mouse).norm();
+      if (dist < best) {
+        best = dist;
+        draggedHandle_ = h;
+      }
+    }
+    if (draggedHandle_ < 0) return QMainWindow::eventFilter(watched, event);
+    dragStart_ = doc_->sourceMesh();
+    return true; // the camera does not move while a handle is dragged
+  }
+  if (draggedHandle_ >= 0 && event->type() == QEvent::MouseMove) {
+    const Eigen::Vector3d d = toDisplay(handleTarget(draggedHandle_));
+    ren->SetDisplayPoint(mouse.x(), mouse.y(), d.z()); // same depth as the handle
+    ren->DisplayToWorld();
+    double w[4];
+    ren->GetWorldPoint(w);
+    guarded(tr("Move handle"), [&] { moveHandle(draggedHandle_, Eigen::Vector3d(w[0], w[1], w[2]) / (w[3] != 0 ? w[3] : 1.0)); });
+    return true;
+  }
+  if (draggedHandle_ >= 0 && event->type() == QEvent::MouseButtonRelease) {
+    draggedHandle_ = -1;
+    guarded(tr("Move handle"), [&] {
+      undo_->push(new ReplaceMeshCommand(doc_, sb::fromPolyData(handleEditor_->GetOutput()), doc_->meshName(),
+                                         doc_->meshPath(), false, tr("Move handle")));
+    });
+    return true;
+  }
+  return QMainWindow::eventFilter(watched, event);
 }
 
 bool MainWindow::deformToSketch(const QString& method) {
@@ -614,7 +732,9 @@ bool MainWindow::deformToSketch(const QString& method) {
     const sb::Session session = sessionFromSketch(mesh);
     const DeformRun r = runDeformation(mesh, session, method);
     const sb::DeformationQuality q = sb::deformationQuality(mesh, r.mesh, session, r.handles);
-    undo_->push(new ReplaceMeshCommand(doc_, r.mesh, doc_->meshName(), doc_->meshPath()));
+    undo_->push(new ReplaceMeshCommand(doc_, r.mesh, doc_->meshName(), doc_->meshPath(), false,
+                                       tr("Deform to sketch (%1)").arg(method.toUpper())));
+    if (method == "lme") setUpHandleEditor(mesh, r.handlesData);
     log(tr("%1: %2 handles, set-up %3 ms, solve %4 ms, contour fit %5 px (mean)")
             .arg(method.toUpper())
             .arg(r.handles.size())

@@ -5,7 +5,10 @@
 // user actions into undo commands.
 #include <QMainWindow>
 #include <QTimer>
+#include <Eigen/Core>
 #include <vtkSmartPointer.h>
+
+#include "algorithms/core/tri_mesh.h"
 
 class QUndoStack;
 class QTreeWidget;
@@ -16,9 +19,10 @@ class QTabWidget;
 class QActionGroup;
 namespace sb {
 struct Session;
-struct TriMesh;
 }
 class vtkActor;
+class vtkPolyData;
+class vtkSbHandleDeform;
 class vtkPolyDataMapper;
 
 namespace sb::app {
@@ -53,6 +57,14 @@ public:
   bool deformToSketch(const QString& method); // "mvc", "lme" or "arap"; undoable
   bool compareDeformations();                 // all three, side by side, timings in the Deformation tab
   ChartView* deformationChart() const { return deformChart_; }
+
+  // After an LME deformation its handles stay editable: Ctrl+drag in the 3D
+  // view (or dragHandle) moves one handle's target and re-solves from the
+  // stored factorisation; each drag is one undo step.
+  int handleCount() const;
+  Eigen::Vector3d handleTarget(int handle) const;
+  bool dragHandle(int handle, const Eigen::Vector3d& target); // solve + one undo step
+  int handleFactorisations() const;                           // set-ups of the interactive editor
   VtkViewWidget* comparisonView() const { return compareView_; }
 
   Document* document() const { return doc_; }
@@ -67,6 +79,7 @@ public:
 
 protected:
   void closeEvent(QCloseEvent* e) override;
+  bool eventFilter(QObject* watched, QEvent* event) override;
 
 private:
   void buildActions();
@@ -101,6 +114,15 @@ private:
   QTimer autosave_;
   bool interactive_ = true;
   int selectedStage_ = -1;
+  void setUpHandleEditor(const sb::TriMesh& rest, vtkPolyData* handles);
+  void moveHandle(int handle, const Eigen::Vector3d& target); // solve only, shows the result
+  vtkSmartPointer<vtkSbHandleDeform> handleEditor_;
+  vtkSmartPointer<vtkPolyData> editHandles_;
+  vtkSmartPointer<vtkActor> handleActor_;
+  int draggedHandle_ = -1;
+  int lastUndoIndex_ = 0;
+  void dropHandleEditor();
+  sb::TriMesh dragStart_;
   vtkSmartPointer<vtkActor> actor_;
   vtkSmartPointer<vtkPolyDataMapper> mapper_;
 };
