@@ -32,3 +32,14 @@ sb_library(sb_algorithms
     PkgConfig::FLANN
     CGAL::CGAL CGAL::Eigen3_support)
 target_include_directories(sb_algorithms SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
+
+# CHOLMOD (SuiteSparse) for the deformation solvers when present (PLATFORM.md:
+# optional, faster); Eigen's SimplicialLDLT otherwise.
+find_library(SB_CHOLMOD_LIBRARY cholmod)
+find_path(SB_CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse)
+if(SB_CHOLMOD_LIBRARY AND SB_CHOLMOD_INCLUDE_DIR)
+  # Private: only the solvers' .cpp files include sparse_spd_solver.h.
+  target_compile_definitions(sb_algorithms PRIVATE SB_HAVE_CHOLMOD)
+  target_include_directories(sb_algorithms SYSTEM PRIVATE ${SB_CHOLMOD_INCLUDE_DIR})
+  target_link_libraries(sb_algorithms PRIVATE ${SB_CHOLMOD_LIBRARY})
+endif()

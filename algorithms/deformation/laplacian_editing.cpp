@@ -5,9 +5,9 @@
 
 #include <Eigen/Geometry>
 #include <Eigen/SVD>
-#include <Eigen/SparseCholesky>
 
 #include "algorithms/core/error.h"
+#include "algorithms/core/sparse_spd_solver.h"
 #include "algorithms/core/mesh_topology.h"
 #include "algorithms/core/timer.h"
 
@@ -25,7 +25,7 @@ struct LaplacianEditor::Impl {
   SpMat LR, LC;               // L restricted to unknown / fixed columns (rows = unknowns)
   Eigen::MatrixX3d delta0;    // rest Laplacian coordinates per unknown
   Eigen::MatrixX3d fixedPos;  // positions of all vertices (fixed ones used)
-  Eigen::SimplicialLDLT<SpMat> solver;
+  SparseSpdSolver solver;
   std::vector<int> handleUnknown;
   double setupMs = 0;
 };
@@ -165,7 +165,7 @@ LaplacianEditor::LaplacianEditor(const TriMesh& mesh, std::vector<int> handles, 
   d.solver.compute(A);
   if (d.solver.info() != Eigen::Success)
     throw Error(ErrorCode::NumericalFailure,
-                "Laplacian editing: the LDLT factorisation of the " + std::to_string(n) +
+                "Laplacian editing: the sparse Cholesky factorisation of the " + std::to_string(n) +
                     "-vertex system failed (a part of the region has neither a handle nor a fixed neighbour)");
   d.setupMs = timer.milliseconds();
 }

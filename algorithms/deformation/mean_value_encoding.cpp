@@ -3,9 +3,9 @@
 #include <cmath>
 
 #include <Eigen/Geometry>
-#include <Eigen/SparseCholesky>
 
 #include "algorithms/core/error.h"
+#include "algorithms/core/sparse_spd_solver.h"
 #include "algorithms/core/mesh_topology.h"
 #include "algorithms/core/timer.h"
 
@@ -26,7 +26,7 @@ struct MeanValueDeformer::Impl {
   SpMat M;                                  // (I - W) rows of the equations, columns = unknowns
   SpMat Mfixed;                             // (I - W) columns of the fixed vertices
   std::vector<int> equationVertex;          // vertex of each equation row
-  Eigen::SimplicialLDLT<SpMat> solver;
+  SparseSpdSolver solver;
   mutable int iterationsRun = 0;
   double setupMs = 0;
 
@@ -174,7 +174,7 @@ MeanValueDeformer::MeanValueDeformer(const TriMesh& rest, std::vector<int> handl
     const SpMat A = SpMat(d.M.transpose()) * d.M;
     d.solver.compute(A);
     if (d.solver.info() != Eigen::Success)
-      throw Error(ErrorCode::NumericalFailure, "mean-value deformation: the LDLT factorisation of the " +
+      throw Error(ErrorCode::NumericalFailure, "mean-value deformation: the sparse Cholesky factorisation of the " +
                                                    std::to_string(d.unknownVertex.size()) + "-unknown system failed");
   }
   d.setupMs = timer.milliseconds();
