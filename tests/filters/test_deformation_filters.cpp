@@ -16,6 +16,7 @@
 #include "workbench/filters/vtkSbHandleDeform.h"
 #include "workbench/filters/vtkSbLaplacianDeform.h"
 #include "workbench/filters/vtkSbOccludingContours.h"
+#include "workbench/filters/vtkSbSkeletonDeform.h"
 #include "workbench/filters/vtkSbSuggestiveContours.h"
 #include "workbench/filters/vtk_conversions.h"
 #include "tests/test_util.h"
@@ -115,4 +116,30 @@ TEST(SuggestiveContoursFilter, NoneOnASphereAndCachedCurvatures) {
   f->properties().set("Elevation", 20.0); // a new view re-uses the cached curvatures
   updateOrThrow(f, "suggestive");
   EXPECT_EQ(f->GetOutput()->GetNumberOfLines(), 0);
+}
+
+TEST(SkeletonDeformFilter, PassesThroughWithoutJointsAndSkinsWithThem) {
+  const TriMesh sq = test::unitSquare();
+  Rig rig;
+  rig.bones.push_back({"b", -1, {0, 0, 0}, {1, 0, 0}});
+  rig.weights.resize(4, 1);
+  for (int v = 0; v < 4; ++v) rig.weights.insert(v, 0) = 1.0;
+  Session s;
+  s.camera = cameraForView({0, 0}, Eigen::Vector3d::Zero(), 2.0, 512);
+  vtkNew<vtkSbSkeletonDeform> f;
+  f->SetInputData(toPolyData(sq));
+  f->SetSession(s);
+  updateOrThrow(f, "skeleton");
+  EXPECT_EQ(field(f->GetOutput(), "skeleton_applied"), 0);
+  EXPECT_EQ(fromPolyData(f->GetOutput()).V, sq.V);
+  // Pair the bone's tail with a sketch joint straight above the origin: a quarter turn.
+  s.sketch.joints.push_back({"j", s.camera.project({0, 1, 0})});
+  s.jointPairs.push_back({"b:tail", "j"});
+  f->SetSession(s);
+  EXPECT_THROW(updateOrThrow(f, "skeleton"), Error); // no rig yet
+  f->SetRig(rig);
+  updateOrThrow(f, "skeleton");
+  EXPECT_EQ(field(f->GetOutput(), "skeleton_applied"), 1);
+  const TriMesh out = fromPolyData(f->GetOutput());
+  EXPECT_LT((out.V.row(1) - Eigen::RowVector3d(0, 1, 0)).norm(), 1e-9); // (1,0,0) turned onto +y
 }

@@ -38,6 +38,7 @@
 #include "workbench/filters/pipeline_util.h"
 #include "workbench/filters/vtkSbContourCorrespondence.h"
 #include "workbench/filters/vtkSbHandleDeform.h"
+#include "workbench/filters/vtkSbSkeletonDeform.h"
 #include "workbench/filters/vtk_conversions.h"
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
@@ -374,17 +375,15 @@ int main(int argc, char** argv) {
       } else {
         mesh = sb::readMesh(meshPath(tpl));
       }
-      // The same pipeline the workbench runs: [skeleton step] -> correspondence -> deformation.
+      // The same pipeline the workbench runs: skeleton step -> correspondence -> deformation.
       sb::Timer total;
-      double skeletonMs = 0;
-      const bool skeleton = !session.jointPairs.empty();
-      if (skeleton) {
-        if (!rig) throw sb::Error(sb::ErrorCode::InvalidArgument, "the session pairs joints but the template has no rig; use makehuman:VARIANT");
-        sb::Timer st;
-        mesh = sb::skeletonDeform(mesh, *rig, session);
-        skeletonMs = st.milliseconds();
-      }
-      vtkSmartPointer<vtkPolyData> source = sb::toPolyData(mesh);
+      vtkNew<vtkSbSkeletonDeform> skeleton;
+      skeleton->SetInputData(sb::toPolyData(mesh));
+      skeleton->SetSession(session);
+      if (rig) skeleton->SetRig(*rig);
+      sb::updateOrThrow(skeleton, defSession);
+      vtkSmartPointer<vtkPolyData> source = skeleton->GetOutput();
+      mesh = sb::fromPolyData(source); // the template the final deformation starts from
       vtkNew<vtkSbContourCorrespondence> corr;
       corr->SetInputData(source);
       corr->SetSession(session);
@@ -395,8 +394,8 @@ int main(int argc, char** argv) {
       sb::updateOrThrow(deform, defSession);
       sb::TemplateDeformationResult r;
       r.totalMs = total.milliseconds();
-      r.skeletonMs = skeletonMs;
-      r.skeletonApplied = skeleton;
+      r.skeletonMs = source->GetFieldData()->GetArray("skeleton_ms")->GetTuple1(0);
+      r.skeletonApplied = source->GetFieldData()->GetArray("skeleton_applied")->GetTuple1(0) > 0;
       vtkPolyData* handles = corr->GetOutput();
       auto field = [](vtkPolyData* pd, const char* name) {
         vtkDataArray* a = pd->GetFieldData()->GetArray(name);

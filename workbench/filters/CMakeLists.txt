@@ -11,6 +11,7 @@ sb_library(sb_vtk
     vtkSbOccludingContours.cpp
     vtkSbSuggestiveContours.cpp
     vtkSbContourCorrespondence.cpp
+    vtkSbSkeletonDeform.cpp
     vtkSbHandleDeform.cpp
     vtkSbLaplacianDeform.cpp
     vtkSbMeanValueDeform.cpp

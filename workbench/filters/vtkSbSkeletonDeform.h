@@ -1,0 +1,39 @@
+#pragma once
+// vtkSbSkeletonDeform: the skeleton step of template modelling (thesis
+// 3.3.5.1, eq 3.9; algorithms/skeleton): the rig's bones aligned to the
+// session's sketch joints in the view plane, the mesh skinned by linear blend
+// skinning. Input and output: the template mesh (vtkPolyData). Without joint
+// pairs in the session the mesh passes through unchanged. Field data:
+// "skeleton_ms", "skeleton_applied".
+#include <memory>
+
+#include <vtkPolyDataAlgorithm.h>
+
+#include "algorithms/core/session.h"
+#include "algorithms/skeleton/skeleton.h"
+#include "workbench/filters/property_table.h"
+
+class vtkSbSkeletonDeform : public vtkPolyDataAlgorithm, public sb::PropertyProvider {
+public:
+  static vtkSbSkeletonDeform* New();
+  vtkTypeMacro(vtkSbSkeletonDeform, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  void SetRig(const sb::Rig& rig);
+  void SetSession(const sb::Session& session);
+
+  sb::PropertyTable& properties() override { return this->Table; }
+  std::string displayName() const override { return "Skeleton deformation (LBS)"; }
+
+protected:
+  vtkSbSkeletonDeform();
+  ~vtkSbSkeletonDeform() override = default;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+private:
+  vtkSbSkeletonDeform(const vtkSbSkeletonDeform&) = delete;
+  void operator=(const vtkSbSkeletonDeform&) = delete;
+  std::unique_ptr<sb::Rig> Rig;
+  std::unique_ptr<sb::Session> Session;
+  sb::PropertyTable Table; // no parameters: the rig and the joint pairs say everything
+};
