@@ -38,7 +38,7 @@
 #include "algorithms/correspondence/guided_contour.h"
 #include "evaluation/deformation_metrics.h"
 #include "workbench/filters/pipeline_util.h"
-#include "workbench/filters/vtkSbContourCorrespondence.h"
+#include "workbench/filters/template_pipeline.h"
 #include "workbench/filters/vtkSbHandleDeform.h"
 #include <QApplication>
 #include <Eigen/Geometry>
@@ -60,6 +60,16 @@
 #include "workbench/filters/vtk_conversions.h"
 
 namespace sb::app {
+
+namespace {
+// The busy cursor for the duration of a scope (restored on every exit, errors included).
+struct WaitCursor {
+  WaitCursor() { QApplication::setOverrideCursor(Qt::WaitCursor); }
+  ~WaitCursor() { QApplication::restoreOverrideCursor(); }
+  WaitCursor(const WaitCursor&) = delete;
+  WaitCursor& operator=(const WaitCursor&) = delete;
+};
+} // namespace
 
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   setObjectName("SketchBenchMainWindow");
@@ -580,41 +590,6 @@ sb::Session MainWindow::sessionFromSketch(const sb::TriMesh& mesh) {
   return session;
 }
 
-struct MainWindow::DeformRun {
-  sb::TriMesh mesh;
-  vtkSmartPointer<vtkPolyData> handlesData;
-  double setupMs = 0, solveMs = 0, totalMs = 0, correspondenceMs = 0;
-  std::vector<int> handles;
-};
-
-MainWindow::DeformRun MainWindow::runDeformation(const sb::TriMesh& mesh, const sb::Session& session, const QString& method) {
-  // The same pipeline as `sketchbench deform`: template -> correspondence -> deformation filter.
-  sb::Timer total;
-  vtkSmartPointer<vtkPolyData> source = sb::toPolyData(mesh);
-  vtkNew<vtkSbContourCorrespondence> corr;
-  corr->SetInputData(source);
-  corr->SetSession(session);
-  vtkSmartPointer<vtkSbHandleDeform> deform = sb::newHandleDeformFilter(method.toStdString());
-  deform->SetInputData(0, source);
-  deform->SetInputConnection(1, corr->GetOutputPort());
-  sb::updateOrThrow(deform, "deformation (" + method.toStdString() + ")");
-  DeformRun r;
-  r.totalMs = total.milliseconds();
-  auto field = [](vtkPolyData* pd, const char* name) {
-    vtkDataArray* a = pd->GetFieldData()->GetArray(name);
-    return a ? a->GetTuple1(0) : 0.0;
-  };
-  r.setupMs = field(deform->GetOutput(), "setup_ms");
-  r.solveMs = field(deform->GetOutput(), "solve_ms");
-  r.correspondenceMs = field(corr->GetOutput(), "correspondence_ms");
-  vtkDataArray* ids = corr->GetOutput()->GetPointData()->GetArray("vertex_id");
-  for (vtkIdType i = 0; ids && i < ids->GetNumberOfTuples(); ++i) r.handles.push_back(static_cast<int>(ids->GetTuple1(i)));
-  r.mesh = sb::fromPolyData(deform->GetOutput());
-  r.handlesData = vtkSmartPointer<vtkPolyData>::New();
-  r.handlesData->DeepCopy(corr->GetOutput());
-  return r;
-}
-
 void MainWindow::setUpHandleEditor(const sb::TriMesh& rest, vtkPolyData* handles) {
   editHandles_ = vtkSmartPointer<vtkPolyData>::New();
   editHandles_->DeepCopy(handles);
@@ -724,20 +699,17 @@ bool MainWindow::eventFilter(QObject* watched, QEvent* event) {
 bool MainWindow::deformToSketch(const QString& method) {
   return guarded(tr("Deform to sketch (%1)").arg(method), [&] {
     if (!doc_->hasMesh()) throw sb::Error(sb::ErrorCode::InvalidMesh, "there is no template mesh");
-    QApplication::setOverrideCursor(Qt::WaitCursor);
-    struct Restore {
-      ~Restore() { QApplication::restoreOverrideCursor(); }
-    } restore;
+    const WaitCursor wait;
     const sb::TriMesh mesh = doc_->displayedTriMesh();
     const sb::Session session = sessionFromSketch(mesh);
-    const DeformRun r = runDeformation(mesh, session, method);
-    const sb::DeformationQuality q = sb::deformationQuality(mesh, r.mesh, session, r.handles);
+    const sb::TemplatePipelineRun r = sb::runTemplatePipeline(mesh, session, method.toStdString());
+    const sb::DeformationQuality q = sb::deformationQuality(mesh, r.mesh, session, r.handles.vertices);
     undo_->push(new ReplaceMeshCommand(doc_, r.mesh, doc_->meshName(), doc_->meshPath(), false,
                                        tr("Deform to sketch (%1)").arg(method.toUpper())));
     if (method == "lme") setUpHandleEditor(mesh, r.handlesData);
     log(tr("%1: %2 handles, set-up %3 ms, solve %4 ms, contour fit %5 px (mean)")
             .arg(method.toUpper())
-            .arg(r.handles.size())
+            .arg(r.handles.vertices.size())
             .arg(r.setupMs, 0, 'f', 1)
             .arg(r.solveMs, 0, 'f', 1)
             .arg(q.fitMeanPx, 0, 'f', 2));
@@ -747,10 +719,7 @@ bool MainWindow::deformToSketch(const QString& method) {
 bool MainWindow::compareDeformations() {
   return guarded(tr("Compare deformations"), [&] {
     if (!doc_->hasMesh()) throw sb::Error(sb::ErrorCode::InvalidMesh, "there is no template mesh");
-    QApplication::setOverrideCursor(Qt::WaitCursor);
-    struct Restore {
-      ~Restore() { QApplication::restoreOverrideCursor(); }
-    } restore;
+    const WaitCursor wait;
     const sb::TriMesh mesh = doc_->displayedTriMesh();
     const sb::Session session = sessionFromSketch(mesh);
     sb::ChartSpec chart;
@@ -763,8 +732,8 @@ bool MainWindow::compareDeformations() {
     const double width = (sb::boundingBox(mesh).max - sb::boundingBox(mesh).min).maxCoeff() * 1.1;
     int k = 0;
     for (const char* m : {"mvc", "lme", "arap"}) {
-      const DeformRun r = runDeformation(mesh, session, m);
-      const sb::DeformationQuality q = sb::deformationQuality(mesh, r.mesh, session, r.handles);
+      const sb::TemplatePipelineRun r = sb::runTemplatePipeline(mesh, session, m);
+      const sb::DeformationQuality q = sb::deformationQuality(mesh, r.mesh, session, r.handles.vertices);
       chart.series.push_back({m, {0, 1, 2}, {r.setupMs, r.solveMs, r.totalMs}, {}});
       const int row = deformTable_->rowCount();
       deformTable_->insertRow(row);

@@ -92,8 +92,6 @@ private:
   void storeViewCamera();
   void refreshGuides();
   sb::Session sessionFromSketch(const sb::TriMesh& mesh);
-  struct DeformRun;
-  DeformRun runDeformation(const sb::TriMesh& mesh, const sb::Session& session, const QString& method);
   void reportError(const QString& what, const std::exception& e);
   template <class Fn> bool guarded(const QString& what, Fn&& fn);
 

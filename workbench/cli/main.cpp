@@ -36,13 +36,8 @@
 #include "workbench/filters/mesh_io.h"
 #include "workbench/filters/offscreen_renderer.h"
 #include "workbench/filters/pipeline_util.h"
-#include "workbench/filters/vtkSbContourCorrespondence.h"
-#include "workbench/filters/vtkSbHandleDeform.h"
-#include "workbench/filters/vtkSbSkeletonDeform.h"
+#include "workbench/filters/template_pipeline.h"
 #include "workbench/filters/vtk_conversions.h"
-#include <vtkDataArray.h>
-#include <vtkFieldData.h>
-#include <vtkPointData.h>
 
 namespace fs = std::filesystem;
 using ojson = nlohmann::ordered_json;
@@ -109,6 +104,12 @@ ojson polylineJson(const std::vector<Eigen::Vector3d, Eigen::aligned_allocator<E
   ojson a = ojson::array();
   for (const auto& p : pts) a.push_back(vec(p));
   return a;
+}
+
+ojson sectionTablesJson(const sb::SectionResult& r) {
+  ojson tables = ojson::object();
+  for (const auto& t : r.tables) tables[t.name] = ojson::parse(t.toJsonText());
+  return tables;
 }
 
 std::string commandLine(int argc, char** argv) {
@@ -376,45 +377,8 @@ int main(int argc, char** argv) {
         mesh = sb::readMesh(meshPath(tpl));
       }
       // The same pipeline the workbench runs: skeleton step -> correspondence -> deformation.
-      sb::Timer total;
-      vtkNew<vtkSbSkeletonDeform> skeleton;
-      skeleton->SetInputData(sb::toPolyData(mesh));
-      skeleton->SetSession(session);
-      if (rig) skeleton->SetRig(*rig);
-      sb::updateOrThrow(skeleton, defSession);
-      vtkSmartPointer<vtkPolyData> source = skeleton->GetOutput();
-      mesh = sb::fromPolyData(source); // the template the final deformation starts from
-      vtkNew<vtkSbContourCorrespondence> corr;
-      corr->SetInputData(source);
-      corr->SetSession(session);
-      corr->properties().set("Method", defCorr);
-      vtkSmartPointer<vtkSbHandleDeform> deform = sb::newHandleDeformFilter(defMethod);
-      deform->SetInputData(0, source);
-      deform->SetInputConnection(1, corr->GetOutputPort());
-      sb::updateOrThrow(deform, defSession);
-      sb::TemplateDeformationResult r;
-      r.totalMs = total.milliseconds();
-      r.skeletonMs = source->GetFieldData()->GetArray("skeleton_ms")->GetTuple1(0);
-      r.skeletonApplied = source->GetFieldData()->GetArray("skeleton_applied")->GetTuple1(0) > 0;
-      vtkPolyData* handles = corr->GetOutput();
-      auto field = [](vtkPolyData* pd, const char* name) {
-        vtkDataArray* a = pd->GetFieldData()->GetArray(name);
-        return a ? a->GetTuple1(0) : 0.0;
-      };
-      r.correspondenceMs = field(handles, "correspondence_ms");
-      r.handles.mergedPoints = static_cast<int>(field(handles, "merged_points"));
-      r.setupMs = field(deform->GetOutput(), "setup_ms");
-      r.solveMs = field(deform->GetOutput(), "solve_ms");
-      r.regionVertices = static_cast<int>(field(deform->GetOutput(), "region_vertices"));
-      vtkDataArray* ids = handles->GetPointData()->GetArray("vertex_id");
-      r.handles.targets.resize(handles->GetNumberOfPoints(), 3);
-      for (vtkIdType i = 0; i < handles->GetNumberOfPoints(); ++i) {
-        r.handles.vertices.push_back(static_cast<int>(ids->GetTuple1(i)));
-        double p[3];
-        handles->GetPoint(i, p);
-        r.handles.targets.row(i) << p[0], p[1], p[2];
-      }
-      r.mesh = sb::fromPolyData(deform->GetOutput());
+      const sb::TemplatePipelineRun r = sb::runTemplatePipeline(mesh, session, defMethod, defCorr, rig ? &*rig : nullptr, defSession);
+      mesh = r.start; // the template the final deformation started from
       sb::writeMesh(r.mesh, defOut);
       const sb::DeformationQuality q = sb::deformationQuality(mesh, r.mesh, session, r.handles.vertices);
       // How far the sketch asks the handles to move, in the session's pixels.
@@ -455,10 +419,7 @@ int main(int argc, char** argv) {
       ctx.dataset = benchDefDataset;
       ctx.command = commandLine(argc, argv);
       ctx.progress = stderrProgress();
-      const sb::SectionResult r = sb::deformationSection(ctx);
-      ojson tables = ojson::object();
-      for (const auto& t : r.tables) tables[t.name] = ojson::parse(t.toJsonText());
-      emit({{"section", "deformation"}, {"tables", tables}}, "");
+      emit({{"section", "deformation"}, {"tables", sectionTablesJson(sb::deformationSection(ctx))}}, "");
       return 0;
     }
     if (*cSk) {
@@ -534,10 +495,7 @@ int main(int argc, char** argv) {
       ctx.dataset = benchDataset;
       ctx.command = commandLine(argc, argv);
       ctx.progress = stderrProgress();
-      const sb::SectionResult r = sb::meshIoSection(ctx);
-      ojson tables = ojson::object();
-      for (const auto& t : r.tables) tables[t.name] = ojson::parse(t.toJsonText());
-      emit({{"section", "mesh_io"}, {"tables", tables}}, benchOut);
+      emit({{"section", "mesh_io"}, {"tables", sectionTablesJson(sb::meshIoSection(ctx))}}, benchOut);
       return 0;
     }
   } catch (const sb::Error& e) {

@@ -17,6 +17,7 @@ sb_library(sb_vtk
     vtkSbMeanValueDeform.cpp
     vtkSbArapDeform.cpp
     pipeline_util.cpp
+    template_pipeline.cpp
     offscreen_renderer.cpp
   PUBLIC
     sb_algorithms
