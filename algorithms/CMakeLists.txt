@@ -9,6 +9,7 @@ sb_library(sb_algorithms
     core/file_util.cpp
     core/mesh_validation.cpp
     core/mesh_topology.cpp
+    core/surface_locator.cpp
     contours/occluding_contours.cpp
     contours/zero_set.cpp
     contours/curvature.cpp
@@ -20,6 +21,9 @@ sb_library(sb_algorithms
     deformation/linear_blend_skinning.cpp
     skeleton/skeleton.cpp
     skeleton/sketch_skeleton.cpp
+    skeleton/skin_weights.cpp
+    skeleton/curve_skeleton.cpp
+    skeleton/joint_pairing.cpp
     deformation/mean_value_encoding.cpp
     deformation/arap.cpp
     deformation/template_deformation.cpp

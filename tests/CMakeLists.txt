@@ -11,6 +11,7 @@ add_executable(sb_unit_tests
   algorithms/test_deformation.cpp
   algorithms/test_correspondence.cpp
   algorithms/test_skeleton.cpp
+  algorithms/test_skin_weights.cpp
   filters/test_mesh_io.cpp
   filters/test_conversions.cpp
   filters/test_image_io.cpp

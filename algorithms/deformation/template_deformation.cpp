@@ -6,6 +6,8 @@
 #include "algorithms/core/error.h"
 #include "algorithms/core/mesh_topology.h"
 #include "algorithms/core/timer.h"
+#include "algorithms/skeleton/joint_pairing.h"
+#include "algorithms/skeleton/skin_weights.h"
 
 namespace sb {
 
@@ -98,17 +100,23 @@ TriMesh skeletonDeform(const TriMesh& mesh, const Rig& rig, const Session& sessi
   return out;
 }
 
+bool prepareSkeletonStep(const TriMesh& mesh, const Rig* rig, bool automaticJoints, Session& session, Rig& rigOut) {
+  if (session.jointPairs.empty() && !automaticJoints) return false;
+  if (!rig) rigOut = curveSkeletonRig(mesh);
+  if (automaticJoints) session = withAutomaticJointPairs(session, rig ? rig->bones : rigOut.bones);
+  return true;
+}
+
 TemplateDeformationResult deformTemplate(const TriMesh& input, const Session& session, const TemplateDeformationParams& params,
                                          const Rig* rig) {
   Timer total;
   TemplateDeformationResult r;
   Timer t;
   TriMesh skinned;
-  if (!session.jointPairs.empty()) {
-    if (!rig)
-      throw Error(ErrorCode::InvalidArgument, "the session pairs joints but the template has no rig (MakeHuman templates "
-                                              "have one; the mean-curvature skeleton for other meshes is not built yet)");
-    skinned = skeletonDeform(input, *rig, session);
+  Session paired = session;
+  Rig built;
+  if (prepareSkeletonStep(input, rig, params.automaticJoints, paired, built)) {
+    skinned = skeletonDeform(input, rig ? *rig : built, paired);
     r.skeletonMs = t.milliseconds();
     r.skeletonApplied = true;
   }

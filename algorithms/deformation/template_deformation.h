@@ -37,6 +37,9 @@ struct TemplateDeformationParams {
   LaplacianEditParams lme;
   MeanValueParams mvc;
   ArapParams arap;
+  // The skeleton step's joint pairs proposed automatically (joint_pairing.h)
+  // from the sketch skeleton instead of read from the session.
+  bool automaticJoints = false;
 };
 
 struct TemplateDeformationResult {
@@ -64,8 +67,17 @@ Handles sessionHandlesHmm(const TriMesh& mesh, const Session& session);
 // joints the rig lacks or names missing sketch joints.
 TriMesh skeletonDeform(const TriMesh& mesh, const Rig& rig, const Session& session);
 
+// The skeleton step's inputs made complete. `rig` is the template's own rig
+// or null: then, when the step applies, the curve-skeleton rig of `mesh`
+// (CGAL mean-curvature flow, automatic weights; skin_weights.h) is built into
+// `rigOut`. With `automaticJoints` the session's joint pairs are replaced by
+// the proposal of pairJoints. Returns false (nothing built) when the step
+// does not apply: no joint pairs and not automatic.
+bool prepareSkeletonStep(const TriMesh& mesh, const Rig* rig, bool automaticJoints, Session& session, Rig& rigOut);
+
 // Throws sb::Error for bad sessions (see correspondCurves) or failed solves.
-// With joint pairs the session needs a rig; the final deformation then starts
+// With joint pairs (or automatic joints) the skeleton step comes first, on
+// the given rig or the curve-skeleton one; the final deformation then starts
 // from (and is set up on) the skinned mesh.
 TemplateDeformationResult deformTemplate(const TriMesh& mesh, const Session& session, const TemplateDeformationParams& params,
                                          const Rig* rig = nullptr);

@@ -96,13 +96,21 @@ SketchSkeleton sketchSkeleton(const Sketch& sketch, const SketchSkeletonParams& 
   // Inside = not reachable from the border without crossing ink.
   cv::Mat outside = ink.clone();
   cv::floodFill(outside, cv::Point(0, 0), 128);
-  // The enclosed interior, grown back over its bounding ink; strokes that
-  // bound no interior (loose lines) are not part of any body.
+  // The region: every piece of the not-outside mask that holds enclosed
+  // interior, with the ink inside it (inner strokes such as a drawn fold or
+  // an arm in front of the body are detail, not holes: the silhouette is
+  // filled); strokes that bound no interior (loose lines) are not part of any body.
   const cv::Mat interior = (outside != 128) & (ink == 0);
-  cv::Mat region;
-  const int grow = std::max(1, cvRound(p.strokeWidthPx * sc));
-  cv::dilate(interior, region, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * grow + 1, 2 * grow + 1)));
-  region &= (outside != 128);
+  cv::Mat labels;
+  const int pieces = cv::connectedComponents(outside != 128, labels, 8, CV_32S);
+  std::vector<char> holds(static_cast<std::size_t>(pieces), 0);
+  for (int y = 0; y < labels.rows; ++y)
+    for (int x = 0; x < labels.cols; ++x)
+      if (interior.at<uchar>(y, x)) holds[static_cast<std::size_t>(labels.at<int>(y, x))] = 1;
+  cv::Mat region = cv::Mat::zeros(ink.size(), CV_8U);
+  for (int y = 0; y < labels.rows; ++y)
+    for (int x = 0; x < labels.cols; ++x)
+      if (labels.at<int>(y, x) > 0 && holds[static_cast<std::size_t>(labels.at<int>(y, x))]) region.at<uchar>(y, x) = 255;
   if (cv::countNonZero(interior) < p.minAreaPx * sc * sc)
     throw Error(ErrorCode::InvalidSketch, "the strokes enclose no region: close the silhouette (gaps of up to " +
                                               std::to_string(2 * p.closeRadiusPx) + " px are closed automatically)");

@@ -105,3 +105,48 @@ TEST(SketchSkeleton, OpenStrokesEncloseNothing) {
   EXPECT_THROW(sketchSkeleton(sk), Error);
   EXPECT_THROW(sketchSkeleton(Sketch{}), Error);
 }
+
+#include "algorithms/skeleton/joint_pairing.h"
+
+namespace {
+// A "Y": a trunk and two arms meeting at a junction.
+std::vector<Bone> yShape() {
+  return {{"trunk", -1, {0, -1, 0}, {0, 0, 0}}, {"left", 0, {0, 0, 0}, {-1, 1, 0}}, {"right", 0, {0, 0, 0}, {1, 1, 0}}};
+}
+} // namespace
+
+TEST(JointPairing, ProjectedJointsAreDistinctWithTheirDegrees) {
+  const Camera cam = cameraForView({0, 0}, Eigen::Vector3d(0, 0, 0), 2.0, 512);
+  const auto joints = projectedJoints(yShape(), cam);
+  ASSERT_EQ(joints.size(), 4u); // trunk head, junction, two arm ends
+  std::map<std::string, int> degree;
+  for (const auto& j : joints) degree[j.key] = j.degree;
+  EXPECT_EQ(degree.at("trunk:head"), 1);
+  EXPECT_EQ(degree.at("trunk:tail"), 3); // the junction, shared with the arms' heads
+  EXPECT_EQ(degree.at("left:tail"), 1);
+  EXPECT_EQ(degree.at("right:tail"), 1);
+}
+
+TEST(JointPairing, SketchJointsNearTheTemplatesArePairedOneToOne) {
+  const Camera cam = cameraForView({0, 0}, Eigen::Vector3d(0, 0, 0), 2.0, 512);
+  const auto bones = yShape();
+  SketchSkeleton sk;
+  // The sketch's arm ends a few pixels off the template's, listed in another order; a degree-2 bend is ignored.
+  sk.joints = {cam.project({1, 1, 0}) + Eigen::Vector2d(3, -2), cam.project({0, 0, 0}) + Eigen::Vector2d(1, 1),
+               cam.project({-1, 1, 0}) + Eigen::Vector2d(-4, 0), cam.project({0.5, 0.5, 0})};
+  sk.jointDegree = {1, 3, 1, 2};
+  const JointPairing p = pairJoints(sk, bones, cam);
+  std::map<std::string, std::string> pairs;
+  for (const auto& jp : p.pairs) pairs[jp.sketchJoint] = jp.templateJoint;
+  EXPECT_EQ(pairs.size(), 3u);
+  EXPECT_EQ(pairs.at("s0"), "right:tail");
+  EXPECT_EQ(pairs.at("s1"), "trunk:tail");
+  EXPECT_EQ(pairs.at("s2"), "left:tail");
+  EXPECT_EQ(p.sketchJoints.size(), 4u);
+  // Far joints are left unpaired; an empty sketch skeleton is an error.
+  SketchSkeleton far;
+  far.joints = {Eigen::Vector2d(5000, 5000)};
+  far.jointDegree = {1};
+  EXPECT_TRUE(pairJoints(far, bones, cam).pairs.empty());
+  EXPECT_THROW(pairJoints(SketchSkeleton{}, bones, cam), Error);
+}

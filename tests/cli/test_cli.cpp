@@ -255,10 +255,29 @@ TEST(Cli, MakeHumanTemplatesAreGeneratedAndDeformable) {
   const json km = json::parse(k.out);
   EXPECT_EQ(km["skeleton"].get<std::string>().rfind("applied", 0), 0u) << km["skeleton"];
   EXPECT_GT(km["skeleton_ms"].get<double>(), 0.0);
-  // Without a rig, joint pairs are refused with a reason.
+  // The OBJ has no rig: the curve skeleton is tried and refused with the reason (the body mesh is open), or
+  // the MakeHuman joint name is unknown to it.
   const CliRun norig = sketchbench("deform --session " + dir.file("sj.json") + " --template " + obj + " --out " + dir.file("n.obj"), dir);
   EXPECT_NE(norig.status, 0);
-  EXPECT_NE(norig.err.find("no rig"), std::string::npos) << norig.err;
+  EXPECT_NE(norig.err.find("skeleton"), std::string::npos) << norig.err;
+}
+
+TEST(Cli, AutomaticJointPairsOnACurveSkeleton) {
+  SB_REQUIRE_CGAL();
+  sb::test::TempDir dir;
+  // The man's whole front contour as the sketch: it encloses a region, so the sketch has a skeleton.
+  ASSERT_EQ(sketchbench("session synth --template cgal:man.off --view 0,-90 --fraction 1 --amplitude 0 --out " + dir.file("s.json"), dir).status, 0);
+  const CliRun d = sketchbench("deform --session " + dir.file("s.json") + " --joints auto --method lme --out " + dir.file("d.obj"), dir);
+  ASSERT_EQ(d.status, 0) << d.err;
+  const json m = json::parse(d.out);
+  EXPECT_NE(m["skeleton"].get<std::string>().find("curve-skeleton bones"), std::string::npos) << m["skeleton"];
+  EXPECT_GE(m["joint_pairs"].size(), 3u) << m["joint_pairs"];
+  for (const auto& jp : m["joint_pairs"]) EXPECT_EQ(jp["sketch"].get<std::string>()[0], 's');
+  // A sketch without an enclosed region has no skeleton to pair: the reason is given.
+  const std::string part = std::string(SB_SOURCE_DIR) + "/datasets/sessions/man_front_legs.json";
+  const CliRun bad = sketchbench("deform --session " + part + " --joints auto --out " + dir.file("x.obj"), dir);
+  EXPECT_NE(bad.status, 0);
+  EXPECT_NE(bad.err.find("enclose no region"), std::string::npos) << bad.err;
 }
 
 TEST(Cli, SkeletonOfTheSampleSketch) {

@@ -702,7 +702,7 @@ bool MainWindow::deformToSketch(const QString& method) {
     const WaitCursor wait;
     const sb::TriMesh mesh = doc_->displayedTriMesh();
     const sb::Session session = sessionFromSketch(mesh);
-    const sb::TemplatePipelineRun r = sb::runTemplatePipeline(mesh, session, method.toStdString());
+    const sb::TemplatePipelineRun r = sb::runTemplatePipeline(mesh, session, {method.toStdString()});
     const sb::DeformationQuality q = sb::deformationQuality(mesh, r.mesh, session, r.handles.vertices);
     undo_->push(new ReplaceMeshCommand(doc_, r.mesh, doc_->meshName(), doc_->meshPath(), false,
                                        tr("Deform to sketch (%1)").arg(method.toUpper())));
@@ -732,7 +732,7 @@ bool MainWindow::compareDeformations() {
     const double width = (sb::boundingBox(mesh).max - sb::boundingBox(mesh).min).maxCoeff() * 1.1;
     int k = 0;
     for (const char* m : {"mvc", "lme", "arap"}) {
-      const sb::TemplatePipelineRun r = sb::runTemplatePipeline(mesh, session, m);
+      const sb::TemplatePipelineRun r = sb::runTemplatePipeline(mesh, session, {m});
       const sb::DeformationQuality q = sb::deformationQuality(mesh, r.mesh, session, r.handles.vertices);
       chart.series.push_back({m, {0, 1, 2}, {r.setupMs, r.solveMs, r.totalMs}, {}});
       const int row = deformTable_->rowCount();

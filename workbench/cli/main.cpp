@@ -100,6 +100,12 @@ std::string meshPath(const std::string& spec) {
   return spec.rfind("cgal:", 0) == 0 ? sb::cgalMesh(spec.substr(5)) : spec;
 }
 
+ojson jointPairsJson(const std::vector<sb::JointPair>& pairs) {
+  ojson out = ojson::array();
+  for (const auto& p : pairs) out.push_back({{"template", p.templateJoint}, {"sketch", p.sketchJoint}});
+  return out;
+}
+
 ojson polylineJson(const std::vector<Eigen::Vector3d, Eigen::aligned_allocator<Eigen::Vector3d>>& pts) {
   ojson a = ojson::array();
   for (const auto& p : pts) a.push_back(vec(p));
@@ -199,6 +205,11 @@ int main(int argc, char** argv) {
   std::string defCorr = "anchors";
   cDef->add_option("--correspondence", defCorr, "anchors (thesis 3.3.4) or kraevoy-hmm (the baseline)")
       ->check(CLI::IsMember({"anchors", "kraevoy-hmm"}));
+  std::string defJoints = "session";
+  cDef->add_option("--joints", defJoints,
+                   "session (the session's joint pairs) or auto (pairs proposed from the sketch's skeleton); templates "
+                   "without a rig get a curve skeleton (CGAL mean-curvature flow)")
+      ->check(CLI::IsMember({"session", "auto"}));
 
   // skeleton
   std::string skIn, skOut;
@@ -377,7 +388,13 @@ int main(int argc, char** argv) {
         mesh = sb::readMesh(meshPath(tpl));
       }
       // The same pipeline the workbench runs: skeleton step -> correspondence -> deformation.
-      const sb::TemplatePipelineRun r = sb::runTemplatePipeline(mesh, session, defMethod, defCorr, rig ? &*rig : nullptr, defSession);
+      sb::TemplatePipelineOptions po;
+      po.method = defMethod;
+      po.correspondence = defCorr;
+      po.rig = rig ? &*rig : nullptr;
+      po.automaticJoints = defJoints == "auto";
+      po.what = defSession;
+      const sb::TemplatePipelineRun r = sb::runTemplatePipeline(mesh, session, po);
       mesh = r.start; // the template the final deformation started from
       sb::writeMesh(r.mesh, defOut);
       const sb::DeformationQuality q = sb::deformationQuality(mesh, r.mesh, session, r.handles.vertices);
@@ -393,8 +410,10 @@ int main(int argc, char** argv) {
             {"region_vertices", r.regionVertices}, {"session", defSession}, {"method", defMethod}, {"out", defOut},
             {"triangles", mesh.faceCount()}, {"handles", r.handles.vertices.size()}, {"merged_points", r.handles.mergedPoints},
             {"correspondence_ms", r.correspondenceMs}, {"skeleton_ms", r.skeletonMs},
-            {"skeleton", r.skeletonApplied ? "applied (" + std::to_string(session.jointPairs.size()) + " joint pairs)"
-                                           : std::string("not applied (no joint pairs)")}, {"setup_ms", r.setupMs},
+            {"skeleton", r.skeletonApplied ? "applied (" + std::to_string(r.jointPairs.size()) + " joint pairs, " +
+                                                 std::to_string(r.rigBones) + (rig ? " rig bones)" : " curve-skeleton bones)")
+                                           : std::string("not applied (no joint pairs)")},
+            {"joint_pairs", jointPairsJson(r.jointPairs)}, {"setup_ms", r.setupMs},
             {"solve_ms", r.solveMs}, {"total_ms", r.totalMs}, {"fit_mean_px", q.fitMeanPx}, {"fit_max_px", q.fitMaxPx},
             {"detail_change", q.detailChange}, {"flipped_faces", q.flippedFaces}, {"min_angle_deg", q.minAngleDeg}},
            defMetrics);

@@ -21,21 +21,21 @@ double field(vtkPolyData* pd, const char* name) {
 }
 } // namespace
 
-TemplatePipelineRun runTemplatePipeline(const TriMesh& mesh, const Session& session, const std::string& method,
-                                        const std::string& correspondence, const Rig* rig, const std::string& what) {
+TemplatePipelineRun runTemplatePipeline(const TriMesh& mesh, const Session& session, const TemplatePipelineOptions& options) {
   Timer total;
   vtkNew<vtkSbSkeletonDeform> skeleton;
   skeleton->SetInputData(toPolyData(mesh));
   skeleton->SetSession(session);
-  if (rig) skeleton->SetRig(*rig);
+  if (options.rig) skeleton->SetRig(*options.rig);
+  skeleton->SetAutomaticJoints(options.automaticJoints);
   vtkNew<vtkSbContourCorrespondence> corr;
   corr->SetInputConnection(skeleton->GetOutputPort());
   corr->SetSession(session);
-  corr->properties().set("Method", correspondence);
-  vtkSmartPointer<vtkSbHandleDeform> deform = newHandleDeformFilter(method);
+  corr->properties().set("Method", options.correspondence);
+  vtkSmartPointer<vtkSbHandleDeform> deform = newHandleDeformFilter(options.method);
   deform->SetInputConnection(0, skeleton->GetOutputPort());
   deform->SetInputConnection(1, corr->GetOutputPort());
-  updateOrThrow(deform, what);
+  updateOrThrow(deform, options.what);
 
   TemplatePipelineRun r;
   r.totalMs = total.milliseconds();
@@ -44,6 +44,8 @@ TemplatePipelineRun runTemplatePipeline(const TriMesh& mesh, const Session& sess
   vtkPolyData* result = deform->GetOutput();
   r.skeletonApplied = field(start, "skeleton_applied") > 0;
   r.skeletonMs = field(start, "skeleton_ms");
+  r.rigBones = static_cast<int>(field(start, "rig_bones"));
+  r.jointPairs = skeleton->GetUsedJointPairs();
   r.correspondenceMs = field(handles, "correspondence_ms");
   r.setupMs = field(result, "setup_ms");
   r.solveMs = field(result, "solve_ms");

@@ -4,6 +4,7 @@
 // -> vtkSbContourCorrespondence -> a vtkSbHandleDeform filter, with the
 // stages' timings and handles read back from their outputs.
 #include <string>
+#include <vector>
 
 #include <vtkSmartPointer.h>
 
@@ -23,12 +24,20 @@ struct TemplatePipelineRun {
   bool skeletonApplied = false;
   double skeletonMs = 0, correspondenceMs = 0, setupMs = 0, solveMs = 0, totalMs = 0;
   int regionVertices = 0;
+  int rigBones = 0;                    // bones of the rig the skeleton step used (0 when not applied)
+  std::vector<JointPair> jointPairs;   // the joint pairs it used (the session's, or the automatic ones)
 };
 
-// method: "mvc", "lme" or "arap"; correspondence: "anchors" or "kraevoy-hmm".
-// Throws sb::Error, prefixed with `what`, when a stage fails.
-TemplatePipelineRun runTemplatePipeline(const TriMesh& mesh, const Session& session, const std::string& method,
-                                        const std::string& correspondence = "anchors", const Rig* rig = nullptr,
-                                        const std::string& what = "template deformation");
+struct TemplatePipelineOptions {
+  std::string method = "lme";               // "mvc", "lme" or "arap"
+  std::string correspondence = "anchors";   // "anchors" or "kraevoy-hmm"
+  const Rig* rig = nullptr;                 // the template's rig; null: the curve-skeleton rig when needed
+  bool automaticJoints = false;             // joint pairs proposed from the sketch skeleton
+  std::string what = "template deformation"; // prefix of error messages
+};
+
+// Throws sb::Error, prefixed with options.what, when a stage fails.
+TemplatePipelineRun runTemplatePipeline(const TriMesh& mesh, const Session& session,
+                                        const TemplatePipelineOptions& options = {});
 
 } // namespace sb

@@ -10,11 +10,18 @@
 #include "algorithms/core/error.h"
 #include "algorithms/core/timer.h"
 #include "algorithms/deformation/template_deformation.h"
+#include "algorithms/skeleton/joint_pairing.h"
+#include "algorithms/skeleton/skin_weights.h"
 #include "workbench/filters/vtk_conversions.h"
 
 vtkStandardNewMacro(vtkSbSkeletonDeform);
 
-vtkSbSkeletonDeform::vtkSbSkeletonDeform() = default;
+vtkSbSkeletonDeform::vtkSbSkeletonDeform() {
+  this->Table.addEnum("Joints", "Joint pairs", {"session", "auto"}, "session",
+                      "the session's joint pairs, or pairs proposed from the sketch's skeleton (thesis 3.3.5.1)",
+                      [this] { return std::string(this->GetAutomaticJoints() ? "auto" : "session"); },
+                      [this](const std::string& v) { this->SetAutomaticJoints(v == "auto"); });
+}
 
 void vtkSbSkeletonDeform::SetRig(const sb::Rig& rig) {
   this->Rig = std::make_unique<sb::Rig>(rig);
@@ -36,13 +43,19 @@ int vtkSbSkeletonDeform::RequestData(vtkInformation*, vtkInformationVector** in,
   vtkPolyData* input = vtkPolyData::GetData(in[0]);
   vtkPolyData* output = vtkPolyData::GetData(out);
   try {
-    const bool apply = this->Session && !this->Session->jointPairs.empty();
     sb::Timer t;
+    this->UsedPairs.clear();
+    const bool apply = this->Session && (!this->Session->jointPairs.empty() || this->AutomaticJoints);
     if (apply) {
-      if (!this->Rig)
-        throw sb::Error(sb::ErrorCode::InvalidArgument,
-                        "the session pairs joints but the template has no rig; use a MakeHuman template (makehuman:VARIANT)");
-      output->ShallowCopy(sb::toPolyData(sb::skeletonDeform(sb::fromPolyData(input), *this->Rig, *this->Session)));
+      const sb::TriMesh mesh = sb::fromPolyData(input);
+      if (!this->Rig && (!this->BuiltRig || this->BuiltRigTime < input->GetMTime())) {
+        this->BuiltRig = std::make_unique<sb::Rig>(sb::curveSkeletonRig(mesh));
+        this->BuiltRigTime = input->GetMTime();
+      }
+      sb::Session session = *this->Session;
+      if (this->AutomaticJoints) session = sb::withAutomaticJointPairs(session, this->GetUsedRig()->bones);
+      this->UsedPairs = session.jointPairs;
+      output->ShallowCopy(sb::toPolyData(sb::skeletonDeform(mesh, *this->GetUsedRig(), session)));
     } else {
       output->ShallowCopy(input);
     }
@@ -54,6 +67,8 @@ int vtkSbSkeletonDeform::RequestData(vtkInformation*, vtkInformationVector** in,
     };
     add("skeleton_ms", t.milliseconds());
     add("skeleton_applied", apply ? 1 : 0);
+    add("rig_bones", apply ? static_cast<double>(this->GetUsedRig()->bones.size()) : 0.0);
+    add("joint_pairs", static_cast<double>(this->UsedPairs.size()));
   } catch (const sb::Error& e) {
     vtkErrorMacro(<< e.what());
     return 0;

@@ -2,9 +2,13 @@
 // vtkSbSkeletonDeform: the skeleton step of template modelling (thesis
 // 3.3.5.1, eq 3.9; algorithms/skeleton): the rig's bones aligned to the
 // session's sketch joints in the view plane, the mesh skinned by linear blend
-// skinning. Input and output: the template mesh (vtkPolyData). Without joint
-// pairs in the session the mesh passes through unchanged. Field data:
-// "skeleton_ms", "skeleton_applied".
+// skinning. Input and output: the template mesh (vtkPolyData). Without a rig
+// the curve-skeleton rig of the input is built (CGAL mean-curvature flow,
+// automatic weights; kept until the input changes). Property "Joints":
+// "session" (the session's joint pairs) or "auto" (proposed from the sketch
+// skeleton, joint_pairing.h). Without joint pairs and with "session" the mesh
+// passes through unchanged. Field data: "skeleton_ms", "skeleton_applied",
+// "rig_bones", "joint_pairs".
 #include <memory>
 
 #include <vtkPolyDataAlgorithm.h>
@@ -22,6 +26,12 @@ public:
   void SetRig(const sb::Rig& rig);
   void SetSession(const sb::Session& session);
 
+  vtkSetMacro(AutomaticJoints, bool);
+  vtkGetMacro(AutomaticJoints, bool);
+  // After an update: the rig and the joint pairs the step used (null before).
+  const sb::Rig* GetUsedRig() const { return this->Rig ? this->Rig.get() : this->BuiltRig.get(); }
+  const std::vector<sb::JointPair>& GetUsedJointPairs() const { return this->UsedPairs; }
+
   sb::PropertyTable& properties() override { return this->Table; }
   std::string displayName() const override { return "Skeleton deformation (LBS)"; }
 
@@ -35,5 +45,9 @@ private:
   void operator=(const vtkSbSkeletonDeform&) = delete;
   std::unique_ptr<sb::Rig> Rig;
   std::unique_ptr<sb::Session> Session;
-  sb::PropertyTable Table; // no parameters: the rig and the joint pairs say everything
+  std::unique_ptr<sb::Rig> BuiltRig; // the curve-skeleton rig of the input at BuiltRigTime
+  vtkMTimeType BuiltRigTime = 0;
+  std::vector<sb::JointPair> UsedPairs;
+  bool AutomaticJoints = false;
+  sb::PropertyTable Table;
 };
