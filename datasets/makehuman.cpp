@@ -1,6 +1,7 @@
 #include "datasets/makehuman.h"
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <sstream>
@@ -12,6 +13,8 @@
 #include "algorithms/core/file_util.h"
 #include "algorithms/core/json_util.h"
 #include "algorithms/core/mesh_validation.h"
+#include "algorithms/skeleton/skin_weights.h"
+#include "datasets/template_meshes.h"
 
 namespace sb {
 
@@ -278,6 +281,28 @@ HumanTemplate makeHumanTemplate(const MakeHumanData& d, const HumanVariant& var)
   out.weights.setFromTriplets(trip.begin(), trip.end());
   out.bones = bones;
   return out;
+}
+
+HumanTemplate resizeHumanTemplate(const HumanTemplate& tpl, int triangles) {
+  if (triangles <= 0) throw Error(ErrorCode::InvalidArgument, "template size must be a positive triangle count");
+  if (triangles == tpl.mesh.faceCount()) return tpl;
+  HumanTemplate out;
+  out.mesh = templateOfSize(tpl.mesh, triangles);
+  out.weights = transferSkinWeights(tpl.mesh, tpl.weights, out.mesh);
+  out.bones = tpl.bones;
+  return out;
+}
+
+HumanTemplate makeHumanTemplate(const MakeHumanData& data, const std::string& spec) {
+  const auto at = spec.find('@');
+  const HumanTemplate tpl = makeHumanTemplate(data, parseHumanVariant(spec.substr(0, at)));
+  if (at == std::string::npos) return tpl;
+  const std::string size = spec.substr(at + 1);
+  char* end = nullptr;
+  const long n = std::strtol(size.c_str(), &end, 10);
+  if (size.empty() || *end != '\0' || n <= 0 || n > 10000000)
+    throw Error(ErrorCode::InvalidArgument, "template size '" + size + "' in '" + spec + "' is not a triangle count (e.g. @39000)");
+  return resizeHumanTemplate(tpl, static_cast<int>(n));
 }
 
 } // namespace sb

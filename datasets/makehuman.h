@@ -60,4 +60,14 @@ struct HumanTemplate {
 // linear blend skinning; children follow through the hierarchy.
 HumanTemplate makeHumanTemplate(const MakeHumanData& data, const HumanVariant& variant);
 
+// The template brought to about `triangles` (thesis Table 4: ~32K, ~39K,
+// ~80K) by one Loop step and quadric decimation (template_meshes.h), its skin
+// weights carried along (transferSkinWeights: barycentric at the closest
+// point of the original surface). Bones are unchanged.
+HumanTemplate resizeHumanTemplate(const HumanTemplate& tpl, int triangles);
+
+// "VARIANT" or "VARIANT@TRIANGLES" (e.g. "male-maxmuscle-averageweight-T@39000"):
+// the variant, resized when a size is given. Throws sb::Error on a bad spec.
+HumanTemplate makeHumanTemplate(const MakeHumanData& data, const std::string& spec);
+
 } // namespace sb

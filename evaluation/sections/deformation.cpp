@@ -3,9 +3,12 @@
 // with the thesis's own figures printed beside ours.
 #include <filesystem>
 #include <map>
+#include <optional>
 
 #include "algorithms/deformation/template_deformation.h"
+#include "algorithms/skeleton/skin_weights.h"
 #include "datasets/dataset_paths.h"
+#include "datasets/makehuman.h"
 #include "datasets/synthetic_session.h"
 #include "datasets/template_meshes.h"
 #include "evaluation/benchmark.h"
@@ -17,10 +20,55 @@ namespace sb {
 
 namespace fs = std::filesystem;
 
+namespace {
+// One template family of the bench: a base mesh brought to each size, with
+// the view its synthetic sessions are drawn in and, for rigged templates, a
+// joint pair so the skeleton step runs and is timed too.
+struct BenchTemplate {
+  std::string name;
+  TriMesh mesh;
+  std::optional<Rig> rig;
+  ViewSpec view{0, 0};
+  std::string jointBone; // "BONE:tail" moved in the sketch by jointShiftPx (rigged templates)
+  Eigen::Vector2d jointShiftPx = Eigen::Vector2d(0, 20);
+};
+
+std::vector<BenchTemplate> benchTemplates(const ReportContext& ctx, std::string& sources) {
+  std::vector<BenchTemplate> out;
+  const bool makehumanOnly = ctx.dataset.rfind("makehuman", 0) == 0;
+  if (!makehumanOnly) {
+    const std::string basePath = ctx.dataset.empty() || ctx.dataset == "cgal" ? cgalMesh("man.off") : ctx.dataset;
+    BenchTemplate t;
+    t.name = fs::path(basePath).stem().string();
+    t.mesh = readMesh(basePath);
+    t.view = {0, -90}; // the CGAL man is Z-up: this is its front view
+    out.push_back(std::move(t));
+    sources = basePath;
+  }
+  // MakeHuman (rigged) when its data is present: the thesis's own template set.
+  if (makehumanOnly || ctx.dataset.empty()) {
+    try {
+      const std::string dir = resolveDataset(makehumanOnly ? ctx.dataset : "makehuman").path;
+      const HumanTemplate h = makeHumanTemplate(loadMakeHuman(dir), HumanVariant{});
+      BenchTemplate t;
+      t.name = "makehuman";
+      t.mesh = h.mesh;
+      t.rig = Rig{h.bones, h.weights};
+      t.jointBone = "lowerarm01.L:tail";
+      out.push_back(std::move(t));
+      sources += (sources.empty() ? "" : " and ") + std::string("the MakeHuman hm08 base (") + dir + ", rigged)";
+    } catch (const Error& e) {
+      if (makehumanOnly) throw;
+      // No MakeHuman data here: the CGAL template alone.
+    }
+  }
+  return out;
+}
+} // namespace
+
 SectionResult deformationSection(const ReportContext& ctx) {
-  const std::string basePath = ctx.dataset.empty() || ctx.dataset == "cgal" ? cgalMesh("man.off") : ctx.dataset;
-  const TriMesh base = readMesh(basePath);
-  const std::vector<int> sizes = ctx.quick ? std::vector<int>{base.faceCount()} : std::vector<int>{32000, 39000, 80000};
+  std::string sources;
+  const std::vector<BenchTemplate> templates = benchTemplates(ctx, sources);
   const int repeats = ctx.quick ? 3 : 5;
   const std::vector<DeformationMethod> methods = {DeformationMethod::Mvc, DeformationMethod::Lme, DeformationMethod::Arap};
 
@@ -35,15 +83,28 @@ SectionResult deformationSection(const ReportContext& ctx) {
       .addColumn("flipped_faces").addColumn("min_angle_deg", "deg").addColumn("peak_mb", "MiB")
       .addColumn("ratio_to_lme", "x").addColumn("ratio_to_arap", "x");
 
-  const double steps = static_cast<double>(sizes.size() * methods.size() * 2);
+  int families = static_cast<int>(templates.size());
+  const double steps = static_cast<double>(families * (ctx.quick ? 1 : 3) * methods.size() * 2);
   int step = 0;
+  for (const BenchTemplate& bt : templates) {
+  const std::vector<int> sizes = ctx.quick ? std::vector<int>{bt.mesh.faceCount()} : std::vector<int>{32000, 39000, 80000};
   for (int size : sizes) {
-    reportProgress(ctx.progress, step / steps, "deformation: template of " + std::to_string(size) + " triangles");
-    const TriMesh mesh = size == base.faceCount() ? base : templateOfSize(base, size);
-    const std::string name = fs::path(basePath).stem().string() + "-" + std::to_string(mesh.faceCount() / 1000) + "k";
+    reportProgress(ctx.progress, step / steps, "deformation: " + bt.name + " of " + std::to_string(size) + " triangles");
+    TriMesh mesh = bt.mesh;
+    std::optional<Rig> rig = bt.rig;
+    if (size != bt.mesh.faceCount()) {
+      mesh = templateOfSize(bt.mesh, size);
+      if (rig) rig->weights = transferSkinWeights(bt.mesh, bt.rig->weights, mesh);
+    }
+    const std::string name = bt.name + "-" + std::to_string(mesh.faceCount() / 1000) + "k";
     SyntheticSessionParams sp;
-    sp.view = {0, -90}; // the CGAL man is Z-up: this is its front view
-    const Session session = syntheticSession(mesh, sp);
+    sp.view = bt.view;
+    Session session = syntheticSession(mesh, sp);
+    if (rig) {
+      for (const Bone& b : rig->bones)
+        if (b.name + ":tail" == bt.jointBone) session.sketch.joints.push_back({"j", session.camera.project(b.tail) + bt.jointShiftPx});
+      if (!session.sketch.joints.empty()) session.jointPairs.push_back({bt.jointBone, "j"});
+    }
     for (CorrespondenceMethod cm : {CorrespondenceMethod::Anchors, CorrespondenceMethod::KraevoyHmm}) {
     std::map<DeformationMethod, double> totals;
     std::vector<std::map<std::string, Cell>> rows;
@@ -53,28 +114,29 @@ SectionResult deformationSection(const ReportContext& ctx) {
       TemplateDeformationParams params;
       params.method = m;
       params.correspondenceMethod = cm;
-      std::vector<double> corr, setup, solve;
+      std::vector<double> corr, skel, setup, solve;
       TemplateDeformationResult last;
       const TimingStats total = measure(
           [&] {
-            last = deformTemplate(mesh, session, params);
+            last = deformTemplate(mesh, session, params, rig ? &*rig : nullptr);
             corr.push_back(last.correspondenceMs);
+            skel.push_back(last.skeletonMs);
             setup.push_back(last.setupMs);
             solve.push_back(last.solveMs);
           },
           repeats, 1);
       // The warm-up run is in the stage vectors too: drop it.
-      corr.erase(corr.begin());
-      setup.erase(setup.begin());
-      solve.erase(solve.begin());
-      const DeformationQuality q = deformationQuality(mesh, last.mesh, session, last.handles.vertices);
+      for (auto* v : {&corr, &skel, &setup, &solve}) v->erase(v->begin());
+      // Quality against the template the final deformation started from (skinned when the skeleton step ran).
+      const TriMesh start = last.skeletonApplied ? skeletonDeform(mesh, *rig, session) : mesh;
+      const DeformationQuality q = deformationQuality(start, last.mesh, session, last.handles.vertices);
       totals[m] = total.medianMs;
       rows.push_back({{"mesh", name},
                       {"triangles", static_cast<long long>(mesh.faceCount())},
                       {"method", std::string(deformationMethodName(m))},
                       {"correspondence", std::string(correspondenceMethodName(cm))},
                       {"correspondence_ms", median(corr)},
-                      {"skeleton_ms", 0.0},
+                      {"skeleton_ms", median(skel)},
                       {"setup_ms", median(setup)},
                       {"solve_ms", median(solve)},
                       {"total_ms", total.medianMs},
@@ -95,6 +157,7 @@ SectionResult deformationSection(const ReportContext& ctx) {
     }
     }
   }
+  }
 
   ResultsTable thesis;
   thesis.name = "thesis";
@@ -113,9 +176,11 @@ SectionResult deformationSection(const ReportContext& ctx) {
 
   SectionResult out;
   out.summary = "Each run: correspondences from a synthetic session (a stretch of the template's own occluding contour, "
-                "redrawn 12 px fuller, two anchors), then the final deformation. Templates: " + basePath +
-                " brought to the sizes of thesis Table 4 by Loop subdivision and quadric decimation. The skeleton step "
-                "is not applied (no joint pairs in these sessions). Correspondence 'kraevoy-hmm' is the anchor-free HMM "
+                "redrawn 12 px fuller, four anchors), then the final deformation. Templates: " + sources +
+                ", brought to the sizes of thesis Table 4 by Loop subdivision and quadric decimation (the MakeHuman skin "
+                "weights carried along). On the rigged MakeHuman template the skeleton step runs first (one joint pair: "
+                "the left forearm's end moved 20 px down in the sketch; skeleton_ms is that step); the CGAL man has no "
+                "joint pairs (skeleton_ms 0). Correspondence 'kraevoy-hmm' is the anchor-free HMM "
                 "baseline (Kraevoy et al. 2009, our implementation; the published 600 s is their whole method). Fit error: sketch points to the deformed model's occluding contour, px of a 1024 px view.";
   out.tables.push_back(t);
   out.tables.push_back(thesis);

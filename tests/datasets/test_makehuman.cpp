@@ -83,3 +83,31 @@ TEST(MakeHuman, BadTargetFilesAreNamed) {
   EXPECT_EQ(readTarget(dir.write("c.target", "# c\n3 0.1 0.2 0.3\n"), 100).size(), 1u);
   EXPECT_THROW(loadMakeHuman(dir.file("nowhere")), Error);
 }
+
+TEST(MakeHuman, TemplatesOfTheThesisSizesCarryTheirSkinWeights) {
+  SB_REQUIRE_MAKEHUMAN();
+  const MakeHumanData d = loadMakeHuman(mhDir);
+  const HumanTemplate base = makeHumanTemplate(d, "female-averagemuscle-averageweight-rest");
+  const HumanTemplate t39 = makeHumanTemplate(d, "female-averagemuscle-averageweight-rest@39000");
+  EXPECT_NEAR(t39.mesh.faceCount(), 39000, 390); // within 1%
+  ASSERT_EQ(t39.weights.rows(), t39.mesh.vertexCount());
+  ASSERT_EQ(t39.weights.cols(), base.weights.cols());
+  for (int v = 0; v < t39.mesh.vertexCount(); ++v) ASSERT_NEAR(t39.weights.row(v).sum(), 1.0, 1e-9) << v;
+  // The weights vary smoothly, so a vertex's weighted mean of bone heads is close to that of the nearest base vertex.
+  auto boneCentroid = [](const HumanTemplate& t, int v) {
+    Eigen::Vector3d c = Eigen::Vector3d::Zero();
+    for (SkinWeights::InnerIterator it(t.weights, v); it; ++it) c += it.value() * t.bones[static_cast<std::size_t>(it.col())].head;
+    return c;
+  };
+  const double diag = boundingBox(base.mesh).diagonal();
+  std::vector<double> diffs;
+  for (int v = 0; v < t39.mesh.vertexCount(); v += 97) {
+    Eigen::Index nearest = 0;
+    (base.mesh.V.rowwise() - t39.mesh.V.row(v)).rowwise().squaredNorm().minCoeff(&nearest);
+    diffs.push_back((boneCentroid(t39, v) - boneCentroid(base, static_cast<int>(nearest))).norm());
+  }
+  std::sort(diffs.begin(), diffs.end());
+  EXPECT_LT(diffs[diffs.size() / 2], 0.002 * diag);
+  EXPECT_LT(diffs[diffs.size() * 9 / 10], 0.01 * diag);
+  EXPECT_THROW(makeHumanTemplate(d, "male-averagemuscle-averageweight-rest@lots"), Error);
+}

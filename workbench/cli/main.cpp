@@ -100,6 +100,17 @@ std::string meshPath(const std::string& spec) {
   return spec.rfind("cgal:", 0) == 0 ? sb::cgalMesh(spec.substr(5)) : spec;
 }
 
+// A template: makehuman:VARIANT[@TRIANGLES] generates a MakeHuman template
+// with its rig (returned through `rig` when asked); anything else is a mesh.
+sb::TriMesh loadTemplate(const std::string& spec, std::optional<sb::Rig>* rig) {
+  if (spec.rfind("makehuman:", 0) == 0) {
+    sb::HumanTemplate h = sb::makeHumanTemplate(sb::loadMakeHuman(sb::resolveDataset("makehuman").path), spec.substr(10));
+    if (rig) *rig = sb::Rig{h.bones, h.weights};
+    return std::move(h.mesh);
+  }
+  return sb::readMesh(meshPath(spec));
+}
+
 ojson jointPairsJson(const std::vector<sb::JointPair>& pairs) {
   ojson out = ojson::array();
   for (const auto& p : pairs) out.push_back({{"template", p.templateJoint}, {"sketch", p.sketchJoint}});
@@ -186,7 +197,7 @@ int main(int argc, char** argv) {
   std::string synTemplate, synView = "0,0", synOut;
   sb::SyntheticSessionParams synParams;
   auto* cSyn = cSes->add_subcommand("synth", "make a synthetic session from a template's own occluding contour");
-  cSyn->add_option("--template", synTemplate, "mesh file or cgal:NAME")->required();
+  cSyn->add_option("--template", synTemplate, "mesh file, cgal:NAME or makehuman:VARIANT[@TRIANGLES]")->required();
   cSyn->add_option("--view", synView, "AZIMUTH,ELEVATION of the session camera");
   cSyn->add_option("--amplitude", synParams.amplitudePx, "largest sideways push of the sketch, px");
   cSyn->add_option("--fraction", synParams.fraction, "share of the longest contour used")->check(CLI::Range(0.05, 1.0));
@@ -197,7 +208,8 @@ int main(int argc, char** argv) {
   // deform
   std::string defTemplate, defSession, defMethod = "lme", defOut, defMetrics;
   auto* cDef = app.add_subcommand("deform", "deform a template to a session's sketch (thesis 3.3.4-3.3.5)");
-  cDef->add_option("--template", defTemplate, "mesh file or cgal:NAME (default: the session's template)");
+  cDef->add_option("--template", defTemplate,
+                   "mesh file, cgal:NAME or makehuman:VARIANT[@TRIANGLES] (with its rig; default: the session's template)");
   cDef->add_option("--session", defSession, "session JSON")->required();
   cDef->add_option("--method", defMethod, "mvc, lme or arap")->check(CLI::IsMember({"mvc", "lme", "arap"}));
   cDef->add_option("--out", defOut, "deformed mesh (obj, ply, stl, off, vtp, gltf)")->required();
@@ -361,8 +373,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*cSyn) {
-      const std::string path = meshPath(synTemplate);
-      const sb::TriMesh mesh = sb::readMesh(path);
+      const sb::TriMesh mesh = loadTemplate(synTemplate, nullptr);
       synParams.view = sb::parseViewSpec(synView);
       sb::Session s = sb::syntheticSession(mesh, synParams);
       s.templateMesh = synTemplate;
@@ -376,17 +387,8 @@ int main(int argc, char** argv) {
       const sb::Session session = sb::loadSession(defSession);
       std::string tpl = defTemplate.empty() ? session.templateMesh : defTemplate;
       if (tpl.empty()) throw sb::Error(sb::ErrorCode::InvalidArgument, "no template: pass --template or set \"template\" in the session");
-      // makehuman:VARIANT generates a MakeHuman template with its rig; anything else is a mesh.
-      sb::TriMesh mesh;
       std::optional<sb::Rig> rig;
-      if (tpl.rfind("makehuman:", 0) == 0) {
-        const sb::HumanTemplate h =
-            sb::makeHumanTemplate(sb::loadMakeHuman(sb::resolveDataset("makehuman").path), sb::parseHumanVariant(tpl.substr(10)));
-        mesh = h.mesh;
-        rig = sb::Rig{h.bones, h.weights};
-      } else {
-        mesh = sb::readMesh(meshPath(tpl));
-      }
+      sb::TriMesh mesh = loadTemplate(tpl, &rig);
       // The same pipeline the workbench runs: skeleton step -> correspondence -> deformation.
       sb::TemplatePipelineOptions po;
       po.method = defMethod;
