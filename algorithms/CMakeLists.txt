@@ -10,6 +10,7 @@ sb_library(sb_algorithms
     core/mesh_validation.cpp
     core/mesh_topology.cpp
     core/surface_locator.cpp
+    core/bspline.cpp
     contours/occluding_contours.cpp
     contours/zero_set.cpp
     contours/curvature.cpp

@@ -1,9 +1,12 @@
 #include "algorithms/correspondence/guided_contour.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "algorithms/contours/occluding_contours.h"
+#include "algorithms/core/bspline.h"
 #include "algorithms/core/error.h"
+#include "algorithms/core/surface_locator.h"
 
 namespace sb {
 
@@ -83,6 +86,30 @@ SessionCurve guidedContourForStroke(const TriMesh& mesh, const Camera& camera, c
     out.guidedContour.points.push_back((1 - t) * chain.points[static_cast<std::size_t>(path[seg])] +
                                        t * chain.points[static_cast<std::size_t>(path[seg + 1])]);
   }
+  return out;
+}
+
+Polyline3 guidedContourFromDrawing(const TriMesh& mesh, const Camera& camera, const Polyline2& drawnPx,
+                                   const DrawnContourParams& params) {
+  if (drawnPx.size() < 2) throw Error(ErrorCode::InvalidSketch, "the guided contour stroke has fewer than two points");
+  const SurfaceLocator locator(mesh);
+  Polyline3 picked;
+  for (const auto& px : drawnPx.points) {
+    const Eigen::Vector3d origin = camera.unproject(px, 0.0);
+    const auto hit = locator.firstHit(origin, camera.unproject(px, 1.0) - origin);
+    if (hit && (picked.points.empty() || (hit->point - picked.points.back()).norm() > 0)) picked.points.push_back(hit->point);
+  }
+  if (picked.size() < 2)
+    throw Error(ErrorCode::InvalidSketch, "the guided contour stroke misses the template (" + std::to_string(picked.size()) +
+                                              " of " + std::to_string(drawnPx.size()) + " points on it); draw over the mesh");
+  const int controls = std::clamp(static_cast<int>(picked.size() / std::max(1.0, params.pointsPerControl)), 4, 64);
+  const CubicBSpline spline = fitCubicBSpline(picked, controls);
+  // Samples evenly spaced in the image.
+  double lengthPx = 0;
+  for (std::size_t i = 1; i < picked.size(); ++i) lengthPx += (camera.project(picked.points[i]) - camera.project(picked.points[i - 1])).norm();
+  const int count = std::max(4, static_cast<int>(std::round(lengthPx / params.spacingPx)) + 1);
+  Polyline3 out;
+  for (const auto& p : spline.sample(count).points) out.points.push_back(locator.closest(p).point);
   return out;
 }
 

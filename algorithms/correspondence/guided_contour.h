@@ -19,4 +19,19 @@ struct GuidedContourParams {
 SessionCurve guidedContourForStroke(const TriMesh& mesh, const Camera& camera, const Sketch& sketch, int strokeIndex,
                                     const GuidedContourParams& params = {});
 
+struct DrawnContourParams {
+  double spacingPx = 3.0;        // sample spacing of the fitted curve, px of the camera
+  double pointsPerControl = 4.0; // picked points per B-spline control point (at least 4 controls, at most 64)
+};
+
+// The guided occluding contour as the thesis has the user draw it (3.3.3):
+// `drawnPx` is a stroke drawn over the template in the 3D view (pixels of
+// `camera`); each point is picked onto the surface (the first hit of its
+// ray; points missing the mesh are left out), the picked points are fitted
+// with a cubic B-spline (bspline.h), and its samples are put back onto the
+// surface (closest point). Throws sb::Error (InvalidSketch) when fewer than
+// two points of the stroke land on the template.
+Polyline3 guidedContourFromDrawing(const TriMesh& mesh, const Camera& camera, const Polyline2& drawnPx,
+                                   const DrawnContourParams& params = {});
+
 } // namespace sb

@@ -153,3 +153,54 @@ TEST(HmmCorrespondence, FollowsTheSilhouetteOfASphere) {
   EXPECT_EQ(static_cast<int>(h.vertices.size()) + h.mergedPoints, 41);
   EXPECT_THROW(hmmCorrespondence(s, cam, Polyline2{}), Error);
 }
+
+#include "algorithms/core/bspline.h"
+#include "algorithms/correspondence/guided_contour.h"
+
+TEST(BSpline, ACubicCurveIsReproducedAndTheEndsInterpolated) {
+  Polyline3 pts;
+  for (int i = 0; i <= 40; ++i) {
+    const double s = i / 40.0;
+    pts.points.emplace_back(s, s * s * s - s, 2.0 * s); // a cubic in the (chord-length ~) parameter
+  }
+  const CubicBSpline sp = fitCubicBSpline(pts, 8);
+  EXPECT_EQ(sp.control.size(), 8u);
+  EXPECT_EQ(sp.knots.size(), 12u);
+  EXPECT_LT((sp.evaluate(0) - pts.points.front()).norm(), 1e-9);
+  EXPECT_LT((sp.evaluate(1) - pts.points.back()).norm(), 1e-9);
+  // Every sample lies on the data curve y = x^3 - x, z = 2x (to the fit's accuracy).
+  for (const auto& q : sp.sample(25).points) {
+    EXPECT_NEAR(q.y(), q.x() * q.x() * q.x() - q.x(), 2e-3);
+    EXPECT_NEAR(q.z(), 2 * q.x(), 2e-3);
+  }
+  Polyline3 one;
+  one.points.assign(3, Eigen::Vector3d(1, 1, 1));
+  EXPECT_THROW(fitCubicBSpline(one, 4), Error);
+  EXPECT_THROW(fitCubicBSpline(pts, 3), Error);
+}
+
+TEST(GuidedContour, AStrokeDrawnOnASphereIsPickedOntoItsSurfaceAndSmoothed) {
+  const TriMesh sphere = sb::test::uvSphere(1.0, 40, 80);
+  const Camera cam = cameraForView({0, 0}, sphere, 512);
+  // An arc at 0.8 of the silhouette radius in the image, with jitter.
+  const Eigen::Vector2d c = cam.project(Eigen::Vector3d::Zero());
+  const double r = 0.8 * (cam.project(Eigen::Vector3d(1, 0, 0)) - c).norm();
+  Polyline2 drawn;
+  for (int i = 0; i <= 60; ++i) {
+    const double a = M_PI * i / 60.0;
+    drawn.points.push_back(c + (r + ((i % 2) ? 1.0 : -1.0)) * Eigen::Vector2d(std::cos(a), -std::sin(a)));
+  }
+  const Polyline3 g = guidedContourFromDrawing(sphere, cam, drawn);
+  ASSERT_GE(g.size(), 10u);
+  for (std::size_t i = 0; i < g.size(); ++i) {
+    const Eigen::Vector3d& p = g.points[i];
+    EXPECT_NEAR(p.norm(), 1.0, 2e-3);           // on the (facetted) surface
+    EXPECT_GT(p.dot(-cam.viewDirection()), 0.0); // on the side facing the camera
+    if (i > 0 && i + 1 < g.size()) {
+      EXPECT_NEAR((cam.project(p) - c).norm(), r, 0.8); // the jitter (+-1 px) smoothed away; the ends are kept
+    }
+  }
+  Polyline2 off;
+  off.points = {Eigen::Vector2d(2, 2), Eigen::Vector2d(10, 3)};
+  EXPECT_THROW(guidedContourFromDrawing(sphere, cam, off), Error);
+}

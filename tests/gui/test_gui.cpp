@@ -10,7 +10,9 @@
 #include <QTreeWidget>
 #include <QUndoStack>
 #include <QtTest>
+#include <vtkRenderer.h>
 
+#include "algorithms/contours/occluding_contours.h"
 #include "datasets/dataset_paths.h"
 #include "workbench/app/chart_view.h"
 #include "workbench/app/commands.h"
@@ -20,6 +22,7 @@
 #include "workbench/app/property_panel.h"
 #include "workbench/app/sketch_pane.h"
 #include "workbench/app/vtk_view_widget.h"
+#include "workbench/filters/vtk_camera.h"
 
 using namespace sb::app;
 
@@ -223,6 +226,79 @@ private slots:
     w->undoStack()->undo(); // the sketch camera
     QVERIFY(!w->document()->sketch().camera.has_value());
     QVERIFY(!w->deformToSketch("mvc"));
+  }
+
+  void guidedContourAndAnchorsAreDrawnByHand() {
+    const int start = w->undoStack()->index();
+    QVERIFY(w->useViewAsSketchCamera());
+    SketchPane* pane = w->sketchPane();
+    sb::Sketch cleared = w->document()->sketch();
+    cleared.strokes.clear();
+    w->undoStack()->push(new SetSketchCommand(w->document(), cleared, "clear"));
+    // The 3D view's camera in device pixels, and a stretch of the mesh's longest occluding contour in it.
+    VtkViewWidget* view = w->modelView();
+    const qreal dpr = view->devicePixelRatioF();
+    const sb::Camera vc = sb::cameraFromVtk(view->renderer()->GetActiveCamera(), int(view->width() * dpr), int(view->height() * dpr));
+    const sb::TriMesh mesh = w->document()->displayedTriMesh();
+    const sb::OccludingContours oc = sb::occludingContours(mesh, vc);
+    const sb::Polyline3* longest = &oc.curves.front();
+    for (const auto& c : oc.curves)
+      if (c.length() > longest->length()) longest = &c;
+    QVERIFY(longest->size() > 60);
+    const std::size_t from = longest->size() / 3, to = from + 40;
+    Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
+    for (const auto& p : longest->points) centroid += vc.project(p) / double(longest->size());
+    // The sketch stroke: that stretch in the sketch camera, 8 px outside.
+    const sb::Camera& sc = *w->document()->sketch().camera;
+    sb::Stroke stroke;
+    for (std::size_t i = from; i <= to; ++i) {
+      const Eigen::Vector2d q = sc.project(longest->points[i]), c = sc.project(mesh.V.colwise().mean().transpose());
+      stroke.points.push_back({q + 8.0 * (q - c).normalized(), 0.0, 1.0});
+    }
+    w->undoStack()->push(new AddStrokeCommand(w->document(), stroke));
+    // The guided contour: dragged over the mesh just inside the silhouette, in the 3D view.
+    w->setGuidedContourMode(true);
+    QVector<QPointF> path;
+    for (std::size_t i = from; i <= to; ++i) {
+      const Eigen::Vector2d q = vc.project(longest->points[i]);
+      const Eigen::Vector2d inside = q + 3.0 * (centroid - q).normalized();
+      path << QPointF(inside.x() / dpr, inside.y() / dpr);
+    }
+    send(view, QEvent::MouseButtonPress, path.front(), Qt::LeftButton);
+    for (const auto& q : path) send(view, QEvent::MouseMove, q, Qt::LeftButton);
+    send(view, QEvent::MouseButtonRelease, path.back(), Qt::NoButton);
+    QCOMPARE(int(w->document()->guidedCurves().size()), 1);
+    const sb::SessionCurve curve = w->document()->guidedCurves().front();
+    QCOMPARE(curve.sketchStroke, 0);
+    QVERIFY2(curve.guidedContour.size() >= 4, qPrintable(QString::number(curve.guidedContour.size())));
+    for (const auto& p : curve.guidedContour.points) { // on the drawn path, in the view
+      double d = 1e9;
+      for (const auto& q : path) d = std::min(d, (vc.project(p) - Eigen::Vector2d(q.x() * dpr, q.y() * dpr)).norm());
+      QVERIFY2(d < 3.0, qPrintable(QString("guided contour point %1 px off the drawn path").arg(d)));
+    }
+    // An anchor pair: the stroke's middle point and the contour's middle point.
+    w->setAnchorMode(true);
+    QCOMPARE(pane->tool(), SketchPane::Tool::Pick);
+    const std::size_t mid = stroke.points.size() / 2;
+    QVERIFY(w->addAnchorPair(stroke.points[mid].position, vc.project(curve.guidedContour.points[curve.guidedContour.size() / 2])));
+    QCOMPARE(int(w->document()->guidedCurves().front().anchors.size()), 1);
+    QVERIFY(!w->addAnchorPair(Eigen::Vector2d(-500, -500), Eigen::Vector2d(0, 0))); // far from every stroke: refused
+    w->setAnchorMode(false);
+    w->setGuidedContourMode(false);
+    // The deformation uses the drawn contour and its anchor.
+    const Eigen::MatrixX3d before = w->document()->sourceMesh().V;
+    QVERIFY(w->deformToSketch("lme"));
+    QVERIFY((w->document()->sourceMesh().V - before).rowwise().norm().maxCoeff() > 1e-3);
+    QTest::qWait(200);
+    QVERIFY(grayVariance(view->grabFramebuffer()) > 50.0);
+    QVERIFY(w->grab().toImage().save(QString(SB_BINARY_DIR) + "/gui-test-guided-contour.png"));
+    w->undoStack()->undo(); // the deformation
+    w->undoStack()->undo(); // the anchor
+    QVERIFY(w->document()->guidedCurves().front().anchors.empty());
+    w->undoStack()->undo(); // the guided contour
+    QVERIFY(w->document()->guidedCurves().empty());
+    while (w->undoStack()->index() > start) w->undoStack()->undo();
+    QCOMPARE((w->document()->sourceMesh().V - before).cwiseAbs().maxCoeff(), 0.0);
   }
 
   void screenshotShowsSketchAndModel() {

@@ -35,6 +35,11 @@ SetSketchCommand::SetSketchCommand(Document* doc, sb::Sketch after, const QStrin
 void SetSketchCommand::redo() { doc_->setSketch(after_); }
 void SetSketchCommand::undo() { doc_->setSketch(before_); }
 
+SetGuidedCurvesCommand::SetGuidedCurvesCommand(Document* doc, std::vector<sb::SessionCurve> after, const QString& text)
+    : QUndoCommand(text), doc_(doc), before_(doc->guidedCurves()), after_(std::move(after)) {}
+void SetGuidedCurvesCommand::redo() { doc_->setGuidedCurves(after_); }
+void SetGuidedCurvesCommand::undo() { doc_->setGuidedCurves(before_); }
+
 SetReferenceImageCommand::SetReferenceImageCommand(Document* doc, QString path)
     : QUndoCommand(QObject::tr("Set reference image")), doc_(doc),
       before_(QString::fromStdString(doc->sketch().referenceImage)), after_(std::move(path)) {}

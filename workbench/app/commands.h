@@ -3,6 +3,7 @@
 // pipeline is one QUndoCommand, so Edit > Undo always works.
 #include <QUndoCommand>
 
+#include "algorithms/core/session.h"
 #include "algorithms/core/sketch.h"
 #include "algorithms/core/tri_mesh.h"
 #include "workbench/filters/property_table.h"
@@ -45,6 +46,17 @@ public:
 private:
   Document* doc_;
   sb::Sketch before_, after_;
+};
+
+class SetGuidedCurvesCommand : public QUndoCommand {
+public:
+  SetGuidedCurvesCommand(Document* doc, std::vector<sb::SessionCurve> after, const QString& text);
+  void redo() override;
+  void undo() override;
+
+private:
+  Document* doc_;
+  std::vector<sb::SessionCurve> before_, after_;
 };
 
 class SetReferenceImageCommand : public QUndoCommand {

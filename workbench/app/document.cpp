@@ -101,6 +101,11 @@ void Document::setSketch(const sb::Sketch& sketch) {
   emit sketchChanged();
 }
 
+void Document::setGuidedCurves(std::vector<sb::SessionCurve> curves) {
+  guidedCurves_ = std::move(curves);
+  emit guidedCurvesChanged();
+}
+
 void Document::setReferenceImage(const QString& path) {
   if (path.isEmpty()) {
     reference_ = QImage();
@@ -157,6 +162,8 @@ void Document::loadProject(const QString& path) {
     for (const auto& [k, v] : pf.properties) scratch->properties().setFromString(k, v);
   }
   project_ = p;
+  guidedCurves_.clear();
+  emit guidedCurvesChanged();
   projectPath_ = path;
   reference_ = reference;
   applyProjectFilters(p);
@@ -173,6 +180,8 @@ void Document::saveProject(const QString& path) {
 
 void Document::newProject() {
   project_ = sb::Project();
+  guidedCurves_.clear();
+  emit guidedCurvesChanged();
   projectPath_.clear();
   reference_ = QImage();
   for (auto& s : stages_) {

@@ -8,6 +8,7 @@
 #include <vtkSmartPointer.h>
 
 #include "algorithms/core/project.h"
+#include "algorithms/core/session.h"
 #include "algorithms/core/tri_mesh.h"
 
 class vtkPolyData;
@@ -51,6 +52,10 @@ public:
   void insertStroke(int index, const sb::Stroke& stroke);
   sb::Stroke removeStroke(int index);
   void setSketch(const sb::Sketch& sketch);
+  // Guided occluding contours drawn on the template (thesis 3.3.3), one per
+  // sketch stroke they belong to, with their anchor pairs (3.3.4).
+  const std::vector<sb::SessionCurve>& guidedCurves() const { return guidedCurves_; }
+  void setGuidedCurves(std::vector<sb::SessionCurve> curves);
   const QImage& referenceImage() const { return reference_; }
   // Loads (throws sb::Error naming the file) and sets the reference image; "" clears it.
   void setReferenceImage(const QString& path);
@@ -74,6 +79,7 @@ public:
 
 signals:
   void sketchChanged();
+  void guidedCurvesChanged();
   void referenceImageChanged();
   void meshChanged(bool resetCamera);
   void projectLoaded();
@@ -84,6 +90,7 @@ private:
   void applyProjectFilters(const sb::Project& project);
 
   sb::Project project_;
+  std::vector<sb::SessionCurve> guidedCurves_;
   QString projectPath_;
   QImage reference_;
   sb::TriMesh mesh_;

@@ -109,6 +109,11 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     refreshEvaluation();
     refreshGuides();
   });
+  connect(doc_, &Document::guidedCurvesChanged, this, [this] { refreshGuidedCurves(); });
+  connect(sketch_, &SketchPane::canvasClicked, this, [this](const QPointF& c) {
+    pendingAnchor_ = Eigen::Vector2d(c.x(), c.y());
+    log(tr("anchor: now click the matching point of the guided contour in the 3D view"));
+  });
   connect(doc_, &Document::sketchChanged, this, [this] {
     refreshSketchChart();
     refreshGuides();
@@ -342,6 +347,23 @@ void MainWindow::buildActions() {
   deformMenu->addAction(tr("Laplacian editing (LME)"), this, [this] { deformToSketch("lme"); });
   deformMenu->addAction(tr("As-rigid-as-possible (ARAP)"), this, [this] { deformToSketch("arap"); });
   tpl->addAction(tr("Compare MVC / LME / ARAP"), this, [this] { compareDeformations(); });
+  tpl->addSeparator();
+  guidedMode_ = tpl->addAction(tr("Draw guided contour on the mesh"));
+  guidedMode_->setCheckable(true);
+  guidedMode_->setToolTip(tr("Left-drag over the template in the 3D view: the stroke is picked onto the surface and "
+                             "fitted with a cubic B-spline (thesis 3.3.3)"));
+  connect(guidedMode_, &QAction::toggled, this, [this](bool on) { guidedModeToggled(on); });
+  anchorMode_ = tpl->addAction(tr("Add anchor pairs"));
+  anchorMode_->setCheckable(true);
+  anchorMode_->setToolTip(tr("Click a sketch stroke, then the matching point of its guided contour in the 3D view (3.3.4)"));
+  connect(anchorMode_, &QAction::toggled, this, [this](bool on) { anchorModeToggled(on); });
+  tpl->addAction(tr("Clear guided contours and anchors"), this, [this] {
+    if (!doc_->guidedCurves().empty()) undo_->push(new SetGuidedCurvesCommand(doc_, {}, tr("Clear guided contours")));
+  });
+  autoJoints_ = tpl->addAction(tr("Automatic joint pairs (skeleton step)"));
+  autoJoints_->setCheckable(true);
+  autoJoints_->setToolTip(tr("Deformations start with the skeleton step: the sketch's skeleton paired with the template's "
+                             "(its rig, or a curve skeleton by mean-curvature flow)"));
 
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   help->addAction(tr("About SketchBench"), this, [this] {
@@ -578,6 +600,12 @@ sb::Session MainWindow::sessionFromSketch(const sb::TriMesh& mesh) {
   session.sketch = sk;
   QStringList skipped;
   for (int i = 0; i < static_cast<int>(sk.strokes.size()); ++i) {
+    const auto drawn = std::find_if(doc_->guidedCurves().begin(), doc_->guidedCurves().end(),
+                                    [i](const sb::SessionCurve& c) { return c.sketchStroke == i; });
+    if (drawn != doc_->guidedCurves().end()) {
+      session.curves.push_back(*drawn);
+      continue;
+    }
     try {
       session.curves.push_back(sb::guidedContourForStroke(mesh, session.camera, sk, i));
     } catch (const sb::Error& e) {
@@ -648,10 +676,35 @@ bool MainWindow::dragHandle(int handle, const Eigen::Vector3d& target) {
 }
 
 bool MainWindow::eventFilter(QObject* watched, QEvent* event) {
-  if (watched != view_ || !handleEditor_ || handleCount() == 0) return QMainWindow::eventFilter(watched, event);
   auto* me = dynamic_cast<QMouseEvent*>(event);
-  if (!me) return QMainWindow::eventFilter(watched, event);
+  if (watched != view_ || !me) return QMainWindow::eventFilter(watched, event);
   const qreal dpr = view_->devicePixelRatioF();
+  const Eigen::Vector2d viewPx(me->position().x() * dpr, me->position().y() * dpr); // y down, as sb::Camera
+  // Drawing a guided contour over the mesh.
+  if (guidedMode_ && guidedMode_->isChecked() && !(me->modifiers() & Qt::ControlModifier)) {
+    if (event->type() == QEvent::MouseButtonPress && me->button() == Qt::LeftButton) {
+      drawingGuide_ = true;
+      guideStroke_.points = {viewPx};
+      return true;
+    }
+    if (drawingGuide_ && event->type() == QEvent::MouseMove) {
+      if ((viewPx - guideStroke_.points.back()).norm() >= 1.0) guideStroke_.points.push_back(viewPx);
+      return true;
+    }
+    if (drawingGuide_ && event->type() == QEvent::MouseButtonRelease) {
+      drawingGuide_ = false;
+      addGuidedContour(guideStroke_);
+      return true;
+    }
+  }
+  // The 3D half of an anchor pair.
+  if (anchorMode_ && anchorMode_->isChecked() && event->type() == QEvent::MouseButtonPress && me->button() == Qt::LeftButton &&
+      pendingAnchor_) {
+    addAnchorPair(*pendingAnchor_, viewPx);
+    pendingAnchor_.reset();
+    return true;
+  }
+  if (!handleEditor_ || handleCount() == 0) return QMainWindow::eventFilter(watched, event);
   vtkRenderer* ren = view_->renderer();
   auto toDisplay = [&](const Eigen::Vector3d& w) {
     ren->SetWorldPoint(w.x(), w.y(), w.z(), 1.0);
@@ -696,13 +749,123 @@ bool MainWindow::eventFilter(QObject* watched, QEvent* event) {
   return QMainWindow::eventFilter(watched, event);
 }
 
+sb::TemplatePipelineOptions MainWindow::pipelineOptions(const std::string& method) const {
+  sb::TemplatePipelineOptions o;
+  o.method = method;
+  o.automaticJoints = autoJoints_ && autoJoints_->isChecked();
+  return o;
+}
+
+void MainWindow::setAutomaticJoints(bool on) { autoJoints_->setChecked(on); }
+
+sb::Camera MainWindow::viewCamera() const {
+  const qreal dpr = view_->devicePixelRatioF();
+  view_->renderer()->ResetCameraClippingRange();
+  return sb::cameraFromVtk(view_->renderer()->GetActiveCamera(), static_cast<int>(view_->width() * dpr),
+                           static_cast<int>(view_->height() * dpr));
+}
+
+void MainWindow::setGuidedContourMode(bool on) { guidedMode_->setChecked(on); }
+void MainWindow::setAnchorMode(bool on) { anchorMode_->setChecked(on); }
+
+void MainWindow::guidedModeToggled(bool on) {
+  if (on && anchorMode_->isChecked()) anchorMode_->setChecked(false);
+  if (on) log(tr("guided contour: left-drag over the template in the 3D view (Ctrl+drag still moves handles)"));
+}
+
+void MainWindow::anchorModeToggled(bool on) {
+  if (on && guidedMode_->isChecked()) guidedMode_->setChecked(false);
+  sketch_->setTool(on ? SketchPane::Tool::Pick : SketchPane::Tool::Draw);
+  pendingAnchor_.reset();
+  if (on) log(tr("anchor pairs: click a sketch stroke, then the matching point of its guided contour in the 3D view"));
+}
+
+bool MainWindow::addGuidedContour(const sb::Polyline2& viewPixels) {
+  return guarded(tr("Draw guided contour"), [&] {
+    if (!doc_->hasMesh()) throw sb::Error(sb::ErrorCode::InvalidMesh, "open a template mesh first");
+    const sb::Sketch& sk = doc_->sketch();
+    if (!sk.camera) throw sb::Error(sb::ErrorCode::InvalidSketch, "no sketch camera: use Template > Sketch in this view first");
+    if (sk.strokes.empty()) throw sb::Error(sb::ErrorCode::InvalidSketch, "sketch the stroke the contour belongs to first");
+    const sb::TriMesh mesh = doc_->displayedTriMesh();
+    sb::SessionCurve curve;
+    curve.guidedContour = sb::guidedContourFromDrawing(mesh, viewCamera(), viewPixels);
+    // The sketch stroke it belongs to: the nearest in the sketch camera (mean distance of the contour's points).
+    double best = HUGE_VAL;
+    for (int i = 0; i < static_cast<int>(sk.strokes.size()); ++i) {
+      double sum = 0;
+      for (const auto& p : curve.guidedContour.points) {
+        const Eigen::Vector2d q = sk.camera->project(p);
+        double d = HUGE_VAL;
+        for (const auto& sp : sk.strokes[static_cast<std::size_t>(i)].points) d = std::min(d, (sp.position - q).norm());
+        sum += d;
+      }
+      if (sum < best) best = sum, curve.sketchStroke = i;
+    }
+    std::vector<sb::SessionCurve> curves = doc_->guidedCurves();
+    curves.erase(std::remove_if(curves.begin(), curves.end(),
+                                [&](const sb::SessionCurve& c) { return c.sketchStroke == curve.sketchStroke; }),
+                 curves.end());
+    curves.push_back(curve);
+    undo_->push(new SetGuidedCurvesCommand(doc_, curves, tr("Draw guided contour")));
+    log(tr("guided contour of %1 points for stroke %2").arg(curve.guidedContour.size()).arg(curve.sketchStroke + 1));
+  });
+}
+
+bool MainWindow::addAnchorPair(const Eigen::Vector2d& sketchPx, const Eigen::Vector2d& viewPx) {
+  return guarded(tr("Add anchor pair"), [&] {
+    const sb::Sketch& sk = doc_->sketch();
+    // The sketch point: the nearest point of any stroke that has a guided contour.
+    std::vector<sb::SessionCurve> curves = doc_->guidedCurves();
+    int curve = -1, strokePoint = -1;
+    double best = 20.0; // canvas px
+    for (int c = 0; c < static_cast<int>(curves.size()); ++c) {
+      const auto& pts = sk.strokes.at(static_cast<std::size_t>(curves[static_cast<std::size_t>(c)].sketchStroke)).points;
+      for (int i = 0; i < static_cast<int>(pts.size()); ++i)
+        if ((pts[static_cast<std::size_t>(i)].position - sketchPx).norm() < best)
+          best = (pts[static_cast<std::size_t>(i)].position - sketchPx).norm(), curve = c, strokePoint = i;
+    }
+    if (curve < 0) throw sb::Error(sb::ErrorCode::InvalidSketch, "no stroke with a guided contour near that sketch point; draw its guided contour first");
+    const sb::Camera cam = viewCamera();
+    int contourPoint = -1;
+    best = 20.0 * view_->devicePixelRatioF();
+    const auto& g = curves[static_cast<std::size_t>(curve)].guidedContour.points;
+    for (int i = 0; i < static_cast<int>(g.size()); ++i)
+      if ((cam.project(g[static_cast<std::size_t>(i)]) - viewPx).norm() < best)
+        best = (cam.project(g[static_cast<std::size_t>(i)]) - viewPx).norm(), contourPoint = i;
+    if (contourPoint < 0) throw sb::Error(sb::ErrorCode::InvalidSketch, "the click is not near that stroke's guided contour in the 3D view");
+    auto& anchors = curves[static_cast<std::size_t>(curve)].anchors;
+    if (anchors.size() >= 10) throw sb::Error(sb::ErrorCode::InvalidSketch, "a curve takes at most 10 anchor pairs (thesis 3.3.4)");
+    anchors.emplace_back(strokePoint, contourPoint);
+    std::sort(anchors.begin(), anchors.end());
+    undo_->push(new SetGuidedCurvesCommand(doc_, curves, tr("Add anchor pair")));
+    log(tr("anchor pair: stroke point %1 <-> contour point %2").arg(strokePoint).arg(contourPoint));
+  });
+}
+
+void MainWindow::refreshGuidedCurves() {
+  std::vector<sb::Polyline3> lines;
+  for (const auto& c : doc_->guidedCurves()) lines.push_back(c.guidedContour);
+  if (!guidedActor_) {
+    guidedActor_ = vtkSmartPointer<vtkActor>::New();
+    vtkNew<vtkPolyDataMapper> m;
+    guidedActor_->SetMapper(m);
+    guidedActor_->GetProperty()->SetColor(0.95, 0.75, 0.1);
+    guidedActor_->GetProperty()->SetLineWidth(3);
+    guidedActor_->GetProperty()->SetLighting(false);
+    view_->renderer()->AddActor(guidedActor_);
+  }
+  vtkPolyDataMapper::SafeDownCast(guidedActor_->GetMapper())->SetInputData(sb::polylinesToPolyData(lines));
+  guidedActor_->SetVisibility(!lines.empty());
+  view_->update();
+}
+
 bool MainWindow::deformToSketch(const QString& method) {
   return guarded(tr("Deform to sketch (%1)").arg(method), [&] {
     if (!doc_->hasMesh()) throw sb::Error(sb::ErrorCode::InvalidMesh, "there is no template mesh");
     const WaitCursor wait;
     const sb::TriMesh mesh = doc_->displayedTriMesh();
     const sb::Session session = sessionFromSketch(mesh);
-    const sb::TemplatePipelineRun r = sb::runTemplatePipeline(mesh, session, {method.toStdString()});
+    const sb::TemplatePipelineRun r = sb::runTemplatePipeline(mesh, session, pipelineOptions(method.toStdString()));
     const sb::DeformationQuality q = sb::deformationQuality(mesh, r.mesh, session, r.handles.vertices);
     undo_->push(new ReplaceMeshCommand(doc_, r.mesh, doc_->meshName(), doc_->meshPath(), false,
                                        tr("Deform to sketch (%1)").arg(method.toUpper())));
@@ -732,7 +895,7 @@ bool MainWindow::compareDeformations() {
     const double width = (sb::boundingBox(mesh).max - sb::boundingBox(mesh).min).maxCoeff() * 1.1;
     int k = 0;
     for (const char* m : {"mvc", "lme", "arap"}) {
-      const sb::TemplatePipelineRun r = sb::runTemplatePipeline(mesh, session, {m});
+      const sb::TemplatePipelineRun r = sb::runTemplatePipeline(mesh, session, pipelineOptions(m));
       const sb::DeformationQuality q = sb::deformationQuality(mesh, r.mesh, session, r.handles.vertices);
       chart.series.push_back({m, {0, 1, 2}, {r.setupMs, r.solveMs, r.totalMs}, {}});
       const int row = deformTable_->rowCount();

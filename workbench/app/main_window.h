@@ -3,11 +3,15 @@
 // pipeline browser, generated property panel, evaluation charts, undo
 // history and log. Owns no algorithm code: it assembles pipelines and turns
 // user actions into undo commands.
+#include <optional>
+
 #include <QMainWindow>
 #include <QTimer>
 #include <Eigen/Core>
 #include <vtkSmartPointer.h>
 
+#include "algorithms/core/camera.h"
+#include "algorithms/core/polyline.h"
 #include "algorithms/core/tri_mesh.h"
 
 class QUndoStack;
@@ -19,6 +23,7 @@ class QTabWidget;
 class QActionGroup;
 namespace sb {
 struct Session;
+struct TemplatePipelineOptions;
 }
 class vtkActor;
 class vtkPolyData;
@@ -57,6 +62,19 @@ public:
   bool deformToSketch(const QString& method); // "mvc", "lme" or "arap"; undoable
   bool compareDeformations();                 // all three, side by side, timings in the Deformation tab
   ChartView* deformationChart() const { return deformChart_; }
+
+  // The thesis's guided contour (3.3.3) and anchor pairs (3.3.4), drawn by
+  // the user: with Template > Draw guided contour on, a left drag in the 3D
+  // view draws over the mesh; the stroke is picked onto the surface, fitted
+  // with a cubic B-spline and given to the nearest sketch stroke. With
+  // Template > Add anchor pairs on, a click on a sketch stroke then a click
+  // near its guided contour in the 3D view adds a pair. Both undoable; the
+  // deformations use them (strokes without a drawn contour get the automatic one).
+  bool addGuidedContour(const sb::Polyline2& viewPixels);                      // 3D-view pixels, y down
+  bool addAnchorPair(const Eigen::Vector2d& sketchPx, const Eigen::Vector2d& viewPx); // sketch canvas, 3D-view pixels
+  void setGuidedContourMode(bool on);
+  void setAnchorMode(bool on);
+  void setAutomaticJoints(bool on); // Template > Automatic joint pairs: the skeleton step with pairs from the sketch skeleton
 
   // After an LME deformation its handles stay editable: Ctrl+drag in the 3D
   // view (or dragHandle) moves one handle's target and re-solves from the
@@ -123,6 +141,19 @@ private:
   sb::TriMesh dragStart_;
   vtkSmartPointer<vtkActor> actor_;
   vtkSmartPointer<vtkPolyDataMapper> mapper_;
+
+  sb::Camera viewCamera() const; // the 3D view's camera, in its device pixels
+  sb::TemplatePipelineOptions pipelineOptions(const std::string& method) const;
+  void refreshGuidedCurves();
+  void guidedModeToggled(bool on);
+  void anchorModeToggled(bool on);
+  QAction* guidedMode_ = nullptr;
+  QAction* anchorMode_ = nullptr;
+  QAction* autoJoints_ = nullptr;
+  bool drawingGuide_ = false;
+  sb::Polyline2 guideStroke_;
+  std::optional<Eigen::Vector2d> pendingAnchor_; // sketch point of an anchor pair waiting for its 3D click
+  vtkSmartPointer<vtkActor> guidedActor_;
 };
 
 } // namespace sb::app

@@ -132,7 +132,7 @@ void SketchPane::paintEvent(QPaintEvent*) {
   if (drawing_) drawStroke(current_, QColor(0, 114, 178), 1.0);
   p.setPen(QColor(60, 60, 70));
   p.drawText(QRectF(r.left() + 6, r.top() + 4, r.width() - 12, 18), Qt::AlignLeft,
-             tr("%1 strokes · %2").arg(strokes.size()).arg(tool_ == Tool::Draw ? tr("draw") : tool_ == Tool::Erase ? tr("erase") : tr("select")));
+             tr("%1 strokes · %2").arg(strokes.size()).arg(tool_ == Tool::Draw ? tr("draw") : tool_ == Tool::Erase ? tr("erase") : tool_ == Tool::Pick ? tr("pick anchor") : tr("select")));
 }
 
 void SketchPane::begin(const QPointF& pos, double pressure) {
@@ -142,6 +142,8 @@ void SketchPane::begin(const QPointF& pos, double pressure) {
     current_ = sb::Stroke();
     clock_.start();
     current_.points.push_back({{c.x(), c.y()}, 0.0, std::clamp(pressure, 0.0, 1.0)});
+  } else if (tool_ == Tool::Pick) {
+    emit canvasClicked(c);
   } else {
     const int hit = strokeAt(c, 10.0 / (canvasRect().width() / doc_->sketch().canvasWidth));
     if (tool_ == Tool::Erase) {

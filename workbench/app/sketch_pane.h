@@ -17,7 +17,7 @@ class Document;
 class SketchPane : public QWidget {
   Q_OBJECT
 public:
-  enum class Tool { Draw, Select, Erase };
+  enum class Tool { Draw, Select, Erase, Pick }; // Pick: a click reports its canvas point (anchor pairs)
 
   explicit SketchPane(Document* doc, QWidget* parent = nullptr);
   void setTool(Tool tool);
@@ -42,6 +42,7 @@ signals:
   void strokeDrawn(const sb::Stroke& stroke);
   void eraseRequested(const std::vector<int>& strokeIndices);
   void selectionChanged();
+  void canvasClicked(const QPointF& canvasPos); // Tool::Pick
 
 protected:
   void paintEvent(QPaintEvent*) override;
