@@ -13,6 +13,7 @@
 #include <vtkRenderer.h>
 
 #include "algorithms/contours/occluding_contours.h"
+#include "algorithms/skeleton/joint_pairing.h"
 #include "datasets/dataset_paths.h"
 #include "workbench/app/chart_view.h"
 #include "workbench/app/commands.h"
@@ -299,6 +300,51 @@ private slots:
     QVERIFY(w->document()->guidedCurves().empty());
     while (w->undoStack()->index() > start) w->undoStack()->undo();
     QCOMPARE((w->document()->sourceMesh().V - before).cwiseAbs().maxCoeff(), 0.0);
+  }
+
+  void jointPairsAreClickedAndUndoable() {
+    const int start = w->undoStack()->index();
+    QVERIFY(w->useViewAsSketchCamera());
+    const std::size_t joints = w->document()->sketch().joints.size();
+    w->setJointMode(true); // builds the man's curve skeleton (no rig of its own)
+    QCOMPARE(w->sketchPane()->tool(), SketchPane::Tool::Pick);
+    VtkViewWidget* view = w->modelView();
+    const qreal dpr = view->devicePixelRatioF();
+    const sb::Camera vc = sb::cameraFromVtk(view->renderer()->GetActiveCamera(), int(view->width() * dpr), int(view->height() * dpr));
+    QVERIFY(!w->addJointPair(Eigen::Vector2d(600, 400), Eigen::Vector2d(-100, -100))); // no template joint there: refused
+    QCOMPARE(w->undoStack()->index(), start + 1);
+    // Click a sketch point, then a joint of the rig where it shows in the 3D view.
+    QVERIFY(w->pairingRig() != nullptr);
+    const auto tj = sb::projectedJoints(w->pairingRig()->bones, vc, 0.0);
+    QVERIFY(!tj.empty());
+    QVERIFY(w->addJointPair(Eigen::Vector2d(500, 500), tj.back().pixel + Eigen::Vector2d(2, -1)));
+    QTest::qWait(100);
+    QVERIFY(w->grab().toImage().save(QString(SB_BINARY_DIR) + "/gui-test-joints.png"));
+    QCOMPARE(w->document()->jointPairs().front().templateJoint, tj.back().key);
+    QCOMPARE(int(w->document()->jointPairs().size()), 1);
+    QCOMPARE(w->document()->sketch().joints.size(), joints + 1);
+    w->undoStack()->undo();
+    QVERIFY(w->document()->jointPairs().empty());
+    QCOMPARE(w->document()->sketch().joints.size(), joints);
+    w->setJointMode(false);
+    QCOMPARE(w->sketchPane()->tool(), SketchPane::Tool::Draw);
+    while (w->undoStack()->index() > start) w->undoStack()->undo();
+  }
+
+  void makeHumanTemplateOpensWithItsRig() {
+    if (!sb::datasetsRoot() || !QFileInfo::exists(QString::fromStdString(*sb::datasetsRoot() + "/makehuman-hm08")))
+      QSKIP("MakeHuman hm08 data absent (../shared/datasets)");
+    const int start = w->undoStack()->index();
+    const int faces = w->document()->sourceMesh().faceCount();
+    QVERIFY(w->openMakeHumanTemplate("female-averagemuscle-averageweight-A"));
+    QCOMPARE(w->document()->sourceMesh().faceCount(), 26756);
+    QVERIFY(w->document()->rig() != nullptr);
+    QCOMPARE(int(w->document()->rig()->bones.size()), 163);
+    w->undoStack()->undo();
+    QCOMPARE(w->document()->sourceMesh().faceCount(), faces);
+    QVERIFY(w->document()->rig() == nullptr);
+    QCOMPARE(w->undoStack()->index(), start);
+    QVERIFY(!w->openMakeHumanTemplate("female-averagemuscle-averageweight-Q")); // a bad variant name is refused
   }
 
   void screenshotShowsSketchAndModel() {

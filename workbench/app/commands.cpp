@@ -47,12 +47,27 @@ void SetReferenceImageCommand::redo() { doc_->setReferenceImage(after_); }
 void SetReferenceImageCommand::undo() { doc_->setReferenceImage(before_); }
 
 ReplaceMeshCommand::ReplaceMeshCommand(Document* doc, sb::TriMesh mesh, QString name, QString path, bool resetCamera,
-                                       const QString& text)
+                                       const QString& text, std::optional<std::shared_ptr<const sb::Rig>> rig)
     : QUndoCommand(text.isEmpty() ? QObject::tr("Open mesh %1").arg(name) : text), doc_(doc), before_(doc->sourceMesh()),
-      after_(std::move(mesh)), beforeName_(doc->meshName()), afterName_(std::move(name)), beforePath_(doc->meshPath()),
-      afterPath_(std::move(path)), resetCamera_(resetCamera) {}
-void ReplaceMeshCommand::redo() { doc_->setMesh(after_, afterName_, afterPath_, resetCamera_); }
-void ReplaceMeshCommand::undo() { doc_->setMesh(before_, beforeName_, beforePath_, resetCamera_); }
+      after_(std::move(mesh)), beforeRig_(doc->rig()), beforeName_(doc->meshName()), afterName_(std::move(name)),
+      beforePath_(doc->meshPath()), afterPath_(std::move(path)), resetCamera_(resetCamera) {
+  if (rig) afterRig_ = *rig;
+  else if (beforeRig_ && beforeRig_->weights.rows() == after_.vertexCount()) afterRig_ = beforeRig_;
+}
+void ReplaceMeshCommand::redo() { doc_->setMesh(after_, afterName_, afterPath_, resetCamera_, afterRig_); }
+void ReplaceMeshCommand::undo() { doc_->setMesh(before_, beforeName_, beforePath_, resetCamera_, beforeRig_); }
+
+SetJointPairsCommand::SetJointPairsCommand(Document* doc, sb::Sketch sketch, std::vector<sb::JointPair> pairs, const QString& text)
+    : QUndoCommand(text), doc_(doc), beforeSketch_(doc->sketch()), afterSketch_(std::move(sketch)),
+      beforePairs_(doc->jointPairs()), afterPairs_(std::move(pairs)) {}
+void SetJointPairsCommand::redo() {
+  doc_->setJointPairs(afterPairs_);
+  doc_->setSketch(afterSketch_);
+}
+void SetJointPairsCommand::undo() {
+  doc_->setJointPairs(beforePairs_);
+  doc_->setSketch(beforeSketch_);
+}
 
 SetPropertyCommand::SetPropertyCommand(Document* doc, int stage, std::string name, sb::PropertyValue value)
     : QUndoCommand(QObject::tr("Set %1").arg(QString::fromStdString(name))), doc_(doc), stage_(stage),

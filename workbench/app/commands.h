@@ -1,11 +1,15 @@
 #pragma once
 // Undo commands: every action that changes the sketch, the mesh or the
 // pipeline is one QUndoCommand, so Edit > Undo always works.
+#include <memory>
+#include <optional>
+
 #include <QUndoCommand>
 
 #include "algorithms/core/session.h"
 #include "algorithms/core/sketch.h"
 #include "algorithms/core/tri_mesh.h"
+#include "algorithms/skeleton/skeleton.h"
 #include "workbench/filters/property_table.h"
 
 namespace sb::app {
@@ -59,6 +63,20 @@ private:
   std::vector<sb::SessionCurve> before_, after_;
 };
 
+// Joint pairs of the skeleton step (thesis 3.3.5.1): the sketch (its named
+// joints) and the document's pairs change together.
+class SetJointPairsCommand : public QUndoCommand {
+public:
+  SetJointPairsCommand(Document* doc, sb::Sketch sketch, std::vector<sb::JointPair> pairs, const QString& text);
+  void redo() override;
+  void undo() override;
+
+private:
+  Document* doc_;
+  sb::Sketch beforeSketch_, afterSketch_;
+  std::vector<sb::JointPair> beforePairs_, afterPairs_;
+};
+
 class SetReferenceImageCommand : public QUndoCommand {
 public:
   SetReferenceImageCommand(Document* doc, QString path);
@@ -73,14 +91,17 @@ private:
 class ReplaceMeshCommand : public QUndoCommand {
 public:
   // resetCamera false: a deformation of the shown mesh keeps the view.
+  // rig: the new mesh's rig; nullopt keeps the document's rig when it fits the
+  // new mesh (a deformation keeps the vertices), drops it otherwise.
   ReplaceMeshCommand(Document* doc, sb::TriMesh mesh, QString name, QString path, bool resetCamera = true,
-                     const QString& text = QString());
+                     const QString& text = QString(), std::optional<std::shared_ptr<const sb::Rig>> rig = std::nullopt);
   void redo() override;
   void undo() override;
 
 private:
   Document* doc_;
   sb::TriMesh before_, after_;
+  std::shared_ptr<const sb::Rig> beforeRig_, afterRig_;
   QString beforeName_, afterName_, beforePath_, afterPath_;
   bool resetCamera_;
 };

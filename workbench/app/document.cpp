@@ -65,8 +65,10 @@ void Document::pipelineChanged() { emit meshChanged(false); }
 
 sb::TriMesh Document::readMesh(const QString& path) { return sb::readMesh(path.toStdString()); }
 
-void Document::setMesh(const sb::TriMesh& mesh, const QString& name, const QString& path, bool resetCamera) {
+void Document::setMesh(const sb::TriMesh& mesh, const QString& name, const QString& path, bool resetCamera,
+                       std::shared_ptr<const sb::Rig> rig) {
   mesh_ = mesh;
+  rig_ = rig && rig->weights.rows() == mesh.vertexCount() ? std::move(rig) : nullptr;
   meshName_ = name;
   meshPath_ = path;
   source_->SetOutput(mesh.empty() ? vtkSmartPointer<vtkPolyData>::New() : sb::toPolyData(mesh));
@@ -163,6 +165,7 @@ void Document::loadProject(const QString& path) {
   }
   project_ = p;
   guidedCurves_.clear();
+  jointPairs_.clear();
   emit guidedCurvesChanged();
   projectPath_ = path;
   reference_ = reference;
@@ -181,6 +184,7 @@ void Document::saveProject(const QString& path) {
 void Document::newProject() {
   project_ = sb::Project();
   guidedCurves_.clear();
+  jointPairs_.clear();
   emit guidedCurvesChanged();
   projectPath_.clear();
   reference_ = QImage();

@@ -2,6 +2,8 @@
 // The workbench's model: the project (sketch, meshes, camera), the loaded mesh
 // and the VTK pipeline that displays it. Views observe it through signals;
 // every change a user makes goes through an undo command (commands.h).
+#include <memory>
+
 #include <QImage>
 #include <QObject>
 #include <QString>
@@ -10,6 +12,7 @@
 #include "algorithms/core/project.h"
 #include "algorithms/core/session.h"
 #include "algorithms/core/tri_mesh.h"
+#include "algorithms/skeleton/skeleton.h"
 
 class vtkPolyData;
 class vtkAlgorithm;
@@ -66,7 +69,13 @@ public:
   const QString& meshName() const { return meshName_; }
   const QString& meshPath() const { return meshPath_; }
   // resetCamera: frame the new mesh (opening one) or keep the view (a deformation of it).
-  void setMesh(const sb::TriMesh& mesh, const QString& name, const QString& path, bool resetCamera = true);
+  void setMesh(const sb::TriMesh& mesh, const QString& name, const QString& path, bool resetCamera = true,
+               std::shared_ptr<const sb::Rig> rig = nullptr);
+  // The template's rig (MakeHuman templates have one; null for plain meshes).
+  const std::shared_ptr<const sb::Rig>& rig() const { return rig_; }
+  // The joint pairs of the skeleton step ("BONE:tail" <-> a name of sketch().joints).
+  const std::vector<sb::JointPair>& jointPairs() const { return jointPairs_; }
+  void setJointPairs(std::vector<sb::JointPair> pairs) { jointPairs_ = std::move(pairs); }
   static sb::TriMesh readMesh(const QString& path); // validating reader
   // The pipeline's output (what the 3D view shows and "export" writes).
   vtkPolyData* displayedMesh();
@@ -91,6 +100,8 @@ private:
 
   sb::Project project_;
   std::vector<sb::SessionCurve> guidedCurves_;
+  std::vector<sb::JointPair> jointPairs_;
+  std::shared_ptr<const sb::Rig> rig_;
   QString projectPath_;
   QImage reference_;
   sb::TriMesh mesh_;

@@ -3,6 +3,8 @@
 #include <QAction>
 #include <QActionGroup>
 #include <QApplication>
+#include <QInputDialog>
+#include <QLineEdit>
 #include <QCloseEvent>
 #include <QDateTime>
 #include <QDir>
@@ -29,6 +31,7 @@
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
+#include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkRenderer.h>
 
 #include "algorithms/contours/occluding_contours.h"
@@ -36,6 +39,10 @@
 #include "algorithms/core/session.h"
 #include "algorithms/core/timer.h"
 #include "algorithms/correspondence/guided_contour.h"
+#include "algorithms/skeleton/joint_pairing.h"
+#include "algorithms/skeleton/skin_weights.h"
+#include "datasets/dataset_paths.h"
+#include "datasets/makehuman.h"
 #include "evaluation/deformation_metrics.h"
 #include "workbench/filters/pipeline_util.h"
 #include "workbench/filters/template_pipeline.h"
@@ -112,7 +119,12 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connect(doc_, &Document::guidedCurvesChanged, this, [this] { refreshGuidedCurves(); });
   connect(sketch_, &SketchPane::canvasClicked, this, [this](const QPointF& c) {
     pendingAnchor_ = Eigen::Vector2d(c.x(), c.y());
-    log(tr("anchor: now click the matching point of the guided contour in the 3D view"));
+    log(jointMode_->isChecked() ? tr("joint: now click the template joint (a dot) it pairs with in the 3D view")
+                                : tr("anchor: now click the matching point of the guided contour in the 3D view"));
+  });
+  connect(doc_, &Document::meshChanged, this, [this](bool) {
+    if (curveRig_ && curveRig_->weights.rows() != doc_->sourceMesh().vertexCount()) curveRig_.reset();
+    refreshJointMarkers();
   });
   connect(doc_, &Document::sketchChanged, this, [this] {
     refreshSketchChart();
@@ -360,6 +372,23 @@ void MainWindow::buildActions() {
   tpl->addAction(tr("Clear guided contours and anchors"), this, [this] {
     if (!doc_->guidedCurves().empty()) undo_->push(new SetGuidedCurvesCommand(doc_, {}, tr("Clear guided contours")));
   });
+  jointMode_ = tpl->addAction(tr("Pair joints"));
+  jointMode_->setCheckable(true);
+  jointMode_->setToolTip(tr("Click in the sketch to place a joint, then near a template joint (shown as dots) in the 3D view"));
+  connect(jointMode_, &QAction::toggled, this, [this](bool on) { jointModeToggled(on); });
+  tpl->addAction(tr("Clear joint pairs"), this, [this] {
+    if (doc_->jointPairs().empty()) return;
+    sb::Sketch s = doc_->sketch();
+    s.joints.clear();
+    undo_->push(new SetJointPairsCommand(doc_, s, {}, tr("Clear joint pairs")));
+  });
+  tpl->addAction(tr("Open MakeHuman template..."), this, [this] {
+    bool ok = false;
+    const QString spec = QInputDialog::getText(this, tr("MakeHuman template"),
+                                               tr("Variant (GENDER-LEVELmuscle-LEVELweight-POSE, optional @TRIANGLES):"),
+                                               QLineEdit::Normal, "female-averagemuscle-averageweight-A", &ok);
+    if (ok) openMakeHumanTemplate(spec);
+  });
   autoJoints_ = tpl->addAction(tr("Automatic joint pairs (skeleton step)"));
   autoJoints_->setCheckable(true);
   autoJoints_->setToolTip(tr("Deformations start with the skeleton step: the sketch's skeleton paired with the template's "
@@ -418,7 +447,8 @@ bool MainWindow::openMesh(const QString& path) {
   return guarded(tr("Open mesh %1").arg(path), [&] {
     sb::TriMesh mesh = Document::readMesh(path);
     const QString name = QFileInfo(path).fileName();
-    undo_->push(new ReplaceMeshCommand(doc_, std::move(mesh), name, QFileInfo(path).absoluteFilePath()));
+    undo_->push(new ReplaceMeshCommand(doc_, std::move(mesh), name, QFileInfo(path).absoluteFilePath(), true, QString(),
+                                       std::shared_ptr<const sb::Rig>()));
     log(tr("opened mesh %1 (%2 vertices, %3 triangles)")
             .arg(path)
             .arg(doc_->sourceMesh().vertexCount())
@@ -615,6 +645,7 @@ sb::Session MainWindow::sessionFromSketch(const sb::TriMesh& mesh) {
   if (!skipped.isEmpty()) log(tr("strokes %1 are not near the silhouette and were not used").arg(skipped.join(", ")));
   if (session.curves.empty())
     throw sb::Error(sb::ErrorCode::InvalidSketch, "no stroke lies along the template's silhouette in the sketch camera");
+  session.jointPairs = doc_->jointPairs();
   return session;
 }
 
@@ -697,6 +728,13 @@ bool MainWindow::eventFilter(QObject* watched, QEvent* event) {
       return true;
     }
   }
+  // The 3D half of a joint pair.
+  if (jointMode_ && jointMode_->isChecked() && event->type() == QEvent::MouseButtonPress && me->button() == Qt::LeftButton &&
+      pendingAnchor_) {
+    addJointPair(*pendingAnchor_, viewPx);
+    pendingAnchor_.reset();
+    return true;
+  }
   // The 3D half of an anchor pair.
   if (anchorMode_ && anchorMode_->isChecked() && event->type() == QEvent::MouseButtonPress && me->button() == Qt::LeftButton &&
       pendingAnchor_) {
@@ -753,7 +791,128 @@ sb::TemplatePipelineOptions MainWindow::pipelineOptions(const std::string& metho
   sb::TemplatePipelineOptions o;
   o.method = method;
   o.automaticJoints = autoJoints_ && autoJoints_->isChecked();
+  // The rig of the skeleton step: the template's own, else a curve skeleton already built for pairing.
+  if (doc_->rig()) o.rig = doc_->rig().get();
+  else if (curveRig_ && curveRig_->weights.rows() == doc_->sourceMesh().vertexCount()) o.rig = curveRig_.get();
   return o;
+}
+
+const sb::Rig& MainWindow::templateRig() {
+  if (doc_->rig()) return *doc_->rig();
+  if (!curveRig_) {
+    const WaitCursor wait;
+    sb::Timer t;
+    curveRig_ = std::make_shared<const sb::Rig>(sb::curveSkeletonRig(doc_->sourceMesh()));
+    log(tr("curve skeleton of the template (mean-curvature flow): %1 bones in %2 ms").arg(curveRig_->bones.size()).arg(t.milliseconds(), 0, 'f', 0));
+  }
+  return *curveRig_;
+}
+
+void MainWindow::setJointMode(bool on) { jointMode_->setChecked(on); }
+const sb::Rig* MainWindow::pairingRig() const { return doc_->rig() ? doc_->rig().get() : curveRig_.get(); }
+
+void MainWindow::jointModeToggled(bool on) {
+  if (on) {
+    anchorMode_->setChecked(false);
+    guidedMode_->setChecked(false);
+  }
+  sketch_->setTool(on ? SketchPane::Tool::Pick : SketchPane::Tool::Draw);
+  pendingAnchor_.reset();
+  if (on) {
+    guarded(tr("Pair joints"), [&] {
+      if (!doc_->hasMesh()) throw sb::Error(sb::ErrorCode::InvalidMesh, "open a template mesh first");
+      templateRig();
+    });
+    log(tr("joint pairs: click in the sketch where a joint is, then the template joint (a dot) in the 3D view"));
+  }
+  refreshJointMarkers();
+}
+
+void MainWindow::refreshJointMarkers() {
+  std::vector<sb::Polyline3> bones;
+  const sb::Rig* rig = doc_->rig() ? doc_->rig().get() : curveRig_.get();
+  if (jointMode_ && jointMode_->isChecked() && rig)
+    for (const auto& b : rig->bones) {
+      sb::Polyline3 line;
+      line.points = {b.head, b.tail};
+      bones.push_back(line);
+    }
+  if (!jointActor_) {
+    jointActor_ = vtkSmartPointer<vtkActor>::New();
+    vtkNew<vtkPolyDataMapper> m;
+    jointActor_->SetMapper(m);
+    jointActor_->GetProperty()->SetColor(0.85, 0.1, 0.45);
+    jointActor_->GetProperty()->SetLineWidth(2);
+    jointActor_->GetProperty()->SetPointSize(7);
+    jointActor_->GetProperty()->SetRenderPointsAsSpheres(true);
+    jointActor_->GetProperty()->SetVertexVisibility(true);
+    jointActor_->GetProperty()->SetLighting(false);
+    // Drawn over the mesh (the skeleton lies inside it): a second renderer on layer 1 sharing the camera.
+    vtkNew<vtkRenderer> overlay;
+    overlay->SetLayer(1);
+    overlay->InteractiveOff();
+    overlay->SetActiveCamera(view_->renderer()->GetActiveCamera());
+    view_->renderWindow()->SetNumberOfLayers(2);
+    view_->renderWindow()->AddRenderer(overlay);
+    overlay->AddActor(jointActor_);
+  }
+  vtkPolyDataMapper::SafeDownCast(jointActor_->GetMapper())->SetInputData(sb::polylinesToPolyData(bones));
+  jointActor_->SetVisibility(!bones.empty());
+  view_->update();
+}
+
+bool MainWindow::addJointPair(const Eigen::Vector2d& sketchPx, const Eigen::Vector2d& viewPx) {
+  return guarded(tr("Pair joints"), [&] {
+    if (!doc_->hasMesh()) throw sb::Error(sb::ErrorCode::InvalidMesh, "open a template mesh first");
+    const sb::Rig& rig = templateRig();
+    const sb::Camera cam = viewCamera();
+    const auto joints = sb::projectedJoints(rig.bones, cam, 0.0);
+    int best = -1;
+    double bestD = 20.0 * view_->devicePixelRatioF();
+    for (int j = 0; j < static_cast<int>(joints.size()); ++j) {
+      const double d = (joints[static_cast<std::size_t>(j)].pixel - viewPx).norm();
+      if (d < bestD) bestD = d, best = j;
+    }
+    if (best < 0) throw sb::Error(sb::ErrorCode::InvalidSketch, "no template joint near that point of the 3D view");
+    const std::string key = joints[static_cast<std::size_t>(best)].key;
+    sb::Sketch s = doc_->sketch();
+    std::vector<sb::JointPair> pairs = doc_->jointPairs();
+    // One sketch joint per template joint: re-pairing replaces the old pair.
+    for (auto it = pairs.begin(); it != pairs.end();)
+      if (it->templateJoint == key) {
+        const std::string old = it->sketchJoint;
+        s.joints.erase(std::remove_if(s.joints.begin(), s.joints.end(), [&](const sb::SketchPoint& p) { return p.name == old; }),
+                       s.joints.end());
+        it = pairs.erase(it);
+      } else {
+        ++it;
+      }
+    int k = 0;
+    auto taken = [&](const std::string& n) {
+      return std::any_of(s.joints.begin(), s.joints.end(), [&](const sb::SketchPoint& p) { return p.name == n; });
+    };
+    while (taken("j" + std::to_string(k))) ++k;
+    const std::string name = "j" + std::to_string(k);
+    s.joints.push_back({name, sketchPx});
+    pairs.push_back({key, name});
+    undo_->push(new SetJointPairsCommand(doc_, s, pairs, tr("Pair joint %1").arg(QString::fromStdString(key))));
+    log(tr("joint pair: %1 <-> sketch joint %2").arg(QString::fromStdString(key), QString::fromStdString(name)));
+  });
+}
+
+bool MainWindow::openMakeHumanTemplate(const QString& spec) {
+  return guarded(tr("Open MakeHuman template %1").arg(spec), [&] {
+    const WaitCursor wait;
+    const std::string dir = sb::resolveDataset("makehuman").path;
+    sb::HumanTemplate h = sb::makeHumanTemplate(sb::loadMakeHuman(dir), spec.toStdString());
+    auto rig = std::make_shared<const sb::Rig>(sb::Rig{h.bones, h.weights});
+    undo_->push(new ReplaceMeshCommand(doc_, std::move(h.mesh), "makehuman:" + spec, QString(), true,
+                                       tr("Open MakeHuman template %1").arg(spec), rig));
+    log(tr("MakeHuman template %1: %2 triangles, %3 bones (joints pair with its rig)")
+            .arg(spec)
+            .arg(doc_->sourceMesh().faceCount())
+            .arg(rig->bones.size()));
+  });
 }
 
 void MainWindow::setAutomaticJoints(bool on) { autoJoints_->setChecked(on); }
@@ -769,12 +928,18 @@ void MainWindow::setGuidedContourMode(bool on) { guidedMode_->setChecked(on); }
 void MainWindow::setAnchorMode(bool on) { anchorMode_->setChecked(on); }
 
 void MainWindow::guidedModeToggled(bool on) {
-  if (on && anchorMode_->isChecked()) anchorMode_->setChecked(false);
+  if (on) {
+    anchorMode_->setChecked(false);
+    jointMode_->setChecked(false);
+  }
   if (on) log(tr("guided contour: left-drag over the template in the 3D view (Ctrl+drag still moves handles)"));
 }
 
 void MainWindow::anchorModeToggled(bool on) {
-  if (on && guidedMode_->isChecked()) guidedMode_->setChecked(false);
+  if (on) {
+    guidedMode_->setChecked(false);
+    jointMode_->setChecked(false);
+  }
   sketch_->setTool(on ? SketchPane::Tool::Pick : SketchPane::Tool::Draw);
   pendingAnchor_.reset();
   if (on) log(tr("anchor pairs: click a sketch stroke, then the matching point of its guided contour in the 3D view"));

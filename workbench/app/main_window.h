@@ -3,6 +3,7 @@
 // pipeline browser, generated property panel, evaluation charts, undo
 // history and log. Owns no algorithm code: it assembles pipelines and turns
 // user actions into undo commands.
+#include <memory>
 #include <optional>
 
 #include <QMainWindow>
@@ -22,6 +23,7 @@ class QTableWidget;
 class QTabWidget;
 class QActionGroup;
 namespace sb {
+struct Rig;
 struct Session;
 struct TemplatePipelineOptions;
 }
@@ -75,6 +77,16 @@ public:
   void setGuidedContourMode(bool on);
   void setAnchorMode(bool on);
   void setAutomaticJoints(bool on); // Template > Automatic joint pairs: the skeleton step with pairs from the sketch skeleton
+  // Template > Pair joints (thesis 3.3.5.1, "the user pairs joints"): a click in
+  // the sketch pane places a sketch joint, a click near a template joint in the
+  // 3D view (the rig's, or the curve skeleton's for meshes without one) pairs
+  // them. Undoable; deformations then start with the skeleton step.
+  void setJointMode(bool on);
+  bool addJointPair(const Eigen::Vector2d& sketchPx, const Eigen::Vector2d& viewPx);
+  const sb::Rig* pairingRig() const; // the rig joints are paired with (null before the joint mode first ran)
+  // Template > Open MakeHuman template: "VARIANT[@TRIANGLES]" generated from the
+  // MakeHuman data (SKETCHBENCH_DATASETS or ../shared/datasets) with its rig.
+  bool openMakeHumanTemplate(const QString& spec);
 
   // After an LME deformation its handles stay editable: Ctrl+drag in the 3D
   // view (or dragHandle) moves one handle's target and re-solves from the
@@ -150,6 +162,12 @@ private:
   QAction* guidedMode_ = nullptr;
   QAction* anchorMode_ = nullptr;
   QAction* autoJoints_ = nullptr;
+  QAction* jointMode_ = nullptr;
+  std::shared_ptr<const sb::Rig> curveRig_; // the curve skeleton of the shown mesh, built on demand
+  const sb::Rig& templateRig();             // the document's rig, or the curve skeleton
+  void jointModeToggled(bool on);
+  void refreshJointMarkers();
+  vtkSmartPointer<vtkActor> jointActor_;
   bool drawingGuide_ = false;
   sb::Polyline2 guideStroke_;
   std::optional<Eigen::Vector2d> pendingAnchor_; // sketch point of an anchor pair waiting for its 3D click

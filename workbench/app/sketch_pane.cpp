@@ -132,7 +132,7 @@ void SketchPane::paintEvent(QPaintEvent*) {
   if (drawing_) drawStroke(current_, QColor(0, 114, 178), 1.0);
   p.setPen(QColor(60, 60, 70));
   p.drawText(QRectF(r.left() + 6, r.top() + 4, r.width() - 12, 18), Qt::AlignLeft,
-             tr("%1 strokes · %2").arg(strokes.size()).arg(tool_ == Tool::Draw ? tr("draw") : tool_ == Tool::Erase ? tr("erase") : tool_ == Tool::Pick ? tr("pick anchor") : tr("select")));
+             tr("%1 strokes · %2").arg(strokes.size()).arg(tool_ == Tool::Draw ? tr("draw") : tool_ == Tool::Erase ? tr("erase") : tool_ == Tool::Pick ? tr("pick") : tr("select")));
 }
 
 void SketchPane::begin(const QPointF& pos, double pressure) {
