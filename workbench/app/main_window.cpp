@@ -600,14 +600,31 @@ void MainWindow::refreshSketchChart() {
 }
 
 void MainWindow::refreshGuides() {
+  // The occluding contours of the sketch camera: under the sketch (2D) and on the mesh (3D view, thesis Fig. 35).
+  if (!contourActor_) {
+    contourActor_ = vtkSmartPointer<vtkActor>::New();
+    vtkNew<vtkPolyDataMapper> m;
+    m->SetResolveCoincidentTopologyToPolygonOffset();
+    contourActor_->SetMapper(m);
+    contourActor_->GetProperty()->SetColor(0.35, 0.7, 0.95);
+    contourActor_->GetProperty()->SetLineWidth(2);
+    contourActor_->GetProperty()->SetLighting(false);
+    view_->renderer()->AddActor(contourActor_);
+  }
+  contourActor_->SetVisibility(false);
   if (!doc_->hasMesh() || !doc_->sketch().camera) {
     sketch_->setGuides({});
+    view_->update();
     return;
   }
   guarded(tr("Contour guides"), [&] {
     vtkPolyData* pd = doc_->displayedMesh();
     const sb::TriMesh m = sb::fromPolyData(pd);
-    sketch_->setGuides(sb::projectCurves(sb::occludingContours(m, *doc_->sketch().camera).curves, *doc_->sketch().camera));
+    const sb::OccludingContours oc = sb::occludingContours(m, *doc_->sketch().camera);
+    sketch_->setGuides(sb::projectCurves(oc.curves, *doc_->sketch().camera));
+    vtkPolyDataMapper::SafeDownCast(contourActor_->GetMapper())->SetInputData(sb::polylinesToPolyData(oc.curves));
+    contourActor_->SetVisibility(true);
+    view_->update();
   });
 }
 

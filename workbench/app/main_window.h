@@ -172,6 +172,7 @@ private:
   sb::Polyline2 guideStroke_;
   std::optional<Eigen::Vector2d> pendingAnchor_; // sketch point of an anchor pair waiting for its 3D click
   vtkSmartPointer<vtkActor> guidedActor_;
+  vtkSmartPointer<vtkActor> contourActor_; // the sketch camera's occluding contours on the mesh
 };
 
 } // namespace sb::app
