@@ -29,13 +29,16 @@ sb_library(sb_algorithms
     deformation/arap.cpp
     deformation/template_deformation.cpp
     core/session.cpp
+    boxes/box_inference.cpp
+    boxes/box_fit.cpp
   PUBLIC
     Eigen3::Eigen
     nlohmann_json::nlohmann_json
     ${OpenCV_LIBS}
   PRIVATE
     PkgConfig::FLANN
-    CGAL::CGAL CGAL::Eigen3_support)
+    CGAL::CGAL CGAL::Eigen3_support
+    Ceres::ceres)
 target_include_directories(sb_algorithms SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 
 # CHOLMOD (SuiteSparse) for the deformation solvers when present (PLATFORM.md:

@@ -12,6 +12,7 @@ add_executable(sb_unit_tests
   algorithms/test_correspondence.cpp
   algorithms/test_skeleton.cpp
   algorithms/test_skin_weights.cpp
+  algorithms/test_boxes.cpp
   filters/test_mesh_io.cpp
   filters/test_conversions.cpp
   filters/test_image_io.cpp
