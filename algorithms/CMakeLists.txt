@@ -31,6 +31,7 @@ sb_library(sb_algorithms
     core/session.cpp
     boxes/box_inference.cpp
     boxes/box_fit.cpp
+    boxes/box_io.cpp
   PUBLIC
     Eigen3::Eigen
     nlohmann_json::nlohmann_json

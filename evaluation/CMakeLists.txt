@@ -9,6 +9,7 @@ sb_library(sb_evaluation
     sections/environment.cpp
     sections/mesh_io.cpp
     sections/deformation.cpp
+    sections/boxes.cpp
     deformation_metrics.cpp
   PUBLIC
     sb_datasets

@@ -20,6 +20,7 @@ const std::vector<ReportSection>& reportSections() {
       {"environment", "Environment", environmentSection},
       {"mesh_io", "Mesh I/O throughput", meshIoSection},
       {"deformation", "Template deformation: MVC vs LME vs ARAP", deformationSection},
+      {"boxes", "Sketch-to-Box: box inference", boxesSection},
   };
   return sections;
 }

@@ -63,5 +63,6 @@ ReportOutcome writeReport(const ReportOptions& options, const ProgressFn& progre
 SectionResult environmentSection(const ReportContext& ctx);
 SectionResult meshIoSection(const ReportContext& ctx);
 SectionResult deformationSection(const ReportContext& ctx);
+SectionResult boxesSection(const ReportContext& ctx);
 
 } // namespace sb

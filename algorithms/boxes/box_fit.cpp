@@ -2,6 +2,7 @@
 // the rotation-matrix equations, and the least-squares cuboid fit to noisy
 // corners. Ceres stays in this .cpp (ARCHITECTURE.md, build speed).
 #include <cmath>
+#include <optional>
 
 #include <ceres/ceres.h>
 #include <ceres/rotation.h>
@@ -110,6 +111,21 @@ BoxSolution fitBox(const std::map<char, Eigen::Vector2d>& corners, const BoxSolu
   s.angleDeg *= 180.0 / M_PI;
   s.residualPx = std::sqrt(2.0 * sum.final_cost / static_cast<double>(corners.size()));
   return s;
+}
+
+BoxSolution fitBoxFromCorners(const std::map<char, Eigen::Vector2d>& corners) {
+  std::optional<BoxSolution> best;
+  std::string reason = "no corner can root the box";
+  for (char root : boxRoots(corners)) {
+    try {
+      const BoxSolution s = fitBox(corners, inferBox(corners, root).answer);
+      if (!best || s.residualPx < best->residualPx) best = s;
+    } catch (const Error& e) {
+      reason = e.what();
+    }
+  }
+  if (!best) throw Error(ErrorCode::InvalidSketch, reason);
+  return *best;
 }
 
 } // namespace sb

@@ -74,14 +74,8 @@ void rotationAxisAngle(const Eigen::Matrix3d& R, Eigen::Vector3d& axis, double& 
   }
 }
 
-BoxInference inferBox(const std::map<char, Eigen::Vector2d>& corners) {
-  for (const auto& [c, p] : corners) {
-    boxCornerOffset(c); // validates the label
-    if (!p.allFinite()) throw Error(ErrorCode::InvalidSketch, std::string("box corner ") + c + " is not a finite point");
-  }
-  if (corners.size() < 4) throw Error(ErrorCode::InvalidSketch, "box inference needs at least 4 corners (a root and its three neighbours)");
-  // The root: F, else any visible corner with its three neighbours visible.
-  char root = 0;
+std::vector<char> boxRoots(const std::map<char, Eigen::Vector2d>& corners) {
+  std::vector<char> out;
   for (char c : kLabels) {
     if (!corners.count(c)) continue;
     bool all = true;
@@ -90,13 +84,23 @@ BoxInference inferBox(const std::map<char, Eigen::Vector2d>& corners) {
       o(i) = 1 - o(i);
       all = all && corners.count(labelOf(o));
     }
-    if (all) {
-      root = c;
-      break;
-    }
+    if (all) out.push_back(c);
   }
-  if (!root) throw Error(ErrorCode::InvalidSketch, "no visible corner has its three neighbours visible: the box cannot be rooted");
+  return out;
+}
 
+BoxInference inferBox(const std::map<char, Eigen::Vector2d>& corners, char forcedRoot) {
+  for (const auto& [c, p] : corners) {
+    boxCornerOffset(c); // validates the label
+    if (!p.allFinite()) throw Error(ErrorCode::InvalidSketch, std::string("box corner ") + c + " is not a finite point");
+  }
+  if (corners.size() < 4) throw Error(ErrorCode::InvalidSketch, "box inference needs at least 4 corners (a root and its three neighbours)");
+  // The root: F, else any visible corner with its three neighbours visible.
+  const std::vector<char> roots = boxRoots(corners);
+  if (roots.empty()) throw Error(ErrorCode::InvalidSketch, "no visible corner has its three neighbours visible: the box cannot be rooted");
+  if (forcedRoot && std::find(roots.begin(), roots.end(), forcedRoot) == roots.end())
+    throw Error(ErrorCode::InvalidSketch, std::string("corner ") + forcedRoot + " cannot root the box (it or a neighbour is hidden)");
+  const char root = forcedRoot ? forcedRoot : roots.front();
   const Eigen::Vector3i ro = boxCornerOffset(root);
   const Eigen::Vector2d r2 = toView(corners.at(root));
   Eigen::Vector2d a[3];

@@ -19,6 +19,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -56,7 +57,11 @@ std::map<char, Eigen::Vector2d> projectBox(const Eigen::Vector2d& originPx, cons
 // "not an orthographic box" (-pq/r <= 0 or an inconsistent zero pattern).
 // An edge parallel to the image plane gives status Underdetermined and the
 // symmetric choice of the one-parameter family.
-BoxInference inferBox(const std::map<char, Eigen::Vector2d>& cornersPx);
+// `root` forces the corner to root at (0: F, else the first valid corner).
+BoxInference inferBox(const std::map<char, Eigen::Vector2d>& cornersPx, char root = 0);
+
+// The corners inferBox can be rooted at: visible, with their three neighbours visible.
+std::vector<char> boxRoots(const std::map<char, Eigen::Vector2d>& cornersPx);
 
 // Axis and angle of a rotation by the closed-form log map (angle in [0, pi]).
 void rotationAxisAngle(const Eigen::Matrix3d& R, Eigen::Vector3d& axis, double& angleRad);
@@ -71,5 +76,10 @@ Eigen::Vector3d rotationAxisAngleLM(const Eigen::Matrix3d& R, int* iterations = 
 // edge lengths and the origin's pixel position. At least 6 corners with a
 // root are needed (7 visible corners is the usual sketch).
 BoxSolution fitBox(const std::map<char, Eigen::Vector2d>& cornersPx, const BoxSolution& start);
+
+// The robust route for sketched (noisy) boxes: the closed form rooted at every
+// possible corner, each answer refined by fitBox, the smallest residual kept.
+// Throws sb::Error with the closed form's reason when no root gives a box.
+BoxSolution fitBoxFromCorners(const std::map<char, Eigen::Vector2d>& cornersPx);
 
 } // namespace sb

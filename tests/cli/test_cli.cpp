@@ -5,10 +5,12 @@
 #include <filesystem>
 #include <memory>
 
+#include <Eigen/Geometry>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include <sys/wait.h>
 
+#include "algorithms/boxes/box_inference.h"
 #include "algorithms/core/file_util.h"
 #include "algorithms/core/session.h"
 #include "datasets/makehuman.h"
@@ -294,4 +296,54 @@ TEST(Cli, SkeletonOfTheSampleSketch) {
                                      " --out " + dir.file("x.json"), dir);
   EXPECT_NE(bad.status, 0);
   EXPECT_NE(bad.err.find("no strokes"), std::string::npos) << bad.err;
+}
+
+TEST(Cli, BoxesInferGivesTheBoxItsAlternativeAndClearRefusals) {
+  sb::test::TempDir dir;
+  // A box 60 x 40 x 90 px turned by 0.6 rad about (1, 2, 0.5), corners in view pixels (D hidden).
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(0.6, Eigen::Vector3d(1, 2, 0.5).normalized()).toRotationMatrix();
+  auto corners = sb::projectBox({300, 200}, R, {60, 40, 90});
+  corners.erase('D');
+  json cj;
+  for (const auto& [c, p] : corners) cj["corners"][std::string(1, c)] = {p.x(), p.y()};
+  const CliRun r = sketchbench("boxes infer --fit --corners " + dir.write("c.json", cj.dump()), dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = json::parse(r.out);
+  EXPECT_EQ(j["status"], "ok");
+  EXPECT_NEAR(j["lengths"][0].get<double>(), 60, 1e-6);
+  EXPECT_NEAR(j["lengths"][2].get<double>(), 90, 1e-6);
+  EXPECT_NEAR(j["angle_deg"].get<double>(), 0.6 * 180 / M_PI, 1e-6);
+  EXPECT_LT(j["residual"].get<double>(), 1e-6);
+  EXPECT_TRUE(j["alternative"].contains("rotation"));
+  EXPECT_NEAR(j["fit"]["lengths"][1].get<double>(), 40, 1e-4);
+  // Refusals: exit non-zero with the reason.
+  const CliRun flat = sketchbench("boxes infer --corners " +
+                                      dir.write("f.json", R"({"corners":{"F":[0,0],"G":[30,0],"E":[0,-40],"B":[0,0]}})"), dir);
+  EXPECT_NE(flat.status, 0);
+  EXPECT_NE(flat.err.find("degenerate"), std::string::npos) << flat.err;
+  const CliRun notBox = sketchbench("boxes infer --corners " +
+                                        dir.write("n.json", R"({"corners":{"F":[0,0],"G":[100,0],"E":[10,-100],"B":[80,-20]}})"), dir);
+  EXPECT_NE(notBox.status, 0);
+  EXPECT_NE(notBox.err.find("not an orthographic box"), std::string::npos) << notBox.err;
+  const CliRun label = sketchbench("boxes infer --corners " + dir.write("l.json", R"({"corners":{"Q":[0,0]}})"), dir);
+  EXPECT_NE(label.status, 0);
+  EXPECT_NE(label.err.find("l.json"), std::string::npos) << label.err;
+  const CliRun few = sketchbench("boxes infer --corners " + dir.write("t.json", R"({"corners":{"F":[0,0],"G":[1,0]}})"), dir);
+  EXPECT_NE(few.status, 0);
+}
+
+TEST(Cli, BenchBoxesReportsAccuracyAgainstNoise) {
+  sb::test::TempDir dir;
+  const CliRun r = sketchbench("bench boxes --quick", dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json t = json::parse(r.out)["tables"]["inference"]["rows"];
+  ASSERT_EQ(t.size(), 10u); // 5 noise levels x 2 methods
+  for (const auto& row : t) {
+    if (row["noise_px"].get<double>() == 0.0) {
+      EXPECT_EQ(row["success_rate"].get<double>(), 1.0);
+      EXPECT_LT(row["rot_err_deg_median"].get<double>(), 1e-6); // exact without noise
+    }
+  }
+  // More noise, larger error (closed form).
+  EXPECT_GT(t[8]["rot_err_deg_median"].get<double>(), t[2]["rot_err_deg_median"].get<double>());
 }

@@ -29,6 +29,7 @@
 #include "algorithms/core/error.h"
 #include "algorithms/core/file_util.h"
 #include "algorithms/core/mesh_validation.h"
+#include "algorithms/boxes/box_io.h"
 #include "algorithms/core/timer.h"
 #include "evaluation/report.h"
 #include "workbench/app/gui_main.h"
@@ -242,7 +243,17 @@ int main(int argc, char** argv) {
   auto* cRep = app.add_subcommand("report", "run the benchmarks and write the report (needs an X display for charts)");
   cRep->add_option("--out", rep.outDir, "report folder");
   cRep->add_flag("--quick", rep.quick, "fewer meshes and repeats (CI-sized)");
-  cRep->add_option("--section", rep.only, "only these sections (repeatable): environment, mesh_io, deformation");
+  cRep->add_option("--section", rep.only, "only these sections (repeatable): environment, mesh_io, deformation, boxes");
+
+  // boxes
+  auto* cBoxes = app.add_subcommand("boxes", "Sketch-to-Box (thesis chapter 5)");
+  std::string boxCorners, boxOut;
+  bool boxFit = false;
+  auto* cBoxInfer = cBoxes->add_subcommand("infer", "the 3D box of a sketched 2D box (orthographic, thesis 5.3.1)");
+  cBoxInfer->add_option("--corners", boxCorners, "{\"corners\": {\"A\": [x, y], ...}} in view pixels (Fig. 69 labels)")->required();
+  cBoxInfer->add_flag("--fit", boxFit, "also fit a cuboid to all corners by least squares (noisy sketches)");
+  cBoxInfer->add_option("--out", boxOut, "write the JSON here instead of stdout");
+  cBoxes->require_subcommand(1);
 
   // bench
   auto* cBench = app.add_subcommand("bench", "run one benchmark and print its tables as JSON");
@@ -257,6 +268,11 @@ int main(int argc, char** argv) {
   auto* cBenchDef = cBench->add_subcommand("deformation", "MVC vs LME vs ARAP timings and quality (needs X for --out charts)");
   cBenchDef->add_flag("--quick", benchDefQuick, "one template size, 3 repeats");
   cBenchDef->add_option("--out", benchDefOut, "write a report folder (tables, CSV, charts) instead of JSON on stdout");
+  std::string benchBoxOut;
+  bool benchBoxQuick = false;
+  auto* cBenchBox = cBench->add_subcommand("boxes", "box inference accuracy and speed against corner noise");
+  cBenchBox->add_flag("--quick", benchBoxQuick, "fewer boxes");
+  cBenchBox->add_option("--out", benchBoxOut, "write a report folder (tables, CSV, charts) instead of JSON on stdout");
   std::string benchDefDataset;
   cBenchDef->add_option("--dataset", benchDefDataset, "base template mesh (default: the CGAL man)");
   cBenchIo->add_option("--dataset", benchDataset, "meshes from a data set: NAME:DIR or a short name (psb, ...); default cgal");
@@ -509,6 +525,35 @@ int main(int argc, char** argv) {
       emit({{"out", fs::absolute(rep.outDir).string()}, {"files", r.files}, {"failed_sections", failed}}, "");
       for (const auto& f : r.failedSections) std::fprintf(stderr, "sketchbench: error: section %s\n", f.c_str());
       return r.failedSections.empty() ? 0 : 1;
+    }
+    if (*cBoxInfer) {
+      const auto corners = sb::loadBoxCorners(boxCorners);
+      sb::Timer t;
+      const sb::BoxInference b = sb::inferBox(corners);
+      nlohmann::json j = sb::toJson(b);
+      j["us"] = t.milliseconds() * 1e3;
+      if (boxFit) j["fit"] = sb::toJson(sb::fitBox(corners, b.answer));
+      emit(ojson::parse(j.dump()), boxOut);
+      return 0;
+    }
+    if (*cBenchBox) {
+      if (!benchBoxOut.empty()) {
+        sb::requireDisplay("sketchbench bench boxes --out (its charts)");
+        sb::ReportOptions o;
+        o.outDir = benchBoxOut;
+        o.quick = benchBoxQuick;
+        o.only = {"boxes"};
+        o.command = commandLine(argc, argv);
+        const sb::ReportOutcome r = sb::writeReport(o, stderrProgress());
+        emit({{"out", fs::absolute(benchBoxOut).string()}, {"files", r.files}}, "");
+        return r.failedSections.empty() ? 0 : 1;
+      }
+      sb::ReportContext ctx;
+      ctx.quick = benchBoxQuick;
+      ctx.command = commandLine(argc, argv);
+      ctx.progress = stderrProgress();
+      emit({{"section", "boxes"}, {"tables", sectionTablesJson(sb::boxesSection(ctx))}}, "");
+      return 0;
     }
     if (*cBenchIo) {
       sb::ReportContext ctx;

@@ -1,0 +1,170 @@
+// Report section "boxes": box inference (thesis 5.3.1) on seeded random boxes
+// against corner noise (EVALUATION.md, Box inference): the closed form
+// (four corners) and the least-squares cuboid fit (all seven visible
+// corners), plus the axis-angle by LM against the closed-form log map.
+#include <algorithm>
+#include <random>
+
+#include <Eigen/Geometry>
+
+#include "algorithms/boxes/box_inference.h"
+#include "algorithms/core/error.h"
+#include "algorithms/core/timer.h"
+#include "evaluation/benchmark.h"
+#include "evaluation/report.h"
+
+namespace sb {
+
+namespace {
+struct RandomBox {
+  Eigen::Matrix3d R;
+  Eigen::Vector3d L;
+  std::map<char, Eigen::Vector2d> visible; // the farthest corner hidden
+};
+
+std::vector<RandomBox> randomBoxes(int count, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> n;
+  std::uniform_real_distribution<double> len(20, 120);
+  std::vector<RandomBox> out;
+  while (static_cast<int>(out.size()) < count) {
+    RandomBox b;
+    b.R = Eigen::Quaterniond(n(rng), n(rng), n(rng), n(rng)).normalized().toRotationMatrix();
+    b.L = Eigen::Vector3d(len(rng), len(rng), len(rng));
+    // Centred in a 512 px view.
+    const Eigen::Vector3d c = b.R * (0.5 * b.L);
+    auto corners = projectBox(Eigen::Vector2d(256 - c.x(), 256 + c.y()), b.R, b.L);
+    char hidden = 'F';
+    double depth = HUGE_VAL;
+    for (const auto& [label, p] : corners) {
+      const double z = (b.R * b.L.cwiseProduct(boxCornerOffset(label).cast<double>())).z();
+      if (z < depth) depth = z, hidden = label;
+    }
+    corners.erase(hidden);
+    b.visible = corners;
+    out.push_back(b);
+  }
+  return out;
+}
+
+double rotationErrorDeg(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
+  return Eigen::AngleAxisd(Eigen::Matrix3d(a.transpose() * b)).angle() * 180.0 / M_PI;
+}
+
+double percentile(std::vector<double> v, double q) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  return v[static_cast<std::size_t>(std::min<double>(v.size() - 1, q * (v.size() - 1) + 0.5))];
+}
+} // namespace
+
+SectionResult boxesSection(const ReportContext& ctx) {
+  const int count = ctx.quick ? 200 : 1000;
+  const std::vector<double> noises = {0, 0.5, 1, 2, 4};
+  const double successDeg = 10.0;
+  ResultsTable t;
+  t.name = "inference";
+  t.title = "Box inference on " + std::to_string(count) + " random boxes per noise level (seeded; edges 20-120 px; 512 px view)";
+  t.source = ctx.command.empty() ? "sketchbench bench boxes" : ctx.command;
+  t.addColumn("noise_px", "px").addColumn("boxes").addColumn("success_rate").addColumn("rot_err_deg_median", "deg")
+      .addColumn("rot_err_deg_p95", "deg").addColumn("len_err_pct_median", "%").addColumn("us_per_box", "us").addColumn("method");
+  const std::vector<RandomBox> boxes = randomBoxes(count, 2026);
+  std::mt19937_64 rng(99);
+  std::normal_distribution<double> gauss;
+  ChartSpec chart;
+  chart.type = ChartType::Line;
+  chart.title = "Median rotation error against corner noise";
+  chart.xLabel = "corner noise (px, standard deviation per coordinate)";
+  chart.yLabel = "rotation error (deg)";
+  ChartSeries closedSeries{"closed form (4 corners)", {}, {}, {}}, fitSeries{"least squares (7 corners)", {}, {}, {}};
+  int step = 0;
+  for (double noise : noises) {
+    reportProgress(ctx.progress, step++ / static_cast<double>(noises.size()), "boxes: noise " + std::to_string(noise) + " px");
+    std::vector<std::map<char, Eigen::Vector2d>> noisy;
+    for (const auto& b : boxes) {
+      auto c = b.visible;
+      for (auto& [label, p] : c) p += noise * Eigen::Vector2d(gauss(rng), gauss(rng));
+      noisy.push_back(c);
+    }
+    for (const std::string method : {"closed-form", "least-squares"}) {
+      std::vector<double> rot, len;
+      int ok = 0;
+      std::vector<BoxSolution> sol(boxes.size());
+      std::vector<char> inferred(boxes.size(), 0);
+      Timer timer;
+      for (std::size_t i = 0; i < boxes.size(); ++i) {
+        try {
+          sol[i] = method == "closed-form" ? inferBox(noisy[i]).answer : fitBoxFromCorners(noisy[i]);
+          inferred[i] = 1;
+        } catch (const Error&) {
+          // refused (not a box / degenerate under noise): counted as a failure
+        }
+      }
+      const double us = timer.milliseconds() * 1e3 / boxes.size();
+      for (std::size_t i = 0; i < boxes.size(); ++i) {
+        if (!inferred[i]) continue;
+        const double e = rotationErrorDeg(sol[i].rotation, boxes[i].R);
+        rot.push_back(e);
+        len.push_back(100.0 * ((sol[i].lengths - boxes[i].L).cwiseAbs().cwiseQuotient(boxes[i].L)).mean());
+        ok += e < successDeg;
+      }
+      t.addRow({{"noise_px", noise},
+                {"boxes", static_cast<long long>(boxes.size())},
+                {"success_rate", static_cast<double>(ok) / boxes.size()},
+                {"rot_err_deg_median", percentile(rot, 0.5)},
+                {"rot_err_deg_p95", percentile(rot, 0.95)},
+                {"len_err_pct_median", percentile(len, 0.5)},
+                {"us_per_box", us},
+                {"method", method}});
+      ChartSeries& s = method == "closed-form" ? closedSeries : fitSeries;
+      s.x.push_back(noise);
+      s.y.push_back(percentile(rot, 0.5));
+    }
+  }
+  chart.series = {closedSeries, fitSeries};
+
+  // Axis-angle: LM on the nine matrix equations vs the closed-form log map.
+  ResultsTable aa;
+  aa.name = "axis_angle";
+  aa.title = "Axis-angle of the inferred rotation: Levenberg-Marquardt (Ceres) vs the closed-form log map";
+  aa.source = t.source;
+  aa.addColumn("method").addColumn("rotations").addColumn("us_per_rotation", "us").addColumn("max_diff_deg", "deg");
+  const int rotations = std::min(count, 500);
+  std::vector<Eigen::Vector3d> logmap(static_cast<std::size_t>(rotations)), lm(static_cast<std::size_t>(rotations));
+  Timer tl;
+  for (int i = 0; i < rotations; ++i) {
+    Eigen::Vector3d axis;
+    double angle = 0;
+    rotationAxisAngle(boxes[static_cast<std::size_t>(i)].R, axis, angle);
+    logmap[static_cast<std::size_t>(i)] = axis * angle;
+  }
+  const double usLog = tl.milliseconds() * 1e3 / rotations;
+  tl.restart();
+  for (int i = 0; i < rotations; ++i) lm[static_cast<std::size_t>(i)] = rotationAxisAngleLM(boxes[static_cast<std::size_t>(i)].R);
+  const double usLm = tl.milliseconds() * 1e3 / rotations;
+  double maxDiff = 0;
+  for (int i = 0; i < rotations; ++i) {
+    const Eigen::Matrix3d a = Eigen::AngleAxisd(logmap[i].norm(), logmap[i].normalized()).toRotationMatrix();
+    const Eigen::Matrix3d b = Eigen::AngleAxisd(lm[i].norm(), lm[i].normalized()).toRotationMatrix();
+    maxDiff = std::max(maxDiff, rotationErrorDeg(a, b));
+  }
+  aa.addRow({{"method", std::string("log map (closed form)")}, {"rotations", static_cast<long long>(rotations)},
+             {"us_per_rotation", usLog}, {"max_diff_deg", 0.0}});
+  aa.addRow({{"method", std::string("levenberg-marquardt (ceres)")}, {"rotations", static_cast<long long>(rotations)},
+             {"us_per_rotation", usLm}, {"max_diff_deg", maxDiff}});
+
+  SectionResult out;
+  out.summary = "Random boxes (seeded): uniform random rotations, edges 20-120 px, centred in a 512 px orthographic view, the "
+                "corner farthest from the viewer hidden (7 visible), Gaussian noise of the given standard deviation added to "
+                "each corner coordinate. 'closed-form' roots the closed form of thesis 5.3.1 at a visible corner with its "
+                "three neighbours (4 corners used); 'least-squares' fits an orthographic cuboid to all 7 corners with Ceres, "
+                "started from the closed form rooted at each of the 4 possible corners, keeping the smallest residual. Success: the box is inferred (not refused as degenerate or not a box) with a "
+                "rotation error under 10 degrees. Times include the closed-form start for the fit. The line-of-action table "
+                "is not built yet.";
+  out.tables.push_back(t);
+  out.tables.push_back(aa);
+  out.charts.push_back({chart, "boxes_rotation_error.png"});
+  return out;
+}
+
+} // namespace sb
