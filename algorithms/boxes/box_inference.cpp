@@ -186,4 +186,22 @@ BoxInference inferBox(const std::map<char, Eigen::Vector2d>& corners, char force
   return out;
 }
 
+TriMesh boxMesh(const BoxSolution& box) {
+  TriMesh m;
+  m.V.resize(8, 3);
+  const Eigen::Vector3d origin(box.originPx.x(), -box.originPx.y(), 0.0);
+  for (int i = 0; i < 8; ++i) {
+    const Eigen::Vector3d off(i & 1, (i >> 1) & 1, (i >> 2) & 1);
+    m.V.row(i) = (origin + box.rotation * box.lengths.cwiseProduct(off)).transpose();
+  }
+  m.F.resize(12, 3);
+  m.F << 0, 2, 3, 0, 3, 1,  // z = 0
+      4, 5, 7, 4, 7, 6,     // z = 1
+      0, 1, 5, 0, 5, 4,     // y = 0
+      2, 6, 7, 2, 7, 3,     // y = 1
+      0, 4, 6, 0, 6, 2,     // x = 0
+      1, 3, 7, 1, 7, 5;     // x = 1
+  return m;
+}
+
 } // namespace sb

@@ -23,6 +23,8 @@
 
 #include <Eigen/Core>
 
+#include "algorithms/core/tri_mesh.h"
+
 namespace sb {
 
 enum class BoxStatus { Ok, Underdetermined };
@@ -76,6 +78,11 @@ Eigen::Vector3d rotationAxisAngleLM(const Eigen::Matrix3d& R, int* iterations = 
 // edge lengths and the origin's pixel position. At least 6 corners with a
 // root are needed (7 visible corners is the usual sketch).
 BoxSolution fitBox(const std::map<char, Eigen::Vector2d>& cornersPx, const BoxSolution& start);
+
+// The box as a closed triangle mesh (8 vertices, 12 outward triangles) in the
+// view frame, pixel units (x right, y up, z towards the viewer); vertex i is
+// the corner with offset (i & 1, (i >> 1) & 1, (i >> 2) & 1).
+TriMesh boxMesh(const BoxSolution& box);
 
 // The robust route for sketched (noisy) boxes: the closed form rooted at every
 // possible corner, each answer refined by fitBox, the smallest residual kept.

@@ -8,6 +8,7 @@
 
 #include "algorithms/boxes/box_inference.h"
 #include "algorithms/core/error.h"
+#include "algorithms/core/mesh_validation.h"
 
 using namespace sb;
 
@@ -136,4 +137,22 @@ TEST(BoxInference, TheLeastSquaresFitUsesEveryVisibleCorner) {
   const BoxSolution exact = fitBox(corners, inferBox(corners).answer);
   EXPECT_LT(rotationErrorDeg(exact.rotation, R), 1e-6);
   EXPECT_THROW(fitBox({{'F', {0, 0}}, {'G', {1, 0}}}, BoxSolution{}), Error);
+}
+
+TEST(BoxInference, TheBoxMeshIsClosedOutwardAndHasTheBoxVolume) {
+  BoxSolution b;
+  b.rotation = Eigen::AngleAxisd(0.8, Eigen::Vector3d(1, -1, 2).normalized()).toRotationMatrix();
+  b.lengths = Eigen::Vector3d(30, 20, 10);
+  b.originPx = Eigen::Vector2d(100, 50);
+  const TriMesh m = boxMesh(b);
+  const MeshReport r = validateMesh(m);
+  EXPECT_TRUE(r.closed());
+  EXPECT_TRUE(r.manifold());
+  double volume = 0; // divergence theorem: positive for outward faces
+  for (int f = 0; f < m.faceCount(); ++f)
+    volume += m.V.row(m.F(f, 0)).dot(m.V.row(m.F(f, 1)).cross(m.V.row(m.F(f, 2)))) / 6.0;
+  EXPECT_NEAR(volume, 6000.0, 1e-8);
+  // Its corners project onto the box's corners.
+  const auto px = projectBox(b.originPx, b.rotation, b.lengths);
+  EXPECT_LT((Eigen::Vector2d(m.V(7, 0), -m.V(7, 1)) - px.at('D')).norm(), 1e-9);
 }

@@ -9,6 +9,7 @@ sb_library(sb_vtk
     property_table.cpp
     vtkSbMeshClean.cpp
     vtkSbOccludingContours.cpp
+    vtkSbBoxInference.cpp
     vtkSbSuggestiveContours.cpp
     vtkSbContourCorrespondence.cpp
     vtkSbSkeletonDeform.cpp

@@ -1,0 +1,68 @@
+#include "workbench/filters/vtkSbBoxInference.h"
+
+#include <vtkDataArray.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkObjectFactory.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+
+#include "algorithms/boxes/box_inference.h"
+#include "algorithms/core/error.h"
+#include "workbench/filters/vtk_conversions.h"
+
+vtkStandardNewMacro(vtkSbBoxInference);
+
+vtkSbBoxInference::vtkSbBoxInference() {
+  this->Table
+      .addBool("Fit", "Least-squares fit", true,
+               "fit the cuboid to all visible corners (sketched, noisy corners); off: the closed form alone",
+               [this] { return this->GetFit(); }, [this](bool v) { this->SetFit(v); })
+      .addEnum("Solution", "Solution", {"answer", "alternative"}, "answer",
+               "the proper-rotation answer, or its Necker reversal (labels mirrored G<->E, C<->A)",
+               [this] { return std::string(this->GetUseAlternative() ? "alternative" : "answer"); },
+               [this](const std::string& v) { this->SetUseAlternative(v == "alternative"); });
+}
+
+void vtkSbBoxInference::PrintSelf(ostream& os, vtkIndent indent) {
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Fit: " << this->Fit << "\n" << indent << "UseAlternative: " << this->UseAlternative << "\n";
+}
+
+int vtkSbBoxInference::RequestData(vtkInformation*, vtkInformationVector** in, vtkInformationVector* out) {
+  vtkPolyData* input = vtkPolyData::GetData(in[0]);
+  vtkPolyData* output = vtkPolyData::GetData(out);
+  try {
+    vtkDataArray* labels = input->GetPointData()->GetArray("corner");
+    if (!labels) throw sb::Error(sb::ErrorCode::InvalidArgument, "box inference: the input has no \"corner\" point array");
+    std::map<char, Eigen::Vector2d> corners;
+    for (vtkIdType i = 0; i < input->GetNumberOfPoints(); ++i) {
+      double p[3];
+      input->GetPoint(i, p);
+      const char c = static_cast<char>(labels->GetTuple1(i));
+      if (corners.count(c)) throw sb::Error(sb::ErrorCode::InvalidSketch, std::string("box corner ") + c + " is given twice");
+      corners[c] = Eigen::Vector2d(p[0], p[1]);
+    }
+    const sb::BoxInference b = sb::inferBox(corners);
+    sb::BoxSolution s = this->UseAlternative ? b.alternative : b.answer;
+    if (this->Fit && corners.size() >= 6 && !this->UseAlternative) s = sb::fitBoxFromCorners(corners);
+    output->ShallowCopy(sb::toPolyData(sb::boxMesh(s)));
+    auto add = [&](const char* name, std::initializer_list<double> values) {
+      vtkNew<vtkDoubleArray> a;
+      a->SetName(name);
+      for (double v : values) a->InsertNextValue(v);
+      output->GetFieldData()->AddArray(a);
+    };
+    const Eigen::Matrix3d& R = s.rotation;
+    add("status", {b.status == sb::BoxStatus::Ok ? 0.0 : 1.0});
+    add("residual_px", {s.residualPx});
+    add("lengths", {s.lengths.x(), s.lengths.y(), s.lengths.z()});
+    add("rotation", {R(0, 0), R(0, 1), R(0, 2), R(1, 0), R(1, 1), R(1, 2), R(2, 0), R(2, 1), R(2, 2)});
+  } catch (const sb::Error& e) {
+    vtkErrorMacro(<< e.what());
+    return 0;
+  }
+  return 1;
+}
