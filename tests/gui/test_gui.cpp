@@ -10,8 +10,10 @@
 #include <QTreeWidget>
 #include <QUndoStack>
 #include <QtTest>
+#include <Eigen/Geometry>
 #include <vtkRenderer.h>
 
+#include "algorithms/boxes/box_inference.h"
 #include "algorithms/contours/occluding_contours.h"
 #include "algorithms/skeleton/joint_pairing.h"
 #include "datasets/dataset_paths.h"
@@ -345,6 +347,45 @@ private slots:
     QVERIFY(w->document()->rig() == nullptr);
     QCOMPARE(w->undoStack()->index(), start);
     QVERIFY(!w->openMakeHumanTemplate("female-averagemuscle-averageweight-Q")); // a bad variant name is refused
+  }
+
+  void boxesAreInferredFromClickedCornersAndUndoable() {
+    const int start = w->undoStack()->index();
+    SketchPane* pane = w->sketchPane();
+    w->setBoxMode(true);
+    QCOMPARE(pane->tool(), SketchPane::Tool::Pick);
+    // A box 120 x 90 x 150 canvas px, turned, clicked corner by corner in the order F, G, E, B, H, C, A.
+    const Eigen::Matrix3d R = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 1.5, 0.4).normalized()).toRotationMatrix();
+    const Eigen::Vector3d L(120, 90, 150);
+    const auto corners = sb::projectBox({420, 620}, R, L);
+    for (char c : {'F', 'G', 'E', 'B', 'H', 'C', 'A'}) {
+      const QPointF wp = pane->toWidget(corners.at(c));
+      QTest::mouseClick(pane, Qt::LeftButton, Qt::NoModifier, wp.toPoint());
+    }
+    QCOMPARE(int(w->document()->boxes().size()), 1);
+    QCOMPARE(w->pendingBoxCorners(), 0);
+    QCOMPARE(int(pane->overlay().size()), 12); // the box's edges drawn over the sketch
+    const sb::BoxSolution& b = w->document()->boxes().front();
+    // Clicks land on whole widget pixels: the canvas corners are off by up to a canvas-per-widget pixel.
+    const double tol = 0.06 * L.maxCoeff();
+    QVERIFY2((b.lengths - L).cwiseAbs().maxCoeff() < tol, qPrintable(QString("lengths %1 %2 %3").arg(b.lengths.x()).arg(b.lengths.y()).arg(b.lengths.z())));
+    QVERIFY(Eigen::AngleAxisd(Eigen::Matrix3d(b.rotation.transpose() * R)).angle() < 0.1);
+    QTest::qWait(200);
+    QVERIFY(grayVariance(w->modelView()->grabFramebuffer()) > 50.0);
+    QVERIFY(w->grab().toImage().save(QString(SB_BINARY_DIR) + "/gui-test-boxes.png"));
+    // Four corners and Finish: the closed form alone; three corners: refused with the reason.
+    for (char c : {'F', 'G', 'E', 'B'}) QVERIFY(w->addBoxCorner(corners.at(c) + Eigen::Vector2d(300, 0)));
+    QVERIFY(w->finishBox());
+    QCOMPARE(int(w->document()->boxes().size()), 2);
+    for (char c : {'F', 'G', 'E'}) QVERIFY(w->addBoxCorner(corners.at(c)));
+    QVERIFY(!w->finishBox());
+    QCOMPARE(int(w->document()->boxes().size()), 2);
+    w->undoStack()->undo();
+    QCOMPARE(int(w->document()->boxes().size()), 1);
+    w->setBoxMode(false);
+    QCOMPARE(pane->tool(), SketchPane::Tool::Draw);
+    while (w->undoStack()->index() > start) w->undoStack()->undo();
+    QVERIFY(w->document()->boxes().empty());
   }
 
   void screenshotShowsSketchAndModel() {

@@ -6,6 +6,7 @@
 
 #include <QUndoCommand>
 
+#include "algorithms/boxes/box_inference.h"
 #include "algorithms/core/session.h"
 #include "algorithms/core/sketch.h"
 #include "algorithms/core/tri_mesh.h"
@@ -75,6 +76,17 @@ private:
   Document* doc_;
   sb::Sketch beforeSketch_, afterSketch_;
   std::vector<sb::JointPair> beforePairs_, afterPairs_;
+};
+
+class SetBoxesCommand : public QUndoCommand {
+public:
+  SetBoxesCommand(Document* doc, std::vector<sb::BoxSolution> after, const QString& text);
+  void redo() override;
+  void undo() override;
+
+private:
+  Document* doc_;
+  std::vector<sb::BoxSolution> before_, after_;
 };
 
 class SetReferenceImageCommand : public QUndoCommand {

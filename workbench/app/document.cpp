@@ -103,6 +103,11 @@ void Document::setSketch(const sb::Sketch& sketch) {
   emit sketchChanged();
 }
 
+void Document::setBoxes(std::vector<sb::BoxSolution> boxes) {
+  boxes_ = std::move(boxes);
+  emit boxesChanged();
+}
+
 void Document::setGuidedCurves(std::vector<sb::SessionCurve> curves) {
   guidedCurves_ = std::move(curves);
   emit guidedCurvesChanged();
@@ -166,6 +171,8 @@ void Document::loadProject(const QString& path) {
   project_ = p;
   guidedCurves_.clear();
   jointPairs_.clear();
+  boxes_.clear();
+  emit boxesChanged();
   emit guidedCurvesChanged();
   projectPath_ = path;
   reference_ = reference;
@@ -185,6 +192,8 @@ void Document::newProject() {
   project_ = sb::Project();
   guidedCurves_.clear();
   jointPairs_.clear();
+  boxes_.clear();
+  emit boxesChanged();
   emit guidedCurvesChanged();
   projectPath_.clear();
   reference_ = QImage();

@@ -9,6 +9,7 @@
 #include <QString>
 #include <vtkSmartPointer.h>
 
+#include "algorithms/boxes/box_inference.h"
 #include "algorithms/core/project.h"
 #include "algorithms/core/session.h"
 #include "algorithms/core/tri_mesh.h"
@@ -73,6 +74,9 @@ public:
                std::shared_ptr<const sb::Rig> rig = nullptr);
   // The template's rig (MakeHuman templates have one; null for plain meshes).
   const std::shared_ptr<const sb::Rig>& rig() const { return rig_; }
+  // Sketch-to-Box (thesis chapter 5): the boxes inferred from sketched 2D boxes (view frame, pixel units).
+  const std::vector<sb::BoxSolution>& boxes() const { return boxes_; }
+  void setBoxes(std::vector<sb::BoxSolution> boxes);
   // The joint pairs of the skeleton step ("BONE:tail" <-> a name of sketch().joints).
   const std::vector<sb::JointPair>& jointPairs() const { return jointPairs_; }
   void setJointPairs(std::vector<sb::JointPair> pairs) { jointPairs_ = std::move(pairs); }
@@ -89,6 +93,7 @@ public:
 signals:
   void sketchChanged();
   void guidedCurvesChanged();
+  void boxesChanged();
   void referenceImageChanged();
   void meshChanged(bool resetCamera);
   void projectLoaded();
@@ -101,6 +106,7 @@ private:
   sb::Project project_;
   std::vector<sb::SessionCurve> guidedCurves_;
   std::vector<sb::JointPair> jointPairs_;
+  std::vector<sb::BoxSolution> boxes_;
   std::shared_ptr<const sb::Rig> rig_;
   QString projectPath_;
   QImage reference_;

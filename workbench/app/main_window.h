@@ -3,6 +3,7 @@
 // pipeline browser, generated property panel, evaluation charts, undo
 // history and log. Owns no algorithm code: it assembles pipelines and turns
 // user actions into undo commands.
+#include <map>
 #include <memory>
 #include <optional>
 
@@ -88,6 +89,16 @@ public:
   // MakeHuman data (SKETCHBENCH_DATASETS or ../shared/datasets) with its rig.
   bool openMakeHumanTemplate(const QString& spec);
 
+  // Sketch-to-Box (thesis 5.3.1): with Boxes > Draw box by corners on, clicks
+  // in the sketch pane give the corners in the order F, G, E, B, H, C, A
+  // (Fig. 69: F the origin, G/E/B the ends of the x/y/z edges); after the
+  // seventh (or Boxes > Finish box, from four on) the 3D box is inferred and
+  // added, undoably, and shown in the 3D view.
+  void setBoxMode(bool on);
+  bool addBoxCorner(const Eigen::Vector2d& canvasPx);
+  bool finishBox();
+  int pendingBoxCorners() const { return static_cast<int>(boxCorners_.size()); }
+
   // After an LME deformation its handles stay editable: Ctrl+drag in the 3D
   // view (or dragHandle) moves one handle's target and re-solves from the
   // stored factorisation; each drag is one undo step.
@@ -168,6 +179,12 @@ private:
   void jointModeToggled(bool on);
   void refreshJointMarkers();
   vtkSmartPointer<vtkActor> jointActor_;
+  QAction* boxMode_ = nullptr;
+  std::map<char, Eigen::Vector2d> boxCorners_; // the box being clicked
+  vtkSmartPointer<vtkActor> boxActor_;
+  void boxModeToggled(bool on);
+  void refreshBoxes();
+  void refreshBoxOverlay();
   bool drawingGuide_ = false;
   sb::Polyline2 guideStroke_;
   std::optional<Eigen::Vector2d> pendingAnchor_; // sketch point of an anchor pair waiting for its 3D click

@@ -29,6 +29,11 @@ void SketchPane::setTool(Tool tool) {
   setCursor(tool == Tool::Draw ? Qt::CrossCursor : tool == Tool::Erase ? Qt::PointingHandCursor : Qt::ArrowCursor);
 }
 
+void SketchPane::setOverlay(std::vector<Polyline2> lines) {
+  overlay_ = std::move(lines);
+  update();
+}
+
 void SketchPane::setGuides(std::vector<Polyline2> guides) {
   guides_ = std::move(guides);
   update();
@@ -106,6 +111,15 @@ void SketchPane::paintEvent(QPaintEvent*) {
       for (const auto& q : g.points) poly << toWidget(q);
       if (g.closed && !poly.isEmpty()) poly << poly.front();
       p.drawPolyline(poly);
+    }
+  }
+  if (!overlay_.empty()) {
+    p.setPen(QPen(QColor(40, 90, 200), 1.5));
+    for (const auto& g : overlay_) {
+      QPolygonF poly;
+      for (const auto& q : g.points) poly << toWidget(q);
+      if (poly.size() == 1) p.drawEllipse(poly.front(), 3, 3);
+      else p.drawPolyline(poly);
     }
   }
   const double scale = r.width() / doc_->sketch().canvasWidth;

@@ -37,6 +37,9 @@ public:
   // the sketch camera, thesis Fig. 35), in canvas pixels.
   void setGuides(std::vector<Polyline2> guides);
   const std::vector<Polyline2>& guides() const { return guides_; }
+  // Construction lines over the strokes (Sketch-to-Box: the inferred boxes' edges and the corners being clicked).
+  void setOverlay(std::vector<Polyline2> lines);
+  const std::vector<Polyline2>& overlay() const { return overlay_; }
 
 signals:
   void strokeDrawn(const sb::Stroke& stroke);
@@ -65,6 +68,7 @@ private:
   QElapsedTimer clock_;
   std::vector<int> selection_;
   std::vector<Polyline2> guides_;
+  std::vector<Polyline2> overlay_;
 };
 
 } // namespace sb::app
