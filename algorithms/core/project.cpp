@@ -48,6 +48,17 @@ std::string projectToString(const Project& project, const std::string& projectDi
   }
   j["filters"] = filters;
   if (project.camera) j["camera"] = toJson(*project.camera);
+  if (!project.guidedCurves.empty()) j["guided_curves"] = curvesToJson(project.guidedCurves);
+  if (!project.jointPairs.empty()) j["joint_pairs"] = jointPairsToJson(project.jointPairs);
+  if (!project.boxes.empty()) {
+    json boxes = json::array();
+    for (const auto& b : project.boxes) {
+      json rot = json::array();
+      for (int r = 0; r < 3; ++r) rot.push_back({b.rotation(r, 0), b.rotation(r, 1), b.rotation(r, 2)});
+      boxes.push_back({{"lengths", {b.lengths.x(), b.lengths.y(), b.lengths.z()}}, {"rotation", rot}, {"origin", {b.origin.x(), b.origin.y()}}});
+    }
+    j["boxes"] = boxes;
+  }
   return j.dump(1) + "\n";
 }
 
@@ -84,6 +95,20 @@ Project projectFromString(const std::string& text, const std::string& projectDir
     if (j.contains("sketch")) p.sketch = sketchFromJson(j["sketch"]);
     p.sketch.referenceImage = resolve(p.sketch.referenceImage, projectDir);
     if (j.contains("camera")) p.camera = cameraFromJson(j["camera"]);
+    if (j.contains("guided_curves")) p.guidedCurves = curvesFromJson(j["guided_curves"], p.sketch, "guided_curves");
+    if (j.contains("joint_pairs")) p.jointPairs = jointPairsFromJson(j["joint_pairs"]);
+    for (const auto& b : j.value("boxes", json::array())) {
+      ProjectBox pb;
+      for (int k = 0; k < 3; ++k) pb.lengths(k) = b.at("lengths").at(k).get<double>();
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) pb.rotation(r, c) = b.at("rotation").at(r).at(c).get<double>();
+      for (int k = 0; k < 2; ++k) pb.origin(k) = b.at("origin").at(k).get<double>();
+      if (!pb.lengths.allFinite() || !pb.rotation.allFinite() || !pb.origin.allFinite() || !(pb.lengths.minCoeff() > 0))
+        throw Error(ErrorCode::FileFormat, "a box has non-finite or non-positive values");
+      if (!(pb.rotation.transpose() * pb.rotation).isApprox(Eigen::Matrix3d::Identity(), 1e-6))
+        throw Error(ErrorCode::FileFormat, "a box's rotation is not a rotation");
+      p.boxes.push_back(pb);
+    }
     return p;
   } catch (const json::exception& e) {
     throw Error(ErrorCode::FileFormat, std::string("project file has a missing or mistyped field: ") + e.what());

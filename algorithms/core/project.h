@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "algorithms/core/camera.h"
+#include "algorithms/core/session.h"
 #include "algorithms/core/sketch.h"
 
 namespace sb {
@@ -23,12 +24,24 @@ struct ProjectFilter {
   std::vector<std::pair<std::string, std::string>> properties;
 };
 
+// A Sketch-to-Box box (thesis 5.3.1) as stored: view-frame pixels, see algorithms/boxes.
+struct ProjectBox {
+  Eigen::Vector3d lengths = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
+  Eigen::Vector2d origin = Eigen::Vector2d::Zero();
+};
+
 struct Project {
   std::string title = "Untitled";
   std::vector<ProjectFilter> filters;
   std::vector<ProjectMesh> meshes;
   Sketch sketch;                // its referenceImage is absolute in memory too
   std::optional<Camera> camera; // the 3D view's camera when saved
+  // Template modelling inputs drawn in the workbench (thesis 3.3.3-3.3.5):
+  // guided contours with their anchors, and joint pairs (sketch.joints holds the sketch side).
+  std::vector<SessionCurve> guidedCurves;
+  std::vector<JointPair> jointPairs;
+  std::vector<ProjectBox> boxes; // Sketch-to-Box
 };
 
 constexpr int kProjectFormatVersion = 1;

@@ -16,18 +16,58 @@ Polyline2 strokePolyline(const Stroke& stroke) {
   return p;
 }
 
-json toJson(const Session& s) {
-  json curves = json::array();
-  for (const auto& c : s.curves) {
+json curvesToJson(const std::vector<SessionCurve>& curves) {
+  json out = json::array();
+  for (const auto& c : curves) {
     json pts = json::array(), anchors = json::array();
     for (const auto& p : c.guidedContour.points) pts.push_back(toJson(Eigen::Vector3d(p)));
     for (const auto& [a, b] : c.anchors) anchors.push_back({a, b});
-    curves.push_back({{"sketch_stroke", c.sketchStroke}, {"guided_contour", pts}, {"anchors", anchors}});
+    out.push_back({{"sketch_stroke", c.sketchStroke}, {"guided_contour", pts}, {"anchors", anchors}});
   }
-  json joints = json::array();
-  for (const auto& jp : s.jointPairs) joints.push_back({{"template_joint", jp.templateJoint}, {"sketch_joint", jp.sketchJoint}});
-  json j = {{"format", "sketchbench-session"}, {"version", kSessionFormatVersion}, {"camera", toJson(s.camera)},
-            {"sketch", toJson(s.sketch)},      {"curves", curves},                  {"joint_pairs", joints}};
+  return out;
+}
+
+json jointPairsToJson(const std::vector<JointPair>& pairs) {
+  json out = json::array();
+  for (const auto& jp : pairs) out.push_back({{"template_joint", jp.templateJoint}, {"sketch_joint", jp.sketchJoint}});
+  return out;
+}
+
+std::vector<SessionCurve> curvesFromJson(const json& curves, const Sketch& sketch, const std::string& what) {
+  if (!curves.is_array()) throw Error(ErrorCode::FileFormat, what + " must be an array");
+  std::vector<SessionCurve> out;
+  for (std::size_t i = 0; i < curves.size(); ++i) {
+    const std::string where = what + "[" + std::to_string(i) + "]";
+    SessionCurve c;
+    c.sketchStroke = curves[i].at("sketch_stroke").get<int>();
+    if (c.sketchStroke < 0 || c.sketchStroke >= static_cast<int>(sketch.strokes.size()))
+      throw Error(ErrorCode::InvalidSketch, where + ": sketch_stroke " + std::to_string(c.sketchStroke) + " does not exist");
+    for (const auto& p : curves[i].at("guided_contour")) c.guidedContour.points.push_back(vec3FromJson(p, where + ".guided_contour"));
+    if (c.guidedContour.points.size() < 2) throw Error(ErrorCode::InvalidSketch, where + ": the guided contour has fewer than two points");
+    for (const auto& a : curves[i].value("anchors", json::array())) {
+      if (!a.is_array() || a.size() != 2) throw Error(ErrorCode::FileFormat, where + ": an anchor must be [stroke point, contour point]");
+      const int sp = a[0].get<int>(), cp = a[1].get<int>();
+      if (sp < 0 || sp >= static_cast<int>(sketch.strokes[static_cast<std::size_t>(c.sketchStroke)].points.size()) || cp < 0 ||
+          cp >= static_cast<int>(c.guidedContour.points.size()))
+        throw Error(ErrorCode::InvalidSketch, where + ": an anchor lies outside its curves");
+      c.anchors.emplace_back(sp, cp);
+    }
+    out.push_back(std::move(c));
+  }
+  return out;
+}
+
+std::vector<JointPair> jointPairsFromJson(const json& pairs) {
+  if (!pairs.is_array()) throw Error(ErrorCode::FileFormat, "joint_pairs must be an array");
+  std::vector<JointPair> out;
+  for (const auto& jp : pairs) out.push_back({jp.at("template_joint").get<std::string>(), jp.at("sketch_joint").get<std::string>()});
+  return out;
+}
+
+json toJson(const Session& s) {
+  json j = {{"format", "sketchbench-session"},  {"version", kSessionFormatVersion}, {"camera", toJson(s.camera)},
+            {"sketch", toJson(s.sketch)},       {"curves", curvesToJson(s.curves)},
+            {"joint_pairs", jointPairsToJson(s.jointPairs)}};
   if (!s.templateMesh.empty()) j["template"] = s.templateMesh;
   return j;
 }
@@ -46,26 +86,8 @@ Session sessionFromJson(const json& j) {
     s.sketch = sketchFromJson(j.at("sketch"));
     const json& curves = j.at("curves");
     if (!curves.is_array() || curves.empty()) throw Error(ErrorCode::InvalidSketch, "the session has no curves");
-    for (std::size_t i = 0; i < curves.size(); ++i) {
-      const std::string where = "session.curves[" + std::to_string(i) + "]";
-      SessionCurve c;
-      c.sketchStroke = curves[i].at("sketch_stroke").get<int>();
-      if (c.sketchStroke < 0 || c.sketchStroke >= static_cast<int>(s.sketch.strokes.size()))
-        throw Error(ErrorCode::InvalidSketch, where + ": sketch_stroke " + std::to_string(c.sketchStroke) + " does not exist");
-      for (const auto& p : curves[i].at("guided_contour")) c.guidedContour.points.push_back(vec3FromJson(p, where + ".guided_contour"));
-      if (c.guidedContour.points.size() < 2) throw Error(ErrorCode::InvalidSketch, where + ": the guided contour has fewer than two points");
-      for (const auto& a : curves[i].value("anchors", json::array())) {
-        if (!a.is_array() || a.size() != 2) throw Error(ErrorCode::FileFormat, where + ": an anchor must be [stroke point, contour point]");
-        const int sp = a[0].get<int>(), cp = a[1].get<int>();
-        if (sp < 0 || sp >= static_cast<int>(s.sketch.strokes[static_cast<std::size_t>(c.sketchStroke)].points.size()) || cp < 0 ||
-            cp >= static_cast<int>(c.guidedContour.points.size()))
-          throw Error(ErrorCode::InvalidSketch, where + ": an anchor lies outside its curves");
-        c.anchors.emplace_back(sp, cp);
-      }
-      s.curves.push_back(std::move(c));
-    }
-    for (const auto& jp : j.value("joint_pairs", json::array()))
-      s.jointPairs.push_back({jp.at("template_joint").get<std::string>(), jp.at("sketch_joint").get<std::string>()});
+    s.curves = curvesFromJson(curves, s.sketch, "session.curves");
+    s.jointPairs = jointPairsFromJson(j.value("joint_pairs", json::array()));
     return s;
   } catch (const json::exception& e) {
     throw Error(ErrorCode::FileFormat, std::string("session JSON has a missing or mistyped field: ") + e.what());

@@ -42,6 +42,14 @@ Session sessionFromJson(const nlohmann::json& j);
 Session loadSession(const std::string& path);
 void saveSession(const Session& session, const std::string& path); // atomic
 
+// The parts shared with the project file. curvesFromJson validates against
+// `sketch` (stroke indices, anchors) and names `what` in its errors; it throws
+// sb::Error or nlohmann::json::exception for mistyped fields.
+nlohmann::json curvesToJson(const std::vector<SessionCurve>& curves);
+nlohmann::json jointPairsToJson(const std::vector<JointPair>& pairs);
+std::vector<SessionCurve> curvesFromJson(const nlohmann::json& curves, const Sketch& sketch, const std::string& what);
+std::vector<JointPair> jointPairsFromJson(const nlohmann::json& pairs);
+
 // The stroke's points as a polyline in pixels.
 Polyline2 strokePolyline(const Stroke& stroke);
 

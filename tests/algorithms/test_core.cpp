@@ -2,6 +2,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include <Eigen/Geometry>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -210,4 +211,42 @@ TEST(Project, CorruptOrNewerFilesAreRefusedByName) {
   }
   const std::string newer = dir.write("new.sbproj", R"({"format":"sketchbench-project","version":7})");
   EXPECT_THROW(loadProject(newer), Error);
+}
+
+TEST(Project, GuidedCurvesJointPairsAndBoxesRoundTrip) {
+  Project p;
+  Stroke s;
+  s.points = {{{10, 10}, 0, 1}, {{20, 12}, 0.1, 1}, {{30, 15}, 0.2, 1}};
+  p.sketch.strokes.push_back(s);
+  p.sketch.joints.push_back({"j0", {15, 11}});
+  SessionCurve c;
+  c.sketchStroke = 0;
+  c.guidedContour.points = {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(2, 1, 0)};
+  c.anchors = {{1, 1}};
+  p.guidedCurves.push_back(c);
+  p.jointPairs.push_back({"b3:tail", "j0"});
+  ProjectBox b;
+  b.lengths = Eigen::Vector3d(10, 20, 30);
+  b.rotation = Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  b.origin = Eigen::Vector2d(5, 6);
+  p.boxes.push_back(b);
+  const Project q = projectFromString(projectToString(p, "/tmp"), "/tmp");
+  ASSERT_EQ(q.guidedCurves.size(), 1u);
+  EXPECT_EQ(q.guidedCurves[0].anchors, c.anchors);
+  EXPECT_EQ(q.guidedCurves[0].guidedContour.points.size(), 3u);
+  ASSERT_EQ(q.jointPairs.size(), 1u);
+  EXPECT_EQ(q.jointPairs[0].templateJoint, "b3:tail");
+  ASSERT_EQ(q.boxes.size(), 1u);
+  EXPECT_TRUE(q.boxes[0].rotation.isApprox(b.rotation, 1e-12));
+  EXPECT_EQ(q.boxes[0].lengths, b.lengths);
+  // A box whose "rotation" is not one, or a curve naming a missing stroke, is refused.
+  std::string text = projectToString(p, "/tmp");
+  const auto at = text.find("\"rotation\"");
+  ASSERT_NE(at, std::string::npos);
+  std::string bad = text;
+  bad.replace(bad.find('[', at + 12), 1, "[5.0,");
+  EXPECT_THROW(projectFromString(bad, "/tmp"), Error);
+  Project noStroke = p;
+  noStroke.guidedCurves[0].sketchStroke = 3;
+  EXPECT_THROW(projectFromString(projectToString(noStroke, "/tmp"), "/tmp"), Error);
 }

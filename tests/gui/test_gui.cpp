@@ -386,6 +386,18 @@ private slots:
     QCOMPARE(pane->tool(), SketchPane::Tool::Draw);
     while (w->undoStack()->index() > start) w->undoStack()->undo();
     QVERIFY(w->document()->boxes().empty());
+    // Boxes are saved with the project and come back with it.
+    QVERIFY(w->addBoxCorner(corners.at('F')) && w->addBoxCorner(corners.at('G')) && w->addBoxCorner(corners.at('E')) &&
+            w->addBoxCorner(corners.at('B')) && w->finishBox());
+    QTemporaryDir dir;
+    QVERIFY(w->saveProjectAs(dir.filePath("boxes.sbproj")));
+    w->undoStack()->undo();
+    QVERIFY(w->document()->boxes().empty());
+    QVERIFY(w->openProject(dir.filePath("boxes.sbproj")));
+    QCOMPARE(int(w->document()->boxes().size()), 1);
+    QVERIFY((w->document()->boxes().front().lengths - L).cwiseAbs().maxCoeff() < 0.06 * L.maxCoeff());
+    w->undoStack()->push(new SetBoxesCommand(w->document(), {}, "clear"));
+    QVERIFY(w->document()->boxes().empty());
   }
 
   void screenshotShowsSketchAndModel() {

@@ -146,6 +146,10 @@ sb::Project Document::snapshotProject() const {
       f.properties.emplace_back(spec.name, sb::toString(s.provider->properties().get(spec.name)));
     p.filters.push_back(f);
   }
+  p.guidedCurves = guidedCurves_;
+  p.jointPairs = jointPairs_;
+  p.boxes.clear();
+  for (const auto& b : boxes_) p.boxes.push_back({b.lengths, b.rotation, b.originPx});
   return p;
 }
 
@@ -169,9 +173,18 @@ void Document::loadProject(const QString& path) {
     for (const auto& [k, v] : pf.properties) scratch->properties().setFromString(k, v);
   }
   project_ = p;
-  guidedCurves_.clear();
-  jointPairs_.clear();
+  guidedCurves_ = p.guidedCurves;
+  jointPairs_ = p.jointPairs;
   boxes_.clear();
+  for (const auto& pb : p.boxes) {
+    sb::BoxSolution b;
+    b.lengths = pb.lengths;
+    b.rotation = pb.rotation;
+    b.originPx = pb.origin;
+    sb::rotationAxisAngle(b.rotation, b.axis, b.angleDeg);
+    b.angleDeg *= 180.0 / M_PI;
+    boxes_.push_back(b);
+  }
   emit boxesChanged();
   emit guidedCurvesChanged();
   projectPath_ = path;
