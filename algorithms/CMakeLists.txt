@@ -32,6 +32,7 @@ sb_library(sb_algorithms
     boxes/box_inference.cpp
     boxes/box_fit.cpp
     boxes/box_io.cpp
+    boxes/cage_deformation.cpp
   PUBLIC
     Eigen3::Eigen
     nlohmann_json::nlohmann_json

@@ -13,6 +13,7 @@ add_executable(sb_unit_tests
   algorithms/test_skeleton.cpp
   algorithms/test_skin_weights.cpp
   algorithms/test_boxes.cpp
+  algorithms/test_cage.cpp
   filters/test_box_filter.cpp
   filters/test_mesh_io.cpp
   filters/test_conversions.cpp

@@ -65,3 +65,35 @@ TEST(BoxInferenceFilter, BadCornersFailTheUpdateWithTheReason) {
     EXPECT_NE(std::string(e.what()).find("degenerate"), std::string::npos) << e.what();
   }
 }
+
+#include "workbench/filters/vtkSbCageDeform.h"
+#include "tests/test_util.h"
+
+TEST(CageDeformFilter, StretchingTheBoxCageStretchesTheMeshAndEncodesOnce) {
+  BoxSolution b;
+  b.lengths = Eigen::Vector3d(2, 2, 2);
+  const TriMesh cage = boxMesh(b);
+  TriMesh inner = test::uvSphere(0.5, 8, 12);
+  inner.V.rowwise() += Eigen::RowVector3d(1, 1, 1);
+  TriMesh stretched = cage;
+  stretched.V.col(0) *= 3.0; // the box three times as long in x
+  vtkNew<vtkSbCageDeform> f;
+  f->SetInputData(0, toPolyData(inner));
+  f->SetInputData(1, toPolyData(cage));
+  auto movedPd = toPolyData(stretched);
+  f->SetInputData(2, movedPd);
+  updateOrThrow(f, "cage");
+  TriMesh out = fromPolyData(f->GetOutput());
+  for (int v = 0; v < inner.vertexCount(); ++v) {
+    EXPECT_NEAR(out.V(v, 0), 3.0 * inner.V(v, 0), 1e-5); // float points in VTK
+    EXPECT_NEAR(out.V(v, 1), inner.V(v, 1), 1e-5);
+  }
+  // Moving the cage again reuses the coordinates.
+  stretched.V.col(1) *= 2.0;
+  f->SetInputData(2, toPolyData(stretched));
+  updateOrThrow(f, "cage");
+  EXPECT_EQ(f->GetEncodeCount(), 1);
+  EXPECT_EQ(f->GetOutput()->GetFieldData()->GetArray("encoded")->GetTuple1(0), 0.0);
+  out = fromPolyData(f->GetOutput());
+  EXPECT_NEAR(out.V(0, 1), 2.0 * inner.V(0, 1), 1e-5);
+}

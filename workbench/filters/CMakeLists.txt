@@ -10,6 +10,7 @@ sb_library(sb_vtk
     vtkSbMeshClean.cpp
     vtkSbOccludingContours.cpp
     vtkSbBoxInference.cpp
+    vtkSbCageDeform.cpp
     vtkSbSuggestiveContours.cpp
     vtkSbContourCorrespondence.cpp
     vtkSbSkeletonDeform.cpp
