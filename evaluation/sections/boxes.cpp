@@ -8,6 +8,7 @@
 #include <Eigen/Geometry>
 
 #include "algorithms/boxes/box_inference.h"
+#include "algorithms/boxes/line_of_action.h"
 #include "algorithms/core/error.h"
 #include "algorithms/core/timer.h"
 #include "evaluation/benchmark.h"
@@ -153,16 +154,62 @@ SectionResult boxesSection(const ReportContext& ctx) {
   aa.addRow({{"method", std::string("levenberg-marquardt (ceres)")}, {"rotations", static_cast<long long>(rotations)},
              {"us_per_rotation", usLm}, {"max_diff_deg", maxDiff}});
 
+  // Line of action (eq 5.4-5.5): chains of 2-6 boxes posed along a stroke drawn through a random target pose.
+  ResultsTable loa;
+  loa.name = "line_of_action";
+  loa.title = "Line-of-action posing: a straight chain fitted to a stroke through a random pose (medians)";
+  loa.source = t.source;
+  loa.addColumn("boxes").addColumn("trials").addColumn("fit_err_px", "px").addColumn("joint_err_px", "px")
+      .addColumn("iterations").addColumn("ms", "ms");
+  std::mt19937_64 lrng(5);
+  std::uniform_real_distribution<double> blen(30, 80), turn(-0.6, 0.6);
+  const int trials = ctx.quick ? 10 : 50;
+  for (int m = 2; m <= 6; ++m) {
+    std::vector<double> fit, jerr, its, ms;
+    for (int k = 0; k < trials; ++k) {
+      BoneChain2D target;
+      target.root = Eigen::Vector2d(100, 300);
+      double a = turn(lrng);
+      for (int i = 0; i < m; ++i) {
+        target.lengths.push_back(blen(lrng));
+        target.angles.push_back(a);
+        a += turn(lrng);
+      }
+      const auto joints = chainJoints(target);
+      Polyline2 stroke;
+      for (std::size_t i = 0; i + 1 < joints.size(); ++i)
+        for (int q = 0; q < 20; ++q) stroke.points.push_back(joints[i] + (joints[i + 1] - joints[i]) * (q / 20.0));
+      stroke.points.push_back(joints.back());
+      BoneChain2D start = target;
+      start.angles.assign(static_cast<std::size_t>(m), 0.0);
+      start.root += Eigen::Vector2d(10, -10);
+      Timer tm;
+      const LineOfActionResult r = fitLineOfAction(start, stroke);
+      ms.push_back(tm.milliseconds());
+      fit.push_back(r.fitErrorPx);
+      its.push_back(r.iterations);
+      const auto got = chainJoints(r.chain);
+      double e = 0;
+      for (std::size_t i = 0; i < got.size(); ++i) e += (got[i] - joints[i]).norm() / got.size();
+      jerr.push_back(e);
+    }
+    loa.addRow({{"boxes", static_cast<long long>(m)}, {"trials", static_cast<long long>(trials)}, {"fit_err_px", median(fit)},
+                {"joint_err_px", median(jerr)}, {"iterations", median(its)}, {"ms", median(ms)}});
+  }
+
   SectionResult out;
   out.summary = "Random boxes (seeded): uniform random rotations, edges 20-120 px, centred in a 512 px orthographic view, the "
                 "corner farthest from the viewer hidden (7 visible), Gaussian noise of the given standard deviation added to "
                 "each corner coordinate. 'closed-form' roots the closed form of thesis 5.3.1 at a visible corner with its "
                 "three neighbours (4 corners used); 'least-squares' fits an orthographic cuboid to all 7 corners with Ceres, "
                 "started from the closed form rooted at each of the 4 possible corners, keeping the smallest residual. Success: the box is inferred (not refused as degenerate or not a box) with a "
-                "rotation error under 10 degrees. Times include the closed-form start for the fit. The line-of-action table "
-                "is not built yet.";
+                "rotation error under 10 degrees. Times include the closed-form start for the fit. Line of action: a chain "
+                "of 2-6 boxes (bones 30-80 px, relative turns up to 0.6 rad) starts straight and is posed along a stroke drawn "
+                "through the target pose's joints (eq 5.4 with lambdaT = 0.1, alternating with eq 5.5); fit error: joints to "
+                "their stroke points; joint error: to the target's joints (the tangent term keeps a few px there, by design).";
   out.tables.push_back(t);
   out.tables.push_back(aa);
+  out.tables.push_back(loa);
   out.charts.push_back({chart, "boxes_rotation_error.png"});
   return out;
 }

@@ -12,6 +12,7 @@
 
 #include "algorithms/boxes/box_inference.h"
 #include "algorithms/core/file_util.h"
+#include "algorithms/core/project.h"
 #include "algorithms/core/session.h"
 #include "datasets/makehuman.h"
 #include "tests/test_util.h"
@@ -346,4 +347,36 @@ TEST(Cli, BenchBoxesReportsAccuracyAgainstNoise) {
   }
   // More noise, larger error (closed form).
   EXPECT_GT(t[8]["rot_err_deg_median"].get<double>(), t[2]["rot_err_deg_median"].get<double>());
+}
+
+TEST(Cli, BoxesPoseTurnsAProjectsChainAlongAStroke) {
+  sb::test::TempDir dir;
+  sb::Project p;
+  for (int i = 0; i < 3; ++i) {
+    sb::ProjectBox b;
+    b.lengths = Eigen::Vector3d(60, 20, 20);
+    b.rotation = Eigen::AngleAxisd(0.2, Eigen::Vector3d::UnitX()).toRotationMatrix();
+    b.origin = Eigen::Vector2d(100 + 60 * i, 300);
+    p.boxes.push_back(b);
+  }
+  sb::saveProject(p, dir.file("boxes.sbproj"));
+  json stroke;
+  for (int y = 300; y <= 480; y += 5) stroke["points"].push_back({100, y});
+  const CliRun r = sketchbench("boxes pose --project " + dir.file("boxes.sbproj") + " --stroke " + dir.write("s.json", stroke.dump()) +
+                                   " --out " + dir.file("posed.sbproj"), dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_LT(json::parse(r.out)["fit_err_px"].get<double>(), 1.0);
+  const sb::Project q = sb::loadProject(dir.file("posed.sbproj"));
+  ASSERT_EQ(q.boxes.size(), 3u);
+  for (const auto& b : q.boxes) EXPECT_GT(std::abs(b.rotation.col(0).y()), 0.95); // the long edges now vertical
+  // A project without boxes, or a stroke file that is not one, is refused with the reason.
+  sb::saveProject(sb::Project{}, dir.file("empty.sbproj"));
+  const CliRun none = sketchbench("boxes pose --project " + dir.file("empty.sbproj") + " --stroke " + dir.file("s.json") +
+                                      " --out " + dir.file("x.sbproj"), dir);
+  EXPECT_NE(none.status, 0);
+  EXPECT_NE(none.err.find("no boxes"), std::string::npos) << none.err;
+  const CliRun bad = sketchbench("boxes pose --project " + dir.file("boxes.sbproj") + " --stroke " + dir.write("b.json", "{\"x\":1}") +
+                                     " --out " + dir.file("x.sbproj"), dir);
+  EXPECT_NE(bad.status, 0);
+  EXPECT_NE(bad.err.find("b.json"), std::string::npos) << bad.err;
 }

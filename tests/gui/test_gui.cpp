@@ -380,6 +380,18 @@ private slots:
     for (char c : {'F', 'G', 'E'}) QVERIFY(w->addBoxCorner(corners.at(c)));
     QVERIFY(!w->finishBox());
     QCOMPARE(int(w->document()->boxes().size()), 2);
+    // Pose the two boxes along a stroke (the line of action), undoably.
+    w->setBoxMode(false);
+    sb::Stroke loa;
+    for (int k = 0; k <= 30; ++k) loa.points.push_back({Eigen::Vector2d(300 + 8 * k, 300 + 4 * k), 0.01 * k, 1.0});
+    w->undoStack()->push(new AddStrokeCommand(w->document(), loa));
+    const Eigen::Matrix3d before = w->document()->boxes().front().rotation;
+    QVERIFY(w->poseBoxesAlongLastStroke());
+    QVERIFY(!w->document()->boxes().front().rotation.isApprox(before, 1e-6));
+    w->undoStack()->undo(); // the pose
+    QVERIFY(w->document()->boxes().front().rotation.isApprox(before, 1e-12));
+    w->undoStack()->undo(); // the stroke
+    w->setBoxMode(true);
     w->undoStack()->undo();
     QCOMPARE(int(w->document()->boxes().size()), 1);
     w->setBoxMode(false);

@@ -39,6 +39,7 @@
 #include "algorithms/core/session.h"
 #include "algorithms/core/timer.h"
 #include "algorithms/correspondence/guided_contour.h"
+#include "algorithms/boxes/line_of_action.h"
 #include "algorithms/skeleton/joint_pairing.h"
 #include "algorithms/skeleton/skin_weights.h"
 #include "datasets/dataset_paths.h"
@@ -408,6 +409,7 @@ void MainWindow::buildActions() {
   finish->setShortcut(Qt::Key_Return);
   finish->setShortcutContext(Qt::WidgetWithChildrenShortcut); // Return in the sketch pane, not in the property editors
   sketch_->addAction(finish);
+  boxes->addAction(tr("Pose boxes along the last stroke"), this, [this] { poseBoxesAlongLastStroke(); });
   boxes->addAction(tr("Delete last box"), this, [this] {
     if (doc_->boxes().empty()) return;
     std::vector<sb::BoxSolution> b = doc_->boxes();
@@ -913,6 +915,22 @@ bool MainWindow::finishBox() {
             .arg(s.residualPx, 0, 'f', 2)
             .arg(b.status == sb::BoxStatus::Underdetermined ? tr(", underdetermined (an edge parallel to the view)") : QString())
             .arg(t.milliseconds(), 0, 'f', 2));
+  });
+}
+
+bool MainWindow::poseBoxesAlongLastStroke() {
+  return guarded(tr("Pose boxes"), [&] {
+    if (doc_->boxes().empty()) throw sb::Error(sb::ErrorCode::InvalidArgument, "draw the boxes of a chain first (Boxes > Draw box by corners)");
+    if (doc_->sketch().strokes.empty()) throw sb::Error(sb::ErrorCode::InvalidSketch, "draw the line of action as a stroke first");
+    sb::LineOfActionResult r;
+    sb::Timer t;
+    const auto posed = sb::poseBoxChain(doc_->boxes(), sb::strokePolyline(doc_->sketch().strokes.back()), {}, &r);
+    undo_->push(new SetBoxesCommand(doc_, posed, tr("Pose boxes along the line of action")));
+    log(tr("posed %1 boxes along the line of action: fit %2 px, %3 iterations, %4 ms")
+            .arg(posed.size())
+            .arg(r.fitErrorPx, 0, 'f', 2)
+            .arg(r.iterations)
+            .arg(t.milliseconds(), 0, 'f', 1));
   });
 }
 

@@ -97,6 +97,9 @@ public:
   void setBoxMode(bool on);
   bool addBoxCorner(const Eigen::Vector2d& canvasPx);
   bool finishBox();
+  // Boxes > Pose boxes along the last stroke: the boxes, in order, as a chain
+  // posed along the sketch's last stroke (line of action, thesis 5.3.1.8); undoable.
+  bool poseBoxesAlongLastStroke();
   int pendingBoxCorners() const { return static_cast<int>(boxCorners_.size()); }
 
   // After an LME deformation its handles stay editable: Ctrl+drag in the 3D

@@ -30,6 +30,7 @@
 #include "algorithms/core/file_util.h"
 #include "algorithms/core/mesh_validation.h"
 #include "algorithms/boxes/box_io.h"
+#include "algorithms/boxes/line_of_action.h"
 #include "algorithms/core/timer.h"
 #include "evaluation/report.h"
 #include "workbench/app/gui_main.h"
@@ -253,6 +254,11 @@ int main(int argc, char** argv) {
   cBoxInfer->add_option("--corners", boxCorners, "{\"corners\": {\"A\": [x, y], ...}} in view pixels (Fig. 69 labels)")->required();
   cBoxInfer->add_flag("--fit", boxFit, "also fit a cuboid to all corners by least squares (noisy sketches)");
   cBoxInfer->add_option("--out", boxOut, "write the JSON here instead of stdout");
+  std::string posePro, poseStroke, poseOut;
+  auto* cBoxPose = cBoxes->add_subcommand("pose", "pose a project's boxes (a chain, in order) along a line of action (thesis 5.3.1.8)");
+  cBoxPose->add_option("--project", posePro, "project file with boxes")->required();
+  cBoxPose->add_option("--stroke", poseStroke, "the stroke: a sketch JSON (its last stroke) or {\"points\": [[x, y], ...]}, view pixels")->required();
+  cBoxPose->add_option("--out", poseOut, "the posed project (atomic)")->required();
   cBoxes->require_subcommand(1);
 
   // bench
@@ -534,6 +540,45 @@ int main(int argc, char** argv) {
       j["us"] = t.milliseconds() * 1e3;
       if (boxFit) j["fit"] = sb::toJson(sb::fitBox(corners, b.answer));
       emit(ojson::parse(j.dump()), boxOut);
+      return 0;
+    }
+    if (*cBoxPose) {
+      sb::Project p = sb::loadProject(posePro);
+      if (p.boxes.empty()) throw sb::Error(sb::ErrorCode::InvalidArgument, posePro + ": the project has no boxes to pose");
+      const nlohmann::json sj = nlohmann::json::parse(sb::readFile(poseStroke), nullptr, false);
+      if (sj.is_discarded()) throw sb::Error(sb::ErrorCode::FileFormat, poseStroke + ": not valid JSON");
+      sb::Polyline2 stroke;
+      if (sj.value("format", std::string()) == "sketchbench-sketch") {
+        const sb::Sketch sk = sb::sketchFromJson(sj);
+        if (sk.strokes.empty()) throw sb::Error(sb::ErrorCode::InvalidSketch, poseStroke + ": the sketch has no strokes");
+        stroke = sb::strokePolyline(sk.strokes.back());
+      } else {
+        if (!sj.contains("points") || !sj["points"].is_array())
+          throw sb::Error(sb::ErrorCode::FileFormat, poseStroke + ": expected a sketch or {\"points\": [[x, y], ...]}");
+        for (const auto& q : sj["points"]) {
+          if (!q.is_array() || q.size() < 2 || !q[0].is_number() || !q[1].is_number())
+            throw sb::Error(sb::ErrorCode::FileFormat, poseStroke + ": a point is not [x, y]");
+          stroke.points.emplace_back(q[0].get<double>(), q[1].get<double>());
+        }
+      }
+      std::vector<sb::BoxSolution> boxes;
+      for (const auto& b : p.boxes) {
+        sb::BoxSolution s;
+        s.lengths = b.lengths;
+        s.rotation = b.rotation;
+        s.originPx = b.origin;
+        boxes.push_back(s);
+      }
+      sb::Timer t;
+      sb::LineOfActionResult r;
+      const auto posed = sb::poseBoxChain(boxes, stroke, {}, &r);
+      const double ms = t.milliseconds();
+      for (std::size_t i = 0; i < posed.size(); ++i) {
+        p.boxes[i].rotation = posed[i].rotation;
+        p.boxes[i].origin = posed[i].originPx;
+      }
+      sb::saveProject(p, poseOut);
+      emit({{"out", poseOut}, {"boxes", posed.size()}, {"fit_err_px", r.fitErrorPx}, {"iterations", r.iterations}, {"ms", ms}}, "");
       return 0;
     }
     if (*cBenchBox) {
