@@ -23,7 +23,8 @@ add_executable(sb_unit_tests
   filters/test_rendering.cpp
   filters/test_deformation_filters.cpp
   evaluation/test_results.cpp
-  datasets/test_makehuman.cpp)
+  datasets/test_makehuman.cpp
+  datasets/test_muscles.cpp)
 target_link_libraries(sb_unit_tests PRIVATE sb_evaluation GIF::GIF GTest::gtest_main)
 target_compile_definitions(sb_unit_tests PRIVATE SB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 sb_warnings(sb_unit_tests)

@@ -380,3 +380,27 @@ TEST(Cli, BoxesPoseTurnsAProjectsChainAlongAStroke) {
   EXPECT_NE(bad.status, 0);
   EXPECT_NE(bad.err.find("b.json"), std::string::npos) << bad.err;
 }
+
+TEST(Cli, BoxesMuscleRetrievesAndFitsAMuscleIntoTheSketchedBox) {
+  sb::test::TempDir dir;
+  // A long, slim box: an arm muscle's proportions.
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(0.5, Eigen::Vector3d(1, 2, 0.5).normalized()).toRotationMatrix();
+  auto corners = sb::projectBox({300, 300}, R, {110, 28, 24});
+  corners.erase('D');
+  json cj;
+  for (const auto& [c, p] : corners) cj["corners"][std::string(1, c)] = {p.x(), p.y()};
+  const std::string cfile = dir.write("c.json", cj.dump());
+  const CliRun r = sketchbench("boxes muscle --corners " + cfile + " --top 3 --out " + dir.file("m.obj"), dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = json::parse(r.out);
+  ASSERT_EQ(j["matches"].size(), 3u);
+  EXPECT_LE(j["matches"][0]["distance"].get<double>(), j["matches"][1]["distance"].get<double>());
+  EXPECT_GT(j["triangles"].get<int>(), 100);
+  EXPECT_TRUE(fs::exists(dir.file("m.obj")));
+  const CliRun g = sketchbench("boxes muscle --corners " + cfile + " --group calves", dir);
+  ASSERT_EQ(g.status, 0) << g.err;
+  for (const auto& m : json::parse(g.out)["matches"]) EXPECT_EQ(m["group"], "calves");
+  const CliRun bad = sketchbench("boxes muscle --corners " + cfile + " --group wings", dir);
+  EXPECT_NE(bad.status, 0);
+  EXPECT_NE(bad.err.find("wings"), std::string::npos) << bad.err;
+}

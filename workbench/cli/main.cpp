@@ -24,6 +24,7 @@
 #include "algorithms/core/project.h"
 #include "datasets/dataset_paths.h"
 #include "datasets/makehuman.h"
+#include "datasets/muscles.h"
 #include "datasets/synthetic_session.h"
 #include "evaluation/deformation_metrics.h"
 #include "algorithms/core/error.h"
@@ -259,6 +260,13 @@ int main(int argc, char** argv) {
   cBoxPose->add_option("--project", posePro, "project file with boxes")->required();
   cBoxPose->add_option("--stroke", poseStroke, "the stroke: a sketch JSON (its last stroke) or {\"points\": [[x, y], ...]}, view pixels")->required();
   cBoxPose->add_option("--out", poseOut, "the posed project (atomic)")->required();
+  std::string musCorners, musGroup, musOut;
+  int musTop = 5;
+  auto* cBoxMuscle = cBoxes->add_subcommand("muscle", "retrieve a muscle for a sketched box and fit it in by cage deformation (thesis 5.3.2.1)");
+  cBoxMuscle->add_option("--corners", musCorners, "the box's corners, as for boxes infer")->required();
+  cBoxMuscle->add_option("--group", musGroup, "only this muscle group (deltoid, biceps, ...)");
+  cBoxMuscle->add_option("--top", musTop, "how many matches to list")->check(CLI::Range(1, 39));
+  cBoxMuscle->add_option("--out", musOut, "write the best match, fitted into the box, here (obj, ply, stl, off, vtp)");
   cBoxes->require_subcommand(1);
 
   // bench
@@ -540,6 +548,33 @@ int main(int argc, char** argv) {
       j["us"] = t.milliseconds() * 1e3;
       if (boxFit) j["fit"] = sb::toJson(sb::fitBox(corners, b.answer));
       emit(ojson::parse(j.dump()), boxOut);
+      return 0;
+    }
+    if (*cBoxMuscle) {
+      const auto corners = sb::loadBoxCorners(musCorners);
+      const sb::BoxSolution box = corners.size() >= 6 ? sb::fitBoxFromCorners(corners) : sb::inferBox(corners).answer;
+      sb::Timer t;
+      const std::vector<sb::MuscleEntry> db = sb::muscleDatabase();
+      const double dbMs = t.milliseconds();
+      t.restart();
+      const auto matches = sb::retrieveMuscles(db, box.lengths, musGroup, musTop);
+      const double retrieveMs = t.milliseconds();
+      if (matches.empty()) throw sb::Error(sb::ErrorCode::InvalidArgument, "no muscle matches");
+      ojson list = ojson::array();
+      for (const auto& m : matches)
+        list.push_back({{"name", db[static_cast<std::size_t>(m.entry)].name}, {"group", db[static_cast<std::size_t>(m.entry)].group},
+                        {"distance", m.distance}});
+      ojson out = {{"box_lengths", {box.lengths.x(), box.lengths.y(), box.lengths.z()}}, {"matches", list},
+                   {"database_ms", dbMs}, {"retrieve_ms", retrieveMs}};
+      if (!musOut.empty()) {
+        t.restart();
+        const sb::TriMesh fitted = sb::fitMuscleIntoBox(db[static_cast<std::size_t>(matches.front().entry)], box);
+        out["fit_ms"] = t.milliseconds();
+        sb::writeMesh(fitted, musOut);
+        out["out"] = musOut;
+        out["triangles"] = fitted.faceCount();
+      }
+      emit(out, "");
       return 0;
     }
     if (*cBoxPose) {
