@@ -319,10 +319,19 @@ private slots:
     QVERIFY(w->pairingRig() != nullptr);
     const auto tj = sb::projectedJoints(w->pairingRig()->bones, vc, 0.0);
     QVERIFY(!tj.empty());
-    QVERIFY(w->addJointPair(Eigen::Vector2d(500, 500), tj.back().pixel + Eigen::Vector2d(2, -1)));
+    // A joint with no other joint within 12 px (the curve skeleton varies a little between runs), clicked 2 px off.
+    int pick = -1;
+    for (int i = 0; i < int(tj.size()) && pick < 0; ++i) {
+      bool alone = true;
+      for (int k = 0; k < int(tj.size()); ++k)
+        if (k != i && (tj[std::size_t(k)].pixel - tj[std::size_t(i)].pixel).norm() < 12.0) alone = false;
+      if (alone) pick = i;
+    }
+    QVERIFY(pick >= 0);
+    QVERIFY(w->addJointPair(Eigen::Vector2d(500, 500), tj[std::size_t(pick)].pixel + Eigen::Vector2d(2, -1)));
     QTest::qWait(100);
     QVERIFY(w->grab().toImage().save(QString(SB_BINARY_DIR) + "/gui-test-joints.png"));
-    QCOMPARE(w->document()->jointPairs().front().templateJoint, tj.back().key);
+    QCOMPARE(w->document()->jointPairs().front().templateJoint, tj[std::size_t(pick)].key);
     QCOMPARE(int(w->document()->jointPairs().size()), 1);
     QCOMPARE(w->document()->sketch().joints.size(), joints + 1);
     w->undoStack()->undo();
