@@ -34,6 +34,7 @@ sb_library(sb_algorithms
     boxes/box_io.cpp
     boxes/cage_deformation.cpp
     boxes/line_of_action.cpp
+    boxes/sculpt.cpp
   PUBLIC
     Eigen3::Eigen
     nlohmann_json::nlohmann_json

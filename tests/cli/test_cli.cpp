@@ -15,6 +15,7 @@
 #include "algorithms/core/project.h"
 #include "algorithms/core/session.h"
 #include "datasets/makehuman.h"
+#include "workbench/filters/mesh_io.h"
 #include "tests/test_util.h"
 
 namespace fs = std::filesystem;
@@ -403,4 +404,33 @@ TEST(Cli, BoxesMuscleRetrievesAndFitsAMuscleIntoTheSketchedBox) {
   const CliRun bad = sketchbench("boxes muscle --corners " + cfile + " --group wings", dir);
   EXPECT_NE(bad.status, 0);
   EXPECT_NE(bad.err.find("wings"), std::string::npos) << bad.err;
+}
+
+TEST(Cli, BoxesSculptCutsBreaksAndStretchesAClosedMesh) {
+  sb::test::TempDir dir;
+  sb::BoxSolution b;
+  b.lengths = Eigen::Vector3d(40, 20, 20);
+  b.originPx = Eigen::Vector2d(100, 200); // view frame: x in [100, 140], y in [-200, -180]
+  sb::writeMesh(sb::boxMesh(b), dir.file("box.obj"));
+  json stroke;
+  for (int y = 178; y <= 202; y += 2) stroke["points"].push_back({110, y}); // across the front face at x = 110
+  const std::string s = dir.write("s.json", stroke.dump());
+  const CliRun cut = sketchbench("boxes sculpt --mesh " + dir.file("box.obj") + " --op cut --stroke " + s + " --out " + dir.file("c.obj"), dir);
+  ASSERT_EQ(cut.status, 0) << cut.err;
+  const double v = json::parse(cut.out)["volume"].get<double>();
+  EXPECT_TRUE(std::abs(v - 4000) < 1e-3 || std::abs(v - 12000) < 1e-3) << v; // 10 or 30 of the 40 px
+  const CliRun brk = sketchbench("boxes sculpt --mesh " + dir.file("box.obj") + " --op break --stroke " + s + " --out " + dir.file("b.obj"), dir);
+  ASSERT_EQ(brk.status, 0) << brk.err;
+  const json bj = json::parse(brk.out);
+  EXPECT_NEAR(bj["volume"].get<double>() + bj["volume_2"].get<double>(), 16000, 1e-3);
+  EXPECT_TRUE(fs::exists(dir.file("b-2.obj")));
+  const CliRun st = sketchbench("boxes sculpt --mesh " + dir.file("box.obj") + " --op stretch --factor 2 --stroke " + s + " --out " + dir.file("s.obj"), dir);
+  ASSERT_EQ(st.status, 0) << st.err;
+  EXPECT_NEAR(json::parse(st.out)["volume"].get<double>(), 32000, 1e-3);
+  json away;
+  away["points"] = {{0, 0}, {5, 5}};
+  const CliRun miss = sketchbench("boxes sculpt --mesh " + dir.file("box.obj") + " --op cut --stroke " + dir.write("m.json", away.dump()) +
+                                      " --out " + dir.file("x.obj"), dir);
+  EXPECT_NE(miss.status, 0);
+  EXPECT_NE(miss.err.find("does not cross"), std::string::npos) << miss.err;
 }

@@ -32,6 +32,7 @@
 #include "algorithms/core/mesh_validation.h"
 #include "algorithms/boxes/box_io.h"
 #include "algorithms/boxes/line_of_action.h"
+#include "algorithms/boxes/sculpt.h"
 #include "algorithms/core/timer.h"
 #include "evaluation/report.h"
 #include "workbench/app/gui_main.h"
@@ -112,6 +113,26 @@ sb::TriMesh loadTemplate(const std::string& spec, std::optional<sb::Rig>* rig) {
     return std::move(h.mesh);
   }
   return sb::readMesh(meshPath(spec));
+}
+
+// A stroke file: a sketch JSON (its last stroke) or {"points": [[x, y], ...]}, view pixels.
+sb::Polyline2 readStrokeFile(const std::string& path) {
+  const nlohmann::json sj = nlohmann::json::parse(sb::readFile(path), nullptr, false);
+  if (sj.is_discarded()) throw sb::Error(sb::ErrorCode::FileFormat, path + ": not valid JSON");
+  sb::Polyline2 stroke;
+  if (sj.is_object() && sj.value("format", std::string()) == "sketchbench-sketch") {
+    const sb::Sketch sk = sb::sketchFromJson(sj);
+    if (sk.strokes.empty()) throw sb::Error(sb::ErrorCode::InvalidSketch, path + ": the sketch has no strokes");
+    return sb::strokePolyline(sk.strokes.back());
+  }
+  if (!sj.is_object() || !sj.contains("points") || !sj["points"].is_array())
+    throw sb::Error(sb::ErrorCode::FileFormat, path + ": expected a sketch or {\"points\": [[x, y], ...]}");
+  for (const auto& q : sj["points"]) {
+    if (!q.is_array() || q.size() < 2 || !q[0].is_number() || !q[1].is_number())
+      throw sb::Error(sb::ErrorCode::FileFormat, path + ": a point is not [x, y]");
+    stroke.points.emplace_back(q[0].get<double>(), q[1].get<double>());
+  }
+  return stroke;
 }
 
 ojson jointPairsJson(const std::vector<sb::JointPair>& pairs) {
@@ -267,6 +288,14 @@ int main(int argc, char** argv) {
   cBoxMuscle->add_option("--group", musGroup, "only this muscle group (deltoid, biceps, ...)");
   cBoxMuscle->add_option("--top", musTop, "how many matches to list")->check(CLI::Range(1, 39));
   cBoxMuscle->add_option("--out", musOut, "write the best match, fitted into the box, here (obj, ply, stl, off, vtp)");
+  std::string scMesh, scOp, scStroke, scOut;
+  double scFactor = 1.25;
+  auto* cBoxSculpt = cBoxes->add_subcommand("sculpt", "sculpt a closed mesh in the view frame (thesis 5.3.2.2): cut, break or stretch");
+  cBoxSculpt->add_option("--mesh", scMesh, "closed mesh, view-frame pixel units (e.g. from boxes muscle)")->required();
+  cBoxSculpt->add_option("--op", scOp, "cut | break | stretch")->required()->check(CLI::IsMember({"cut", "break", "stretch"}));
+  cBoxSculpt->add_option("--stroke", scStroke, "cut/break: the cut stroke; stretch: a stroke whose direction is the stretch axis (view pixels)")->required();
+  cBoxSculpt->add_option("--factor", scFactor, "stretch factor (< 1 contracts)");
+  cBoxSculpt->add_option("--out", scOut, "the result; break writes OUT and OUT with -2 before the extension")->required();
   cBoxes->require_subcommand(1);
 
   // bench
@@ -577,25 +606,45 @@ int main(int argc, char** argv) {
       emit(out, "");
       return 0;
     }
+    if (*cBoxSculpt) {
+      const sb::TriMesh mesh = sb::readMesh(meshPath(scMesh));
+      const sb::Polyline2 stroke = readStrokeFile(scStroke);
+      sb::Timer t;
+      ojson out = {{"op", scOp}, {"in_triangles", mesh.faceCount()}, {"in_volume", sb::meshVolume(mesh)}};
+      if (scOp == "stretch") {
+        if (stroke.size() < 2) throw sb::Error(sb::ErrorCode::InvalidSketch, scStroke + ": the stroke needs two points");
+        const Eigen::Vector2d d = stroke.points.back() - stroke.points.front();
+        const sb::TriMesh r = sb::stretchMesh(mesh, Eigen::Vector3d(d.x(), -d.y(), 0.0), scFactor);
+        sb::writeMesh(r, scOut);
+        out["volume"] = sb::meshVolume(r);
+      } else {
+        const sb::CutPlane plane = sb::cutPlaneFromStroke(mesh, stroke);
+        if (scOp == "cut") {
+          const sb::TriMesh r = sb::cutMesh(mesh, plane);
+          sb::writeMesh(r, scOut);
+          out["volume"] = sb::meshVolume(r);
+        } else {
+          const auto [a, b] = sb::breakMesh(mesh, plane);
+          const fs::path o(scOut);
+          const std::string second = (o.parent_path() / (o.stem().string() + "-2" + o.extension().string())).string();
+          sb::writeMesh(a, scOut);
+          sb::writeMesh(b, second);
+          out["volume"] = sb::meshVolume(a);
+          out["volume_2"] = sb::meshVolume(b);
+          out["out_2"] = second;
+        }
+        out["plane"] = {{"point", {plane.point.x(), plane.point.y(), plane.point.z()}},
+                        {"normal", {plane.normal.x(), plane.normal.y(), plane.normal.z()}}};
+      }
+      out["ms"] = t.milliseconds();
+      out["out"] = scOut;
+      emit(out, "");
+      return 0;
+    }
     if (*cBoxPose) {
       sb::Project p = sb::loadProject(posePro);
       if (p.boxes.empty()) throw sb::Error(sb::ErrorCode::InvalidArgument, posePro + ": the project has no boxes to pose");
-      const nlohmann::json sj = nlohmann::json::parse(sb::readFile(poseStroke), nullptr, false);
-      if (sj.is_discarded()) throw sb::Error(sb::ErrorCode::FileFormat, poseStroke + ": not valid JSON");
-      sb::Polyline2 stroke;
-      if (sj.value("format", std::string()) == "sketchbench-sketch") {
-        const sb::Sketch sk = sb::sketchFromJson(sj);
-        if (sk.strokes.empty()) throw sb::Error(sb::ErrorCode::InvalidSketch, poseStroke + ": the sketch has no strokes");
-        stroke = sb::strokePolyline(sk.strokes.back());
-      } else {
-        if (!sj.contains("points") || !sj["points"].is_array())
-          throw sb::Error(sb::ErrorCode::FileFormat, poseStroke + ": expected a sketch or {\"points\": [[x, y], ...]}");
-        for (const auto& q : sj["points"]) {
-          if (!q.is_array() || q.size() < 2 || !q[0].is_number() || !q[1].is_number())
-            throw sb::Error(sb::ErrorCode::FileFormat, poseStroke + ": a point is not [x, y]");
-          stroke.points.emplace_back(q[0].get<double>(), q[1].get<double>());
-        }
-      }
+      const sb::Polyline2 stroke = readStrokeFile(poseStroke);
       std::vector<sb::BoxSolution> boxes;
       for (const auto& b : p.boxes) {
         sb::BoxSolution s;
