@@ -8,6 +8,7 @@
 #include <ceres/rotation.h>
 
 #include "algorithms/boxes/box_inference.h"
+#include "algorithms/boxes/ceres_options.h"
 #include "algorithms/core/error.h"
 
 namespace sb {
@@ -59,14 +60,10 @@ Eigen::Vector3d rotationAxisAngleLM(const Eigen::Matrix3d& R, int* iterations) {
     double w[3] = {s[0], s[1], s[2]};
     ceres::Problem problem;
     problem.AddResidualBlock(new ceres::AutoDiffCostFunction<RotationResidual, 9, 3>(new RotationResidual{R}), nullptr, w);
-    ceres::Solver::Options opt;
-    opt.linear_solver_type = ceres::DENSE_QR;
-    opt.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
-    opt.max_num_iterations = 100;
+    ceres::Solver::Options opt = smallDenseProblemOptions(100);
     opt.function_tolerance = 1e-16;
     opt.gradient_tolerance = 1e-16;
     opt.parameter_tolerance = 1e-14;
-    opt.logging_type = ceres::SILENT;
     ceres::Solver::Summary sum;
     ceres::Solve(opt, &problem, &sum);
     its += static_cast<int>(sum.iterations.size());
@@ -96,10 +93,7 @@ BoxSolution fitBox(const std::map<char, Eigen::Vector2d>& corners, const BoxSolu
     problem.AddResidualBlock(cost, nullptr, w, len, origin);
   }
   for (int i = 0; i < 3; ++i) problem.SetParameterLowerBound(len, i, 1e-6);
-  ceres::Solver::Options opt;
-  opt.linear_solver_type = ceres::DENSE_QR;
-  opt.max_num_iterations = 50;
-  opt.logging_type = ceres::SILENT;
+  const ceres::Solver::Options opt = smallDenseProblemOptions();
   ceres::Solver::Summary sum;
   ceres::Solve(opt, &problem, &sum);
   if (!sum.IsSolutionUsable()) throw Error(ErrorCode::NumericalFailure, "the box fit did not converge: " + sum.BriefReport());

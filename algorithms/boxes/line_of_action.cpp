@@ -7,6 +7,7 @@
 #include <ceres/ceres.h>
 #include <Eigen/Geometry>
 
+#include "algorithms/boxes/ceres_options.h"
 #include "algorithms/core/error.h"
 
 namespace sb {
@@ -129,10 +130,7 @@ LineOfActionResult fitLineOfAction(const BoneChain2D& start, const Polyline2& st
       cost->SetNumResiduals(4);
       problem.AddResidualBlock(cost, nullptr, root, angles.data());
     }
-    ceres::Solver::Options opt;
-    opt.linear_solver_type = ceres::DENSE_QR;
-    opt.max_num_iterations = 50;
-    opt.logging_type = ceres::SILENT;
+    const ceres::Solver::Options opt = smallDenseProblemOptions();
     ceres::Solver::Summary sum;
     ceres::Solve(opt, &problem, &sum);
     r.chain.root = Eigen::Vector2d(root[0], root[1]);

@@ -405,6 +405,10 @@ void MainWindow::buildActions() {
   boxMode_->setCheckable(true);
   boxMode_->setToolTip(tr("Click the corners F, G, E, B, H, C, A of a box in the sketch pane (thesis Fig. 69)"));
   connect(boxMode_, &QAction::toggled, this, [this](bool on) { boxModeToggled(on); });
+  // One interaction mode at a time (or none).
+  auto* modes = new QActionGroup(this);
+  modes->setExclusionPolicy(QActionGroup::ExclusionPolicy::ExclusiveOptional);
+  for (QAction* a : {guidedMode_, anchorMode_, jointMode_, boxMode_}) modes->addAction(a);
   QAction* finish = boxes->addAction(tr("Finish box"), this, [this] { finishBox(); });
   finish->setShortcut(Qt::Key_Return);
   finish->setShortcutContext(Qt::WidgetWithChildrenShortcut); // Return in the sketch pane, not in the property editors
@@ -855,6 +859,13 @@ void MainWindow::setJointMode(bool on) { jointMode_->setChecked(on); }
 
 void MainWindow::setBoxMode(bool on) { boxMode_->setChecked(on); }
 
+void MainWindow::applyModeTool() {
+  // The modes are exclusive (one action group); the three that click in the sketch pane make it a picker.
+  const bool pick = anchorMode_->isChecked() || jointMode_->isChecked() || boxMode_->isChecked();
+  if (pick) sketch_->setTool(SketchPane::Tool::Pick);
+  else if (sketch_->tool() == SketchPane::Tool::Pick) sketch_->setTool(SketchPane::Tool::Draw);
+}
+
 namespace {
 constexpr char kBoxClickOrder[] = {'F', 'G', 'E', 'B', 'H', 'C', 'A'};
 const char* boxCornerHint(char c) {
@@ -871,14 +882,9 @@ const char* boxCornerHint(char c) {
 } // namespace
 
 void MainWindow::boxModeToggled(bool on) {
-  if (on) {
-    anchorMode_->setChecked(false);
-    jointMode_->setChecked(false);
-    guidedMode_->setChecked(false);
-  }
   boxCorners_.clear();
   refreshBoxOverlay();
-  sketch_->setTool(on ? SketchPane::Tool::Pick : SketchPane::Tool::Draw);
+  applyModeTool();
   if (on) log(tr("box: click corner %1").arg(boxCornerHint('F')));
 }
 
@@ -996,12 +1002,7 @@ void MainWindow::refreshBoxes() {
 const sb::Rig* MainWindow::pairingRig() const { return doc_->rig() ? doc_->rig().get() : curveRig_.get(); }
 
 void MainWindow::jointModeToggled(bool on) {
-  if (on) {
-    boxMode_->setChecked(false);
-    anchorMode_->setChecked(false);
-    guidedMode_->setChecked(false);
-  }
-  sketch_->setTool(on ? SketchPane::Tool::Pick : SketchPane::Tool::Draw);
+  applyModeTool();
   pendingAnchor_.reset();
   if (on) {
     guarded(tr("Pair joints"), [&] {
@@ -1113,21 +1114,12 @@ void MainWindow::setGuidedContourMode(bool on) { guidedMode_->setChecked(on); }
 void MainWindow::setAnchorMode(bool on) { anchorMode_->setChecked(on); }
 
 void MainWindow::guidedModeToggled(bool on) {
-  if (on) {
-    boxMode_->setChecked(false);
-    anchorMode_->setChecked(false);
-    jointMode_->setChecked(false);
-  }
+  applyModeTool();
   if (on) log(tr("guided contour: left-drag over the template in the 3D view (Ctrl+drag still moves handles)"));
 }
 
 void MainWindow::anchorModeToggled(bool on) {
-  if (on) {
-    boxMode_->setChecked(false);
-    guidedMode_->setChecked(false);
-    jointMode_->setChecked(false);
-  }
-  sketch_->setTool(on ? SketchPane::Tool::Pick : SketchPane::Tool::Draw);
+  applyModeTool();
   pendingAnchor_.reset();
   if (on) log(tr("anchor pairs: click a sketch stroke, then the matching point of its guided contour in the 3D view"));
 }

@@ -188,6 +188,7 @@ private:
   void boxModeToggled(bool on);
   void refreshBoxes();
   void refreshBoxOverlay();
+  void applyModeTool();
   bool drawingGuide_ = false;
   sb::Polyline2 guideStroke_;
   std::optional<Eigen::Vector2d> pendingAnchor_; // sketch point of an anchor pair waiting for its 3D click
