@@ -3,8 +3,11 @@
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/clip.h>
+#include <CGAL/Polygon_mesh_processing/corefinement.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Surface_mesh.h>
+
+#include <Eigen/Eigenvalues>
 
 #include "algorithms/core/error.h"
 #include "algorithms/core/mesh_validation.h"
@@ -69,7 +72,7 @@ double meshVolume(const TriMesh& m) {
 CutPlane cutPlaneFromStroke(const TriMesh& mesh, const Polyline2& strokePx) {
   const SurfaceLocator loc(mesh);
   const double zTop = mesh.V.col(2).maxCoeff() + 1.0;
-  std::vector<Eigen::Vector3d> hits, normals;
+  std::vector<Eigen::Vector3d> hits, normals; // (the face normals too, so not pickFromViewer)
   const Eigen::MatrixX3d fn = faceNormals(mesh);
   for (const auto& px : strokePx.points) {
     const auto h = loc.firstHit(Eigen::Vector3d(px.x(), -px.y(), zTop), Eigen::Vector3d(0, 0, -1));
@@ -89,6 +92,49 @@ CutPlane cutPlaneFromStroke(const TriMesh& mesh, const Polyline2& strokePx) {
   if (p.normal.norm() < 1e-12) throw Error(ErrorCode::InvalidSketch, "the cut stroke runs along the face normal");
   p.normal.normalize();
   return p;
+}
+
+namespace {
+std::vector<Eigen::Vector3d> pickFromViewer(const TriMesh& mesh, const SurfaceLocator& loc, const Polyline2& strokePx) {
+  const double zTop = mesh.V.col(2).maxCoeff() + 1.0;
+  std::vector<Eigen::Vector3d> hits;
+  for (const auto& px : strokePx.points) {
+    const auto h = loc.firstHit(Eigen::Vector3d(px.x(), -px.y(), zTop), Eigen::Vector3d(0, 0, -1));
+    if (h) hits.push_back(h->point);
+  }
+  return hits;
+}
+} // namespace
+
+CutPlane cutPlaneFromTwoStrokes(const TriMesh& mesh, const Polyline2& firstPx, const Polyline2& secondPx) {
+  const SurfaceLocator loc(mesh);
+  std::vector<Eigen::Vector3d> pts = pickFromViewer(mesh, loc, firstPx);
+  const std::size_t first = pts.size();
+  const std::vector<Eigen::Vector3d> more = pickFromViewer(mesh, loc, secondPx);
+  if (first < 2 || more.size() < 2) throw Error(ErrorCode::InvalidSketch, "each cut stroke must cross the mesh (two points or more on it)");
+  pts.insert(pts.end(), more.begin(), more.end());
+  Eigen::Vector3d c = Eigen::Vector3d::Zero();
+  for (const auto& p : pts) c += p / static_cast<double>(pts.size());
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (const auto& p : pts) cov += (p - c) * (p - c).transpose();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
+  if (!(eig.eigenvalues()(1) > 1e-9 * std::max(1.0, eig.eigenvalues()(2))))
+    throw Error(ErrorCode::InvalidSketch, "the two cut strokes lie on one line: they do not fix a plane");
+  CutPlane p;
+  p.point = c;
+  p.normal = eig.eigenvectors().col(0).normalized(); // the direction of least spread
+  return p;
+}
+
+TriMesh joinMeshes(const TriMesh& a, const TriMesh& b) {
+  requireClosed(a, "a join");
+  requireClosed(b, "a join");
+  Mesh ma = toSurfaceMesh(a), mb = toSurfaceMesh(b), out;
+  if (PMP::does_self_intersect(ma) || PMP::does_self_intersect(mb))
+    throw Error(ErrorCode::InvalidMesh, "a join needs pieces without self-intersections");
+  if (!PMP::corefine_and_compute_union(ma, mb, out))
+    throw Error(ErrorCode::NumericalFailure, "the union of the two pieces is not a valid solid");
+  return fromSurfaceMesh(out);
 }
 
 TriMesh cutMesh(const TriMesh& mesh, const CutPlane& plane) {

@@ -24,6 +24,17 @@ struct CutPlane {
 // two stroke points land on the mesh or the stroke is too short.
 CutPlane cutPlaneFromStroke(const TriMesh& mesh, const Polyline2& strokePx);
 
+// The plane of a two-stroke cut: both strokes picked onto the mesh (first
+// hits along -z); the least-squares plane through all picked points (the
+// thesis's "plane through them"). Throws sb::Error (InvalidSketch) when a
+// stroke misses the mesh or the points are collinear.
+CutPlane cutPlaneFromTwoStrokes(const TriMesh& mesh, const Polyline2& firstPx, const Polyline2& secondPx);
+
+// Join: the closed union of two closed meshes (CGAL corefinement), e.g. the
+// pieces of a break stitched back. Throws sb::Error (InvalidMesh) for open or
+// self-intersecting input, (NumericalFailure) when the union is not a valid solid.
+TriMesh joinMeshes(const TriMesh& a, const TriMesh& b);
+
 // The part of the closed mesh on the negative side of the plane (opposite to
 // its normal), closed by the cut face. Throws sb::Error (InvalidMesh) for an
 // open or self-intersecting mesh, (InvalidSketch) when the plane misses it.

@@ -70,3 +70,37 @@ TEST(Sculpt, StretchAndContractScaleTheVolume) {
   EXPECT_NEAR(meshVolume(stretchMesh(c, Eigen::Vector3d(1, 0, 0), 0.5)), 4.0, 1e-9);
   EXPECT_THROW(stretchMesh(c, Eigen::Vector3d(1, 0, 0), 0.0), Error);
 }
+
+TEST(Sculpt, TwoStrokesFixThePlaneAndAJoinRestoresTheBrokenBox) {
+  const TriMesh c = cube2();
+  // Seen from +z only the front face is hit: two strokes on it fix that face's own plane, z = 2.
+  Polyline2 s1, s2;
+  for (int k = 0; k <= 10; ++k) {
+    s1.points.emplace_back(0.5, -0.1 - 0.18 * k);
+    s2.points.emplace_back(1.5, -0.1 - 0.18 * k);
+  }
+  const CutPlane p = cutPlaneFromTwoStrokes(c, s1, s2);
+  EXPECT_NEAR(std::abs(p.normal.z()), 1.0, 1e-9);
+  EXPECT_NEAR(p.point.z(), 2.0, 1e-9);
+  Polyline2 same = s1;
+  EXPECT_THROW(cutPlaneFromTwoStrokes(c, s1, same), Error); // one line: no plane
+  // Join: the two halves of a break are one box again.
+  const auto [a, b] = breakMesh(c, {Eigen::Vector3d(1.0, 0, 0), Eigen::Vector3d(1, 0, 0)});
+  const TriMesh j = joinMeshes(a, b);
+  expectClosed(j);
+  EXPECT_NEAR(meshVolume(j), 8.0, 1e-9);
+  // A known limit (docs/methods/sculpting.md): pieces whose shared face is coplanar only up to rounding
+  // (a break at x = 0.7) may not give a valid union with CGAL's inexact-construction kernel; then the
+  // reason is reported, never a broken mesh.
+  const auto [a7, b7] = breakMesh(c, {Eigen::Vector3d(0.7, 0, 0), Eigen::Vector3d(1, 0, 0)});
+  try {
+    const TriMesh j7 = joinMeshes(a7, b7);
+    expectClosed(j7);
+    EXPECT_NEAR(meshVolume(j7), 8.0, 1e-9);
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("not a valid solid"), std::string::npos) << e.what();
+  }
+  TriMesh open = c;
+  open.F.conservativeResize(11, 3);
+  EXPECT_THROW(joinMeshes(open, a), Error);
+}

@@ -424,6 +424,11 @@ TEST(Cli, BoxesSculptCutsBreaksAndStretchesAClosedMesh) {
   const json bj = json::parse(brk.out);
   EXPECT_NEAR(bj["volume"].get<double>() + bj["volume_2"].get<double>(), 16000, 1e-3);
   EXPECT_TRUE(fs::exists(dir.file("b-2.obj")));
+  const CliRun join = sketchbench("boxes sculpt --mesh " + dir.file("b.obj") + " --op join --with " + dir.file("b-2.obj") +
+                                      " --out " + dir.file("j.obj"), dir);
+  ASSERT_EQ(join.status, 0) << join.err;
+  EXPECT_NEAR(json::parse(join.out)["volume"].get<double>(), 16000, 1e-3); // the pieces stitched back into the box
+  EXPECT_NE(sketchbench("boxes sculpt --mesh " + dir.file("b.obj") + " --op join --out " + dir.file("x.obj"), dir).status, 0);
   const CliRun st = sketchbench("boxes sculpt --mesh " + dir.file("box.obj") + " --op stretch --factor 2 --stroke " + s + " --out " + dir.file("s.obj"), dir);
   ASSERT_EQ(st.status, 0) << st.err;
   EXPECT_NEAR(json::parse(st.out)["volume"].get<double>(), 32000, 1e-3);

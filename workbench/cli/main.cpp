@@ -115,15 +115,17 @@ sb::TriMesh loadTemplate(const std::string& spec, std::optional<sb::Rig>* rig) {
   return sb::readMesh(meshPath(spec));
 }
 
-// A stroke file: a sketch JSON (its last stroke) or {"points": [[x, y], ...]}, view pixels.
-sb::Polyline2 readStrokeFile(const std::string& path) {
+// A stroke file: a sketch JSON (all its strokes) or {"points": [[x, y], ...]} (one stroke), view pixels.
+std::vector<sb::Polyline2> readStrokesFile(const std::string& path) {
   const nlohmann::json sj = nlohmann::json::parse(sb::readFile(path), nullptr, false);
   if (sj.is_discarded()) throw sb::Error(sb::ErrorCode::FileFormat, path + ": not valid JSON");
   sb::Polyline2 stroke;
   if (sj.is_object() && sj.value("format", std::string()) == "sketchbench-sketch") {
     const sb::Sketch sk = sb::sketchFromJson(sj);
     if (sk.strokes.empty()) throw sb::Error(sb::ErrorCode::InvalidSketch, path + ": the sketch has no strokes");
-    return sb::strokePolyline(sk.strokes.back());
+    std::vector<sb::Polyline2> all;
+    for (const auto& st : sk.strokes) all.push_back(sb::strokePolyline(st));
+    return all;
   }
   if (!sj.is_object() || !sj.contains("points") || !sj["points"].is_array())
     throw sb::Error(sb::ErrorCode::FileFormat, path + ": expected a sketch or {\"points\": [[x, y], ...]}");
@@ -132,8 +134,11 @@ sb::Polyline2 readStrokeFile(const std::string& path) {
       throw sb::Error(sb::ErrorCode::FileFormat, path + ": a point is not [x, y]");
     stroke.points.emplace_back(q[0].get<double>(), q[1].get<double>());
   }
-  return stroke;
+  return {stroke};
 }
+
+// The last stroke of a stroke file.
+sb::Polyline2 readStrokeFile(const std::string& path) { return readStrokesFile(path).back(); }
 
 ojson jointPairsJson(const std::vector<sb::JointPair>& pairs) {
   ojson out = ojson::array();
@@ -290,10 +295,14 @@ int main(int argc, char** argv) {
   cBoxMuscle->add_option("--out", musOut, "write the best match, fitted into the box, here (obj, ply, stl, off, vtp)");
   std::string scMesh, scOp, scStroke, scOut;
   double scFactor = 1.25;
-  auto* cBoxSculpt = cBoxes->add_subcommand("sculpt", "sculpt a closed mesh in the view frame (thesis 5.3.2.2): cut, break or stretch");
+  std::string scWith;
+  auto* cBoxSculpt = cBoxes->add_subcommand("sculpt", "sculpt a closed mesh in the view frame (thesis 5.3.2.2): cut, break, join or stretch");
   cBoxSculpt->add_option("--mesh", scMesh, "closed mesh, view-frame pixel units (e.g. from boxes muscle)")->required();
-  cBoxSculpt->add_option("--op", scOp, "cut | break | stretch")->required()->check(CLI::IsMember({"cut", "break", "stretch"}));
-  cBoxSculpt->add_option("--stroke", scStroke, "cut/break: the cut stroke; stretch: a stroke whose direction is the stretch axis (view pixels)")->required();
+  cBoxSculpt->add_option("--op", scOp, "cut | break | join | stretch")->required()->check(CLI::IsMember({"cut", "break", "join", "stretch"}));
+  cBoxSculpt->add_option("--stroke", scStroke,
+                         "cut/break: the cut stroke (a sketch with two strokes: the plane through both); stretch: a stroke along "
+                         "the stretch axis (view pixels)");
+  cBoxSculpt->add_option("--with", scWith, "join: the other closed piece");
   cBoxSculpt->add_option("--factor", scFactor, "stretch factor (< 1 contracts)");
   cBoxSculpt->add_option("--out", scOut, "the result; break writes OUT and OUT with -2 before the extension")->required();
   cBoxes->require_subcommand(1);
@@ -608,17 +617,25 @@ int main(int argc, char** argv) {
     }
     if (*cBoxSculpt) {
       const sb::TriMesh mesh = sb::readMesh(meshPath(scMesh));
-      const sb::Polyline2 stroke = readStrokeFile(scStroke);
+      if (scOp != "join" && scStroke.empty()) throw sb::Error(sb::ErrorCode::InvalidArgument, "--op " + scOp + " needs --stroke");
+      const std::vector<sb::Polyline2> strokes = scStroke.empty() ? std::vector<sb::Polyline2>{} : readStrokesFile(scStroke);
+      const sb::Polyline2 stroke = strokes.empty() ? sb::Polyline2{} : strokes.back();
       sb::Timer t;
       ojson out = {{"op", scOp}, {"in_triangles", mesh.faceCount()}, {"in_volume", sb::meshVolume(mesh)}};
-      if (scOp == "stretch") {
+      if (scOp == "join") {
+        if (scWith.empty()) throw sb::Error(sb::ErrorCode::InvalidArgument, "--op join needs --with (the other piece)");
+        const sb::TriMesh r = sb::joinMeshes(mesh, sb::readMesh(meshPath(scWith)));
+        sb::writeMesh(r, scOut);
+        out["volume"] = sb::meshVolume(r);
+      } else if (scOp == "stretch") {
         if (stroke.size() < 2) throw sb::Error(sb::ErrorCode::InvalidSketch, scStroke + ": the stroke needs two points");
         const Eigen::Vector2d d = stroke.points.back() - stroke.points.front();
         const sb::TriMesh r = sb::stretchMesh(mesh, Eigen::Vector3d(d.x(), -d.y(), 0.0), scFactor);
         sb::writeMesh(r, scOut);
         out["volume"] = sb::meshVolume(r);
       } else {
-        const sb::CutPlane plane = sb::cutPlaneFromStroke(mesh, stroke);
+        const sb::CutPlane plane = strokes.size() >= 2 ? sb::cutPlaneFromTwoStrokes(mesh, strokes[strokes.size() - 2], stroke)
+                                                       : sb::cutPlaneFromStroke(mesh, stroke);
         if (scOp == "cut") {
           const sb::TriMesh r = sb::cutMesh(mesh, plane);
           sb::writeMesh(r, scOut);
