@@ -35,6 +35,8 @@ sb_library(sb_algorithms
     boxes/cage_deformation.cpp
     boxes/line_of_action.cpp
     boxes/sculpt.cpp
+    boxes/sculpt_shape.cpp
+    boxes/box_parts.cpp
   PUBLIC
     Eigen3::Eigen
     nlohmann_json::nlohmann_json

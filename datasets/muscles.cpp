@@ -168,7 +168,7 @@ TriMesh fitMuscleIntoBox(const MuscleEntry& e, const BoxSolution& box) {
   }
   if (target.rotation.determinant() < 0) target.rotation.col(2) = -target.rotation.col(2);
   // Place the target's origin at the user's box corner that its (possibly flipped) axes start from.
-  const Eigen::Vector3d boxOrigin(box.originPx.x(), -box.originPx.y(), 0.0);
+  const Eigen::Vector3d boxOrigin(box.originPx.x(), -box.originPx.y(), box.depth);
   const Eigen::Vector3d centre = boxOrigin + box.rotation * (0.5 * box.lengths);
   // Grown like the cage, so that the OBB itself lands exactly on the user's box.
   const Eigen::Vector3d grown = target.lengths.cwiseProduct(cageBox.lengths.cwiseQuotient(o.lengths.cwiseMax(1e-12)));

@@ -16,6 +16,7 @@ add_executable(sb_unit_tests
   algorithms/test_cage.cpp
   algorithms/test_line_of_action.cpp
   algorithms/test_sculpt.cpp
+  algorithms/test_box_parts.cpp
   filters/test_box_filter.cpp
   filters/test_mesh_io.cpp
   filters/test_conversions.cpp

@@ -101,6 +101,7 @@ BoxSolution fitBox(const std::map<char, Eigen::Vector2d>& corners, const BoxSolu
   s.rotation = matrixOf(w);
   s.lengths = Eigen::Vector3d(len[0], len[1], len[2]);
   s.originPx = Eigen::Vector2d(origin[0], -origin[1]);
+  s.depth = start.depth;
   rotationAxisAngle(s.rotation, s.axis, s.angleDeg);
   s.angleDeg *= 180.0 / M_PI;
   s.residualPx = std::sqrt(2.0 * sum.final_cost / static_cast<double>(corners.size()));

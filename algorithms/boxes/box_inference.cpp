@@ -189,7 +189,7 @@ BoxInference inferBox(const std::map<char, Eigen::Vector2d>& corners, char force
 TriMesh boxMesh(const BoxSolution& box) {
   TriMesh m;
   m.V.resize(8, 3);
-  const Eigen::Vector3d origin(box.originPx.x(), -box.originPx.y(), 0.0);
+  const Eigen::Vector3d origin(box.originPx.x(), -box.originPx.y(), box.depth);
   for (int i = 0; i < 8; ++i) {
     const Eigen::Vector3d off(i & 1, (i >> 1) & 1, (i >> 2) & 1);
     m.V.row(i) = (origin + box.rotation * box.lengths.cwiseProduct(off)).transpose();

@@ -35,6 +35,7 @@ struct BoxSolution {
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();        // of the rotation (closed-form log map)
   double angleDeg = 0;
   Eigen::Vector2d originPx = Eigen::Vector2d::Zero(); // corner F in view pixels (also when F is hidden)
+  double depth = 0; // z of F in the view frame (px); a box sketched in a view starts at 0
   double residualPx = 0; // RMS distance of the box's projected corners to the given ones
 };
 

@@ -169,7 +169,7 @@ std::vector<BoxSolution> poseBoxChain(const std::vector<BoxSolution>& boxes, con
   for (const auto& bx : boxes) {
     Eigen::Index k = 0;
     bx.lengths.maxCoeff(&k);
-    const Eigen::Vector3d origin(bx.originPx.x(), -bx.originPx.y(), 0.0);
+    const Eigen::Vector3d origin(bx.originPx.x(), -bx.originPx.y(), bx.depth);
     const Eigen::Vector3d centre = origin + bx.rotation * (0.5 * bx.lengths);
     const Eigen::Vector3d half = 0.5 * bx.lengths(k) * bx.rotation.col(k);
     bones.push_back({centre - half, centre + half});
@@ -199,11 +199,11 @@ std::vector<BoxSolution> poseBoxChain(const std::vector<BoxSolution>& boxes, con
     const Eigen::Matrix3d Rz = Eigen::AngleAxisd(turn, Eigen::Vector3d::UnitZ()).toRotationMatrix();
     const Eigen::Vector3d start = bones[i].a;
     const Eigen::Vector3d newStart(joints[i].x(), joints[i].y(), start.z());
-    const Eigen::Vector3d origin(boxes[i].originPx.x(), -boxes[i].originPx.y(), 0.0);
+    const Eigen::Vector3d origin(boxes[i].originPx.x(), -boxes[i].originPx.y(), boxes[i].depth);
     Eigen::Vector3d o = newStart + Rz * (origin - start);
     out[i].rotation = Rz * boxes[i].rotation;
     out[i].originPx = Eigen::Vector2d(o.x(), -o.y());
-    // The view frame's z of the origin is not stored (boxes start at z = 0); the rotation keeps the depth offsets.
+    out[i].depth = o.z();
     rotationAxisAngle(out[i].rotation, out[i].axis, out[i].angleDeg);
     out[i].angleDeg *= 180.0 / M_PI;
   }

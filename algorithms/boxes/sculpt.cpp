@@ -62,6 +62,8 @@ void requireClosed(const TriMesh& mesh, const char* what) {
 }
 } // namespace
 
+bool meshSelfIntersects(const TriMesh& mesh) { return PMP::does_self_intersect(toSurfaceMesh(mesh)); }
+
 double meshVolume(const TriMesh& m) {
   double v = 0;
   for (int f = 0; f < m.faceCount(); ++f)

@@ -1,5 +1,6 @@
 #include "algorithms/core/project.h"
 
+#include <cmath>
 #include <filesystem>
 
 #include <nlohmann/json.hpp>
@@ -26,6 +27,39 @@ std::string resolve(const std::string& path, const std::string& dir) {
   if (path.empty()) return path;
   const fs::path p(path);
   return (p.is_absolute() ? p : fs::absolute(fs::path(dir) / p)).lexically_normal().string();
+}
+
+json meshToJson(const TriMesh& m) {
+  json v = json::array(), f = json::array();
+  for (int i = 0; i < m.vertexCount(); ++i) v.push_back({m.V(i, 0), m.V(i, 1), m.V(i, 2)});
+  for (int i = 0; i < m.faceCount(); ++i) f.push_back({m.F(i, 0), m.F(i, 1), m.F(i, 2)});
+  return {{"vertices", v}, {"faces", f}};
+}
+
+// Checked before anything is trusted: counts, finiteness, index ranges.
+TriMesh meshFromJson(const json& j, const std::string& what) {
+  const json& v = j.at("vertices");
+  const json& f = j.at("faces");
+  if (!v.is_array() || !f.is_array() || v.size() < 4 || f.size() < 4)
+    throw Error(ErrorCode::FileFormat, what + ": needs a vertex and a face array (4 or more each)");
+  TriMesh m;
+  m.V.resize(static_cast<Eigen::Index>(v.size()), 3);
+  m.F.resize(static_cast<Eigen::Index>(f.size()), 3);
+  for (std::size_t i = 0; i < v.size(); ++i)
+    for (int k = 0; k < 3; ++k) {
+      const double x = v.at(i).at(static_cast<std::size_t>(k)).get<double>();
+      if (!std::isfinite(x)) throw Error(ErrorCode::FileFormat, what + ": vertex " + std::to_string(i) + " is not finite");
+      m.V(static_cast<Eigen::Index>(i), k) = x;
+    }
+  for (std::size_t i = 0; i < f.size(); ++i)
+    for (int k = 0; k < 3; ++k) {
+      const long long id = f.at(i).at(static_cast<std::size_t>(k)).get<long long>();
+      if (id < 0 || id >= static_cast<long long>(v.size()))
+        throw Error(ErrorCode::FileFormat, what + ": face " + std::to_string(i) + " has vertex index " + std::to_string(id) +
+                                               " out of range");
+      m.F(static_cast<Eigen::Index>(i), k) = static_cast<int>(id);
+    }
+  return m;
 }
 
 } // namespace
@@ -55,7 +89,12 @@ std::string projectToString(const Project& project, const std::string& projectDi
     for (const auto& b : project.boxes) {
       json rot = json::array();
       for (int r = 0; r < 3; ++r) rot.push_back({b.rotation(r, 0), b.rotation(r, 1), b.rotation(r, 2)});
-      boxes.push_back({{"lengths", {b.lengths.x(), b.lengths.y(), b.lengths.z()}}, {"rotation", rot}, {"origin", {b.origin.x(), b.origin.y()}}});
+      json jb = {{"lengths", {b.lengths.x(), b.lengths.y(), b.lengths.z()}}, {"rotation", rot}, {"origin", {b.origin.x(), b.origin.y()}}};
+      if (b.depth != 0) jb["depth"] = b.depth;
+      if (b.parent >= 0) jb["parent"] = b.parent;
+      if (!b.muscle.empty()) jb["muscle"] = b.muscle;
+      if (b.shape.faceCount() > 0) jb["shape"] = meshToJson(b.shape);
+      boxes.push_back(jb);
     }
     j["boxes"] = boxes;
   }
@@ -107,6 +146,15 @@ Project projectFromString(const std::string& text, const std::string& projectDir
         throw Error(ErrorCode::FileFormat, "a box has non-finite or non-positive values");
       if (!(pb.rotation.transpose() * pb.rotation).isApprox(Eigen::Matrix3d::Identity(), 1e-6))
         throw Error(ErrorCode::FileFormat, "a box's rotation is not a rotation");
+      pb.depth = b.value("depth", 0.0);
+      pb.parent = b.value("parent", -1);
+      pb.muscle = b.value("muscle", std::string());
+      const int index = static_cast<int>(p.boxes.size());
+      if (!std::isfinite(pb.depth)) throw Error(ErrorCode::FileFormat, "box " + std::to_string(index) + ": non-finite depth");
+      if (pb.parent < -1 || pb.parent >= index)
+        throw Error(ErrorCode::FileFormat, "box " + std::to_string(index) + ": parent " + std::to_string(pb.parent) +
+                                               " is not an earlier box");
+      if (b.contains("shape")) pb.shape = meshFromJson(b["shape"], "box " + std::to_string(index) + " shape");
       p.boxes.push_back(pb);
     }
     return p;

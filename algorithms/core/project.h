@@ -9,6 +9,7 @@
 #include "algorithms/core/camera.h"
 #include "algorithms/core/session.h"
 #include "algorithms/core/sketch.h"
+#include "algorithms/core/tri_mesh.h"
 
 namespace sb {
 
@@ -25,10 +26,17 @@ struct ProjectFilter {
 };
 
 // A Sketch-to-Box box (thesis 5.3.1) as stored: view-frame pixels, see algorithms/boxes.
+// A part of the boxy character: its box, its connection (parent index, -1
+// for none) and, once refined, its muscle's name and surface (embedded in the
+// project file, so a save holds everything and stays atomic).
 struct ProjectBox {
   Eigen::Vector3d lengths = Eigen::Vector3d::Zero();
   Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
   Eigen::Vector2d origin = Eigen::Vector2d::Zero();
+  double depth = 0;
+  int parent = -1;
+  std::string muscle;
+  TriMesh shape; // empty: the box itself
 };
 
 struct Project {

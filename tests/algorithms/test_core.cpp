@@ -239,6 +239,39 @@ TEST(Project, GuidedCurvesJointPairsAndBoxesRoundTrip) {
   ASSERT_EQ(q.boxes.size(), 1u);
   EXPECT_TRUE(q.boxes[0].rotation.isApprox(b.rotation, 1e-12));
   EXPECT_EQ(q.boxes[0].lengths, b.lengths);
+  {
+    // A refined part: its connection, muscle and surface come back exactly; a bad one is refused.
+    Project r = p;
+    ProjectBox child = b;
+    child.depth = -7.5;
+    child.parent = 0;
+    child.muscle = "biceps-2";
+    child.shape.V.resize(4, 3);
+    child.shape.V << 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1.25;
+    child.shape.F.resize(4, 3);
+    child.shape.F << 0, 2, 1, 0, 1, 3, 1, 2, 3, 0, 3, 2;
+    r.boxes.push_back(child);
+    const Project back = projectFromString(projectToString(r, "/tmp"), "/tmp");
+    ASSERT_EQ(back.boxes.size(), 2u);
+    EXPECT_EQ(back.boxes[1].parent, 0);
+    EXPECT_EQ(back.boxes[1].depth, -7.5);
+    EXPECT_EQ(back.boxes[1].muscle, "biceps-2");
+    EXPECT_EQ(back.boxes[1].shape.V, child.shape.V);
+    EXPECT_EQ(back.boxes[1].shape.F, child.shape.F);
+    EXPECT_EQ(back.boxes[0].shape.faceCount(), 0);
+    std::string t = projectToString(r, "/tmp");
+    std::string badIndex = t;
+    badIndex.replace(badIndex.find("\"faces\""), 9, "\"faces\": [[0, 2, 9], [0,1,3],[1,2,3],[0,3,2]], \"old\": ");
+    try {
+      projectFromString(badIndex, "/tmp");
+      ADD_FAILURE() << "an out-of-range face index was accepted";
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("out of range"), std::string::npos) << e.what();
+    }
+    Project forward = r;
+    forward.boxes[0].parent = 1; // a parent must come earlier (the connections form a tree)
+    EXPECT_THROW(projectFromString(projectToString(forward, "/tmp"), "/tmp"), Error);
+  }
   // A box whose "rotation" is not one, or a curve naming a missing stroke, is refused.
   std::string text = projectToString(p, "/tmp");
   const auto at = text.find("\"rotation\"");

@@ -439,3 +439,73 @@ TEST(Cli, BoxesSculptCutsBreaksAndStretchesAClosedMesh) {
   EXPECT_NE(miss.status, 0);
   EXPECT_NE(miss.err.find("does not cross"), std::string::npos) << miss.err;
 }
+
+TEST(Cli, BoxesProjectWorkflowConnectsPosesRefinesAndSculpts) {
+  sb::test::TempDir dir;
+  sb::Project p;
+  const auto add = [&](Eigen::Vector3d lengths, Eigen::Vector2d origin, double depth) {
+    sb::ProjectBox b;
+    b.lengths = lengths;
+    b.origin = origin;
+    b.depth = depth;
+    p.boxes.push_back(b);
+  };
+  add({40, 80, 30}, {200, -300}, 0);  // torso: x 200..240, y 300..380
+  add({60, 14, 14}, {240, -350}, -30); // upper arm, touching it, at another depth
+  add({50, 12, 12}, {300, -350}, 0);   // forearm
+  sb::saveProject(p, dir.file("p.sbproj"));
+  const CliRun con = sketchbench("boxes connect --project " + dir.file("p.sbproj") + " --out " + dir.file("c.sbproj"), dir);
+  ASSERT_EQ(con.status, 0) << con.err;
+  EXPECT_EQ(json::parse(con.out)["parents"], json::parse("[-1, 0, 1]"));
+  const sb::Project c = sb::loadProject(dir.file("c.sbproj"));
+  EXPECT_NEAR(c.boxes[1].depth + 7.0, 15.0, 1e-9); // centred on the torso's depth
+  // Pose: a stroke from the upper arm out and up; the chain is arm -> forearm, the torso stays.
+  const std::string s = dir.write("s.json", R"({"points": [[242, -356], [290, -330], [340, -300]]})");
+  const CliRun pose = sketchbench("boxes pose --project " + dir.file("c.sbproj") + " --stroke " + s + " --out " + dir.file("posed.sbproj"), dir);
+  ASSERT_EQ(pose.status, 0) << pose.err;
+  EXPECT_EQ(json::parse(pose.out)["chain"], json::parse("[1, 2]"));
+  const sb::Project posed = sb::loadProject(dir.file("posed.sbproj"));
+  EXPECT_TRUE(posed.boxes[0].rotation.isApprox(Eigen::Matrix3d::Identity(), 1e-12));
+  EXPECT_FALSE(posed.boxes[2].rotation.isApprox(Eigen::Matrix3d::Identity(), 1e-3));
+  // A muscle for the upper arm, fitted by cage deformation and stored in the project.
+  const CliRun mus = sketchbench("boxes muscle --project " + dir.file("c.sbproj") + " --target 1 --project-out " + dir.file("m.sbproj"), dir);
+  ASSERT_EQ(mus.status, 0) << mus.err;
+  const sb::Project m = sb::loadProject(dir.file("m.sbproj"));
+  EXPECT_EQ(m.boxes[1].muscle, json::parse(mus.out)["muscle"].get<std::string>());
+  EXPECT_GT(m.boxes[1].shape.faceCount(), 100);
+  // Bend the upper arm box with a stroke with one corner: the volume stays (a prism on its axis).
+  const std::string bend = dir.write("bend.json", R"({"points": [[245, -357], [270, -357], [300, -330]]})");
+  const CliRun bent = sketchbench("boxes sculpt --project " + dir.file("c.sbproj") + " --target 1 --op bend --stroke " + bend + " --out " +
+                                      dir.file("b.sbproj"), dir);
+  ASSERT_EQ(bent.status, 0) << bent.err;
+  const json bj = json::parse(bent.out);
+  EXPECT_NEAR(bj["volume_after"].get<double>(), bj["volume_before"].get<double>(), 1e-6 * 11760);
+  // Join the arm into the torso: one part fewer, the volumes add (they only touch).
+  const CliRun join = sketchbench("boxes sculpt --project " + dir.file("c.sbproj") + " --target 0 --op join --with 1 --out " + dir.file("j.sbproj"), dir);
+  ASSERT_EQ(join.status, 0) << join.err;
+  EXPECT_EQ(json::parse(join.out)["boxes"].get<int>(), 2);
+  EXPECT_NEAR(json::parse(join.out)["volume_after"].get<double>(), 96000 + 11760, 1e-6);
+  // Extrude the forearm's end face (x = 350, seen edge-on) 31 px to the right: 12 x 12 x 31 more.
+  const std::string out = dir.write("out.json", R"({"points": [[349, -356], [380, -356]]})");
+  const CliRun ex = sketchbench("boxes sculpt --project " + dir.file("c.sbproj") + " --target 2 --op extrude --stroke " + out + " --out " +
+                                    dir.file("e.sbproj"), dir);
+  ASSERT_EQ(ex.status, 0) << ex.err;
+  EXPECT_NEAR(json::parse(ex.out)["volume_after"].get<double>(), 7200 + 12 * 12 * 31, 1e-3);
+  // In the side view the torso's +x face looks at the viewer: a stroke from its middle leaves no face outwards.
+  const std::string side = dir.write("side.json", R"({"points": [[-15, -340], [-15, -300]]})");
+  const CliRun exSide = sketchbench("boxes sculpt --project " + dir.file("c.sbproj") + " --target 0 --op extrude --view side --stroke " + side +
+                                        " --out " + dir.file("x.sbproj"), dir);
+  EXPECT_NE(exSide.status, 0);
+  EXPECT_NE(exSide.err.find("outwards"), std::string::npos) << exSide.err;
+  // Align the arm to a spline drawn in the side view.
+  const CliRun al = sketchbench("boxes align --project " + dir.file("c.sbproj") + " --parts 1,2 --view side --stroke " + s + " --out " +
+                                    dir.file("a.sbproj"), dir);
+  ASSERT_EQ(al.status, 0) << al.err;
+  // Refusals: a box that is not there, a join without --with.
+  const CliRun bad = sketchbench("boxes sculpt --project " + dir.file("c.sbproj") + " --target 7 --op bend --stroke " + bend + " --out " +
+                                     dir.file("x.sbproj"), dir);
+  EXPECT_NE(bad.status, 0);
+  EXPECT_NE(bad.err.find("not a part"), std::string::npos) << bad.err;
+  EXPECT_NE(sketchbench("boxes sculpt --project " + dir.file("c.sbproj") + " --target 0 --op join --out " + dir.file("x.sbproj"), dir).status, 0);
+  EXPECT_FALSE(fs::exists(dir.file("x.sbproj")));
+}

@@ -6,6 +6,7 @@
 #include <QDir>
 #include <QDoubleSpinBox>
 #include <QMouseEvent>
+#include <QListWidget>
 #include <QTemporaryDir>
 #include <QTreeWidget>
 #include <QUndoStack>
@@ -22,6 +23,8 @@
 #include "workbench/app/document.h"
 #include "workbench/app/gui_main.h"
 #include "workbench/app/main_window.h"
+#include "algorithms/boxes/sculpt.h"
+#include "algorithms/core/mesh_validation.h"
 #include "workbench/app/property_panel.h"
 #include "workbench/app/sketch_pane.h"
 #include "workbench/app/vtk_view_widget.h"
@@ -374,7 +377,7 @@ private slots:
     QCOMPARE(int(w->document()->boxes().size()), 1);
     QCOMPARE(w->pendingBoxCorners(), 0);
     QCOMPARE(int(pane->overlay().size()), 12); // the box's edges drawn over the sketch
-    const sb::BoxSolution& b = w->document()->boxes().front();
+    const sb::BoxSolution& b = w->document()->boxes().front().box;
     // Clicks land on whole widget pixels: the canvas corners are off by up to a canvas-per-widget pixel.
     const double tol = 0.06 * L.maxCoeff();
     QVERIFY2((b.lengths - L).cwiseAbs().maxCoeff() < tol, qPrintable(QString("lengths %1 %2 %3").arg(b.lengths.x()).arg(b.lengths.y()).arg(b.lengths.z())));
@@ -394,11 +397,11 @@ private slots:
     sb::Stroke loa;
     for (int k = 0; k <= 30; ++k) loa.points.push_back({Eigen::Vector2d(300 + 8 * k, 300 + 4 * k), 0.01 * k, 1.0});
     w->undoStack()->push(new AddStrokeCommand(w->document(), loa));
-    const Eigen::Matrix3d before = w->document()->boxes().front().rotation;
+    const Eigen::Matrix3d before = w->document()->boxes().front().box.rotation;
     QVERIFY(w->poseBoxesAlongLastStroke());
-    QVERIFY(!w->document()->boxes().front().rotation.isApprox(before, 1e-6));
+    QVERIFY(!w->document()->boxes().front().box.rotation.isApprox(before, 1e-6));
     w->undoStack()->undo(); // the pose
-    QVERIFY(w->document()->boxes().front().rotation.isApprox(before, 1e-12));
+    QVERIFY(w->document()->boxes().front().box.rotation.isApprox(before, 1e-12));
     w->undoStack()->undo(); // the stroke
     w->setBoxMode(true);
     w->undoStack()->undo();
@@ -416,9 +419,102 @@ private slots:
     QVERIFY(w->document()->boxes().empty());
     QVERIFY(w->openProject(dir.filePath("boxes.sbproj")));
     QCOMPARE(int(w->document()->boxes().size()), 1);
-    QVERIFY((w->document()->boxes().front().lengths - L).cwiseAbs().maxCoeff() < 0.06 * L.maxCoeff());
+    QVERIFY((w->document()->boxes().front().box.lengths - L).cwiseAbs().maxCoeff() < 0.06 * L.maxCoeff());
     w->undoStack()->push(new SetBoxesCommand(w->document(), {}, "clear"));
     QVERIFY(w->document()->boxes().empty());
+  }
+
+  void boxyCharacterIsConnectedRefinedSculptedAndUndoable() {
+    const int start = w->undoStack()->index();
+    SketchPane* pane = w->sketchPane();
+    const int strokes = int(w->document()->sketch().strokes.size());
+    // A torso and an arm that starts at the torso's G corner: the arm is joined to the torso automatically.
+    const Eigen::Matrix3d R = Eigen::AngleAxisd(0.5, Eigen::Vector3d(0.3, 1, 0.2).normalized()).toRotationMatrix();
+    const auto torso = sb::projectBox({300, 600}, R, Eigen::Vector3d(110, 160, 90));
+    const auto arm = sb::projectBox(torso.at('G'), R, Eigen::Vector3d(120, 40, 40));
+    w->setBoxMode(true);
+    for (const auto* box : {&torso, &arm}) {
+      for (char c : {'F', 'G', 'E', 'B', 'H', 'C', 'A'}) QVERIFY(w->addBoxCorner(box->at(c)));
+    }
+    w->setBoxMode(false);
+    QCOMPARE(int(w->document()->boxes().size()), 2);
+    QCOMPARE(w->document()->boxes()[1].parent, 0);
+    QCOMPARE(w->partList()->count(), 2);
+    // The arm gets a muscle from the database, fitted by cage deformation (non-interactive: the best match).
+    w->selectParts({1});
+    QVERIFY(w->retrieveMuscles());
+    QVERIFY(!w->document()->boxes()[1].muscle.empty());
+    QVERIFY(w->document()->boxes()[1].shape.faceCount() > 100);
+    QVERIFY(w->partList()->item(1)->text().contains(QString::fromStdString(w->document()->boxes()[1].muscle)));
+    // The cut tool: a stroke drawn across the torso cuts it instead of joining the sketch.
+    w->selectParts({});
+    w->setSculptTool(sb::SculptOp::Cut);
+    QCOMPARE(pane->tool(), SketchPane::Tool::Draw);
+    Eigen::Vector2d c = Eigen::Vector2d::Zero();
+    for (const auto& [label, p] : torso) c += p / 8.0;
+    const double before = sb::meshVolume(sb::partMesh(w->document()->boxes()[0]));
+    drag(pane, pane->toWidget(c + Eigen::Vector2d(25, -70)), pane->toWidget(c + Eigen::Vector2d(25, 70)), 20);
+    QCOMPARE(int(w->document()->sketch().strokes.size()), strokes);
+    const sb::TriMesh cut = sb::partMesh(w->document()->boxes()[0]);
+    QVERIFY(cut.faceCount() > 12);
+    QVERIFY(sb::meshVolume(cut) < before - 1.0 && sb::meshVolume(cut) > 0.5 * before);
+    QVERIFY(sb::validateMesh(cut).closed());
+    w->undoStack()->undo();
+    QCOMPARE(w->document()->boxes()[0].shape.faceCount(), 0);
+    w->undoStack()->redo();
+    w->setSculptTool(std::nullopt);
+    // Break the torso with a stroke: three parts; undo.
+    sb::Polyline2 across;
+    for (int k = 0; k <= 20; ++k) across.points.push_back(c + Eigen::Vector2d(-10, -70 + 7 * k));
+    QVERIFY(w->sculptWithStroke(sb::SculptOp::Break, across));
+    QCOMPARE(int(w->document()->boxes().size()), 3);
+    w->undoStack()->undo();
+    QCOMPARE(int(w->document()->boxes().size()), 2);
+    // Copy and mirror the arm, then delete the copies: all undoable.
+    w->selectParts({1});
+    QVERIFY(w->copySelectedParts());
+    QCOMPARE(int(w->document()->boxes().size()), 3);
+    QCOMPARE(w->selectedParts(), std::vector<int>{2});
+    QVERIFY(w->deleteSelectedParts());
+    QCOMPARE(int(w->document()->boxes().size()), 2);
+    w->selectParts({1});
+    QVERIFY(w->mirrorSelectedParts());
+    QCOMPARE(int(w->document()->boxes().size()), 3);
+    const sb::BoxPart& mirrored = w->document()->boxes()[2];
+    QCOMPARE(mirrored.parent, 0);
+    QCOMPARE(mirrored.muscle, w->document()->boxes()[1].muscle);
+    QVERIFY(std::abs(sb::meshVolume(mirrored.shape) - sb::meshVolume(w->document()->boxes()[1].shape)) < 1e-6);
+    QTest::qWait(200);
+    const QImage shot = w->modelView()->grabFramebuffer();
+    QVERIFY(w->grab().toImage().save(QString(SB_BINARY_DIR) + "/gui-test-boxy-character.png"));
+    int orange = 0; // the selection (the mirrored arm) is drawn orange
+    for (int y = 0; y < shot.height(); y += 2)
+      for (int x = 0; x < shot.width(); x += 2) {
+        const QColor q = shot.pixelColor(x, y);
+        if (q.red() > 150 && q.red() > q.blue() + 60 && q.green() > q.blue() + 20) ++orange;
+      }
+    QVERIFY2(orange > 30, qPrintable(QString("orange pixels %1").arg(orange)));
+    // Saved and reopened with the connections, the muscle and the sculpted surface.
+    QTemporaryDir dir;
+    QVERIFY(w->saveProjectAs(dir.filePath("boxy.sbproj")));
+    const std::vector<sb::BoxPart> saved = w->document()->boxes();
+    QVERIFY(w->openProject(dir.filePath("boxy.sbproj")));
+    QCOMPARE(int(w->document()->boxes().size()), 3);
+    for (std::size_t i = 0; i < saved.size(); ++i) {
+      QCOMPARE(w->document()->boxes()[i].parent, saved[i].parent);
+      QCOMPARE(w->document()->boxes()[i].muscle, saved[i].muscle);
+      QCOMPARE(w->document()->boxes()[i].shape.faceCount(), saved[i].shape.faceCount());
+    }
+    QVERIFY(w->exportBoxyCharacter(dir.filePath("boxy.obj")));
+    QVERIFY(QFileInfo(dir.filePath("boxy.obj")).size() > 1000);
+    // Bad requests are refused with the reason and change nothing.
+    w->selectParts({});
+    QVERIFY(!w->joinSelectedParts());
+    QVERIFY(!w->deleteSelectedParts());
+    QCOMPARE(int(w->document()->boxes().size()), 3);
+    w->undoStack()->push(new SetBoxesCommand(w->document(), {}, "clear"));
+    QVERIFY(w->document()->boxes().empty());
+    (void)start;
   }
 
   void screenshotShowsSketchAndModel() {

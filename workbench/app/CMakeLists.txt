@@ -9,6 +9,7 @@ sb_library(sb_app
     sketch_pane.cpp
     property_panel.cpp
     main_window.cpp
+    main_window_boxes.cpp
     gui_main.cpp
   PUBLIC
     sb_evaluation

@@ -40,7 +40,7 @@ SetGuidedCurvesCommand::SetGuidedCurvesCommand(Document* doc, std::vector<sb::Se
 void SetGuidedCurvesCommand::redo() { doc_->setGuidedCurves(after_); }
 void SetGuidedCurvesCommand::undo() { doc_->setGuidedCurves(before_); }
 
-SetBoxesCommand::SetBoxesCommand(Document* doc, std::vector<sb::BoxSolution> after, const QString& text)
+SetBoxesCommand::SetBoxesCommand(Document* doc, std::vector<sb::BoxPart> after, const QString& text)
     : QUndoCommand(text), doc_(doc), before_(doc->boxes()), after_(std::move(after)) {}
 void SetBoxesCommand::redo() { doc_->setBoxes(after_); }
 void SetBoxesCommand::undo() { doc_->setBoxes(before_); }

@@ -6,7 +6,7 @@
 
 #include <QUndoCommand>
 
-#include "algorithms/boxes/box_inference.h"
+#include "algorithms/boxes/box_parts.h"
 #include "algorithms/core/session.h"
 #include "algorithms/core/sketch.h"
 #include "algorithms/core/tri_mesh.h"
@@ -80,13 +80,13 @@ private:
 
 class SetBoxesCommand : public QUndoCommand {
 public:
-  SetBoxesCommand(Document* doc, std::vector<sb::BoxSolution> after, const QString& text);
+  SetBoxesCommand(Document* doc, std::vector<sb::BoxPart> after, const QString& text);
   void redo() override;
   void undo() override;
 
 private:
   Document* doc_;
-  std::vector<sb::BoxSolution> before_, after_;
+  std::vector<sb::BoxPart> before_, after_;
 };
 
 class SetReferenceImageCommand : public QUndoCommand {

@@ -103,7 +103,7 @@ void Document::setSketch(const sb::Sketch& sketch) {
   emit sketchChanged();
 }
 
-void Document::setBoxes(std::vector<sb::BoxSolution> boxes) {
+void Document::setBoxes(std::vector<sb::BoxPart> boxes) {
   boxes_ = std::move(boxes);
   emit boxesChanged();
 }
@@ -148,8 +148,7 @@ sb::Project Document::snapshotProject() const {
   }
   p.guidedCurves = guidedCurves_;
   p.jointPairs = jointPairs_;
-  p.boxes.clear();
-  for (const auto& b : boxes_) p.boxes.push_back({b.lengths, b.rotation, b.originPx});
+  p.boxes = sb::partsToProject(boxes_);
   return p;
 }
 
@@ -175,16 +174,7 @@ void Document::loadProject(const QString& path) {
   project_ = p;
   guidedCurves_ = p.guidedCurves;
   jointPairs_ = p.jointPairs;
-  boxes_.clear();
-  for (const auto& pb : p.boxes) {
-    sb::BoxSolution b;
-    b.lengths = pb.lengths;
-    b.rotation = pb.rotation;
-    b.originPx = pb.origin;
-    sb::rotationAxisAngle(b.rotation, b.axis, b.angleDeg);
-    b.angleDeg *= 180.0 / M_PI;
-    boxes_.push_back(b);
-  }
+  boxes_ = sb::partsFromProject(p.boxes);
   emit boxesChanged();
   emit guidedCurvesChanged();
   projectPath_ = path;

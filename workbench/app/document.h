@@ -9,7 +9,7 @@
 #include <QString>
 #include <vtkSmartPointer.h>
 
-#include "algorithms/boxes/box_inference.h"
+#include "algorithms/boxes/box_parts.h"
 #include "algorithms/core/project.h"
 #include "algorithms/core/session.h"
 #include "algorithms/core/tri_mesh.h"
@@ -74,9 +74,10 @@ public:
                std::shared_ptr<const sb::Rig> rig = nullptr);
   // The template's rig (MakeHuman templates have one; null for plain meshes).
   const std::shared_ptr<const sb::Rig>& rig() const { return rig_; }
-  // Sketch-to-Box (thesis chapter 5): the boxes inferred from sketched 2D boxes (view frame, pixel units).
-  const std::vector<sb::BoxSolution>& boxes() const { return boxes_; }
-  void setBoxes(std::vector<sb::BoxSolution> boxes);
+  // Sketch-to-Box (thesis chapter 5): the boxy character's parts (boxes
+  // inferred from sketched 2D boxes, connected, with their muscles; world = front view frame, pixel units).
+  const std::vector<sb::BoxPart>& boxes() const { return boxes_; }
+  void setBoxes(std::vector<sb::BoxPart> boxes);
   // The joint pairs of the skeleton step ("BONE:tail" <-> a name of sketch().joints).
   const std::vector<sb::JointPair>& jointPairs() const { return jointPairs_; }
   void setJointPairs(std::vector<sb::JointPair> pairs) { jointPairs_ = std::move(pairs); }
@@ -106,7 +107,7 @@ private:
   sb::Project project_;
   std::vector<sb::SessionCurve> guidedCurves_;
   std::vector<sb::JointPair> jointPairs_;
-  std::vector<sb::BoxSolution> boxes_;
+  std::vector<sb::BoxPart> boxes_;
   std::shared_ptr<const sb::Rig> rig_;
   QString projectPath_;
   QImage reference_;

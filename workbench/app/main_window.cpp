@@ -109,7 +109,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   buildActions();
   view_->installEventFilter(this);
 
-  connect(sketch_, &SketchPane::strokeDrawn, this, [this](const sb::Stroke& s) { undo_->push(new AddStrokeCommand(doc_, s)); });
+  connect(sketch_, &SketchPane::strokeDrawn, this, [this](const sb::Stroke& s) { strokeFinished(s); });
   connect(sketch_, &SketchPane::eraseRequested, this,
           [this](const std::vector<int>& idx) { undo_->push(new EraseStrokesCommand(doc_, idx)); });
   connect(doc_, &Document::meshChanged, this, [this](bool reset) {
@@ -400,29 +400,11 @@ void MainWindow::buildActions() {
   autoJoints_->setToolTip(tr("Deformations start with the skeleton step: the sketch's skeleton paired with the template's "
                              "(its rig, or a curve skeleton by mean-curvature flow)"));
 
-  QMenu* boxes = menuBar()->addMenu(tr("&Boxes"));
-  boxMode_ = boxes->addAction(tr("Draw box by corners"));
-  boxMode_->setCheckable(true);
-  boxMode_->setToolTip(tr("Click the corners F, G, E, B, H, C, A of a box in the sketch pane (thesis Fig. 69)"));
-  connect(boxMode_, &QAction::toggled, this, [this](bool on) { boxModeToggled(on); });
+  buildBoxMenu();
   // One interaction mode at a time (or none).
   auto* modes = new QActionGroup(this);
   modes->setExclusionPolicy(QActionGroup::ExclusionPolicy::ExclusiveOptional);
   for (QAction* a : {guidedMode_, anchorMode_, jointMode_, boxMode_}) modes->addAction(a);
-  QAction* finish = boxes->addAction(tr("Finish box"), this, [this] { finishBox(); });
-  finish->setShortcut(Qt::Key_Return);
-  finish->setShortcutContext(Qt::WidgetWithChildrenShortcut); // Return in the sketch pane, not in the property editors
-  sketch_->addAction(finish);
-  boxes->addAction(tr("Pose boxes along the last stroke"), this, [this] { poseBoxesAlongLastStroke(); });
-  boxes->addAction(tr("Delete last box"), this, [this] {
-    if (doc_->boxes().empty()) return;
-    std::vector<sb::BoxSolution> b = doc_->boxes();
-    b.pop_back();
-    undo_->push(new SetBoxesCommand(doc_, b, tr("Delete box")));
-  });
-  boxes->addAction(tr("Clear boxes"), this, [this] {
-    if (!doc_->boxes().empty()) undo_->push(new SetBoxesCommand(doc_, {}, tr("Clear boxes")));
-  });
 
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   help->addAction(tr("About SketchBench"), this, [this] {
@@ -430,16 +412,6 @@ void MainWindow::buildActions() {
                        tr("SketchBench: a research workbench for sketch-based 3D character modelling "
                           "(after Kazmi, \"Efficient Sketch-Based 3D Character Modelling\"). See docs/user-guide.md."));
   });
-}
-
-template <class Fn> bool MainWindow::guarded(const QString& what, Fn&& fn) {
-  try {
-    fn();
-    return true;
-  } catch (const std::exception& e) {
-    reportError(what, e);
-    return false;
-  }
 }
 
 void MainWindow::reportError(const QString& what, const std::exception& e) {
@@ -857,7 +829,6 @@ const sb::Rig& MainWindow::templateRig() {
 
 void MainWindow::setJointMode(bool on) { jointMode_->setChecked(on); }
 
-void MainWindow::setBoxMode(bool on) { boxMode_->setChecked(on); }
 
 void MainWindow::applyModeTool() {
   // The modes are exclusive (one action group); the three that click in the sketch pane make it a picker.
@@ -866,139 +837,6 @@ void MainWindow::applyModeTool() {
   else if (sketch_->tool() == SketchPane::Tool::Pick) sketch_->setTool(SketchPane::Tool::Draw);
 }
 
-namespace {
-constexpr char kBoxClickOrder[] = {'F', 'G', 'E', 'B', 'H', 'C', 'A'};
-const char* boxCornerHint(char c) {
-  switch (c) {
-  case 'F': return "F, the origin corner";
-  case 'G': return "G, the end of the x edge";
-  case 'E': return "E, the end of the y edge";
-  case 'B': return "B, the end of the z edge";
-  case 'H': return "H (x+y)";
-  case 'C': return "C (x+z)";
-  default: return "A (y+z)";
-  }
-}
-} // namespace
-
-void MainWindow::boxModeToggled(bool on) {
-  boxCorners_.clear();
-  refreshBoxOverlay();
-  applyModeTool();
-  if (on) log(tr("box: click corner %1").arg(boxCornerHint('F')));
-}
-
-bool MainWindow::addBoxCorner(const Eigen::Vector2d& px) {
-  const char label = kBoxClickOrder[boxCorners_.size()];
-  boxCorners_[label] = px;
-  refreshBoxOverlay();
-  if (boxCorners_.size() == 7) return finishBox();
-  log(tr("box: corner %1 placed; click corner %2%3")
-          .arg(label)
-          .arg(boxCornerHint(kBoxClickOrder[boxCorners_.size()]))
-          .arg(boxCorners_.size() >= 4 ? tr(" or Boxes > Finish box (Return)") : QString()));
-  return true;
-}
-
-bool MainWindow::finishBox() {
-  const std::map<char, Eigen::Vector2d> corners = boxCorners_;
-  boxCorners_.clear();
-  refreshBoxOverlay();
-  return guarded(tr("Infer box"), [&] {
-    if (corners.size() < 4) throw sb::Error(sb::ErrorCode::InvalidSketch, "a box needs at least its corners F, G, E and B");
-    sb::Timer t;
-    const sb::BoxInference b = sb::inferBox(corners);
-    const sb::BoxSolution s = corners.size() >= 6 ? sb::fitBoxFromCorners(corners) : b.answer;
-    std::vector<sb::BoxSolution> all = doc_->boxes();
-    all.push_back(s);
-    undo_->push(new SetBoxesCommand(doc_, all, tr("Add box")));
-    log(tr("box %1: %2 x %3 x %4 px, turned %5 deg, residual %6 px%7 (%8 ms)")
-            .arg(all.size())
-            .arg(s.lengths.x(), 0, 'f', 1)
-            .arg(s.lengths.y(), 0, 'f', 1)
-            .arg(s.lengths.z(), 0, 'f', 1)
-            .arg(s.angleDeg, 0, 'f', 1)
-            .arg(s.residualPx, 0, 'f', 2)
-            .arg(b.status == sb::BoxStatus::Underdetermined ? tr(", underdetermined (an edge parallel to the view)") : QString())
-            .arg(t.milliseconds(), 0, 'f', 2));
-  });
-}
-
-bool MainWindow::poseBoxesAlongLastStroke() {
-  return guarded(tr("Pose boxes"), [&] {
-    if (doc_->boxes().empty()) throw sb::Error(sb::ErrorCode::InvalidArgument, "draw the boxes of a chain first (Boxes > Draw box by corners)");
-    if (doc_->sketch().strokes.empty()) throw sb::Error(sb::ErrorCode::InvalidSketch, "draw the line of action as a stroke first");
-    sb::LineOfActionResult r;
-    sb::Timer t;
-    const auto posed = sb::poseBoxChain(doc_->boxes(), sb::strokePolyline(doc_->sketch().strokes.back()), {}, &r);
-    undo_->push(new SetBoxesCommand(doc_, posed, tr("Pose boxes along the line of action")));
-    log(tr("posed %1 boxes along the line of action: fit %2 px, %3 iterations, %4 ms")
-            .arg(posed.size())
-            .arg(r.fitErrorPx, 0, 'f', 2)
-            .arg(r.iterations)
-            .arg(t.milliseconds(), 0, 'f', 1));
-  });
-}
-
-void MainWindow::refreshBoxOverlay() {
-  std::vector<sb::Polyline2> lines;
-  static const std::pair<char, char> edges[] = {{'F', 'G'}, {'F', 'E'}, {'F', 'B'}, {'G', 'H'}, {'G', 'C'}, {'E', 'H'},
-                                                {'E', 'A'}, {'B', 'C'}, {'B', 'A'}, {'H', 'D'}, {'C', 'D'}, {'A', 'D'}};
-  for (const auto& b : doc_->boxes()) {
-    const auto px = sb::projectBox(b.originPx, b.rotation, b.lengths);
-    for (const auto& [u, v] : edges) {
-      sb::Polyline2 l;
-      l.points = {px.at(u), px.at(v)};
-      lines.push_back(l);
-    }
-  }
-  for (const auto& [c, p] : boxCorners_) { // the corners clicked so far, and their edges to F
-    sb::Polyline2 l;
-    l.points = {p};
-    lines.push_back(l);
-    if (c != 'F' && boxCorners_.count('F') && (c == 'G' || c == 'E' || c == 'B')) {
-      sb::Polyline2 e;
-      e.points = {boxCorners_.at('F'), p};
-      lines.push_back(e);
-    }
-  }
-  sketch_->setOverlay(lines);
-}
-
-void MainWindow::refreshBoxes() {
-  refreshBoxOverlay();
-  if (!boxActor_) {
-    boxActor_ = vtkSmartPointer<vtkActor>::New();
-    vtkNew<vtkPolyDataMapper> m;
-    boxActor_->SetMapper(m);
-    boxActor_->GetProperty()->SetColor(0.55, 0.75, 0.95);
-    boxActor_->GetProperty()->SetEdgeVisibility(true);
-    boxActor_->GetProperty()->SetEdgeColor(0.1, 0.2, 0.4);
-    view_->renderer()->AddActor(boxActor_);
-  }
-  // View-frame pixels -> world, in the sketch camera (else the 3D view's at the canvas size), at the focal depth.
-  const sb::Sketch& sk = doc_->sketch();
-  view_->renderer()->ResetCameraClippingRange();
-  const sb::Camera cam = sk.camera ? *sk.camera
-                                   : sb::cameraFromVtk(view_->renderer()->GetActiveCamera(), sk.canvasWidth, sk.canvasHeight);
-  const double focal = (cam.focalPoint - cam.position).norm();
-  const double pixel = cam.orthographic ? 2.0 * cam.parallelScale / cam.height
-                                        : 2.0 * focal * std::tan(cam.viewAngleDeg * M_PI / 360.0) / cam.height;
-  sb::TriMesh all;
-  for (const auto& b : doc_->boxes()) {
-    sb::TriMesh m = sb::boxMesh(b);
-    for (int v = 0; v < m.vertexCount(); ++v)
-      m.V.row(v) = cam.unproject(Eigen::Vector2d(m.V(v, 0), -m.V(v, 1)), focal - m.V(v, 2) * pixel).transpose();
-    const int base = all.vertexCount();
-    all.V.conservativeResize(base + m.vertexCount(), 3);
-    all.V.bottomRows(m.vertexCount()) = m.V;
-    all.F.conservativeResize(all.faceCount() + m.faceCount(), 3);
-    all.F.bottomRows(m.faceCount()) = m.F.array() + base;
-  }
-  vtkPolyDataMapper::SafeDownCast(boxActor_->GetMapper())->SetInputData(sb::toPolyData(all));
-  boxActor_->SetVisibility(!doc_->boxes().empty());
-  view_->update();
-}
 const sb::Rig* MainWindow::pairingRig() const { return doc_->rig() ? doc_->rig().get() : curveRig_.get(); }
 
 void MainWindow::jointModeToggled(bool on) {

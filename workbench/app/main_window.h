@@ -12,6 +12,7 @@
 #include <Eigen/Core>
 #include <vtkSmartPointer.h>
 
+#include "algorithms/boxes/box_parts.h"
 #include "algorithms/core/camera.h"
 #include "algorithms/core/polyline.h"
 #include "algorithms/core/tri_mesh.h"
@@ -23,6 +24,7 @@ class QPlainTextEdit;
 class QTableWidget;
 class QTabWidget;
 class QActionGroup;
+class QListWidget;
 namespace sb {
 struct Rig;
 struct Session;
@@ -97,10 +99,38 @@ public:
   void setBoxMode(bool on);
   bool addBoxCorner(const Eigen::Vector2d& canvasPx);
   bool finishBox();
-  // Boxes > Pose boxes along the last stroke: the boxes, in order, as a chain
-  // posed along the sketch's last stroke (line of action, thesis 5.3.1.8); undoable.
+  // A new box is joined automatically to the earlier box it touches in the
+  // sketch view (5.3.1.8), its centre moved to that box's depth.
+  // Boxes > Pose boxes along the last stroke: the chain of connected boxes
+  // between the stroke's ends (all boxes in order when none is connected)
+  // posed along the sketch's last stroke (line of action, 5.3.1.8-5.3.1.9);
+  // the boxes hanging off the chain follow. Undoable.
   bool poseBoxesAlongLastStroke();
+  // Boxes > Align selected boxes to the last stroke: the spline alignment of 5.3.1.7 in the current sketch view.
+  bool alignSelectedToLastStroke();
   int pendingBoxCorners() const { return static_cast<int>(boxCorners_.size()); }
+  // The orthographic view the sketch pane shows the boxes in (Boxes > Sketch view).
+  void setBoxView(sb::BoxView view);
+  sb::BoxView boxView() const { return boxView_; }
+  // The Boxes dock's selection (part indices, ascending).
+  std::vector<int> selectedParts() const;
+  void selectParts(const std::vector<int>& parts);
+  QListWidget* partList() const { return partList_; }
+  // Muscle sculptor (5.3.2): Boxes > Retrieve muscle: for each selected box
+  // (every box when none is selected) the best-matching muscle of the database
+  // (a choice of the top five when interactive), fitted in by cage deformation.
+  bool retrieveMuscles();
+  bool deleteSelectedParts();
+  bool copySelectedParts();   // copies beside the originals
+  bool mirrorSelectedParts(); // mirrored copies across the symmetry plane of the root box
+  bool joinSelectedParts();   // two selected parts into one solid
+  // A sculpt operation with a stroke in sketch-pane pixels (cut with `second`:
+  // the plane through both) on the selected part, or the one under the
+  // stroke's start. With a tool chosen in Boxes > Sculpt tool, strokes drawn
+  // in the sketch pane go here instead of into the sketch.
+  bool sculptWithStroke(sb::SculptOp op, const sb::Polyline2& strokePx, const sb::Polyline2* second = nullptr);
+  void setSculptTool(std::optional<sb::SculptOp> op, bool twoStrokes = false);
+  bool exportBoxyCharacter(const QString& path); // all parts' surfaces in one mesh file
 
   // After an LME deformation its handles stay editable: Ctrl+drag in the 3D
   // view (or dragHandle) moves one handle's target and re-solves from the
@@ -184,10 +214,22 @@ private:
   vtkSmartPointer<vtkActor> jointActor_;
   QAction* boxMode_ = nullptr;
   std::map<char, Eigen::Vector2d> boxCorners_; // the box being clicked
-  vtkSmartPointer<vtkActor> boxActor_;
+  vtkSmartPointer<vtkActor> boxActor_, selectedBoxActor_;
   void boxModeToggled(bool on);
   void refreshBoxes();
   void refreshBoxOverlay();
+  void refreshBoxMeshes();
+  void refreshPartList();
+  void buildBoxMenu();
+  void strokeFinished(const sb::Stroke& stroke);
+  int sculptTarget(const sb::Polyline2& strokePx) const;
+  sb::BoxView boxView_ = sb::BoxView::Front;
+  QListWidget* partList_ = nullptr;
+  QActionGroup* viewActions_ = nullptr;
+  QActionGroup* sculptActions_ = nullptr;
+  std::optional<sb::SculptOp> sculptTool_;
+  bool sculptTwoStrokes_ = false;
+  std::optional<sb::Polyline2> pendingCutStroke_;
   void applyModeTool();
   bool drawingGuide_ = false;
   sb::Polyline2 guideStroke_;
@@ -195,5 +237,16 @@ private:
   vtkSmartPointer<vtkActor> guidedActor_;
   vtkSmartPointer<vtkActor> contourActor_; // the sketch camera's occluding contours on the mesh
 };
+
+// Runs fn; an exception is reported (log, and a dialog when interactive) and gives false.
+template <class Fn> inline bool MainWindow::guarded(const QString& what, Fn&& fn) {
+  try {
+    fn();
+    return true;
+  } catch (const std::exception& e) {
+    reportError(what, e);
+    return false;
+  }
+}
 
 } // namespace sb::app

@@ -31,6 +31,7 @@
 #include "algorithms/core/file_util.h"
 #include "algorithms/core/mesh_validation.h"
 #include "algorithms/boxes/box_io.h"
+#include "algorithms/boxes/box_parts.h"
 #include "algorithms/boxes/line_of_action.h"
 #include "algorithms/boxes/sculpt.h"
 #include "algorithms/core/timer.h"
@@ -282,29 +283,60 @@ int main(int argc, char** argv) {
   cBoxInfer->add_flag("--fit", boxFit, "also fit a cuboid to all corners by least squares (noisy sketches)");
   cBoxInfer->add_option("--out", boxOut, "write the JSON here instead of stdout");
   std::string posePro, poseStroke, poseOut;
-  auto* cBoxPose = cBoxes->add_subcommand("pose", "pose a project's boxes (a chain, in order) along a line of action (thesis 5.3.1.8)");
+  auto* cBoxPose = cBoxes->add_subcommand("pose", "pose a project's boxes along a line of action (thesis 5.3.1.8): the chain of connected boxes between the stroke's ends (all, in order, when none is connected)");
   cBoxPose->add_option("--project", posePro, "project file with boxes")->required();
   cBoxPose->add_option("--stroke", poseStroke, "the stroke: a sketch JSON (its last stroke) or {\"points\": [[x, y], ...]}, view pixels")->required();
   cBoxPose->add_option("--out", poseOut, "the posed project (atomic)")->required();
+  std::string poseView = "front";
+  cBoxPose->add_option("--view", poseView, "the view the stroke is drawn in")->check(CLI::IsMember({"front", "side", "top"}));
   std::string musCorners, musGroup, musOut;
   int musTop = 5;
   auto* cBoxMuscle = cBoxes->add_subcommand("muscle", "retrieve a muscle for a sketched box and fit it in by cage deformation (thesis 5.3.2.1)");
-  cBoxMuscle->add_option("--corners", musCorners, "the box's corners, as for boxes infer")->required();
+  std::string musProject, musProjectOut;
+  int musTarget = -1;
+  auto* musCornersOpt = cBoxMuscle->add_option("--corners", musCorners, "the box's corners, as for boxes infer");
+  auto* musProjectOpt = cBoxMuscle->add_option("--project", musProject, "or a project: fit the best muscle into its box --target");
+  musCornersOpt->excludes(musProjectOpt);
+  cBoxMuscle->add_option("--target", musTarget, "with --project: the box (index from 0)");
+  cBoxMuscle->add_option("--project-out", musProjectOut, "with --project: the project with the muscle fitted (atomic)");
   cBoxMuscle->add_option("--group", musGroup, "only this muscle group (deltoid, biceps, ...)");
   cBoxMuscle->add_option("--top", musTop, "how many matches to list")->check(CLI::Range(1, 39));
   cBoxMuscle->add_option("--out", musOut, "write the best match, fitted into the box, here (obj, ply, stl, off, vtp)");
-  std::string scMesh, scOp, scStroke, scOut;
-  double scFactor = 1.25;
+  std::string scMesh, scOp, scStroke, scOut, scProject, scView = "front";
+  double scFactor = 0;
   std::string scWith;
-  auto* cBoxSculpt = cBoxes->add_subcommand("sculpt", "sculpt a closed mesh in the view frame (thesis 5.3.2.2): cut, break, join or stretch");
-  cBoxSculpt->add_option("--mesh", scMesh, "closed mesh, view-frame pixel units (e.g. from boxes muscle)")->required();
-  cBoxSculpt->add_option("--op", scOp, "cut | break | join | stretch")->required()->check(CLI::IsMember({"cut", "break", "join", "stretch"}));
+  int scTarget = -1;
+  auto* cBoxSculpt = cBoxes->add_subcommand("sculpt", "sculpt a box of a project, or a closed mesh in the view frame (thesis 5.3.2.2)");
+  auto* scMeshOpt = cBoxSculpt->add_option("--mesh", scMesh, "closed mesh, view-frame pixel units (e.g. from boxes muscle)");
+  auto* scProjectOpt = cBoxSculpt->add_option("--project", scProject, "project file: sculpt its box --target (written back with --out)");
+  scMeshOpt->excludes(scProjectOpt);
+  cBoxSculpt->add_option("--target", scTarget, "with --project: the box to sculpt (its index in the project's boxes, from 0)");
+  cBoxSculpt->add_option("--op", scOp, "cut | break | join | stretch | bend | extrude")
+      ->required()
+      ->check(CLI::IsMember({"cut", "break", "join", "stretch", "bend", "extrude"}));
   cBoxSculpt->add_option("--stroke", scStroke,
-                         "cut/break: the cut stroke (a sketch with two strokes: the plane through both); stretch: a stroke along "
-                         "the stretch axis (view pixels)");
-  cBoxSculpt->add_option("--with", scWith, "join: the other closed piece");
-  cBoxSculpt->add_option("--factor", scFactor, "stretch factor (< 1 contracts)");
-  cBoxSculpt->add_option("--out", scOut, "the result; break writes OUT and OUT with -2 before the extension")->required();
+                         "the stroke (view pixels): a sketch JSON (its last stroke; cut/break with two strokes: the plane through "
+                         "both) or {\"points\": [[x, y], ...]}; stretch: from the face to drag along the stretch");
+  cBoxSculpt->add_option("--with", scWith, "join: the other piece (a mesh file, or with --project a box index)");
+  cBoxSculpt->add_option("--factor", scFactor, "stretch factor (< 1 contracts); with --project 0 = from the stroke");
+  cBoxSculpt->add_option("--view", scView, "with --project: the sketch view of the strokes (front, side, top)")
+      ->check(CLI::IsMember({"front", "side", "top"}));
+  cBoxSculpt->add_option("--out", scOut, "the result (a project with --project); break on a mesh writes OUT and OUT-2")->required();
+  std::string cnProject, cnOut, cnView = "front";
+  double cnTol = 6.0;
+  auto* cBoxConnect = cBoxes->add_subcommand("connect", "join a project's adjacent boxes into chains (thesis 5.3.1.8)");
+  cBoxConnect->add_option("--project", cnProject, "project file with boxes")->required();
+  cBoxConnect->add_option("--tolerance", cnTol, "outlines within this many pixels are adjacent")->check(CLI::NonNegativeNumber);
+  cBoxConnect->add_option("--view", cnView, "the view the outlines are compared in")->check(CLI::IsMember({"front", "side", "top"}));
+  cBoxConnect->add_option("--out", cnOut, "the connected project (atomic)")->required();
+  std::string alProject, alStroke, alOut, alView = "side";
+  std::vector<int> alParts;
+  auto* cBoxAlign = cBoxes->add_subcommand("align", "align boxes to a spline drawn in an orthographic view (thesis 5.3.1.7)");
+  cBoxAlign->add_option("--project", alProject, "project file with boxes")->required();
+  cBoxAlign->add_option("--parts", alParts, "the boxes to align, a chain in order (indices from 0)")->required()->delimiter(',');
+  cBoxAlign->add_option("--stroke", alStroke, "the spline's stroke, view pixels (as for boxes pose)")->required();
+  cBoxAlign->add_option("--view", alView, "the view the stroke is drawn in")->check(CLI::IsMember({"front", "side", "top"}));
+  cBoxAlign->add_option("--out", alOut, "the aligned project (atomic)")->required();
   cBoxes->require_subcommand(1);
 
   // bench
@@ -588,7 +620,31 @@ int main(int argc, char** argv) {
       emit(ojson::parse(j.dump()), boxOut);
       return 0;
     }
+    if (*cBoxMuscle && !musProject.empty()) {
+      if (musProjectOut.empty()) throw sb::Error(sb::ErrorCode::InvalidArgument, "boxes muscle --project needs --project-out");
+      sb::Project p = sb::loadProject(musProject);
+      std::vector<sb::BoxPart> parts = sb::partsFromProject(p.boxes);
+      if (musTarget < 0 || musTarget >= static_cast<int>(parts.size()))
+        throw sb::Error(sb::ErrorCode::InvalidArgument, "--target " + std::to_string(musTarget) + " is not a box of " + musProject + " (" +
+                                                            std::to_string(parts.size()) + " boxes)");
+      sb::BoxPart& part = parts[static_cast<std::size_t>(musTarget)];
+      const std::vector<sb::MuscleEntry> db = sb::muscleDatabase();
+      sb::Timer t;
+      const auto matches = sb::retrieveMuscles(db, part.box.lengths, musGroup, musTop);
+      if (matches.empty()) throw sb::Error(sb::ErrorCode::InvalidArgument, "no muscle matches");
+      const sb::MuscleEntry& e = db[static_cast<std::size_t>(matches.front().entry)];
+      part.shape = sb::fitMuscleIntoBox(e, part.box);
+      part.muscle = e.name;
+      const double ms = t.milliseconds();
+      p.boxes = sb::partsToProject(parts);
+      sb::saveProject(p, musProjectOut);
+      emit({{"out", musProjectOut}, {"target", musTarget}, {"muscle", e.name}, {"distance", matches.front().distance},
+            {"triangles", part.shape.faceCount()}, {"ms", ms}},
+           "");
+      return 0;
+    }
     if (*cBoxMuscle) {
+      if (musCorners.empty()) throw sb::Error(sb::ErrorCode::InvalidArgument, "boxes muscle needs --corners or --project");
       const auto corners = sb::loadBoxCorners(musCorners);
       const sb::BoxSolution box = corners.size() >= 6 ? sb::fitBoxFromCorners(corners) : sb::inferBox(corners).answer;
       sb::Timer t;
@@ -615,7 +671,41 @@ int main(int argc, char** argv) {
       emit(out, "");
       return 0;
     }
+    if (*cBoxSculpt && !scProject.empty()) {
+      sb::Project p = sb::loadProject(scProject);
+      sb::SculptRequest rq;
+      rq.op = sb::sculptOpFromName(scOp);
+      rq.target = scTarget;
+      rq.view = sb::boxViewFromName(scView);
+      rq.factor = scFactor;
+      if (rq.op == sb::SculptOp::Join) {
+        if (scWith.empty()) throw sb::Error(sb::ErrorCode::InvalidArgument, "--op join needs --with (the other box's index)");
+        try {
+          rq.other = std::stoi(scWith);
+        } catch (const std::exception&) {
+          throw sb::Error(sb::ErrorCode::InvalidArgument, "--with " + scWith + ": with --project, a box index");
+        }
+      } else {
+        if (scStroke.empty()) throw sb::Error(sb::ErrorCode::InvalidArgument, "--op " + scOp + " needs --stroke");
+        const std::vector<sb::Polyline2> strokes = readStrokesFile(scStroke);
+        rq.stroke = strokes.back();
+        if ((rq.op == sb::SculptOp::Cut || rq.op == sb::SculptOp::Break) && strokes.size() >= 2) {
+          rq.stroke = strokes[strokes.size() - 2];
+          rq.second = strokes.back();
+        }
+      }
+      sb::Timer t;
+      const sb::SculptOutcome o = sb::sculptParts(sb::partsFromProject(p.boxes), rq);
+      const double ms = t.milliseconds();
+      p.boxes = sb::partsToProject(o.parts);
+      sb::saveProject(p, scOut);
+      emit({{"op", scOp}, {"target", scTarget}, {"boxes", o.parts.size()}, {"volume_before", o.volumeBefore},
+            {"volume_after", o.volumeAfter}, {"summary", o.summary}, {"ms", ms}, {"out", scOut}},
+           "");
+      return 0;
+    }
     if (*cBoxSculpt) {
+      if (scMesh.empty()) throw sb::Error(sb::ErrorCode::InvalidArgument, "boxes sculpt needs --mesh or --project");
       const sb::TriMesh mesh = sb::readMesh(meshPath(scMesh));
       if (scOp != "join" && scStroke.empty()) throw sb::Error(sb::ErrorCode::InvalidArgument, "--op " + scOp + " needs --stroke");
       const std::vector<sb::Polyline2> strokes = scStroke.empty() ? std::vector<sb::Polyline2>{} : readStrokesFile(scStroke);
@@ -627,10 +717,25 @@ int main(int argc, char** argv) {
         const sb::TriMesh r = sb::joinMeshes(mesh, sb::readMesh(meshPath(scWith)));
         sb::writeMesh(r, scOut);
         out["volume"] = sb::meshVolume(r);
+      } else if (scOp == "bend" || scOp == "extrude") {
+        sb::TriMesh r;
+        if (scOp == "bend") {
+          const sb::BendResult b = sb::bendMesh(mesh, stroke);
+          r = b.mesh;
+          out["pieces"] = b.pieces;
+          out["joint_angles_deg"] = b.jointAnglesDeg;
+        } else {
+          const sb::ExtrudeResult e = sb::extrudeFace(mesh, stroke);
+          r = e.mesh;
+          out["face_area"] = e.faceArea;
+          out["displacement"] = {e.displacement.x(), e.displacement.y(), e.displacement.z()};
+        }
+        sb::writeMesh(r, scOut);
+        out["volume"] = sb::meshVolume(r);
       } else if (scOp == "stretch") {
         if (stroke.size() < 2) throw sb::Error(sb::ErrorCode::InvalidSketch, scStroke + ": the stroke needs two points");
         const Eigen::Vector2d d = stroke.points.back() - stroke.points.front();
-        const sb::TriMesh r = sb::stretchMesh(mesh, Eigen::Vector3d(d.x(), -d.y(), 0.0), scFactor);
+        const sb::TriMesh r = sb::stretchMesh(mesh, Eigen::Vector3d(d.x(), -d.y(), 0.0), scFactor > 0 ? scFactor : 1.25);
         sb::writeMesh(r, scOut);
         out["volume"] = sb::meshVolume(r);
       } else {
@@ -658,28 +763,35 @@ int main(int argc, char** argv) {
       emit(out, "");
       return 0;
     }
-    if (*cBoxPose) {
-      sb::Project p = sb::loadProject(posePro);
-      if (p.boxes.empty()) throw sb::Error(sb::ErrorCode::InvalidArgument, posePro + ": the project has no boxes to pose");
-      const sb::Polyline2 stroke = readStrokeFile(poseStroke);
-      std::vector<sb::BoxSolution> boxes;
-      for (const auto& b : p.boxes) {
-        sb::BoxSolution s;
-        s.lengths = b.lengths;
-        s.rotation = b.rotation;
-        s.originPx = b.origin;
-        boxes.push_back(s);
-      }
+    if (*cBoxPose || *cBoxAlign) {
+      const bool pose = cBoxPose->parsed();
+      const std::string projectPath = pose ? posePro : alProject;
+      sb::Project p = sb::loadProject(projectPath);
+      if (p.boxes.empty()) throw sb::Error(sb::ErrorCode::InvalidArgument, projectPath + ": the project has no boxes to pose");
+      const sb::Polyline2 stroke = readStrokeFile(pose ? poseStroke : alStroke);
+      const sb::BoxView view = sb::boxViewFromName(pose ? poseView : alView);
       sb::Timer t;
-      sb::LineOfActionResult r;
-      const auto posed = sb::poseBoxChain(boxes, stroke, {}, &r);
+      const sb::PoseOutcome o = pose ? sb::poseParts(sb::partsFromProject(p.boxes), stroke, view)
+                                     : sb::alignPartsToSpline(sb::partsFromProject(p.boxes), alParts, stroke, view);
       const double ms = t.milliseconds();
-      for (std::size_t i = 0; i < posed.size(); ++i) {
-        p.boxes[i].rotation = posed[i].rotation;
-        p.boxes[i].origin = posed[i].originPx;
-      }
-      sb::saveProject(p, poseOut);
-      emit({{"out", poseOut}, {"boxes", posed.size()}, {"fit_err_px", r.fitErrorPx}, {"iterations", r.iterations}, {"ms", ms}}, "");
+      p.boxes = sb::partsToProject(o.parts);
+      sb::saveProject(p, pose ? poseOut : alOut);
+      emit({{"out", pose ? poseOut : alOut}, {"boxes", o.parts.size()}, {"chain", o.chain}, {"followers", o.followers},
+            {"fit_err_px", o.fit.fitErrorPx}, {"iterations", o.fit.iterations}, {"ms", ms}},
+           "");
+      return 0;
+    }
+    if (*cBoxConnect) {
+      sb::Project p = sb::loadProject(cnProject);
+      std::vector<sb::BoxPart> parts = sb::partsFromProject(p.boxes);
+      sb::ConnectParams cp;
+      cp.tolerancePx = cnTol;
+      const int n = sb::connectParts(parts, sb::boxViewFromName(cnView), cp);
+      ojson parents = ojson::array();
+      for (const auto& part : parts) parents.push_back(part.parent);
+      p.boxes = sb::partsToProject(parts);
+      sb::saveProject(p, cnOut);
+      emit({{"out", cnOut}, {"boxes", parts.size()}, {"connections", n}, {"parents", parents}}, "");
       return 0;
     }
     if (*cBenchBox) {

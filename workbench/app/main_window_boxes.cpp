@@ -1,0 +1,517 @@
+// The Sketch-to-Box side of the workbench (thesis chapter 5, the two-pane
+// workflow of Fig. 65): boxes sketched by their corners in an orthographic
+// sketch view (front, side or top) over the reference image, joined
+// automatically, posed along a line of action or aligned to a spline, refined
+// into muscles retrieved from the database and sculpted with strokes.
+// Every change is one SetBoxesCommand, so undo/redo covers all of it.
+#include <QAction>
+#include <QActionGroup>
+#include <QDockWidget>
+#include <QFileDialog>
+#include <QInputDialog>
+#include <QListWidget>
+#include <QMenuBar>
+#include <QSignalBlocker>
+
+#include <cmath>
+
+#include <vtkActor.h>
+#include <vtkCamera.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkRenderer.h>
+
+#include "algorithms/core/error.h"
+#include "algorithms/core/timer.h"
+#include "datasets/muscles.h"
+#include "workbench/app/commands.h"
+#include "workbench/app/document.h"
+#include "workbench/app/main_window.h"
+#include "workbench/app/sketch_pane.h"
+#include "workbench/app/vtk_view_widget.h"
+#include "workbench/filters/mesh_io.h"
+#include "workbench/filters/vtk_camera.h"
+#include "workbench/filters/vtk_conversions.h"
+
+namespace sb::app {
+
+namespace {
+constexpr char kBoxClickOrder[] = {'F', 'G', 'E', 'B', 'H', 'C', 'A'};
+const char* boxCornerHint(char c) {
+  switch (c) {
+  case 'F': return "F, the origin corner";
+  case 'G': return "G, the end of the x edge";
+  case 'E': return "E, the end of the y edge";
+  case 'B': return "B, the end of the z edge";
+  case 'H': return "H (x+y)";
+  case 'C': return "C (x+z)";
+  default: return "A (y+z)";
+  }
+}
+
+const std::vector<sb::MuscleEntry>& muscleDb() {
+  static const std::vector<sb::MuscleEntry> db = sb::muscleDatabase(); // generated once, a few ms
+  return db;
+}
+
+sb::TriMesh concatenate(const std::vector<sb::TriMesh>& meshes) {
+  sb::TriMesh all;
+  for (const auto& m : meshes) {
+    const int base = all.vertexCount();
+    all.V.conservativeResize(base + m.vertexCount(), 3);
+    all.V.bottomRows(m.vertexCount()) = m.V;
+    all.F.conservativeResize(all.faceCount() + m.faceCount(), 3);
+    all.F.bottomRows(m.faceCount()) = m.F.array() + base;
+  }
+  return all;
+}
+} // namespace
+
+void MainWindow::buildBoxMenu() {
+  // The parts of the boxy character, multi-selectable.
+  partList_ = new QListWidget;
+  partList_->setObjectName("partList");
+  partList_->setSelectionMode(QAbstractItemView::ExtendedSelection);
+  auto* dock = new QDockWidget(tr("Boxes"), this);
+  dock->setObjectName("boxesDock");
+  dock->setWidget(partList_);
+  addDockWidget(Qt::LeftDockWidgetArea, dock);
+  connect(partList_, &QListWidget::itemSelectionChanged, this, [this] { refreshBoxMeshes(); });
+
+  QMenu* boxes = menuBar()->addMenu(tr("&Boxes"));
+  QMenu* viewMenu = boxes->addMenu(tr("Sketch view"));
+  viewActions_ = new QActionGroup(this);
+  for (sb::BoxView v : {sb::BoxView::Front, sb::BoxView::Side, sb::BoxView::Top}) {
+    QAction* a = viewMenu->addAction(QString::fromLatin1(sb::boxViewName(v)));
+    a->setCheckable(true);
+    a->setChecked(v == sb::BoxView::Front);
+    a->setData(static_cast<int>(v));
+    viewActions_->addAction(a);
+    connect(a, &QAction::triggered, this, [this, v] { setBoxView(v); });
+  }
+  boxMode_ = boxes->addAction(tr("Draw box by corners"));
+  boxMode_->setCheckable(true);
+  boxMode_->setToolTip(tr("Click the corners F, G, E, B, H, C, A of a box in the sketch pane (thesis Fig. 69)"));
+  connect(boxMode_, &QAction::toggled, this, [this](bool on) { boxModeToggled(on); });
+  QAction* finish = boxes->addAction(tr("Finish box"), this, [this] { finishBox(); });
+  finish->setShortcut(Qt::Key_Return);
+  finish->setShortcutContext(Qt::WidgetWithChildrenShortcut); // Return in the sketch pane, not in the property editors
+  sketch_->addAction(finish);
+  boxes->addAction(tr("Connect boxes automatically"), this, [this] {
+    guarded(tr("Connect boxes"), [&] {
+      std::vector<sb::BoxPart> parts = doc_->boxes();
+      const int n = sb::connectParts(parts, boxView_);
+      undo_->push(new SetBoxesCommand(doc_, parts, tr("Connect boxes")));
+      log(tr("%1 connections between %2 boxes").arg(n).arg(parts.size()));
+    });
+  });
+  boxes->addAction(tr("Pose boxes along the last stroke"), this, [this] { poseBoxesAlongLastStroke(); });
+  boxes->addAction(tr("Align selected boxes to the last stroke (spline)"), this, [this] { alignSelectedToLastStroke(); });
+  boxes->addSeparator();
+  boxes->addAction(tr("Retrieve muscle for the selected boxes"), this, [this] { retrieveMuscles(); });
+  QMenu* sculpt = boxes->addMenu(tr("Sculpt tool"));
+  sculptActions_ = new QActionGroup(this);
+  sculptActions_->setExclusionPolicy(QActionGroup::ExclusionPolicy::ExclusiveOptional);
+  const std::pair<QString, std::pair<sb::SculptOp, bool>> tools[] = {
+      {tr("Cut (one stroke)"), {sb::SculptOp::Cut, false}}, {tr("Cut (two strokes)"), {sb::SculptOp::Cut, true}},
+      {tr("Break"), {sb::SculptOp::Break, false}},         {tr("Stretch face"), {sb::SculptOp::Stretch, false}},
+      {tr("Bend"), {sb::SculptOp::Bend, false}},           {tr("Extrude face"), {sb::SculptOp::Extrude, false}}};
+  for (const auto& [label, tool] : tools) {
+    QAction* a = sculpt->addAction(label);
+    a->setCheckable(true);
+    sculptActions_->addAction(a);
+    const sb::SculptOp op = tool.first;
+    const bool two = tool.second;
+    connect(a, &QAction::toggled, this, [this, op, two](bool on) {
+      if (on) setSculptTool(op, two);
+      else if (sculptTool_ == op && sculptTwoStrokes_ == two) setSculptTool(std::nullopt);
+    });
+  }
+  boxes->addAction(tr("Join the two selected parts"), this, [this] { joinSelectedParts(); });
+  boxes->addSeparator();
+  QAction* copy = boxes->addAction(tr("Copy selected"), this, [this] { copySelectedParts(); });
+  copy->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_D));
+  boxes->addAction(tr("Mirror selected"), this, [this] { mirrorSelectedParts(); });
+  QAction* del = boxes->addAction(tr("Delete selected"), this, [this] { deleteSelectedParts(); });
+  del->setShortcut(QKeySequence::Delete);
+  del->setShortcutContext(Qt::WidgetWithChildrenShortcut);
+  partList_->addAction(del);
+  boxes->addAction(tr("Delete last box"), this, [this] {
+    if (doc_->boxes().empty()) return;
+    undo_->push(new SetBoxesCommand(doc_, sb::removeParts(doc_->boxes(), {static_cast<int>(doc_->boxes().size()) - 1}),
+                                    tr("Delete box")));
+  });
+  boxes->addAction(tr("Clear boxes"), this, [this] {
+    if (!doc_->boxes().empty()) undo_->push(new SetBoxesCommand(doc_, {}, tr("Clear boxes")));
+  });
+  boxes->addSeparator();
+  boxes->addAction(tr("Export boxy character..."), this, [this] {
+    const QString path = QFileDialog::getSaveFileName(this, tr("Export boxy character"), QString(), tr("Meshes (*.obj *.ply *.stl *.off *.vtp)"));
+    if (!path.isEmpty()) exportBoxyCharacter(path);
+  });
+}
+
+void MainWindow::setBoxMode(bool on) { boxMode_->setChecked(on); }
+
+void MainWindow::setBoxView(sb::BoxView view) {
+  boxView_ = view;
+  for (QAction* a : viewActions_->actions()) a->setChecked(a->data().toInt() == static_cast<int>(view));
+  boxCorners_.clear();
+  refreshBoxOverlay();
+  log(tr("sketch view: %1 (boxes, strokes and sculpting act in this orthographic view)").arg(sb::boxViewName(view)));
+}
+
+void MainWindow::boxModeToggled(bool on) {
+  boxCorners_.clear();
+  refreshBoxOverlay();
+  applyModeTool();
+  if (on) {
+    setSculptTool(std::nullopt);
+    log(tr("box: click corner %1").arg(boxCornerHint('F')));
+  }
+}
+
+bool MainWindow::addBoxCorner(const Eigen::Vector2d& px) {
+  const char label = kBoxClickOrder[boxCorners_.size()];
+  boxCorners_[label] = px;
+  refreshBoxOverlay();
+  if (boxCorners_.size() == 7) return finishBox();
+  log(tr("box: corner %1 placed; click corner %2%3")
+          .arg(label)
+          .arg(boxCornerHint(kBoxClickOrder[boxCorners_.size()]))
+          .arg(boxCorners_.size() >= 4 ? tr(" or Boxes > Finish box (Return)") : QString()));
+  return true;
+}
+
+bool MainWindow::finishBox() {
+  const std::map<char, Eigen::Vector2d> corners = boxCorners_;
+  boxCorners_.clear();
+  refreshBoxOverlay();
+  return guarded(tr("Infer box"), [&] {
+    if (corners.size() < 4) throw sb::Error(sb::ErrorCode::InvalidSketch, "a box needs at least its corners F, G, E and B");
+    sb::Timer t;
+    const sb::BoxInference b = sb::inferBox(corners);
+    const sb::BoxSolution s = corners.size() >= 6 ? sb::fitBoxFromCorners(corners) : b.answer;
+    std::vector<sb::BoxPart> all = doc_->boxes();
+    sb::BoxPart part;
+    part.box = sb::boxToWorld(s, boxView_);
+    all.push_back(part);
+    const int parent = sb::connectPart(all, static_cast<int>(all.size()) - 1, boxView_);
+    undo_->push(new SetBoxesCommand(doc_, all, tr("Add box")));
+    log(tr("box %1: %2 x %3 x %4 px, turned %5 deg, residual %6 px%7%8 (%9 ms)")
+            .arg(all.size())
+            .arg(s.lengths.x(), 0, 'f', 1)
+            .arg(s.lengths.y(), 0, 'f', 1)
+            .arg(s.lengths.z(), 0, 'f', 1)
+            .arg(s.angleDeg, 0, 'f', 1)
+            .arg(s.residualPx, 0, 'f', 2)
+            .arg(b.status == sb::BoxStatus::Underdetermined ? tr(", underdetermined (an edge parallel to the view)") : QString())
+            .arg(parent >= 0 ? tr(", joined to box %1").arg(parent + 1) : QString())
+            .arg(t.milliseconds(), 0, 'f', 2));
+  });
+}
+
+bool MainWindow::poseBoxesAlongLastStroke() {
+  return guarded(tr("Pose boxes"), [&] {
+    if (doc_->boxes().empty()) throw sb::Error(sb::ErrorCode::InvalidArgument, "draw the boxes of a chain first (Boxes > Draw box by corners)");
+    if (doc_->sketch().strokes.empty()) throw sb::Error(sb::ErrorCode::InvalidSketch, "draw the line of action as a stroke first");
+    sb::Timer t;
+    const sb::PoseOutcome o = sb::poseParts(doc_->boxes(), sb::strokePolyline(doc_->sketch().strokes.back()), boxView_);
+    undo_->push(new SetBoxesCommand(doc_, o.parts, tr("Pose boxes along the line of action")));
+    log(tr("posed a chain of %1 boxes (%2 following) along the line of action: fit %3 px, %4 iterations, %5 ms")
+            .arg(o.chain.size())
+            .arg(o.followers)
+            .arg(o.fit.fitErrorPx, 0, 'f', 2)
+            .arg(o.fit.iterations)
+            .arg(t.milliseconds(), 0, 'f', 1));
+  });
+}
+
+bool MainWindow::alignSelectedToLastStroke() {
+  return guarded(tr("Align boxes"), [&] {
+    std::vector<int> chain = selectedParts();
+    if (chain.empty()) throw sb::Error(sb::ErrorCode::InvalidArgument, "select the boxes to align in the Boxes list first");
+    if (doc_->sketch().strokes.empty()) throw sb::Error(sb::ErrorCode::InvalidSketch, "draw the spline as a stroke first");
+    sb::Timer t;
+    const sb::PoseOutcome o =
+        sb::alignPartsToSpline(doc_->boxes(), chain, sb::strokePolyline(doc_->sketch().strokes.back()), boxView_);
+    undo_->push(new SetBoxesCommand(doc_, o.parts, tr("Align boxes to a spline")));
+    log(tr("aligned %1 boxes to the spline in the %2 view: fit %3 px (%4 ms)")
+            .arg(chain.size())
+            .arg(sb::boxViewName(boxView_))
+            .arg(o.fit.fitErrorPx, 0, 'f', 2)
+            .arg(t.milliseconds(), 0, 'f', 1));
+  });
+}
+
+std::vector<int> MainWindow::selectedParts() const {
+  std::vector<int> sel;
+  for (int i = 0; i < partList_->count(); ++i)
+    if (partList_->item(i)->isSelected()) sel.push_back(i);
+  return sel;
+}
+
+void MainWindow::selectParts(const std::vector<int>& parts) {
+  const QSignalBlocker block(partList_);
+  partList_->clearSelection();
+  for (int i : parts)
+    if (i >= 0 && i < partList_->count()) partList_->item(i)->setSelected(true);
+  refreshBoxMeshes();
+}
+
+bool MainWindow::retrieveMuscles() {
+  return guarded(tr("Retrieve muscle"), [&] {
+    if (doc_->boxes().empty()) throw sb::Error(sb::ErrorCode::InvalidArgument, "draw a box first (Boxes > Draw box by corners)");
+    std::vector<int> targets = selectedParts();
+    if (targets.empty())
+      for (int i = 0; i < static_cast<int>(doc_->boxes().size()); ++i) targets.push_back(i);
+    std::vector<sb::BoxPart> parts = doc_->boxes();
+    const auto& db = muscleDb();
+    sb::Timer t;
+    QStringList done;
+    for (int i : targets) {
+      sb::BoxPart& p = parts[static_cast<std::size_t>(i)];
+      const auto matches = sb::retrieveMuscles(db, p.box.lengths, "", 5);
+      int pick = matches.front().entry;
+      if (interactive_ && matches.size() > 1) { // the users asked for an easier retrieval (Table 5): a ranked choice
+        QStringList names;
+        for (const auto& m : matches)
+          names << tr("%1  (distance %2)").arg(QString::fromStdString(db[static_cast<std::size_t>(m.entry)].name)).arg(m.distance, 0, 'f', 3);
+        bool ok = false;
+        const QString chosen = QInputDialog::getItem(this, tr("Retrieve muscle"), tr("Muscle for box %1:").arg(i + 1), names, 0, false, &ok);
+        if (!ok) continue;
+        pick = matches[static_cast<std::size_t>(names.indexOf(chosen))].entry;
+      }
+      const sb::MuscleEntry& e = db[static_cast<std::size_t>(pick)];
+      p.shape = sb::fitMuscleIntoBox(e, p.box);
+      p.muscle = e.name;
+      done << QString::fromStdString(e.name);
+    }
+    if (done.isEmpty()) return;
+    undo_->push(new SetBoxesCommand(doc_, parts, tr("Retrieve muscle")));
+    log(tr("muscles fitted by cage deformation: %1 (%2 ms)").arg(done.join(", ")).arg(t.milliseconds(), 0, 'f', 1));
+  });
+}
+
+bool MainWindow::deleteSelectedParts() {
+  return guarded(tr("Delete boxes"), [&] {
+    const std::vector<int> sel = selectedParts();
+    if (sel.empty()) throw sb::Error(sb::ErrorCode::InvalidArgument, "select the boxes to delete in the Boxes list first");
+    undo_->push(new SetBoxesCommand(doc_, sb::removeParts(doc_->boxes(), sel), tr("Delete %n box(es)", nullptr, int(sel.size()))));
+  });
+}
+
+bool MainWindow::copySelectedParts() {
+  return guarded(tr("Copy boxes"), [&] {
+    const std::vector<int> sel = selectedParts();
+    if (sel.empty()) throw sb::Error(sb::ErrorCode::InvalidArgument, "select the boxes to copy in the Boxes list first");
+    std::vector<sb::BoxPart> parts = doc_->boxes();
+    const std::vector<int> added = sb::copyParts(parts, sel, Eigen::Vector3d(20, -20, 0));
+    undo_->push(new SetBoxesCommand(doc_, parts, tr("Copy %n box(es)", nullptr, int(sel.size()))));
+    selectParts(added);
+  });
+}
+
+bool MainWindow::mirrorSelectedParts() {
+  return guarded(tr("Mirror boxes"), [&] {
+    const std::vector<int> sel = selectedParts();
+    if (sel.empty()) throw sb::Error(sb::ErrorCode::InvalidArgument, "select the boxes to mirror in the Boxes list first");
+    std::vector<sb::BoxPart> parts = doc_->boxes();
+    // The symmetry plane: the vertical plane through the centre of the root of the first selected box.
+    int root = sel.front();
+    for (std::size_t guard = 0; parts[static_cast<std::size_t>(root)].parent >= 0 && guard < parts.size(); ++guard)
+      root = parts[static_cast<std::size_t>(root)].parent;
+    const sb::BoxSolution& rb = parts[static_cast<std::size_t>(root)].box;
+    const double planeX = rb.originPx.x() + (rb.rotation * (0.5 * rb.lengths)).x();
+    const std::vector<int> added = sb::copyParts(parts, sel, Eigen::Vector3d::Zero());
+    for (int i : added) parts[static_cast<std::size_t>(i)] = sb::mirrorPart(parts[static_cast<std::size_t>(i)], planeX);
+    undo_->push(new SetBoxesCommand(doc_, parts, tr("Mirror %n box(es)", nullptr, int(sel.size()))));
+    selectParts(added);
+    log(tr("mirrored %1 boxes across x = %2 (the centre of box %3)").arg(sel.size()).arg(planeX, 0, 'f', 1).arg(root + 1));
+  });
+}
+
+bool MainWindow::joinSelectedParts() {
+  return guarded(tr("Join"), [&] {
+    const std::vector<int> sel = selectedParts();
+    if (sel.size() != 2) throw sb::Error(sb::ErrorCode::InvalidArgument, "select exactly two parts to join in the Boxes list");
+    sb::SculptRequest rq;
+    rq.op = sb::SculptOp::Join;
+    rq.target = sel[0];
+    rq.other = sel[1];
+    sb::Timer t;
+    const sb::SculptOutcome o = sb::sculptParts(doc_->boxes(), rq);
+    undo_->push(new SetBoxesCommand(doc_, o.parts, tr("Sculpt: join")));
+    log(tr("%1 (%2 ms)").arg(QString::fromStdString(o.summary)).arg(t.milliseconds(), 0, 'f', 1));
+  });
+}
+
+int MainWindow::sculptTarget(const sb::Polyline2& strokePx) const {
+  const std::vector<int> sel = selectedParts();
+  if (sel.size() == 1) return sel.front();
+  return sb::partNearest(doc_->boxes(), strokePx.points.front(), boxView_);
+}
+
+bool MainWindow::sculptWithStroke(sb::SculptOp op, const sb::Polyline2& strokePx, const sb::Polyline2* second) {
+  return guarded(tr("Sculpt (%1)").arg(sb::sculptOpName(op)), [&] {
+    if (doc_->boxes().empty()) throw sb::Error(sb::ErrorCode::InvalidArgument, "there is no box to sculpt: draw one first");
+    if (strokePx.points.size() < 2) throw sb::Error(sb::ErrorCode::InvalidSketch, "the sculpt stroke needs two points or more");
+    sb::SculptRequest rq;
+    rq.op = op;
+    rq.target = sculptTarget(strokePx);
+    rq.stroke = strokePx;
+    if (second) rq.second = *second;
+    rq.view = boxView_;
+    sb::Timer t;
+    const sb::SculptOutcome o = sb::sculptParts(doc_->boxes(), rq);
+    undo_->push(new SetBoxesCommand(doc_, o.parts, tr("Sculpt: %1").arg(sb::sculptOpName(op))));
+    log(tr("box %1: %2 (%3 ms)").arg(rq.target + 1).arg(QString::fromStdString(o.summary)).arg(t.milliseconds(), 0, 'f', 1));
+  });
+}
+
+void MainWindow::setSculptTool(std::optional<sb::SculptOp> op, bool twoStrokes) {
+  sculptTool_ = op;
+  sculptTwoStrokes_ = twoStrokes;
+  pendingCutStroke_.reset();
+  if (op) {
+    for (QAction* a : {guidedMode_, anchorMode_, jointMode_, boxMode_})
+      if (a->isChecked()) a->setChecked(false);
+    sketch_->setTool(SketchPane::Tool::Draw);
+    log(tr("sculpt tool: %1%2; strokes in the sketch pane now sculpt the selected box (or the one under the stroke)")
+            .arg(sb::sculptOpName(*op))
+            .arg(twoStrokes ? tr(" with two strokes") : QString()));
+  } else if (sculptActions_ && sculptActions_->checkedAction()) {
+    sculptActions_->checkedAction()->setChecked(false);
+  }
+}
+
+void MainWindow::strokeFinished(const sb::Stroke& stroke) {
+  if (!sculptTool_) {
+    undo_->push(new AddStrokeCommand(doc_, stroke));
+    return;
+  }
+  const sb::Polyline2 poly = sb::strokePolyline(stroke);
+  if (*sculptTool_ == sb::SculptOp::Cut && sculptTwoStrokes_) {
+    if (!pendingCutStroke_) {
+      pendingCutStroke_ = poly;
+      log(tr("cut: now draw the second stroke"));
+      return;
+    }
+    const sb::Polyline2 first = *pendingCutStroke_;
+    pendingCutStroke_.reset();
+    sculptWithStroke(sb::SculptOp::Cut, first, &poly);
+    return;
+  }
+  sculptWithStroke(*sculptTool_, poly);
+}
+
+bool MainWindow::exportBoxyCharacter(const QString& path) {
+  return guarded(tr("Export boxy character"), [&] {
+    if (doc_->boxes().empty()) throw sb::Error(sb::ErrorCode::InvalidArgument, "there are no boxes to export");
+    std::vector<sb::TriMesh> meshes;
+    for (const auto& p : doc_->boxes()) meshes.push_back(sb::partMesh(p));
+    const sb::TriMesh all = concatenate(meshes);
+    sb::writeMesh(all, path.toStdString());
+    log(tr("exported %1 parts (%2 triangles) to %3").arg(meshes.size()).arg(all.faceCount()).arg(path));
+  });
+}
+
+void MainWindow::refreshBoxOverlay() {
+  std::vector<sb::Polyline2> lines;
+  static const std::pair<char, char> edges[] = {{'F', 'G'}, {'F', 'E'}, {'F', 'B'}, {'G', 'H'}, {'G', 'C'}, {'E', 'H'},
+                                                {'E', 'A'}, {'B', 'C'}, {'B', 'A'}, {'H', 'D'}, {'C', 'D'}, {'A', 'D'}};
+  const auto& parts = doc_->boxes();
+  std::vector<Eigen::Vector2d> centres;
+  for (const auto& part : parts) {
+    const sb::BoxSolution b = sb::boxToView(part.box, boxView_);
+    const auto px = sb::projectBox(b.originPx, b.rotation, b.lengths);
+    for (const auto& [u, v] : edges) {
+      sb::Polyline2 l;
+      l.points = {px.at(u), px.at(v)};
+      lines.push_back(l);
+    }
+    centres.push_back(0.5 * (px.at('F') + px.at('D')));
+  }
+  for (std::size_t i = 0; i < parts.size(); ++i) // the connections (joints), centre to centre
+    if (parts[i].parent >= 0 && parts[i].parent < static_cast<int>(parts.size())) {
+      sb::Polyline2 l;
+      l.points = {centres[static_cast<std::size_t>(parts[i].parent)], centres[i]};
+      lines.push_back(l);
+    }
+  for (const auto& [c, p] : boxCorners_) { // the corners clicked so far, and their edges to F
+    sb::Polyline2 l;
+    l.points = {p};
+    lines.push_back(l);
+    if (c != 'F' && boxCorners_.count('F') && (c == 'G' || c == 'E' || c == 'B')) {
+      sb::Polyline2 e;
+      e.points = {boxCorners_.at('F'), p};
+      lines.push_back(e);
+    }
+  }
+  sketch_->setOverlay(lines);
+}
+
+void MainWindow::refreshPartList() {
+  const std::vector<int> keep = selectedParts();
+  const QSignalBlocker block(partList_);
+  const auto& parts = doc_->boxes();
+  const bool sameCount = partList_->count() == static_cast<int>(parts.size());
+  partList_->clear();
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    const auto& p = parts[i];
+    QString text = tr("%1  %2  %3 x %4 x %5")
+                       .arg(i + 1)
+                       .arg(p.muscle.empty() ? (p.shape.faceCount() > 0 ? tr("sculpted box") : tr("box")) : QString::fromStdString(p.muscle))
+                       .arg(p.box.lengths.x(), 0, 'f', 0)
+                       .arg(p.box.lengths.y(), 0, 'f', 0)
+                       .arg(p.box.lengths.z(), 0, 'f', 0);
+    if (p.parent >= 0) text += tr("  (joined to %1)").arg(p.parent + 1);
+    partList_->addItem(text);
+  }
+  if (sameCount)
+    for (int i : keep) partList_->item(i)->setSelected(true);
+}
+
+void MainWindow::refreshBoxMeshes() {
+  const auto makeActor = [this](double r, double g, double b) {
+    auto a = vtkSmartPointer<vtkActor>::New();
+    vtkNew<vtkPolyDataMapper> m;
+    a->SetMapper(m);
+    a->GetProperty()->SetColor(r, g, b);
+    a->GetProperty()->SetSpecular(0.2);
+    view_->renderer()->AddActor(a);
+    return a;
+  };
+  if (!boxActor_) boxActor_ = makeActor(0.55, 0.75, 0.95);
+  if (!selectedBoxActor_) selectedBoxActor_ = makeActor(0.98, 0.62, 0.25); // the selection, orange as in Fig. 72
+  // World (front view frame pixels) -> scene, through the sketch camera (else the 3D view's at the canvas size), at the focal depth.
+  const sb::Sketch& sk = doc_->sketch();
+  view_->renderer()->ResetCameraClippingRange();
+  const sb::Camera cam = sk.camera ? *sk.camera
+                                   : sb::cameraFromVtk(view_->renderer()->GetActiveCamera(), sk.canvasWidth, sk.canvasHeight);
+  const double focal = (cam.focalPoint - cam.position).norm();
+  const double pixel = cam.orthographic ? 2.0 * cam.parallelScale / cam.height
+                                        : 2.0 * focal * std::tan(cam.viewAngleDeg * M_PI / 360.0) / cam.height;
+  std::vector<sb::TriMesh> plain, selected;
+  const std::vector<int> sel = selectedParts();
+  for (std::size_t i = 0; i < doc_->boxes().size(); ++i) {
+    sb::TriMesh m = sb::partMesh(doc_->boxes()[i]);
+    for (int v = 0; v < m.vertexCount(); ++v)
+      m.V.row(v) = cam.unproject(Eigen::Vector2d(m.V(v, 0), -m.V(v, 1)), focal - m.V(v, 2) * pixel).transpose();
+    (std::find(sel.begin(), sel.end(), static_cast<int>(i)) != sel.end() ? selected : plain).push_back(std::move(m));
+  }
+  vtkPolyDataMapper::SafeDownCast(boxActor_->GetMapper())->SetInputData(sb::toPolyData(concatenate(plain)));
+  vtkPolyDataMapper::SafeDownCast(selectedBoxActor_->GetMapper())->SetInputData(sb::toPolyData(concatenate(selected)));
+  boxActor_->SetVisibility(!plain.empty());
+  selectedBoxActor_->SetVisibility(!selected.empty());
+  view_->update();
+}
+
+void MainWindow::refreshBoxes() {
+  refreshPartList();
+  refreshBoxOverlay();
+  refreshBoxMeshes();
+}
+
+} // namespace sb::app
