@@ -83,7 +83,7 @@ struct ExtrudeResult {
 
 // Extrude (thesis 5.3.2.2, "extrude face", after Lipp et al. 2014): the face
 // at the stroke's first point that the stroke leaves most directly (among the
-// visible or edge-on triangles within 6 px, the one whose normal points most
+// visible or nearly edge-on triangles (n_z > -0.25) within 6 px, the one whose normal points most
 // along the stroke; then the planar region of triangles coplanar with it) is
 // swept along the stroke (view pixels, y down; simplified to a polyline, one
 // ring of side walls per segment) in the view plane. Throws sb::Error

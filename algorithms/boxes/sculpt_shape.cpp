@@ -233,7 +233,7 @@ ExtrudeResult extrudeFace(const TriMesh& mesh, const Polyline2& strokePx, double
   double bestDot = 0.1;
   for (int f = 0; f < mesh.faceCount(); ++f) {
     const Eigen::Vector3d n = fn.row(f).transpose();
-    if (n.z() < -0.05) continue; // facing away: hidden
+    if (n.z() < -0.25) continue; // facing away: hidden (a face nearly edge-on still counts)
     if (pointTriangleDistance2D(P[0], mesh.V.row(mesh.F(f, 0)).head<2>(), mesh.V.row(mesh.F(f, 1)).head<2>(),
                                 mesh.V.row(mesh.F(f, 2)).head<2>()) > kPickPx)
       continue;

@@ -3,12 +3,17 @@
 // (four corners) and the least-squares cuboid fit (all seven visible
 // corners), plus the axis-angle by LM against the closed-form log map.
 #include <algorithm>
+#include <functional>
 #include <random>
 
 #include <Eigen/Geometry>
 
 #include "algorithms/boxes/box_inference.h"
 #include "algorithms/boxes/line_of_action.h"
+#include "algorithms/boxes/sculpt.h"
+#include "algorithms/core/mesh_validation.h"
+#include "datasets/muscles.h"
+#include "datasets/template_meshes.h"
 #include "algorithms/core/error.h"
 #include "algorithms/core/timer.h"
 #include "evaluation/benchmark.h"
@@ -197,6 +202,68 @@ SectionResult boxesSection(const ReportContext& ctx) {
                 {"joint_err_px", median(jerr)}, {"iterations", median(its)}, {"ms", median(ms)}});
   }
 
+  // Sculpting (5.3.2.2) on a muscle of about 5K triangles: each operation's median time and whether its result is closed.
+  ResultsTable sc;
+  sc.name = "sculpt";
+  sc.title = "Sculpt operations on a ~5K-triangle muscle (medians of 5 after a warm-up)";
+  sc.source = t.source;
+  sc.addColumn("operation").addColumn("triangles_in").addColumn("triangles_out").addColumn("closed").addColumn("volume_ratio")
+      .addColumn("ms", "ms");
+  {
+    reportProgress(ctx.progress, 0.95, "boxes: sculpt operations");
+    const auto db = muscleDatabase();
+    const auto it = std::find_if(db.begin(), db.end(), [](const MuscleEntry& e) { return e.name == "biceps-1"; });
+    if (it == db.end()) throw Error(ErrorCode::Internal, "the muscle database has no biceps-1");
+    BoxSolution box;
+    box.lengths = Eigen::Vector3d(200, 60, 60);
+    box.originPx = Eigen::Vector2d(100, 300); // view x 100..300, y -300..-240 (pixels y 240..300), z 0..60
+    const TriMesh muscle = decimateTo(loopSubdivide(loopSubdivide(fitMuscleIntoBox(*it, box))), 5000);
+    const double v0 = meshVolume(muscle);
+    const auto line = [](Eigen::Vector2d a, Eigen::Vector2d b) {
+      Polyline2 p;
+      for (int k = 0; k <= 30; ++k) p.points.push_back(a + (b - a) * (k / 30.0));
+      return p;
+    };
+    const Polyline2 cutStroke = line({250, 230}, {250, 310});
+    Polyline2 bendStroke;
+    bendStroke.points = {Eigen::Vector2d(90, 270), Eigen::Vector2d(200, 270), Eigen::Vector2d(300, 320)};
+    const auto larger = [](std::pair<TriMesh, TriMesh> p) { return meshVolume(p.first) >= meshVolume(p.second) ? p.first : p.second; };
+    const TriMesh cutPiece = cutMesh(muscle, CutPlane{Eigen::Vector3d(250, 0, 0), Eigen::Vector3d::UnitX()}); // its cap at x = 250: planar, edge-on
+    TriMesh shifted = muscle;
+    shifted.V.col(0).array() += 60.0;
+    shifted.V.col(2).array() += 7.0;
+    const std::vector<std::pair<std::string, std::function<TriMesh()>>> ops = {
+        {"cut (the larger piece kept)", [&] { return larger(breakMesh(muscle, cutPlaneFromStroke(muscle, cutStroke))); }},
+        {"break", [&] { return breakMesh(muscle, cutPlaneFromStroke(muscle, cutStroke)).first; }},
+        {"join", [&] { return joinMeshes(muscle, shifted); }},
+        {"stretch", [&] { return stretchMesh(muscle, Eigen::Vector3d::UnitX(), 1.3); }},
+        {"bend", [&] { return bendMesh(muscle, bendStroke).mesh; }},
+        {"extrude (the cut face)", [&] { return extrudeFace(cutPiece, line({249, 270}, {285, 270})).mesh; }},
+    };
+    for (const auto& [name, op] : ops) {
+      TriMesh result;
+      std::vector<double> ms;
+      try {
+        result = op(); // warm-up
+        for (int k = 0; k < 5; ++k) {
+          Timer tm;
+          result = op();
+          ms.push_back(tm.milliseconds());
+        }
+      } catch (const Error& e) {
+        sc.addRow({{"operation", name + " (failed: " + e.what() + ")"}, {"triangles_in", static_cast<long long>(muscle.faceCount())}});
+        continue;
+      }
+      const MeshReport r = validateMesh(result);
+      sc.addRow({{"operation", name},
+                 {"triangles_in", static_cast<long long>(name.rfind("extrude", 0) == 0 ? cutPiece.faceCount() : muscle.faceCount())},
+                 {"triangles_out", static_cast<long long>(result.faceCount())},
+                 {"closed", std::string(r.closed() && r.manifold() ? "yes" : "no")},
+                 {"volume_ratio", meshVolume(result) / v0},
+                 {"ms", median(ms)}});
+    }
+  }
+
   SectionResult out;
   out.summary = "Random boxes (seeded): uniform random rotations, edges 20-120 px, centred in a 512 px orthographic view, the "
                 "corner farthest from the viewer hidden (7 visible), Gaussian noise of the given standard deviation added to "
@@ -206,10 +273,15 @@ SectionResult boxesSection(const ReportContext& ctx) {
                 "rotation error under 10 degrees. Times include the closed-form start for the fit. Line of action: a chain "
                 "of 2-6 boxes (bones 30-80 px, relative turns up to 0.6 rad) starts straight and is posed along a stroke drawn "
                 "through the target pose's joints (eq 5.4 with lambdaT = 0.1, alternating with eq 5.5); fit error: joints to "
-                "their stroke points; joint error: to the target's joints (the tangent term keeps a few px there, by design).";
+                "their stroke points; joint error: to the target's joints (the tangent term keeps a few px there, by design). "
+                "Sculpt: the database's biceps-1 fitted by cage deformation into a 200 x 60 x 60 px box and brought to about 5K "
+                "triangles (Loop subdivision + quadric decimation); cut and break by a vertical stroke at x = 250 px, join with a "
+                "copy moved 60 px along the axis, stretch by 1.3 along it, bend along a stroke with one 27-degree corner, and "
+                "extrude the planar cap of the piece x < 250 (cut by the plane x = 250) by 36 px; volume ratio: result / input (join: the union).";
   out.tables.push_back(t);
   out.tables.push_back(aa);
   out.tables.push_back(loa);
+  out.tables.push_back(sc);
   out.charts.push_back({chart, "boxes_rotation_error.png"});
   return out;
 }

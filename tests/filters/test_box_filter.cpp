@@ -1,6 +1,7 @@
 // vtkSbBoxInference: corners with labels in, the closed box mesh out.
 #include <gtest/gtest.h>
 #include <Eigen/Geometry>
+#include <vtkCellData.h>
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
 #include <vtkIntArray.h>
@@ -96,4 +97,86 @@ TEST(CageDeformFilter, StretchingTheBoxCageStretchesTheMeshAndEncodesOnce) {
   EXPECT_EQ(f->GetOutput()->GetFieldData()->GetArray("encoded")->GetTuple1(0), 0.0);
   out = fromPolyData(f->GetOutput());
   EXPECT_NEAR(out.V(0, 1), 2.0 * inner.V(0, 1), 1e-5);
+}
+
+#include "algorithms/boxes/sculpt.h"
+#include "workbench/filters/vtkSbBoxSculpt.h"
+#include "workbench/filters/vtkSbLineOfAction.h"
+
+namespace {
+vtkSmartPointer<vtkPolyData> strokeData(std::initializer_list<std::vector<Eigen::Vector2d>> strokes) {
+  std::vector<Polyline3> lines;
+  for (const auto& s : strokes) {
+    Polyline3 l;
+    for (const auto& p : s) l.points.emplace_back(p.x(), p.y(), 0.0);
+    lines.push_back(l);
+  }
+  return polylinesToPolyData(lines);
+}
+} // namespace
+
+TEST(BoxSculptFilter, EachOperationGivesAClosedResultWithItsVolume) {
+  BoxSolution b;
+  b.lengths = Eigen::Vector3d(40, 10, 10); // view frame x 0..40, y 0..10: pixels y -10..0
+  vtkNew<vtkSbBoxSculpt> f;
+  f->SetInputData(0, toPolyData(boxMesh(b)));
+  f->SetInputData(1, strokeData({{{10, -1}, {10, -3}, {10, -5}, {10, -7}, {10, -9}}})); // a vertical cut at x = 10 on the front face
+  updateOrThrow(f, "box sculpt");
+  const double cut = f->GetOutput()->GetFieldData()->GetArray("volume")->GetTuple1(0);
+  EXPECT_TRUE(std::abs(cut - 1000) < 1e-6 || std::abs(cut - 3000) < 1e-6) << cut;
+  f->properties().set("Operation", std::string("break"));
+  updateOrThrow(f, "box sculpt");
+  EXPECT_NEAR(f->GetOutput()->GetFieldData()->GetArray("volume")->GetTuple1(0), 4000, 1e-6);
+  ASSERT_NE(f->GetOutput()->GetCellData()->GetArray("piece"), nullptr);
+  f->properties().set("Operation", std::string("bend"));
+  f->SetInputData(1, strokeData({{{-5, -5}, {20, -5}, {35, -25}}}));
+  updateOrThrow(f, "box sculpt");
+  EXPECT_NEAR(f->GetOutput()->GetFieldData()->GetArray("volume")->GetTuple1(0), 4000, 1e-6 * 4000);
+  EXPECT_TRUE(validateMesh(fromPolyData(f->GetOutput())).closed());
+  f->properties().set("Operation", std::string("extrude"));
+  f->SetInputData(1, strokeData({{{39, -5}, {55, -5}}})); // the x = 40 end face, edge-on, 16 px out
+  updateOrThrow(f, "box sculpt");
+  EXPECT_NEAR(f->GetOutput()->GetFieldData()->GetArray("volume")->GetTuple1(0), 4000 + 100 * 16, 1e-6);
+  f->properties().set("Operation", std::string("stretch"));
+  f->properties().set("Factor", 2.0);
+  f->SetInputData(1, strokeData({{{0, -5}, {30, -5}}}));
+  updateOrThrow(f, "box sculpt");
+  EXPECT_NEAR(f->GetOutput()->GetFieldData()->GetArray("volume")->GetTuple1(0), 8000, 1e-6);
+  f->properties().set("Operation", std::string("join"));
+  EXPECT_THROW(updateOrThrow(f, "box sculpt"), Error); // no second piece
+  EXPECT_THROW(f->properties().set("Operation", std::string("twist")), Error);
+}
+
+TEST(LineOfActionFilter, AChainOfBoxMeshesIsPosedAlongTheStroke) {
+  vtkNew<vtkSbLineOfAction> f;
+  TriMesh chain;
+  for (int i = 0; i < 3; ++i) { // three 60 px boxes in a row along x
+    BoxSolution b;
+    b.lengths = Eigen::Vector3d(60, 20, 20);
+    b.originPx = Eigen::Vector2d(100 + 60 * i, 300);
+    const TriMesh m = boxMesh(b);
+    chain.V.conservativeResize(chain.vertexCount() + 8, 3);
+    chain.V.bottomRows(8) = m.V;
+    chain.F.conservativeResize(chain.faceCount() + 12, 3);
+    chain.F.bottomRows(12) = m.F.array() + 8 * i;
+  }
+  f->SetInputData(0, toPolyData(chain));
+  std::vector<Eigen::Vector2d> down;
+  for (int y = 300; y <= 480; y += 5) down.emplace_back(100, y);
+  f->SetInputData(1, strokeData({down}));
+  updateOrThrow(f, "line of action");
+  EXPECT_LT(f->GetOutput()->GetFieldData()->GetArray("fit_err_px")->GetTuple1(0), 1.0);
+  const TriMesh posed = fromPolyData(f->GetOutput());
+  ASSERT_EQ(posed.vertexCount(), 24);
+  for (int i = 0; i < 3; ++i) { // each long edge now vertical
+    const Eigen::Vector3d e = posed.V.row(8 * i + 1) - posed.V.row(8 * i);
+    EXPECT_GT(std::abs(e.normalized().y()), 0.99);
+    EXPECT_NEAR(e.norm(), 60.0, 1e-6);
+  }
+  TriMesh bad = chain;
+  bad.V.conservativeResize(20, 3);
+  bad.F.conservativeResize(24, 3);
+  bad.F.setZero();
+  f->SetInputData(0, toPolyData(bad));
+  EXPECT_THROW(updateOrThrow(f, "line of action"), Error);
 }

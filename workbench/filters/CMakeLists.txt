@@ -11,6 +11,8 @@ sb_library(sb_vtk
     vtkSbOccludingContours.cpp
     vtkSbBoxInference.cpp
     vtkSbCageDeform.cpp
+    vtkSbBoxSculpt.cpp
+    vtkSbLineOfAction.cpp
     vtkSbSuggestiveContours.cpp
     vtkSbContourCorrespondence.cpp
     vtkSbSkeletonDeform.cpp

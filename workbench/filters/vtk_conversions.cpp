@@ -118,6 +118,24 @@ vtkSmartPointer<vtkPolyData> polylinesToPolyData(const std::vector<Polyline3>& c
   return pd;
 }
 
+std::vector<Polyline2> polylines2FromPolyData(vtkPolyData* polyData) {
+  std::vector<Polyline2> out;
+  if (!polyData || !polyData->GetLines()) return out;
+  vtkCellArray* lines = polyData->GetLines();
+  vtkNew<vtkIdList> ids;
+  lines->InitTraversal();
+  while (lines->GetNextCell(ids)) {
+    Polyline2 l;
+    for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k) {
+      double p[3];
+      polyData->GetPoint(ids->GetId(k), p);
+      l.points.emplace_back(p[0], p[1]);
+    }
+    out.push_back(std::move(l));
+  }
+  return out;
+}
+
 vtkSmartPointer<vtkImageData> toImageData(const cv::Mat& image) {
   if (image.empty()) throw Error(ErrorCode::InvalidArgument, "cannot convert an empty image");
   const int channels = image.channels();

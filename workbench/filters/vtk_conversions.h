@@ -27,6 +27,9 @@ TriMesh fromPolyData(vtkPolyData* polyData);
 // Polylines as VTK lines (closed ones repeat their first point).
 vtkSmartPointer<vtkPolyData> polylinesToPolyData(const std::vector<Polyline3>& curves);
 
+// The lines of a polydata (polylines and line cells) as 2D polylines (x, y; z dropped), in cell order.
+std::vector<Polyline2> polylines2FromPolyData(vtkPolyData* polyData);
+
 // 1-4 channel images of 8/16-bit unsigned or 32-bit float.
 vtkSmartPointer<vtkImageData> toImageData(const cv::Mat& image);
 cv::Mat toMat(vtkImageData* image);
