@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 #include <vtkNew.h>
 #include <vtkOBBTree.h>
@@ -12,6 +13,7 @@
 
 #include "algorithms/boxes/cage_deformation.h"
 #include "algorithms/core/error.h"
+#include "datasets/makehuman.h"
 #include "workbench/filters/vtk_conversions.h"
 
 namespace sb {
@@ -103,6 +105,120 @@ OrientedBox orientedBox(const TriMesh& mesh) {
   return b;
 }
 
+namespace {
+MuscleEntry makeEntry(const std::string& group, int variant, const MuscleParams& p, std::string source) {
+  MuscleEntry e;
+  e.group = group;
+  e.name = group + "-" + std::to_string(variant + 1);
+  e.mesh = belly(p);
+  e.obb = orientedBox(e.mesh);
+  e.tree = vtkSmartPointer<vtkOBBTree>::New();
+  e.tree->SetDataSet(toPolyData(e.mesh));
+  e.tree->BuildLocator();
+  e.source = std::move(source);
+  return e;
+}
+
+enum class Side { All, Front, Back, FrontCentre, Outer, BackOuter };
+
+struct Region {
+  std::vector<std::string> bones;
+  Side side;
+  double thicknessShare; // of the region's smallest extent
+  double minWeight = 0.5; // a vertex belongs to the region when its weights on the bones sum to this
+};
+
+// The body region of each group on MakeHuman's default rig (left side; the
+// base mesh looks along +z with +x its left).
+Region regionOf(const std::string& g) {
+  if (g == "deltoid") return {{"shoulder01.L", "upperarm01.L"}, Side::Outer, 0.6};
+  if (g == "biceps") return {{"upperarm01.L", "upperarm02.L"}, Side::Front, 0.6};
+  if (g == "triceps") return {{"upperarm01.L", "upperarm02.L"}, Side::Back, 0.6};
+  if (g == "forearm") return {{"lowerarm01.L", "lowerarm02.L"}, Side::Front, 0.6};
+  if (g == "pectorals") return {{"breast.L", "clavicle.L", "spine04", "spine05"}, Side::Front, 0.3};
+  if (g == "abdominals") return {{"spine01", "spine02", "spine03"}, Side::FrontCentre, 0.25};
+  if (g == "external-obliques") return {{"spine01", "spine02", "spine03"}, Side::Outer, 0.25};
+  if (g == "latissimus-dorsi") return {{"spine03", "spine04"}, Side::BackOuter, 0.2};
+  if (g == "trapezius") return {{"neck01", "spine05", "clavicle.L"}, Side::Back, 0.25};
+  if (g == "gluteus") return {{"pelvis.L"}, Side::Back, 0.5, 0.2}; // the pelvis bone's weights are spread thin
+  if (g == "quadriceps") return {{"upperleg01.L", "upperleg02.L"}, Side::Front, 0.6};
+  if (g == "hamstrings") return {{"upperleg01.L", "upperleg02.L"}, Side::Back, 0.6};
+  if (g == "calves") return {{"lowerleg01.L", "lowerleg02.L"}, Side::Back, 0.6};
+  throw Error(ErrorCode::InvalidArgument, "no MakeHuman region for muscle group '" + g + "'");
+}
+
+// Principal extents (descending) of the region's vertices on the body.
+Eigen::Vector3d regionExtents(const HumanTemplate& body, const std::vector<std::string>& boneNames, const Region& r,
+                              const std::string& group) {
+  std::vector<int> cols;
+  for (const auto& b : r.bones) {
+    const auto it = std::find(boneNames.begin(), boneNames.end(), b);
+    if (it == boneNames.end()) throw Error(ErrorCode::FileFormat, "MakeHuman rig: no bone " + b + " (muscle group " + group + ")");
+    cols.push_back(static_cast<int>(it - boneNames.begin()));
+  }
+  std::vector<Eigen::Vector3d> pts;
+  for (int v = 0; v < body.mesh.vertexCount(); ++v) {
+    double w = 0;
+    for (int c : cols) w += body.weights.coeff(v, c);
+    if (w >= r.minWeight) pts.push_back(body.mesh.V.row(v).transpose());
+  }
+  if (pts.size() < 20)
+    throw Error(ErrorCode::FileFormat, "MakeHuman region of " + group + " has " + std::to_string(pts.size()) + " vertices (too few)");
+  Eigen::Vector3d c = Eigen::Vector3d::Zero(), lo = pts.front(), hi = pts.front();
+  for (const auto& p : pts) {
+    c += p / static_cast<double>(pts.size());
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  std::vector<Eigen::Vector3d> side;
+  for (const auto& p : pts) {
+    const bool front = p.z() >= c.z(), outer = p.x() >= c.x() + 0.2 * (hi.x() - c.x());
+    const bool centre = std::abs(p.x()) <= 0.3 * std::max(std::abs(hi.x()), std::abs(lo.x()));
+    const bool keep = r.side == Side::All || (r.side == Side::Front && front) || (r.side == Side::Back && !front) ||
+                      (r.side == Side::FrontCentre && front && centre) || (r.side == Side::Outer && outer) ||
+                      (r.side == Side::BackOuter && !front && p.x() >= 0);
+    if (keep) side.push_back(p);
+  }
+  if (side.size() < 20)
+    throw Error(ErrorCode::FileFormat, "MakeHuman region of " + group + " has too few vertices on its side");
+  Eigen::Vector3d m = Eigen::Vector3d::Zero();
+  for (const auto& p : side) m += p / static_cast<double>(side.size());
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (const auto& p : side) cov += (p - m) * (p - m).transpose();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
+  Eigen::Vector3d ext;
+  for (int k = 0; k < 3; ++k) {
+    const Eigen::Vector3d axis = eig.eigenvectors().col(2 - k); // largest first
+    double a = 1e300, b = -1e300;
+    for (const auto& p : side) {
+      a = std::min(a, axis.dot(p));
+      b = std::max(b, axis.dot(p));
+    }
+    ext(k) = b - a;
+  }
+  return ext;
+}
+} // namespace
+
+std::vector<MuscleEntry> muscleDatabase(const MakeHumanData& data) {
+  const char* bodies[3] = {"minmuscle", "averagemuscle", "maxmuscle"};
+  std::vector<HumanTemplate> templ;
+  for (const char* b : bodies) templ.push_back(makeHumanTemplate(data, parseHumanVariant(std::string("male-") + b + "-averageweight-A")));
+  std::vector<MuscleEntry> db;
+  for (const auto& g : muscleGroups()) {
+    const Region r = regionOf(g);
+    for (int v = 0; v < 3; ++v) {
+      const Eigen::Vector3d ext = regionExtents(templ[static_cast<std::size_t>(v)], data.boneNames, r, g);
+      MuscleParams p = baseParams(g); // shape, taper and bow of the group; the sizes from the body
+      p.length = ext(0);
+      p.width = ext(1);
+      p.thickness = std::max(r.thicknessShare * ext(2), 0.05 * ext(0));
+      db.push_back(makeEntry(g, v, p, std::string("makehuman:male-") + bodies[v] + "-averageweight-A"));
+    }
+  }
+  return db;
+}
+
 std::vector<MuscleEntry> muscleDatabase() {
   std::vector<MuscleEntry> db;
   // Variants: 1 slimmer and longer, 2 the base, 3 bulkier and more bowed.
@@ -114,15 +230,7 @@ std::vector<MuscleEntry> muscleDatabase() {
       p.width *= scale[v][1];
       p.thickness *= scale[v][2];
       p.bend *= scale[v][3];
-      MuscleEntry e;
-      e.group = g;
-      e.name = g + "-" + std::to_string(v + 1);
-      e.mesh = belly(p);
-      e.obb = orientedBox(e.mesh);
-      e.tree = vtkSmartPointer<vtkOBBTree>::New();
-      e.tree->SetDataSet(toPolyData(e.mesh));
-      e.tree->BuildLocator();
-      db.push_back(std::move(e));
+      db.push_back(makeEntry(g, v, p, "procedural"));
     }
   }
   return db;

@@ -34,6 +34,7 @@ struct MuscleEntry {
   TriMesh mesh;        // closed, in its own frame (long axis x)
   OrientedBox obb;     // the root box of its OBB tree
   vtkSmartPointer<vtkOBBTree> tree;
+  std::string source = "procedural"; // or "makehuman:<body variant>:<region>"
 };
 
 // The muscle groups of the database, in the thesis's order.
@@ -41,6 +42,18 @@ const std::vector<std::string>& muscleGroups();
 
 // All groups x 3 variants (39 entries), generated (a few ms).
 std::vector<MuscleEntry> muscleDatabase();
+
+struct MakeHumanData;
+
+// The same groups fitted to MakeHuman body regions (ALGORITHMS.md chapter 5
+// item 4, "fitted to MakeHuman body regions when a MakeHuman folder is
+// given"): each group has a region of the body (the vertices skinned at least
+// half to its bones, of the left side, on the front, back or outer side of
+// the limb or trunk); the principal extents of that region on the min-muscle,
+// average and max-muscle bodies give the length, width and thickness of the
+// group's belly, variants 1, 2 and 3. Throws sb::Error when a region has too
+// few vertices (the data is not hm08's).
+std::vector<MuscleEntry> muscleDatabase(const MakeHumanData& data);
 
 // The oriented bounding box of a mesh (vtkOBBTree::ComputeOBB), axes sorted by length.
 OrientedBox orientedBox(const TriMesh& mesh);

@@ -11,6 +11,7 @@
 #include <sys/wait.h>
 
 #include "algorithms/boxes/box_inference.h"
+#include "datasets/dataset_paths.h"
 #include "algorithms/core/file_util.h"
 #include "algorithms/core/project.h"
 #include "algorithms/core/session.h"
@@ -508,4 +509,20 @@ TEST(Cli, BoxesProjectWorkflowConnectsPosesRefinesAndSculpts) {
   EXPECT_NE(bad.err.find("not a part"), std::string::npos) << bad.err;
   EXPECT_NE(sketchbench("boxes sculpt --project " + dir.file("c.sbproj") + " --target 0 --op join --out " + dir.file("x.sbproj"), dir).status, 0);
   EXPECT_FALSE(fs::exists(dir.file("x.sbproj")));
+}
+
+TEST(Cli, BoxesMuscleCanUseTheMakeHumanFittedDatabase) {
+  const auto root = sb::datasetsRoot();
+  const std::string mh = root ? *root + "/makehuman-hm08" : "";
+  if (mh.empty() || !fs::exists(mh + "/base/hm08/base.obj")) GTEST_SKIP() << "MakeHuman hm08 data absent (../shared/datasets)";
+  sb::test::TempDir dir;
+  const std::string c = dir.write("c.json", R"({"corners": {"F": [200, 300], "G": [290, 330], "E": [190, 220], "B": [150, 320]}})");
+  const CliRun r = sketchbench("boxes muscle --corners " + c + " --top 3 --makehuman " + mh + " --out " + dir.file("m.obj"), dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = json::parse(r.out);
+  EXPECT_EQ(j["database"].get<std::string>().rfind("makehuman:", 0), 0u);
+  EXPECT_EQ(j["matches"].size(), 3u);
+  EXPECT_TRUE(fs::exists(dir.file("m.obj")));
+  const CliRun bad = sketchbench("boxes muscle --corners " + c + " --makehuman " + dir.file("nowhere"), dir);
+  EXPECT_NE(bad.status, 0);
 }

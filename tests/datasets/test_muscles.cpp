@@ -65,3 +65,35 @@ TEST(Muscles, TheFittedMuscleFillsTheUsersBox) {
   }
   EXPECT_TRUE(validateMesh(fitted).closed());
 }
+
+#include <filesystem>
+
+#include "datasets/dataset_paths.h"
+#include "datasets/makehuman.h"
+
+TEST(Muscles, FittedToMakeHumanRegionsWithTheRegionsProportions) {
+  const auto root = datasetsRoot();
+  const std::string dir = root ? *root + "/makehuman-hm08" : "";
+  if (dir.empty() || !std::filesystem::exists(dir + "/base/hm08/base.obj")) GTEST_SKIP() << "MakeHuman hm08 data absent (../shared/datasets)";
+  const auto db = muscleDatabase(loadMakeHuman(dir));
+  ASSERT_EQ(db.size(), 39u);
+  for (const auto& e : db) {
+    const MeshReport r = validateMesh(e.mesh);
+    EXPECT_TRUE(r.closed() && r.manifold()) << e.name;
+    EXPECT_EQ(e.source.rfind("makehuman:", 0), 0u) << e.name;
+    EXPECT_GT(e.obb.lengths(2), 0.0) << e.name;
+  }
+  const auto find = [&](const std::string& name) {
+    return *std::find_if(db.begin(), db.end(), [&](const MuscleEntry& e) { return e.name == name; });
+  };
+  // Limb muscles are long: the quadriceps' length is several times its thickness, longer than the biceps'.
+  EXPECT_GT(find("quadriceps-2").obb.lengths(0), 3.0 * find("quadriceps-2").obb.lengths(2));
+  EXPECT_GT(find("quadriceps-2").obb.lengths(0), find("biceps-2").obb.lengths(0));
+  // Sheets are flat: the abdominals' thickness is a small share of their width.
+  EXPECT_LT(find("abdominals-2").obb.lengths(2), 0.3 * find("abdominals-2").obb.lengths(1));
+  // The variants come from three bodies (min, average, max muscle): most groups differ between 1 and 3.
+  int differ = 0;
+  for (const auto& g : muscleGroups())
+    differ += (find(g + "-1").obb.lengths - find(g + "-3").obb.lengths).norm() > 0.01 * find(g + "-1").obb.lengths.norm();
+  EXPECT_GE(differ, 10);
+}

@@ -439,6 +439,10 @@ private slots:
     w->setBoxMode(false);
     QCOMPARE(int(w->document()->boxes().size()), 2);
     QCOMPARE(w->document()->boxes()[1].parent, 0);
+    // A click near a box's corner snaps onto it; one far from every corner stays where it is.
+    QVERIFY((w->snapBoxCorner(torso.at('G') + Eigen::Vector2d(3, -4)) - torso.at('G')).norm() < 1e-6);
+    const Eigen::Vector2d far(20, 20);
+    QVERIFY((w->snapBoxCorner(far) - far).norm() == 0.0);
     QCOMPARE(w->partList()->count(), 2);
     // The arm gets a muscle from the database, fitted by cage deformation (non-interactive: the best match).
     w->selectParts({1});

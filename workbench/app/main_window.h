@@ -98,6 +98,10 @@ public:
   // added, undoably, and shown in the 3D view.
   void setBoxMode(bool on);
   bool addBoxCorner(const Eigen::Vector2d& canvasPx);
+  // A clicked corner snaps to a corner of an existing box (in the sketch view)
+  // or to a corner already placed, within 8 canvas pixels: boxes that share a
+  // corner join exactly. Returns the snapped point (the input when nothing is near).
+  Eigen::Vector2d snapBoxCorner(const Eigen::Vector2d& canvasPx) const;
   bool finishBox();
   // A new box is joined automatically to the earlier box it touches in the
   // sketch view (5.3.1.8), its centre moved to that box's depth.

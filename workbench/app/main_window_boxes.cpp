@@ -8,6 +8,7 @@
 #include <QActionGroup>
 #include <QDockWidget>
 #include <QFileDialog>
+#include <QFileInfo>
 #include <QInputDialog>
 #include <QListWidget>
 #include <QMenuBar>
@@ -24,6 +25,8 @@
 
 #include "algorithms/core/error.h"
 #include "algorithms/core/timer.h"
+#include "datasets/dataset_paths.h"
+#include "datasets/makehuman.h"
 #include "datasets/muscles.h"
 #include "workbench/app/commands.h"
 #include "workbench/app/document.h"
@@ -50,8 +53,21 @@ const char* boxCornerHint(char c) {
   }
 }
 
+// Generated once: fitted to the MakeHuman body regions when the data sets hold
+// MakeHuman hm08 (about 0.2 s), else the procedural bellies (a few ms).
 const std::vector<sb::MuscleEntry>& muscleDb() {
-  static const std::vector<sb::MuscleEntry> db = sb::muscleDatabase(); // generated once, a few ms
+  static const std::vector<sb::MuscleEntry> db = [] {
+    const auto root = sb::datasetsRoot();
+    const std::string mh = root ? *root + "/makehuman-hm08" : "";
+    if (!mh.empty() && QFileInfo::exists(QString::fromStdString(mh + "/base/hm08/base.obj"))) {
+      try {
+        return sb::muscleDatabase(sb::loadMakeHuman(mh));
+      } catch (const sb::Error&) {
+        // unreadable MakeHuman data: the procedural database below
+      }
+    }
+    return sb::muscleDatabase();
+  }();
   return db;
 }
 
@@ -172,8 +188,28 @@ void MainWindow::boxModeToggled(bool on) {
   }
 }
 
-bool MainWindow::addBoxCorner(const Eigen::Vector2d& px) {
+Eigen::Vector2d MainWindow::snapBoxCorner(const Eigen::Vector2d& px) const {
+  constexpr double kSnapPx = 8.0;
+  Eigen::Vector2d best = px;
+  double bestDist = kSnapPx;
+  const auto consider = [&](const Eigen::Vector2d& q) {
+    const double d = (q - px).norm();
+    if (d <= bestDist) {
+      bestDist = d;
+      best = q;
+    }
+  };
+  for (const auto& part : doc_->boxes()) {
+    const sb::BoxSolution b = sb::boxToView(part.box, boxView_);
+    for (const auto& [label, q] : sb::projectBox(b.originPx, b.rotation, b.lengths)) consider(q);
+  }
+  for (const auto& [label, q] : boxCorners_) consider(q);
+  return best;
+}
+
+bool MainWindow::addBoxCorner(const Eigen::Vector2d& clicked) {
   const char label = kBoxClickOrder[boxCorners_.size()];
+  const Eigen::Vector2d px = snapBoxCorner(clicked);
   boxCorners_[label] = px;
   refreshBoxOverlay();
   if (boxCorners_.size() == 7) return finishBox();
@@ -290,7 +326,10 @@ bool MainWindow::retrieveMuscles() {
     }
     if (done.isEmpty()) return;
     undo_->push(new SetBoxesCommand(doc_, parts, tr("Retrieve muscle")));
-    log(tr("muscles fitted by cage deformation: %1 (%2 ms)").arg(done.join(", ")).arg(t.milliseconds(), 0, 'f', 1));
+    log(tr("muscles fitted by cage deformation: %1 (database: %2; %3 ms)")
+            .arg(done.join(", "))
+            .arg(QString::fromStdString(db.front().source.rfind("makehuman", 0) == 0 ? "fitted to MakeHuman" : "procedural"))
+            .arg(t.milliseconds(), 0, 'f', 1));
   });
 }
 

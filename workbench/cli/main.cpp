@@ -299,6 +299,9 @@ int main(int argc, char** argv) {
   musCornersOpt->excludes(musProjectOpt);
   cBoxMuscle->add_option("--target", musTarget, "with --project: the box (index from 0)");
   cBoxMuscle->add_option("--project-out", musProjectOut, "with --project: the project with the muscle fitted (atomic)");
+  std::string musMakeHuman;
+  cBoxMuscle->add_option("--makehuman", musMakeHuman,
+                         "a MakeHuman hm08 folder: the database's muscles fitted to its body regions (default: procedural)");
   cBoxMuscle->add_option("--group", musGroup, "only this muscle group (deltoid, biceps, ...)");
   cBoxMuscle->add_option("--top", musTop, "how many matches to list")->check(CLI::Range(1, 39));
   cBoxMuscle->add_option("--out", musOut, "write the best match, fitted into the box, here (obj, ply, stl, off, vtp)");
@@ -628,7 +631,7 @@ int main(int argc, char** argv) {
         throw sb::Error(sb::ErrorCode::InvalidArgument, "--target " + std::to_string(musTarget) + " is not a box of " + musProject + " (" +
                                                             std::to_string(parts.size()) + " boxes)");
       sb::BoxPart& part = parts[static_cast<std::size_t>(musTarget)];
-      const std::vector<sb::MuscleEntry> db = sb::muscleDatabase();
+      const std::vector<sb::MuscleEntry> db = musMakeHuman.empty() ? sb::muscleDatabase() : sb::muscleDatabase(sb::loadMakeHuman(musMakeHuman));
       sb::Timer t;
       const auto matches = sb::retrieveMuscles(db, part.box.lengths, musGroup, musTop);
       if (matches.empty()) throw sb::Error(sb::ErrorCode::InvalidArgument, "no muscle matches");
@@ -648,7 +651,7 @@ int main(int argc, char** argv) {
       const auto corners = sb::loadBoxCorners(musCorners);
       const sb::BoxSolution box = corners.size() >= 6 ? sb::fitBoxFromCorners(corners) : sb::inferBox(corners).answer;
       sb::Timer t;
-      const std::vector<sb::MuscleEntry> db = sb::muscleDatabase();
+      const std::vector<sb::MuscleEntry> db = musMakeHuman.empty() ? sb::muscleDatabase() : sb::muscleDatabase(sb::loadMakeHuman(musMakeHuman));
       const double dbMs = t.milliseconds();
       t.restart();
       const auto matches = sb::retrieveMuscles(db, box.lengths, musGroup, musTop);
@@ -658,7 +661,7 @@ int main(int argc, char** argv) {
       for (const auto& m : matches)
         list.push_back({{"name", db[static_cast<std::size_t>(m.entry)].name}, {"group", db[static_cast<std::size_t>(m.entry)].group},
                         {"distance", m.distance}});
-      ojson out = {{"box_lengths", {box.lengths.x(), box.lengths.y(), box.lengths.z()}}, {"matches", list},
+      ojson out = {{"box_lengths", {box.lengths.x(), box.lengths.y(), box.lengths.z()}}, {"matches", list}, {"database", db.front().source},
                    {"database_ms", dbMs}, {"retrieve_ms", retrieveMs}};
       if (!musOut.empty()) {
         t.restart();
