@@ -37,6 +37,7 @@ sb_library(sb_algorithms
     boxes/sculpt.cpp
     boxes/sculpt_shape.cpp
     boxes/box_parts.cpp
+    sfs/shape_from_shading.cpp
   PUBLIC
     Eigen3::Eigen
     nlohmann_json::nlohmann_json

@@ -17,6 +17,7 @@ add_executable(sb_unit_tests
   algorithms/test_line_of_action.cpp
   algorithms/test_sculpt.cpp
   algorithms/test_box_parts.cpp
+  algorithms/test_sfs.cpp
   filters/test_box_filter.cpp
   filters/test_mesh_io.cpp
   filters/test_conversions.cpp

@@ -521,6 +521,78 @@ private slots:
     (void)start;
   }
 
+  void everySculptToolIsUndoneAndRedoneExactly() {
+    const int start = w->undoStack()->index();
+    const auto makePart = [](double lx, double ly, double lz, double turnY) {
+      sb::BoxPart p;
+      p.box.lengths = Eigen::Vector3d(lx, ly, lz);
+      p.box.rotation = Eigen::AngleAxisd(turnY, Eigen::Vector3d::UnitY()).toRotationMatrix();
+      return p;
+    };
+    // An oblique 40 x 20 x 20 box (its front face seen at an angle) and a 40 x 10 x 10 bar facing the viewer, at 200 px.
+    std::vector<sb::BoxPart> parts = {makePart(40, 20, 20, M_PI / 6), makePart(40, 10, 10, 0)};
+    parts[1].box.originPx = Eigen::Vector2d(200, 0);
+    w->undoStack()->push(new SetBoxesCommand(w->document(), parts, "two boxes"));
+    const auto line = [](Eigen::Vector2d a, Eigen::Vector2d b) {
+      sb::Polyline2 p;
+      for (int k = 0; k <= 20; ++k) p.points.push_back(a + (b - a) * (k / 20.0));
+      return p;
+    };
+    sb::Polyline2 bend;
+    bend.points = {Eigen::Vector2d(195, -5), Eigen::Vector2d(220, -5), Eigen::Vector2d(235, -25)};
+    const sb::Polyline2 second = line({30, -1}, {30, -19}); // on the front face; the first stroke on the x = 0 face
+    const struct {
+      sb::SculptOp op;
+      int target;
+      sb::Polyline2 stroke;
+      const sb::Polyline2* second;
+    } steps[] = {{sb::SculptOp::Cut, 0, line({30, -1}, {30, -19}), nullptr},
+                 {sb::SculptOp::Cut, 0, line({3, -1}, {3, -19}), &second},
+                 {sb::SculptOp::Break, 0, line({30, -1}, {30, -19}), nullptr},
+                 {sb::SculptOp::Stretch, 0, line({30, -10}, {40, -10}), nullptr},
+                 {sb::SculptOp::Bend, 1, bend, nullptr},
+                 {sb::SculptOp::Extrude, 1, line({239, -5}, {255, -5}), nullptr}};
+    const auto same = [](const std::vector<sb::BoxPart>& a, const std::vector<sb::BoxPart>& b) {
+      if (a.size() != b.size()) return false;
+      for (std::size_t i = 0; i < a.size(); ++i) {
+        const sb::TriMesh &u = a[i].shape, &v = b[i].shape;
+        if (u.V.rows() != v.V.rows() || u.F.rows() != v.F.rows() || u.V != v.V || u.F != v.F || a[i].box.lengths != b[i].box.lengths ||
+            a[i].parent != b[i].parent)
+          return false;
+      }
+      return true;
+    };
+    for (const auto& s : steps) {
+      const std::vector<sb::BoxPart> before = w->document()->boxes();
+      w->selectParts({s.target});
+      QVERIFY2(w->sculptWithStroke(s.op, s.stroke, s.second), sb::sculptOpName(s.op));
+      const std::vector<sb::BoxPart> after = w->document()->boxes();
+      QVERIFY2(!same(before, after), sb::sculptOpName(s.op));
+      for (const auto& p : after) QVERIFY(sb::validateMesh(sb::partMesh(p)).closed());
+      w->undoStack()->undo();
+      QVERIFY2(same(w->document()->boxes(), before), sb::sculptOpName(s.op));
+      w->undoStack()->redo();
+      QVERIFY2(same(w->document()->boxes(), after), sb::sculptOpName(s.op));
+      w->undoStack()->undo(); // each tool on the original boxes
+    }
+    // Join (two selected), mirror, copy and delete the same way.
+    const std::vector<sb::BoxPart> before = w->document()->boxes();
+    for (bool (MainWindow::*action)() : {&MainWindow::joinSelectedParts, &MainWindow::mirrorSelectedParts, &MainWindow::copySelectedParts,
+                         &MainWindow::deleteSelectedParts}) {
+      w->selectParts({0, 1});
+      QVERIFY((w->*action)());
+      const std::vector<sb::BoxPart> after = w->document()->boxes();
+      QVERIFY(!same(before, after));
+      w->undoStack()->undo();
+      QVERIFY(same(w->document()->boxes(), before));
+      w->undoStack()->redo();
+      QVERIFY(same(w->document()->boxes(), after));
+      w->undoStack()->undo();
+    }
+    while (w->undoStack()->index() > start) w->undoStack()->undo();
+    QVERIFY(w->document()->boxes().empty());
+  }
+
   void screenshotShowsSketchAndModel() {
     QTest::qWait(300);
     const QImage view = w->modelView()->grabFramebuffer();

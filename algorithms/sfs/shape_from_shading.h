@@ -1,0 +1,91 @@
+#pragma once
+// Shape from shading (thesis 4.3.2.1; ALGORITHMS.md chapter 4 items 5-6), one
+// convention for all code: the height z(x, y) lives on the pixel grid, x along
+// columns, y along rows (down), z towards the viewer, 1 px spacing and z in
+// pixels; p = -dz/dx, q = -dz/dy; the normal n ~ (p, q, 1); the light
+// s ~ (p0, q0, 1). Images are intensities in [0, 1] (cv::Mat CV_64F), masks
+// CV_8U (non-zero: inside the object).
+#include <opencv2/core.hpp>
+
+#include <Eigen/Core>
+
+#include "algorithms/core/progress.h"
+#include "algorithms/core/tri_mesh.h"
+
+namespace sb {
+
+// Hybrid reflectance (Yang & Han 2007, eq 4.6): R = (1 - w) R_d + w R_s, with
+// the Lambertian R_d = (p p0 + q q0 + 1) / (|(p, q, 1)| |(p0, q0, 1)|) and the
+// specular R_s = R_h^K, R_h the same cosine with the half vector (p_h, q_h, 1)
+// between the light and the viewer (0, 0, 1); both clamped at 0.
+struct Reflectance {
+  double p0 = 0, q0 = 0; // the light
+  double w = 0;          // specular share, [0, 1]
+  double K = 20;         // specular exponent
+  double ph = 0, qh = 0; // the half vector (set by the constructors)
+
+  Reflectance() = default;
+  Reflectance(double p0, double q0, double w = 0, double K = 20);
+  // From a light direction (x along columns, y down the rows, z towards the viewer; z > 0).
+  static Reflectance fromLight(const Eigen::Vector3d& direction, double w = 0, double K = 20);
+  Eigen::Vector3d lightDirection() const; // unit
+
+  double operator()(double p, double q) const;
+  // The value and its analytic partial derivatives.
+  double eval(double p, double q, double& dRdp, double& dRdq) const;
+};
+
+// The image of a height map under the reflectance (central differences for p, q;
+// pixels on the border or next to the mask's edge use one-sided differences).
+cv::Mat renderShading(const cv::Mat& height, const Reflectance& R);
+
+// Synthetic ground truth (EVALUATION.md, Shape from shading), z in pixels, with its mask:
+// a hemisphere of radius `radiusPx` centred in a size x size grid.
+void sphereHeight(int size, double radiusPx, cv::Mat& height, cv::Mat& mask);
+// The vase z = sqrt(f(y)^2 - x^2), f(y) = 0.15 - 0.1 y (6y+1)^2 (y-1)^2 (3y-2), x in [-0.5, 0.5], y in [0, 1], scaled to the grid.
+void vaseHeight(int size, cv::Mat& height, cv::Mat& mask);
+
+struct SfsParams {
+  double mu = 0.02;    // Yang-Han step (thesis 4.4; 0.5 distorts, Fig. 56)
+  int iterations = 10; // gradient steps
+};
+
+struct SfsResult {
+  cv::Mat height;               // CV_64F, 0 outside the mask
+  std::vector<double> energy;   // sum of squared residuals inside the mask, before each iteration and after the last
+  double ms = 0;
+};
+
+// Yang & Han 2007 as read in ALGORITHMS.md: gradient descent on
+// E(z) = sum (I - R(p, q))^2 over the mask with central differences; the
+// derivative at z_ij reaches the 13 points of eq 4.7. From a flat start.
+// Measured: the energy falls at every step, but central differences leave an
+// odd-even (checkerboard) null space, so long runs fit the image with a
+// nearly flat surface rather than the sphere: with the thesis's mu = 0.02 and
+// 10 iterations it is a detail generator, as EVALUATION.md says. (The Tsai-Shah
+// baseline is not built yet.)
+SfsResult yangHan(const cv::Mat& image, const cv::Mat& mask, const Reflectance& R, const SfsParams& params = {},
+                  const ProgressFn& progress = {});
+
+struct SfsErrors {
+  double depthMean = 0, depthStd = 0; // |a z + b - z_gt| after the least-squares scale a and offset b, px
+  double gradMean = 0;                // |(p, q) - (p, q)_gt| (central differences of the aligned z)
+  double normalDegMean = 0;           // angle between the normals
+  double scale = 0, offset = 0;
+  int pixels = 0;
+};
+
+// Errors inside the mask (EVALUATION.md); the border pixels of the mask are left out of the gradient terms.
+SfsErrors sfsErrors(const cv::Mat& height, const cv::Mat& truth, const cv::Mat& mask);
+
+} // namespace sb
+
+namespace sb {
+
+// The relief mesh of a height map (thesis 4.3.2.2): one vertex per mask pixel
+// at (x, -y, heightScale z) (pixel units, y up so the mesh looks as the image
+// does), two triangles per 2 x 2 block of mask pixels, facing +z. An open
+// surface (a relief to transfer, not a solid). Throws sb::Error for an empty mask.
+TriMesh reliefMesh(const cv::Mat& height, const cv::Mat& mask, double heightScale = 1.0);
+
+} // namespace sb

@@ -1,0 +1,125 @@
+// Shape from shading (thesis 4.3.2.1): the reflectance and its derivatives,
+// the synthetic ground truth, both solvers on the sphere, the error measures.
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "algorithms/core/error.h"
+#include "algorithms/sfs/shape_from_shading.h"
+
+using namespace sb;
+
+TEST(Sfs, ReflectanceHasTheConventionsValuesAndAnalyticDerivatives) {
+  EXPECT_NEAR(Reflectance(0, 0)(0, 0), 1.0, 1e-15);               // frontal light on a frontal plane
+  EXPECT_NEAR(Reflectance(1, 0)(0, 0), 1.0 / std::sqrt(2.0), 1e-15); // 45 degrees
+  EXPECT_NEAR(Reflectance(0.4, -0.3)(0.4, -0.3), 1.0, 1e-15);      // the normal along the light
+  EXPECT_EQ(Reflectance(1, 0)(-5, 0), 0.0);                        // facing away: clamped
+  const Reflectance fromDir = Reflectance::fromLight(Eigen::Vector3d(0.3, 0.2, 0.9));
+  EXPECT_NEAR(fromDir.p0, 1.0 / 3, 1e-15);
+  EXPECT_NEAR((fromDir.lightDirection() - Eigen::Vector3d(0.3, 0.2, 0.9).normalized()).norm(), 0.0, 1e-15);
+  // Specular: the highlight where the normal is the half vector.
+  const Reflectance spec(0.5, 0.2, 0.4, 30);
+  EXPECT_NEAR(spec(spec.ph, spec.qh), 0.6 * Reflectance(0.5, 0.2)(spec.ph, spec.qh) + 0.4, 1e-12);
+  // Derivatives against central finite differences.
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-1.5, 1.5);
+  for (const Reflectance& R : {Reflectance(0.3, -0.2), Reflectance(-0.6, 0.4, 0.3, 10)}) {
+    for (int k = 0; k < 200; ++k) {
+      const double p = u(rng), q = u(rng), h = 1e-6;
+      double dp = 0, dq = 0;
+      const double v = R.eval(p, q, dp, dq);
+      if (v < 1e-3) continue; // the clamp's kink
+      EXPECT_NEAR(dp, (R(p + h, q) - R(p - h, q)) / (2 * h), 1e-6);
+      EXPECT_NEAR(dq, (R(p, q + h) - R(p, q - h)) / (2 * h), 1e-6);
+    }
+  }
+  EXPECT_THROW(Reflectance(0, 0, 1.5), Error);
+  EXPECT_THROW(Reflectance::fromLight(Eigen::Vector3d(0, 0, -1)), Error);
+}
+
+TEST(Sfs, RenderingAPlaneGivesItsConstantShading) {
+  cv::Mat z(16, 16, CV_64F);
+  for (int i = 0; i < 16; ++i)
+    for (int j = 0; j < 16; ++j) z.at<double>(i, j) = 0.5 * j; // dz/dx = 0.5: p = -0.5
+  const Reflectance R(0.2, 0.1);
+  const cv::Mat img = renderShading(z, R);
+  for (int i = 0; i < 16; ++i)
+    for (int j = 0; j < 16; ++j) EXPECT_NEAR(img.at<double>(i, j), R(-0.5, 0.0), 1e-12);
+}
+
+TEST(Sfs, SyntheticSurfacesHaveTheirShapes) {
+  cv::Mat z, m;
+  sphereHeight(64, 28, z, m);
+  EXPECT_NEAR(z.at<double>(32, 32), std::sqrt(28.0 * 28 - 0.5), 1e-9); // (0.5, 0.5) px from the centre at 31.5
+  EXPECT_NEAR(double(cv::countNonZero(m)), M_PI * 28 * 28, 0.02 * M_PI * 28 * 28);
+  cv::Mat vz, vm;
+  vaseHeight(64, vz, vm);
+  EXPECT_GT(cv::countNonZero(vm), 200);
+  for (int i = 0; i < 64; ++i) // symmetric about the middle column
+    for (int j = 0; j < 64; ++j) EXPECT_NEAR(vz.at<double>(i, j), vz.at<double>(i, 63 - j), 1e-9);
+  EXPECT_THROW(sphereHeight(64, 40, z, m), Error);
+}
+
+TEST(Sfs, ErrorsVanishForTheTruthUpToScaleAndOffset) {
+  cv::Mat z, m;
+  sphereHeight(48, 20, z, m);
+  cv::Mat scaled = 3.0 * z + 7.0;
+  scaled.setTo(0, m == 0);
+  const SfsErrors e = sfsErrors(scaled, z, m);
+  EXPECT_NEAR(e.scale, 1.0 / 3.0, 1e-9);
+  EXPECT_NEAR(e.depthMean, 0.0, 1e-9);
+  EXPECT_NEAR(e.gradMean, 0.0, 1e-9);
+  EXPECT_NEAR(e.normalDegMean, 0.0, 1e-5);
+  const SfsErrors flat = sfsErrors(cv::Mat(48, 48, CV_64F, cv::Scalar(0)), z, m);
+  EXPECT_GT(flat.normalDegMean, 20.0); // a flat answer is far from a sphere
+}
+
+// Yang-Han from a flat start with the thesis's mu = 0.02 and 10 iterations is
+// a detail generator (EVALUATION.md): its energy goes down at every step, and
+// a longer run fits the image (bound: a fifth of the flat start's energy after
+// 400 steps of mu = 0.2; measured 0.03 at 64 px) - though not with the
+// sphere's shape (the central differences' odd-even null space, see the header).
+TEST(Sfs, YangHanDescendsMonotonicallyAndFitsTheImage) {
+  cv::Mat z, m;
+  sphereHeight(48, 20, z, m);
+  const Reflectance R = Reflectance::fromLight(Eigen::Vector3d(0.3, 0.2, 1.0));
+  const cv::Mat img = renderShading(z, R);
+  const SfsResult r = yangHan(img, m, R);
+  ASSERT_EQ(r.energy.size(), 11u);
+  for (std::size_t k = 1; k < r.energy.size(); ++k) EXPECT_LE(r.energy[k], r.energy[k - 1] + 1e-12) << k;
+  EXPECT_LT(r.energy.back(), r.energy.front());
+  SfsParams longer;
+  longer.iterations = 400;
+  longer.mu = 0.2;
+  const SfsResult l = yangHan(img, m, R, longer);
+  EXPECT_LT(l.energy.back(), 0.2 * l.energy.front());
+}
+
+TEST(Sfs, BadInputsAreRefusedWithTheReason) {
+  cv::Mat z, m;
+  sphereHeight(32, 12, z, m);
+  const Reflectance R(0.2, 0.1);
+  const cv::Mat img = renderShading(z, R);
+  EXPECT_THROW(yangHan(cv::Mat(), m, R), Error);
+  EXPECT_THROW(yangHan(img, cv::Mat(32, 32, CV_8U, cv::Scalar(0)), R), Error); // empty mask
+  cv::Mat bright = img * 2.0;
+  EXPECT_THROW(yangHan(bright, m, R), Error); // intensities out of [0, 1]
+  SfsParams bad;
+  bad.mu = 0;
+  EXPECT_THROW(yangHan(img, m, R, bad), Error);
+  cv::Mat f32;
+  img.convertTo(f32, CV_32F);
+  EXPECT_THROW(yangHan(f32, m, R), Error);
+}
+
+TEST(Sfs, TheReliefMeshIsAGridOfTheMaskFacingTheViewer) {
+  cv::Mat z(4, 5, CV_64F, cv::Scalar(2.0)), m(4, 5, CV_8U, cv::Scalar(255));
+  m.at<uchar>(0, 0) = 0;
+  const TriMesh r = reliefMesh(z, m, 0.5);
+  EXPECT_EQ(r.vertexCount(), 19);
+  EXPECT_EQ(r.faceCount(), 2 * (3 * 4) - 2); // the 2 x 2 block with the hole is left out
+  EXPECT_NEAR(r.V.col(2).maxCoeff(), 1.0, 1e-12);
+  const Eigen::MatrixX3d n = faceNormals(r);
+  for (int f = 0; f < r.faceCount(); ++f) EXPECT_GT(n(f, 2), 0.99);
+  EXPECT_THROW(reliefMesh(z, cv::Mat(4, 5, CV_8U, cv::Scalar(0))), Error);
+}
