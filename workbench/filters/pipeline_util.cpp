@@ -4,8 +4,12 @@
 #include <vtkAlgorithmOutput.h>
 #include <vtkCallbackCommand.h>
 #include <vtkCommand.h>
+#include <vtkDataObject.h>
+#include <vtkDoubleArray.h>
 #include <vtkExecutive.h>
+#include <vtkFieldData.h>
 #include <vtkInformation.h>
+#include <vtkNew.h>
 
 #include "algorithms/core/error.h"
 #include "workbench/filters/vtkSbArapDeform.h"
@@ -13,6 +17,13 @@
 #include "workbench/filters/vtkSbMeanValueDeform.h"
 
 namespace sb {
+
+void addFieldValues(vtkDataObject* data, const char* name, std::initializer_list<double> values) {
+  vtkNew<vtkDoubleArray> a;
+  a->SetName(name);
+  for (double v : values) a->InsertNextValue(v);
+  data->GetFieldData()->AddArray(a);
+}
 
 namespace {
 // Observes the errors of every filter upstream and of their executives (which

@@ -11,6 +11,7 @@
 
 #include "algorithms/boxes/box_inference.h"
 #include "algorithms/core/error.h"
+#include "workbench/filters/pipeline_util.h"
 #include "workbench/filters/vtk_conversions.h"
 
 vtkStandardNewMacro(vtkSbBoxInference);
@@ -49,12 +50,7 @@ int vtkSbBoxInference::RequestData(vtkInformation*, vtkInformationVector** in, v
     sb::BoxSolution s = this->UseAlternative ? b.alternative : b.answer;
     if (this->Fit && corners.size() >= 6 && !this->UseAlternative) s = sb::fitBoxFromCorners(corners);
     output->ShallowCopy(sb::toPolyData(sb::boxMesh(s)));
-    auto add = [&](const char* name, std::initializer_list<double> values) {
-      vtkNew<vtkDoubleArray> a;
-      a->SetName(name);
-      for (double v : values) a->InsertNextValue(v);
-      output->GetFieldData()->AddArray(a);
-    };
+    const auto add = [&](const char* name, std::initializer_list<double> values) { sb::addFieldValues(output, name, values); };
     const Eigen::Matrix3d& R = s.rotation;
     add("status", {b.status == sb::BoxStatus::Ok ? 0.0 : 1.0});
     add("residual_px", {s.residualPx});

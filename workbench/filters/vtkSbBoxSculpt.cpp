@@ -12,6 +12,7 @@
 #include "algorithms/boxes/sculpt.h"
 #include "algorithms/core/error.h"
 #include "algorithms/core/timer.h"
+#include "workbench/filters/pipeline_util.h"
 #include "workbench/filters/vtk_conversions.h"
 
 vtkStandardNewMacro(vtkSbBoxSculpt);
@@ -89,12 +90,8 @@ int vtkSbBoxSculpt::RequestData(vtkInformation*, vtkInformationVector** in, vtkI
     const double ms = t.milliseconds();
     output->ShallowCopy(sb::toPolyData(result));
     if (piece) output->GetCellData()->AddArray(piece);
-    for (const auto& [name, v] : {std::pair<const char*, double>{"volume", sb::meshVolume(result)}, {"ms", ms}}) {
-      vtkNew<vtkDoubleArray> a;
-      a->SetName(name);
-      a->InsertNextValue(v);
-      output->GetFieldData()->AddArray(a);
-    }
+    sb::addFieldValues(output, "volume", {sb::meshVolume(result)});
+    sb::addFieldValues(output, "ms", {ms});
   } catch (const sb::Error& e) {
     vtkErrorMacro(<< e.what());
     return 0;

@@ -10,6 +10,7 @@
 #include "algorithms/boxes/cage_deformation.h"
 #include "algorithms/core/error.h"
 #include "algorithms/core/timer.h"
+#include "workbench/filters/pipeline_util.h"
 #include "workbench/filters/vtk_conversions.h"
 
 vtkStandardNewMacro(vtkSbCageDeform);
@@ -43,12 +44,7 @@ int vtkSbCageDeform::RequestData(vtkInformation*, vtkInformationVector** in, vtk
     m.V = this->Deformer->deform(sb::fromPolyData(moved).V);
     m.N.resize(0, 3);
     output->ShallowCopy(sb::toPolyData(m));
-    auto add = [&](const char* name, double v) {
-      vtkNew<vtkDoubleArray> a;
-      a->SetName(name);
-      a->InsertNextValue(v);
-      output->GetFieldData()->AddArray(a);
-    };
+    const auto add = [&](const char* name, double v) { sb::addFieldValues(output, name, {v}); };
     add("encode_ms", encodeMs);
     add("deform_ms", t.milliseconds());
     add("encoded", encode ? 1 : 0);

@@ -12,6 +12,7 @@
 #include "algorithms/core/error.h"
 #include "algorithms/core/mesh_topology.h"
 #include "algorithms/core/timer.h"
+#include "workbench/filters/pipeline_util.h"
 #include "workbench/filters/vtk_conversions.h"
 
 vtkSbHandleDeform::vtkSbHandleDeform() {
@@ -73,12 +74,7 @@ int vtkSbHandleDeform::RequestData(vtkInformation*, vtkInformationVector** in, v
     result.N.resize(0, 3);
     const double solveMs = t.milliseconds();
     output->ShallowCopy(sb::toPolyData(result));
-    auto add = [&](const char* name, double v) {
-      vtkNew<vtkDoubleArray> a;
-      a->SetName(name);
-      a->InsertNextValue(v);
-      output->GetFieldData()->AddArray(a);
-    };
+    const auto add = [&](const char* name, double v) { sb::addFieldValues(output, name, {v}); };
     add("setup_ms", setupMs);
     add("solve_ms", solveMs);
     add("region_vertices", this->RegionVertices);

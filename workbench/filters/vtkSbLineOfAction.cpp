@@ -9,6 +9,7 @@
 
 #include "algorithms/boxes/line_of_action.h"
 #include "algorithms/core/error.h"
+#include "workbench/filters/pipeline_util.h"
 #include "workbench/filters/vtk_conversions.h"
 
 vtkStandardNewMacro(vtkSbLineOfAction);
@@ -77,12 +78,8 @@ int vtkSbLineOfAction::RequestData(vtkInformation*, vtkInformationVector** in, v
       result.F.middleRows(12 * static_cast<Eigen::Index>(b), 12) = m.F.array() + 8 * static_cast<int>(b);
     }
     output->ShallowCopy(sb::toPolyData(result));
-    for (const auto& [name, v] : {std::pair<const char*, double>{"fit_err_px", r.fitErrorPx}, {"iterations", double(r.iterations)}}) {
-      vtkNew<vtkDoubleArray> a;
-      a->SetName(name);
-      a->InsertNextValue(v);
-      output->GetFieldData()->AddArray(a);
-    }
+    sb::addFieldValues(output, "fit_err_px", {r.fitErrorPx});
+    sb::addFieldValues(output, "iterations", {static_cast<double>(r.iterations)});
   } catch (const sb::Error& e) {
     vtkErrorMacro(<< e.what());
     return 0;

@@ -12,6 +12,7 @@
 #include "algorithms/deformation/template_deformation.h"
 #include "algorithms/skeleton/joint_pairing.h"
 #include "algorithms/skeleton/skin_weights.h"
+#include "workbench/filters/pipeline_util.h"
 #include "workbench/filters/vtk_conversions.h"
 
 vtkStandardNewMacro(vtkSbSkeletonDeform);
@@ -59,12 +60,7 @@ int vtkSbSkeletonDeform::RequestData(vtkInformation*, vtkInformationVector** in,
     } else {
       output->ShallowCopy(input);
     }
-    auto add = [&](const char* name, double v) {
-      vtkNew<vtkDoubleArray> a;
-      a->SetName(name);
-      a->InsertNextValue(v);
-      output->GetFieldData()->AddArray(a);
-    };
+    const auto add = [&](const char* name, double v) { sb::addFieldValues(output, name, {v}); };
     add("skeleton_ms", t.milliseconds());
     add("skeleton_applied", apply ? 1 : 0);
     add("rig_bones", apply ? static_cast<double>(this->GetUsedRig()->bones.size()) : 0.0);
