@@ -38,6 +38,7 @@ sb_library(sb_algorithms
     boxes/sculpt_shape.cpp
     boxes/box_parts.cpp
     sfs/shape_from_shading.cpp
+    primitives/primitives.cpp
   PUBLIC
     Eigen3::Eigen
     nlohmann_json::nlohmann_json

@@ -20,24 +20,25 @@ using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Mesh = CGAL::Surface_mesh<Kernel::Point_3>;
 namespace PMP = CGAL::Polygon_mesh_processing;
 
-Mesh toSurfaceMesh(const TriMesh& m) {
-  Mesh sm;
-  std::vector<Mesh::Vertex_index> v;
+template <class M> M toSurfaceMeshT(const TriMesh& m) {
+  M sm;
+  std::vector<typename M::Vertex_index> v;
   for (int i = 0; i < m.vertexCount(); ++i) v.push_back(sm.add_vertex({m.V(i, 0), m.V(i, 1), m.V(i, 2)}));
   for (int f = 0; f < m.faceCount(); ++f)
-    if (sm.add_face(v[m.F(f, 0)], v[m.F(f, 1)], v[m.F(f, 2)]) == Mesh::null_face())
+    if (sm.add_face(v[m.F(f, 0)], v[m.F(f, 1)], v[m.F(f, 2)]) == M::null_face())
       throw Error(ErrorCode::InvalidMesh, "sculpting: face " + std::to_string(f) + " breaks the mesh's orientation");
   return sm;
 }
+Mesh toSurfaceMesh(const TriMesh& m) { return toSurfaceMeshT<Mesh>(m); }
 
-TriMesh fromSurfaceMesh(const Mesh& sm) {
+template <class M> TriMesh fromSurfaceMeshT(const M& sm) {
   TriMesh m;
-  std::map<Mesh::Vertex_index, int> id;
+  std::map<typename M::Vertex_index, int> id;
   m.V.resize(static_cast<Eigen::Index>(sm.number_of_vertices()), 3);
   int k = 0;
   for (auto v : sm.vertices()) {
     const auto& p = sm.point(v);
-    m.V.row(k) << p.x(), p.y(), p.z();
+    m.V.row(k) << CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z());
     id[v] = k++;
   }
   m.F.resize(static_cast<Eigen::Index>(sm.number_of_faces()), 3);
@@ -53,6 +54,7 @@ TriMesh fromSurfaceMesh(const Mesh& sm) {
   }
   return m;
 }
+TriMesh fromSurfaceMesh(const Mesh& sm) { return fromSurfaceMeshT(sm); }
 
 void requireClosed(const TriMesh& mesh, const char* what) {
   const MeshReport r = validateMesh(mesh);
@@ -136,7 +138,12 @@ TriMesh joinMeshes(const TriMesh& a, const TriMesh& b) {
     throw Error(ErrorCode::InvalidMesh, "a join needs pieces without self-intersections");
   if (!PMP::corefine_and_compute_union(ma, mb, out))
     throw Error(ErrorCode::NumericalFailure, "the union of the two pieces is not a valid solid");
-  return fromSurfaceMesh(out);
+  TriMesh u = fromSurfaceMesh(out);
+  const MeshReport r = validateMesh(u); // e.g. a pinched vertex where the pieces touch, split by CGAL
+  if (!r.closed() || !r.manifold())
+    throw Error(ErrorCode::NumericalFailure, "the union of the two pieces is not a closed manifold (" + std::to_string(r.boundaryEdges) +
+                                                 " boundary edges)");
+  return u;
 }
 
 TriMesh cutMesh(const TriMesh& mesh, const CutPlane& plane) {

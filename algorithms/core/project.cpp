@@ -98,6 +98,26 @@ std::string projectToString(const Project& project, const std::string& projectDi
     }
     j["boxes"] = boxes;
   }
+  if (!project.primitives.empty()) {
+    json prims = json::array();
+    const auto vec = [](const Eigen::Vector3d& v) { return json::array({v.x(), v.y(), v.z()}); };
+    for (const auto& pr : project.primitives) {
+      json jp = {{"type", pr.type}};
+      if (pr.type == "cylinder") {
+        json c = json::array(), sec = json::array();
+        for (const auto& v : pr.controls) c.push_back(vec(v));
+        for (const auto& v : pr.sections) sec.push_back(vec(v));
+        jp["controls"] = c;
+        jp["sections"] = sec;
+        jp["subdivisions"] = pr.subdivisions;
+      } else {
+        jp["centre"] = vec(pr.centre);
+        jp["size"] = vec(pr.size);
+      }
+      prims.push_back(jp);
+    }
+    j["primitives"] = prims;
+  }
   return j.dump(1) + "\n";
 }
 
@@ -156,6 +176,28 @@ Project projectFromString(const std::string& text, const std::string& projectDir
                                                " is not an earlier box");
       if (b.contains("shape")) pb.shape = meshFromJson(b["shape"], "box " + std::to_string(index) + " shape");
       p.boxes.push_back(pb);
+    }
+    const auto vec = [](const json& a, const std::string& what) {
+      Eigen::Vector3d v;
+      for (int k = 0; k < 3; ++k) v(k) = a.at(static_cast<std::size_t>(k)).get<double>();
+      if (!v.allFinite()) throw Error(ErrorCode::FileFormat, what + " is not finite");
+      return v;
+    };
+    for (const auto& jp : j.value("primitives", json::array())) {
+      ProjectPrimitive pr;
+      const std::string what = "primitive " + std::to_string(p.primitives.size());
+      pr.type = jp.at("type").get<std::string>();
+      if (pr.type == "cylinder") {
+        for (const auto& c : jp.at("controls")) pr.controls.push_back(vec(c, what + " control point"));
+        for (const auto& c : jp.at("sections")) pr.sections.push_back(vec(c, what + " section"));
+        pr.subdivisions = jp.value("subdivisions", 3);
+      } else if (pr.type == "ellipsoid" || pr.type == "box") {
+        pr.centre = vec(jp.at("centre"), what + " centre");
+        pr.size = vec(jp.at("size"), what + " size");
+      } else {
+        throw Error(ErrorCode::FileFormat, what + ": unknown type '" + pr.type + "' (cylinder, ellipsoid or box)");
+      }
+      p.primitives.push_back(pr);
     }
     return p;
   } catch (const json::exception& e) {

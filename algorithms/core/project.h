@@ -39,6 +39,18 @@ struct ProjectBox {
   TriMesh shape; // empty: the box itself
 };
 
+// A primitive of the hybrid modeller (thesis 4.3.1), as stored: a generalized
+// cylinder (its spine's control points and one (s_u, s_v, theta) section per
+// control point or one for all, and its subdivision level), an ellipsoid
+// (centre, semi-axes) or a box (centre, edge lengths). World units.
+struct ProjectPrimitive {
+  std::string type = "cylinder"; // cylinder | ellipsoid | box
+  std::vector<Eigen::Vector3d> controls;
+  std::vector<Eigen::Vector3d> sections; // (s_u, s_v, theta radians)
+  int subdivisions = 3;
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero(), size = Eigen::Vector3d::Ones();
+};
+
 struct Project {
   std::string title = "Untitled";
   std::vector<ProjectFilter> filters;
@@ -50,6 +62,7 @@ struct Project {
   std::vector<SessionCurve> guidedCurves;
   std::vector<JointPair> jointPairs;
   std::vector<ProjectBox> boxes; // Sketch-to-Box
+  std::vector<ProjectPrimitive> primitives; // the hybrid modeller's base mesh
 };
 
 constexpr int kProjectFormatVersion = 1;

@@ -31,6 +31,7 @@
 #include "algorithms/core/file_util.h"
 #include "algorithms/core/mesh_validation.h"
 #include "algorithms/boxes/box_io.h"
+#include "algorithms/primitives/primitives.h"
 #include "algorithms/boxes/box_parts.h"
 #include "algorithms/boxes/line_of_action.h"
 #include "algorithms/boxes/sculpt.h"
@@ -268,6 +269,12 @@ int main(int argc, char** argv) {
   cTpl->add_flag("--quick", tplQuick, "two variants only");
 
   // report
+  // primitives
+  std::string primProject, primOut;
+  auto* cPrim = app.add_subcommand("primitives", "the hybrid modeller's base mesh (thesis 4.3.1): the union of a project's primitives");
+  cPrim->add_option("--project", primProject, "project file with \"primitives\" (cylinder, ellipsoid, box)")->required();
+  cPrim->add_option("--out", primOut, "the watertight base mesh (obj, ply, stl, off, vtp)")->required();
+
   sb::ReportOptions rep;
   auto* cRep = app.add_subcommand("report", "run the benchmarks and write the report (needs an X display for charts)");
   cRep->add_option("--out", rep.outDir, "report folder");
@@ -612,6 +619,16 @@ int main(int argc, char** argv) {
       emit({{"out", fs::absolute(rep.outDir).string()}, {"files", r.files}, {"failed_sections", failed}}, "");
       for (const auto& f : r.failedSections) std::fprintf(stderr, "sketchbench: error: section %s\n", f.c_str());
       return r.failedSections.empty() ? 0 : 1;
+    }
+    if (*cPrim) {
+      const sb::Project p = sb::loadProject(primProject);
+      const sb::BaseMeshResult b = sb::baseMesh(p.primitives);
+      sb::writeMesh(b.mesh, primOut);
+      const sb::MeshReport r = sb::validateMesh(b.mesh);
+      emit({{"out", primOut}, {"primitives", p.primitives.size()}, {"triangles_per_primitive", b.trianglesPerPrimitive},
+            {"triangles", b.mesh.faceCount()}, {"closed", r.closed() && r.manifold()}, {"perturbed_unions", b.perturbed}, {"volume", sb::meshVolume(b.mesh)}, {"ms", b.ms}},
+           "");
+      return 0;
     }
     if (*cBoxInfer) {
       const auto corners = sb::loadBoxCorners(boxCorners);
