@@ -11,11 +11,13 @@
 #include <sys/wait.h>
 
 #include "algorithms/boxes/box_inference.h"
-#include "datasets/dataset_paths.h"
 #include "algorithms/core/file_util.h"
 #include "algorithms/core/project.h"
 #include "algorithms/core/session.h"
+#include "algorithms/sfs/shape_from_shading.h"
+#include "datasets/dataset_paths.h"
 #include "datasets/makehuman.h"
+#include "workbench/filters/image_io.h"
 #include "workbench/filters/mesh_io.h"
 #include "tests/test_util.h"
 
@@ -544,4 +546,34 @@ TEST(Cli, PrimitivesBuildsTheWatertightBaseMeshOfAProject) {
   EXPECT_NE(none.status, 0);
   EXPECT_NE(none.err.find("no primitives"), std::string::npos) << none.err;
   EXPECT_FALSE(fs::exists(dir.file("x.obj")));
+}
+
+TEST(Cli, SfsTurnsAShadedImageIntoAHeightMapPreviewAndRelief) {
+  sb::test::TempDir dir;
+  cv::Mat z, m;
+  sb::sphereHeight(48, 20, z, m);
+  const sb::Reflectance R = sb::Reflectance::fromLight(Eigen::Vector3d(0.3, 0.2, 1.0));
+  cv::Mat img8;
+  cv::Mat shaded = sb::renderShading(z, R);
+  shaded.setTo(0, m == 0);
+  shaded.convertTo(img8, CV_8U, 255.0);
+  img8.setTo(1, (img8 == 0) & (m != 0)); // keep the object's pixels non-zero: the default mask
+  sb::writeImage(dir.file("sphere.png"), img8);
+  const CliRun r = sketchbench("sfs " + dir.file("sphere.png") + " --light 0.3,0.2,1 --iterations 20 --out " + dir.file("h.tiff") +
+                                   " --preview " + dir.file("h.png") + " --mesh " + dir.file("relief.obj"), dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = json::parse(r.out);
+  EXPECT_LT(j["energy_last"].get<double>(), j["energy_first"].get<double>());
+  EXPECT_EQ(j["pixels"].get<int>(), cv::countNonZero(m));
+  const cv::Mat h = sb::readImage(dir.file("h.tiff"));
+  EXPECT_EQ(h.type(), CV_32F);
+  EXPECT_EQ(h.rows, 48);
+  EXPECT_TRUE(fs::exists(dir.file("h.png")));
+  EXPECT_GT(j["mesh_triangles"].get<int>(), 1000);
+  const CliRun bad = sketchbench("sfs " + dir.write("x.png", "not an image") + " --out " + dir.file("y.tiff"), dir);
+  EXPECT_NE(bad.status, 0);
+  const CliRun from = sketchbench("sfs " + dir.file("sphere.png") + " --light 0,0,-1 --out " + dir.file("y.tiff"), dir);
+  EXPECT_NE(from.status, 0);
+  EXPECT_NE(from.err.find("viewer"), std::string::npos) << from.err;
+  EXPECT_FALSE(fs::exists(dir.file("y.tiff")));
 }

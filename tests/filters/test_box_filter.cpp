@@ -180,3 +180,21 @@ TEST(LineOfActionFilter, AChainOfBoxMeshesIsPosedAlongTheStroke) {
   f->SetInputData(0, toPolyData(bad));
   EXPECT_THROW(updateOrThrow(f, "line of action"), Error);
 }
+
+#include "workbench/filters/vtkSbGeneralizedCylinder.h"
+
+TEST(GeneralizedCylinderFilter, AStrokeBecomesAClosedCylinderAndBadInputFails) {
+  vtkNew<vtkSbGeneralizedCylinder> f;
+  std::vector<Eigen::Vector2d> s;
+  for (int k = 0; k <= 20; ++k) s.emplace_back(100 + 6 * k, 200 - 20 * std::sin(0.15 * k));
+  f->SetInputData(strokeData({s}));
+  f->properties().set("Radius", 6.0);
+  f->properties().set("Subdivisions", 2LL);
+  updateOrThrow(f, "generalized cylinder");
+  const TriMesh m = fromPolyData(f->GetOutput());
+  EXPECT_TRUE(validateMesh(m).closed());
+  EXPECT_NEAR(f->GetOutput()->GetFieldData()->GetArray("rings")->GetTuple1(0), 3 * 4 + 1, 0.0);
+  EXPECT_THROW(f->properties().set("Subdivisions", 6LL), Error); // out of 0..5
+  f->SetInputData(strokeData({{{1, 1}}}));
+  EXPECT_THROW(updateOrThrow(f, "generalized cylinder"), Error);
+}

@@ -32,6 +32,7 @@
 #include "algorithms/core/mesh_validation.h"
 #include "algorithms/boxes/box_io.h"
 #include "algorithms/primitives/primitives.h"
+#include "algorithms/sfs/shape_from_shading.h"
 #include "algorithms/boxes/box_parts.h"
 #include "algorithms/boxes/line_of_action.h"
 #include "algorithms/boxes/sculpt.h"
@@ -269,6 +270,28 @@ int main(int argc, char** argv) {
   cTpl->add_flag("--quick", tplQuick, "two variants only");
 
   // report
+  // sfs
+  std::string sfsImage, sfsMethod = "yang-han", sfsOut, sfsPreview, sfsMesh, sfsMask;
+  std::vector<double> sfsLight = {0, 0, 1};
+  double sfsMu = 0.02, sfsOmega = 0, sfsK = 20, sfsReliefScale = 1.0;
+  int sfsIterations = 10;
+  auto* cSfs = app.add_subcommand("sfs", "shape from shading of an image (thesis 4.3.2.1): a height map, a preview, a relief mesh");
+  cSfs->add_option("IMAGE", sfsImage, "the shaded image (PNG, TIFF, PGM, ...; grey levels / 255 are the intensities)")->required();
+  cSfs->add_option("--method", sfsMethod, "yang-han (gradient descent, eq 4.5-4.7; the Tsai-Shah baseline is not built yet)")
+      ->check(CLI::IsMember({"yang-han"}));
+  cSfs->add_option("--mu", sfsMu, "step (thesis: 0.02; 0.5 distorts, Fig. 56)")->check(CLI::PositiveNumber);
+  cSfs->add_option("--iterations", sfsIterations, "gradient steps (thesis: 10)")->check(CLI::Range(0, 100000));
+  cSfs->add_option("--omega", sfsOmega, "specular share w of the hybrid reflectance (eq 4.6)")->check(CLI::Range(0.0, 1.0));
+  cSfs->add_option("--exponent", sfsK, "specular exponent K")->check(CLI::Range(1.0, 1000.0));
+  cSfs->add_option("--light", sfsLight, "light direction X,Y,Z (x along columns, y down the rows, z towards the viewer)")
+      ->delimiter(',')
+      ->expected(3);
+  cSfs->add_option("--mask", sfsMask, "the object's mask (non-zero inside); default: the pixels brighter than 0");
+  cSfs->add_option("--out", sfsOut, "the height map, 32-bit float TIFF (pixels)")->required();
+  cSfs->add_option("--preview", sfsPreview, "the height map scaled to 8 bits (PNG)");
+  cSfs->add_option("--mesh", sfsMesh, "the relief mesh (obj, ply, stl, off, vtp)");
+  cSfs->add_option("--relief-scale", sfsReliefScale, "height scale of the relief mesh")->check(CLI::PositiveNumber);
+
   // primitives
   std::string primProject, primOut;
   auto* cPrim = app.add_subcommand("primitives", "the hybrid modeller's base mesh (thesis 4.3.1): the union of a project's primitives");
@@ -619,6 +642,46 @@ int main(int argc, char** argv) {
       emit({{"out", fs::absolute(rep.outDir).string()}, {"files", r.files}, {"failed_sections", failed}}, "");
       for (const auto& f : r.failedSections) std::fprintf(stderr, "sketchbench: error: section %s\n", f.c_str());
       return r.failedSections.empty() ? 0 : 1;
+    }
+    if (*cSfs) {
+      const cv::Mat raw = sb::readImage(sfsImage, sb::ImageReadMode::Gray8);
+      cv::Mat image;
+      raw.convertTo(image, CV_64F, 1.0 / 255.0);
+      cv::Mat mask;
+      if (sfsMask.empty()) {
+        mask = raw > 0;
+      } else {
+        mask = sb::readImage(sfsMask, sb::ImageReadMode::Gray8) > 0;
+        if (mask.size() != image.size()) throw sb::Error(sb::ErrorCode::InvalidArgument, sfsMask + ": the mask's size differs from the image's");
+      }
+      const sb::Reflectance R = sb::Reflectance::fromLight(Eigen::Vector3d(sfsLight[0], sfsLight[1], sfsLight[2]), sfsOmega, sfsK);
+      sb::SfsParams p;
+      p.mu = sfsMu;
+      p.iterations = sfsIterations;
+      const sb::SfsResult r = sb::yangHan(image, mask, R, p);
+      cv::Mat h32;
+      r.height.convertTo(h32, CV_32F);
+      sb::writeImage(sfsOut, h32);
+      ojson out = {{"method", sfsMethod}, {"iterations", p.iterations}, {"mu", p.mu}, {"omega", sfsOmega},
+                   {"pixels", cv::countNonZero(mask)}, {"energy_first", r.energy.front()}, {"energy_last", r.energy.back()},
+                   {"ms", r.ms}, {"out", sfsOut}};
+      if (!sfsPreview.empty()) {
+        double lo = 0, hi = 0;
+        cv::minMaxLoc(r.height, &lo, &hi, nullptr, nullptr, mask);
+        cv::Mat preview;
+        r.height.convertTo(preview, CV_8U, hi > lo ? 255.0 / (hi - lo) : 0.0, hi > lo ? -255.0 * lo / (hi - lo) : 0.0);
+        preview.setTo(0, mask == 0);
+        sb::writeImage(sfsPreview, preview);
+        out["preview"] = sfsPreview;
+      }
+      if (!sfsMesh.empty()) {
+        const sb::TriMesh relief = sb::reliefMesh(r.height, mask, sfsReliefScale);
+        sb::writeMesh(relief, sfsMesh);
+        out["mesh"] = sfsMesh;
+        out["mesh_triangles"] = relief.faceCount();
+      }
+      emit(out, "");
+      return 0;
     }
     if (*cPrim) {
       const sb::Project p = sb::loadProject(primProject);

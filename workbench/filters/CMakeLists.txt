@@ -13,6 +13,7 @@ sb_library(sb_vtk
     vtkSbCageDeform.cpp
     vtkSbBoxSculpt.cpp
     vtkSbLineOfAction.cpp
+    vtkSbGeneralizedCylinder.cpp
     vtkSbSuggestiveContours.cpp
     vtkSbContourCorrespondence.cpp
     vtkSbSkeletonDeform.cpp
