@@ -153,9 +153,8 @@ Eigen::Matrix3d boxViewRotation(BoxView view) {
 }
 
 BoxView boxViewFromName(const std::string& name) {
-  if (name == "front") return BoxView::Front;
-  if (name == "side") return BoxView::Side;
-  if (name == "top") return BoxView::Top;
+  for (BoxView v : {BoxView::Front, BoxView::Side, BoxView::Top})
+    if (name == boxViewName(v)) return v;
   throw Error(ErrorCode::InvalidArgument, "unknown view '" + name + "' (front, side or top)");
 }
 

@@ -20,25 +20,24 @@ using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Mesh = CGAL::Surface_mesh<Kernel::Point_3>;
 namespace PMP = CGAL::Polygon_mesh_processing;
 
-template <class M> M toSurfaceMeshT(const TriMesh& m) {
-  M sm;
-  std::vector<typename M::Vertex_index> v;
+Mesh toSurfaceMesh(const TriMesh& m) {
+  Mesh sm;
+  std::vector<Mesh::Vertex_index> v;
   for (int i = 0; i < m.vertexCount(); ++i) v.push_back(sm.add_vertex({m.V(i, 0), m.V(i, 1), m.V(i, 2)}));
   for (int f = 0; f < m.faceCount(); ++f)
-    if (sm.add_face(v[m.F(f, 0)], v[m.F(f, 1)], v[m.F(f, 2)]) == M::null_face())
+    if (sm.add_face(v[m.F(f, 0)], v[m.F(f, 1)], v[m.F(f, 2)]) == Mesh::null_face())
       throw Error(ErrorCode::InvalidMesh, "sculpting: face " + std::to_string(f) + " breaks the mesh's orientation");
   return sm;
 }
-Mesh toSurfaceMesh(const TriMesh& m) { return toSurfaceMeshT<Mesh>(m); }
 
-template <class M> TriMesh fromSurfaceMeshT(const M& sm) {
+TriMesh fromSurfaceMesh(const Mesh& sm) {
   TriMesh m;
-  std::map<typename M::Vertex_index, int> id;
+  std::map<Mesh::Vertex_index, int> id;
   m.V.resize(static_cast<Eigen::Index>(sm.number_of_vertices()), 3);
   int k = 0;
   for (auto v : sm.vertices()) {
     const auto& p = sm.point(v);
-    m.V.row(k) << CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z());
+    m.V.row(k) << p.x(), p.y(), p.z();
     id[v] = k++;
   }
   m.F.resize(static_cast<Eigen::Index>(sm.number_of_faces()), 3);
@@ -54,7 +53,6 @@ template <class M> TriMesh fromSurfaceMeshT(const M& sm) {
   }
   return m;
 }
-TriMesh fromSurfaceMesh(const Mesh& sm) { return fromSurfaceMeshT(sm); }
 
 void requireClosed(const TriMesh& mesh, const char* what) {
   const MeshReport r = validateMesh(mesh);
