@@ -183,6 +183,50 @@ SfsResult yangHan(const cv::Mat& image, const cv::Mat& mask, const Reflectance& 
   return out;
 }
 
+SfsResult tsaiShah(const cv::Mat& image, const cv::Mat& mask, const Reflectance& R, const TsaiShahParams& params,
+                   const ProgressFn& progress) {
+  checkInputs(image, mask, "Tsai-Shah SFS");
+  if (params.iterations < 0 || params.iterations > 100000)
+    throw Error(ErrorCode::InvalidArgument, "Tsai-Shah SFS: iterations out of range (0..100000)");
+  if (!(params.W > 0) || !std::isfinite(params.W) || !(params.S0 > 0) || !std::isfinite(params.S0))
+    throw Error(ErrorCode::InvalidArgument, "Tsai-Shah SFS: W and S0 must be positive");
+  Timer t;
+  SfsResult out;
+  cv::Mat z(image.size(), CV_64F, cv::Scalar(0)), next(image.size(), CV_64F, cv::Scalar(0));
+  cv::Mat S(image.size(), CV_64F, cv::Scalar(params.S0));
+  const Grid g{z, mask};
+  const int rows = image.rows, cols = image.cols;
+  // f = E - R at every mask pixel from the backward differences; optionally the Kalman step.
+  const auto sweep = [&](bool step) {
+    double e = 0;
+    for (int i = 0; i < rows; ++i)
+      for (int j = 0; j < cols; ++j) {
+        if (!mask.at<uchar>(i, j)) continue;
+        const double zij = z.at<double>(i, j);
+        const double p = -(zij - g.at(i, j - 1)), q = -(zij - g.at(i - 1, j));
+        double dp = 0, dq = 0;
+        const double f = image.at<double>(i, j) - R.eval(p, q, dp, dq);
+        e += f * f;
+        if (!step) continue;
+        const double df = dp + dq; // d f / d z_ij, as dp/dz_ij = dq/dz_ij = -1
+        double& s = S.at<double>(i, j);
+        const double K = s * df / (params.W + df * df * s);
+        next.at<double>(i, j) = zij - K * f;
+        s *= 1 - K * df;
+      }
+    return e;
+  };
+  for (int it = 0; it < params.iterations; ++it) {
+    out.energy.push_back(sweep(true));
+    next.copyTo(z);
+    reportProgress(progress, (it + 1.0) / params.iterations, "Tsai-Shah SFS");
+  }
+  out.energy.push_back(sweep(false));
+  out.height = z;
+  out.ms = t.milliseconds();
+  return out;
+}
+
 SfsErrors sfsErrors(const cv::Mat& height, const cv::Mat& truth, const cv::Mat& mask) {
   if (height.size() != truth.size() || height.size() != mask.size() || height.type() != CV_64F || truth.type() != CV_64F ||
       mask.type() != CV_8U)
@@ -262,6 +306,18 @@ TriMesh reliefMesh(const cv::Mat& height, const cv::Mat& mask, double heightScal
   m.F.resize(static_cast<Eigen::Index>(F.size()), 3);
   for (std::size_t k = 0; k < F.size(); ++k) m.F.row(static_cast<Eigen::Index>(k)) = F[k].transpose();
   return m;
+}
+
+cv::Mat heightPreview(const cv::Mat& height, const cv::Mat& mask) {
+  if (height.empty() || height.type() != CV_64F || mask.size() != height.size() || mask.type() != CV_8U)
+    throw Error(ErrorCode::InvalidArgument, "height preview: a CV_64F height and a CV_8U mask of one size");
+  double lo = 0, hi = 0;
+  if (cv::countNonZero(mask) > 0) cv::minMaxLoc(height, &lo, &hi, nullptr, nullptr, mask);
+  cv::Mat preview;
+  const double a = hi > lo ? 254.0 / (hi - lo) : 0.0;
+  height.convertTo(preview, CV_8U, a, 1.0 - a * lo + (hi > lo ? 0.0 : 127.0));
+  preview.setTo(0, mask == 0);
+  return preview;
 }
 
 } // namespace sb

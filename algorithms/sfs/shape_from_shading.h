@@ -62,10 +62,37 @@ struct SfsResult {
 // Measured: the energy falls at every step, but central differences leave an
 // odd-even (checkerboard) null space, so long runs fit the image with a
 // nearly flat surface rather than the sphere: with the thesis's mu = 0.02 and
-// 10 iterations it is a detail generator, as EVALUATION.md says. (The Tsai-Shah
-// baseline is not built yet.)
+// 10 iterations it is a detail generator, as EVALUATION.md says.
 SfsResult yangHan(const cv::Mat& image, const cv::Mat& mask, const Reflectance& R, const SfsParams& params = {},
                   const ProgressFn& progress = {});
+
+// Tsai & Shah 1994, the linear baseline (ALGORITHMS.md chapter 4 item 6), in
+// the same convention with backward differences p_ij = -(z_ij - z_i,j-1),
+// q_ij = -(z_ij - z_i-1,j): per pixel, f(z_ij) = E_ij - R(p, q) is linearised
+// around the current z (f' = R_p + R_q) and one regularised (Kalman) step is
+// taken, z <- z - K f with K = S f' / (W + f'^2 S), S <- (1 - K f') S (Jacobi:
+// every pixel reads the previous iterate). S starts at S0 per pixel, so the
+// first step is Newton's where f' is well away from sqrt(W) and a damped one
+// where it is not (a plain Newton step divides by zero at a flat start under
+// frontal light); later steps shrink as S does. Neighbours outside the mask read
+// as height 0 (the occluding boundary).
+// Measured on the 64 px sphere, light (0.3, 0.2, 1): 2 iterations lower the
+// image energy by a quarter and leave a mean normal error of 18 degrees after
+// alignment (a flat answer: 43); the aligned scale is negative (each pixel's
+// first step takes the root of its own linearisation, a local ramp rather than
+// the dome), and longer runs drift (50 iterations: 37 degrees). Under frontal
+// light f' = 0 at a flat start, so K = 0 and the answer stays flat: the
+// method needs an oblique light. A raster-order (Gauss-Seidel) variant was
+// tried and diverges (|z| ~ 1e3 after one sweep), so the update is Jacobi as
+// in Tsai and Shah's own code.
+struct TsaiShahParams {
+  int iterations = 2; // usually 1-2 on synthetic images (ALGORITHMS.md)
+  double W = 1e-8;    // the measurement noise of the Kalman form
+  double S0 = 1.0;    // the initial state variance
+};
+
+SfsResult tsaiShah(const cv::Mat& image, const cv::Mat& mask, const Reflectance& R, const TsaiShahParams& params = {},
+                   const ProgressFn& progress = {});
 
 struct SfsErrors {
   double depthMean = 0, depthStd = 0; // |a z + b - z_gt| after the least-squares scale a and offset b, px
@@ -87,5 +114,8 @@ namespace sb {
 // does), two triangles per 2 x 2 block of mask pixels, facing +z. An open
 // surface (a relief to transfer, not a solid). Throws sb::Error for an empty mask.
 TriMesh reliefMesh(const cv::Mat& height, const cv::Mat& mask, double heightScale = 1.0);
+
+// A height map as an 8-bit picture: the mask's range stretched to 1..255, 0 outside.
+cv::Mat heightPreview(const cv::Mat& height, const cv::Mat& mask);
 
 } // namespace sb

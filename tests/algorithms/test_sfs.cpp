@@ -123,3 +123,49 @@ TEST(Sfs, TheReliefMeshIsAGridOfTheMaskFacingTheViewer) {
   for (int f = 0; f < r.faceCount(); ++f) EXPECT_GT(n(f, 2), 0.99);
   EXPECT_THROW(reliefMesh(z, cv::Mat(4, 5, CV_8U, cv::Scalar(0))), Error);
 }
+
+// One Tsai-Shah iteration from a flat start is, at every pixel, one Kalman
+// step of its own linearisation (neighbours at 0): z = -K f with
+// K = S0 f' / (W + f'^2 S0), f = E - R(0, 0), f' = R_p(0, 0) + R_q(0, 0).
+TEST(Sfs, TsaiShahFirstIterationIsTheKalmanStepOfEachPixel) {
+  cv::Mat z, m;
+  sphereHeight(32, 12, z, m);
+  const Reflectance R(0.4, 0.25);
+  const cv::Mat img = renderShading(z, R);
+  TsaiShahParams p;
+  p.iterations = 1;
+  const SfsResult r = tsaiShah(img, m, R, p);
+  double dp = 0, dq = 0;
+  const double r0 = R.eval(0, 0, dp, dq), df = dp + dq;
+  const double K = p.S0 * df / (p.W + df * df * p.S0);
+  for (int i = 0; i < 32; ++i)
+    for (int j = 0; j < 32; ++j) {
+      const double want = m.at<uchar>(i, j) ? -K * (img.at<double>(i, j) - r0) : 0.0;
+      EXPECT_NEAR(r.height.at<double>(i, j), want, 1e-12) << i << "," << j;
+    }
+}
+
+// Bounds from the measured behaviour (see the header): at 64 px under light
+// (0.3, 0.2, 1), 2 iterations lower the energy by a quarter (bound 15 %) and
+// reach 18 degrees of normal error after alignment (bound 25; flat: 43).
+// Under frontal light f' = 0 at a flat start: the answer stays flat and finite.
+TEST(Sfs, TsaiShahOnTheSphere) {
+  cv::Mat z, m;
+  sphereHeight(64, 28.8, z, m);
+  const Reflectance R = Reflectance::fromLight(Eigen::Vector3d(0.3, 0.2, 1.0));
+  const SfsResult r = tsaiShah(renderShading(z, R), m, R);
+  ASSERT_EQ(r.energy.size(), 3u);
+  EXPECT_LT(r.energy.back(), 0.85 * r.energy.front());
+  const SfsErrors e = sfsErrors(r.height, z, m);
+  const SfsErrors flat = sfsErrors(cv::Mat(64, 64, CV_64F, cv::Scalar(0)), z, m);
+  EXPECT_LT(e.normalDegMean, 25.0);
+  EXPECT_GT(flat.normalDegMean, 40.0);
+  const Reflectance frontal(0, 0);
+  const SfsResult still = tsaiShah(renderShading(z, frontal), m, frontal);
+  EXPECT_EQ(cv::countNonZero(still.height != 0), 0);
+  EXPECT_TRUE(cv::checkRange(still.height));
+  TsaiShahParams bad;
+  bad.W = 0;
+  EXPECT_THROW(tsaiShah(renderShading(z, R), m, R, bad), Error);
+  EXPECT_THROW(tsaiShah(renderShading(z, R), cv::Mat(64, 64, CV_8U, cv::Scalar(0)), R), Error);
+}

@@ -570,6 +570,12 @@ TEST(Cli, SfsTurnsAShadedImageIntoAHeightMapPreviewAndRelief) {
   EXPECT_EQ(h.rows, 48);
   EXPECT_TRUE(fs::exists(dir.file("h.png")));
   EXPECT_GT(j["mesh_triangles"].get<int>(), 1000);
+  const CliRun ts = sketchbench("sfs " + dir.file("sphere.png") + " --method tsai-shah --light 0.3,0.2,1 --out " + dir.file("t.tiff"), dir);
+  ASSERT_EQ(ts.status, 0) << ts.err;
+  const json jt = json::parse(ts.out);
+  EXPECT_EQ(jt["iterations"].get<int>(), 2); // the method's own default
+  EXPECT_LT(jt["energy_last"].get<double>(), jt["energy_first"].get<double>());
+  EXPECT_EQ(sb::readImage(dir.file("t.tiff")).rows, 48);
   const CliRun bad = sketchbench("sfs " + dir.write("x.png", "not an image") + " --out " + dir.file("y.tiff"), dir);
   EXPECT_NE(bad.status, 0);
   const CliRun from = sketchbench("sfs " + dir.file("sphere.png") + " --light 0,0,-1 --out " + dir.file("y.tiff"), dir);

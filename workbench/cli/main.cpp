@@ -274,13 +274,13 @@ int main(int argc, char** argv) {
   std::string sfsImage, sfsMethod = "yang-han", sfsOut, sfsPreview, sfsMesh, sfsMask;
   std::vector<double> sfsLight = {0, 0, 1};
   double sfsMu = 0.02, sfsOmega = 0, sfsK = 20, sfsReliefScale = 1.0;
-  int sfsIterations = 10;
+  int sfsIterations = -1;
   auto* cSfs = app.add_subcommand("sfs", "shape from shading of an image (thesis 4.3.2.1): a height map, a preview, a relief mesh");
   cSfs->add_option("IMAGE", sfsImage, "the shaded image (PNG, TIFF, PGM, ...; grey levels / 255 are the intensities)")->required();
-  cSfs->add_option("--method", sfsMethod, "yang-han (gradient descent, eq 4.5-4.7; the Tsai-Shah baseline is not built yet)")
-      ->check(CLI::IsMember({"yang-han"}));
+  cSfs->add_option("--method", sfsMethod, "yang-han (gradient descent, eq 4.5-4.7) or tsai-shah (the linear baseline, Kalman form)")
+      ->check(CLI::IsMember({"yang-han", "tsai-shah"}));
   cSfs->add_option("--mu", sfsMu, "step (thesis: 0.02; 0.5 distorts, Fig. 56)")->check(CLI::PositiveNumber);
-  cSfs->add_option("--iterations", sfsIterations, "gradient steps (thesis: 10)")->check(CLI::Range(0, 100000));
+  cSfs->add_option("--iterations", sfsIterations, "iterations (default: yang-han 10 as in the thesis, tsai-shah 2)")->check(CLI::Range(0, 100000));
   cSfs->add_option("--omega", sfsOmega, "specular share w of the hybrid reflectance (eq 4.6)")->check(CLI::Range(0.0, 1.0));
   cSfs->add_option("--exponent", sfsK, "specular exponent K")->check(CLI::Range(1.0, 1000.0));
   cSfs->add_option("--light", sfsLight, "light direction X,Y,Z (x along columns, y down the rows, z towards the viewer)")
@@ -655,23 +655,28 @@ int main(int argc, char** argv) {
         if (mask.size() != image.size()) throw sb::Error(sb::ErrorCode::InvalidArgument, sfsMask + ": the mask's size differs from the image's");
       }
       const sb::Reflectance R = sb::Reflectance::fromLight(Eigen::Vector3d(sfsLight[0], sfsLight[1], sfsLight[2]), sfsOmega, sfsK);
-      sb::SfsParams p;
-      p.mu = sfsMu;
-      p.iterations = sfsIterations;
-      const sb::SfsResult r = sb::yangHan(image, mask, R, p);
+      sb::SfsResult r;
+      int iterations = sfsIterations;
+      if (sfsMethod == "tsai-shah") {
+        sb::TsaiShahParams p;
+        if (iterations >= 0) p.iterations = iterations;
+        iterations = p.iterations;
+        r = sb::tsaiShah(image, mask, R, p);
+      } else {
+        sb::SfsParams p;
+        p.mu = sfsMu;
+        if (iterations >= 0) p.iterations = iterations;
+        iterations = p.iterations;
+        r = sb::yangHan(image, mask, R, p);
+      }
       cv::Mat h32;
       r.height.convertTo(h32, CV_32F);
       sb::writeImage(sfsOut, h32);
-      ojson out = {{"method", sfsMethod}, {"iterations", p.iterations}, {"mu", p.mu}, {"omega", sfsOmega},
+      ojson out = {{"method", sfsMethod}, {"iterations", iterations}, {"mu", sfsMethod == "yang-han" ? ojson(sfsMu) : ojson()}, {"omega", sfsOmega},
                    {"pixels", cv::countNonZero(mask)}, {"energy_first", r.energy.front()}, {"energy_last", r.energy.back()},
                    {"ms", r.ms}, {"out", sfsOut}};
       if (!sfsPreview.empty()) {
-        double lo = 0, hi = 0;
-        cv::minMaxLoc(r.height, &lo, &hi, nullptr, nullptr, mask);
-        cv::Mat preview;
-        r.height.convertTo(preview, CV_8U, hi > lo ? 255.0 / (hi - lo) : 0.0, hi > lo ? -255.0 * lo / (hi - lo) : 0.0);
-        preview.setTo(0, mask == 0);
-        sb::writeImage(sfsPreview, preview);
+        sb::writeImage(sfsPreview, sb::heightPreview(r.height, mask));
         out["preview"] = sfsPreview;
       }
       if (!sfsMesh.empty()) {
