@@ -39,6 +39,8 @@ sb_library(sb_algorithms
     boxes/box_parts.cpp
     sfs/shape_from_shading.cpp
     primitives/primitives.cpp
+    detail/exponential_map.cpp
+    detail/detail_transfer.cpp
   PUBLIC
     Eigen3::Eigen
     nlohmann_json::nlohmann_json

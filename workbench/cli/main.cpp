@@ -32,6 +32,7 @@
 #include "algorithms/core/mesh_validation.h"
 #include "algorithms/boxes/box_io.h"
 #include "algorithms/primitives/primitives.h"
+#include "algorithms/detail/detail_transfer.h"
 #include "algorithms/sfs/shape_from_shading.h"
 #include "algorithms/boxes/box_parts.h"
 #include "algorithms/boxes/line_of_action.h"
@@ -291,6 +292,24 @@ int main(int argc, char** argv) {
   cSfs->add_option("--preview", sfsPreview, "the height map scaled to 8 bits (PNG)");
   cSfs->add_option("--mesh", sfsMesh, "the relief mesh (obj, ply, stl, off, vtp)");
   cSfs->add_option("--relief-scale", sfsReliefScale, "height scale of the relief mesh")->check(CLI::PositiveNumber);
+
+  // detail
+  std::string detTarget, detRelief, detOut;
+  sb::DetailParams detParams;
+  std::vector<double> detTangent;
+  auto* cDet = app.add_subcommand("detail", "detail transfer (thesis 4.3.2.2): a relief laid onto a target region through the discrete exponential map");
+  cDet->add_option("--target", detTarget, "the target mesh (or cgal:NAME)")->required();
+  cDet->add_option("--relief", detRelief, "the relief mesh facing +z (sketchbench sfs --mesh)")->required();
+  cDet->add_option("--seed", detParams.seed, "target vertex at the relief's centre")->required()->check(CLI::NonNegativeNumber);
+  cDet->add_option("--radius", detParams.radius, "geodesic radius of the region (target units)")->required()->check(CLI::PositiveNumber);
+  cDet->add_option("--out", detOut, "the detailed mesh (obj, ply, stl, off, vtp)")->required();
+  cDet->add_option("--scale", detParams.scale, "height multiplier (1: the relief's own proportions)");
+  cDet->add_option("--rotation", detParams.rotationDeg, "turn of the relief about the seed normal, degrees");
+  cDet->add_option("--tangent", detTangent, "direction X,Y,Z of the relief's x axis at the seed")->delimiter(',')->expected(3);
+  cDet->add_flag("--tile", detParams.tile, "repeat the relief (Fig. 49) instead of one copy over the disk");
+  cDet->add_option("--tile-size", detParams.tileSize, "target units per relief tile (default: the radius)")->check(CLI::NonNegativeNumber);
+  cDet->add_option("--feather", detParams.feather, "share of the radius over which the detail fades at the rim")->check(CLI::Range(0.0, 1.0));
+  cDet->add_option("--edge-length", detParams.edgeLength, "refinement target (0: one relief sample; negative: no refinement)");
 
   // primitives
   std::string primProject, primOut;
@@ -686,6 +705,18 @@ int main(int argc, char** argv) {
         out["mesh_triangles"] = relief.faceCount();
       }
       emit(out, "");
+      return 0;
+    }
+    if (*cDet) {
+      const sb::TriMesh target = sb::readMesh(meshPath(detTarget));
+      const sb::TriMesh relief = sb::readMesh(detRelief);
+      if (!detTangent.empty()) detParams.tangent = Eigen::Vector3d(detTangent[0], detTangent[1], detTangent[2]);
+      const sb::DetailResult r = sb::transferDetail(target, relief, detParams);
+      sb::writeMesh(r.mesh, detOut);
+      emit({{"out", detOut}, {"vertices", r.mesh.vertexCount()}, {"triangles", r.mesh.faceCount()}, {"added_vertices", r.addedVertices},
+            {"refine_passes", r.refinePasses}, {"displaced", r.displaced}, {"max_displacement", r.maxDisplacement},
+            {"rescaled", r.rescaled}, {"ms_refine", r.msRefine}, {"ms_map", r.msMap}, {"ms_displace", r.msDisplace}},
+           "");
       return 0;
     }
     if (*cPrim) {
