@@ -27,6 +27,7 @@ add_executable(sb_unit_tests
   filters/test_property_table.cpp
   filters/test_rendering.cpp
   filters/test_deformation_filters.cpp
+  filters/test_hybrid_filters.cpp
   evaluation/test_results.cpp
   datasets/test_makehuman.cpp
   datasets/test_muscles.cpp)

@@ -204,16 +204,31 @@ TriMesh primitiveMesh(const ProjectPrimitive& pr) {
 BaseMeshResult baseMesh(const std::vector<ProjectPrimitive>& primitives) {
   if (primitives.empty()) throw Error(ErrorCode::InvalidArgument, "the project has no primitives");
   Timer t;
-  BaseMeshResult out;
+  std::vector<TriMesh> meshes;
+  std::vector<std::string> names;
   for (std::size_t i = 0; i < primitives.size(); ++i) {
-    const std::string what = "primitive " + std::to_string(i) + " (" + primitives[i].type + ")";
-    TriMesh m;
+    names.push_back("primitive " + std::to_string(i) + " (" + primitives[i].type + ")");
     try {
-      m = primitiveMesh(primitives[i]);
+      meshes.push_back(primitiveMesh(primitives[i]));
     } catch (const Error& e) {
-      throw Error(e.code(), what + ": " + e.what());
+      throw Error(e.code(), names.back() + ": " + e.what());
     }
-    if (primitives[i].type == "ellipsoid") m.V.rowwise() += primitives[i].centre.transpose();
+    if (primitives[i].type == "ellipsoid") meshes.back().V.rowwise() += primitives[i].centre.transpose();
+  }
+  BaseMeshResult out = unionMeshes(meshes, names);
+  out.ms = t.milliseconds();
+  return out;
+}
+
+BaseMeshResult unionMeshes(const std::vector<TriMesh>& meshes, const std::vector<std::string>& names) {
+  if (meshes.empty()) throw Error(ErrorCode::InvalidArgument, "union: no meshes");
+  if (!names.empty() && names.size() != meshes.size()) throw Error(ErrorCode::InvalidArgument, "union: one name per mesh");
+  Timer t;
+  BaseMeshResult out;
+  for (std::size_t i = 0; i < meshes.size(); ++i) {
+    const std::string what = names.empty() ? "mesh " + std::to_string(i) : names[i];
+    const TriMesh& m = meshes[i];
+    if (m.empty()) throw Error(ErrorCode::InvalidMesh, what + " is empty");
     if (meshSelfIntersects(m)) throw Error(ErrorCode::InvalidMesh, what + " intersects itself: widen its bends or shrink its sections");
     out.trianglesPerPrimitive.push_back(m.faceCount());
     if (i == 0) {

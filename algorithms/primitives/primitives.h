@@ -2,6 +2,7 @@
 // The base-mesh primitives of the hybrid modeller (thesis 4.3.1; ALGORITHMS.md
 // chapter 4 items 1-2): the generalized cylinder of eq 4.1-4.3 (after Gingold
 // et al. 2009), the ellipsoid of eq 4.4 and the box, as closed triangle meshes.
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -81,5 +82,9 @@ struct BaseMeshResult {
 // primitive turned by 1e-5 rad (primitives on a shared symmetry plane). Throws sb::Error (InvalidMesh) naming the primitive
 // that intersects itself, (NumericalFailure) when a union fails.
 BaseMeshResult baseMesh(const std::vector<ProjectPrimitive>& primitives);
+
+// The same union of ready meshes (placed in one frame); `names` (optional, one
+// per mesh) name them in errors. Throws as baseMesh does.
+BaseMeshResult unionMeshes(const std::vector<TriMesh>& meshes, const std::vector<std::string>& names = {});
 
 } // namespace sb

@@ -14,6 +14,13 @@ sb_library(sb_vtk
     vtkSbBoxSculpt.cpp
     vtkSbLineOfAction.cpp
     vtkSbGeneralizedCylinder.cpp
+    vtkSbEllipsoid.cpp
+    vtkSbBox.cpp
+    vtkSbPrimitiveUnion.cpp
+    vtkSbShapeFromShading.cpp
+    vtkSbReliefMesh.cpp
+    vtkSbExponentialMap.cpp
+    vtkSbDetailTransfer.cpp
     vtkSbSuggestiveContours.cpp
     vtkSbContourCorrespondence.cpp
     vtkSbSkeletonDeform.cpp

@@ -1,0 +1,55 @@
+#include "workbench/filters/vtkSbReliefMesh.h"
+
+#include <vtkImageData.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkNew.h>
+#include <vtkObjectFactory.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+
+#include "algorithms/core/error.h"
+#include "algorithms/sfs/shape_from_shading.h"
+#include "workbench/filters/vtk_conversions.h"
+
+vtkStandardNewMacro(vtkSbReliefMesh);
+
+vtkSbReliefMesh::vtkSbReliefMesh() {
+  this->Table.addDouble("HeightScale", "Height scale", 1e-6, 1e6, 1, "", "multiplies the heights",
+                        [this] { return this->HeightScale; }, [this](double v) { this->HeightScale = v, this->Modified(); });
+}
+
+void vtkSbReliefMesh::PrintSelf(ostream& os, vtkIndent indent) {
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "HeightScale: " << this->HeightScale << "\n";
+}
+
+int vtkSbReliefMesh::FillInputPortInformation(int, vtkInformation* info) {
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
+  return 1;
+}
+
+int vtkSbReliefMesh::RequestData(vtkInformation*, vtkInformationVector** in, vtkInformationVector* out) {
+  vtkPolyData* output = vtkPolyData::GetData(out);
+  try {
+    vtkImageData* input = vtkImageData::GetData(in[0]);
+    if (!input || input->GetNumberOfPoints() == 0) throw sb::Error(sb::ErrorCode::InvalidArgument, "relief mesh: no input image");
+    cv::Mat h = sb::toMat(input);
+    if (h.channels() != 1) throw sb::Error(sb::ErrorCode::InvalidArgument, "relief mesh: the height image must have one component");
+    cv::Mat height;
+    h.convertTo(height, CV_64F);
+    cv::Mat mask(height.size(), CV_8U, cv::Scalar(255));
+    if (vtkDataArray* m = input->GetPointData()->GetArray("mask")) {
+      vtkNew<vtkImageData> mi;
+      mi->SetDimensions(input->GetDimensions());
+      mi->GetPointData()->SetScalars(m);
+      cv::Mat mm = sb::toMat(mi);
+      mask = mm > 0;
+    }
+    output->ShallowCopy(sb::toPolyData(sb::reliefMesh(height, mask, this->HeightScale)));
+  } catch (const sb::Error& e) {
+    vtkErrorMacro(<< e.what());
+    return 0;
+  }
+  return 1;
+}
