@@ -10,6 +10,7 @@ sb_library(sb_evaluation
     sections/mesh_io.cpp
     sections/deformation.cpp
     sections/boxes.cpp
+    sections/sfs.cpp
     deformation_metrics.cpp
   PUBLIC
     sb_datasets

@@ -9,6 +9,7 @@
 
 #include "algorithms/core/error.h"
 #include "algorithms/core/file_util.h"
+#include "workbench/filters/image_io.h"
 #include "workbench/filters/offscreen_renderer.h"
 
 namespace sb {
@@ -21,6 +22,7 @@ const std::vector<ReportSection>& reportSections() {
       {"mesh_io", "Mesh I/O throughput", meshIoSection},
       {"deformation", "Template deformation: MVC vs LME vs ARAP", deformationSection},
       {"boxes", "Sketch-to-Box: box inference", boxesSection},
+      {"sfs", "Shape from shading and detail (thesis ch. 4)", sfsSection},
   };
   return sections;
 }
@@ -150,6 +152,14 @@ ReportOutcome writeReport(const ReportOptions& options, const ProgressFn& progre
         jsec["charts"].push_back(c.file);
         md << "![" << c.spec.title << "](" << c.file << ")\n\n";
         html << "<img src=\"" << c.file << "\" alt=\"" << htmlEscape(c.spec.title) << "\">";
+      }
+      for (const auto& im : r.images) {
+        writeImage((fs::path(options.outDir) / im.file).string(), im.image);
+        outcome.files.push_back(im.file);
+        jsec["charts"].push_back(im.file);
+        md << "![" << im.caption << "](" << im.file << ")\n\n" << im.caption << "\n\n";
+        html << "<figure><img src=\"" << im.file << "\" alt=\"" << htmlEscape(im.caption) << "\"><figcaption>" << htmlEscape(im.caption)
+             << "</figcaption></figure>";
       }
     } catch (const Error& e) {
       if (e.code() == ErrorCode::Cancelled) throw;

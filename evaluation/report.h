@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include <opencv2/core.hpp>
+
 #include "algorithms/core/progress.h"
 #include "evaluation/charts.h"
 #include "evaluation/results_table.h"
@@ -27,10 +29,17 @@ struct SectionChart {
   std::string file; // PNG name inside the report folder
 };
 
+// A picture a section computed (e.g. a grid of relief previews), written as PNG beside the charts.
+struct SectionImage {
+  cv::Mat image; // CV_8U, 1 or 3 channels (BGR)
+  std::string file, caption;
+};
+
 struct SectionResult {
   std::string summary; // a paragraph (markdown) under the section title
   std::vector<ResultsTable> tables;
   std::vector<SectionChart> charts;
+  std::vector<SectionImage> images;
 };
 
 struct ReportSection {
@@ -64,5 +73,6 @@ SectionResult environmentSection(const ReportContext& ctx);
 SectionResult meshIoSection(const ReportContext& ctx);
 SectionResult deformationSection(const ReportContext& ctx);
 SectionResult boxesSection(const ReportContext& ctx);
+SectionResult sfsSection(const ReportContext& ctx);
 
 } // namespace sb

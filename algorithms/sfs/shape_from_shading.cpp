@@ -3,7 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include <opencv2/core.hpp>
+
 #include "algorithms/core/error.h"
+#include "algorithms/core/surface_locator.h"
 #include "algorithms/core/timer.h"
 
 namespace sb {
@@ -35,17 +38,6 @@ void checkInputs(const cv::Mat& image, const cv::Mat& mask, const char* what) {
   if (!std::isfinite(lo) || !std::isfinite(hi) || lo < -1e-9 || hi > 1 + 1e-9)
     throw Error(ErrorCode::InvalidArgument, std::string(what) + ": intensities must be finite and in [0, 1]");
 }
-
-// z outside the mask reads as 0 (the occluding boundary), outside the image as its nearest pixel.
-struct Grid {
-  const cv::Mat& z;
-  const cv::Mat& mask;
-  double at(int i, int j) const {
-    i = std::clamp(i, 0, z.rows - 1);
-    j = std::clamp(j, 0, z.cols - 1);
-    return mask.at<uchar>(i, j) ? z.at<double>(i, j) : 0.0;
-  }
-};
 
 void checkParams(const SfsParams& p) {
   if (!(p.mu > 0) || !std::isfinite(p.mu)) throw Error(ErrorCode::InvalidArgument, "SFS: mu must be positive");
@@ -138,43 +130,77 @@ void vaseHeight(int size, cv::Mat& height, cv::Mat& mask) {
     }
 }
 
+void meshHeight(const TriMesh& mesh, int size, cv::Mat& height, cv::Mat& mask, double margin) {
+  if (mesh.empty()) throw Error(ErrorCode::InvalidMesh, "mesh height: the mesh is empty");
+  if (size < 8 || !(margin >= 0 && margin < 0.5)) throw Error(ErrorCode::InvalidArgument, "mesh height: needs size >= 8 and a margin in [0, 0.5)");
+  const BoundingBox b = boundingBox(mesh);
+  const double w = b.max.x() - b.min.x(), h = b.max.y() - b.min.y();
+  if (!(std::max(w, h) > 0)) throw Error(ErrorCode::InvalidMesh, "mesh height: the mesh is seen edge-on from +z");
+  const double s = size * (1 - 2 * margin) / std::max(w, h); // pixels per mesh unit
+  const double cx = 0.5 * (b.min.x() + b.max.x()), cy = 0.5 * (b.min.y() + b.max.y()), top = b.max.z() + 1 + b.diagonal();
+  const SurfaceLocator loc(mesh);
+  height = cv::Mat(size, size, CV_64F, cv::Scalar(0));
+  mask = cv::Mat(size, size, CV_8U, cv::Scalar(0));
+  for (int i = 0; i < size; ++i)
+    for (int j = 0; j < size; ++j) {
+      const double x = cx + (j + 0.5 - 0.5 * size) / s, y = cy - (i + 0.5 - 0.5 * size) / s;
+      const auto hit = loc.firstHit(Eigen::Vector3d(x, y, top), Eigen::Vector3d(0, 0, -1));
+      if (!hit) continue;
+      height.at<double>(i, j) = (hit->point.z() - b.min.z()) * s;
+      mask.at<uchar>(i, j) = 255;
+    }
+  if (cv::countNonZero(mask) == 0) throw Error(ErrorCode::InvalidMesh, "mesh height: no ray hits the mesh");
+}
+
 SfsResult yangHan(const cv::Mat& image, const cv::Mat& mask, const Reflectance& R, const SfsParams& params, const ProgressFn& progress) {
   checkInputs(image, mask, "Yang-Han SFS");
   checkParams(params);
   Timer t;
   SfsResult out;
-  cv::Mat z(image.size(), CV_64F, cv::Scalar(0));
-  cv::Mat r(image.size(), CV_64F, cv::Scalar(0)), rp(image.size(), CV_64F, cv::Scalar(0)), rq(image.size(), CV_64F, cv::Scalar(0));
-  const Grid g{z, mask};
   const int rows = image.rows, cols = image.cols;
+  // z is 0 outside the mask (the occluding boundary) and padded by its nearest
+  // pixel at the image border; the residual terms r R_p, r R_q are padded by 0.
+  cv::Mat z(image.size(), CV_64F, cv::Scalar(0)), zp;
+  cv::Mat rp(rows + 2, cols + 2, CV_64F, cv::Scalar(0)), rq(rows + 2, cols + 2, CV_64F, cv::Scalar(0));
+  std::vector<double> rowEnergy(static_cast<std::size_t>(rows));
   const auto residuals = [&] {
-    double e = 0;
-    for (int i = 0; i < rows; ++i)
-      for (int j = 0; j < cols; ++j) {
-        if (!mask.at<uchar>(i, j)) continue;
-        const double p = -(g.at(i, j + 1) - g.at(i, j - 1)) / 2, q = -(g.at(i + 1, j) - g.at(i - 1, j)) / 2;
-        double dp = 0, dq = 0;
-        const double res = image.at<double>(i, j) - R.eval(p, q, dp, dq);
-        r.at<double>(i, j) = res;
-        rp.at<double>(i, j) = res * dp;
-        rq.at<double>(i, j) = res * dq;
-        e += res * res;
+    cv::copyMakeBorder(z, zp, 1, 1, 1, 1, cv::BORDER_REPLICATE);
+    cv::parallel_for_(cv::Range(0, rows), [&](const cv::Range& range) {
+      for (int i = range.start; i < range.end; ++i) {
+        const double *up = zp.ptr<double>(i), *mid = zp.ptr<double>(i + 1), *down = zp.ptr<double>(i + 2);
+        const double* img = image.ptr<double>(i);
+        const uchar* m = mask.ptr<uchar>(i);
+        double* rpRow = rp.ptr<double>(i + 1) + 1;
+        double* rqRow = rq.ptr<double>(i + 1) + 1;
+        double e = 0;
+        for (int j = 0; j < cols; ++j) {
+          if (!m[j]) continue;
+          const double p = -(mid[j + 2] - mid[j]) / 2, q = -(down[j + 1] - up[j + 1]) / 2;
+          double dp = 0, dq = 0;
+          const double res = img[j] - R.eval(p, q, dp, dq);
+          rpRow[j] = res * dp;
+          rqRow[j] = res * dq;
+          e += res * res;
+        }
+        rowEnergy[static_cast<std::size_t>(i)] = e;
       }
+    });
+    double e = 0;
+    for (double v : rowEnergy) e += v; // in row order: the same sum on any thread count
     return e;
   };
-  const auto term = [&](const cv::Mat& m, int i, int j) {
-    return i >= 0 && j >= 0 && i < rows && j < cols && mask.at<uchar>(i, j) ? m.at<double>(i, j) : 0.0;
-  };
-  cv::Mat grad(image.size(), CV_64F, cv::Scalar(0));
   for (int it = 0; it < params.iterations; ++it) {
     out.energy.push_back(residuals());
     // dE/dz_kl from the residuals of its four neighbours (eq 4.7's 13 points).
-    for (int k = 0; k < rows; ++k)
-      for (int l = 0; l < cols; ++l)
-        if (mask.at<uchar>(k, l))
-          grad.at<double>(k, l) = term(rp, k, l - 1) - term(rp, k, l + 1) + term(rq, k - 1, l) - term(rq, k + 1, l);
-    z -= params.mu * grad;
-    z.setTo(0, mask == 0);
+    cv::parallel_for_(cv::Range(0, rows), [&](const cv::Range& range) {
+      for (int k = range.start; k < range.end; ++k) {
+        const double *rpMid = rp.ptr<double>(k + 1), *rqUp = rq.ptr<double>(k), *rqDown = rq.ptr<double>(k + 2);
+        const uchar* m = mask.ptr<uchar>(k);
+        double* zRow = z.ptr<double>(k);
+        for (int l = 0; l < cols; ++l)
+          if (m[l]) zRow[l] -= params.mu * (rpMid[l] - rpMid[l + 2] + rqUp[l + 1] - rqDown[l + 1]);
+      }
+    });
     reportProgress(progress, (it + 1.0) / params.iterations, "Yang-Han SFS");
   }
   out.energy.push_back(residuals());
@@ -192,33 +218,47 @@ SfsResult tsaiShah(const cv::Mat& image, const cv::Mat& mask, const Reflectance&
     throw Error(ErrorCode::InvalidArgument, "Tsai-Shah SFS: W and S0 must be positive");
   Timer t;
   SfsResult out;
-  cv::Mat z(image.size(), CV_64F, cv::Scalar(0)), next(image.size(), CV_64F, cv::Scalar(0));
-  cv::Mat S(image.size(), CV_64F, cv::Scalar(params.S0));
-  const Grid g{z, mask};
   const int rows = image.rows, cols = image.cols;
-  // f = E - R at every mask pixel from the backward differences; optionally the Kalman step.
+  cv::Mat z(image.size(), CV_64F, cv::Scalar(0)), zp;
+  cv::Mat S(image.size(), CV_64F, cv::Scalar(params.S0));
+  std::vector<double> rowEnergy(static_cast<std::size_t>(rows));
+  // f = E - R at every mask pixel from the backward differences (z padded by
+  // its nearest pixel, 0 outside the mask); with `step`, the Kalman update
+  // written into z itself: every pixel reads the padded copy of the previous
+  // iterate (Jacobi).
   const auto sweep = [&](bool step) {
-    double e = 0;
-    for (int i = 0; i < rows; ++i)
-      for (int j = 0; j < cols; ++j) {
-        if (!mask.at<uchar>(i, j)) continue;
-        const double zij = z.at<double>(i, j);
-        const double p = -(zij - g.at(i, j - 1)), q = -(zij - g.at(i - 1, j));
-        double dp = 0, dq = 0;
-        const double f = image.at<double>(i, j) - R.eval(p, q, dp, dq);
-        e += f * f;
-        if (!step) continue;
-        const double df = dp + dq; // d f / d z_ij, as dp/dz_ij = dq/dz_ij = -1
-        double& s = S.at<double>(i, j);
-        const double K = s * df / (params.W + df * df * s);
-        next.at<double>(i, j) = zij - K * f;
-        s *= 1 - K * df;
+    cv::copyMakeBorder(z, zp, 1, 1, 1, 1, cv::BORDER_REPLICATE);
+    cv::parallel_for_(cv::Range(0, rows), [&](const cv::Range& range) {
+      for (int i = range.start; i < range.end; ++i) {
+        const double *up = zp.ptr<double>(i), *mid = zp.ptr<double>(i + 1);
+        const double* img = image.ptr<double>(i);
+        const uchar* m = mask.ptr<uchar>(i);
+        double* zRow = z.ptr<double>(i);
+        double* sRow = S.ptr<double>(i);
+        double e = 0;
+        for (int j = 0; j < cols; ++j) {
+          if (!m[j]) continue;
+          const double zij = mid[j + 1];
+          const double p = -(zij - mid[j]), q = -(zij - up[j + 1]);
+          double dp = 0, dq = 0;
+          const double f = img[j] - R.eval(p, q, dp, dq);
+          e += f * f;
+          if (!step) continue;
+          const double df = dp + dq; // d f / d z_ij, as dp/dz_ij = dq/dz_ij = -1
+          double& s = sRow[j];
+          const double K = s * df / (params.W + df * df * s);
+          zRow[j] = zij - K * f;
+          s *= 1 - K * df;
+        }
+        rowEnergy[static_cast<std::size_t>(i)] = e;
       }
+    });
+    double e = 0;
+    for (double v : rowEnergy) e += v;
     return e;
   };
   for (int it = 0; it < params.iterations; ++it) {
     out.energy.push_back(sweep(true));
-    next.copyTo(z);
     reportProgress(progress, (it + 1.0) / params.iterations, "Tsai-Shah SFS");
   }
   out.energy.push_back(sweep(false));

@@ -45,6 +45,13 @@ void sphereHeight(int size, double radiusPx, cv::Mat& height, cv::Mat& mask);
 // The vase z = sqrt(f(y)^2 - x^2), f(y) = 0.15 - 0.1 y (6y+1)^2 (y-1)^2 (3y-2), x in [-0.5, 0.5], y in [0, 1], scaled to the grid.
 void vaseHeight(int size, cv::Mat& height, cv::Mat& mask);
 
+// A height map of a real mesh seen from +z (orthographic, the mesh's x along
+// the columns and y up the rows), its xy bounds fitted into the grid with a
+// margin of `margin` of the size; z in pixels above the lowest hit, mask = the
+// pixels whose ray hits the mesh. Throws sb::Error for an empty mesh or one
+// seen edge-on.
+void meshHeight(const TriMesh& mesh, int size, cv::Mat& height, cv::Mat& mask, double margin = 0.05);
+
 struct SfsParams {
   double mu = 0.02;    // Yang-Han step (thesis 4.4; 0.5 distorts, Fig. 56)
   int iterations = 10; // gradient steps

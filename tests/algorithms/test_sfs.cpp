@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "algorithms/core/error.h"
+#include "algorithms/primitives/primitives.h"
 #include "algorithms/sfs/shape_from_shading.h"
 
 using namespace sb;
@@ -168,4 +169,31 @@ TEST(Sfs, TsaiShahOnTheSphere) {
   bad.W = 0;
   EXPECT_THROW(tsaiShah(renderShading(z, R), m, R, bad), Error);
   EXPECT_THROW(tsaiShah(renderShading(z, R), cv::Mat(64, 64, CV_8U, cv::Scalar(0)), R), Error);
+}
+
+// A mesh's height map seen from +z: a unit sphere fills the grid (less the
+// margin) and its heights are the hemisphere's, in pixels.
+TEST(Sfs, MeshHeightOfASphereIsTheHemisphere) {
+  const TriMesh s = ellipsoidMesh(Eigen::Vector3d(1, 1, 1), 64, 128);
+  cv::Mat h, m;
+  meshHeight(s, 64, h, m, 0.0);
+  const double px = 32.0; // pixels per unit
+  int checked = 0;
+  for (int i = 0; i < 64; ++i)
+    for (int j = 0; j < 64; ++j) {
+      const double x = (j + 0.5 - 32) / px, y = (32 - i - 0.5) / px, r2 = x * x + y * y;
+      if (r2 > 0.8) continue; // away from the rim, where the facets meet the ray steeply
+      ASSERT_TRUE(m.at<uchar>(i, j));
+      EXPECT_NEAR(h.at<double>(i, j), (1 + std::sqrt(1 - r2)) * px, 0.02 * px) << i << "," << j; // above the lowest point z = -1
+      ++checked;
+    }
+  EXPECT_GT(checked, 2000);
+  EXPECT_EQ(m.at<uchar>(0, 0), 0); // the corner is off the sphere
+  const cv::Mat g = heightPreview(h, m);
+  EXPECT_EQ(g.at<uchar>(0, 0), 0);
+  double lo = 0, hi = 0;
+  cv::minMaxLoc(g, &lo, &hi, nullptr, nullptr, m);
+  EXPECT_EQ(hi, 255);
+  EXPECT_EQ(lo, 1);
+  EXPECT_THROW(meshHeight(TriMesh{}, 64, h, m), Error);
 }

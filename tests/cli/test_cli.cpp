@@ -354,6 +354,29 @@ TEST(Cli, BenchBoxesReportsAccuracyAgainstNoise) {
   EXPECT_GT(t[8]["rot_err_deg_median"].get<double>(), t[2]["rot_err_deg_median"].get<double>());
 }
 
+// bench sfs: the tables the report needs, with the columns EVALUATION.md names;
+// checks of content that follow from the methods (not timings).
+TEST(Cli, BenchSfsWritesTheMethodAndSweepTables) {
+  sb::test::TempDir dir;
+  const CliRun r = sketchbench("bench sfs --quick", dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json tables = json::parse(r.out)["tables"];
+  for (const char* name : {"methods", "sweep_mu", "sweep_iterations", "sweep_omega", "sweep_light", "speed"})
+    ASSERT_TRUE(tables.contains(name)) << name;
+  for (const char* col : {"surface", "method", "iterations", "mu", "omega", "depth_err_mean", "depth_err_std", "grad_err",
+                          "normal_err_deg", "ms"})
+    EXPECT_TRUE(tables["methods"]["columns"].contains(col)) << col;
+  EXPECT_GE(tables["methods"]["rows"].size(), 8u); // sphere and vase (and the head where CGAL's meshes are), 4 runs each
+  // Larger steps lower the image energy more (the energy ratio falls along the mu sweep).
+  const json mu = tables["sweep_mu"]["rows"];
+  ASSERT_EQ(mu.size(), 7u);
+  EXPECT_LT(mu.back()["energy_ratio"].get<double>(), mu.front()["energy_ratio"].get<double>());
+  // Tsai-Shah cannot move under frontal light: at slant 0 its energy ratio is 1.
+  for (const auto& row : tables["sweep_light"]["rows"])
+    if (row["method"] == "tsai-shah" && row["slant_deg"].get<double>() == 0.0) EXPECT_NEAR(row["energy_ratio"].get<double>(), 1.0, 1e-12);
+  EXPECT_EQ(tables["speed"]["rows"].size(), 5u);
+}
+
 TEST(Cli, BoxesPoseTurnsAProjectsChainAlongAStroke) {
   sb::test::TempDir dir;
   sb::Project p;

@@ -321,7 +321,7 @@ int main(int argc, char** argv) {
   auto* cRep = app.add_subcommand("report", "run the benchmarks and write the report (needs an X display for charts)");
   cRep->add_option("--out", rep.outDir, "report folder");
   cRep->add_flag("--quick", rep.quick, "fewer meshes and repeats (CI-sized)");
-  cRep->add_option("--section", rep.only, "only these sections (repeatable): environment, mesh_io, deformation, boxes");
+  cRep->add_option("--section", rep.only, "only these sections (repeatable): environment, mesh_io, deformation, boxes, sfs");
 
   // boxes
   auto* cBoxes = app.add_subcommand("boxes", "Sketch-to-Box (thesis chapter 5)");
@@ -409,6 +409,11 @@ int main(int argc, char** argv) {
   auto* cBenchBox = cBench->add_subcommand("boxes", "box inference accuracy and speed against corner noise");
   cBenchBox->add_flag("--quick", benchBoxQuick, "fewer boxes");
   cBenchBox->add_option("--out", benchBoxOut, "write a report folder (tables, CSV, charts) instead of JSON on stdout");
+  std::string benchSfsOut;
+  bool benchSfsQuick = false;
+  auto* cBenchSfs = cBench->add_subcommand("sfs", "shape from shading errors, parameter sweeps and hybrid-modeller speed (thesis ch. 4)");
+  cBenchSfs->add_flag("--quick", benchSfsQuick, "64 px surfaces, 3 repeats");
+  cBenchSfs->add_option("--out", benchSfsOut, "write a report folder (tables, CSV, charts, previews) instead of JSON on stdout");
   std::string benchDefDataset;
   cBenchDef->add_option("--dataset", benchDefDataset, "base template mesh (default: the CGAL man)");
   cBenchIo->add_option("--dataset", benchDataset, "meshes from a data set: NAME:DIR or a short name (psb, ...); default cgal");
@@ -930,6 +935,25 @@ int main(int argc, char** argv) {
       ctx.command = commandLine(argc, argv);
       ctx.progress = stderrProgress();
       emit({{"section", "boxes"}, {"tables", sectionTablesJson(sb::boxesSection(ctx))}}, "");
+      return 0;
+    }
+    if (*cBenchSfs) {
+      if (!benchSfsOut.empty()) {
+        sb::requireDisplay("sketchbench bench sfs --out (its charts)");
+        sb::ReportOptions o;
+        o.outDir = benchSfsOut;
+        o.quick = benchSfsQuick;
+        o.only = {"sfs"};
+        o.command = commandLine(argc, argv);
+        const sb::ReportOutcome r = sb::writeReport(o, stderrProgress());
+        emit({{"out", fs::absolute(benchSfsOut).string()}, {"files", r.files}}, "");
+        return r.failedSections.empty() ? 0 : 1;
+      }
+      sb::ReportContext ctx;
+      ctx.quick = benchSfsQuick;
+      ctx.command = commandLine(argc, argv);
+      ctx.progress = stderrProgress();
+      emit({{"section", "sfs"}, {"tables", sectionTablesJson(sb::sfsSection(ctx))}}, "");
       return 0;
     }
     if (*cBenchIo) {
