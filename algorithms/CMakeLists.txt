@@ -39,6 +39,7 @@ sb_library(sb_algorithms
     boxes/box_parts.cpp
     sfs/shape_from_shading.cpp
     primitives/primitives.cpp
+    primitives/primitive_editing.cpp
     detail/exponential_map.cpp
     detail/detail_transfer.cpp
   PUBLIC

@@ -45,6 +45,14 @@ std::vector<int> vertexComponents(const TriMesh& mesh, int* count) {
 }
 
 std::vector<int> geodesicRegion(const TriMesh& mesh, const std::vector<int>& seeds, double radius) {
+  const std::vector<double> dist = geodesicDistances(mesh, seeds, radius);
+  std::vector<int> out;
+  for (int v = 0; v < mesh.vertexCount(); ++v)
+    if (dist[v] <= radius) out.push_back(v);
+  return out;
+}
+
+std::vector<double> geodesicDistances(const TriMesh& mesh, const std::vector<int>& seeds, double radius) {
   const auto nb = vertexNeighbours(mesh);
   std::vector<double> dist(static_cast<std::size_t>(mesh.vertexCount()), HUGE_VAL);
   using Item = std::pair<double, int>;
@@ -66,10 +74,7 @@ std::vector<int> geodesicRegion(const TriMesh& mesh, const std::vector<int>& see
       }
     }
   }
-  std::vector<int> out;
-  for (int v = 0; v < mesh.vertexCount(); ++v)
-    if (dist[v] <= radius) out.push_back(v);
-  return out;
+  return dist; // entries beyond the radius were never set: +inf
 }
 
 void orderedOneRings(const TriMesh& mesh, std::vector<std::vector<int>>& rings, std::vector<char>& closed) {

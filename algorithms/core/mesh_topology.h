@@ -14,6 +14,8 @@ std::vector<int> vertexComponents(const TriMesh& mesh, int* count = nullptr);
 
 // Vertices whose edge-path (Dijkstra) distance from any seed is at most `radius`, sorted.
 std::vector<int> geodesicRegion(const TriMesh& mesh, const std::vector<int>& seeds, double radius);
+// The edge-path (Dijkstra) distance of every vertex from the nearest seed, +inf beyond `radius`.
+std::vector<double> geodesicDistances(const TriMesh& mesh, const std::vector<int>& seeds, double radius);
 
 // Ordered one-ring of each vertex: the neighbours in counter-clockwise order
 // around the vertex (as seen from outside). `closed[v]` is false for boundary

@@ -191,7 +191,11 @@ TriMesh boxPrimitive(const Eigen::Vector3d& centre, const Eigen::Vector3d& lengt
 }
 
 TriMesh primitiveMesh(const ProjectPrimitive& pr) {
-  if (pr.type == "ellipsoid") return ellipsoidMesh(pr.size);
+  if (pr.type == "ellipsoid") {
+    TriMesh m = ellipsoidMesh(pr.size);
+    m.V.rowwise() += pr.centre.transpose();
+    return m;
+  }
   if (pr.type == "box") return boxPrimitive(pr.centre, pr.size);
   if (pr.type != "cylinder") throw Error(ErrorCode::InvalidArgument, "unknown primitive type '" + pr.type + "'");
   std::vector<SectionControl> sections;
@@ -213,7 +217,6 @@ BaseMeshResult baseMesh(const std::vector<ProjectPrimitive>& primitives) {
     } catch (const Error& e) {
       throw Error(e.code(), names.back() + ": " + e.what());
     }
-    if (primitives[i].type == "ellipsoid") meshes.back().V.rowwise() += primitives[i].centre.transpose();
   }
   BaseMeshResult out = unionMeshes(meshes, names);
   out.ms = t.milliseconds();

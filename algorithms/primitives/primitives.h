@@ -67,7 +67,7 @@ TriMesh ellipsoidMesh(const Eigen::Vector3d& semiAxes, int rings = 16, int segme
 // An axis-aligned box with the given centre and edge lengths, 12 outward triangles.
 TriMesh boxPrimitive(const Eigen::Vector3d& centre, const Eigen::Vector3d& lengths);
 
-// The mesh of a stored primitive (project.h). Throws sb::Error naming the problem.
+// The mesh of a stored primitive (project.h), in place. Throws sb::Error naming the problem.
 TriMesh primitiveMesh(const ProjectPrimitive& primitive);
 
 struct BaseMeshResult {

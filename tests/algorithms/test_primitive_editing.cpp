@@ -1,0 +1,139 @@
+// Editing the hybrid modeller's primitives (thesis 4.3.1.2-4.3.1.4): from
+// strokes, connected, mirrored, transformed, outlined, and the falloff vertex
+// editor, on inputs whose answers are known.
+#include <cmath>
+
+#include <Eigen/Geometry>
+#include <gtest/gtest.h>
+
+#include "algorithms/boxes/sculpt.h"
+#include "algorithms/core/error.h"
+#include "algorithms/core/mesh_validation.h"
+#include "algorithms/primitives/primitive_editing.h"
+#include "algorithms/primitives/primitives.h"
+
+using namespace sb;
+
+namespace {
+Polyline2 line(Eigen::Vector2d a, Eigen::Vector2d b, int n = 20) {
+  Polyline2 p;
+  for (int k = 0; k <= n; ++k) p.points.push_back(a + (b - a) * (static_cast<double>(k) / n));
+  return p;
+}
+} // namespace
+
+TEST(PrimitiveEditing, StrokesGiveTheirPrimitives) {
+  const ProjectPrimitive e = primitiveFromStroke("ellipsoid", line({100, 200}, {160, 240}));
+  EXPECT_EQ(e.type, "ellipsoid");
+  EXPECT_NEAR((e.centre - Eigen::Vector3d(130, -220, 0)).norm(), 0.0, 1e-12); // world = (x, -y, 0)
+  EXPECT_NEAR((e.size - Eigen::Vector3d(30, 20, 20)).norm(), 0.0, 1e-12);
+  const ProjectPrimitive b = primitiveFromStroke("box", line({0, 0}, {40, 10}));
+  EXPECT_NEAR((b.size - Eigen::Vector3d(40, 10, 10)).norm(), 0.0, 1e-12);
+  EXPECT_NEAR(meshVolume(primitiveMesh(b)), 4000.0, 1e-9);
+  const ProjectPrimitive c = primitiveFromStroke("cylinder", line({0, 100}, {200, 100}), 12, 5);
+  ASSERT_EQ(c.controls.size(), 5u);
+  EXPECT_NEAR(c.controls.front().x(), 0.0, 1e-6);
+  EXPECT_NEAR(c.controls.back().x(), 200.0, 1e-6);
+  EXPECT_NEAR(c.controls[2].y(), -100.0, 1e-6);
+  EXPECT_TRUE(validateMesh(primitiveMesh(c)).closed());
+  EXPECT_THROW(primitiveFromStroke("ellipsoid", line({0, 0}, {40, 0})), Error); // no height
+  EXPECT_THROW(primitiveFromStroke("cone", line({0, 0}, {40, 30})), Error);
+  Polyline2 dot;
+  dot.points = {Eigen::Vector2d(1, 1)};
+  EXPECT_THROW(primitiveFromStroke("cylinder", dot), Error);
+}
+
+// An arm whose stroke starts on the torso's rim is drawn halfway into it; one
+// that starts far away is left alone.
+TEST(PrimitiveEditing, TouchingStrokesConnect) {
+  ProjectPrimitive torso;
+  torso.type = "ellipsoid";
+  torso.centre = Eigen::Vector3d(0, 0, 0);
+  torso.size = Eigen::Vector3d(50, 80, 40);
+  ProjectPrimitive arm = primitiveFromStroke("cylinder", line({52, 0}, {150, 0}), 8);
+  const std::vector<int> hit = connectToPrimitives(arm, {torso}, 6.0);
+  ASSERT_EQ(hit, std::vector<int>{0});
+  EXPECT_NEAR(arm.controls.front().x(), 25.0, 1e-9); // halfway between the centre and the rim along x
+  EXPECT_NEAR(arm.controls.back().x(), 150.0, 1e-6); // the far end stays
+  const BaseMeshResult u = baseMesh({torso, arm});
+  EXPECT_TRUE(validateMesh(u.mesh).closed());
+  EXPECT_EQ(validateMesh(u.mesh).components, 1);
+  ProjectPrimitive far = primitiveFromStroke("cylinder", line({80, 0}, {150, 0}), 8);
+  EXPECT_TRUE(connectToPrimitives(far, {torso}, 6.0).empty());
+  // Onto a cylinder: the end goes to its spine's nearest sample, half its radius away.
+  const ProjectPrimitive leg = primitiveFromStroke("cylinder", line({0, 0}, {0, 200}), 10);
+  ProjectPrimitive foot = primitiveFromStroke("cylinder", line({8, 195}, {60, 195}), 5);
+  ASSERT_EQ(connectToPrimitives(foot, {leg}, 4.0).size(), 1u);
+  EXPECT_LE(std::abs(foot.controls.front().x()), 5.0 + 1e-9);
+}
+
+TEST(PrimitiveEditing, MirrorTransformAndOutline) {
+  ProjectPrimitive arm = primitiveFromStroke("cylinder", line({60, 10}, {150, 30}), 8);
+  arm.sections = {Eigen::Vector3d(8, 5, 0.3)};
+  const ProjectPrimitive m = mirrorPrimitive(arm, 0.0);
+  for (std::size_t k = 0; k < arm.controls.size(); ++k) {
+    EXPECT_NEAR(m.controls[k].x(), -arm.controls[k].x(), 1e-12);
+    EXPECT_NEAR(m.controls[k].y(), arm.controls[k].y(), 1e-12);
+  }
+  EXPECT_NEAR(m.sections[0].z(), -0.3, 1e-12);
+  EXPECT_NEAR(meshVolume(primitiveMesh(m)), meshVolume(primitiveMesh(arm)), 1e-6 * meshVolume(primitiveMesh(arm)));
+  ProjectPrimitive s = arm;
+  scalePrimitive(s, 2.0);
+  EXPECT_NEAR(meshVolume(primitiveMesh(s)), 8.0 * meshVolume(primitiveMesh(arm)), 1e-3 * meshVolume(primitiveMesh(s)));
+  EXPECT_NEAR((primitiveCentre(s) - primitiveCentre(arm)).norm(), 0.0, 1e-9);
+  ProjectPrimitive t = arm;
+  translatePrimitive(t, Eigen::Vector3d(1, 2, 3));
+  EXPECT_NEAR((primitiveCentre(t) - primitiveCentre(arm) - Eigen::Vector3d(1, 2, 3)).norm(), 0.0, 1e-12);
+  ProjectPrimitive r = arm;
+  rotatePrimitive(r, Eigen::AngleAxisd(0.5, Eigen::Vector3d::UnitZ()).toRotationMatrix());
+  EXPECT_NEAR((r.controls.back() - r.controls.front()).norm(), (arm.controls.back() - arm.controls.front()).norm(), 1e-9);
+  ProjectPrimitive box = primitiveFromStroke("box", line({0, 0}, {40, 10}));
+  rotatePrimitive(box, Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix());
+  EXPECT_NEAR((box.size - Eigen::Vector3d(10, 40, 10)).norm(), 0.0, 1e-9);
+  EXPECT_THROW(rotatePrimitive(box, Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()).toRotationMatrix()), Error);
+  // The outline encloses the primitive's projection; picking finds the last one drawn.
+  const ProjectPrimitive e = primitiveFromStroke("ellipsoid", line({100, 100}, {200, 160}));
+  const Polyline2 o = primitiveOutlinePx(e);
+  EXPECT_GT(o.points.size(), 10u);
+  EXPECT_EQ(o.points.front(), o.points.back());
+  EXPECT_EQ(primitiveAt({arm, e}, {150, 130}), 1);
+  EXPECT_EQ(primitiveAt({arm, e}, {100, 19}), 0); // on the arm, drawn from (60, 10) to (150, 30)
+  EXPECT_EQ(primitiveAt({arm, e}, {400, 400}), -1);
+}
+
+// On a flat grid: the picked vertex moves by the full transform, the rim not
+// at all, and the weights follow (1 - (d/r)^2)^2.
+TEST(PrimitiveEditing, FalloffEditBlendsTheTransform) {
+  TriMesh g;
+  const int n = 21;
+  g.V.resize(n * n, 3);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) g.V.row(i * n + j) << j, i, 0;
+  std::vector<Eigen::Vector3i> F;
+  for (int i = 0; i + 1 < n; ++i)
+    for (int j = 0; j + 1 < n; ++j) {
+      F.emplace_back(i * n + j, i * n + j + 1, (i + 1) * n + j + 1);
+      F.emplace_back(i * n + j, (i + 1) * n + j + 1, (i + 1) * n + j);
+    }
+  g.F.resize(static_cast<int>(F.size()), 3);
+  for (std::size_t k = 0; k < F.size(); ++k) g.F.row(static_cast<int>(k)) = F[k].transpose();
+  const int centre = 10 * n + 10;
+  FalloffTransform t;
+  t.translation = Eigen::Vector3d(0, 0, 4);
+  std::vector<double> w;
+  const TriMesh pulled = falloffEdit(g, centre, 5.0, t, &w);
+  EXPECT_NEAR(pulled.V(centre, 2), 4.0, 1e-12);
+  EXPECT_NEAR(w[centre + 3], std::pow(1 - 9.0 / 25, 2), 1e-12); // 3 edges along the row
+  EXPECT_EQ(pulled.V(centre + 5, 2), 0.0);                      // on the rim: w = 0
+  EXPECT_EQ(pulled.V(0, 2), 0.0);
+  FalloffTransform s;
+  s.scale = 2.0;
+  const TriMesh grown = falloffEdit(g, centre, 5.0, s);
+  EXPECT_NEAR(grown.V(centre + 1, 0) - 10, 1 + std::pow(1 - 1.0 / 25, 2), 1e-12); // 1 x (1 + w)
+  FalloffTransform r;
+  r.angleRad = M_PI / 2;
+  const TriMesh turned = falloffEdit(g, centre, 100.0, r);
+  EXPECT_NEAR((turned.V.row(centre) - g.V.row(centre)).norm(), 0.0, 1e-12); // the pivot stays
+  EXPECT_THROW(falloffEdit(g, -1, 5.0, t), Error);
+  EXPECT_THROW(falloffEdit(g, centre, 0.0, t), Error);
+}
