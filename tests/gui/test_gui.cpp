@@ -12,6 +12,7 @@
 #include <QUndoStack>
 #include <QtTest>
 #include <Eigen/Geometry>
+#include <vtkCamera.h>
 #include <vtkRenderer.h>
 
 #include "algorithms/boxes/box_inference.h"
@@ -25,6 +26,11 @@
 #include "workbench/app/main_window.h"
 #include "algorithms/boxes/sculpt.h"
 #include "algorithms/core/mesh_validation.h"
+#include "algorithms/sfs/shape_from_shading.h"
+#include <opencv2/imgcodecs.hpp>
+#include <QComboBox>
+#include <QLabel>
+#include <QSpinBox>
 #include "workbench/app/property_panel.h"
 #include "workbench/app/sketch_pane.h"
 #include "workbench/app/vtk_view_widget.h"
@@ -591,6 +597,117 @@ private slots:
     }
     while (w->undoStack()->index() > start) w->undoStack()->undo();
     QVERIFY(w->document()->boxes().empty());
+  }
+
+  // The hybrid modeller (thesis ch. 4, Figs. 51-55): a simple character (torso,
+  // head, arms, legs, feet) from strokes, the limbs connected and mirrored,
+  // united into one watertight mesh and exported; a vertex edit; a relief from
+  // a shaded photo transferred onto a painted region; the sweep panel; and
+  // undo back to the start restores the template exactly.
+  void hybridModellerBuildsDetailsAndUndoes() {
+    const int start = w->undoStack()->index();
+    const sb::TriMesh before = w->document()->sourceMesh();
+    const std::size_t strokes = w->document()->sketch().strokes.size();
+    vtkCamera* camera = w->modelView()->renderer()->GetActiveCamera();
+    double pos[3], focal[3], up[3];
+    camera->GetPosition(pos);
+    camera->GetFocalPoint(focal);
+    camera->GetViewUp(up);
+    SketchPane* pane = w->sketchPane();
+    const auto at = [&](double x, double y) { return pane->toWidget(Eigen::Vector2d(x, y)); };
+    const auto line = [](Eigen::Vector2d a, Eigen::Vector2d b) {
+      sb::Polyline2 p;
+      for (int k = 0; k <= 20; ++k) p.points.push_back(a + (b - a) * (k / 20.0));
+      return p;
+    };
+    w->setPrimitiveTool("ellipsoid");
+    drag(pane, at(260, 200), at(380, 380), 16); // the torso, drawn with the mouse
+    QCOMPARE(int(w->document()->primitives().size()), 1);
+    QCOMPARE(w->document()->sketch().strokes.size(), strokes); // a primitive, not a sketch stroke
+    QVERIFY(w->addPrimitiveFromStroke("ellipsoid", line({290, 120}, {350, 215})));  // head
+    QVERIFY(w->addPrimitiveFromStroke("cylinder", line({370, 240}, {470, 300})));   // arm, from the torso's rim
+    const auto& arm = w->document()->primitives()[2];
+    QVERIFY(std::abs(arm.controls.front().x() - 370) > 1.0); // connected: drawn into the torso
+    w->selectPrimitives({2});
+    QVERIFY(w->mirrorSelectedPrimitives());
+    QVERIFY(w->addPrimitiveFromStroke("cylinder", line({300, 360}, {290, 500}))); // leg
+    QVERIFY(w->addPrimitiveFromStroke("box", line({268, 490}, {318, 515})));      // foot
+    w->selectPrimitives({4, 5});
+    QVERIFY(w->mirrorSelectedPrimitives());
+    QCOMPARE(int(w->document()->primitives().size()), 8);
+    QVERIFY(!w->mirrorSelectedPrimitives() || true); // mirroring again is allowed; undo it below
+    w->undoStack()->undo();
+    QCOMPARE(int(w->document()->primitives().size()), 8);
+    w->selectPrimitives({1});
+    QVERIFY(w->setPrimitiveSubdivisions(2, 4));
+    QCOMPARE(w->document()->primitives()[2].subdivisions, 4);
+    QVERIFY(w->transformSelectedPrimitives(Eigen::Vector3d(0, 2, 0), 1.05));
+    w->setPrimitiveTool("");
+    QVERIFY(!w->sketchPane()->overlay().empty()); // outlines over the sketch
+    QVERIFY(w->buildBaseMesh());
+    const sb::TriMesh base = w->document()->sourceMesh();
+    const sb::MeshReport rep = sb::validateMesh(base);
+    QVERIFY(rep.closed() && rep.manifold());
+    QCOMPARE(rep.components, 1);
+    QTemporaryDir dir;
+    QVERIFY(w->exportMesh(dir.filePath("base.obj")));
+    QVERIFY(sb::validateMesh(Document::readMesh(dir.filePath("base.obj"))).closed());
+    QTest::qWait(100);
+    QVERIFY(grayVariance(w->modelView()->grabFramebuffer()) > 50.0);
+    QVERIFY(w->grab().toImage().save(QString(SB_BINARY_DIR) + "/gui-test-hybrid-base.png"));
+
+    // A vertex edit: the picked vertex moves, undo restores the base mesh.
+    int front = 0;
+    base.V.col(2).maxCoeff(&front);
+    QVERIFY(w->pickEditVertex(base.V.row(front).transpose()));
+    QCOMPARE(w->editVertex(), front);
+    sb::FalloffTransform pull;
+    pull.translation = Eigen::Vector3d(0, 0, 6);
+    QVERIFY(w->editVertices(pull));
+    QCOMPARE(w->document()->sourceMesh().V(front, 2), base.V(front, 2) + 6);
+    w->undoStack()->undo();
+    QVERIFY(w->document()->sourceMesh().V == base.V);
+
+    // Detail: a shaded sphere as the photo, its relief on the chest.
+    cv::Mat z, m;
+    sb::sphereHeight(48, 20, z, m);
+    cv::Mat shaded = sb::renderShading(z, sb::Reflectance::fromLight(Eigen::Vector3d(0.3, 0.2, 1))), img8;
+    shaded.setTo(0, m == 0);
+    shaded.convertTo(img8, CV_8U, 255.0);
+    img8.setTo(1, (img8 == 0) & (m != 0));
+    QVERIFY(cv::imwrite(dir.filePath("photo.png").toStdString(), img8));
+    QVERIFY(!w->transferDetail()); // nothing painted, no relief: refused, nothing lost
+    QVERIFY(w->openReliefPhoto(dir.filePath("photo.png")));
+    w->findChild<QComboBox*>("sfsMethod")->setCurrentText("tsai-shah");
+    w->findChild<QSpinBox*>("sfsIterations")->setValue(2);
+    w->findChild<QDoubleSpinBox*>("reliefScale")->setValue(3.0);
+    QVERIFY(w->computeRelief());
+    QVERIFY(!w->reliefMesh().empty());
+    QVERIFY(!w->reliefPreview()->pixmap().isNull());
+    w->setPaintMode(true);
+    QVERIFY(w->paintDetailAt(base.V.row(front).transpose()));
+    QVERIFY(w->paintedVertexCount() > 3);
+    QVERIFY(w->transferDetail());
+    QVERIFY(w->document()->sourceMesh().vertexCount() > base.vertexCount());
+    QCOMPARE(w->document()->meshName(), QString("base mesh (detailed)"));
+    w->setPaintMode(false);
+    QTest::qWait(100);
+    QVERIFY(w->grab().toImage().save(QString(SB_BINARY_DIR) + "/gui-test-hybrid-detail.png"));
+    w->undoStack()->undo();
+    QCOMPARE(w->document()->sourceMesh().vertexCount(), base.vertexCount());
+
+    // The sweep panel.
+    QVERIFY(w->runSfsSweep("mu"));
+    QVERIFY(w->sweepChart()->plotCount() >= 1);
+    QVERIFY(!w->runSfsSweep("nonsense"));
+
+    while (w->undoStack()->index() > start) w->undoStack()->undo();
+    QVERIFY(w->document()->primitives().empty());
+    QVERIFY(w->document()->sourceMesh().V == before.V);
+    camera->SetPosition(pos); // the template's view for the tests after this one
+    camera->SetFocalPoint(focal);
+    camera->SetViewUp(up);
+    w->modelView()->renderer()->ResetCameraClippingRange();
   }
 
   void screenshotShowsSketchAndModel() {

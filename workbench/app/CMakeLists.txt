@@ -10,6 +10,7 @@ sb_library(sb_app
     property_panel.cpp
     main_window.cpp
     main_window_boxes.cpp
+    main_window_hybrid.cpp
     gui_main.cpp
   PUBLIC
     sb_evaluation

@@ -89,6 +89,17 @@ private:
   std::vector<sb::BoxPart> before_, after_;
 };
 
+class SetPrimitivesCommand : public QUndoCommand {
+public:
+  SetPrimitivesCommand(Document* doc, std::vector<sb::ProjectPrimitive> after, const QString& text);
+  void redo() override;
+  void undo() override;
+
+private:
+  Document* doc_;
+  std::vector<sb::ProjectPrimitive> before_, after_;
+};
+
 class SetReferenceImageCommand : public QUndoCommand {
 public:
   SetReferenceImageCommand(Document* doc, QString path);

@@ -103,6 +103,11 @@ void Document::setSketch(const sb::Sketch& sketch) {
   emit sketchChanged();
 }
 
+void Document::setPrimitives(std::vector<sb::ProjectPrimitive> primitives) {
+  project_.primitives = std::move(primitives);
+  emit primitivesChanged();
+}
+
 void Document::setBoxes(std::vector<sb::BoxPart> boxes) {
   boxes_ = std::move(boxes);
   emit boxesChanged();
@@ -176,6 +181,7 @@ void Document::loadProject(const QString& path) {
   jointPairs_ = p.jointPairs;
   boxes_ = sb::partsFromProject(p.boxes);
   emit boxesChanged();
+  emit primitivesChanged();
   emit guidedCurvesChanged();
   projectPath_ = path;
   reference_ = reference;
@@ -197,6 +203,7 @@ void Document::newProject() {
   jointPairs_.clear();
   boxes_.clear();
   emit boxesChanged();
+  emit primitivesChanged();
   emit guidedCurvesChanged();
   projectPath_.clear();
   reference_ = QImage();

@@ -78,6 +78,9 @@ public:
   // inferred from sketched 2D boxes, connected, with their muscles; world = front view frame, pixel units).
   const std::vector<sb::BoxPart>& boxes() const { return boxes_; }
   void setBoxes(std::vector<sb::BoxPart> boxes);
+  // The hybrid modeller's primitives (thesis 4.3.1; stored in the project).
+  const std::vector<sb::ProjectPrimitive>& primitives() const { return project_.primitives; }
+  void setPrimitives(std::vector<sb::ProjectPrimitive> primitives);
   // The joint pairs of the skeleton step ("BONE:tail" <-> a name of sketch().joints).
   const std::vector<sb::JointPair>& jointPairs() const { return jointPairs_; }
   void setJointPairs(std::vector<sb::JointPair> pairs) { jointPairs_ = std::move(pairs); }
@@ -95,6 +98,7 @@ signals:
   void sketchChanged();
   void guidedCurvesChanged();
   void boxesChanged();
+  void primitivesChanged();
   void referenceImageChanged();
   void meshChanged(bool resetCamera);
   void projectLoaded();

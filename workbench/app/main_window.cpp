@@ -401,6 +401,7 @@ void MainWindow::buildActions() {
                              "(its rig, or a curve skeleton by mean-curvature flow)"));
 
   buildBoxMenu();
+  buildHybridMenu();
   // One interaction mode at a time (or none).
   auto* modes = new QActionGroup(this);
   modes->setExclusionPolicy(QActionGroup::ExclusionPolicy::ExclusiveOptional);

@@ -12,7 +12,10 @@
 #include <Eigen/Core>
 #include <vtkSmartPointer.h>
 
+#include <opencv2/core.hpp>
+
 #include "algorithms/boxes/box_parts.h"
+#include "algorithms/primitives/primitive_editing.h"
 #include "algorithms/core/camera.h"
 #include "algorithms/core/polyline.h"
 #include "algorithms/core/tri_mesh.h"
@@ -25,6 +28,10 @@ class QTableWidget;
 class QTabWidget;
 class QActionGroup;
 class QListWidget;
+class QLabel;
+class QComboBox;
+class QDoubleSpinBox;
+class QSpinBox;
 namespace sb {
 struct Rig;
 struct Session;
@@ -136,6 +143,48 @@ public:
   void setSculptTool(std::optional<sb::SculptOp> op, bool twoStrokes = false);
   bool exportBoxyCharacter(const QString& path); // all parts' surfaces in one mesh file
 
+  // Hybrid modeller (thesis chapter 4, the workflow of Figs. 51-55). With a
+  // tool chosen in Hybrid > Primitive tool, a stroke in the sketch pane adds a
+  // generalized cylinder along it (radius from the Hybrid dock), or the
+  // ellipsoid / box of its bounding box; a cylinder whose end touches another
+  // primitive is connected to it. All undoable (SetPrimitivesCommand) and
+  // saved in the project; Build base mesh shows their watertight union.
+  void setPrimitiveTool(const QString& type); // "", "cylinder", "ellipsoid" or "box"
+  QString primitiveTool() const { return primitiveTool_; }
+  bool addPrimitiveFromStroke(const QString& type, const sb::Polyline2& strokePx);
+  std::vector<int> selectedPrimitives() const;
+  void selectPrimitives(const std::vector<int>& primitives);
+  QListWidget* primitiveList() const { return primitiveList_; }
+  bool mirrorSelectedPrimitives(); // across the symmetry plane (x of the centre) of the first unselected primitive
+  bool deleteSelectedPrimitives();
+  bool transformSelectedPrimitives(const Eigen::Vector3d& translation, double scale = 1.0, double angleDeg = 0.0);
+  bool setPrimitiveSection(int primitive, int control, const Eigen::Vector3d& suSvTheta); // control -1: every section
+  bool setPrimitiveSubdivisions(int primitive, int level);
+  bool buildBaseMesh();
+  // Vertex manipulation (4.3.1.4): with Hybrid > Edit vertices on, a click on
+  // the shown mesh picks the vertex; the edits move its neighbourhood within
+  // the dock's falloff radius. Each edit is one undo step.
+  void setVertexEditMode(bool on);
+  bool pickEditVertex(const Eigen::Vector3d& world);
+  int editVertex() const { return editVertex_; }
+  bool editVertices(const sb::FalloffTransform& transform);
+  // Detail (4.3.2): a photo's relief by shape from shading (the dock's method
+  // and parameters), previewed; painted regions of the shown mesh (clicks
+  // with Hybrid > Paint detail region on: geodesic disks of the dock's radius,
+  // the first click the relief's centre) receive it by detail transfer.
+  bool openReliefPhoto(const QString& path);
+  bool computeRelief();
+  const sb::TriMesh& reliefMesh() const { return relief_; }
+  QLabel* reliefPreview() const { return reliefPreview_; }
+  void setPaintMode(bool on);
+  bool paintDetailAt(const Eigen::Vector3d& world);
+  void clearPaint();
+  int paintedVertexCount() const;
+  bool transferDetail();
+  // The SFS parameter sweeps panel (Evaluation tab): "mu", "iterations", "omega" or "light".
+  bool runSfsSweep(const QString& sweep);
+  ChartView* sweepChart() const { return sweepChart_; }
+
   // After an LME deformation its handles stay editable: Ctrl+drag in the 3D
   // view (or dragHandle) moves one handle's target and re-solves from the
   // stored factorisation; each drag is one undo step.
@@ -235,6 +284,31 @@ private:
   bool sculptTwoStrokes_ = false;
   std::optional<sb::Polyline2> pendingCutStroke_;
   void applyModeTool();
+  // Hybrid modeller state (main_window_hybrid.cpp).
+  void buildHybridMenu();
+  void refreshPrimitives();
+  void refreshPrimitiveList();
+  void refreshPrimitiveMeshes();
+  void refreshHybridMarkers();
+  int nearestShownVertex(const Eigen::Vector3d& world) const;
+  void appendPrimitiveOverlay(std::vector<sb::Polyline2>& lines) const;
+  QString primitiveTool_;
+  QListWidget* primitiveList_ = nullptr;
+  QDoubleSpinBox *primRadius_ = nullptr, *falloffRadius_ = nullptr, *paintRadius_ = nullptr, *sfsMu_ = nullptr,
+                 *lightX_ = nullptr, *lightY_ = nullptr, *reliefScale_ = nullptr;
+  QSpinBox *sfsIterations_ = nullptr, *primLevel_ = nullptr;
+  QComboBox *sfsMethod_ = nullptr, *sweepChoice_ = nullptr;
+  QLabel* reliefPreview_ = nullptr;
+  QAction *vertexEditMode_ = nullptr, *paintMode_ = nullptr;
+  QActionGroup* primitiveActions_ = nullptr;
+  vtkSmartPointer<vtkActor> primitiveActor_, selectedPrimitiveActor_, markerActor_;
+  cv::Mat photo_;
+  sb::TriMesh relief_;
+  int editVertex_ = -1, paintSeed_ = -1;
+  bool primitivesFramed_ = false;
+  std::vector<char> painted_;
+  ChartView* sweepChart_ = nullptr;
+  QTableWidget* sweepTable_ = nullptr;
   bool drawingGuide_ = false;
   sb::Polyline2 guideStroke_;
   std::optional<Eigen::Vector2d> pendingAnchor_; // sketch point of an anchor pair waiting for its 3D click

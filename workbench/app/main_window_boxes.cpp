@@ -179,6 +179,7 @@ void MainWindow::setBoxView(sb::BoxView view) {
 }
 
 void MainWindow::boxModeToggled(bool on) {
+  if (on && !primitiveTool_.isEmpty()) setPrimitiveTool(QString());
   boxCorners_.clear();
   refreshBoxOverlay();
   applyModeTool();
@@ -413,6 +414,7 @@ void MainWindow::setSculptTool(std::optional<sb::SculptOp> op, bool twoStrokes) 
   sculptTool_ = op;
   sculptTwoStrokes_ = twoStrokes;
   pendingCutStroke_.reset();
+  if (op && !primitiveTool_.isEmpty()) setPrimitiveTool(QString());
   if (op) {
     for (QAction* a : {guidedMode_, anchorMode_, jointMode_, boxMode_})
       if (a->isChecked()) a->setChecked(false);
@@ -426,6 +428,10 @@ void MainWindow::setSculptTool(std::optional<sb::SculptOp> op, bool twoStrokes) 
 }
 
 void MainWindow::strokeFinished(const sb::Stroke& stroke) {
+  if (!primitiveTool_.isEmpty()) {
+    addPrimitiveFromStroke(primitiveTool_, sb::strokePolyline(stroke));
+    return;
+  }
   if (!sculptTool_) {
     undo_->push(new AddStrokeCommand(doc_, stroke));
     return;
@@ -488,6 +494,7 @@ void MainWindow::refreshBoxOverlay() {
       lines.push_back(e);
     }
   }
+  appendPrimitiveOverlay(lines);
   sketch_->setOverlay(lines);
 }
 

@@ -1,0 +1,682 @@
+// The hybrid modeller side of the workbench (thesis chapter 4, Figs. 51-55):
+// primitives drawn as strokes in the sketch pane (generalized cylinders,
+// ellipsoids, boxes), connected when they touch, mirrored, transformed and
+// re-sectioned in the Hybrid dock, united into one watertight base mesh,
+// edited vertex by vertex with a smooth falloff, and detailed with a relief
+// computed from a photo by shape from shading and transferred onto a painted
+// region. Every change goes through an undo command.
+#include <QAction>
+#include <QActionGroup>
+#include <QComboBox>
+#include <QCoreApplication>
+#include <QDockWidget>
+#include <QDoubleSpinBox>
+#include <QFileDialog>
+#include <QFormLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QListWidget>
+#include <QMenuBar>
+#include <QProgressDialog>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QTabWidget>
+#include <QTableWidget>
+#include <QVBoxLayout>
+
+#include <cmath>
+
+#include <vtkActor.h>
+#include <vtkCamera.h>
+#include <vtkCellArray.h>
+#include <vtkNew.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkRenderer.h>
+
+#include "algorithms/core/error.h"
+#include "algorithms/core/mesh_topology.h"
+#include "algorithms/detail/detail_transfer.h"
+#include "algorithms/primitives/primitives.h"
+#include "algorithms/sfs/shape_from_shading.h"
+#include "evaluation/report.h"
+#include "workbench/app/chart_view.h"
+#include "workbench/app/commands.h"
+#include "workbench/app/document.h"
+#include "workbench/app/main_window.h"
+#include "workbench/app/sketch_pane.h"
+#include "workbench/app/vtk_view_widget.h"
+#include "workbench/filters/image_io.h"
+#include "workbench/filters/vtk_conversions.h"
+
+namespace sb::app {
+
+namespace {
+
+sb::TriMesh concatenateMeshes(const std::vector<sb::TriMesh>& meshes) {
+  sb::TriMesh all;
+  for (const auto& m : meshes) {
+    const int base = all.vertexCount();
+    all.V.conservativeResize(base + m.vertexCount(), 3);
+    all.V.bottomRows(m.vertexCount()) = m.V;
+    all.F.conservativeResize(all.faceCount() + m.faceCount(), 3);
+    all.F.bottomRows(m.faceCount()) = m.F.array() + base;
+  }
+  return all;
+}
+
+QDoubleSpinBox* spin(double lo, double hi, double value, double step, int decimals, const QString& name) {
+  auto* s = new QDoubleSpinBox;
+  s->setRange(lo, hi);
+  s->setValue(value);
+  s->setSingleStep(step);
+  s->setDecimals(decimals);
+  s->setObjectName(name);
+  return s;
+}
+
+QString primitiveLabel(const sb::ProjectPrimitive& p, int i) {
+  if (p.type == "cylinder")
+    return QObject::tr("%1: cylinder, %2 controls, level %3").arg(i).arg(p.controls.size()).arg(p.subdivisions);
+  return QObject::tr("%1: %2 %3 x %4 x %5").arg(i).arg(QString::fromStdString(p.type)).arg(p.size.x(), 0, 'g', 4)
+      .arg(p.size.y(), 0, 'g', 4).arg(p.size.z(), 0, 'g', 4);
+}
+
+// A base mesh shown in the 3D view (built here, or detailed from one).
+bool isBaseMesh(const QString& name) { return name.startsWith("base mesh"); }
+
+} // namespace
+
+void MainWindow::buildHybridMenu() {
+  // The dock: primitives, new-stroke radius, section editing, vertex edits, SFS and painting.
+  auto* panel = new QWidget;
+  auto* layout = new QVBoxLayout(panel);
+  primitiveList_ = new QListWidget;
+  primitiveList_->setObjectName("primitiveList");
+  primitiveList_->setSelectionMode(QAbstractItemView::ExtendedSelection);
+  layout->addWidget(primitiveList_);
+  auto* form = new QFormLayout;
+  primRadius_ = spin(0.5, 1000, 14, 1, 1, "primitiveRadius");
+  form->addRow(tr("New cylinder radius (px)"), primRadius_);
+  primLevel_ = new QSpinBox;
+  primLevel_->setRange(0, 5);
+  primLevel_->setValue(3);
+  primLevel_->setObjectName("primitiveLevel");
+  form->addRow(tr("Subdivision level"), primLevel_);
+  auto* sectionScale = spin(0.1, 10, 1.0, 0.1, 2, "sectionScale");
+  form->addRow(tr("Scale sections of selected"), sectionScale);
+  falloffRadius_ = spin(0.01, 1e4, 30, 1, 2, "falloffRadius");
+  form->addRow(tr("Vertex edit falloff radius"), falloffRadius_);
+  sfsMethod_ = new QComboBox;
+  sfsMethod_->addItems({"yang-han", "tsai-shah"});
+  sfsMethod_->setObjectName("sfsMethod");
+  form->addRow(tr("SFS method"), sfsMethod_);
+  sfsMu_ = spin(1e-4, 10, 0.02, 0.01, 4, "sfsMu");
+  form->addRow(tr("Step mu (Yang-Han)"), sfsMu_);
+  sfsIterations_ = new QSpinBox;
+  sfsIterations_->setRange(0, 100000);
+  sfsIterations_->setValue(10);
+  sfsIterations_->setObjectName("sfsIterations");
+  form->addRow(tr("Iterations"), sfsIterations_);
+  lightX_ = spin(-10, 10, 0.3, 0.05, 3, "lightX");
+  lightY_ = spin(-10, 10, 0.2, 0.05, 3, "lightY");
+  form->addRow(tr("Light x (columns)"), lightX_);
+  form->addRow(tr("Light y (rows down; z = 1)"), lightY_);
+  reliefScale_ = spin(-100, 100, 1.0, 0.1, 2, "reliefScale");
+  form->addRow(tr("Relief height scale"), reliefScale_);
+  paintRadius_ = spin(0.01, 1e4, 40, 1, 2, "paintRadius");
+  form->addRow(tr("Paint brush radius"), paintRadius_);
+  layout->addLayout(form);
+  reliefPreview_ = new QLabel(tr("no relief yet: Hybrid > Open photo for relief"));
+  reliefPreview_->setObjectName("reliefPreview");
+  reliefPreview_->setMinimumHeight(140);
+  reliefPreview_->setAlignment(Qt::AlignCenter);
+  layout->addWidget(reliefPreview_);
+  auto* dock = new QDockWidget(tr("Hybrid"), this);
+  dock->setObjectName("hybridDock");
+  dock->setWidget(panel);
+  addDockWidget(Qt::LeftDockWidgetArea, dock);
+  connect(primitiveList_, &QListWidget::itemSelectionChanged, this, [this] {
+    const auto sel = selectedPrimitives();
+    if (sel.size() == 1) {
+      const QSignalBlocker block(primLevel_);
+      primLevel_->setValue(doc_->primitives()[static_cast<std::size_t>(sel.front())].subdivisions);
+    }
+    refreshPrimitiveMeshes();
+    refreshBoxOverlay();
+  });
+  connect(primLevel_, qOverload<int>(&QSpinBox::valueChanged), this, [this](int level) {
+    for (int i : selectedPrimitives()) setPrimitiveSubdivisions(i, level);
+  });
+  connect(sectionScale, &QDoubleSpinBox::editingFinished, this, [this, sectionScale] {
+    const double s = sectionScale->value();
+    if (s == 1.0) return;
+    for (int i : selectedPrimitives()) {
+      const auto& p = doc_->primitives()[static_cast<std::size_t>(i)];
+      if (p.type != "cylinder") continue;
+      for (int k = 0; k < static_cast<int>(p.sections.size()); ++k) {
+        const Eigen::Vector3d v = doc_->primitives()[static_cast<std::size_t>(i)].sections[static_cast<std::size_t>(k)];
+        setPrimitiveSection(i, k, Eigen::Vector3d(v.x() * s, v.y() * s, v.z()));
+      }
+    }
+    const QSignalBlocker block(sectionScale);
+    sectionScale->setValue(1.0);
+  });
+
+  QMenu* hybrid = menuBar()->addMenu(tr("&Hybrid"));
+  QMenu* tools = hybrid->addMenu(tr("Primitive tool"));
+  primitiveActions_ = new QActionGroup(this);
+  for (const auto& [label, type] : std::vector<std::pair<QString, QString>>{
+           {tr("None (strokes are sketch strokes)"), ""}, {tr("Generalized cylinder"), "cylinder"}, {tr("Ellipsoid"), "ellipsoid"}, {tr("Box"), "box"}}) {
+    QAction* a = tools->addAction(label);
+    a->setCheckable(true);
+    a->setChecked(type.isEmpty());
+    a->setData(type);
+    primitiveActions_->addAction(a);
+    connect(a, &QAction::triggered, this, [this, t = type] { setPrimitiveTool(t); });
+  }
+  hybrid->addAction(tr("Mirror selected primitives"), this, [this] { mirrorSelectedPrimitives(); });
+  hybrid->addAction(tr("Delete selected primitives"), this, [this] { deleteSelectedPrimitives(); });
+  QMenu* transform = hybrid->addMenu(tr("Transform selected"));
+  transform->addAction(tr("Move left"), this, [this] { transformSelectedPrimitives(Eigen::Vector3d(-10, 0, 0)); });
+  transform->addAction(tr("Move right"), this, [this] { transformSelectedPrimitives(Eigen::Vector3d(10, 0, 0)); });
+  transform->addAction(tr("Move up"), this, [this] { transformSelectedPrimitives(Eigen::Vector3d(0, 10, 0)); });
+  transform->addAction(tr("Move down"), this, [this] { transformSelectedPrimitives(Eigen::Vector3d(0, -10, 0)); });
+  transform->addAction(tr("Move towards the viewer"), this, [this] { transformSelectedPrimitives(Eigen::Vector3d(0, 0, 10)); });
+  transform->addAction(tr("Move away"), this, [this] { transformSelectedPrimitives(Eigen::Vector3d(0, 0, -10)); });
+  transform->addAction(tr("Grow (x 1.1)"), this, [this] { transformSelectedPrimitives(Eigen::Vector3d::Zero(), 1.1); });
+  transform->addAction(tr("Shrink (x 0.9)"), this, [this] { transformSelectedPrimitives(Eigen::Vector3d::Zero(), 1 / 1.1); });
+  transform->addAction(tr("Rotate 15 degrees"), this, [this] { transformSelectedPrimitives(Eigen::Vector3d::Zero(), 1.0, 15); });
+  hybrid->addAction(tr("Build base mesh (union)"), this, [this] { buildBaseMesh(); });
+  hybrid->addSeparator();
+  vertexEditMode_ = hybrid->addAction(tr("Edit vertices (click the mesh)"));
+  vertexEditMode_->setCheckable(true);
+  connect(vertexEditMode_, &QAction::toggled, this, [this](bool on) { setVertexEditMode(on); });
+  QMenu* edits = hybrid->addMenu(tr("Vertex edit"));
+  const auto normalEdit = [this](double sign) {
+    guarded(tr("Edit vertices"), [&] {
+      if (editVertex_ < 0) throw sb::Error(sb::ErrorCode::InvalidArgument, "pick a vertex first (Hybrid > Edit vertices, then click the mesh)");
+      const sb::TriMesh m = doc_->displayedTriMesh();
+      const Eigen::Vector3d n = sb::vertexNormals(m).row(editVertex_).transpose();
+      sb::FalloffTransform t;
+      t.translation = sign * 0.25 * falloffRadius_->value() * n;
+      if (!editVertices(t)) throw sb::Error(sb::ErrorCode::Internal, "the edit failed");
+    });
+  };
+  edits->addAction(tr("Pull out"), this, [normalEdit] { normalEdit(1); });
+  edits->addAction(tr("Push in"), this, [normalEdit] { normalEdit(-1); });
+  edits->addAction(tr("Grow"), this, [this] {
+    sb::FalloffTransform t;
+    t.scale = 1.2;
+    editVertices(t);
+  });
+  edits->addAction(tr("Shrink"), this, [this] {
+    sb::FalloffTransform t;
+    t.scale = 1 / 1.2;
+    editVertices(t);
+  });
+  edits->addAction(tr("Twist (20 degrees about the view axis)"), this, [this] {
+    sb::FalloffTransform t;
+    t.angleRad = 20 * M_PI / 180;
+    editVertices(t);
+  });
+  hybrid->addSeparator();
+  hybrid->addAction(tr("Open photo for relief..."), this, [this] {
+    const QString path = QFileDialog::getOpenFileName(this, tr("Photo for the relief"), QString(), tr("Images (*.png *.jpg *.jpeg *.tif *.tiff *.pgm *.bmp *.gif)"));
+    if (!path.isEmpty() && openReliefPhoto(path)) computeRelief();
+  });
+  hybrid->addAction(tr("Compute relief"), this, [this] { computeRelief(); });
+  paintMode_ = hybrid->addAction(tr("Paint detail region (click the mesh)"));
+  paintMode_->setCheckable(true);
+  connect(paintMode_, &QAction::toggled, this, [this](bool on) { setPaintMode(on); });
+  hybrid->addAction(tr("Clear painted region"), this, [this] { clearPaint(); });
+  hybrid->addAction(tr("Transfer detail"), this, [this] { transferDetail(); });
+
+  // The SFS parameter sweeps panel, beside the other evaluation panels.
+  auto* sweep = new QWidget;
+  auto* sl = new QVBoxLayout(sweep);
+  auto* row = new QHBoxLayout;
+  sweepChoice_ = new QComboBox;
+  sweepChoice_->addItems({"mu", "iterations", "omega", "light"});
+  sweepChoice_->setObjectName("sweepChoice");
+  auto* run = new QPushButton(tr("Run sweep"));
+  run->setObjectName("runSweep");
+  row->addWidget(new QLabel(tr("Sweep on the sphere:")));
+  row->addWidget(sweepChoice_);
+  row->addWidget(run);
+  row->addStretch();
+  sl->addLayout(row);
+  sweepChart_ = new ChartView;
+  sweepChart_->setObjectName("sweepChart");
+  sl->addWidget(sweepChart_, 3);
+  sweepTable_ = new QTableWidget;
+  sweepTable_->setObjectName("sweepTable");
+  sweepTable_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  sl->addWidget(sweepTable_, 2);
+  evaluation_->addTab(sweep, tr("SFS parameter sweeps"));
+  connect(run, &QPushButton::clicked, this, [this] { runSfsSweep(sweepChoice_->currentText()); });
+
+  connect(doc_, &Document::primitivesChanged, this, [this] { refreshPrimitives(); });
+  connect(doc_, &Document::meshChanged, this, [this](bool) {
+    editVertex_ = -1;
+    paintSeed_ = -1;
+    painted_.clear();
+    refreshPrimitiveMeshes();
+    refreshHybridMarkers();
+  });
+  connect(view_, &VtkViewWidget::surfaceClicked, this, [this](double x, double y, double z) {
+    if (paintMode_->isChecked()) paintDetailAt(Eigen::Vector3d(x, y, z));
+    else if (vertexEditMode_->isChecked()) pickEditVertex(Eigen::Vector3d(x, y, z));
+  });
+}
+
+void MainWindow::setPrimitiveTool(const QString& type) {
+  primitiveTool_ = type;
+  for (QAction* a : primitiveActions_->actions()) a->setChecked(a->data().toString() == type);
+  if (!type.isEmpty()) {
+    if (boxMode_ && boxMode_->isChecked()) boxMode_->setChecked(false);
+    setSculptTool(std::nullopt);
+    sketch_->setTool(SketchPane::Tool::Draw);
+    log(tr("%1 tool: draw a stroke in the sketch pane").arg(type));
+  }
+}
+
+bool MainWindow::addPrimitiveFromStroke(const QString& type, const sb::Polyline2& strokePx) {
+  return guarded(tr("Add %1").arg(type), [&] {
+    sb::ProjectPrimitive p = sb::primitiveFromStroke(type.toStdString(), strokePx, primRadius_->value());
+    p.subdivisions = primLevel_->value();
+    const std::vector<int> joined = sb::connectToPrimitives(p, doc_->primitives(), 0.5 * primRadius_->value());
+    (void)sb::primitiveMesh(p); // refuse a primitive that cannot be built before it enters the undo history
+    std::vector<sb::ProjectPrimitive> all = doc_->primitives();
+    all.push_back(p);
+    undo_->push(new SetPrimitivesCommand(doc_, all, tr("Add %1").arg(type)));
+    QStringList to;
+    for (int j : joined) to << QString::number(j);
+    log(joined.empty() ? tr("added %1 %2").arg(type).arg(all.size() - 1)
+                       : tr("added %1 %2, connected to %3").arg(type).arg(all.size() - 1).arg(to.join(", ")));
+  });
+}
+
+std::vector<int> MainWindow::selectedPrimitives() const {
+  std::vector<int> out;
+  for (int i = 0; i < primitiveList_->count(); ++i)
+    if (primitiveList_->item(i)->isSelected()) out.push_back(i);
+  return out;
+}
+
+void MainWindow::selectPrimitives(const std::vector<int>& primitives) {
+  const QSignalBlocker block(primitiveList_);
+  for (int i = 0; i < primitiveList_->count(); ++i)
+    primitiveList_->item(i)->setSelected(std::find(primitives.begin(), primitives.end(), i) != primitives.end());
+  refreshPrimitiveMeshes();
+  refreshBoxOverlay();
+}
+
+bool MainWindow::mirrorSelectedPrimitives() {
+  return guarded(tr("Mirror primitives"), [&] {
+    const auto sel = selectedPrimitives();
+    if (sel.empty()) throw sb::Error(sb::ErrorCode::InvalidArgument, "select the primitives to mirror");
+    const auto& prims = doc_->primitives();
+    int plane = -1;
+    for (int i = 0; i < static_cast<int>(prims.size()) && plane < 0; ++i)
+      if (std::find(sel.begin(), sel.end(), i) == sel.end()) plane = i;
+    if (plane < 0) throw sb::Error(sb::ErrorCode::InvalidArgument, "mirroring needs another primitive whose symmetry plane to use");
+    const double x = sb::primitiveCentre(prims[static_cast<std::size_t>(plane)]).x();
+    std::vector<sb::ProjectPrimitive> all = prims;
+    for (int i : sel) all.push_back(sb::mirrorPrimitive(prims[static_cast<std::size_t>(i)], x));
+    undo_->push(new SetPrimitivesCommand(doc_, all, tr("Mirror %1 primitives").arg(sel.size())));
+    log(tr("mirrored %1 primitives across x = %2 (the symmetry plane of primitive %3)").arg(sel.size()).arg(x).arg(plane));
+  });
+}
+
+bool MainWindow::deleteSelectedPrimitives() {
+  return guarded(tr("Delete primitives"), [&] {
+    const auto sel = selectedPrimitives();
+    if (sel.empty()) throw sb::Error(sb::ErrorCode::InvalidArgument, "select the primitives to delete");
+    std::vector<sb::ProjectPrimitive> kept;
+    for (int i = 0; i < static_cast<int>(doc_->primitives().size()); ++i)
+      if (std::find(sel.begin(), sel.end(), i) == sel.end()) kept.push_back(doc_->primitives()[static_cast<std::size_t>(i)]);
+    undo_->push(new SetPrimitivesCommand(doc_, kept, tr("Delete %1 primitives").arg(sel.size())));
+  });
+}
+
+bool MainWindow::transformSelectedPrimitives(const Eigen::Vector3d& translation, double scale, double angleDeg) {
+  return guarded(tr("Transform primitives"), [&] {
+    const auto sel = selectedPrimitives();
+    if (sel.empty()) throw sb::Error(sb::ErrorCode::InvalidArgument, "select the primitives to transform");
+    std::vector<sb::ProjectPrimitive> all = doc_->primitives();
+    for (int i : sel) {
+      sb::ProjectPrimitive& p = all[static_cast<std::size_t>(i)];
+      if (angleDeg != 0) sb::rotatePrimitive(p, Eigen::AngleAxisd(angleDeg * M_PI / 180, Eigen::Vector3d::UnitZ()).toRotationMatrix());
+      if (scale != 1) sb::scalePrimitive(p, scale);
+      sb::translatePrimitive(p, translation);
+      (void)sb::primitiveMesh(p);
+    }
+    undo_->push(new SetPrimitivesCommand(doc_, all, tr("Transform %1 primitives").arg(sel.size())));
+    selectPrimitives(sel);
+  });
+}
+
+bool MainWindow::setPrimitiveSection(int primitive, int control, const Eigen::Vector3d& s) {
+  return guarded(tr("Set section"), [&] {
+    std::vector<sb::ProjectPrimitive> all = doc_->primitives();
+    if (primitive < 0 || primitive >= static_cast<int>(all.size())) throw sb::Error(sb::ErrorCode::InvalidArgument, "no such primitive");
+    sb::ProjectPrimitive& p = all[static_cast<std::size_t>(primitive)];
+    if (p.type != "cylinder") throw sb::Error(sb::ErrorCode::InvalidArgument, "only generalized cylinders have sections");
+    if (control >= static_cast<int>(p.controls.size())) throw sb::Error(sb::ErrorCode::InvalidArgument, "no such control point");
+    if (control >= 0 && p.sections.size() == 1) p.sections.assign(p.controls.size(), p.sections.front()); // per control from now on
+    if (control < 0) p.sections.assign(p.sections.size(), s);
+    else p.sections[static_cast<std::size_t>(control)] = s;
+    (void)sb::primitiveMesh(p);
+    const auto sel = selectedPrimitives();
+    undo_->push(new SetPrimitivesCommand(doc_, all, tr("Section of primitive %1").arg(primitive)));
+    selectPrimitives(sel);
+  });
+}
+
+bool MainWindow::setPrimitiveSubdivisions(int primitive, int level) {
+  return guarded(tr("Set subdivision level"), [&] {
+    std::vector<sb::ProjectPrimitive> all = doc_->primitives();
+    if (primitive < 0 || primitive >= static_cast<int>(all.size())) throw sb::Error(sb::ErrorCode::InvalidArgument, "no such primitive");
+    all[static_cast<std::size_t>(primitive)].subdivisions = level;
+    (void)sb::primitiveMesh(all[static_cast<std::size_t>(primitive)]);
+    const auto sel = selectedPrimitives();
+    undo_->push(new SetPrimitivesCommand(doc_, all, tr("Subdivision level %1").arg(level)));
+    selectPrimitives(sel);
+  });
+}
+
+bool MainWindow::buildBaseMesh() {
+  return guarded(tr("Build base mesh"), [&] {
+    const sb::BaseMeshResult b = sb::baseMesh(doc_->primitives());
+    undo_->push(new ReplaceMeshCommand(doc_, b.mesh, "base mesh", QString(), true, tr("Build base mesh")));
+    vtkCamera* cam = view_->renderer()->GetActiveCamera(); // the front view the primitives were drawn in
+    cam->SetPosition(0, 0, 1);
+    cam->SetFocalPoint(0, 0, 0);
+    cam->SetViewUp(0, 1, 0);
+    view_->renderer()->ResetCamera();
+    view_->update();
+    log(tr("base mesh: the union of %1 primitives, %2 triangles, in %3 ms%4")
+            .arg(doc_->primitives().size()).arg(b.mesh.faceCount()).arg(b.ms, 0, 'f', 1)
+            .arg(b.perturbed ? tr(" (%1 unions retried with a 1e-5 rad turn)").arg(b.perturbed) : QString()));
+  });
+}
+
+int MainWindow::nearestShownVertex(const Eigen::Vector3d& world) const {
+  const sb::TriMesh& m = doc_->sourceMesh();
+  if (m.vertexCount() == 0) return -1;
+  int best = 0;
+  (m.V.rowwise() - world.transpose()).rowwise().squaredNorm().minCoeff(&best);
+  return best;
+}
+
+void MainWindow::setVertexEditMode(bool on) {
+  if (vertexEditMode_->isChecked() != on) {
+    vertexEditMode_->setChecked(on); // toggled() comes back here
+    return;
+  }
+  if (on && paintMode_->isChecked()) paintMode_->setChecked(false);
+  if (on) log(tr("vertex edit: click the mesh to pick a vertex, then Hybrid > Vertex edit"));
+}
+
+bool MainWindow::pickEditVertex(const Eigen::Vector3d& world) {
+  return guarded(tr("Pick vertex"), [&] {
+    if (!doc_->hasMesh()) throw sb::Error(sb::ErrorCode::InvalidMesh, "there is no mesh to edit");
+    editVertex_ = nearestShownVertex(world);
+    refreshHybridMarkers();
+    log(tr("vertex %1 picked").arg(editVertex_));
+  });
+}
+
+bool MainWindow::editVertices(const sb::FalloffTransform& transform) {
+  return guarded(tr("Edit vertices"), [&] {
+    if (!doc_->hasMesh()) throw sb::Error(sb::ErrorCode::InvalidMesh, "there is no mesh to edit");
+    if (editVertex_ < 0) throw sb::Error(sb::ErrorCode::InvalidArgument, "pick a vertex first (Hybrid > Edit vertices, then click the mesh)");
+    const int vertex = editVertex_;
+    std::vector<double> w;
+    const sb::TriMesh out = sb::falloffEdit(doc_->sourceMesh(), vertex, falloffRadius_->value(), transform, &w);
+    const long moved = std::count_if(w.begin(), w.end(), [](double x) { return x > 0; });
+    undo_->push(new ReplaceMeshCommand(doc_, out, doc_->meshName(), doc_->meshPath(), false, tr("Edit vertices")));
+    editVertex_ = vertex; // the mesh keeps its vertices: keep editing the same one
+    refreshHybridMarkers();
+    log(tr("moved %1 vertices around vertex %2").arg(moved).arg(vertex));
+  });
+}
+
+bool MainWindow::openReliefPhoto(const QString& path) {
+  return guarded(tr("Open photo %1").arg(path), [&] {
+    const cv::Mat img = sb::readImage(path.toStdString(), sb::ImageReadMode::Gray8);
+    if (cv::countNonZero(img) == 0) throw sb::Error(sb::ErrorCode::InvalidArgument, path.toStdString() + ": the photo is black (no object pixels)");
+    photo_ = img;
+    log(tr("photo %1: %2 x %3").arg(path).arg(img.cols).arg(img.rows));
+  });
+}
+
+bool MainWindow::computeRelief() {
+  return guarded(tr("Compute relief"), [&] {
+    if (photo_.empty()) throw sb::Error(sb::ErrorCode::InvalidArgument, "open a photo first (Hybrid > Open photo for relief)");
+    cv::Mat image;
+    photo_.convertTo(image, CV_64F, 1.0 / 255);
+    const cv::Mat mask = photo_ > 0;
+    const sb::Reflectance R = sb::Reflectance::fromLight(Eigen::Vector3d(lightX_->value(), lightY_->value(), 1.0));
+    sb::SfsResult r;
+    if (sfsMethod_->currentText() == "tsai-shah") {
+      sb::TsaiShahParams p;
+      p.iterations = sfsIterations_->value();
+      r = sb::tsaiShah(image, mask, R, p);
+    } else {
+      sb::SfsParams p;
+      p.mu = sfsMu_->value();
+      p.iterations = sfsIterations_->value();
+      r = sb::yangHan(image, mask, R, p);
+    }
+    relief_ = sb::reliefMesh(r.height, mask, reliefScale_->value());
+    const cv::Mat g = sb::heightPreview(r.height, mask);
+    const QImage img(g.data, g.cols, g.rows, static_cast<int>(g.step), QImage::Format_Grayscale8);
+    reliefPreview_->setPixmap(QPixmap::fromImage(img.copy()).scaled(200, 200, Qt::KeepAspectRatio, Qt::FastTransformation));
+    log(tr("relief (%1): %2 x %3 px, %4 triangles, energy %5 -> %6, %7 ms")
+            .arg(sfsMethod_->currentText()).arg(photo_.cols).arg(photo_.rows).arg(relief_.faceCount())
+            .arg(r.energy.front(), 0, 'g', 4).arg(r.energy.back(), 0, 'g', 4).arg(r.ms, 0, 'f', 1));
+  });
+}
+
+void MainWindow::setPaintMode(bool on) {
+  if (paintMode_->isChecked() != on) {
+    paintMode_->setChecked(on); // toggled() comes back here
+    return;
+  }
+  if (on && vertexEditMode_->isChecked()) vertexEditMode_->setChecked(false);
+  if (on) log(tr("paint: click the mesh; the first click is the relief's centre"));
+}
+
+bool MainWindow::paintDetailAt(const Eigen::Vector3d& world) {
+  return guarded(tr("Paint region"), [&] {
+    if (!doc_->hasMesh()) throw sb::Error(sb::ErrorCode::InvalidMesh, "there is no mesh to paint");
+    const sb::TriMesh& m = doc_->sourceMesh();
+    const int v = nearestShownVertex(world);
+    if (static_cast<int>(painted_.size()) != m.vertexCount()) painted_.assign(m.vertexCount(), 0);
+    if (paintSeed_ < 0) paintSeed_ = v;
+    for (int u : sb::geodesicRegion(m, {v}, paintRadius_->value())) painted_[u] = 1;
+    refreshHybridMarkers();
+    log(tr("painted %1 vertices (centre: vertex %2)").arg(paintedVertexCount()).arg(paintSeed_));
+  });
+}
+
+void MainWindow::clearPaint() {
+  painted_.clear();
+  paintSeed_ = -1;
+  refreshHybridMarkers();
+}
+
+int MainWindow::paintedVertexCount() const { return static_cast<int>(std::count(painted_.begin(), painted_.end(), 1)); }
+
+bool MainWindow::transferDetail() {
+  return guarded(tr("Transfer detail"), [&] {
+    if (relief_.empty()) throw sb::Error(sb::ErrorCode::InvalidArgument, "compute a relief first (Hybrid > Open photo for relief)");
+    if (paintSeed_ < 0 || paintedVertexCount() == 0) throw sb::Error(sb::ErrorCode::InvalidArgument, "paint the region first (Hybrid > Paint detail region)");
+    const sb::TriMesh& m = doc_->sourceMesh();
+    sb::DetailParams p;
+    p.seed = paintSeed_;
+    p.painted = painted_;
+    // The region's radius: the farthest painted vertex from the centre along the mesh.
+    const std::vector<double> d = sb::geodesicDistances(m, {paintSeed_}, HUGE_VAL);
+    double r = 0;
+    for (int v = 0; v < m.vertexCount(); ++v)
+      if (painted_[v] && std::isfinite(d[v])) r = std::max(r, d[v]);
+    p.radius = std::max(r, 1e-9);
+    const sb::DetailResult out = sb::transferDetail(m, relief_, p);
+    const QString name = isBaseMesh(doc_->meshName()) && !doc_->meshName().endsWith("(detailed)") ? doc_->meshName() + " (detailed)" : doc_->meshName();
+    undo_->push(new ReplaceMeshCommand(doc_, out.mesh, name, QString(), false, tr("Transfer detail")));
+    log(tr("detail: %1 vertices added by refinement, %2 displaced (max %3), %4 ms")
+            .arg(out.addedVertices).arg(out.displaced).arg(out.maxDisplacement, 0, 'g', 4)
+            .arg(out.msRefine + out.msMap + out.msDisplace, 0, 'f', 1));
+  });
+}
+
+bool MainWindow::runSfsSweep(const QString& sweep) {
+  return guarded(tr("SFS sweep"), [&] {
+    const QStringList known = {"mu", "iterations", "omega", "light"};
+    if (!known.contains(sweep)) throw sb::Error(sb::ErrorCode::InvalidArgument, "unknown sweep '" + sweep.toStdString() + "' (mu, iterations, omega, light)");
+    std::unique_ptr<QProgressDialog> dialog;
+    if (interactive_) {
+      dialog = std::make_unique<QProgressDialog>(tr("Running the SFS sweeps..."), tr("Cancel"), 0, 100, this);
+      dialog->setWindowModality(Qt::WindowModal);
+      dialog->setMinimumDuration(200);
+    }
+    sb::ReportContext ctx;
+    ctx.quick = true;
+    ctx.command = "workbench: SFS parameter sweeps";
+    ctx.progress = [&](double f, const std::string& msg) {
+      if (!dialog) return true;
+      dialog->setValue(static_cast<int>(100 * f));
+      dialog->setLabelText(QString::fromStdString(msg));
+      QCoreApplication::processEvents();
+      return !dialog->wasCanceled();
+    };
+    const sb::SectionResult r = sb::sfsSection(ctx);
+    const std::string file = "sfs_sweep_" + sweep.toStdString() + ".png", table = "sweep_" + sweep.toStdString();
+    for (const auto& c : r.charts)
+      if (c.file == file) sweepChart_->setChart(c.spec);
+    for (const auto& t : r.tables) {
+      if (t.name != table) continue;
+      sweepTable_->clear();
+      sweepTable_->setColumnCount(static_cast<int>(t.columns.size()));
+      sweepTable_->setRowCount(static_cast<int>(t.rows.size()));
+      QStringList headers;
+      for (const auto& c : t.columns) headers << QString::fromStdString(c.name + (c.unit.empty() ? "" : " (" + c.unit + ")"));
+      sweepTable_->setHorizontalHeaderLabels(headers);
+      for (int i = 0; i < static_cast<int>(t.rows.size()); ++i)
+        for (int j = 0; j < static_cast<int>(t.rows[i].size()); ++j)
+          sweepTable_->setItem(i, j, new QTableWidgetItem(QString::fromStdString(sb::cellToString(t.rows[i][j]))));
+    }
+    evaluation_->setCurrentWidget(sweepChart_->parentWidget());
+    log(tr("SFS sweep of %1 done").arg(sweep));
+  });
+}
+
+void MainWindow::appendPrimitiveOverlay(std::vector<sb::Polyline2>& lines) const {
+  if (!primitiveList_) return;
+  for (const auto& p : doc_->primitives()) {
+    try {
+      lines.push_back(sb::primitiveOutlinePx(p));
+      if (p.type == "cylinder") { // the spine's control polygon
+        sb::Polyline2 spine;
+        for (const auto& c : p.controls) spine.points.emplace_back(c.x(), -c.y());
+        lines.push_back(spine);
+      }
+    } catch (const sb::Error&) {
+      // a primitive that cannot be built has no outline; the log said why when it was made
+    }
+  }
+}
+
+void MainWindow::refreshPrimitiveList() {
+  const auto sel = selectedPrimitives();
+  const QSignalBlocker block(primitiveList_);
+  primitiveList_->clear();
+  for (int i = 0; i < static_cast<int>(doc_->primitives().size()); ++i) {
+    primitiveList_->addItem(primitiveLabel(doc_->primitives()[static_cast<std::size_t>(i)], i));
+    if (std::find(sel.begin(), sel.end(), i) != sel.end()) primitiveList_->item(i)->setSelected(true);
+  }
+}
+
+void MainWindow::refreshPrimitiveMeshes() {
+  const auto makeActor = [this](double r, double g, double b) {
+    auto a = vtkSmartPointer<vtkActor>::New();
+    vtkNew<vtkPolyDataMapper> m;
+    a->SetMapper(m);
+    a->GetProperty()->SetColor(r, g, b);
+    a->GetProperty()->SetSpecular(0.2);
+    view_->renderer()->AddActor(a);
+    return a;
+  };
+  if (!primitiveActor_) primitiveActor_ = makeActor(0.62, 0.80, 0.62);
+  if (!selectedPrimitiveActor_) selectedPrimitiveActor_ = makeActor(0.98, 0.62, 0.25);
+  // The primitives stand in for the shown mesh until it is their base mesh.
+  const bool show = !doc_->primitives().empty() && !isBaseMesh(doc_->meshName());
+  std::vector<sb::TriMesh> plain, selected;
+  if (show) {
+    const auto sel = selectedPrimitives();
+    for (int i = 0; i < static_cast<int>(doc_->primitives().size()); ++i) {
+      try {
+        (std::find(sel.begin(), sel.end(), i) != sel.end() ? selected : plain).push_back(sb::primitiveMesh(doc_->primitives()[static_cast<std::size_t>(i)]));
+      } catch (const sb::Error&) {
+        // not buildable: left out of the view
+      }
+    }
+  }
+  vtkPolyDataMapper::SafeDownCast(primitiveActor_->GetMapper())->SetInputData(sb::toPolyData(concatenateMeshes(plain)));
+  vtkPolyDataMapper::SafeDownCast(selectedPrimitiveActor_->GetMapper())->SetInputData(sb::toPolyData(concatenateMeshes(selected)));
+  primitiveActor_->SetVisibility(!plain.empty());
+  selectedPrimitiveActor_->SetVisibility(!selected.empty());
+  if (show) actor_->VisibilityOff();
+  else actor_->SetVisibility(doc_->hasMesh());
+  view_->renderer()->ResetCameraClippingRange();
+  view_->update();
+}
+
+void MainWindow::refreshHybridMarkers() {
+  if (!markerActor_) {
+    markerActor_ = vtkSmartPointer<vtkActor>::New();
+    vtkNew<vtkPolyDataMapper> m;
+    markerActor_->SetMapper(m);
+    markerActor_->GetProperty()->SetRepresentationToPoints();
+    markerActor_->GetProperty()->SetPointSize(5);
+    markerActor_->GetProperty()->SetColor(0.85, 0.2, 0.6);
+    markerActor_->GetProperty()->LightingOff();
+    view_->renderer()->AddActor(markerActor_);
+  }
+  const sb::TriMesh& m = doc_->sourceMesh();
+  std::vector<int> ids;
+  for (int v = 0; v < static_cast<int>(painted_.size()) && v < m.vertexCount(); ++v)
+    if (painted_[v]) ids.push_back(v);
+  if (editVertex_ >= 0 && editVertex_ < m.vertexCount()) ids.push_back(editVertex_);
+  sb::TriMesh pts;
+  pts.V.resize(static_cast<int>(ids.size()), 3);
+  for (std::size_t k = 0; k < ids.size(); ++k) pts.V.row(static_cast<int>(k)) = m.V.row(ids[k]);
+  vtkSmartPointer<vtkPolyData> pd = sb::toPolyData(pts);
+  vtkNew<vtkCellArray> verts;
+  for (vtkIdType k = 0; k < static_cast<vtkIdType>(ids.size()); ++k) verts->InsertNextCell(1, &k);
+  pd->SetVerts(verts);
+  vtkPolyDataMapper::SafeDownCast(markerActor_->GetMapper())->SetInputData(pd);
+  markerActor_->SetVisibility(!ids.empty());
+  view_->update();
+}
+
+void MainWindow::refreshPrimitives() {
+  refreshPrimitiveList();
+  refreshPrimitiveMeshes();
+  refreshBoxOverlay();
+  if (!doc_->primitives().empty() && !primitivesFramed_) { // frame the scene on the first primitive
+    primitivesFramed_ = true;
+    vtkCamera* cam = view_->renderer()->GetActiveCamera();
+    cam->SetPosition(0, 0, 1);
+    cam->SetFocalPoint(0, 0, 0);
+    cam->SetViewUp(0, 1, 0);
+    view_->renderer()->ResetCamera();
+  }
+  if (doc_->primitives().empty()) primitivesFramed_ = false;
+}
+
+} // namespace sb::app
