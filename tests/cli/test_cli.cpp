@@ -20,6 +20,7 @@
 #include "datasets/makehuman.h"
 #include "workbench/filters/image_io.h"
 #include "workbench/filters/mesh_io.h"
+#include "algorithms/core/mesh_validation.h"
 #include "tests/test_util.h"
 
 namespace fs = std::filesystem;
@@ -627,6 +628,13 @@ TEST(Cli, SfsTurnsAShadedImageIntoAHeightMapPreviewAndRelief) {
   EXPECT_EQ(jt["iterations"].get<int>(), 2); // the method's own default
   EXPECT_LT(jt["energy_last"].get<double>(), jt["energy_first"].get<double>());
   EXPECT_EQ(sb::readImage(dir.file("t.tiff")).rows, 48);
+  const CliRun dec = sketchbench("sfs " + dir.file("sphere.png") + " --light 0.3,0.2,1 --out " + dir.file("d.tiff") + " --mesh " +
+                                     dir.file("small.obj") + " --mesh-triangles 400", dir);
+  ASSERT_EQ(dec.status, 0) << dec.err;
+  const int small = json::parse(dec.out)["mesh_triangles"].get<int>();
+  EXPECT_LE(small, 440); // about the target (quadric decimation stops near it)
+  EXPECT_GE(small, 300);
+  EXPECT_EQ(sb::validateMesh(sb::readMesh(dir.file("small.obj"))).boundaryLoops, 1); // still one open sheet
   const CliRun bad = sketchbench("sfs " + dir.write("x.png", "not an image") + " --out " + dir.file("y.tiff"), dir);
   EXPECT_NE(bad.status, 0);
   const CliRun from = sketchbench("sfs " + dir.file("sphere.png") + " --light 0,0,-1 --out " + dir.file("y.tiff"), dir);

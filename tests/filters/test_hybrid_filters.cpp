@@ -117,6 +117,11 @@ TEST(HybridFilters, ShapeFromShadingAndReliefMeshMatchTheAlgorithms) {
     relief->SetInputConnection(f->GetOutputPort());
     updateOrThrow(relief, "relief");
     EXPECT_EQ(relief->GetOutput()->GetNumberOfPoints(), cv::countNonZero(img8));
+    const vtkIdType full = relief->GetOutput()->GetNumberOfPolys();
+    relief->properties().set("TargetTriangles", 200LL);
+    updateOrThrow(relief, "relief");
+    EXPECT_LE(relief->GetOutput()->GetNumberOfPolys(), 220);
+    EXPECT_LT(relief->GetOutput()->GetNumberOfPolys(), full);
   }
   vtkNew<vtkSbShapeFromShading> bad;
   bad->SetInputData(toImageData(img8));

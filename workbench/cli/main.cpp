@@ -33,6 +33,7 @@
 #include "algorithms/boxes/box_io.h"
 #include "algorithms/primitives/primitives.h"
 #include "algorithms/detail/detail_transfer.h"
+#include "datasets/template_meshes.h"
 #include "algorithms/sfs/shape_from_shading.h"
 #include "algorithms/boxes/box_parts.h"
 #include "algorithms/boxes/line_of_action.h"
@@ -292,6 +293,9 @@ int main(int argc, char** argv) {
   cSfs->add_option("--preview", sfsPreview, "the height map scaled to 8 bits (PNG)");
   cSfs->add_option("--mesh", sfsMesh, "the relief mesh (obj, ply, stl, off, vtp)");
   cSfs->add_option("--relief-scale", sfsReliefScale, "height scale of the relief mesh")->check(CLI::PositiveNumber);
+  int sfsMeshTriangles = 0;
+  cSfs->add_option("--mesh-triangles", sfsMeshTriangles, "decimate the relief mesh to about this many triangles (quadric error; 0: the full grid)")
+      ->check(CLI::NonNegativeNumber);
 
   // detail
   std::string detTarget, detRelief, detOut;
@@ -704,7 +708,7 @@ int main(int argc, char** argv) {
         out["preview"] = sfsPreview;
       }
       if (!sfsMesh.empty()) {
-        const sb::TriMesh relief = sb::reliefMesh(r.height, mask, sfsReliefScale);
+        const sb::TriMesh relief = sb::decimateTo(sb::reliefMesh(r.height, mask, sfsReliefScale), sfsMeshTriangles);
         sb::writeMesh(relief, sfsMesh);
         out["mesh"] = sfsMesh;
         out["mesh_triangles"] = relief.faceCount();

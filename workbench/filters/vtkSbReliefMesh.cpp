@@ -7,6 +7,7 @@
 #include <vtkObjectFactory.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
+#include <vtkQuadricDecimation.h>
 
 #include "algorithms/core/error.h"
 #include "algorithms/sfs/shape_from_shading.h"
@@ -17,6 +18,8 @@ vtkStandardNewMacro(vtkSbReliefMesh);
 vtkSbReliefMesh::vtkSbReliefMesh() {
   this->Table.addDouble("HeightScale", "Height scale", 1e-6, 1e6, 1, "", "multiplies the heights",
                         [this] { return this->HeightScale; }, [this](double v) { this->HeightScale = v, this->Modified(); });
+  this->Table.addInt("TargetTriangles", "Target triangles", 0, 1LL << 40, 0, "", "quadric decimation target (0: the full grid)",
+                     [this] { return this->TargetTriangles; }, [this](long long v) { this->TargetTriangles = v, this->Modified(); });
 }
 
 void vtkSbReliefMesh::PrintSelf(ostream& os, vtkIndent indent) {
@@ -46,7 +49,16 @@ int vtkSbReliefMesh::RequestData(vtkInformation*, vtkInformationVector** in, vtk
       cv::Mat mm = sb::toMat(mi);
       mask = mm > 0;
     }
-    output->ShallowCopy(sb::toPolyData(sb::reliefMesh(height, mask, this->HeightScale)));
+    vtkSmartPointer<vtkPolyData> grid = sb::toPolyData(sb::reliefMesh(height, mask, this->HeightScale));
+    const vtkIdType faces = grid->GetNumberOfPolys();
+    if (this->TargetTriangles > 0 && this->TargetTriangles < faces) {
+      vtkNew<vtkQuadricDecimation> dec;
+      dec->SetInputData(grid);
+      dec->SetTargetReduction(1.0 - static_cast<double>(this->TargetTriangles) / static_cast<double>(faces));
+      dec->Update();
+      grid = dec->GetOutput();
+    }
+    output->ShallowCopy(grid);
   } catch (const sb::Error& e) {
     vtkErrorMacro(<< e.what());
     return 0;

@@ -2,7 +2,8 @@
 // vtkSbReliefMesh: a height image in (vtkSbShapeFromShading's output), the
 // relief mesh out (thesis 4.3.2.2; algorithms/sfs reliefMesh): one vertex per
 // mask pixel (the point array "mask" when present, else every pixel) at
-// (column, -row, HeightScale height), facing +z.
+// (column, -row, HeightScale height), facing +z; decimated to about
+// TargetTriangles by vtkQuadricDecimation when that is set (0: the full grid).
 #include <vtkPolyDataAlgorithm.h>
 
 #include "workbench/filters/property_table.h"
@@ -24,5 +25,6 @@ private:
   vtkSbReliefMesh(const vtkSbReliefMesh&) = delete;
   void operator=(const vtkSbReliefMesh&) = delete;
   double HeightScale = 1;
+  long long TargetTriangles = 0;
   sb::PropertyTable Table;
 };
