@@ -13,6 +13,14 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "" FORCE)
 endif()
 
+# ./run test --sanitize: AddressSanitizer + UndefinedBehaviorSanitizer in their
+# own build folder (build-sanitize/); undefined behaviour aborts the test.
+option(SB_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+if(SB_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(SbDependencies)
 include(SbTargets)

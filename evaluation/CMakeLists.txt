@@ -11,7 +11,9 @@ sb_library(sb_evaluation
     sections/deformation.cpp
     sections/boxes.cpp
     sections/sfs.cpp
+    sections/reliability.cpp
     deformation_metrics.cpp
+    crash_safety.cpp
   PUBLIC
     sb_datasets
     VTK::ChartsCore VTK::ViewsContext2D VTK::RenderingContext2D VTK::RenderingContextOpenGL2

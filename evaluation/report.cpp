@@ -23,6 +23,7 @@ const std::vector<ReportSection>& reportSections() {
       {"deformation", "Template deformation: MVC vs LME vs ARAP", deformationSection},
       {"boxes", "Sketch-to-Box: box inference", boxesSection},
       {"sfs", "Shape from shading and detail (thesis ch. 4)", sfsSection},
+      {"reliability", "Reliability: crash-safe saving", reliabilitySection},
   };
   return sections;
 }

@@ -74,5 +74,6 @@ SectionResult meshIoSection(const ReportContext& ctx);
 SectionResult deformationSection(const ReportContext& ctx);
 SectionResult boxesSection(const ReportContext& ctx);
 SectionResult sfsSection(const ReportContext& ctx);
+SectionResult reliabilitySection(const ReportContext& ctx);
 
 } // namespace sb

@@ -159,6 +159,14 @@ TEST(Cli, QuickReportWritesHtmlJsonAndCharts) {
   for (const auto& row : t["rows"]) EXPECT_GT(row["mb_per_s"].get<double>(), 0.0);
   EXPECT_FALSE(j["sections"]["environment"]["tables"]["machine"]["rows"].empty());
   EXPECT_EQ(j["sections"]["mesh_io"]["charts"].size(), 2u);
+  // The hybrid modeller's section: its tables, 4 sweep charts and the preview grid.
+  EXPECT_TRUE(j["sections"]["sfs"]["tables"].contains("sweep_light"));
+  EXPECT_EQ(j["sections"]["sfs"]["charts"].size(), 5u);
+  EXPECT_TRUE(fs::exists(dir.file("rep/sfs_previews.png")));
+  // Reliability: no SIGKILL during a save tore the project.
+  const json& k = j["sections"]["reliability"]["tables"]["kill_during_save"]["rows"][0];
+  EXPECT_EQ(k["failures"].get<long long>(), 0);
+  EXPECT_EQ(k["intact"].get<long long>(), k["trials"].get<long long>());
 }
 
 TEST(Cli, BenchIoOnAResearchDatasetOrAClearError) {
