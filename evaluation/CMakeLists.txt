@@ -14,6 +14,7 @@ sb_library(sb_evaluation
     sections/reliability.cpp
     deformation_metrics.cpp
     crash_safety.cpp
+    retrieval_metrics.cpp
   PUBLIC
     sb_datasets
     VTK::ChartsCore VTK::ViewsContext2D VTK::RenderingContext2D VTK::RenderingContextOpenGL2

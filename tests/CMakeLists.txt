@@ -31,6 +31,7 @@ add_executable(sb_unit_tests
   filters/test_hybrid_filters.cpp
   evaluation/test_results.cpp
   evaluation/test_crash_safety.cpp
+  evaluation/test_retrieval_metrics.cpp
   datasets/test_makehuman.cpp
   datasets/test_muscles.cpp)
 target_link_libraries(sb_unit_tests PRIVATE sb_evaluation GIF::GIF GTest::gtest_main)
