@@ -42,6 +42,7 @@ sb_library(sb_algorithms
     primitives/primitive_editing.cpp
     detail/exponential_map.cpp
     detail/detail_transfer.cpp
+    descriptors/shape2d.cpp
   PUBLIC
     Eigen3::Eigen
     nlohmann_json::nlohmann_json

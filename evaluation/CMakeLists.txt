@@ -12,6 +12,7 @@ sb_library(sb_evaluation
     sections/boxes.cpp
     sections/sfs.cpp
     sections/reliability.cpp
+    sections/retrieval.cpp
     deformation_metrics.cpp
     crash_safety.cpp
     retrieval_metrics.cpp

@@ -23,6 +23,7 @@ const std::vector<ReportSection>& reportSections() {
       {"deformation", "Template deformation: MVC vs LME vs ARAP", deformationSection},
       {"boxes", "Sketch-to-Box: box inference", boxesSection},
       {"sfs", "Shape from shading and detail (thesis ch. 4)", sfsSection},
+      {"retrieval", "Shape retrieval: 2D descriptors", retrievalSection},
       {"reliability", "Reliability: crash-safe saving", reliabilitySection},
   };
   return sections;
@@ -99,6 +100,7 @@ ReportOutcome writeReport(const ReportOptions& options, const ProgressFn& progre
   ctx.quick = options.quick;
   ctx.command = options.command;
   ctx.dataset = options.dataset;
+  ctx.descriptors = options.descriptors;
   ctx.progress = progress;
 
   ReportOutcome outcome;

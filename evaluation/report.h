@@ -21,6 +21,7 @@ struct ReportContext {
   bool quick = false;      // fewer meshes and repeats: CI-sized
   std::string command;     // the command line, recorded as provenance
   std::string dataset;     // optional data set spec (NAME:DIR or short name) for sections that take one
+  std::vector<std::string> descriptors; // retrieval: descriptor names (default: every one built)
   ProgressFn progress;
 };
 
@@ -58,6 +59,7 @@ struct ReportOptions {
   std::vector<std::string> only; // section ids; empty = all
   std::string command;
   std::string dataset; // passed to the sections (e.g. mesh_io reads its meshes from it)
+  std::vector<std::string> descriptors; // passed to the retrieval section
 };
 
 struct ReportOutcome {
@@ -75,5 +77,6 @@ SectionResult deformationSection(const ReportContext& ctx);
 SectionResult boxesSection(const ReportContext& ctx);
 SectionResult sfsSection(const ReportContext& ctx);
 SectionResult reliabilitySection(const ReportContext& ctx);
+SectionResult retrievalSection(const ReportContext& ctx);
 
 } // namespace sb

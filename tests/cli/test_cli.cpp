@@ -386,6 +386,32 @@ TEST(Cli, BenchSfsWritesTheMethodAndSweepTables) {
   EXPECT_EQ(tables["speed"]["rows"].size(), 5u);
 }
 
+// bench retrieval on the first 10 MPEG-7 classes: the summary table's columns,
+// a valid PR curve, and measures a working descriptor reaches on well-separated
+// classes (measured: Zernike bull's-eye 90.7 %, NN 0.975; bounds 75 % and 0.85).
+TEST(Cli, BenchRetrievalScoresDescriptorsOnMpeg7) {
+  sb::test::TempDir dir;
+  const auto root = sb::datasetsRoot();
+  if (!root || !fs::exists(*root + "/mpeg7-ce-shape1")) GTEST_SKIP() << "MPEG-7 absent (../shared/datasets or SKETCHBENCH_DATASETS)";
+  const CliRun r = sketchbench("bench retrieval --quick --descriptor fd,zernike", dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json t = json::parse(r.out)["tables"]["summary"];
+  for (const char* col : {"dataset", "descriptor", "queries", "nn", "ft", "st", "e", "dcg", "map", "bullseye", "ms_per_query",
+                          "ms_per_descriptor"})
+    EXPECT_TRUE(t["columns"].contains(col)) << col;
+  ASSERT_EQ(t["rows"].size(), 2u);
+  for (const auto& row : t["rows"]) {
+    EXPECT_EQ(row["queries"].get<int>(), 200);
+    EXPECT_GT(row["bullseye"].get<double>(), 75.0);
+    EXPECT_GT(row["nn"].get<double>(), 0.85);
+    EXPECT_LE(row["ft"].get<double>(), row["st"].get<double>()); // the second tier holds the first
+  }
+  EXPECT_EQ(t["rows"][1]["published_bullseye"].get<double>(), 70.22);
+  const CliRun bad = sketchbench("bench retrieval --quick --descriptor galif", dir);
+  EXPECT_NE(bad.status, 0);
+  EXPECT_NE(bad.err.find("not built"), std::string::npos) << bad.err;
+}
+
 TEST(Cli, BoxesPoseTurnsAProjectsChainAlongAStroke) {
   sb::test::TempDir dir;
   sb::Project p;

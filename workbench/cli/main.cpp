@@ -325,7 +325,7 @@ int main(int argc, char** argv) {
   auto* cRep = app.add_subcommand("report", "run the benchmarks and write the report (needs an X display for charts)");
   cRep->add_option("--out", rep.outDir, "report folder");
   cRep->add_flag("--quick", rep.quick, "fewer meshes and repeats (CI-sized)");
-  cRep->add_option("--section", rep.only, "only these sections (repeatable): environment, mesh_io, deformation, boxes, sfs, reliability");
+  cRep->add_option("--section", rep.only, "only these sections (repeatable): environment, mesh_io, deformation, boxes, sfs, retrieval, reliability");
 
   // boxes
   auto* cBoxes = app.add_subcommand("boxes", "Sketch-to-Box (thesis chapter 5)");
@@ -418,6 +418,14 @@ int main(int argc, char** argv) {
   auto* cBenchSfs = cBench->add_subcommand("sfs", "shape from shading errors, parameter sweeps and hybrid-modeller speed (thesis ch. 4)");
   cBenchSfs->add_flag("--quick", benchSfsQuick, "64 px surfaces, 3 repeats");
   cBenchSfs->add_option("--out", benchSfsOut, "write a report folder (tables, CSV, charts, previews) instead of JSON on stdout");
+  std::string benchRetDataset, benchRetOut;
+  std::vector<std::string> benchRetDescriptors;
+  bool benchRetQuick = false;
+  auto* cBenchRet = cBench->add_subcommand("retrieval", "2D descriptors on a silhouette data set: PSB measures, bull's-eye / Kimia ranks, PR curve");
+  cBenchRet->add_option("--dataset", benchRetDataset, "mpeg7:DIR, kimia99:DIR, tari:DIR or a short name (default mpeg7)");
+  cBenchRet->add_option("--descriptor", benchRetDescriptors, "descriptors, comma-separated: fd, zernike (default: both)")->delimiter(',');
+  cBenchRet->add_flag("--quick", benchRetQuick, "the first 10 classes only");
+  cBenchRet->add_option("--out", benchRetOut, "write a report folder (tables, CSV, PR chart) instead of JSON on stdout");
   std::string benchDefDataset;
   cBenchDef->add_option("--dataset", benchDefDataset, "base template mesh (default: the CGAL man)");
   cBenchIo->add_option("--dataset", benchDataset, "meshes from a data set: NAME:DIR or a short name (psb, ...); default cgal");
@@ -939,6 +947,30 @@ int main(int argc, char** argv) {
       ctx.command = commandLine(argc, argv);
       ctx.progress = stderrProgress();
       emit({{"section", "boxes"}, {"tables", sectionTablesJson(sb::boxesSection(ctx))}}, "");
+      return 0;
+    }
+    if (*cBenchRet) {
+      if (!benchRetOut.empty()) {
+        sb::requireDisplay("sketchbench bench retrieval --out (its charts)");
+        sb::ReportOptions o;
+        o.outDir = benchRetOut;
+        o.quick = benchRetQuick;
+        o.only = {"retrieval"};
+        o.dataset = benchRetDataset;
+        o.descriptors = benchRetDescriptors;
+        o.command = commandLine(argc, argv);
+        const sb::ReportOutcome r = sb::writeReport(o, stderrProgress());
+        emit({{"out", fs::absolute(benchRetOut).string()}, {"files", r.files}}, "");
+        for (const auto& f : r.failedSections) std::fprintf(stderr, "sketchbench: error: section %s\n", f.c_str());
+        return r.failedSections.empty() ? 0 : 1;
+      }
+      sb::ReportContext ctx;
+      ctx.quick = benchRetQuick;
+      ctx.dataset = benchRetDataset;
+      ctx.descriptors = benchRetDescriptors;
+      ctx.command = commandLine(argc, argv);
+      ctx.progress = stderrProgress();
+      emit({{"section", "retrieval"}, {"tables", sectionTablesJson(sb::retrievalSection(ctx))}}, "");
       return 0;
     }
     if (*cBenchSfs) {

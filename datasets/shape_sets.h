@@ -1,0 +1,27 @@
+#pragma once
+// 2D silhouette data sets for the retrieval benchmarks (issue 4; EVALUATION.md
+// "2D protocols"): MPEG-7 CE-Shape-1 (`mpeg7:DIR`, GIF, the class the name
+// before the last '-'), Kimia-99 (`kimia99:DIR`, trainimage{class}_{i}.png) and
+// Tari-1000 (`tari:DIR`, obj{class}_{i}.png); short names resolve under the
+// research data root (dataset_paths.h).
+#include <string>
+#include <vector>
+
+namespace sb {
+
+struct ShapeSet {
+  std::string name;                    // mpeg7, kimia99 or tari
+  std::string folder;
+  std::vector<std::string> files;      // sorted by class, then by name
+  std::vector<int> classes;            // one per file
+  std::vector<std::string> classNames; // by class id
+};
+
+// Throws sb::Error for an unknown kind, a missing folder or one without shapes.
+// `maxClasses` > 0 keeps the first classes only (quick runs).
+ShapeSet loadShapeSet(const std::string& spec, int maxClasses = 0);
+
+// The class of a file name under a kind's naming rule ("" when it does not follow it).
+std::string shapeClassOf(const std::string& kind, const std::string& fileName);
+
+} // namespace sb

@@ -1,0 +1,106 @@
+// 2D shape descriptors (issue 4) on shapes whose answers are known: the
+// Zernike radial polynomials in closed form, a disk's vanishing non-radial
+// moments and Fourier coefficients, invariance to rotation, scale and
+// translation, and the data set naming rules.
+#include <cmath>
+#include <filesystem>
+
+#include <gtest/gtest.h>
+#include <opencv2/imgproc.hpp>
+
+#include "algorithms/core/error.h"
+#include "algorithms/descriptors/shape2d.h"
+#include "datasets/dataset_paths.h"
+#include "datasets/shape_sets.h"
+
+using namespace sb;
+
+namespace {
+cv::Mat disk(int size, double r) {
+  cv::Mat m(size, size, CV_8U, cv::Scalar(0));
+  cv::circle(m, cv::Point(size / 2, size / 2), static_cast<int>(r), cv::Scalar(255), cv::FILLED);
+  return m;
+}
+// An L made of two rectangles, optionally scaled and moved.
+cv::Mat lShape(int size, double s, cv::Point offset) {
+  cv::Mat m(size, size, CV_8U, cv::Scalar(0));
+  cv::rectangle(m, cv::Rect(offset.x, offset.y, static_cast<int>(20 * s), static_cast<int>(80 * s)), cv::Scalar(255), cv::FILLED);
+  cv::rectangle(m, cv::Rect(offset.x, offset.y + static_cast<int>(60 * s), static_cast<int>(60 * s), static_cast<int>(20 * s)), cv::Scalar(255), cv::FILLED);
+  return m;
+}
+} // namespace
+
+TEST(Descriptors, ZernikeRadialPolynomialsInClosedForm) {
+  for (double r : {0.0, 0.3, 0.71, 1.0}) {
+    EXPECT_NEAR(zernikeRadial(0, 0, r), 1.0, 1e-12);
+    EXPECT_NEAR(zernikeRadial(1, 1, r), r, 1e-12);
+    EXPECT_NEAR(zernikeRadial(2, 0, r), 2 * r * r - 1, 1e-12);
+    EXPECT_NEAR(zernikeRadial(3, 1, r), 3 * r * r * r - 2 * r, 1e-12);
+    EXPECT_NEAR(zernikeRadial(4, 0, r), 6 * std::pow(r, 4) - 6 * r * r + 1, 1e-12);
+    EXPECT_NEAR(zernikeRadial(4, -2, r), 4 * std::pow(r, 4) - 3 * r * r, 1e-12);
+  }
+  EXPECT_THROW(zernikeRadial(3, 2, 0.5), Error); // n - m odd
+}
+
+TEST(Descriptors, ADiskHasOnlyRadialZernikeMomentsAndAFlatSignature) {
+  const Eigen::VectorXd z = zernikeDescriptor(disk(200, 80));
+  // Order: n = 1 (m = 1), n = 2 (m = 0, 2), n = 3 (m = 1, 3), ...; m != 0 vanish for a disk,
+  // except for what the square lattice's four-fold symmetry leaves at the rim in m = 4, 8, 12
+  // (measured up to 0.029 at a 96 x 96 lattice; bound 0.05), the others below 0.005.
+  int k = 0;
+  for (int n = 1; n <= 12; ++n)
+    for (int m = n % 2; m <= n; m += 2, ++k)
+      if (m != 0) EXPECT_LT(z[k], m % 4 == 0 ? 0.05 : 0.005) << "n " << n << " m " << m;
+  EXPECT_EQ(k, z.size());
+  const Eigen::VectorXd f = fourierDescriptor(disk(200, 80));
+  EXPECT_LT(f.maxCoeff(), 0.01); // a circle's centroid distance is constant
+}
+
+TEST(Descriptors, InvariantToRotationScaleAndTranslation) {
+  const cv::Mat a = lShape(256, 1.0, {40, 40});
+  cv::Mat rotated;
+  cv::rotate(a, rotated, cv::ROTATE_90_CLOCKWISE); // exact on the pixel grid
+  const cv::Mat bigger = lShape(256, 2.0, {60, 50});
+  const cv::Mat other = disk(256, 60);
+  for (const auto& fn : {std::function<Eigen::VectorXd(const cv::Mat&)>([](const cv::Mat& m) { return zernikeDescriptor(m); }),
+                         std::function<Eigen::VectorXd(const cv::Mat&)>([](const cv::Mat& m) { return fourierDescriptor(m); })}) {
+    const Eigen::VectorXd da = fn(a), dr = fn(rotated), db = fn(bigger), dother = fn(other);
+    const double self = descriptorDistance(da, dr), scaled = descriptorDistance(da, db), far = descriptorDistance(da, dother);
+    EXPECT_LT(self, 0.1 * far);
+    EXPECT_LT(scaled, 0.2 * far);
+  }
+  EXPECT_THROW(zernikeDescriptor(cv::Mat(32, 32, CV_8U, cv::Scalar(0))), Error);
+  EXPECT_THROW(fourierDescriptor(cv::Mat()), Error);
+  EXPECT_THROW(descriptorDistance(Eigen::VectorXd(3), Eigen::VectorXd(4)), Error);
+}
+
+TEST(Descriptors, ContourAndResampling) {
+  cv::Mat r(40, 60, CV_8U, cv::Scalar(0));
+  cv::rectangle(r, cv::Rect(10, 5, 30, 20), cv::Scalar(255), cv::FILLED); // 30 x 20 px: boundary 2 (29 + 19) steps
+  const Polyline2 c = silhouetteContour(r);
+  EXPECT_EQ(c.points.size(), 96u);
+  const Polyline2 s = resampleClosed(c, 48);
+  ASSERT_EQ(s.points.size(), 48u);
+  for (std::size_t i = 0; i < s.points.size(); ++i) // evenly spaced: 96 / 48 = 2 px apart along the boundary
+    EXPECT_NEAR((s.points[(i + 1) % 48] - s.points[i]).lpNorm<1>(), 2.0, 1e-9);
+}
+
+TEST(ShapeSets, NamingRulesAndTheResearchSets) {
+  EXPECT_EQ(shapeClassOf("mpeg7", "device0-9.gif"), "device0");
+  EXPECT_EQ(shapeClassOf("mpeg7", "HCircle-3.gif"), "HCircle");
+  EXPECT_EQ(shapeClassOf("kimia99", "trainimage7_11.png"), "7");
+  EXPECT_EQ(shapeClassOf("tari", "obj10_3.png"), "10");
+  EXPECT_EQ(shapeClassOf("tari", "LICENSE"), "");
+  EXPECT_THROW(shapeClassOf("psb", "x"), Error);
+  if (!datasetsRoot() || !std::filesystem::exists(*datasetsRoot() + "/mpeg7-ce-shape1"))
+    GTEST_SKIP() << "research data sets absent (../shared/datasets or SKETCHBENCH_DATASETS)";
+  const ShapeSet m = loadShapeSet("mpeg7");
+  EXPECT_EQ(m.files.size(), 1400u);
+  EXPECT_EQ(m.classNames.size(), 70u);
+  const ShapeSet k = loadShapeSet("kimia99");
+  EXPECT_EQ(k.files.size(), 99u);
+  EXPECT_EQ(k.classNames.size(), 9u);
+  const ShapeSet t = loadShapeSet("tari", 5);
+  EXPECT_EQ(t.files.size(), 100u); // 5 classes of 20
+  EXPECT_THROW(loadShapeSet("psb"), Error);
+}
