@@ -104,6 +104,7 @@ RetrievalSummary evaluateRetrieval(const Eigen::MatrixXd& D, const std::vector<i
   }
   RetrievalSummary r;
   r.queries = all.queries;
+  r.prQueries = all.prCount;
   if (all.queries == 0) return r;
   const auto finish = [](const Acc& a, RetrievalSummary& out, double weight) {
     out.nn += weight * a.nn / a.queries, out.ft += weight * a.ft / a.queries, out.st += weight * a.st / a.queries;

@@ -31,6 +31,7 @@ struct RetrievalOptions {
 struct RetrievalSummary {
   double nn = 0, ft = 0, st = 0, e = 0, dcg = 0, map = 0;
   std::array<double, 20> pr{}; // averaged over the queries valid at each level
+  std::array<int, 20> prQueries{}; // how many queries count at each level (0: the level is undefined here)
   int queries = 0;
 };
 

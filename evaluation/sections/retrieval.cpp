@@ -127,6 +127,7 @@ SectionResult retrievalSection(const ReportContext& ctx) {
     }
     ChartSeries series{name, {}, {}, {}};
     for (int j = 0; j < 20; ++j) {
+      if (s.prQueries[static_cast<std::size_t>(j)] == 0) continue; // no query has that many relevant items to sample
       series.x.push_back((j + 1) / 20.0);
       series.y.push_back(s.pr[static_cast<std::size_t>(j)]);
     }

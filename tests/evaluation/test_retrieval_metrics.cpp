@@ -77,6 +77,8 @@ TEST(RetrievalMetrics, DistanceMatricesAveragedOverQueries) {
   EXPECT_NEAR(mixed.ft, ft, 1e-15);
   EXPECT_NEAR(mixed.map, ap, 1e-15);
   EXPECT_NEAR(mixed.dcg, dcg, 1e-15);
+  EXPECT_EQ(mixed.prQueries[19], 6); // n = 2: only the levels j >= 10 are defined
+  EXPECT_EQ(mixed.prQueries[8], 0);
   EXPECT_NEAR(bullseye(matrix(x), cls, 3), (2 + 2 + 1 + 1 + 2 + 2) / 18.0, 1e-15); // itself + the next two
   // Macro equals micro when every class has as many queries.
   RetrievalOptions macro;
