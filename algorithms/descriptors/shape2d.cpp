@@ -17,6 +17,33 @@ void checkSilhouette(const cv::Mat& s, const char* what) {
   if (cv::countNonZero(s) == 0) throw Error(ErrorCode::InvalidArgument, std::string(what) + ": the silhouette is empty (no shape pixels)");
 }
 
+// The silhouette in the unit disk around its centroid, the farthest shape pixel
+// on the rim: the (rho, theta) of the lattice points over the disk that fall on the shape.
+struct DiskSample {
+  double rho, theta;
+};
+
+std::vector<DiskSample> diskSamples(const cv::Mat& silhouette, int grid) {
+  const cv::Moments mo = cv::moments(silhouette > 0, true);
+  const double cx = mo.m10 / mo.m00, cy = mo.m01 / mo.m00;
+  std::vector<cv::Point> pts;
+  cv::findNonZero(silhouette, pts);
+  double R = 0;
+  for (const auto& q : pts) R = std::max(R, std::hypot(q.x - cx, q.y - cy));
+  R += 0.5; // the pixel's extent
+  std::vector<DiskSample> inside;
+  const double h = 2.0 / grid;
+  for (int i = 0; i < grid; ++i)
+    for (int j = 0; j < grid; ++j) {
+      const double u = -1 + (j + 0.5) * h, v = -1 + (i + 0.5) * h, rho = std::hypot(u, v);
+      if (rho > 1) continue;
+      const int x = static_cast<int>(std::lround(cx + u * R)), y = static_cast<int>(std::lround(cy + v * R));
+      if (x < 0 || y < 0 || x >= silhouette.cols || y >= silhouette.rows || !silhouette.at<uchar>(y, x)) continue;
+      inside.push_back({rho, std::atan2(v, u)});
+    }
+  return inside;
+}
+
 double factorial(int k) {
   double f = 1;
   for (int i = 2; i <= k; ++i) f *= i;
@@ -93,28 +120,8 @@ double zernikeRadial(int n, int m, double rho) {
 Eigen::VectorXd zernikeDescriptor(const cv::Mat& silhouette, const ZernikeParams& p) {
   checkSilhouette(silhouette, "Zernike");
   if (p.order < 1 || p.order > 30 || p.grid < 8 || p.grid > 2048) throw Error(ErrorCode::InvalidArgument, "Zernike: order 1..30, grid 8..2048");
-  // Centroid and the farthest shape pixel.
-  const cv::Moments mo = cv::moments(silhouette > 0, true);
-  const double cx = mo.m10 / mo.m00, cy = mo.m01 / mo.m00;
-  std::vector<cv::Point> pts;
-  cv::findNonZero(silhouette, pts);
-  double R = 0;
-  for (const auto& q : pts) R = std::max(R, std::hypot(q.x - cx, q.y - cy));
-  R += 0.5; // the pixel's extent
-  // Samples of f on the lattice over the unit disk (nearest pixel).
-  struct Sample {
-    double rho, theta;
-  };
-  std::vector<Sample> inside;
+  const std::vector<DiskSample> inside = diskSamples(silhouette, p.grid);
   const double h = 2.0 / p.grid;
-  for (int i = 0; i < p.grid; ++i)
-    for (int j = 0; j < p.grid; ++j) {
-      const double u = -1 + (j + 0.5) * h, v = -1 + (i + 0.5) * h, rho = std::hypot(u, v);
-      if (rho > 1) continue;
-      const int x = static_cast<int>(std::lround(cx + u * R)), y = static_cast<int>(std::lround(cy + v * R));
-      if (x < 0 || y < 0 || x >= silhouette.cols || y >= silhouette.rows || !silhouette.at<uchar>(y, x)) continue;
-      inside.push_back({rho, std::atan2(v, u)});
-    }
   const double dA = h * h;
   // Per sample: the powers of rho and e^{-i m theta} (m = 0..order); per (n, m): the radial coefficients.
   const int N = p.order;
@@ -150,6 +157,29 @@ Eigen::VectorXd zernikeDescriptor(const cv::Mat& silhouette, const ZernikeParams
   for (int n = 1; n <= p.order; ++n)
     for (int m = n % 2; m <= n; m += 2) out.push_back(std::abs(moment(n, m)) / a00);
   return Eigen::Map<Eigen::VectorXd>(out.data(), static_cast<Eigen::Index>(out.size()));
+}
+
+Eigen::VectorXd artDescriptor(const cv::Mat& silhouette, const ArtParams& p) {
+  checkSilhouette(silhouette, "ART");
+  if (p.radial < 1 || p.angular < 1 || p.grid < 8 || p.grid > 2048) throw Error(ErrorCode::InvalidArgument, "ART: radial >= 1, angular >= 1, grid 8..2048");
+  const std::vector<DiskSample> inside = diskSamples(silhouette, p.grid);
+  const double h = 2.0 / p.grid, dA = h * h;
+  std::vector<std::complex<double>> F(static_cast<std::size_t>(p.radial * p.angular), 0.0);
+  for (const DiskSample& s : inside)
+    for (int n = 0; n < p.radial; ++n) {
+      const double R = n == 0 ? 1.0 : 2.0 * std::cos(M_PI * n * s.rho);
+      for (int m = 0; m < p.angular; ++m) F[static_cast<std::size_t>(n * p.angular + m)] += R * std::polar(1.0 / (2 * M_PI), -m * s.theta) * dA;
+    }
+  const double f00 = std::abs(F[0]);
+  if (!(f00 > 0)) throw Error(ErrorCode::InvalidArgument, "ART: the silhouette covers no lattice sample");
+  Eigen::VectorXd d(static_cast<Eigen::Index>(F.size() - 1));
+  for (std::size_t k = 1; k < F.size(); ++k) d[static_cast<Eigen::Index>(k - 1)] = std::abs(F[k]) / f00;
+  return d;
+}
+
+double descriptorDistanceL1(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+  if (a.size() != b.size()) throw Error(ErrorCode::InvalidArgument, "descriptor distance: descriptors of different sizes");
+  return (a - b).lpNorm<1>();
 }
 
 double descriptorDistance(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {

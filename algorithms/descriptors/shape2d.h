@@ -43,6 +43,19 @@ Eigen::VectorXd zernikeDescriptor(const cv::Mat& silhouette, const ZernikeParams
 // The Zernike radial polynomial R_nm(rho) (n - |m| even, |m| <= n).
 double zernikeRadial(int n, int m, double rho);
 
+// Angular radial transform (the MPEG-7 region-shape descriptor, Bober 2001):
+// on the same unit-disk lattice as Zernike, F_nm = sum f V*_nm dA with
+// V_nm = R_n(rho) e^{i m theta} / (2 pi), R_0 = 1, R_n = 2 cos(pi n rho), for
+// n < radial, m < angular (MPEG-7: 3 x 12), and the magnitudes |F_nm| / |F_00|
+// without F_00 (35 numbers). Compared with the L1 distance, as MPEG-7 does.
+struct ArtParams {
+  int radial = 3;
+  int angular = 12;
+  int grid = 96;
+};
+Eigen::VectorXd artDescriptor(const cv::Mat& silhouette, const ArtParams& params = {});
+double descriptorDistanceL1(const Eigen::VectorXd& a, const Eigen::VectorXd& b);
+
 // Euclidean distance between descriptors of one kind (throws on a size mismatch).
 double descriptorDistance(const Eigen::VectorXd& a, const Eigen::VectorXd& b);
 

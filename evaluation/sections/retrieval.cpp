@@ -2,8 +2,8 @@
 // silhouette data set (MPEG-7 by default, Kimia-99, Tari-1000): the PSB
 // measures, the bull's-eye (MPEG-7, Tari) or the ranks 1-10 (Kimia-99), the
 // 20-point precision-recall curve, and the time per descriptor and per query,
-// with the published figures beside ours. Built so far: Fourier (fd) and
-// Zernike (zernike); the other descriptors of the issue are not.
+// with the published figures beside ours. Built so far: Fourier (fd),
+// Zernike (zernike) and ART (art); the other descriptors of the issue are not.
 #include <filesystem>
 #include <map>
 
@@ -39,7 +39,7 @@ const std::map<std::string, double>& publishedBullseye() {
 
 } // namespace
 
-static std::vector<std::string> builtDescriptors2d() { return {"fd", "zernike"}; }
+static std::vector<std::string> builtDescriptors2d() { return {"fd", "zernike", "art"}; }
 
 SectionResult retrievalSection(const ReportContext& ctx) {
   SectionResult out;
@@ -55,8 +55,8 @@ SectionResult retrievalSection(const ReportContext& ctx) {
   const ShapeSet set = loadShapeSet(spec, ctx.quick ? 10 : 0);
   std::vector<std::string> names = ctx.descriptors.empty() ? builtDescriptors2d() : ctx.descriptors;
   for (const auto& n : names)
-    if (n != "fd" && n != "zernike")
-      throw Error(ErrorCode::InvalidArgument, "descriptor '" + n + "' is not built (built: fd, zernike; the issue's sc, css, art, sift-bof, galif are not yet)");
+    if (n != "fd" && n != "zernike" && n != "art")
+      throw Error(ErrorCode::InvalidArgument, "descriptor '" + n + "' is not built (built: fd, zernike, art; the issue's sc, css, sift-bof, galif are not yet)");
   const int N = static_cast<int>(set.files.size());
   std::vector<cv::Mat> shapes(static_cast<std::size_t>(N));
   for (int i = 0; i < N; ++i) shapes[static_cast<std::size_t>(i)] = loadSilhouette(set.files[static_cast<std::size_t>(i)]);
@@ -88,7 +88,8 @@ SectionResult retrievalSection(const ReportContext& ctx) {
     cv::parallel_for_(cv::Range(0, N), [&](const cv::Range& range) {
       for (int i = range.start; i < range.end; ++i) {
         try {
-          d[static_cast<std::size_t>(i)] = name == "fd" ? fourierDescriptor(shapes[static_cast<std::size_t>(i)]) : zernikeDescriptor(shapes[static_cast<std::size_t>(i)]);
+          const cv::Mat& sh = shapes[static_cast<std::size_t>(i)];
+          d[static_cast<std::size_t>(i)] = name == "fd" ? fourierDescriptor(sh) : name == "art" ? artDescriptor(sh) : zernikeDescriptor(sh);
         } catch (const Error& e) {
           errors[static_cast<std::size_t>(i)] = e.what();
         }
@@ -100,7 +101,9 @@ SectionResult retrievalSection(const ReportContext& ctx) {
     Timer tq;
     Eigen::MatrixXd D(N, N);
     for (int i = 0; i < N; ++i)
-      for (int j = 0; j < N; ++j) D(i, j) = descriptorDistance(d[static_cast<std::size_t>(i)], d[static_cast<std::size_t>(j)]);
+      for (int j = 0; j < N; ++j)
+        D(i, j) = name == "art" ? descriptorDistanceL1(d[static_cast<std::size_t>(i)], d[static_cast<std::size_t>(j)])
+                                : descriptorDistance(d[static_cast<std::size_t>(i)], d[static_cast<std::size_t>(j)]);
     const RetrievalSummary s = evaluateRetrieval(D, set.classes);
     const double msQuery = tq.milliseconds() / N;
     const bool kimiaSet = set.name == "kimia99";
@@ -137,8 +140,8 @@ SectionResult retrievalSection(const ReportContext& ctx) {
                 "distances, every shape queried against the rest. nn, ft, st, e, dcg, map: micro averages of the PSB measures "
                 "(EVALUATION.md); bull's-eye: same-class shapes among the 40 nearest (itself included) over 20 per query. "
                 "fd: centroid-distance Fourier descriptor (128 samples, 32 magnitudes / F0); zernike: moment magnitudes up to "
-                "order 12 on a 96 x 96 lattice over the unit disk around the centroid. Published figures from the papers "
-                "(EVALUATION.md). The descriptors sc, css, art, sift-bof, galif and the 3D ones are not built yet.";
+                "order 12 on a 96 x 96 lattice over the unit disk around the centroid; art: the MPEG-7 angular radial transform (3 x 12, L1). Published figures from the papers "
+                "(EVALUATION.md). The descriptors sc, css, sift-bof, galif and the 3D ones are not built yet.";
   out.tables.push_back(t);
   if (!kimia.rows.empty()) out.tables.push_back(kimia);
   out.charts.push_back({pr, "retrieval_pr_" + set.name + ".png"});

@@ -52,6 +52,10 @@ TEST(Descriptors, ADiskHasOnlyRadialZernikeMomentsAndAFlatSignature) {
     for (int m = n % 2; m <= n; m += 2, ++k)
       if (m != 0) EXPECT_LT(z[k], m % 4 == 0 ? 0.05 : 0.005) << "n " << n << " m " << m;
   EXPECT_EQ(k, z.size());
+  // ART: a disk has only m = 0 coefficients (the first 11 values are m = 1..11 at n = 0).
+  const Eigen::VectorXd art = artDescriptor(disk(200, 80));
+  ASSERT_EQ(art.size(), 35);
+  for (int m = 1; m <= 11; ++m) EXPECT_LT(art[m - 1], m % 4 == 0 ? 0.05 : 0.005) << "m " << m;
   const Eigen::VectorXd f = fourierDescriptor(disk(200, 80));
   EXPECT_LT(f.maxCoeff(), 0.01); // a circle's centroid distance is constant
 }
@@ -63,7 +67,8 @@ TEST(Descriptors, InvariantToRotationScaleAndTranslation) {
   const cv::Mat bigger = lShape(256, 2.0, {60, 50});
   const cv::Mat other = disk(256, 60);
   for (const auto& fn : {std::function<Eigen::VectorXd(const cv::Mat&)>([](const cv::Mat& m) { return zernikeDescriptor(m); }),
-                         std::function<Eigen::VectorXd(const cv::Mat&)>([](const cv::Mat& m) { return fourierDescriptor(m); })}) {
+                         std::function<Eigen::VectorXd(const cv::Mat&)>([](const cv::Mat& m) { return fourierDescriptor(m); }),
+                         std::function<Eigen::VectorXd(const cv::Mat&)>([](const cv::Mat& m) { return artDescriptor(m); })}) {
     const Eigen::VectorXd da = fn(a), dr = fn(rotated), db = fn(bigger), dother = fn(other);
     const double self = descriptorDistance(da, dr), scaled = descriptorDistance(da, db), far = descriptorDistance(da, dother);
     EXPECT_LT(self, 0.1 * far);
