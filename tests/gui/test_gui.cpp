@@ -29,6 +29,7 @@
 #include "algorithms/sfs/shape_from_shading.h"
 #include <opencv2/imgcodecs.hpp>
 #include <QComboBox>
+#include <QPushButton>
 #include <QLabel>
 #include <QSpinBox>
 #include "workbench/app/property_panel.h"
@@ -642,6 +643,18 @@ private slots:
     QVERIFY(w->setPrimitiveSubdivisions(2, 4));
     QCOMPARE(w->document()->primitives()[2].subdivisions, 4);
     QVERIFY(w->transformSelectedPrimitives(Eigen::Vector3d(0, 2, 0), 1.05));
+    // One section of the arm through the dock: control 1 flattened and turned.
+    w->selectPrimitives({2});
+    w->findChild<QSpinBox*>("sectionControl")->setValue(1);
+    w->findChild<QDoubleSpinBox*>("sectionSu")->setValue(20);
+    w->findChild<QDoubleSpinBox*>("sectionSv")->setValue(8);
+    w->findChild<QDoubleSpinBox*>("sectionTheta")->setValue(30);
+    QTest::mouseClick(w->findChild<QPushButton*>("applySection"), Qt::LeftButton);
+    const auto& sections = w->document()->primitives()[2].sections;
+    QCOMPARE(int(sections.size()), int(w->document()->primitives()[2].controls.size())); // per control from now on
+    QCOMPARE(sections[1].x(), 20.0);
+    QVERIFY(std::abs(sections[1].z() - M_PI / 6) < 1e-12);
+    QCOMPARE(sections[0].x(), 14.0); // the others keep the radius
     w->setPrimitiveTool("");
     QVERIFY(!w->sketchPane()->overlay().empty()); // outlines over the sketch
     QVERIFY(w->buildBaseMesh());

@@ -106,6 +106,36 @@ void MainWindow::buildHybridMenu() {
   form->addRow(tr("Subdivision level"), primLevel_);
   auto* sectionScale = spin(0.1, 10, 1.0, 0.1, 2, "sectionScale");
   form->addRow(tr("Scale sections of selected"), sectionScale);
+  // One cross-section of the selected cylinder (eq 4.2-4.3): its control point, s_u, s_v and theta.
+  auto* sectionControl = new QSpinBox;
+  sectionControl->setRange(-1, 63);
+  sectionControl->setValue(-1);
+  sectionControl->setSpecialValueText(tr("all"));
+  sectionControl->setObjectName("sectionControl");
+  auto* su = spin(0.01, 1e4, 14, 1, 2, "sectionSu");
+  auto* sv = spin(0.01, 1e4, 14, 1, 2, "sectionSv");
+  auto* theta = spin(-180, 180, 0, 5, 1, "sectionTheta");
+  auto* applySection = new QPushButton(tr("Set section"));
+  applySection->setObjectName("applySection");
+  form->addRow(tr("Section at control (-1: all)"), sectionControl);
+  form->addRow(tr("Section s_u / s_v"), [&] {
+    auto* w = new QWidget;
+    auto* l = new QHBoxLayout(w);
+    l->setContentsMargins(0, 0, 0, 0);
+    l->addWidget(su);
+    l->addWidget(sv);
+    return w;
+  }());
+  form->addRow(tr("Section rotation theta (deg)"), theta);
+  form->addRow(QString(), applySection);
+  connect(applySection, &QPushButton::clicked, this, [this, sectionControl, su, sv, theta] {
+    const auto sel = selectedPrimitives();
+    if (sel.size() != 1) {
+      log(tr("Set section: select one generalized cylinder"), true);
+      return;
+    }
+    setPrimitiveSection(sel.front(), sectionControl->value(), Eigen::Vector3d(su->value(), sv->value(), theta->value() * M_PI / 180));
+  });
   falloffRadius_ = spin(0.01, 1e4, 30, 1, 2, "falloffRadius");
   form->addRow(tr("Vertex edit falloff radius"), falloffRadius_);
   sfsMethod_ = new QComboBox;
