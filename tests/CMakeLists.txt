@@ -33,6 +33,7 @@ add_executable(sb_unit_tests
   evaluation/test_results.cpp
   evaluation/test_crash_safety.cpp
   evaluation/test_retrieval_metrics.cpp
+  reliability/test_bad_input.cpp
   datasets/test_makehuman.cpp
   datasets/test_muscles.cpp)
 target_link_libraries(sb_unit_tests PRIVATE sb_evaluation GIF::GIF GTest::gtest_main)

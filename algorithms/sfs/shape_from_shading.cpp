@@ -204,6 +204,8 @@ SfsResult yangHan(const cv::Mat& image, const cv::Mat& mask, const Reflectance& 
     reportProgress(progress, (it + 1.0) / params.iterations, "Yang-Han SFS");
   }
   out.energy.push_back(residuals());
+  if (!cv::checkRange(z) || !std::isfinite(out.energy.back()))
+    throw Error(ErrorCode::NumericalFailure, "Yang-Han SFS diverged (non-finite heights): lower mu (now " + std::to_string(params.mu) + ")");
   out.height = z;
   out.ms = t.milliseconds();
   return out;
@@ -262,6 +264,8 @@ SfsResult tsaiShah(const cv::Mat& image, const cv::Mat& mask, const Reflectance&
     reportProgress(progress, (it + 1.0) / params.iterations, "Tsai-Shah SFS");
   }
   out.energy.push_back(sweep(false));
+  if (!cv::checkRange(z) || !std::isfinite(out.energy.back()))
+    throw Error(ErrorCode::NumericalFailure, "Tsai-Shah SFS diverged (non-finite heights): raise W or use fewer iterations");
   out.height = z;
   out.ms = t.milliseconds();
   return out;
