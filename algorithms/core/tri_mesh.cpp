@@ -61,4 +61,18 @@ double surfaceArea(const TriMesh& mesh) {
   return area;
 }
 
+TriMesh concatenateMeshes(const std::vector<TriMesh>& meshes) {
+  TriMesh all;
+  all.V.resize(0, 3);
+  all.F.resize(0, 3);
+  for (const auto& m : meshes) {
+    const int base = all.vertexCount();
+    all.V.conservativeResize(base + m.vertexCount(), 3);
+    all.V.bottomRows(m.vertexCount()) = m.V;
+    all.F.conservativeResize(all.faceCount() + m.faceCount(), 3);
+    all.F.bottomRows(m.faceCount()) = m.F.array() + base;
+  }
+  return all;
+}
+
 } // namespace sb

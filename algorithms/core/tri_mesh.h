@@ -31,6 +31,9 @@ struct TriMesh {
   void setField(const std::string& name, const Eigen::VectorXd& values);
 };
 
+// The meshes side by side in one (vertices and faces appended, indices shifted; no fields or normals).
+TriMesh concatenateMeshes(const std::vector<TriMesh>& meshes);
+
 // Axis-aligned bounds of the vertices (all zero for an empty mesh).
 BoundingBox boundingBox(const TriMesh& mesh);
 

@@ -276,26 +276,19 @@ SectionResult sfsSection(const ReportContext& ctx) {
               "(Kalman form, 2 iterations) takes one linearised step per pixel; its aligned scale can be negative (a local ramp rather "
               "than the dome) and it cannot start under frontal light (slant 0 in the light sweep)." + headNote;
   r.tables = {methods, sMu, sIt, sOm, sLi, speed};
-  ChartSpec cMu;
-  cMu.title = "Yang-Han on the sphere against mu (10 iterations; thesis 0.02 = -1.7, Fig. 56's 0.5 = -0.3)";
-  cMu.xLabel = "log10 mu";
-  cMu.yLabel = "normal error (deg); energy after / before (%)";
-  cMu.series = {muNormal, muEnergy};
-  ChartSpec cIt;
-  cIt.title = "Normal error on the sphere against iterations";
-  cIt.xLabel = "iterations";
-  cIt.yLabel = "normal error (deg)";
-  cIt.series = {itYh, itTs};
-  ChartSpec cOm;
-  cOm.title = "Normal error on the sphere against the specular share w";
-  cOm.xLabel = "w";
-  cOm.yLabel = "normal error (deg)";
-  cOm.series = {omYh, omTs};
-  ChartSpec cLi;
-  cLi.title = "Normal error on the sphere against the light's slant";
-  cLi.xLabel = "slant (deg)";
-  cLi.yLabel = "normal error (deg)";
-  cLi.series = {liYh, liTs};
+  const auto chart = [](std::string title, std::string x, std::string y, std::vector<ChartSeries> series) {
+    ChartSpec spec;
+    spec.title = std::move(title);
+    spec.xLabel = std::move(x);
+    spec.yLabel = std::move(y);
+    spec.series = std::move(series);
+    return spec;
+  };
+  const ChartSpec cMu = chart("Yang-Han on the sphere against mu (10 iterations; thesis 0.02 = -1.7, Fig. 56's 0.5 = -0.3)", "log10 mu",
+                              "normal error (deg); energy after / before (%)", {muNormal, muEnergy});
+  const ChartSpec cIt = chart("Normal error on the sphere against iterations", "iterations", "normal error (deg)", {itYh, itTs});
+  const ChartSpec cOm = chart("Normal error on the sphere against the specular share w", "w", "normal error (deg)", {omYh, omTs});
+  const ChartSpec cLi = chart("Normal error on the sphere against the light's slant", "slant (deg)", "normal error (deg)", {liYh, liTs});
   r.charts = {{cMu, "sfs_sweep_mu.png"}, {cIt, "sfs_sweep_iterations.png"}, {cOm, "sfs_sweep_omega.png"}, {cLi, "sfs_sweep_light.png"}};
   r.images.push_back({grid, "sfs_previews.png",
                       "Relief previews (each height map stretched to its own range): ground truth, Yang-Han mu = 0.02 (the thesis's "

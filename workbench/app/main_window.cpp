@@ -29,6 +29,7 @@
 #include <vtkCamera.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkPolyData.h>
+#include <vtkNew.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
 #include <vtkGenericOpenGLRenderWindow.h>
@@ -168,6 +169,16 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   refreshPipelineBrowser();
   refreshTitle();
   resize(1500, 950);
+}
+
+vtkSmartPointer<vtkActor> MainWindow::addSceneActor(double r, double g, double b) {
+  auto a = vtkSmartPointer<vtkActor>::New();
+  vtkNew<vtkPolyDataMapper> m;
+  a->SetMapper(m);
+  a->GetProperty()->SetColor(r, g, b);
+  a->GetProperty()->SetSpecular(0.2);
+  view_->renderer()->AddActor(a);
+  return a;
 }
 
 MainWindow::~MainWindow() {

@@ -286,6 +286,8 @@ private:
   void applyModeTool();
   // Hybrid modeller state (main_window_hybrid.cpp).
   void buildHybridMenu();
+  // A surface actor in the 3D view (its own mapper, the given colour), for overlays such as boxes and primitives.
+  vtkSmartPointer<vtkActor> addSceneActor(double r, double g, double b);
   void refreshPrimitives();
   void refreshPrimitiveList();
   void refreshPrimitiveMeshes();

@@ -71,17 +71,6 @@ const std::vector<sb::MuscleEntry>& muscleDb() {
   return db;
 }
 
-sb::TriMesh concatenate(const std::vector<sb::TriMesh>& meshes) {
-  sb::TriMesh all;
-  for (const auto& m : meshes) {
-    const int base = all.vertexCount();
-    all.V.conservativeResize(base + m.vertexCount(), 3);
-    all.V.bottomRows(m.vertexCount()) = m.V;
-    all.F.conservativeResize(all.faceCount() + m.faceCount(), 3);
-    all.F.bottomRows(m.faceCount()) = m.F.array() + base;
-  }
-  return all;
-}
 } // namespace
 
 void MainWindow::buildBoxMenu() {
@@ -456,7 +445,7 @@ bool MainWindow::exportBoxyCharacter(const QString& path) {
     if (doc_->boxes().empty()) throw sb::Error(sb::ErrorCode::InvalidArgument, "there are no boxes to export");
     std::vector<sb::TriMesh> meshes;
     for (const auto& p : doc_->boxes()) meshes.push_back(sb::partMesh(p));
-    const sb::TriMesh all = concatenate(meshes);
+    const sb::TriMesh all = sb::concatenateMeshes(meshes);
     sb::writeMesh(all, path.toStdString());
     log(tr("exported %1 parts (%2 triangles) to %3").arg(meshes.size()).arg(all.faceCount()).arg(path));
   });
@@ -520,17 +509,8 @@ void MainWindow::refreshPartList() {
 }
 
 void MainWindow::refreshBoxMeshes() {
-  const auto makeActor = [this](double r, double g, double b) {
-    auto a = vtkSmartPointer<vtkActor>::New();
-    vtkNew<vtkPolyDataMapper> m;
-    a->SetMapper(m);
-    a->GetProperty()->SetColor(r, g, b);
-    a->GetProperty()->SetSpecular(0.2);
-    view_->renderer()->AddActor(a);
-    return a;
-  };
-  if (!boxActor_) boxActor_ = makeActor(0.55, 0.75, 0.95);
-  if (!selectedBoxActor_) selectedBoxActor_ = makeActor(0.98, 0.62, 0.25); // the selection, orange as in Fig. 72
+  if (!boxActor_) boxActor_ = addSceneActor(0.55, 0.75, 0.95);
+  if (!selectedBoxActor_) selectedBoxActor_ = addSceneActor(0.98, 0.62, 0.25); // the selection, orange as in Fig. 72
   // World (front view frame pixels) -> scene, through the sketch camera (else the 3D view's at the canvas size), at the focal depth.
   const sb::Sketch& sk = doc_->sketch();
   view_->renderer()->ResetCameraClippingRange();
@@ -547,8 +527,8 @@ void MainWindow::refreshBoxMeshes() {
       m.V.row(v) = cam.unproject(Eigen::Vector2d(m.V(v, 0), -m.V(v, 1)), focal - m.V(v, 2) * pixel).transpose();
     (std::find(sel.begin(), sel.end(), static_cast<int>(i)) != sel.end() ? selected : plain).push_back(std::move(m));
   }
-  vtkPolyDataMapper::SafeDownCast(boxActor_->GetMapper())->SetInputData(sb::toPolyData(concatenate(plain)));
-  vtkPolyDataMapper::SafeDownCast(selectedBoxActor_->GetMapper())->SetInputData(sb::toPolyData(concatenate(selected)));
+  vtkPolyDataMapper::SafeDownCast(boxActor_->GetMapper())->SetInputData(sb::toPolyData(sb::concatenateMeshes(plain)));
+  vtkPolyDataMapper::SafeDownCast(selectedBoxActor_->GetMapper())->SetInputData(sb::toPolyData(sb::concatenateMeshes(selected)));
   boxActor_->SetVisibility(!plain.empty());
   selectedBoxActor_->SetVisibility(!selected.empty());
   view_->update();

@@ -54,17 +54,6 @@ namespace sb::app {
 
 namespace {
 
-sb::TriMesh concatenateMeshes(const std::vector<sb::TriMesh>& meshes) {
-  sb::TriMesh all;
-  for (const auto& m : meshes) {
-    const int base = all.vertexCount();
-    all.V.conservativeResize(base + m.vertexCount(), 3);
-    all.V.bottomRows(m.vertexCount()) = m.V;
-    all.F.conservativeResize(all.faceCount() + m.faceCount(), 3);
-    all.F.bottomRows(m.faceCount()) = m.F.array() + base;
-  }
-  return all;
-}
 
 QDoubleSpinBox* spin(double lo, double hi, double value, double step, int decimals, const QString& name) {
   auto* s = new QDoubleSpinBox;
@@ -632,17 +621,8 @@ void MainWindow::refreshPrimitiveList() {
 }
 
 void MainWindow::refreshPrimitiveMeshes() {
-  const auto makeActor = [this](double r, double g, double b) {
-    auto a = vtkSmartPointer<vtkActor>::New();
-    vtkNew<vtkPolyDataMapper> m;
-    a->SetMapper(m);
-    a->GetProperty()->SetColor(r, g, b);
-    a->GetProperty()->SetSpecular(0.2);
-    view_->renderer()->AddActor(a);
-    return a;
-  };
-  if (!primitiveActor_) primitiveActor_ = makeActor(0.62, 0.80, 0.62);
-  if (!selectedPrimitiveActor_) selectedPrimitiveActor_ = makeActor(0.98, 0.62, 0.25);
+  if (!primitiveActor_) primitiveActor_ = addSceneActor(0.62, 0.80, 0.62);
+  if (!selectedPrimitiveActor_) selectedPrimitiveActor_ = addSceneActor(0.98, 0.62, 0.25);
   // The primitives stand in for the shown mesh until it is their base mesh.
   const bool show = !doc_->primitives().empty() && !isBaseMesh(doc_->meshName());
   std::vector<sb::TriMesh> plain, selected;

@@ -3,6 +3,7 @@
 // are one line on stderr and a non-zero exit status.
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <iostream>
 #include <optional>
 #include <string>
@@ -590,28 +591,34 @@ int main(int argc, char** argv) {
            defMetrics);
       return 0;
     }
-    if (*cBenchDef) {
-      if (!benchDefOut.empty()) {
-        sb::requireDisplay("sketchbench bench deformation --out (its charts)");
+    // sketchbench bench SECTION: the section's tables as JSON on stdout, or with --out a report folder of it (charts need X).
+    const auto runBench = [&](const std::string& id, const std::function<sb::SectionResult(const sb::ReportContext&)>& section,
+                              const std::string& out, bool quick, const std::string& dataset,
+                              const std::vector<std::string>& descriptors) -> int {
+      if (!out.empty()) {
+        sb::requireDisplay("sketchbench bench " + id + " --out (its charts)");
         sb::ReportOptions o;
-        o.outDir = benchDefOut;
-        o.quick = benchDefQuick;
-        o.only = {"deformation"};
-        o.dataset = benchDefDataset;
+        o.outDir = out;
+        o.quick = quick;
+        o.only = {id};
+        o.dataset = dataset;
+        o.descriptors = descriptors;
         o.command = commandLine(argc, argv);
         const sb::ReportOutcome r = sb::writeReport(o, stderrProgress());
         for (const auto& f : r.failedSections) std::fprintf(stderr, "sketchbench: error: section %s\n", f.c_str());
-        emit({{"out", fs::absolute(benchDefOut).string()}, {"files", r.files}}, "");
+        emit({{"out", fs::absolute(out).string()}, {"files", r.files}}, "");
         return r.failedSections.empty() ? 0 : 1;
       }
       sb::ReportContext ctx;
-      ctx.quick = benchDefQuick;
-      ctx.dataset = benchDefDataset;
+      ctx.quick = quick;
+      ctx.dataset = dataset;
+      ctx.descriptors = descriptors;
       ctx.command = commandLine(argc, argv);
       ctx.progress = stderrProgress();
-      emit({{"section", "deformation"}, {"tables", sectionTablesJson(sb::deformationSection(ctx))}}, "");
+      emit({{"section", id}, {"tables", sectionTablesJson(section(ctx))}}, "");
       return 0;
-    }
+    };
+    if (*cBenchDef) return runBench("deformation", sb::deformationSection, benchDefOut, benchDefQuick, benchDefDataset, {});
     if (*cSk) {
       const nlohmann::json j = nlohmann::json::parse(sb::readFile(skIn), nullptr, false);
       if (j.is_discarded()) throw sb::Error(sb::ErrorCode::FileFormat, skIn + ": not valid JSON");
@@ -930,68 +937,9 @@ int main(int argc, char** argv) {
       emit({{"out", cnOut}, {"boxes", parts.size()}, {"connections", n}, {"parents", parents}}, "");
       return 0;
     }
-    if (*cBenchBox) {
-      if (!benchBoxOut.empty()) {
-        sb::requireDisplay("sketchbench bench boxes --out (its charts)");
-        sb::ReportOptions o;
-        o.outDir = benchBoxOut;
-        o.quick = benchBoxQuick;
-        o.only = {"boxes"};
-        o.command = commandLine(argc, argv);
-        const sb::ReportOutcome r = sb::writeReport(o, stderrProgress());
-        emit({{"out", fs::absolute(benchBoxOut).string()}, {"files", r.files}}, "");
-        return r.failedSections.empty() ? 0 : 1;
-      }
-      sb::ReportContext ctx;
-      ctx.quick = benchBoxQuick;
-      ctx.command = commandLine(argc, argv);
-      ctx.progress = stderrProgress();
-      emit({{"section", "boxes"}, {"tables", sectionTablesJson(sb::boxesSection(ctx))}}, "");
-      return 0;
-    }
-    if (*cBenchRet) {
-      if (!benchRetOut.empty()) {
-        sb::requireDisplay("sketchbench bench retrieval --out (its charts)");
-        sb::ReportOptions o;
-        o.outDir = benchRetOut;
-        o.quick = benchRetQuick;
-        o.only = {"retrieval"};
-        o.dataset = benchRetDataset;
-        o.descriptors = benchRetDescriptors;
-        o.command = commandLine(argc, argv);
-        const sb::ReportOutcome r = sb::writeReport(o, stderrProgress());
-        emit({{"out", fs::absolute(benchRetOut).string()}, {"files", r.files}}, "");
-        for (const auto& f : r.failedSections) std::fprintf(stderr, "sketchbench: error: section %s\n", f.c_str());
-        return r.failedSections.empty() ? 0 : 1;
-      }
-      sb::ReportContext ctx;
-      ctx.quick = benchRetQuick;
-      ctx.dataset = benchRetDataset;
-      ctx.descriptors = benchRetDescriptors;
-      ctx.command = commandLine(argc, argv);
-      ctx.progress = stderrProgress();
-      emit({{"section", "retrieval"}, {"tables", sectionTablesJson(sb::retrievalSection(ctx))}}, "");
-      return 0;
-    }
-    if (*cBenchSfs) {
-      if (!benchSfsOut.empty()) {
-        sb::requireDisplay("sketchbench bench sfs --out (its charts)");
-        sb::ReportOptions o;
-        o.outDir = benchSfsOut;
-        o.quick = benchSfsQuick;
-        o.only = {"sfs"};
-        o.command = commandLine(argc, argv);
-        const sb::ReportOutcome r = sb::writeReport(o, stderrProgress());
-        emit({{"out", fs::absolute(benchSfsOut).string()}, {"files", r.files}}, "");
-        return r.failedSections.empty() ? 0 : 1;
-      }
-      sb::ReportContext ctx;
-      ctx.quick = benchSfsQuick;
-      ctx.command = commandLine(argc, argv);
-      ctx.progress = stderrProgress();
-      emit({{"section", "sfs"}, {"tables", sectionTablesJson(sb::sfsSection(ctx))}}, "");
-      return 0;
-    }
+    if (*cBenchBox) return runBench("boxes", sb::boxesSection, benchBoxOut, benchBoxQuick, "", {});
+    if (*cBenchRet) return runBench("retrieval", sb::retrievalSection, benchRetOut, benchRetQuick, benchRetDataset, benchRetDescriptors);
+    if (*cBenchSfs) return runBench("sfs", sb::sfsSection, benchSfsOut, benchSfsQuick, "", {});
     if (*cBenchIo) {
       sb::ReportContext ctx;
       ctx.quick = benchQuick;
