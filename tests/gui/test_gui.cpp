@@ -2,6 +2,8 @@
 // strokes are drawn and erased with the mouse, every change is undoable,
 // properties come from the property table, projects save and load, bad
 // files change nothing, and the 3D view is not blank.
+#include <random>
+
 #include <QApplication>
 #include <QDir>
 #include <QDoubleSpinBox>
@@ -721,6 +723,90 @@ private slots:
     camera->SetFocalPoint(focal);
     camera->SetViewUp(up);
     w->modelView()->renderer()->ResetCameraClippingRange();
+  }
+
+  // Soak (issue 7, item 5): a long run of seeded random actions (mouse strokes,
+  // primitives, mirror, transforms, levels, undo/redo, saves with a reload
+  // check, the occasional union); then undo back to the start must restore the
+  // document exactly. RSS at start and end is printed (the undo history keeps
+  // every state by design, so it is a figure, bounded loosely, not flat).
+  // SKETCHBENCH_SOAK_ACTIONS sets the count (default 1500).
+  void soakRandomActionsUndoToTheStart() {
+    bool ok = false;
+    const int actions = qEnvironmentVariableIsSet("SKETCHBENCH_SOAK_ACTIONS") ? qEnvironmentVariableIntValue("SKETCHBENCH_SOAK_ACTIONS", &ok) : 1500;
+    const auto rss = [] {
+      QFile f("/proc/self/status");
+      if (!f.open(QIODevice::ReadOnly)) return -1.0;
+      for (const QByteArray& line : f.readAll().split('\n'))
+        if (line.startsWith("VmRSS:")) return line.mid(6).trimmed().split(' ').front().toDouble() / 1024.0;
+      return -1.0;
+    };
+    const int start = w->undoStack()->index();
+    const sb::Sketch sketchBefore = w->document()->sketch();
+    const sb::TriMesh meshBefore = w->document()->sourceMesh();
+    const auto boxesBefore = w->document()->boxes().size();
+    QTemporaryDir dir;
+    std::mt19937 rng(2026);
+    std::uniform_real_distribution<double> coord(120, 620);
+    std::uniform_int_distribution<int> pick(0, 99);
+    const auto randomLine = [&] {
+      sb::Polyline2 p;
+      const Eigen::Vector2d a(coord(rng), coord(rng)), b(coord(rng), coord(rng));
+      for (int k = 0; k <= 12; ++k) p.points.push_back(a + (b - a) * (k / 12.0));
+      return p;
+    };
+    SketchPane* pane = w->sketchPane();
+    const double rssStart = rss();
+    int done = 0, refused = 0, saves = 0, unions = 0;
+    for (int i = 0; i < actions; ++i) {
+      const int r = pick(rng);
+      const int prims = static_cast<int>(w->document()->primitives().size());
+      bool result = true;
+      if (r < 12) { // a stroke drawn with the mouse
+        w->setPrimitiveTool("");
+        const sb::Polyline2 l = randomLine();
+        drag(pane, pane->toWidget(l.points.front()), pane->toWidget(l.points.back()), 4);
+      } else if (r < 36 && prims < 10) {
+        static const char* types[] = {"cylinder", "ellipsoid", "box"};
+        result = w->addPrimitiveFromStroke(types[r % 3], randomLine());
+      } else if (r < 58) {
+        if (w->undoStack()->index() > start) w->undoStack()->undo();
+      } else if (r < 70) {
+        if (w->undoStack()->canRedo()) w->undoStack()->redo();
+      } else if (r < 76 && prims > 1) {
+        w->selectPrimitives({r % prims});
+        result = prims < 10 ? w->mirrorSelectedPrimitives() : w->deleteSelectedPrimitives();
+      } else if (r < 84 && prims > 0) {
+        w->selectPrimitives({r % prims});
+        result = w->transformSelectedPrimitives(Eigen::Vector3d(r % 7 - 3, r % 5 - 2, 0), 1.0 + 0.01 * (r % 3));
+      } else if (r < 92 && prims > 0) {
+        result = w->setPrimitiveSubdivisions(r % prims, r % 6);
+      } else if (r < 97) {
+        const QString path = dir.filePath(QString("soak-%1.sbproj").arg(saves % 2));
+        result = w->saveProjectAs(path);
+        Document check;
+        check.loadProject(path); // throws (fails the test) when a saved project does not load
+        QCOMPARE(check.primitives().size(), w->document()->primitives().size());
+        ++saves;
+      } else if (prims > 0 && unions < 8) {
+        result = w->buildBaseMesh(); // a random set of primitives may be refused (self-intersecting): then nothing changes
+        ++unions;
+      }
+      ++done;
+      refused += !result;
+    }
+    while (w->undoStack()->index() > start) w->undoStack()->undo();
+    const double rssEnd = rss();
+    std::printf("soak: %d actions (%d refused with a reason, %d saves, %d unions), RSS %.0f -> %.0f MiB\n", done, refused, saves, unions,
+                rssStart, rssEnd);
+    QCOMPARE(w->document()->sketch().strokes.size(), sketchBefore.strokes.size());
+    for (std::size_t s = 0; s < sketchBefore.strokes.size(); ++s)
+      QCOMPARE(w->document()->sketch().strokes[s].points.size(), sketchBefore.strokes[s].points.size());
+    QVERIFY(w->document()->primitives().empty());
+    QCOMPARE(w->document()->boxes().size(), boxesBefore);
+    QVERIFY(w->document()->sourceMesh().V == meshBefore.V);
+    QVERIFY(w->document()->sourceMesh().F == meshBefore.F);
+    QVERIFY(rssEnd - rssStart < 1024.0); // the history of every state, not a leak per action
   }
 
   void screenshotShowsSketchAndModel() {
