@@ -43,6 +43,7 @@ sb_library(sb_algorithms
     detail/exponential_map.cpp
     detail/detail_transfer.cpp
     descriptors/shape2d.cpp
+    descriptors/shape3d.cpp
   PUBLIC
     Eigen3::Eigen
     nlohmann_json::nlohmann_json

@@ -4,6 +4,9 @@
 #include <filesystem>
 #include <map>
 #include <regex>
+#include <sstream>
+
+#include "algorithms/core/file_util.h"
 
 #include "algorithms/core/error.h"
 #include "datasets/dataset_paths.h"
@@ -54,6 +57,64 @@ ShapeSet loadShapeSet(const std::string& spec, int maxClasses) {
     const int id = static_cast<int>(s.classNames.size());
     s.classNames.push_back(c);
     for (const auto& f : files) {
+      s.files.push_back(f);
+      s.classes.push_back(id);
+    }
+  }
+  return s;
+}
+
+std::vector<std::pair<std::string, std::vector<int>>> parseClaFile(const std::string& text) {
+  std::istringstream in(text);
+  std::string magic;
+  int version = 0, classes = 0, models = 0;
+  if (!(in >> magic >> version) || magic != "PSB" || version != 1) throw Error(ErrorCode::FileFormat, ".cla: the first line must be 'PSB 1'");
+  if (!(in >> classes >> models) || classes < 0 || models < 0 || classes > 100000 || models > 10000000)
+    throw Error(ErrorCode::FileFormat, ".cla: the second line must be 'numClasses numModels'");
+  std::vector<std::pair<std::string, std::vector<int>>> out;
+  int seen = 0;
+  for (int c = 0; c < classes; ++c) {
+    std::string name, parent;
+    int count = 0;
+    if (!(in >> name >> parent >> count) || count < 0 || count > models)
+      throw Error(ErrorCode::FileFormat, ".cla: class " + std::to_string(c + 1) + " needs 'name parent count'");
+    std::vector<int> ids(static_cast<std::size_t>(count));
+    for (int& id : ids)
+      if (!(in >> id)) throw Error(ErrorCode::FileFormat, ".cla: class " + name + " lists fewer than " + std::to_string(count) + " models");
+    seen += count;
+    out.emplace_back(name, std::move(ids));
+  }
+  if (seen != models) throw Error(ErrorCode::FileFormat, ".cla: the classes hold " + std::to_string(seen) + " models, the header says " + std::to_string(models));
+  return out;
+}
+
+MeshSet loadMeshSet(const std::string& spec, int maxClasses) {
+  const DatasetLocation loc = resolveDataset(spec);
+  if (loc.name != "psb") throw Error(ErrorCode::InvalidArgument, "a mesh set is psb:DIR (Class/m<id>.obj and one .cla file), not '" + loc.name + "'");
+  std::string cla;
+  for (const auto& e : fs::directory_iterator(loc.path))
+    if (e.path().extension() == ".cla") {
+      if (!cla.empty()) throw Error(ErrorCode::FileFormat, loc.path + ": more than one .cla file");
+      cla = e.path().string();
+    }
+  if (cla.empty()) throw Error(ErrorCode::FileNotFound, loc.path + ": no .cla class file");
+  MeshSet s;
+  s.name = loc.name;
+  s.folder = loc.path;
+  std::vector<std::pair<std::string, std::vector<int>>> classes;
+  try {
+    classes = parseClaFile(readFile(cla));
+  } catch (const Error& e) {
+    throw Error(e.code(), cla + ": " + e.what());
+  }
+  for (const auto& [name, ids] : classes) {
+    if (ids.empty()) continue;
+    if (maxClasses > 0 && static_cast<int>(s.classNames.size()) >= maxClasses) break;
+    const int id = static_cast<int>(s.classNames.size());
+    s.classNames.push_back(name);
+    for (int m : ids) {
+      const std::string f = (fs::path(loc.path) / name / ("m" + std::to_string(m) + ".obj")).string();
+      if (!fs::exists(f)) throw Error(ErrorCode::FileNotFound, cla + " lists " + f + ", which is absent");
       s.files.push_back(f);
       s.classes.push_back(id);
     }

@@ -24,4 +24,18 @@ ShapeSet loadShapeSet(const std::string& spec, int maxClasses = 0);
 // The class of a file name under a kind's naming rule ("" when it does not follow it).
 std::string shapeClassOf(const std::string& kind, const std::string& fileName);
 
+// A Princeton Shape Benchmark style collection (`psb:DIR`): Class/m<id>.obj
+// folders and one .cla class file (PSB 1; numClasses numModels; per class
+// "Name parent count" and one model id per line). Files listed in the .cla
+// but absent are refused by name.
+struct MeshSet {
+  std::string name, folder;
+  std::vector<std::string> files;
+  std::vector<int> classes;
+  std::vector<std::string> classNames;
+};
+MeshSet loadMeshSet(const std::string& spec, int maxClasses = 0);
+// Parses .cla text: (class name, model ids) in file order. Throws sb::Error naming the line.
+std::vector<std::pair<std::string, std::vector<int>>> parseClaFile(const std::string& text);
+
 } // namespace sb

@@ -12,6 +12,8 @@
 #include "algorithms/core/error.h"
 #include "algorithms/core/timer.h"
 #include "algorithms/descriptors/shape2d.h"
+#include "algorithms/descriptors/shape3d.h"
+#include "workbench/filters/mesh_io.h"
 #include "datasets/dataset_paths.h"
 #include "datasets/shape_sets.h"
 #include "evaluation/report.h"
@@ -52,14 +54,28 @@ SectionResult retrievalSection(const ReportContext& ctx) {
       return out;
     }
   }
-  const ShapeSet set = loadShapeSet(spec, ctx.quick ? 10 : 0);
-  std::vector<std::string> names = ctx.descriptors.empty() ? builtDescriptors2d() : ctx.descriptors;
-  for (const auto& n : names)
-    if (n != "fd" && n != "zernike" && n != "art")
-      throw Error(ErrorCode::InvalidArgument, "descriptor '" + n + "' is not built (built: fd, zernike, art; the issue's sc, css, sift-bof, galif are not yet)");
+  const bool meshes = resolveDataset(spec).name == "psb";
+  ShapeSet set;
+  if (meshes) { // a PSB-style mesh collection: the 3D descriptors
+    const MeshSet m = loadMeshSet(spec, ctx.quick ? 4 : 0);
+    set.name = m.name, set.folder = m.folder, set.files = m.files, set.classes = m.classes, set.classNames = m.classNames;
+  } else {
+    set = loadShapeSet(spec, ctx.quick ? 10 : 0);
+  }
+  std::vector<std::string> names = ctx.descriptors.empty() ? (meshes ? std::vector<std::string>{"d2"} : builtDescriptors2d()) : ctx.descriptors;
+  for (const auto& n : names) {
+    const bool known = meshes ? n == "d2" : (n == "fd" || n == "zernike" || n == "art");
+    if (!known)
+      throw Error(ErrorCode::InvalidArgument, "descriptor '" + n + "' is not built for " + set.name +
+                                                  " (built: fd, zernike, art for silhouettes, d2 for meshes; sc, css, sift-bof, galif, lfd, shd, spectrum, esf, vfh are not yet)");
+  }
   const int N = static_cast<int>(set.files.size());
-  std::vector<cv::Mat> shapes(static_cast<std::size_t>(N));
-  for (int i = 0; i < N; ++i) shapes[static_cast<std::size_t>(i)] = loadSilhouette(set.files[static_cast<std::size_t>(i)]);
+  std::vector<cv::Mat> shapes(meshes ? 0 : static_cast<std::size_t>(N));
+  std::vector<TriMesh> models(meshes ? static_cast<std::size_t>(N) : 0);
+  for (int i = 0; i < N; ++i) {
+    if (meshes) models[static_cast<std::size_t>(i)] = readMesh(set.files[static_cast<std::size_t>(i)]);
+    else shapes[static_cast<std::size_t>(i)] = loadSilhouette(set.files[static_cast<std::size_t>(i)]);
+  }
 
   ResultsTable t;
   t.name = "summary";
@@ -88,6 +104,10 @@ SectionResult retrievalSection(const ReportContext& ctx) {
     cv::parallel_for_(cv::Range(0, N), [&](const cv::Range& range) {
       for (int i = range.start; i < range.end; ++i) {
         try {
+          if (meshes) {
+            d[static_cast<std::size_t>(i)] = d2Descriptor(models[static_cast<std::size_t>(i)]);
+            continue;
+          }
           const cv::Mat& sh = shapes[static_cast<std::size_t>(i)];
           d[static_cast<std::size_t>(i)] = name == "fd" ? fourierDescriptor(sh) : name == "art" ? artDescriptor(sh) : zernikeDescriptor(sh);
         } catch (const Error& e) {
@@ -102,14 +122,15 @@ SectionResult retrievalSection(const ReportContext& ctx) {
     Eigen::MatrixXd D(N, N);
     for (int i = 0; i < N; ++i)
       for (int j = 0; j < N; ++j)
-        D(i, j) = name == "art" ? descriptorDistanceL1(d[static_cast<std::size_t>(i)], d[static_cast<std::size_t>(j)])
+        D(i, j) = name == "art" || name == "d2" ? descriptorDistanceL1(d[static_cast<std::size_t>(i)], d[static_cast<std::size_t>(j)])
                                 : descriptorDistance(d[static_cast<std::size_t>(i)], d[static_cast<std::size_t>(j)]);
     const RetrievalSummary s = evaluateRetrieval(D, set.classes);
     const double msQuery = tq.milliseconds() / N;
     const bool kimiaSet = set.name == "kimia99";
-    const double be = kimiaSet ? 0.0 : 100.0 * bullseye(D, set.classes, 40);
+    const bool noBullseye = kimiaSet || meshes; // the bull's-eye is the 2D protocols' (EVALUATION.md)
+    const double be = noBullseye ? 0.0 : 100.0 * bullseye(D, set.classes, 40);
     const auto pub = publishedBullseye().find(name);
-    t.addRow({{"dataset", set.name + (ctx.quick ? " (first 10 classes)" : "")},
+    t.addRow({{"dataset", set.name + (ctx.quick ? (meshes ? " (first 4 classes)" : " (first 10 classes)") : "")},
               {"descriptor", name},
               {"queries", static_cast<long long>(s.queries)},
               {"nn", s.nn},
@@ -118,7 +139,7 @@ SectionResult retrievalSection(const ReportContext& ctx) {
               {"e", s.e},
               {"dcg", s.dcg},
               {"map", s.map},
-              {"bullseye", kimiaSet ? Cell(std::string("-")) : Cell(be)},
+              {"bullseye", noBullseye ? Cell(std::string("-")) : Cell(be)},
               {"published_bullseye", set.name == "mpeg7" && pub != publishedBullseye().end() ? Cell(pub->second) : Cell(std::string("-"))},
               {"ms_per_query", msQuery},
               {"ms_per_descriptor", msDescriptor}});
@@ -140,7 +161,8 @@ SectionResult retrievalSection(const ReportContext& ctx) {
                 "distances, every shape queried against the rest. nn, ft, st, e, dcg, map: micro averages of the PSB measures "
                 "(EVALUATION.md); bull's-eye: same-class shapes among the 40 nearest (itself included) over 20 per query. "
                 "fd: centroid-distance Fourier descriptor (128 samples, 32 magnitudes / F0); zernike: moment magnitudes up to "
-                "order 12 on a 96 x 96 lattice over the unit disk around the centroid; art: the MPEG-7 angular radial transform (3 x 12, L1). Published figures from the papers "
+                "order 12 on a 96 x 96 lattice over the unit disk around the centroid; art: the MPEG-7 angular radial transform (3 x 12, L1); "
+                "d2 (meshes): the D2 shape distribution (200,000 seeded surface point pairs, distances over their mean, 64 bins to 3, L1). Published figures from the papers "
                 "(EVALUATION.md). The descriptors sc, css, sift-bof, galif and the 3D ones are not built yet.";
   out.tables.push_back(t);
   if (!kimia.rows.empty()) out.tables.push_back(kimia);

@@ -10,6 +10,8 @@
 
 #include "algorithms/core/error.h"
 #include "algorithms/descriptors/shape2d.h"
+#include "algorithms/descriptors/shape3d.h"
+#include "algorithms/primitives/primitives.h"
 #include "datasets/dataset_paths.h"
 #include "datasets/shape_sets.h"
 
@@ -108,4 +110,36 @@ TEST(ShapeSets, NamingRulesAndTheResearchSets) {
   const ShapeSet t = loadShapeSet("tari", 5);
   EXPECT_EQ(t.files.size(), 100u); // 5 classes of 20
   EXPECT_THROW(loadShapeSet("psb"), Error);
+}
+
+// D2 (Osada et al. 2002): scale invariant, seeded (repeatable), a sphere and a
+// long box distinguishable; the .cla parser on a hand-written file.
+TEST(Descriptors, D2IsScaleInvariantAndSeparatesShapes) {
+  const TriMesh sphere = ellipsoidMesh(Eigen::Vector3d(1, 1, 1), 32, 64);
+  TriMesh big = sphere;
+  big.V *= 7.5;
+  const TriMesh bar = boxPrimitive(Eigen::Vector3d::Zero(), Eigen::Vector3d(6, 1, 1));
+  D2Params p;
+  const Eigen::VectorXd a = d2Descriptor(sphere, p), b = d2Descriptor(big, p), c = d2Descriptor(bar, p);
+  EXPECT_NEAR(a.sum(), 1.0, 1e-12);
+  EXPECT_LT(descriptorDistanceL1(a, b), 1e-9); // same seed, scaled surface: the same normalised distances
+  EXPECT_GT(descriptorDistanceL1(a, c), 0.3);
+  p.seed = 2;
+  EXPECT_LT(descriptorDistanceL1(a, d2Descriptor(sphere, p)), 0.05); // another seed: sampling noise only
+  EXPECT_THROW(d2Descriptor(TriMesh{}), Error);
+}
+
+TEST(ShapeSets, ClaFilesParseAndBadOnesAreNamed) {
+  const auto c = parseClaFile("PSB 1\n2 3\n\nAnt Animal 2\n5\n9\n\nCup Object 1\n12\n");
+  ASSERT_EQ(c.size(), 2u);
+  EXPECT_EQ(c[0].first, "Ant");
+  EXPECT_EQ(c[0].second, (std::vector<int>{5, 9}));
+  EXPECT_EQ(c[1].second, (std::vector<int>{12}));
+  EXPECT_THROW(parseClaFile("PSB 2\n0 0\n"), Error);
+  EXPECT_THROW(parseClaFile("PSB 1\n1 3\nAnt Animal 2\n5\n9\n"), Error); // the header says 3 models
+  EXPECT_THROW(parseClaFile("PSB 1\n1 2\nAnt Animal 2\n5\n"), Error);    // one id short
+  if (!datasetsRoot() || !std::filesystem::exists(*datasetsRoot() + "/psb-dev")) GTEST_SKIP() << "PSB subset absent";
+  const MeshSet m = loadMeshSet("psb");
+  EXPECT_EQ(m.files.size(), 148u);
+  EXPECT_EQ(m.classNames.size(), 14u);
 }

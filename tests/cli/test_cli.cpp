@@ -407,6 +407,14 @@ TEST(Cli, BenchRetrievalScoresDescriptorsOnMpeg7) {
     EXPECT_LE(row["ft"].get<double>(), row["st"].get<double>()); // the second tier holds the first
   }
   EXPECT_EQ(t["rows"][1]["published_bullseye"].get<double>(), 70.22);
+  if (fs::exists(*root + "/psb-dev")) { // the PSB subset: D2 on the first 4 classes
+    const CliRun p = sketchbench("bench retrieval --quick --dataset psb", dir);
+    ASSERT_EQ(p.status, 0) << p.err;
+    const json row = json::parse(p.out)["tables"]["summary"]["rows"][0];
+    EXPECT_EQ(row["descriptor"], "d2");
+    EXPECT_GT(row["queries"].get<int>(), 10);
+    EXPECT_GT(row["nn"].get<double>(), 0.25); // above the 1/4 of chance among 4 classes (measured 0.5-0.8)
+  }
   const CliRun bad = sketchbench("bench retrieval --quick --descriptor galif", dir);
   EXPECT_NE(bad.status, 0);
   EXPECT_NE(bad.err.find("not built"), std::string::npos) << bad.err;
