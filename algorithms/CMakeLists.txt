@@ -44,6 +44,9 @@ sb_library(sb_algorithms
     detail/detail_transfer.cpp
     descriptors/shape2d.cpp
     descriptors/shape3d.cpp
+    descriptors/galif.cpp
+    retrieval/line_drawing.cpp
+    retrieval/sketch_index.cpp
   PUBLIC
     Eigen3::Eigen
     nlohmann_json::nlohmann_json

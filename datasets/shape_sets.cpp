@@ -88,9 +88,40 @@ std::vector<std::pair<std::string, std::vector<int>>> parseClaFile(const std::st
   return out;
 }
 
+const std::vector<std::pair<std::string, std::vector<std::string>>>& cgalMeshClasses() {
+  // Labels this project assigns to Debian's libcgal-demo meshes (issue 4: the embedded default set).
+  static const std::vector<std::pair<std::string, std::vector<std::string>>> classes = {
+      {"humans", {"man.off", "homer.off", "mannequin-devil.off", "armadillo.off"}},
+      {"quadrupeds", {"elephant.off", "camel.off", "cow.off", "bull.off", "bear.off", "pig.off", "elk.off", "lion.off", "dino.off",
+                      "diplodocus.off", "triceratops.off"}},
+      {"hands", {"hand.off"}},
+      {"heads", {"head.off", "lion-head.off", "nefertiti.off"}},
+      {"mechanical", {"fandisk.off", "rotor.off", "pinion.off", "turbine.off", "blade.off", "anchor.off", "couplingdown.off", "joint.off"}},
+      {"blobs", {"sphere.off", "ellipsoid.off", "geosphere.off", "blobby.off", "blob-closed.off", "icosahedron.off"}},
+      {"tori", {"3torus.off", "double-torus-example.off", "eight.off", "knot1.off", "knot2.off", "handle.off"}}};
+  return classes;
+}
+
 MeshSet loadMeshSet(const std::string& spec, int maxClasses) {
   const DatasetLocation loc = resolveDataset(spec);
-  if (loc.name != "psb") throw Error(ErrorCode::InvalidArgument, "a mesh set is psb:DIR (Class/m<id>.obj and one .cla file), not '" + loc.name + "'");
+  if (loc.name == "cgal") {
+    MeshSet s;
+    s.name = "cgal";
+    s.folder = loc.path;
+    for (const auto& [name, files] : cgalMeshClasses()) {
+      if (maxClasses > 0 && static_cast<int>(s.classNames.size()) >= maxClasses) break;
+      std::vector<std::string> present;
+      for (const auto& f : files)
+        if (fs::is_regular_file(fs::path(loc.path) / f)) present.push_back((fs::path(loc.path) / f).string());
+      if (present.empty()) continue;
+      const int id = static_cast<int>(s.classNames.size());
+      s.classNames.push_back(name);
+      for (auto& f : present) s.files.push_back(f), s.classes.push_back(id);
+    }
+    if (s.files.empty()) throw Error(ErrorCode::FileNotFound, loc.path + ": none of the CGAL demo meshes is there (run ./run setup)");
+    return s;
+  }
+  if (loc.name != "psb") throw Error(ErrorCode::InvalidArgument, "a mesh set is psb:DIR (Class/m<id>.obj and one .cla file) or cgal, not '" + loc.name + "'");
   std::string cla;
   for (const auto& e : fs::directory_iterator(loc.path))
     if (e.path().extension() == ".cla") {

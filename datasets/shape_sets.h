@@ -34,7 +34,10 @@ struct MeshSet {
   std::vector<int> classes;
   std::vector<std::string> classNames;
 };
+// `cgal` is the embedded default: the CGAL demo meshes with the class labels of
+// cgalMeshClasses() (humans, quadrupeds, hands, heads, mechanical, blobs, tori).
 MeshSet loadMeshSet(const std::string& spec, int maxClasses = 0);
+const std::vector<std::pair<std::string, std::vector<std::string>>>& cgalMeshClasses();
 // Parses .cla text: (class name, model ids) in file order. Throws sb::Error naming the line.
 std::vector<std::pair<std::string, std::vector<int>>> parseClaFile(const std::string& text);
 

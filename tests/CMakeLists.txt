@@ -21,6 +21,7 @@ add_executable(sb_unit_tests
   algorithms/test_detail.cpp
   algorithms/test_primitive_editing.cpp
   algorithms/test_descriptors.cpp
+  algorithms/test_retrieval.cpp
   algorithms/test_primitives.cpp
   filters/test_box_filter.cpp
   filters/test_mesh_io.cpp

@@ -7,30 +7,49 @@
 #include <Eigen/Geometry>
 
 #include "algorithms/core/error.h"
+#include "algorithms/descriptors/shape2d.h"
+#include "algorithms/retrieval/line_drawing.h"
 
 namespace sb {
 
-Eigen::VectorXd d2Descriptor(const TriMesh& mesh, const D2Params& p) {
-  if (p.pairs < 100 || p.bins < 2 || !(p.maxRatio > 0)) throw Error(ErrorCode::InvalidArgument, "D2: pairs >= 100, bins >= 2, maxRatio > 0");
-  if (mesh.empty()) throw Error(ErrorCode::InvalidMesh, "D2: the mesh is empty");
-  std::vector<double> cumArea(static_cast<std::size_t>(mesh.faceCount()));
+namespace {
+struct SurfaceSampler {
+  const TriMesh& mesh;
+  std::vector<double> cumArea;
   double total = 0;
-  for (int f = 0; f < mesh.faceCount(); ++f) {
-    const Eigen::Vector3d a = mesh.V.row(mesh.F(f, 0)), b = mesh.V.row(mesh.F(f, 1)), c = mesh.V.row(mesh.F(f, 2));
-    total += 0.5 * (b - a).cross(c - a).norm();
-    cumArea[static_cast<std::size_t>(f)] = total;
+  std::mt19937_64 rng;
+  std::uniform_real_distribution<double> u{0.0, 1.0};
+  SurfaceSampler(const TriMesh& m, std::uint64_t seed, const char* who) : mesh(m), rng(seed) {
+    if (mesh.empty()) throw Error(ErrorCode::InvalidMesh, std::string(who) + ": the mesh is empty");
+    cumArea.resize(static_cast<std::size_t>(mesh.faceCount()));
+    for (int f = 0; f < mesh.faceCount(); ++f) {
+      const Eigen::Vector3d a = mesh.V.row(mesh.F(f, 0)), b = mesh.V.row(mesh.F(f, 1)), c = mesh.V.row(mesh.F(f, 2));
+      total += 0.5 * (b - a).cross(c - a).norm();
+      cumArea[static_cast<std::size_t>(f)] = total;
+    }
+    if (!(total > 0) || !std::isfinite(total)) throw Error(ErrorCode::InvalidMesh, std::string(who) + ": the mesh has no surface area");
   }
-  if (!(total > 0) || !std::isfinite(total)) throw Error(ErrorCode::InvalidMesh, "D2: the mesh has no surface area");
-  std::mt19937_64 rng(p.seed);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  const auto sample = [&]() -> Eigen::Vector3d {
+  Eigen::Vector3d operator()() {
     const double r = u(rng) * total;
     const int f = static_cast<int>(std::min<std::size_t>(std::lower_bound(cumArea.begin(), cumArea.end(), r) - cumArea.begin(), cumArea.size() - 1));
     double s = u(rng), t = u(rng);
     if (s + t > 1) s = 1 - s, t = 1 - t;
     const Eigen::Vector3d a = mesh.V.row(mesh.F(f, 0)), b = mesh.V.row(mesh.F(f, 1)), c = mesh.V.row(mesh.F(f, 2));
     return a + s * (b - a) + t * (c - a);
-  };
+  }
+};
+} // namespace
+
+Eigen::MatrixX3d sampleSurface(const TriMesh& mesh, int count, std::uint64_t seed) {
+  SurfaceSampler sample(mesh, seed, "surface sampling");
+  Eigen::MatrixX3d P(count, 3);
+  for (int i = 0; i < count; ++i) P.row(i) = sample().transpose();
+  return P;
+}
+
+Eigen::VectorXd d2Descriptor(const TriMesh& mesh, const D2Params& p) {
+  if (p.pairs < 100 || p.bins < 2 || !(p.maxRatio > 0)) throw Error(ErrorCode::InvalidArgument, "D2: pairs >= 100, bins >= 2, maxRatio > 0");
+  SurfaceSampler sample(mesh, p.seed, "D2");
   std::vector<double> d(static_cast<std::size_t>(p.pairs));
   double mean = 0;
   for (double& x : d) {
@@ -45,6 +64,212 @@ Eigen::VectorXd d2Descriptor(const TriMesh& mesh, const D2Params& p) {
     h[b] += 1;
   }
   return h / static_cast<double>(p.pairs);
+}
+
+// --- Light field descriptor ----------------------------------------------
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+
+std::vector<Eigen::Vector3d> dodecahedronVertices() {
+  const double phi = (1 + std::sqrt(5.0)) / 2, iphi = 1 / phi;
+  std::vector<Eigen::Vector3d> v;
+  for (int a : {-1, 1})
+    for (int b : {-1, 1})
+      for (int c : {-1, 1}) v.emplace_back(a, b, c);
+  for (int a : {-1, 1})
+    for (int b : {-1, 1}) {
+      v.emplace_back(0, a * iphi, b * phi);
+      v.emplace_back(a * iphi, b * phi, 0);
+      v.emplace_back(a * phi, 0, b * iphi);
+    }
+  for (auto& x : v) x.normalize();
+  return v;
+}
+
+int directionIndex(const std::vector<Eigen::Vector3d>& dirs, const Eigen::Vector3d& d) {
+  for (std::size_t i = 0; i < dirs.size(); ++i)
+    if (std::abs(dirs[i].dot(d)) > 1 - 1e-6) return static_cast<int>(i);
+  return -1;
+}
+} // namespace
+
+const std::vector<Eigen::Vector3d>& lightFieldDirections() {
+  static const std::vector<Eigen::Vector3d> dirs = [] {
+    std::vector<Eigen::Vector3d> out;
+    for (const auto& v : dodecahedronVertices())
+      if (directionIndex(out, v) < 0) out.push_back(v); // one of each antipodal pair
+    return out;
+  }();
+  return dirs;
+}
+
+const std::vector<std::vector<int>>& lightFieldRotations() {
+  static const std::vector<std::vector<int>> perms = [] {
+    // The rotation group of the dodecahedron: the rotations carrying one edge (v0, v1) onto
+    // each of the 20 x 3 directed edges (vi, vj) that keep every vertex on a vertex.
+    const auto verts = dodecahedronVertices();
+    double edge = 2;
+    for (std::size_t j = 1; j < verts.size(); ++j) edge = std::min(edge, (verts[j] - verts[0]).norm());
+    auto frame = [](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+      Eigen::Matrix3d f;
+      const Eigen::Vector3d e2 = (b - b.dot(a) * a).normalized();
+      f << a, e2, a.cross(e2);
+      return f;
+    };
+    std::size_t v1 = 1;
+    for (std::size_t j = 1; j < verts.size(); ++j)
+      if (std::abs((verts[j] - verts[0]).norm() - edge) < 1e-9) { v1 = j; break; }
+    const Eigen::Matrix3d from = frame(verts[0], verts[v1]);
+    std::vector<Eigen::Matrix3d> group;
+    for (std::size_t i = 0; i < verts.size(); ++i)
+      for (std::size_t j = 0; j < verts.size(); ++j) {
+        if (i == j || std::abs((verts[j] - verts[i]).norm() - edge) > 1e-9) continue;
+        const Eigen::Matrix3d r = frame(verts[i], verts[j]) * from.transpose();
+        bool maps = true;
+        for (const auto& v : verts) {
+          bool hit = false;
+          for (const auto& w : verts) hit = hit || (r * v - w).norm() < 1e-6;
+          maps = maps && hit;
+        }
+        if (maps) group.push_back(r);
+      }
+    const auto& dirs = lightFieldDirections();
+    std::vector<std::vector<int>> out;
+    for (const auto& r : group) {
+      std::vector<int> p;
+      for (const auto& d : dirs) p.push_back(directionIndex(dirs, r * d));
+      out.push_back(p);
+    }
+    return out;
+  }();
+  return perms;
+}
+
+LightField lightFieldDescriptor(const TriMesh& mesh, const LfdParams& p) {
+  if (p.size < 16 || p.zernikeOrder < 1 || p.fourierCoefficients < 1) throw Error(ErrorCode::InvalidArgument, "LFD: size >= 16, orders >= 1");
+  Eigen::Vector3d c;
+  double r = 0;
+  boundingSphere(mesh, c, r);
+  LightField out;
+  ZernikeParams zp;
+  zp.order = p.zernikeOrder;
+  FourierParams fp;
+  fp.coefficients = p.fourierCoefficients;
+  for (const Eigen::Vector3d& d : lightFieldDirections()) {
+    const ViewSpec v{std::atan2(d.x(), d.z()) * 180 / kPi, std::asin(std::clamp(d.y(), -1.0, 1.0)) * 180 / kPi};
+    const cv::Mat depth = depthBuffer(mesh, cameraForView(v, c, r, p.size));
+    const cv::Mat mask = depth < std::numeric_limits<float>::infinity();
+    if (cv::countNonZero(mask) == 0) throw Error(ErrorCode::InvalidMesh, "LFD: the mesh has an empty silhouette");
+    const Eigen::VectorXd z = zernikeDescriptor(mask, zp), f = fourierDescriptor(mask, fp);
+    Eigen::VectorXd view(z.size() + f.size());
+    view << z, p.fourierWeight * f;
+    out.views.push_back(view);
+  }
+  return out;
+}
+
+double lightFieldDistance(const LightField& a, const LightField& b) {
+  if (a.views.size() != b.views.size() || a.views.empty()) throw Error(ErrorCode::InvalidArgument, "LFD: light fields of different sizes");
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto& perm : lightFieldRotations()) {
+    double sum = 0;
+    for (std::size_t i = 0; i < perm.size() && sum < best; ++i) sum += (a.views[i] - b.views[static_cast<std::size_t>(perm[i])]).lpNorm<1>();
+    best = std::min(best, sum);
+  }
+  return best;
+}
+
+// --- Spherical harmonics descriptor ----------------------------------------
+
+Eigen::VectorXd sphericalHarmonicsDescriptor(const TriMesh& mesh, const ShdParams& p) {
+  if (p.grid < 8 || p.radii < 1 || p.bandwidth < 0 || p.angularSamples < 4 || p.surfaceSamples < 100)
+    throw Error(ErrorCode::InvalidArgument, "SHD: grid >= 8, radii >= 1, bandwidth >= 0, angular samples >= 4, surface samples >= 100");
+  const Eigen::MatrixX3d P = sampleSurface(mesh, p.surfaceSamples, p.seed);
+  const Eigen::RowVector3d centre = P.colwise().mean();
+  const double meanDist = (P.rowwise() - centre).rowwise().norm().mean();
+  if (!(meanDist > 0)) throw Error(ErrorCode::InvalidMesh, "SHD: the surface is a single point");
+  const int G = p.grid;
+  const double scale = (G / 4.0) / meanDist, half = G / 2.0;
+  std::vector<float> vox(static_cast<std::size_t>(G) * G * G, 0.0f);
+  auto at = [G](int x, int y, int z) { return (static_cast<std::size_t>(z) * G + y) * G + x; };
+  for (Eigen::Index i = 0; i < P.rows(); ++i) {
+    const Eigen::RowVector3d q = (P.row(i) - centre) * scale + Eigen::RowVector3d::Constant(half);
+    const int x = static_cast<int>(q.x()), y = static_cast<int>(q.y()), z = static_cast<int>(q.z());
+    if (x >= 0 && y >= 0 && z >= 0 && x < G && y < G && z < G) vox[at(x, y, z)] = 1.0f; // the surface's voxels
+  }
+  // Separable Gaussian blur (sigma 1 voxel), as Kazhdan et al. soften the binary grid.
+  const float kern[5] = {0.0545f, 0.2442f, 0.4026f, 0.2442f, 0.0545f};
+  std::vector<float> tmp(vox.size());
+  for (int pass = 0; pass < 3 * p.blurPasses; ++pass) {
+    const int axis = pass % 3;
+    for (int z = 0; z < G; ++z)
+      for (int y = 0; y < G; ++y)
+        for (int x = 0; x < G; ++x) {
+          float s = 0;
+          for (int k = -2; k <= 2; ++k) {
+            int xx = x, yy = y, zz = z;
+            (axis == 0 ? xx : axis == 1 ? yy : zz) += k;
+            if (xx < 0 || yy < 0 || zz < 0 || xx >= G || yy >= G || zz >= G) continue;
+            s += kern[k + 2] * vox[at(xx, yy, zz)];
+          }
+          tmp[at(x, y, z)] = s;
+        }
+    vox.swap(tmp);
+  }
+  auto sampleGrid = [&](const Eigen::Vector3d& q) {
+    const int x0 = static_cast<int>(std::floor(q.x())), y0 = static_cast<int>(std::floor(q.y())), z0 = static_cast<int>(std::floor(q.z()));
+    const double fx = q.x() - x0, fy = q.y() - y0, fz = q.z() - z0;
+    double s = 0;
+    for (int dz = 0; dz < 2; ++dz)
+      for (int dy = 0; dy < 2; ++dy)
+        for (int dx = 0; dx < 2; ++dx) {
+          const int x = x0 + dx, y = y0 + dy, z = z0 + dz;
+          if (x < 0 || y < 0 || z < 0 || x >= G || y >= G || z >= G) continue;
+          s += (dx ? fx : 1 - fx) * (dy ? fy : 1 - fy) * (dz ? fz : 1 - fz) * vox[at(x, y, z)];
+        }
+    return s;
+  };
+  // Orthonormal real spherical harmonics on the theta x phi quadrature grid.
+  const int B = p.bandwidth, T = p.angularSamples, F = 2 * p.angularSamples;
+  const int coeffs = (B + 1) * (B + 1);
+  Eigen::MatrixXd Y(T * F, coeffs); // sample x (l, m)
+  Eigen::VectorXd w(T * F);
+  std::vector<Eigen::Vector3d> dirs(static_cast<std::size_t>(T * F));
+  for (int it = 0; it < T; ++it) {
+    const double th = kPi * (it + 0.5) / T, ct = std::cos(th), st = std::sin(th);
+    // Normalised associated Legendre functions by the stable recurrences.
+    std::vector<std::vector<double>> Pl(static_cast<std::size_t>(B + 1), std::vector<double>(static_cast<std::size_t>(B + 1), 0.0));
+    Pl[0][0] = std::sqrt(1 / (4 * kPi));
+    for (int m = 1; m <= B; ++m) Pl[static_cast<std::size_t>(m)][static_cast<std::size_t>(m)] = -std::sqrt((2.0 * m + 1) / (2.0 * m)) * st * Pl[static_cast<std::size_t>(m - 1)][static_cast<std::size_t>(m - 1)];
+    for (int m = 0; m < B; ++m) Pl[static_cast<std::size_t>(m + 1)][static_cast<std::size_t>(m)] = std::sqrt(2.0 * m + 3) * ct * Pl[static_cast<std::size_t>(m)][static_cast<std::size_t>(m)];
+    for (int m = 0; m <= B; ++m)
+      for (int l = m + 2; l <= B; ++l) {
+        const double a = std::sqrt((4.0 * l * l - 1) / (static_cast<double>(l) * l - static_cast<double>(m) * m));
+        const double b = std::sqrt(((l - 1.0) * (l - 1.0) - static_cast<double>(m) * m) / (4.0 * (l - 1.0) * (l - 1.0) - 1));
+        Pl[static_cast<std::size_t>(l)][static_cast<std::size_t>(m)] = a * (ct * Pl[static_cast<std::size_t>(l - 1)][static_cast<std::size_t>(m)] - b * Pl[static_cast<std::size_t>(l - 2)][static_cast<std::size_t>(m)]);
+      }
+    for (int ip = 0; ip < F; ++ip) {
+      const double ph = 2 * kPi * ip / F;
+      const int s = it * F + ip;
+      dirs[static_cast<std::size_t>(s)] = Eigen::Vector3d(st * std::cos(ph), st * std::sin(ph), ct);
+      w[s] = st * (kPi / T) * (2 * kPi / F);
+      for (int l = 0; l <= B; ++l)
+        for (int m = -l; m <= l; ++m) {
+          const double plm = Pl[static_cast<std::size_t>(l)][static_cast<std::size_t>(std::abs(m))];
+          Y(s, l * l + l + m) = m == 0 ? plm : std::sqrt(2.0) * plm * (m > 0 ? std::cos(m * ph) : std::sin(-m * ph));
+        }
+    }
+  }
+  Eigen::VectorXd out(p.radii * (B + 1));
+  Eigen::VectorXd f(T * F);
+  for (int ri = 0; ri < p.radii; ++ri) {
+    const double radius = (ri + 1.0) * half / p.radii;
+    for (int s = 0; s < T * F; ++s) f[s] = sampleGrid(Eigen::Vector3d::Constant(half - 0.5) + radius * dirs[static_cast<std::size_t>(s)]);
+    const Eigen::VectorXd a = Y.transpose() * f.cwiseProduct(w);
+    for (int l = 0; l <= B; ++l) out[ri * (B + 1) + l] = a.segment(l * l, 2 * l + 1).norm();
+  }
+  return out;
 }
 
 } // namespace sb

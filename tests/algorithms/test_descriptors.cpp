@@ -4,6 +4,9 @@
 // translation, and the data set naming rules.
 #include <cmath>
 #include <filesystem>
+#include <set>
+
+#include <Eigen/Geometry>
 
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
@@ -16,6 +19,8 @@
 #include "datasets/shape_sets.h"
 
 using namespace sb;
+
+static TriMesh test_sphere() { return ellipsoidMesh({1.0, 1.0, 1.0}, 24, 48); }
 
 namespace {
 cv::Mat disk(int size, double r) {
@@ -51,8 +56,11 @@ TEST(Descriptors, ADiskHasOnlyRadialZernikeMomentsAndAFlatSignature) {
   // (measured up to 0.029 at a 96 x 96 lattice; bound 0.05), the others below 0.005.
   int k = 0;
   for (int n = 1; n <= 12; ++n)
-    for (int m = n % 2; m <= n; m += 2, ++k)
-      if (m != 0) EXPECT_LT(z[k], m % 4 == 0 ? 0.05 : 0.005) << "n " << n << " m " << m;
+    for (int m = n % 2; m <= n; m += 2, ++k) {
+      if (m != 0) {
+        EXPECT_LT(z[k], m % 4 == 0 ? 0.05 : 0.005) << "n " << n << " m " << m;
+      }
+    }
   EXPECT_EQ(k, z.size());
   // ART: a disk has only m = 0 coefficients (the first 11 values are m = 1..11 at n = 0).
   const Eigen::VectorXd art = artDescriptor(disk(200, 80));
@@ -142,4 +150,60 @@ TEST(ShapeSets, ClaFilesParseAndBadOnesAreNamed) {
   const MeshSet m = loadMeshSet("psb");
   EXPECT_EQ(m.files.size(), 148u);
   EXPECT_EQ(m.classNames.size(), 14u);
+}
+
+namespace {
+TriMesh rotated(const TriMesh& m, const Eigen::Matrix3d& R, double scale = 1.0) {
+  TriMesh out = m;
+  out.V = (m.V * R.transpose()) * scale;
+  return out;
+}
+TriMesh lShape() { // two boxes: not symmetric under the group's rotations
+  return concatenateMeshes({boxPrimitive({0, 0, 0}, {2.0, 0.4, 0.4}), boxPrimitive({0.8, 0.6, 0}, {0.4, 1.2, 0.4})});
+}
+} // namespace
+
+TEST(Descriptors, LightFieldRotationsAreTheSixtyOfTheDodecahedron) {
+  ASSERT_EQ(lightFieldDirections().size(), 10u);
+  const auto& R = lightFieldRotations();
+  ASSERT_EQ(R.size(), 60u);
+  std::set<std::vector<int>> distinct;
+  for (const auto& p : R) {
+    std::vector<int> s = p;
+    std::sort(s.begin(), s.end());
+    for (int i = 0; i < 10; ++i) EXPECT_EQ(s[static_cast<std::size_t>(i)], i); // a permutation of the 10 views
+    distinct.insert(p);
+  }
+  // Antipodal views coincide, so the 60 rotations act on the 10 views as a group of 60 / |kernel|;
+  // the identity is among them and no view is lost.
+  EXPECT_TRUE(distinct.count({0, 1, 2, 3, 4, 5, 6, 7, 8, 9}) == 1);
+  EXPECT_GE(distinct.size(), 30u);
+}
+
+TEST(Descriptors, LightFieldDistanceIgnoresGroupRotationsAndSeparatesShapes) {
+  const TriMesh a = lShape();
+  // 120 degrees about (1, 1, 1), a vertex axis: it permutes x, y, z, so it maps the dodecahedron onto itself.
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(2 * M_PI / 3, Eigen::Vector3d(1, 1, 1).normalized()).toRotationMatrix();
+  const LightField la = lightFieldDescriptor(a), lr = lightFieldDescriptor(rotated(a, R, 2.5));
+  const LightField ls = lightFieldDescriptor(ellipsoidMesh({1.0, 0.5, 0.3}, 16, 32));
+  EXPECT_DOUBLE_EQ(lightFieldDistance(la, la), 0.0);
+  EXPECT_LT(lightFieldDistance(la, lr), 0.25 * lightFieldDistance(la, ls));
+  EXPECT_NEAR(lightFieldDistance(la, ls), lightFieldDistance(ls, la), 1e-9 + 1e-6 * lightFieldDistance(la, ls));
+}
+
+TEST(Descriptors, SphericalHarmonicsAreRotationInvariantAndSeparateShapes) {
+  ShdParams p;
+  p.grid = 32, p.radii = 8, p.bandwidth = 6, p.angularSamples = 16, p.surfaceSamples = 20000;
+  const TriMesh a = lShape();
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  const Eigen::VectorXd da = sphericalHarmonicsDescriptor(a, p), dr = sphericalHarmonicsDescriptor(rotated(a, R, 0.3), p);
+  const Eigen::VectorXd ds = sphericalHarmonicsDescriptor(test_sphere(), p);
+  ASSERT_EQ(da.size(), 8 * 7);
+  EXPECT_LT((da - dr).norm(), 0.35 * (da - ds).norm());
+  // A sphere's energy lies in l = 0 on every shell.
+  double l0 = 0, rest = 0;
+  for (int r = 0; r < 8; ++r)
+    for (int l = 0; l <= 6; ++l) (l == 0 ? l0 : rest) += ds[r * 7 + l] * ds[r * 7 + l];
+  EXPECT_GT(l0, 20 * rest);
+  EXPECT_THROW(sphericalHarmonicsDescriptor(TriMesh{}, p), Error);
 }

@@ -407,15 +407,18 @@ TEST(Cli, BenchRetrievalScoresDescriptorsOnMpeg7) {
     EXPECT_LE(row["ft"].get<double>(), row["st"].get<double>()); // the second tier holds the first
   }
   EXPECT_EQ(t["rows"][1]["published_bullseye"].get<double>(), 70.22);
-  if (fs::exists(*root + "/psb-dev")) { // the PSB subset: D2 on the first 4 classes
-    const CliRun p = sketchbench("bench retrieval --quick --dataset psb", dir);
+  if (fs::exists(*root + "/psb-dev")) { // the PSB subset, first 4 classes: 3D descriptors and synthetic sketch queries
+    const CliRun p = sketchbench("bench retrieval --quick --dataset psb --descriptor d2,lfd,galif", dir);
     ASSERT_EQ(p.status, 0) << p.err;
-    const json row = json::parse(p.out)["tables"]["summary"]["rows"][0];
-    EXPECT_EQ(row["descriptor"], "d2");
-    EXPECT_GT(row["queries"].get<int>(), 10);
-    EXPECT_GT(row["nn"].get<double>(), 0.25); // above the 1/4 of chance among 4 classes (measured 0.5-0.8)
+    const json rows = json::parse(p.out)["tables"]["summary"]["rows"];
+    ASSERT_EQ(rows.size(), 3u);
+    for (const auto& row : rows) {
+      EXPECT_GT(row["queries"].get<int>(), 10);
+      EXPECT_GT(row["nn"].get<double>(), 0.25) << row["descriptor"]; // above the 1/4 of chance among 4 classes (measured 0.5-0.9)
+    }
+    EXPECT_EQ(rows[1]["published_nn"].get<double>(), 0.657);
   }
-  const CliRun bad = sketchbench("bench retrieval --quick --descriptor galif", dir);
+  const CliRun bad = sketchbench("bench retrieval --quick --descriptor sc", dir);
   EXPECT_NE(bad.status, 0);
   EXPECT_NE(bad.err.find("not built"), std::string::npos) << bad.err;
 }
@@ -683,4 +686,52 @@ TEST(Cli, SfsTurnsAShadedImageIntoAHeightMapPreviewAndRelief) {
   EXPECT_NE(from.status, 0);
   EXPECT_NE(from.err.find("viewer"), std::string::npos) << from.err;
   EXPECT_FALSE(fs::exists(dir.file("y.tiff")));
+}
+
+// The retrieval index end to end on the embedded CGAL set: two shards built
+// separately (as a batch scheduler would), merged, and queried with a view of
+// one of the models; then the refusals.
+TEST(Cli, IndexShardsMergeAndRetrieveTheSketchedModel) {
+  SB_REQUIRE_CGAL();
+  sb::test::TempDir dir;
+  const std::string common = "index build --dataset cgal --max-classes 2 --elevations 15 --azimuths 4 --size 128 --vocabulary 40 --training-models 4";
+  const CliRun a = sketchbench(common + " --shard 0/2 --out " + dir.file("a.sbidx"), dir);
+  ASSERT_EQ(a.status, 0) << a.err;
+  EXPECT_NE(a.err.find("describing models"), std::string::npos); // progress on stderr
+  const CliRun b = sketchbench(common + " --shard 1/2 --out " + dir.file("b.sbidx"), dir);
+  ASSERT_EQ(b.status, 0) << b.err;
+  const int na = json::parse(a.out)["models"].get<int>(), nb = json::parse(b.out)["models"].get<int>();
+  EXPECT_GT(na, 0);
+  EXPECT_GT(nb, 0);
+  const CliRun m = sketchbench("index merge " + dir.file("b.sbidx") + " " + dir.file("a.sbidx") + " --out " + dir.file("m.sbidx"), dir);
+  ASSERT_EQ(m.status, 0) << m.err;
+  EXPECT_EQ(json::parse(m.out)["models"].get<int>(), na + nb);
+  EXPECT_EQ(json::parse(m.out)["shard"], "0/1");
+
+  const CliRun v = sketchbench("views --mesh cgal:homer.off --elevations 15 --azimuths 4 --size 128 --out " + dir.file("views"), dir);
+  ASSERT_EQ(v.status, 0) << v.err;
+  ASSERT_TRUE(fs::exists(dir.file("views/view01.png")));
+  EXPECT_EQ(json::parse(sb::readFile(dir.file("views/cameras.json")))["views"].size(), 4u);
+  const CliRun r = sketchbench("retrieve --index " + dir.file("m.sbidx") + " --sketch " + dir.file("views/view01.png") + " --top 3", dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json res = json::parse(r.out)["results"];
+  ASSERT_EQ(res.size(), 3u);
+  EXPECT_EQ(res[0]["model"], "homer");
+  EXPECT_EQ(res[0]["class"], "humans");
+  EXPECT_EQ(res[0]["view"].get<int>(), 1);
+  EXPECT_GT(res[0]["score"].get<double>(), 0.9);
+  EXPECT_GE(res[0]["score"].get<double>(), res[1]["score"].get<double>());
+  EXPECT_TRUE(res[0]["camera"].contains("position"));
+
+  // Refusals: a missing shard, a foreign file, a blank sketch.
+  const CliRun half = sketchbench("index merge " + dir.file("a.sbidx") + " --out " + dir.file("h.sbidx"), dir);
+  EXPECT_NE(half.status, 0);
+  EXPECT_NE(half.err.find("shards missing"), std::string::npos) << half.err;
+  const CliRun foreign = sketchbench("retrieve --index " + dir.file("views/cameras.json") + " --sketch " + dir.file("views/view01.png"), dir);
+  EXPECT_NE(foreign.status, 0);
+  EXPECT_NE(foreign.err.find("not a SketchBench retrieval index"), std::string::npos) << foreign.err;
+  sb::atomicWriteFile(dir.file("blank.json"), "{\"format_version\": 1, \"strokes\": []}");
+  const CliRun blank = sketchbench("retrieve --index " + dir.file("m.sbidx") + " --sketch " + dir.file("blank.json"), dir);
+  EXPECT_NE(blank.status, 0);
+  EXPECT_EQ(std::count(blank.err.begin(), blank.err.end(), '\n'), 1) << blank.err;
 }

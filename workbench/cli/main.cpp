@@ -42,6 +42,7 @@
 #include "algorithms/core/timer.h"
 #include "evaluation/report.h"
 #include "workbench/app/gui_main.h"
+#include "workbench/cli/retrieval_commands.h"
 #include "workbench/filters/image_io.h"
 #include "workbench/filters/mesh_io.h"
 #include "workbench/filters/offscreen_renderer.h"
@@ -431,6 +432,8 @@ int main(int argc, char** argv) {
   cBenchDef->add_option("--dataset", benchDefDataset, "base template mesh (default: the CGAL man)");
   cBenchIo->add_option("--dataset", benchDataset, "meshes from a data set: NAME:DIR or a short name (psb, ...); default cgal");
   cRep->add_option("--dataset", rep.dataset, "data set for the sections that read meshes (default: cgal)");
+
+  sb::cli::RetrievalCommands retrievalCommands(app);
 
   try {
     app.parse(argc, argv);
@@ -937,6 +940,7 @@ int main(int argc, char** argv) {
       emit({{"out", cnOut}, {"boxes", parts.size()}, {"connections", n}, {"parents", parents}}, "");
       return 0;
     }
+    if (int status = 0; retrievalCommands.run(status, commandLine(argc, argv))) return status;
     if (*cBenchBox) return runBench("boxes", sb::boxesSection, benchBoxOut, benchBoxQuick, "", {});
     if (*cBenchRet) return runBench("retrieval", sb::retrievalSection, benchRetOut, benchRetQuick, benchRetDataset, benchRetDescriptors);
     if (*cBenchSfs) return runBench("sfs", sb::sfsSection, benchSfsOut, benchSfsQuick, "", {});

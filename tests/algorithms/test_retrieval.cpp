@@ -1,0 +1,289 @@
+// Line-drawing views, GALIF + bag of features and the retrieval index (issue 4),
+// on small meshes and drawings whose answers are known.
+#include <cmath>
+#include <filesystem>
+
+#include <gtest/gtest.h>
+#include <opencv2/imgproc.hpp>
+
+#include "algorithms/core/error.h"
+#include "algorithms/core/file_util.h"
+#include "algorithms/descriptors/galif.h"
+#include "algorithms/primitives/primitives.h"
+#include "algorithms/retrieval/line_drawing.h"
+#include "algorithms/retrieval/sketch_index.h"
+#include "tests/test_util.h"
+
+using namespace sb;
+using sb::test::uvSphere;
+
+namespace {
+
+Camera frontCamera(int size = 128) { return cameraForView({0, 0}, Eigen::Vector3d::Zero(), 1.0, size); }
+
+// Dark vertical (or horizontal) stripes with the given period on white.
+cv::Mat stripes(int size, int period, bool vertical) {
+  cv::Mat img(size, size, CV_8U, cv::Scalar(255));
+  for (int y = 0; y < size; ++y)
+    for (int x = 0; x < size; ++x)
+      if (((vertical ? x : y) % period) == 0) img.at<uchar>(y, x) = 0;
+  return img;
+}
+
+IndexParams tinyParams() {
+  IndexParams p;
+  p.views.elevationsDeg = {20};
+  p.views.azimuths = 4;
+  p.views.size = 128;
+  p.galif.size = 128;
+  p.galif.samples = 16;
+  p.galif.peakFrequency = 0.1;
+  p.galif.sigmaX = p.galif.sigmaY = 3;
+  p.lines.suggestive = false;
+  p.vocabulary = 24;
+  p.trainingFeatures = 5000;
+  return p;
+}
+
+std::vector<TriMesh> tinyCollection() {
+  return {uvSphere(1.0, 16, 24), boxPrimitive({0, 0, 0}, {2.0, 0.5, 0.5}), ellipsoidMesh({1.5, 0.4, 0.9}, 12, 24),
+          boxPrimitive({0, 0, 0}, {0.6, 2.0, 1.2})};
+}
+
+std::vector<ModelSource> sourcesOf(int n) {
+  std::vector<ModelSource> s;
+  for (int i = 0; i < n; ++i) s.push_back({"m" + std::to_string(i), "mesh" + std::to_string(i), "c" + std::to_string(i), i});
+  return s;
+}
+
+} // namespace
+
+TEST(LineDrawing, ViewRingIsFourCirclesOfEightByDefault) {
+  const auto v = viewSpecs(ViewRing{});
+  ASSERT_EQ(v.size(), 32u);
+  EXPECT_DOUBLE_EQ(v[0].elevationDeg, -45);
+  EXPECT_DOUBLE_EQ(v[9].azimuthDeg, 45);
+  EXPECT_DOUBLE_EQ(v[31].elevationDeg, 45);
+  EXPECT_THROW(viewSpecs(ViewRing{{}, 8, 256}), Error);
+}
+
+TEST(LineDrawing, DepthBufferOfASphereCoversItsDiscAtTheRightDepth) {
+  const TriMesh s = uvSphere(1.0, 32, 48);
+  const Camera cam = frontCamera(128);
+  const cv::Mat d = depthBuffer(s, cam);
+  const int covered = cv::countNonZero(d < std::numeric_limits<float>::infinity());
+  const double rPix = 64.0 / 1.05; // parallel scale 1.05 = half the image
+  EXPECT_NEAR(covered, M_PI * rPix * rPix, 0.03 * M_PI * rPix * rPix);
+  // The centre pixel sees the sphere's front pole: 1 unit nearer than the centre (camera 3 units away).
+  EXPECT_NEAR(d.at<float>(64, 64), 2.0, 0.02);
+}
+
+TEST(LineDrawing, SilhouetteOfASphereIsACircleAndHiddenLinesAreRemoved) {
+  TriMesh big = uvSphere(1.0, 32, 48);
+  const Camera cam = frontCamera(128);
+  const auto lines = visibleLines(big, cam, nullptr);
+  ASSERT_FALSE(lines.empty());
+  const double rPix = 64.0 / 1.05;
+  for (const auto& l : lines)
+    for (const auto& p : l.points) EXPECT_NEAR((p - Eigen::Vector2d(64, 64)).norm(), rPix, 2.5);
+  // A small sphere straight behind the big one adds no visible line.
+  TriMesh small = uvSphere(0.3, 12, 16);
+  small.V.col(2).array() -= 1.5;
+  const TriMesh both = concatenateMeshes({big, small});
+  const auto lines2 = visibleLines(both, cameraForView({0, 0}, Eigen::Vector3d::Zero(), 1.0, 128), nullptr);
+  for (const auto& l : lines2)
+    for (const auto& p : l.points) EXPECT_GT((p - Eigen::Vector2d(64, 64)).norm(), rPix - 2.5);
+}
+
+TEST(LineDrawing, FitCentresTheBoundingBox) {
+  Polyline2 l;
+  l.points = {Eigen::Vector2d(10, 20), Eigen::Vector2d(30, 60)};
+  const Fit2 f = fitDrawing({l}, 100, 0.8);
+  EXPECT_DOUBLE_EQ(f.scale, 2.0); // the longer side 40 -> 80
+  const auto g = applyFit({l}, f);
+  EXPECT_TRUE(g[0].points[0].isApprox(Eigen::Vector2d(30, 10)));
+  EXPECT_TRUE(g[0].points[1].isApprox(Eigen::Vector2d(70, 90)));
+  Polyline2 dot;
+  dot.points = {Eigen::Vector2d(5, 5), Eigen::Vector2d(5, 5)};
+  EXPECT_THROW(fitDrawing({dot}, 100, 0.9), Error);
+}
+
+TEST(LineDrawing, NormalizedImageMatchesEitherPolarity) {
+  cv::Mat dark(200, 300, CV_8U, cv::Scalar(255));
+  cv::rectangle(dark, {50, 50}, {150, 100}, cv::Scalar(0), 3);
+  const cv::Mat a = normalizeDrawingImage(dark, 64), b = normalizeDrawingImage(255 - dark, 64);
+  EXPECT_EQ(cv::norm(a, b, cv::NORM_INF), 0.0);
+  EXPECT_EQ(a.at<uchar>(0, 0), 255);       // paper stays white
+  EXPECT_LT(a.at<uchar>(32, 32 - 29), 128); // the box's left side, fitted to 0.9 of 64 wide
+  EXPECT_THROW(normalizeDrawingImage(cv::Mat(10, 10, CV_8U, cv::Scalar(255)), 64), Error);
+}
+
+TEST(LineDrawing, SketchifyKeepsTheShapeNearbyAndIsSeeded) {
+  Polyline2 circle;
+  circle.closed = true;
+  for (int i = 0; i < 64; ++i) circle.points.emplace_back(100 + 50 * std::cos(2 * M_PI * i / 64), 100 + 50 * std::sin(2 * M_PI * i / 64));
+  SketchNoise n;
+  n.breakProbability = 0.05;
+  const auto a = sketchify({circle}, n, 7), b = sketchify({circle}, n, 7), c = sketchify({circle}, n, 8);
+  ASSERT_FALSE(a.empty());
+  EXPECT_GT(a.size(), 1u); // broken and over-stroked
+  for (const auto& l : a)
+    for (const auto& p : l.points) EXPECT_NEAR((p - Eigen::Vector2d(100, 100)).norm(), 50, 3 * n.jitter + n.spacing + 1);
+  ASSERT_EQ(a.size(), b.size());
+  EXPECT_TRUE(a[0].points[3].isApprox(b[0].points[3]));
+  EXPECT_FALSE(a.size() == c.size() && a[0].points[3].isApprox(c[0].points[3]));
+}
+
+TEST(Galif, GaborOrientationSelectsStripeDirection) {
+  GalifParams p;
+  p.size = 128;
+  // Period 8 px = 0.125 cycles per pixel, near the peak frequency.
+  const auto rv = gaborResponses(stripes(128, 8, true), p), rh = gaborResponses(stripes(128, 8, false), p);
+  ASSERT_EQ(rv.size(), 4u);
+  // Vertical lines vary along x: the theta = 0 filter (u axis) responds, theta = pi/2 hardly.
+  EXPECT_GT(cv::sum(rv[0])[0], 20 * cv::sum(rv[2])[0]);
+  EXPECT_GT(cv::sum(rh[2])[0], 20 * cv::sum(rh[0])[0]);
+  EXPECT_THROW(gaborResponses(cv::Mat(64, 64, CV_8U, cv::Scalar(255)), p), Error);
+}
+
+TEST(Galif, FeaturesAreUnitAndOnlyWhereThereAreLines) {
+  GalifParams p;
+  p.size = 128;
+  p.samples = 8;
+  EXPECT_EQ(galifFeatures(cv::Mat(128, 128, CV_8U, cv::Scalar(255)), p).rows(), 0);
+  cv::Mat img(128, 128, CV_8U, cv::Scalar(255));
+  cv::line(img, {10, 20}, {40, 20}, cv::Scalar(0), 1);
+  std::vector<Eigen::Vector2f> pts;
+  const Eigen::MatrixXf f = galifFeatures(img, p, &pts);
+  ASSERT_GT(f.rows(), 0);
+  EXPECT_EQ(f.cols(), 64);
+  EXPECT_EQ(static_cast<std::size_t>(f.rows()), pts.size());
+  for (Eigen::Index r = 0; r < f.rows(); ++r) EXPECT_NEAR(f.row(r).norm(), 1.0f, 1e-5f);
+  for (const auto& q : pts) EXPECT_LT(q.y(), 20 + std::sqrt(p.featureSize) * 128 / 2 + 8); // patches reach the line
+  // A horizontal line excites the horizontal-frequency-free filter: theta = pi/2 (v axis) dominates.
+  Eigen::VectorXf byOrientation = Eigen::VectorXf::Zero(4);
+  for (Eigen::Index r = 0; r < f.rows(); ++r)
+    for (int c = 0; c < 64; ++c) byOrientation[c % 4] += f(r, c);
+  Eigen::Index best = 0;
+  byOrientation.maxCoeff(&best);
+  EXPECT_EQ(best, 2);
+}
+
+TEST(Galif, QuantizeCountsNearestWords) {
+  Eigen::MatrixXf words(3, 2);
+  words << 1, 0, 0, 1, -1, 0;
+  Eigen::MatrixXf f(4, 2);
+  f << 0.9, 0.1, 0.1, 0.8, 1, 0.05, -0.7, 0.2;
+  const TermCounts t = quantizeFeatures(f, words);
+  ASSERT_EQ(t.size(), 3u);
+  EXPECT_EQ(t[0], (std::pair<std::uint32_t, float>(0, 2.0f)));
+  EXPECT_EQ(t[1], (std::pair<std::uint32_t, float>(1, 1.0f)));
+  EXPECT_EQ(t[2], (std::pair<std::uint32_t, float>(2, 1.0f)));
+}
+
+TEST(Galif, TfIdfAndCosineByHand) {
+  const TermCounts a{{0, 1}}, b{{0, 1}, {1, 3}};
+  const Eigen::VectorXf idf = inverseDocumentFrequency({&a, &b}, 3);
+  EXPECT_FLOAT_EQ(idf[0], 0.0f); // in every document
+  EXPECT_NEAR(idf[1], std::log(2.0), 1e-6);
+  EXPECT_FLOAT_EQ(idf[2], 0.0f); // in none
+  const Eigen::VectorXf vb = tfidf(b, idf);
+  EXPECT_NEAR(vb[1], 0.75 * std::log(2.0), 1e-6);
+  EXPECT_DOUBLE_EQ(cosineSimilarity(tfidf(a, idf), vb), 0.0); // a holds only the uninformative word
+  Eigen::VectorXf x(2), y(2);
+  x << 1, 0;
+  y << 1, 1;
+  EXPECT_NEAR(cosineSimilarity(x, y), 1 / std::sqrt(2.0), 1e-6);
+}
+
+TEST(Galif, KMeansFindsTwoClusters) {
+  Eigen::MatrixXf f(40, 2);
+  for (int i = 0; i < 40; ++i) f.row(i) << (i < 20 ? 5.0f : -5.0f) + 0.01f * static_cast<float>(i % 7), 0.02f * static_cast<float>(i % 5);
+  const Eigen::MatrixXf w = trainVocabulary(f, 2, 3);
+  EXPECT_NEAR(std::abs(w(0, 0)), 5.0, 0.1);
+  EXPECT_NEAR(w(0, 0) + w(1, 0), 0.0, 0.2);
+  EXPECT_THROW(trainVocabulary(f, 41), Error);
+}
+
+TEST(SketchIndex, EveryViewRetrievesItsOwnModelFirst) {
+  const auto meshes = tinyCollection();
+  const auto sources = sourcesOf(static_cast<int>(meshes.size()));
+  const MeshLoader load = [&](const ModelSource& s) { return meshes[static_cast<std::size_t>(s.classId)]; };
+  int calls = 0;
+  const IndexParams p = tinyParams();
+  const SketchIndex idx = buildIndex(sources, load, p, "test", 0, 1, [&](double f, const std::string&) { EXPECT_GE(f, 0.0); EXPECT_LE(f, 1.0); ++calls; return true; });
+  EXPECT_GT(calls, 2);
+  ASSERT_EQ(idx.models.size(), meshes.size());
+  for (int m = 0; m < static_cast<int>(meshes.size()); ++m) {
+    const Camera cam = viewCamera(idx, m, 1);
+    const cv::Mat d = renderLineDrawing(meshes[static_cast<std::size_t>(m)], cam, nullptr, p.lines);
+    const auto hits = retrieve(idx, describeDrawing(idx, d), 2);
+    ASSERT_EQ(hits.size(), 2u);
+    EXPECT_EQ(hits[0].model, m);
+    EXPECT_NEAR(hits[0].score, 1.0, 1e-4); // the very same drawing
+    EXPECT_GE(hits[0].score, hits[1].score);
+  }
+  EXPECT_THROW(buildIndex(sources, load, p, "test", 0, 1, [](double, const std::string&) { return false; }), Error);
+}
+
+TEST(SketchIndex, ShardsMergeIntoTheWholeAndSavesRoundTrip) {
+  const auto meshes = tinyCollection();
+  const auto sources = sourcesOf(static_cast<int>(meshes.size()));
+  const MeshLoader load = [&](const ModelSource& s) { return meshes[static_cast<std::size_t>(s.classId)]; };
+  const IndexParams p = tinyParams();
+  const SketchIndex whole = buildIndex(sources, load, p, "test");
+  const SketchIndex s1 = buildIndex(sources, load, p, "test", 1, 2), s0 = buildIndex(sources, load, p, "test", 0, 2);
+  EXPECT_EQ(s0.models.size() + s1.models.size(), meshes.size());
+  const SketchIndex merged = mergeIndices({s1, s0});
+  EXPECT_EQ(serializeIndex(merged), serializeIndex(whole)); // shards train the same vocabulary and agree bit for bit
+  EXPECT_THROW(mergeIndices({s0}), Error);      // shard 1/2 missing
+  EXPECT_THROW(mergeIndices({s0, s0, s1}), Error); // twice
+  SketchIndex other = s1;
+  other.dataset = "elsewhere";
+  EXPECT_THROW(mergeIndices({s0, other}), Error);
+
+  const std::string bytes = serializeIndex(whole);
+  const SketchIndex back = parseIndex(bytes);
+  EXPECT_EQ(serializeIndex(back), bytes);
+  EXPECT_TRUE(back.weights.isApprox(whole.weights));
+  const std::string dir = testing::TempDir() + "/sb_index_test";
+  std::filesystem::create_directories(dir);
+  saveIndex(whole, dir + "/a.sbidx");
+  EXPECT_EQ(serializeIndex(loadIndex(dir + "/a.sbidx")), bytes);
+  // Broken files are refused with a message, never trusted.
+  auto refuses = [](const std::string& b, const std::string& words) {
+    try {
+      parseIndex(b, "x.sbidx");
+      ADD_FAILURE() << "accepted";
+    } catch (const Error& e) {
+      EXPECT_EQ(e.code(), ErrorCode::FileFormat);
+      EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
+    }
+  };
+  refuses("hello world, not an index", "not a SketchBench");
+  refuses(bytes.substr(0, bytes.size() - 3), "truncated");
+  refuses(bytes.substr(0, 20), "truncated");
+  refuses(bytes + "xyz", "trailing");
+  std::string newer = bytes;
+  newer[8] = 9;
+  refuses(newer, "newer");
+  std::string older = bytes;
+  older[8] = 0;
+  refuses(older, "stale");
+}
+
+TEST(SketchIndex, SketchStrokesBecomeAFittedDrawing) {
+  Sketch s;
+  Stroke st;
+  for (int i = 0; i <= 20; ++i) st.points.push_back({Eigen::Vector2d(100 + 10 * i, 300), 0, 1});
+  s.strokes.push_back(st);
+  const cv::Mat d = sketchDrawing(s, tinyParams());
+  EXPECT_EQ(d.rows, 128);
+  EXPECT_LT(d.at<uchar>(64, 64), 128); // the horizontal line through the middle
+  EXPECT_EQ(d.at<uchar>(10, 64), 255);
+  EXPECT_THROW(sketchDrawing(Sketch{}, tinyParams()), Error);
+  EXPECT_THROW(parseShard("3/3"), Error);
+  EXPECT_THROW(parseShard("1-3"), Error);
+  EXPECT_EQ(parseShard("2/5"), (std::pair<int, int>(2, 5)));
+  EXPECT_EQ(shardRange(10, 2, 3), (std::pair<int, int>(6, 10)));
+}
