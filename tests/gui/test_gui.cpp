@@ -18,6 +18,9 @@
 #include <vtkRenderer.h>
 
 #include "algorithms/boxes/box_inference.h"
+#include "algorithms/retrieval/line_drawing.h"
+#include "algorithms/retrieval/sketch_index.h"
+#include "workbench/filters/mesh_io.h"
 #include "algorithms/contours/occluding_contours.h"
 #include "algorithms/skeleton/joint_pairing.h"
 #include "datasets/dataset_paths.h"
@@ -807,6 +810,56 @@ private slots:
     QVERIFY(w->document()->sourceMesh().V == meshBefore.V);
     QVERIFY(w->document()->sourceMesh().F == meshBefore.F);
     QVERIFY(rssEnd - rssStart < 1024.0); // the history of every state, not a leak per action
+  }
+
+  // Retrieval panel (issue 4): index two CGAL classes, sketch Homer's view
+  // (its visible lines as strokes), retrieve, load the best template with its
+  // view's camera, then undo back to the start.
+  void retrievalPanelRetrievesAndLoadsTheSketchedTemplate() {
+    sb::IndexParams p;
+    p.views.elevationsDeg = {15};
+    p.views.azimuths = 4;
+    p.views.size = p.galif.size = 128;
+    p.vocabulary = 40;
+    p.trainingModels = 4;
+    p.lines.suggestive = false;
+    QVERIFY(!w->retrieveFromSketch()); // no index yet: refused, nothing changes
+    QVERIFY(w->buildRetrievalIndex("cgal", &p, 2));
+    Document* doc = w->document();
+    const int undoAtStart = w->undoStack()->index();
+    const std::optional<sb::Camera> cameraAtStart = doc->viewCamera();
+    const int facesAtStart = doc->sourceMesh().faceCount();
+    // The user's sketch: Homer from azimuth 90, elevation 15, drawn on the canvas.
+    const sb::TriMesh homer = sb::readMesh(sb::cgalMesh("homer.off"));
+    const sb::Camera cam = sb::cameraForView({90, 15}, homer, 600);
+    sb::Sketch sketch = doc->sketch();
+    sketch.strokes.clear();
+    for (const auto& line : sb::visibleLines(homer, cam, nullptr, p.lines)) {
+      sb::Stroke st;
+      for (const auto& q : line.points) st.points.push_back({q + Eigen::Vector2d(100, 50), 0, 1});
+      if (line.closed && !line.points.empty()) st.points.push_back(st.points.front());
+      sketch.strokes.push_back(st);
+    }
+    w->undoStack()->push(new SetSketchCommand(doc, sketch, "retrieval sketch"));
+    QVERIFY(w->retrieveFromSketch(3));
+    QCOMPARE(w->retrievalResultCount(), 3);
+    QCOMPARE(w->retrievalResultName(0), QString("homer"));
+    auto* list = w->findChild<QListWidget*>("retrievalList");
+    QVERIFY(list);
+    QCOMPARE(list->count(), 3);
+    QVERIFY(!list->item(0)->icon().isNull());
+    QVERIFY(!w->loadRetrievedTemplate(5)); // out of range: refused
+    QVERIFY(w->loadRetrievedTemplate(0));
+    QCOMPARE(doc->sourceMesh().faceCount(), homer.faceCount());
+    QVERIFY(doc->viewCamera());
+    const Eigen::Vector3d dir = doc->viewCamera()->viewDirection();
+    QVERIFY2(std::abs(dir.x() + std::cos(15 * M_PI / 180)) < 1e-6, "the camera is the retrieved view's (azimuth 90, elevation 15)");
+    QTest::qWait(100);
+    QVERIFY(w->grab().toImage().save(QString(SB_BINARY_DIR) + "/gui-test-retrieval.png"));
+    while (w->undoStack()->index() > undoAtStart) w->undoStack()->undo();
+    if (cameraAtStart) doc->setViewCamera(*cameraAtStart);
+    QCOMPARE(doc->sourceMesh().faceCount(), facesAtStart);
+    QVERIFY(doc->sketch().strokes.size() != sketch.strokes.size());
   }
 
   void screenshotShowsSketchAndModel() {

@@ -11,6 +11,7 @@ sb_library(sb_app
     main_window.cpp
     main_window_boxes.cpp
     main_window_hybrid.cpp
+    main_window_retrieval.cpp
     gui_main.cpp
   PUBLIC
     sb_evaluation

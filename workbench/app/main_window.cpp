@@ -413,6 +413,7 @@ void MainWindow::buildActions() {
 
   buildBoxMenu();
   buildHybridMenu();
+  buildRetrievalDock();
   // One interaction mode at a time (or none).
   auto* modes = new QActionGroup(this);
   modes->setExclusionPolicy(QActionGroup::ExclusionPolicy::ExclusiveOptional);

@@ -33,6 +33,7 @@ class QComboBox;
 class QDoubleSpinBox;
 class QSpinBox;
 namespace sb {
+struct IndexParams;
 struct Rig;
 struct Session;
 struct TemplatePipelineOptions;
@@ -177,6 +178,17 @@ public:
   const sb::TriMesh& reliefMesh() const { return relief_; }
   QLabel* reliefPreview() const { return reliefPreview_; }
   void setPaintMode(bool on);
+
+  // Retrieval (thesis 3.3.2; main_window_retrieval.cpp): build (progress dialog when
+  // interactive) or open an index, rank its models for the current sketch, load
+  // the one at `rank` (0-based) with its best view's camera (undoable).
+  bool buildRetrievalIndex(const QString& dataset, const sb::IndexParams* params = nullptr, int maxClasses = 0);
+  bool openRetrievalIndex(const QString& path);
+  bool saveRetrievalIndex(const QString& path);
+  bool retrieveFromSketch(int topK = 8);
+  bool loadRetrievedTemplate(int rank);
+  int retrievalResultCount() const;
+  QString retrievalResultName(int rank) const;
   bool paintDetailAt(const Eigen::Vector3d& world);
   void clearPaint();
   int paintedVertexCount() const;
@@ -286,6 +298,11 @@ private:
   void applyModeTool();
   // Hybrid modeller state (main_window_hybrid.cpp).
   void buildHybridMenu();
+  void buildRetrievalDock();
+  struct RetrievalState;
+  std::shared_ptr<RetrievalState> retrieval_;
+  QListWidget* retrievalList_ = nullptr;
+  QLabel* retrievalStatus_ = nullptr;
   // A surface actor in the 3D view (its own mapper, the given colour), for overlays such as boxes and primitives.
   vtkSmartPointer<vtkActor> addSceneActor(double r, double g, double b);
   void refreshPrimitives();

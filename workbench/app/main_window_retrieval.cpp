@@ -1,0 +1,204 @@
+// The workbench's retrieval panel (thesis 3.3.2; issue 4): build or open a
+// sketch-retrieval index, rank its models for the sketch in the sketch pane
+// (thumbnails of their best views with scores), and load the chosen template
+// with the camera of its best view, as the template workflow continues from
+// there. Like the other docks it only assembles the pipeline
+// (algorithms/retrieval, datasets/model_collection.h).
+#include <QCoreApplication>
+#include <QDockWidget>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QHBoxLayout>
+#include <QImage>
+#include <QInputDialog>
+#include <QLabel>
+#include <QListWidget>
+#include <QMenuBar>
+#include <QPixmap>
+#include <QProgressDialog>
+#include <QPushButton>
+#include <QVBoxLayout>
+
+#include "algorithms/core/error.h"
+#include "algorithms/core/timer.h"
+#include "algorithms/retrieval/sketch_index.h"
+#include "datasets/model_collection.h"
+#include "workbench/app/commands.h"
+#include "workbench/app/document.h"
+#include "workbench/app/main_window.h"
+#include "workbench/filters/mesh_io.h"
+
+namespace sb::app {
+
+struct MainWindow::RetrievalState {
+  std::unique_ptr<sb::SketchIndex> index;
+  std::vector<sb::RetrievalHit> hits;
+  QString source; // index file or data set spec
+};
+
+namespace {
+QPixmap drawingPixmap(const cv::Mat& gray) {
+  QImage img(gray.data, gray.cols, gray.rows, static_cast<int>(gray.step), QImage::Format_Grayscale8);
+  return QPixmap::fromImage(img.copy());
+}
+} // namespace
+
+void MainWindow::buildRetrievalDock() {
+  retrieval_ = std::make_shared<RetrievalState>();
+  auto* panel = new QWidget;
+  auto* layout = new QVBoxLayout(panel);
+  retrievalStatus_ = new QLabel(tr("no index: Retrieval > Build index of the CGAL set, or open one"));
+  retrievalStatus_->setWordWrap(true);
+  retrievalStatus_->setObjectName("retrievalStatus");
+  layout->addWidget(retrievalStatus_);
+  auto* buttons = new QHBoxLayout;
+  auto* retrieveButton = new QPushButton(tr("Retrieve from sketch"));
+  retrieveButton->setObjectName("retrieveButton");
+  buttons->addWidget(retrieveButton);
+  layout->addLayout(buttons);
+  retrievalList_ = new QListWidget;
+  retrievalList_->setObjectName("retrievalList");
+  retrievalList_->setViewMode(QListView::IconMode);
+  retrievalList_->setIconSize(QSize(96, 96));
+  retrievalList_->setResizeMode(QListView::Adjust);
+  retrievalList_->setToolTip(tr("Models ranked by their best view; double-click to load the template with that view's camera"));
+  layout->addWidget(retrievalList_);
+  auto* dock = new QDockWidget(tr("Retrieval"), this);
+  dock->setObjectName("retrievalDock");
+  dock->setWidget(panel);
+  addDockWidget(Qt::LeftDockWidgetArea, dock);
+  // A tab beside the Hybrid dock: the modelling views keep their size.
+  if (auto* hybrid = findChild<QDockWidget*>("hybridDock")) tabifyDockWidget(hybrid, dock);
+  if (auto* hybrid = findChild<QDockWidget*>("hybridDock")) hybrid->raise();
+  connect(retrieveButton, &QPushButton::clicked, this, [this] { retrieveFromSketch(); });
+  connect(retrievalList_, &QListWidget::itemDoubleClicked, this, [this](QListWidgetItem* item) { loadRetrievedTemplate(retrievalList_->row(item)); });
+
+  QMenu* menu = menuBar()->addMenu(tr("&Retrieval"));
+  menu->addAction(tr("Build index of the CGAL set"), this, [this] { buildRetrievalIndex("cgal"); });
+  menu->addAction(tr("Build index of a PSB folder..."), this, [this] {
+    const QString dir = QFileDialog::getExistingDirectory(this, tr("PSB-style folder (Class/m<id>.obj and a .cla file)"));
+    if (!dir.isEmpty()) buildRetrievalIndex("psb:" + dir);
+  });
+  menu->addAction(tr("Open index..."), this, [this] {
+    const QString p = QFileDialog::getOpenFileName(this, tr("Open index"), {}, tr("SketchBench indexes (*.sbidx);;All files (*)"));
+    if (!p.isEmpty()) openRetrievalIndex(p);
+  });
+  menu->addAction(tr("Save index..."), this, [this] {
+    const QString p = QFileDialog::getSaveFileName(this, tr("Save index"), {}, tr("SketchBench indexes (*.sbidx)"));
+    if (!p.isEmpty()) saveRetrievalIndex(p);
+  });
+  menu->addAction(tr("Retrieve from sketch"), this, [this] { retrieveFromSketch(); });
+  dock->toggleViewAction()->setText(tr("Retrieval panel"));
+  menu->addAction(dock->toggleViewAction());
+}
+
+bool MainWindow::buildRetrievalIndex(const QString& dataset, const sb::IndexParams* params, int maxClasses) {
+  return guarded(tr("Build retrieval index of %1").arg(dataset), [&] {
+    const std::vector<sb::ModelSource> collection = sb::modelCollection(dataset.toStdString(), maxClasses);
+    std::unique_ptr<QProgressDialog> dialog;
+    if (interactive_) {
+      dialog = std::make_unique<QProgressDialog>(tr("Building the retrieval index..."), tr("Cancel"), 0, 100, this);
+      dialog->setWindowModality(Qt::WindowModal);
+      dialog->setMinimumDuration(200);
+    }
+    sb::Timer t;
+    auto idx = std::make_unique<sb::SketchIndex>(sb::buildIndex(
+        collection, sb::fileMeshLoader(), params ? *params : sb::IndexParams{}, dataset.toStdString(), 0, 1,
+        [&](double f, const std::string& msg) {
+          if (!dialog) return true;
+          dialog->setValue(static_cast<int>(100 * f));
+          dialog->setLabelText(QString::fromStdString(msg));
+          QCoreApplication::processEvents();
+          return !dialog->wasCanceled();
+        }));
+    retrieval_->index = std::move(idx);
+    retrieval_->source = dataset;
+    retrieval_->hits.clear();
+    retrievalList_->clear();
+    retrievalStatus_->setText(tr("index of %1: %2 models x %3 views (built in %4 s)")
+                                  .arg(dataset)
+                                  .arg(retrieval_->index->models.size())
+                                  .arg(retrieval_->index->viewCount())
+                                  .arg(t.milliseconds() / 1000.0, 0, 'f', 1));
+    log(retrievalStatus_->text());
+  });
+}
+
+bool MainWindow::openRetrievalIndex(const QString& path) {
+  return guarded(tr("Open index %1").arg(path), [&] {
+    auto idx = std::make_unique<sb::SketchIndex>(sb::loadIndex(path.toStdString()));
+    retrieval_->index = std::move(idx);
+    retrieval_->source = path;
+    retrieval_->hits.clear();
+    retrievalList_->clear();
+    retrievalStatus_->setText(tr("index %1: %2 models x %3 views").arg(QFileInfo(path).fileName()).arg(retrieval_->index->models.size()).arg(retrieval_->index->viewCount()));
+    log(retrievalStatus_->text());
+  });
+}
+
+bool MainWindow::saveRetrievalIndex(const QString& path) {
+  return guarded(tr("Save index %1").arg(path), [&] {
+    if (!retrieval_->index) throw sb::Error(sb::ErrorCode::InvalidArgument, "there is no index to save: build or open one first");
+    sb::saveIndex(*retrieval_->index, path.toStdString());
+    log(tr("saved index %1").arg(path));
+  });
+}
+
+bool MainWindow::retrieveFromSketch(int topK) {
+  return guarded(tr("Retrieve from sketch"), [&] {
+    if (!retrieval_->index) throw sb::Error(sb::ErrorCode::InvalidArgument, "there is no retrieval index: Retrieval > Build index of the CGAL set, or open one");
+    const sb::SketchIndex& idx = *retrieval_->index;
+    sb::Timer t;
+    const cv::Mat drawing = sb::sketchDrawing(doc_->sketch(), idx.params);
+    retrieval_->hits = sb::retrieve(idx, sb::describeDrawing(idx, drawing), topK);
+    const double ms = t.milliseconds();
+    if (auto* dock = findChild<QDockWidget*>("retrievalDock")) dock->raise(); // show the ranking
+    retrievalList_->clear();
+    for (const sb::RetrievalHit& h : retrieval_->hits) {
+      const sb::IndexModel& m = idx.models[static_cast<std::size_t>(h.model)];
+      QPixmap thumb;
+      try { // the best view's line drawing; a model file gone since the build still gets listed
+        const sb::TriMesh mesh = sb::readMesh(m.source.file);
+        sb::LineDrawingParams lines = idx.params.lines;
+        lines.suggestive = false; // thumbnails: silhouette and occluding contours are enough
+        thumb = drawingPixmap(sb::renderLineDrawing(mesh, sb::viewCamera(idx, h.model, h.view), nullptr, lines));
+      } catch (const sb::Error&) {
+      }
+      auto* item = new QListWidgetItem(QIcon(thumb), QString("%1\n%2  %3").arg(QString::fromStdString(m.source.name),
+                                                                              QString::fromStdString(m.source.className))
+                                                                  .arg(h.score, 0, 'f', 3));
+      retrievalList_->addItem(item);
+    }
+    log(tr("retrieved %1 models in %2 ms; best: %3 (score %4)")
+            .arg(retrieval_->hits.size())
+            .arg(ms, 0, 'f', 1)
+            .arg(retrieval_->hits.empty() ? QString("-") : QString::fromStdString(idx.models[static_cast<std::size_t>(retrieval_->hits[0].model)].source.name))
+            .arg(retrieval_->hits.empty() ? 0.0 : retrieval_->hits[0].score, 0, 'f', 3));
+  });
+}
+
+bool MainWindow::loadRetrievedTemplate(int rank) {
+  return guarded(tr("Load retrieved template"), [&] {
+    if (rank < 0 || rank >= static_cast<int>(retrieval_->hits.size()))
+      throw sb::Error(sb::ErrorCode::InvalidArgument, "no retrieved model at rank " + std::to_string(rank + 1) + ": retrieve from the sketch first");
+    const sb::SketchIndex& idx = *retrieval_->index;
+    const sb::RetrievalHit h = retrieval_->hits[static_cast<std::size_t>(rank)];
+    const sb::IndexModel& m = idx.models[static_cast<std::size_t>(h.model)];
+    sb::TriMesh mesh = Document::readMesh(QString::fromStdString(m.source.file));
+    sb::Camera cam = sb::viewCamera(idx, h.model, h.view);
+    cam.width = doc_->sketch().canvasWidth, cam.height = doc_->sketch().canvasHeight;
+    doc_->setViewCamera(cam); // the retrieved view fixes the template workflow's camera (thesis 3.3.2.2)
+    undo_->push(new ReplaceMeshCommand(doc_, std::move(mesh), QString::fromStdString(m.source.name), QString::fromStdString(m.source.file), true,
+                                       tr("Load retrieved template %1").arg(QString::fromStdString(m.source.name)), std::shared_ptr<const sb::Rig>()));
+    log(tr("loaded template %1 (%2) from view %3").arg(QString::fromStdString(m.source.name), QString::fromStdString(m.source.className)).arg(h.view));
+  });
+}
+
+int MainWindow::retrievalResultCount() const { return retrieval_ ? static_cast<int>(retrieval_->hits.size()) : 0; }
+
+QString MainWindow::retrievalResultName(int rank) const {
+  if (!retrieval_ || !retrieval_->index || rank < 0 || rank >= static_cast<int>(retrieval_->hits.size())) return {};
+  return QString::fromStdString(retrieval_->index->models[static_cast<std::size_t>(retrieval_->hits[static_cast<std::size_t>(rank)].model)].source.name);
+}
+
+} // namespace sb::app
