@@ -16,6 +16,13 @@ endif()
 # ./run test --sanitize: AddressSanitizer + UndefinedBehaviorSanitizer in their
 # own build folder (build-sanitize/); undefined behaviour aborts the test.
 option(SB_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+# ./run fuzz: clang with libFuzzer's coverage instrumentation plus ASan and
+# UBSan, in build-fuzz/; only the fuzz_* executables are built there.
+option(SB_FUZZ "Build the libFuzzer executables (clang)" OFF)
+if(SB_FUZZ)
+  add_compile_options(-fsanitize=address,undefined,fuzzer-no-link -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 if(SB_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)

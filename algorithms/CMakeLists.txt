@@ -45,6 +45,10 @@ sb_library(sb_algorithms
     descriptors/shape2d.cpp
     descriptors/shape3d.cpp
     descriptors/galif.cpp
+    descriptors/pcl_descriptors.cpp
+    descriptors/shape_context.cpp
+    descriptors/css.cpp
+    descriptors/sift_bof.cpp
     retrieval/line_drawing.cpp
     retrieval/sketch_index.cpp
   PUBLIC
@@ -54,7 +58,8 @@ sb_library(sb_algorithms
   PRIVATE
     PkgConfig::FLANN
     CGAL::CGAL CGAL::Eigen3_support
-    Ceres::ceres)
+    Ceres::ceres
+    sb::pcl_features sb::pcl_search sb::pcl_kdtree sb::pcl_common)
 target_include_directories(sb_algorithms SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 
 # CHOLMOD (SuiteSparse) for the deformation solvers when present (PLATFORM.md:

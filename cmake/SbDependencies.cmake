@@ -11,8 +11,8 @@ find_package(CLI11 REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(fmt REQUIRED)
 
-# --- OpenCV (core, imgproc, imgcodecs; contrib ximgproc for thinning) ---------
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs ximgproc)
+# --- OpenCV (core, imgproc, imgcodecs, features2d for SIFT; contrib ximgproc for thinning)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs features2d ximgproc)
 
 # --- giflib: OpenCV 4.6 cannot read GIF (PLATFORM.md, Packages) --------------
 find_package(GIF REQUIRED)

@@ -93,16 +93,13 @@ std::vector<std::pair<int, Eigen::Vector3d>> readTarget(const std::string& path,
   return out;
 }
 
-MakeHumanData loadMakeHuman(const std::string& dir) {
-  MakeHumanData d;
-  d.dir = dir;
-  readBaseObj((fs::path(dir) / "base/hm08/base.obj").string(), d);
-  const int nv = static_cast<int>(d.fullV.rows());
-  const std::string skelPath = (fs::path(dir) / "rigs/hm08/default.mhskel").string();
-  const json skel = parseJson(readFile(skelPath), skelPath);
+void parseMhskel(const std::string& text, const std::string& skelPath, int nv, MakeHumanData& d) {
+  const json skel = parseJson(text, skelPath);
+  d.boneNames.clear(), d.boneParents.clear(), d.headJoint.clear(), d.tailJoint.clear();
   try {
     const json& bones = skel.at("bones");
     const json& joints = skel.at("joints");
+    if (!bones.is_object() || !joints.is_object()) bad(skelPath, "\"bones\" and \"joints\" must be objects");
     std::map<std::string, int> index;
     for (const auto& [name, b] : bones.items()) {
       index[name] = static_cast<int>(d.boneNames.size());
@@ -110,10 +107,13 @@ MakeHumanData loadMakeHuman(const std::string& dir) {
     }
     for (const auto& [name, b] : bones.items()) {
       const json& parent = b.at("parent");
+      if (!parent.is_null() && !index.count(parent.get<std::string>())) bad(skelPath, "bone " + name + " has an unknown parent");
       d.boneParents.push_back(parent.is_null() ? -1 : index.at(parent.get<std::string>()));
       for (int which = 0; which < 2; ++which) {
         std::vector<int> idx;
-        for (const auto& v : joints.at(b.at(which == 0 ? "head" : "tail").get<std::string>())) {
+        const json& list = joints.at(b.at(which == 0 ? "head" : "tail").get<std::string>());
+        if (!list.is_array()) bad(skelPath, "joint of bone " + name + " is not a list of vertices");
+        for (const auto& v : list) {
           const int i = v.get<int>();
           if (i < 0 || i >= nv) bad(skelPath, "joint of bone " + name + " uses vertex " + std::to_string(i));
           idx.push_back(i);
@@ -124,15 +124,20 @@ MakeHumanData loadMakeHuman(const std::string& dir) {
   } catch (const json::exception& e) {
     bad(skelPath, std::string("unexpected layout: ") + e.what());
   }
-  const std::string wPath = (fs::path(dir) / "rigs/hm08/default_weights.mhw").string();
-  const json wj = parseJson(readFile(wPath), wPath);
+}
+
+SkinWeights parseMhw(const std::string& text, const std::string& wPath, int nv, const std::vector<std::string>& boneNames) {
+  const json wj = parseJson(text, wPath);
   std::vector<Eigen::Triplet<double>> trip;
   std::map<std::string, int> index;
-  for (std::size_t i = 0; i < d.boneNames.size(); ++i) index[d.boneNames[i]] = static_cast<int>(i);
+  for (std::size_t i = 0; i < boneNames.size(); ++i) index[boneNames[i]] = static_cast<int>(i);
   try {
-    for (const auto& [bone, list] : wj.at("weights").items()) {
+    const json& weights = wj.at("weights");
+    if (!weights.is_object()) bad(wPath, "\"weights\" must be an object");
+    for (const auto& [bone, list] : weights.items()) {
       const auto it = index.find(bone);
       if (it == index.end()) continue; // weights of bones the rig does not have
+      if (!list.is_array()) bad(wPath, "the weights of bone " + bone + " are not a list");
       for (const auto& pair : list) {
         const int v = pair.at(0).get<int>();
         const double w = pair.at(1).get<double>();
@@ -143,7 +148,7 @@ MakeHumanData loadMakeHuman(const std::string& dir) {
   } catch (const json::exception& e) {
     bad(wPath, std::string("unexpected layout: ") + e.what());
   }
-  SkinWeights W(nv, static_cast<Eigen::Index>(d.boneNames.size()));
+  SkinWeights W(nv, static_cast<Eigen::Index>(boneNames.size()));
   W.setFromTriplets(trip.begin(), trip.end());
   // Normalise each vertex's weights (the file's sums range 0.954-1.063).
   for (Eigen::Index v = 0; v < W.rows(); ++v) {
@@ -152,7 +157,18 @@ MakeHumanData loadMakeHuman(const std::string& dir) {
     if (s > 0)
       for (SkinWeights::InnerIterator it(W, v); it; ++it) it.valueRef() /= s;
   }
-  d.weights = W;
+  return W;
+}
+
+MakeHumanData loadMakeHuman(const std::string& dir) {
+  MakeHumanData d;
+  d.dir = dir;
+  readBaseObj((fs::path(dir) / "base/hm08/base.obj").string(), d);
+  const int nv = static_cast<int>(d.fullV.rows());
+  const std::string skelPath = (fs::path(dir) / "rigs/hm08/default.mhskel").string();
+  parseMhskel(readFile(skelPath), skelPath, nv, d);
+  const std::string wPath = (fs::path(dir) / "rigs/hm08/default_weights.mhw").string();
+  d.weights = parseMhw(readFile(wPath), wPath, nv, d.boneNames);
   return d;
 }
 

@@ -29,6 +29,13 @@ struct MakeHumanData {
 // default_weights.mhw; throws sb::Error naming the file and the problem.
 MakeHumanData loadMakeHuman(const std::string& dir);
 
+// The rig files' parsers (loadMakeHuman reads the files; fuzzed on their own):
+// a .mhskel's bones, parents and joint vertex lists (indices checked against
+// vertexCount) into `data`; a .mhw's weights of the named bones, normalised per
+// vertex. Throw sb::Error (FileFormat) naming `what` and the problem.
+void parseMhskel(const std::string& text, const std::string& what, int vertexCount, MakeHumanData& data);
+SkinWeights parseMhw(const std::string& text, const std::string& what, int vertexCount, const std::vector<std::string>& boneNames);
+
 // Offsets of one .target file: (vertex index, dx, dy, dz) lines; indices are
 // checked against `vertexCount`.
 std::vector<std::pair<int, Eigen::Vector3d>> readTarget(const std::string& path, int vertexCount);

@@ -1,6 +1,7 @@
 #include "datasets/shape_sets.h"
 
 #include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <regex>
@@ -10,6 +11,8 @@
 
 #include "algorithms/core/error.h"
 #include "datasets/dataset_paths.h"
+#include "datasets/makehuman.h"
+#include "workbench/filters/mesh_io.h"
 
 namespace sb {
 
@@ -102,8 +105,86 @@ const std::vector<std::pair<std::string, std::vector<std::string>>>& cgalMeshCla
   return classes;
 }
 
-MeshSet loadMeshSet(const std::string& spec, int maxClasses) {
+std::vector<std::string> makeHumanTemplateSet() {
+  std::vector<std::string> out;
+  for (const char* g : {"female", "male"})
+    for (const char* pose : {"A", "T"})
+      for (const char* m : {"minmuscle", "averagemuscle", "maxmuscle"})
+        for (const char* w : {"minweight", "averageweight", "maxweight"}) out.push_back(std::string(g) + "-" + m + "-" + w + "-" + pose);
+  return out;
+}
+
+std::string makeHumanSetClass(const std::string& variant) {
+  const auto first = variant.find('-'), last = variant.rfind('-');
+  if (first == std::string::npos || last == first) throw Error(ErrorCode::InvalidArgument, "not a MakeHuman variant name: '" + variant + "'");
+  return variant.substr(0, first) + variant.substr(last);
+}
+
+std::string makeHumanSetCacheDir(const std::string& dir) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : fs::absolute(dir).lexically_normal().string()) h = (h ^ c) * 1099511628211ull;
+  std::ostringstream name;
+  name << std::hex << h;
+  const char* env = std::getenv("SKETCHBENCH_CACHE_DIR");
+  const fs::path root = env && *env ? fs::path(env) : fs::path(SB_SOURCE_DIR) / "datasets" / "cache";
+  return (root / "makehuman" / name.str()).string();
+}
+
+namespace {
+MeshSet makeHumanSet(const DatasetLocation& loc, int maxClasses, const ProgressFn& progress) {
+  MeshSet s;
+  s.name = "makehuman";
+  std::error_code ec;
+  if (fs::exists(fs::path(loc.path) / "base" / "hm08" / "base.obj", ec)) { // a MakeHuman data folder: generate the set once
+    s.folder = makeHumanSetCacheDir(loc.path);
+    std::vector<std::string> missing;
+    for (const std::string& v : makeHumanTemplateSet()) {
+      const std::string cls = makeHumanSetClass(v);
+      auto it = std::find(s.classNames.begin(), s.classNames.end(), cls);
+      if (it == s.classNames.end()) {
+        if (maxClasses > 0 && static_cast<int>(s.classNames.size()) >= maxClasses) continue;
+        s.classNames.push_back(cls);
+        it = s.classNames.end() - 1;
+      }
+      const std::string f = (fs::path(s.folder) / cls / (v + ".obj")).string();
+      s.files.push_back(f);
+      s.classes.push_back(static_cast<int>(it - s.classNames.begin()));
+      if (!fs::exists(f, ec)) missing.push_back(f);
+    }
+    if (!missing.empty()) {
+      const MakeHumanData data = loadMakeHuman(loc.path);
+      for (std::size_t i = 0; i < missing.size(); ++i) {
+        const fs::path f(missing[i]);
+        reportProgress(progress, static_cast<double>(i) / missing.size(), "generating MakeHuman template " + f.stem().string());
+        fs::create_directories(f.parent_path());
+        writeMesh(makeHumanTemplate(data, f.stem().string()).mesh, f.string());
+      }
+    }
+    return s;
+  }
+  // Class/<name>.<mesh> folders.
+  s.folder = loc.path;
+  std::vector<fs::path> dirs;
+  for (const auto& e : fs::directory_iterator(loc.path))
+    if (e.is_directory()) dirs.push_back(e.path());
+  std::sort(dirs.begin(), dirs.end());
+  for (const fs::path& d : dirs) {
+    if (maxClasses > 0 && static_cast<int>(s.classNames.size()) >= maxClasses) break;
+    const std::vector<std::string> files = listMeshFiles(d.string(), 100000);
+    if (files.empty()) continue;
+    const int id = static_cast<int>(s.classNames.size());
+    s.classNames.push_back(d.filename().string());
+    for (const auto& f : files) s.files.push_back(f), s.classes.push_back(id);
+  }
+  if (s.files.empty())
+    throw Error(ErrorCode::FileNotFound, loc.path + ": neither a MakeHuman data folder (base/hm08/base.obj) nor Class/<mesh> folders");
+  return s;
+}
+} // namespace
+
+MeshSet loadMeshSet(const std::string& spec, int maxClasses, const ProgressFn& progress) {
   const DatasetLocation loc = resolveDataset(spec);
+  if (loc.name == "makehuman") return makeHumanSet(loc, maxClasses, progress);
   if (loc.name == "cgal") {
     MeshSet s;
     s.name = "cgal";
@@ -121,7 +202,7 @@ MeshSet loadMeshSet(const std::string& spec, int maxClasses) {
     if (s.files.empty()) throw Error(ErrorCode::FileNotFound, loc.path + ": none of the CGAL demo meshes is there (run ./run setup)");
     return s;
   }
-  if (loc.name != "psb") throw Error(ErrorCode::InvalidArgument, "a mesh set is psb:DIR (Class/m<id>.obj and one .cla file) or cgal, not '" + loc.name + "'");
+  if (loc.name != "psb") throw Error(ErrorCode::InvalidArgument, "a mesh set is psb:DIR (Class/m<id>.obj and one .cla file), makehuman:DIR or cgal, not '" + loc.name + "'");
   std::string cla;
   for (const auto& e : fs::directory_iterator(loc.path))
     if (e.path().extension() == ".cla") {

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "algorithms/core/progress.h"
+
 namespace sb {
 
 struct ShapeSet {
@@ -36,7 +38,23 @@ struct MeshSet {
 };
 // `cgal` is the embedded default: the CGAL demo meshes with the class labels of
 // cgalMeshClasses() (humans, quadrupeds, hands, heads, mechanical, blobs, tori).
-MeshSet loadMeshSet(const std::string& spec, int maxClasses = 0);
+// `makehuman:DIR` is a MakeHuman template set: when DIR is a MakeHuman data
+// folder (base/hm08/base.obj), the templates of makeHumanTemplateSet() are
+// generated once into the cache (makeHumanSetCacheDir) and read from there;
+// otherwise DIR holds Class/<name>.{obj,off,ply,stl,vtp} folders (exported
+// characters), the folder name being the class.
+MeshSet loadMeshSet(const std::string& spec, int maxClasses = 0, const ProgressFn& progress = {});
+const std::vector<std::pair<std::string, std::vector<std::string>>>& cgalMeshClasses();
+
+// The generated MakeHuman template set: female and male, minimum, average and
+// maximum muscle and weight, in A and T pose (36 templates); the class is
+// gender and pose ("female-A", ..., 4 classes of 9): what a sketch of a
+// character's silhouette can tell apart.
+std::vector<std::string> makeHumanTemplateSet();
+std::string makeHumanSetClass(const std::string& variantName);
+// Where the generated templates of the MakeHuman folder `dir` are kept
+// ($SKETCHBENCH_CACHE_DIR/makehuman/<hash>, else <source>/datasets/cache/makehuman/<hash>).
+std::string makeHumanSetCacheDir(const std::string& dir);
 const std::vector<std::pair<std::string, std::vector<std::string>>>& cgalMeshClasses();
 // Parses .cla text: (class name, model ids) in file order. Throws sb::Error naming the line.
 std::vector<std::pair<std::string, std::vector<int>>> parseClaFile(const std::string& text);

@@ -16,6 +16,7 @@ sb_library(sb_evaluation
     deformation_metrics.cpp
     crash_safety.cpp
     retrieval_metrics.cpp
+    distance_cache.cpp
   PUBLIC
     sb_datasets
     VTK::ChartsCore VTK::ViewsContext2D VTK::RenderingContext2D VTK::RenderingContextOpenGL2

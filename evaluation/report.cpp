@@ -101,6 +101,7 @@ ReportOutcome writeReport(const ReportOptions& options, const ProgressFn& progre
   ctx.command = options.command;
   ctx.dataset = options.dataset;
   ctx.descriptors = options.descriptors;
+  ctx.cache = options.cache;
   ctx.progress = progress;
 
   ReportOutcome outcome;

@@ -22,6 +22,7 @@ struct ReportContext {
   std::string command;     // the command line, recorded as provenance
   std::string dataset;     // optional data set spec (NAME:DIR or short name) for sections that take one
   std::vector<std::string> descriptors; // retrieval: descriptor names (default: every one built)
+  bool cache = true;       // retrieval: reuse cached distance matrices (distance_cache.h)
   ProgressFn progress;
 };
 
@@ -60,6 +61,7 @@ struct ReportOptions {
   std::string command;
   std::string dataset; // passed to the sections (e.g. mesh_io reads its meshes from it)
   std::vector<std::string> descriptors; // passed to the retrieval section
+  bool cache = true;                    // retrieval: reuse cached distance matrices
 };
 
 struct ReportOutcome {

@@ -3,6 +3,8 @@
 include(GoogleTest)
 
 set(SB_TEST_ENV "SKETCHBENCH_STATE_DIR=${CMAKE_BINARY_DIR}/test-state")
+# Cached distance matrices and generated template sets go to the build tree, never the source's datasets/cache.
+set(SB_TEST_CACHE "SKETCHBENCH_CACHE_DIR=${CMAKE_BINARY_DIR}/test-cache")
 
 add_executable(sb_unit_tests
   algorithms/test_core.cpp
@@ -21,6 +23,7 @@ add_executable(sb_unit_tests
   algorithms/test_detail.cpp
   algorithms/test_primitive_editing.cpp
   algorithms/test_descriptors.cpp
+  algorithms/test_descriptors_extra.cpp
   algorithms/test_retrieval.cpp
   algorithms/test_primitives.cpp
   filters/test_box_filter.cpp
@@ -41,7 +44,7 @@ target_link_libraries(sb_unit_tests PRIVATE sb_evaluation GIF::GIF GTest::gtest_
 target_compile_definitions(sb_unit_tests PRIVATE SB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 sb_warnings(sb_unit_tests)
 vtk_module_autoinit(TARGETS sb_unit_tests MODULES ${SB_VTK_AUTOINIT_MODULES})
-gtest_discover_tests(sb_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${SB_TEST_ENV}")
+gtest_discover_tests(sb_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${SB_TEST_ENV};${SB_TEST_CACHE}")
 
 add_executable(sb_cli_tests cli/test_cli.cpp)
 target_link_libraries(sb_cli_tests PRIVATE sb_datasets GTest::gtest_main)
@@ -49,7 +52,7 @@ target_compile_definitions(sb_cli_tests PRIVATE
   SB_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SB_CLI="$<TARGET_FILE:sketchbench>")
 add_dependencies(sb_cli_tests sketchbench)
 sb_warnings(sb_cli_tests)
-gtest_discover_tests(sb_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${SB_TEST_ENV}")
+gtest_discover_tests(sb_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${SB_TEST_ENV};${SB_TEST_CACHE}")
 
 set(CMAKE_AUTOMOC ON)
 add_executable(sb_gui_tests gui/test_gui.cpp)
@@ -58,8 +61,11 @@ target_compile_definitions(sb_gui_tests PRIVATE SB_SOURCE_DIR="${PROJECT_SOURCE_
 sb_warnings(sb_gui_tests)
 vtk_module_autoinit(TARGETS sb_gui_tests MODULES ${SB_VTK_AUTOINIT_MODULES})
 add_test(NAME gui.workbench COMMAND sb_gui_tests)
-set_tests_properties(gui.workbench PROPERTIES ENVIRONMENT "${SB_TEST_ENV}_gui" TIMEOUT 300)
+set_tests_properties(gui.workbench PROPERTIES ENVIRONMENT "${SB_TEST_ENV}_gui;${SB_TEST_CACHE}" TIMEOUT 300)
 
 # Debian's VTK Qt module is Qt 5: the GUI binary must link Qt 6 and never Qt 5.
 add_test(NAME build.no_qt5_linked
   COMMAND sh -c "out=$(ldd \"$1\") || exit 2; echo \"$out\" | grep -q libQt6Widgets || { echo 'Qt 6 not linked'; exit 1; }; if echo \"$out\" | grep libQt5; then echo 'Qt 5 is linked'; exit 1; fi" sh $<TARGET_FILE:sketchbench>)
+
+# Fuzz targets: corpus and crash-regression replays (and libFuzzer executables with SB_FUZZ=ON).
+add_subdirectory(fuzz)

@@ -1,11 +1,13 @@
 #include "algorithms/descriptors/shape3d.h"
 
 #include <algorithm>
+#include <limits>
 #include <random>
 #include <vector>
 
 #include <Eigen/Geometry>
 
+#include "algorithms/contours/curvature.h"
 #include "algorithms/core/error.h"
 #include "algorithms/descriptors/shape2d.h"
 #include "algorithms/retrieval/line_drawing.h"
@@ -13,6 +15,7 @@
 namespace sb {
 
 namespace {
+constexpr double kPi3d = 3.14159265358979323846;
 struct SurfaceSampler {
   const TriMesh& mesh;
   std::vector<double> cumArea;
@@ -29,9 +32,10 @@ struct SurfaceSampler {
     }
     if (!(total > 0) || !std::isfinite(total)) throw Error(ErrorCode::InvalidMesh, std::string(who) + ": the mesh has no surface area");
   }
+  int lastFace = 0;
   Eigen::Vector3d operator()() {
     const double r = u(rng) * total;
-    const int f = static_cast<int>(std::min<std::size_t>(std::lower_bound(cumArea.begin(), cumArea.end(), r) - cumArea.begin(), cumArea.size() - 1));
+    const int f = lastFace = static_cast<int>(std::min<std::size_t>(std::lower_bound(cumArea.begin(), cumArea.end(), r) - cumArea.begin(), cumArea.size() - 1));
     double s = u(rng), t = u(rng);
     if (s + t > 1) s = 1 - s, t = 1 - t;
     const Eigen::Vector3d a = mesh.V.row(mesh.F(f, 0)), b = mesh.V.row(mesh.F(f, 1)), c = mesh.V.row(mesh.F(f, 2));
@@ -40,11 +44,63 @@ struct SurfaceSampler {
 };
 } // namespace
 
-Eigen::MatrixX3d sampleSurface(const TriMesh& mesh, int count, std::uint64_t seed) {
+Eigen::MatrixX3d sampleSurface(const TriMesh& mesh, int count, std::uint64_t seed, Eigen::MatrixX3d* normals) {
   SurfaceSampler sample(mesh, seed, "surface sampling");
   Eigen::MatrixX3d P(count, 3);
-  for (int i = 0; i < count; ++i) P.row(i) = sample().transpose();
+  if (normals) normals->resize(count, 3);
+  for (int i = 0; i < count; ++i) {
+    P.row(i) = sample().transpose();
+    if (normals) {
+      const int f = sample.lastFace;
+      const Eigen::Vector3d a = mesh.V.row(mesh.F(f, 0)), b = mesh.V.row(mesh.F(f, 1)), c = mesh.V.row(mesh.F(f, 2));
+      normals->row(i) = (b - a).cross(c - a).normalized().transpose();
+    }
+  }
   return P;
+}
+
+// --- 3D shape spectrum ----------------------------------------------------
+
+Eigen::VectorXd shapeSpectrumDescriptor(const TriMesh& mesh, const SpectrumParams& p) {
+  if (p.bins < 2 || !(p.planarCurvedness >= 0)) throw Error(ErrorCode::InvalidArgument, "shape spectrum: bins >= 2, planarCurvedness >= 0");
+  if (mesh.empty()) throw Error(ErrorCode::InvalidMesh, "shape spectrum: the mesh is empty");
+  const Curvatures c = principalCurvatures(mesh);
+  const int n = mesh.vertexCount();
+  Eigen::VectorXd area = Eigen::VectorXd::Zero(n);
+  for (int f = 0; f < mesh.faceCount(); ++f) {
+    const Eigen::Vector3d a = mesh.V.row(mesh.F(f, 0)), b = mesh.V.row(mesh.F(f, 1)), cc = mesh.V.row(mesh.F(f, 2));
+    const double A = 0.5 * (b - a).cross(cc - a).norm();
+    if (!std::isfinite(A)) continue;
+    for (int k = 0; k < 3; ++k) area[mesh.F(f, k)] += A / 3.0;
+  }
+  const double total = area.sum();
+  if (!(total > 0)) throw Error(ErrorCode::InvalidMesh, "shape spectrum: the mesh has no surface area");
+  // The mean distance of the area to its centroid sets the scale for "planar".
+  Eigen::RowVector3d centre = Eigen::RowVector3d::Zero();
+  for (int v = 0; v < n; ++v) centre += area[v] * mesh.V.row(v);
+  centre /= total;
+  double radius = 0;
+  for (int v = 0; v < n; ++v) radius += area[v] * (mesh.V.row(v) - centre).norm();
+  radius /= total;
+  Eigen::VectorXd h = Eigen::VectorXd::Zero(p.bins + 2);
+  for (int v = 0; v < n; ++v) {
+    if (area[v] <= 0) continue;
+    const double k1 = c.k1[v], k2 = c.k2[v];
+    if (!std::isfinite(k1) || !std::isfinite(k2)) {
+      h[p.bins + 1] += area[v];
+      continue;
+    }
+    const double curvedness = std::sqrt(0.5 * (k1 * k1 + k2 * k2)) * radius;
+    if (curvedness < p.planarCurvedness) {
+      h[p.bins] += area[v];
+      continue;
+    }
+    // Our curvatures are positive where convex (curvature.h): a cap has k1, k2 > 0 and SI -> 1.
+    const double si = k1 - k2 > 1e-12 * (std::abs(k1) + std::abs(k2)) ? 0.5 + std::atan((k1 + k2) / (k1 - k2)) / kPi3d
+                                                                     : (k1 + k2 > 0 ? 1.0 : 0.0);
+    h[std::clamp(static_cast<int>(si * p.bins), 0, p.bins - 1)] += area[v];
+  }
+  return h / total;
 }
 
 Eigen::VectorXd d2Descriptor(const TriMesh& mesh, const D2Params& p) {
@@ -147,7 +203,8 @@ const std::vector<std::vector<int>>& lightFieldRotations() {
 }
 
 LightField lightFieldDescriptor(const TriMesh& mesh, const LfdParams& p) {
-  if (p.size < 16 || p.zernikeOrder < 1 || p.fourierCoefficients < 1) throw Error(ErrorCode::InvalidArgument, "LFD: size >= 16, orders >= 1");
+  if (p.size < 16 || p.zernikeOrder < 1 || p.fourierCoefficients < 1 || p.lightFields < 1)
+    throw Error(ErrorCode::InvalidArgument, "LFD: size >= 16, orders >= 1, lightFields >= 1");
   Eigen::Vector3d c;
   double r = 0;
   boundingSphere(mesh, c, r);
@@ -156,31 +213,96 @@ LightField lightFieldDescriptor(const TriMesh& mesh, const LfdParams& p) {
   zp.order = p.zernikeOrder;
   FourierParams fp;
   fp.coefficients = p.fourierCoefficients;
-  for (const Eigen::Vector3d& d : lightFieldDirections()) {
-    const ViewSpec v{std::atan2(d.x(), d.z()) * 180 / kPi, std::asin(std::clamp(d.y(), -1.0, 1.0)) * 180 / kPi};
-    const cv::Mat depth = depthBuffer(mesh, cameraForView(v, c, r, p.size));
-    const cv::Mat mask = depth < std::numeric_limits<float>::infinity();
-    if (cv::countNonZero(mask) == 0) throw Error(ErrorCode::InvalidMesh, "LFD: the mesh has an empty silhouette");
-    const Eigen::VectorXd z = zernikeDescriptor(mask, zp), f = fourierDescriptor(mask, fp);
-    Eigen::VectorXd view(z.size() + f.size());
-    view << z, p.fourierWeight * f;
-    out.views.push_back(view);
+  std::mt19937_64 rng(p.seed);
+  std::normal_distribution<double> g(0.0, 1.0);
+  for (int field = 0; field < p.lightFields; ++field) {
+    // Field 0 is the dodecahedron itself; the others are turned by seeded random rotations (Chen et al.'s 10 camera sets).
+    Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
+    if (field > 0) R = Eigen::Quaterniond(g(rng), g(rng), g(rng), g(rng)).normalized().toRotationMatrix();
+    for (const Eigen::Vector3d& d0 : lightFieldDirections()) {
+      const Eigen::Vector3d d = R * d0;
+      const ViewSpec v{std::atan2(d.x(), d.z()) * 180 / kPi, std::asin(std::clamp(d.y(), -1.0, 1.0)) * 180 / kPi};
+      const cv::Mat depth = depthBuffer(mesh, cameraForView(v, c, r, p.size));
+      const cv::Mat mask = depth < std::numeric_limits<float>::infinity();
+      if (cv::countNonZero(mask) == 0) throw Error(ErrorCode::InvalidMesh, "LFD: the mesh has an empty silhouette");
+      const Eigen::VectorXd z = zernikeDescriptor(mask, zp), f = fourierDescriptor(mask, fp);
+      Eigen::VectorXd view(z.size() + f.size());
+      view << z, p.fourierWeight * f;
+      out.views.push_back(view);
+    }
   }
   return out;
 }
 
 double lightFieldDistance(const LightField& a, const LightField& b) {
-  if (a.views.size() != b.views.size() || a.views.empty()) throw Error(ErrorCode::InvalidArgument, "LFD: light fields of different sizes");
+  const std::size_t V = lightFieldDirections().size();
+  if (a.views.size() != b.views.size() || a.views.empty() || a.views.size() % V)
+    throw Error(ErrorCode::InvalidArgument, "LFD: light fields of different sizes");
+  const std::size_t fields = a.views.size() / V;
   double best = std::numeric_limits<double>::infinity();
-  for (const auto& perm : lightFieldRotations()) {
-    double sum = 0;
-    for (std::size_t i = 0; i < perm.size() && sum < best; ++i) sum += (a.views[i] - b.views[static_cast<std::size_t>(perm[i])]).lpNorm<1>();
-    best = std::min(best, sum);
-  }
+  for (std::size_t fa = 0; fa < fields; ++fa)
+    for (std::size_t fb = 0; fb < fields; ++fb)
+      for (const auto& perm : lightFieldRotations()) {
+        double sum = 0;
+        for (std::size_t i = 0; i < V && sum < best; ++i)
+          sum += (a.views[fa * V + i] - b.views[fb * V + static_cast<std::size_t>(perm[i])]).lpNorm<1>();
+        best = std::min(best, sum);
+      }
   return best;
 }
 
 // --- Spherical harmonics descriptor ----------------------------------------
+
+namespace {
+// Exact squared Euclidean distance transform of a 1D sampled function
+// (Felzenszwalb & Huttenlocher 2012: the lower envelope of the parabolas
+// (q - r)^2 + f(r)); "no site" is the large finite kFar, as in their code.
+constexpr double kFar = 1e20;
+void distanceTransform1d(const std::vector<double>& f, std::vector<double>& d, std::vector<int>& v, std::vector<double>& z) {
+  const int n = static_cast<int>(f.size());
+  const auto F = [&](int q) { return f[static_cast<std::size_t>(q)]; };
+  int k = 0;
+  v[0] = 0;
+  z[0] = -std::numeric_limits<double>::infinity();
+  z[1] = std::numeric_limits<double>::infinity();
+  for (int q = 1; q < n; ++q) {
+    double sq = ((F(q) + double(q) * q) - (F(v[static_cast<std::size_t>(k)]) + double(v[static_cast<std::size_t>(k)]) * v[static_cast<std::size_t>(k)])) /
+                (2.0 * (q - v[static_cast<std::size_t>(k)]));
+    while (sq <= z[static_cast<std::size_t>(k)]) {
+      --k;
+      sq = ((F(q) + double(q) * q) - (F(v[static_cast<std::size_t>(k)]) + double(v[static_cast<std::size_t>(k)]) * v[static_cast<std::size_t>(k)])) /
+           (2.0 * (q - v[static_cast<std::size_t>(k)]));
+    }
+    ++k;
+    v[static_cast<std::size_t>(k)] = q;
+    z[static_cast<std::size_t>(k)] = sq;
+    z[static_cast<std::size_t>(k) + 1] = std::numeric_limits<double>::infinity();
+  }
+  k = 0;
+  for (int q = 0; q < n; ++q) {
+    while (z[static_cast<std::size_t>(k) + 1] < q) ++k;
+    const int r = v[static_cast<std::size_t>(k)];
+    d[static_cast<std::size_t>(q)] = double(q - r) * (q - r) + F(r);
+  }
+}
+} // namespace
+
+void squaredDistanceTransform3d(std::vector<float>& grid, int G) {
+  if (G < 1 || grid.size() != static_cast<std::size_t>(G) * G * G) throw Error(ErrorCode::InvalidArgument, "distance transform: grid size");
+  std::vector<double> work(grid.size());
+  for (std::size_t i = 0; i < grid.size(); ++i) work[i] = grid[i] > 0.5f ? 0.0 : kFar;
+  std::vector<double> f(static_cast<std::size_t>(G)), d(f.size()), z(f.size() + 1);
+  std::vector<int> v(f.size());
+  auto at = [G](int x, int y, int zz) { return (static_cast<std::size_t>(zz) * G + y) * G + x; };
+  for (int axis = 0; axis < 3; ++axis)
+    for (int a = 0; a < G; ++a)
+      for (int b = 0; b < G; ++b) {
+        for (int q = 0; q < G; ++q) f[static_cast<std::size_t>(q)] = work[axis == 0 ? at(q, a, b) : axis == 1 ? at(a, q, b) : at(a, b, q)];
+        distanceTransform1d(f, d, v, z);
+        for (int q = 0; q < G; ++q) work[axis == 0 ? at(q, a, b) : axis == 1 ? at(a, q, b) : at(a, b, q)] = d[static_cast<std::size_t>(q)];
+      }
+  for (std::size_t i = 0; i < grid.size(); ++i) grid[i] = static_cast<float>(work[i] >= 0.5 * kFar ? 1e30 : work[i]);
+}
 
 Eigen::VectorXd sphericalHarmonicsDescriptor(const TriMesh& mesh, const ShdParams& p) {
   if (p.grid < 8 || p.radii < 1 || p.bandwidth < 0 || p.angularSamples < 4 || p.surfaceSamples < 100)
@@ -198,10 +320,15 @@ Eigen::VectorXd sphericalHarmonicsDescriptor(const TriMesh& mesh, const ShdParam
     const int x = static_cast<int>(q.x()), y = static_cast<int>(q.y()), z = static_cast<int>(q.z());
     if (x >= 0 && y >= 0 && z >= 0 && x < G && y < G && z < G) vox[at(x, y, z)] = 1.0f; // the surface's voxels
   }
+  if (p.edtSigma > 0) { // the Gaussian of the Euclidean distance transform (Kazhdan et al.; Shilane's PSB SHD)
+    squaredDistanceTransform3d(vox, G);
+    const double k = -1.0 / (2.0 * p.edtSigma * p.edtSigma);
+    for (float& v : vox) v = static_cast<float>(std::exp(k * v));
+  }
   // Separable Gaussian blur (sigma 1 voxel), as Kazhdan et al. soften the binary grid.
   const float kern[5] = {0.0545f, 0.2442f, 0.4026f, 0.2442f, 0.0545f};
   std::vector<float> tmp(vox.size());
-  for (int pass = 0; pass < 3 * p.blurPasses; ++pass) {
+  for (int pass = 0; pass < (p.edtSigma > 0 ? 0 : 3 * p.blurPasses); ++pass) {
     const int axis = pass % 3;
     for (int z = 0; z < G; ++z)
       for (int y = 0; y < G; ++y)

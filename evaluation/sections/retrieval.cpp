@@ -5,8 +5,11 @@
 // with the published figures beside ours. Built so far: Fourier (fd),
 // Zernike (zernike) and ART (art); the other descriptors of the issue are not.
 #include <algorithm>
+#include <atomic>
 #include <filesystem>
 #include <map>
+#include <memory>
+#include <sstream>
 
 #include <opencv2/core.hpp>
 
@@ -14,10 +17,16 @@
 #include "algorithms/core/timer.h"
 #include "algorithms/descriptors/shape2d.h"
 #include "algorithms/descriptors/shape3d.h"
+#include "algorithms/descriptors/shape_context.h"
+#include "algorithms/descriptors/css.h"
+#include "algorithms/descriptors/galif.h"
+#include "algorithms/descriptors/sift_bof.h"
 #include "algorithms/retrieval/sketch_index.h"
 #include "workbench/filters/mesh_io.h"
 #include "datasets/dataset_paths.h"
 #include "datasets/shape_sets.h"
+#include "evaluation/benchmark.h"
+#include "evaluation/distance_cache.h"
 #include "evaluation/report.h"
 #include "evaluation/retrieval_metrics.h"
 #include "workbench/filters/image_io.h"
@@ -43,8 +52,8 @@ const std::map<std::string, double>& publishedBullseye() {
 
 } // namespace
 
-static std::vector<std::string> builtDescriptors2d() { return {"fd", "zernike", "art"}; }
-static std::vector<std::string> builtDescriptors3d() { return {"d2", "shd", "lfd", "galif"}; }
+static std::vector<std::string> builtDescriptors2d() { return {"fd", "zernike", "art", "sc", "css", "sift-bof"}; }
+static std::vector<std::string> builtDescriptors3d() { return {"d2", "shd", "lfd", "spectrum", "esf", "vfh", "galif"}; }
 
 namespace {
 
@@ -55,9 +64,31 @@ const std::pair<double, double>* publishedPsb(const std::string& name) {
   return it == p.end() ? nullptr : &it->second;
 }
 
+// Every parameter that shapes a descriptor's distances, for the cache key.
+std::string descriptorParamsText(const std::string& name) {
+  std::ostringstream o;
+  o.precision(17);
+  if (name == "fd") { const FourierParams p; o << p.samples << ',' << p.coefficients; }
+  else if (name == "zernike") { const ZernikeParams p; o << p.order << ',' << p.grid; }
+  else if (name == "art") { const ArtParams p; o << p.radial << ',' << p.angular << ',' << p.grid; }
+  else if (name == "sc") { const ShapeContextParams p; o << p.points << ',' << p.radialBins << ',' << p.angularBins << ',' << p.rInner << ',' << p.rOuter << ',' << p.iterations << ',' << p.regularisation << ',' << p.bendingWeight << ',' << p.matchedCost << ',' << p.mirror; }
+  else if (name == "css") { const CssParams p; o << p.samples << ',' << p.minHeight << ',' << p.alignRatio << ',' << p.maxShift << ',' << p.globalWeight << ',' << p.maxPasses; }
+  else if (name == "sift-bof") { const SiftBofParams p; o << p.size << ',' << p.fill << ',' << p.blurSigma << ',' << p.words << ',' << p.trainingFeatures << ',' << p.seed; }
+  else if (name == "d2") { const D2Params p; o << p.pairs << ',' << p.bins << ',' << p.maxRatio << ',' << p.seed; }
+  else if (name == "shd") { const ShdParams p; o << p.grid << ',' << p.radii << ',' << p.bandwidth << ',' << p.angularSamples << ',' << p.surfaceSamples << ',' << p.blurPasses << ',' << p.edtSigma << ',' << p.seed; }
+  else if (name == "lfd") { const LfdParams p; o << p.size << ',' << p.zernikeOrder << ',' << p.fourierCoefficients << ',' << p.fourierWeight << ',' << p.lightFields << ',' << p.seed; }
+  else if (name == "spectrum") { const SpectrumParams p; o << p.bins << ',' << p.planarCurvedness; }
+  else if (name == "esf" || name == "vfh") { const PclGlobalParams p; o << p.points << ',' << p.seed; }
+  return o.str();
+}
+
 struct DistanceRun {
   Eigen::MatrixXd D;
   double msDescriptor = 0, msQuery = 0; // per descriptor on one thread; per query against all
+  // galif: the index built for the measures, how long it took, and a sketch drawing for the speed rows.
+  std::shared_ptr<const SketchIndex> index;
+  double buildSeconds = 0;
+  cv::Mat sketch;
 };
 
 template <typename Describe> std::vector<std::string> describeAll(int N, const Describe& describe) {
@@ -79,7 +110,81 @@ void throwFirstError(const std::vector<std::string>& errors, const std::vector<s
     if (!errors[i].empty()) throw Error(ErrorCode::InvalidArgument, files[i] + ": " + errors[i]);
 }
 
-DistanceRun silhouetteDistances(const std::string& name, const std::vector<cv::Mat>& shapes, const ShapeSet& set) {
+// Shape context: every pair matched (linear assignment; symmetric without TPS
+// warps, so only i < j is matched), rows in parallel, progress per row.
+DistanceRun shapeContextDistances(const std::vector<cv::Mat>& shapes, const ShapeSet& set, const ProgressFn& progress) {
+  const int N = static_cast<int>(shapes.size());
+  const ShapeContextParams p;
+  std::vector<ShapeContext> d(static_cast<std::size_t>(N));
+  Timer td;
+  throwFirstError(describeAll(N, [&](int i) { d[static_cast<std::size_t>(i)] = shapeContextDescriptor(shapes[static_cast<std::size_t>(i)], p); }), set.files);
+  DistanceRun r;
+  r.msDescriptor = td.milliseconds() * cv::getNumThreads() / N;
+  const bool symmetric = p.iterations <= 0;
+  r.D = Eigen::MatrixXd::Zero(N, N);
+  std::atomic<int> rowsDone{0};
+  std::atomic<bool> cancelled{false};
+  Timer tq;
+  cv::parallel_for_(cv::Range(0, N), [&](const cv::Range& range) {
+    for (int i = range.start; i < range.end && !cancelled; ++i) {
+      for (int j = symmetric ? i + 1 : 0; j < N; ++j)
+        if (j != i) r.D(i, j) = shapeContextDistance(d[static_cast<std::size_t>(i)], d[static_cast<std::size_t>(j)], p);
+      const int done = ++rowsDone;
+      if (progress && done % 16 == 0 && !progress(static_cast<double>(done) / N, "shape context: " + std::to_string(done) + " of " + std::to_string(N) + " rows matched"))
+        cancelled = true;
+    }
+  }, std::max(1, N / 8));
+  if (cancelled) throw Error(ErrorCode::Cancelled, "retrieval: shape-context matching cancelled");
+  if (symmetric) r.D.triangularView<Eigen::StrictlyLower>() = r.D.transpose();
+  r.msQuery = tq.milliseconds() * cv::getNumThreads() / N; // one query matched against every shape, one thread
+  return r;
+}
+
+// CSS: peaks matched both ways (the greedy pairing is not symmetric): the smaller.
+DistanceRun cssDistances(const std::vector<cv::Mat>& shapes, const ShapeSet& set) {
+  const int N = static_cast<int>(shapes.size());
+  std::vector<CssDescriptor> d(static_cast<std::size_t>(N));
+  const CssParams cp;
+  Timer td;
+  throwFirstError(describeAll(N, [&](int i) { d[static_cast<std::size_t>(i)] = cssDescriptor(shapes[static_cast<std::size_t>(i)], cp); }), set.files);
+  DistanceRun r;
+  r.msDescriptor = td.milliseconds() * cv::getNumThreads() / N;
+  r.D.resize(N, N);
+  Timer tq;
+  cv::parallel_for_(cv::Range(0, N), [&](const cv::Range& range) {
+    for (int i = range.start; i < range.end; ++i)
+      for (int j = 0; j < N; ++j) r.D(i, j) = cssDistance(d[static_cast<std::size_t>(i)], d[static_cast<std::size_t>(j)], cp);
+  });
+  r.D = r.D.cwiseMin(r.D.transpose()).eval();
+  r.msQuery = tq.milliseconds() * cv::getNumThreads() / N;
+  return r;
+}
+
+// SIFT + bag of features: the vocabulary from the data set's own features (unsupervised), 1 - cosine.
+DistanceRun siftBofDistances(const std::vector<cv::Mat>& shapes, const ShapeSet& set) {
+  const int N = static_cast<int>(shapes.size());
+  std::vector<Eigen::MatrixXf> f(static_cast<std::size_t>(N));
+  Timer td;
+  throwFirstError(describeAll(N, [&](int i) { f[static_cast<std::size_t>(i)] = siftFeatures(shapes[static_cast<std::size_t>(i)]); }), set.files);
+  SiftBofParams p;
+  std::size_t features = 0;
+  for (const auto& x : f) features += static_cast<std::size_t>(x.rows());
+  p.words = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(p.words), std::max<std::size_t>(1, features / 10)));
+  const std::vector<Eigen::VectorXf> w = bagOfFeatures(f, p);
+  DistanceRun r;
+  r.msDescriptor = td.milliseconds() * cv::getNumThreads() / N; // features, vocabulary and weights, per shape
+  r.D.resize(N, N);
+  Timer tq;
+  for (int i = 0; i < N; ++i)
+    for (int j = 0; j < N; ++j) r.D(i, j) = 1.0 - cosineSimilarity(w[static_cast<std::size_t>(i)], w[static_cast<std::size_t>(j)]);
+  r.msQuery = tq.milliseconds() / N;
+  return r;
+}
+
+DistanceRun silhouetteDistances(const std::string& name, const std::vector<cv::Mat>& shapes, const ShapeSet& set, const ProgressFn& progress) {
+  if (name == "sc") return shapeContextDistances(shapes, set, progress);
+  if (name == "css") return cssDistances(shapes, set);
+  if (name == "sift-bof") return siftBofDistances(shapes, set);
   const int N = static_cast<int>(shapes.size());
   std::vector<Eigen::VectorXd> d(static_cast<std::size_t>(N));
   Timer td;
@@ -115,6 +220,7 @@ DistanceRun meshDistances(const std::string& name, const std::vector<TriMesh>& m
     const SketchIndex idx = buildIndex(sources, [&](const ModelSource& s) {
       return models[static_cast<std::size_t>(&s - sources.data())]; // buildIndex hands out references into `sources`
     }, p, set.name, 0, 1, [&](double f, const std::string& m) { return !progress || progress(0.8 * f, m); });
+    r.buildSeconds = tb.milliseconds() / 1000.0;
     r.msDescriptor = tb.milliseconds() * cv::getNumThreads() / (static_cast<double>(N) * idx.viewCount()); // per view drawing + GALIF
     std::vector<TermCounts> queries(static_cast<std::size_t>(N));
     throwFirstError(describeAll(N, [&](int i) {
@@ -126,6 +232,8 @@ DistanceRun meshDistances(const std::string& name, const std::vector<TriMesh>& m
       for (const RetrievalHit& h : retrieve(idx, queries[static_cast<std::size_t>(i)], 0)) r.D(i, h.model) = 1.0 - h.score;
     }
     r.msQuery = tq.milliseconds() / N;
+    r.sketch = syntheticSketchQuery(models.front(), p, SketchNoise{}, 999);
+    r.index = std::make_shared<const SketchIndex>(idx);
     return r;
   }
   std::vector<Eigen::VectorXd> d(static_cast<std::size_t>(N));
@@ -135,6 +243,9 @@ DistanceRun meshDistances(const std::string& name, const std::vector<TriMesh>& m
     const TriMesh& m = models[static_cast<std::size_t>(i)];
     if (name == "lfd") lf[static_cast<std::size_t>(i)] = lightFieldDescriptor(m);
     else if (name == "shd") d[static_cast<std::size_t>(i)] = sphericalHarmonicsDescriptor(m);
+    else if (name == "spectrum") d[static_cast<std::size_t>(i)] = shapeSpectrumDescriptor(m);
+    else if (name == "esf") d[static_cast<std::size_t>(i)] = esfDescriptor(m);
+    else if (name == "vfh") d[static_cast<std::size_t>(i)] = vfhDescriptor(m);
     else d[static_cast<std::size_t>(i)] = d2Descriptor(m);
   }), set.files);
   r.msDescriptor = td.milliseconds() * cv::getNumThreads() / N;
@@ -164,10 +275,10 @@ SectionResult retrievalSection(const ReportContext& ctx) {
     }
   }
   const std::string kind = resolveDataset(spec).name;
-  const bool meshes = kind == "psb" || kind == "cgal";
+  const bool meshes = kind == "psb" || kind == "cgal" || kind == "makehuman";
   ShapeSet set;
   if (meshes) { // a PSB-style mesh collection: the 3D descriptors
-    const MeshSet m = loadMeshSet(spec, ctx.quick ? 4 : 0);
+    const MeshSet m = loadMeshSet(spec, ctx.quick ? 4 : 0, ctx.progress);
     set.name = m.name, set.folder = m.folder, set.files = m.files, set.classes = m.classes, set.classNames = m.classNames;
   } else {
     set = loadShapeSet(spec, ctx.quick ? 10 : 0);
@@ -176,8 +287,8 @@ SectionResult retrievalSection(const ReportContext& ctx) {
   for (const auto& n : names) {
     const auto built = meshes ? builtDescriptors3d() : builtDescriptors2d();
     if (std::find(built.begin(), built.end(), n) == built.end())
-      throw Error(ErrorCode::InvalidArgument, "descriptor '" + n + "' is not built for " + set.name +
-                                                  " (built: fd, zernike, art for silhouettes; d2, shd, lfd, galif for meshes; sc, css, sift-bof, spectrum, esf, vfh are not yet)");
+      throw Error(ErrorCode::InvalidArgument, "descriptor '" + n + "' does not apply to " + set.name +
+                                                  ": silhouette data sets take fd, zernike, art, sc, css, sift-bof; mesh collections take d2, shd, lfd, spectrum, esf, vfh, galif");
   }
   const int N = static_cast<int>(set.files.size());
   std::vector<cv::Mat> shapes(meshes ? 0 : static_cast<std::size_t>(N));
@@ -194,7 +305,7 @@ SectionResult retrievalSection(const ReportContext& ctx) {
   t.source = ctx.command.empty() ? "sketchbench bench retrieval --dataset " + spec : ctx.command;
   t.addColumn("dataset").addColumn("descriptor").addColumn("queries").addColumn("nn").addColumn("ft").addColumn("st").addColumn("e")
       .addColumn("dcg").addColumn("map").addColumn("bullseye", "%").addColumn("published_bullseye", "%").addColumn("published_nn")
-      .addColumn("published_dcg").addColumn("ms_per_query", "ms").addColumn("ms_per_descriptor", "ms");
+      .addColumn("published_dcg").addColumn("ms_per_query", "ms").addColumn("ms_per_descriptor", "ms").addColumn("from_cache");
   ResultsTable kimia;
   kimia.name = "kimia99";
   kimia.title = "Kimia-99: correct matches at ranks 1-10 (of 99)";
@@ -206,13 +317,30 @@ SectionResult retrievalSection(const ReportContext& ctx) {
   pr.title = "Precision-recall on " + set.name;
   pr.xLabel = "recall";
   pr.yLabel = "precision";
+  ResultsTable speed;
+  speed.name = "galif_speed";
+  speed.title = "GALIF retrieval speed (medians; the issue's targets beside)";
+  speed.source = t.source;
+  speed.addColumn("operation").addColumn("models").addColumn("views").addColumn("median_ms", "ms").addColumn("min_ms", "ms")
+      .addColumn("per_100_models_ms", "ms").addColumn("target_ms", "ms").addColumn("within_target");
   int step = 0;
   for (const std::string& name : names) {
     reportProgress(ctx.progress, step++ / static_cast<double>(names.size()), "retrieval: " + name + " on " + set.name);
     const ProgressFn sub = [&](double f, const std::string& m) {
       return !ctx.progress || ctx.progress((step - 1 + f) / static_cast<double>(names.size()), "retrieval: " + name + ": " + m);
     };
-    const DistanceRun run = meshes ? meshDistances(name, models, set, ctx.quick, sub) : silhouetteDistances(name, shapes, set);
+    // Cached distances (not for galif: its speed rows time the index build itself).
+    const bool cacheable = ctx.cache && name != "galif";
+    const std::string key = cacheable ? distanceCacheKey(name, descriptorParamsText(name) + (meshes ? "|mesh" : "|silhouette v1"), set.files) : "";
+    const std::optional<CachedDistances> cached = cacheable ? loadCachedDistances(key) : std::nullopt;
+    DistanceRun run;
+    if (cached && cached->D.rows() == N && cached->D.cols() == N) {
+      run.D = cached->D, run.msDescriptor = cached->msDescriptor, run.msQuery = cached->msQuery;
+    } else {
+      run = meshes ? meshDistances(name, models, set, ctx.quick, sub) : silhouetteDistances(name, shapes, set, sub);
+      if (cacheable) storeCachedDistances(key, {run.D, run.msDescriptor, run.msQuery});
+    }
+    const bool fromCache = cached && cached->D.rows() == N;
     const Eigen::MatrixXd& D = run.D;
     const double msDescriptor = run.msDescriptor, msQuery = run.msQuery;
     const RetrievalSummary s = evaluateRetrieval(D, set.classes);
@@ -220,6 +348,7 @@ SectionResult retrievalSection(const ReportContext& ctx) {
     const bool noBullseye = kimiaSet || meshes; // the bull's-eye is the 2D protocols' (EVALUATION.md)
     const double be = noBullseye ? 0.0 : 100.0 * bullseye(D, set.classes, 40);
     const auto pub = publishedBullseye().find(name);
+    const auto* psbPublished = set.name == "psb" ? publishedPsb(name) : nullptr; // the PSB test set's figures, beside PSB runs only
     t.addRow({{"dataset", set.name + (ctx.quick ? (meshes ? " (first 4 classes)" : " (first 10 classes)") : "")},
               {"descriptor", name},
               {"queries", static_cast<long long>(s.queries)},
@@ -231,10 +360,29 @@ SectionResult retrievalSection(const ReportContext& ctx) {
               {"map", s.map},
               {"bullseye", noBullseye ? Cell(std::string("-")) : Cell(be)},
               {"published_bullseye", set.name == "mpeg7" && pub != publishedBullseye().end() ? Cell(pub->second) : Cell(std::string("-"))},
-              {"published_nn", publishedPsb(name) ? Cell(publishedPsb(name)->first) : Cell(std::string("-"))},
-              {"published_dcg", publishedPsb(name) ? Cell(publishedPsb(name)->second) : Cell(std::string("-"))},
+              {"published_nn", psbPublished ? Cell(psbPublished->first) : Cell(std::string("-"))},
+              {"published_dcg", psbPublished ? Cell(psbPublished->second) : Cell(std::string("-"))},
               {"ms_per_query", msQuery},
-              {"ms_per_descriptor", msDescriptor}});
+              {"ms_per_descriptor", msDescriptor},
+              {"from_cache", std::string(fromCache ? "yes" : "no")}});
+    if (run.index) { // the GALIF speed rows (issue 4: <= 20 ms, <= 10 ms for 100 x 32, build <= 60 s for 100 x 32)
+      const SketchIndex& idx = *run.index;
+      const long long models = static_cast<long long>(idx.models.size()), views = idx.viewCount();
+      const TimingStats desc = measure([&] { (void)describeDrawing(idx, run.sketch); }, 15, 2);
+      const TermCounts q = describeDrawing(idx, run.sketch);
+      const TimingStats query = measure([&] { (void)retrieve(idx, q, 10); }, 50, 3);
+      const double per100 = 100.0 / static_cast<double>(models);
+      const auto row = [&](const std::string& op, const TimingStats& st, bool scales, double target) {
+        const double p100 = scales ? st.medianMs * per100 : st.medianMs;
+        speed.addRow({{"operation", op}, {"models", models}, {"views", views}, {"median_ms", st.medianMs}, {"min_ms", st.minMs},
+                      {"per_100_models_ms", p100}, {"target_ms", target}, {"within_target", std::string(p100 <= target ? "yes" : "no")}});
+      };
+      row("GALIF descriptor of a 256x256 sketch (features + words)", desc, false, 20.0);
+      row("query: rank the index, best view per model", query, true, 10.0);
+      TimingStats build;
+      build.medianMs = build.minMs = build.maxMs = run.buildSeconds * 1000.0;
+      row("index build: vocabulary, line drawings, GALIF; " + std::to_string(cv::getNumThreads()) + " threads (one run)", build, true, 60000.0);
+    }
     if (kimiaSet) {
       const auto ranks = kimiaRanks(D, set.classes);
       std::vector<Cell> row = {std::string(name)};
@@ -252,19 +400,27 @@ SectionResult retrievalSection(const ReportContext& ctx) {
   out.summary = meshes
       ? "Every model queried against the rest (micro averages of the PSB measures, EVALUATION.md). d2: the D2 shape distribution "
         "(200,000 seeded surface point pairs, distances over their mean, 64 bins to 3, L1); shd: spherical harmonics energies "
-        "(64^3 surface voxels blurred by sigma 1.4, 32 shells, l <= 16, L2); lfd: light field (10 dodecahedron silhouettes at 128 px, Zernike "
-        "order 10 + 10 Fourier magnitudes, L1, minimum over the 60 rotations; one light field per model where Chen et al. use 10); "
+        "(a 64^3 grid of the Gaussian, sigma 3 voxels, of the distance to the surface, 32 shells, l <= 16, L2); lfd: light fields "
+        "(10 camera sets of 10 dodecahedron silhouettes at 128 px, Zernike order 10 + 10 Fourier magnitudes, L1, minimum over the 60 rotations "
+        "and the 10 x 10 pairs of camera sets, as Chen et al.); "
+        "spectrum: the MPEG-7 3D shape spectrum (shape index of the principal curvatures, 100 bins + planar + singular, area-weighted, L1); "
+        "esf, vfh: PCL 1.13's ESF and VFH on 4,000 seeded surface samples (L1); "
         "galif: one synthetic sketch per model (a random ring view turned by up to 10 degrees, wobbled, broken and over-stroked lines) "
         "against the GALIF index of every model's 32 line-drawing views, the sketched model held apart; ms_per_descriptor is per "
-        "view for galif. Published figures: the full PSB test set (ours is a 14-class subset: compare the order, not the values)."
-      : "Silhouettes as given (non-zero = shape; dark-on-light ones inverted), each descriptor on every shape, Euclidean "
-        "distances, every shape queried against the rest. nn, ft, st, e, dcg, map: micro averages of the PSB measures "
+        "view for galif, whose speed rows (galif_speed) time the index built for the measures. Published figures: the full PSB test "
+        "set (ours is a 14-class subset: compare the order, not the values). Distance matrices are cached (from_cache)."
+      : "Silhouettes as given (non-zero = shape; dark-on-light ones inverted), each descriptor on every shape, every shape queried "
+        "against the rest. nn, ft, st, e, dcg, map: micro averages of the PSB measures "
         "(EVALUATION.md); bull's-eye: same-class shapes among the 40 nearest (itself included) over 20 per query. "
-        "fd: centroid-distance Fourier descriptor (128 samples, 32 magnitudes / F0); zernike: moment magnitudes up to "
-        "order 12 on a 96 x 96 lattice over the unit disk around the centroid; art: the MPEG-7 angular radial transform (3 x 12, L1). "
-        "Published figures from the papers (EVALUATION.md). sc, css and sift-bof are not built yet.";
+        "fd: centroid-distance Fourier descriptor (128 samples, 32 magnitudes / F0, L2); zernike: moment magnitudes up to "
+        "order 12 on a 96 x 96 lattice over the unit disk around the centroid (L2); art: the MPEG-7 angular radial transform (3 x 12, L1); "
+        "sc: shape context (100 contour points, 5 x 12 log-polar bins, chi-square, the optimal assignment's mean cost; no TPS warps); "
+        "css: curvature scale space peaks of a 200-point contour with circularity and eccentricity, shift- and mirror-aligned matching; "
+        "sift-bof: OpenCV SIFT keypoints of the blurred silhouette, a 200-word k-means vocabulary of the set's own features, tf-idf, "
+        "1 - cosine. Published figures from the papers (EVALUATION.md). Distance matrices are cached (from_cache).";
   out.tables.push_back(t);
   if (!kimia.rows.empty()) out.tables.push_back(kimia);
+  if (!speed.rows.empty()) out.tables.push_back(speed);
   out.charts.push_back({pr, "retrieval_pr_" + set.name + ".png"});
   return out;
 }

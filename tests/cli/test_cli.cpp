@@ -393,34 +393,46 @@ TEST(Cli, BenchRetrievalScoresDescriptorsOnMpeg7) {
   sb::test::TempDir dir;
   const auto root = sb::datasetsRoot();
   if (!root || !fs::exists(*root + "/mpeg7-ce-shape1")) GTEST_SKIP() << "MPEG-7 absent (../shared/datasets or SKETCHBENCH_DATASETS)";
-  const CliRun r = sketchbench("bench retrieval --quick --descriptor fd,zernike", dir);
+  const CliRun r = sketchbench("bench retrieval --no-cache --quick --descriptor fd,zernike,css,sift-bof", dir);
   ASSERT_EQ(r.status, 0) << r.err;
   const json t = json::parse(r.out)["tables"]["summary"];
   for (const char* col : {"dataset", "descriptor", "queries", "nn", "ft", "st", "e", "dcg", "map", "bullseye", "ms_per_query",
                           "ms_per_descriptor"})
     EXPECT_TRUE(t["columns"].contains(col)) << col;
-  ASSERT_EQ(t["rows"].size(), 2u);
+  ASSERT_EQ(t["rows"].size(), 4u);
   for (const auto& row : t["rows"]) {
     EXPECT_EQ(row["queries"].get<int>(), 200);
-    EXPECT_GT(row["bullseye"].get<double>(), 75.0);
-    EXPECT_GT(row["nn"].get<double>(), 0.85);
+    // Measured on these 10 classes: fd 83, zernike 90.7, css 85, sift-bof 75 % bull's-eye; NN 0.93-0.99.
+    EXPECT_GT(row["bullseye"].get<double>(), 60.0) << row["descriptor"];
+    EXPECT_GT(row["nn"].get<double>(), 0.8) << row["descriptor"];
     EXPECT_LE(row["ft"].get<double>(), row["st"].get<double>()); // the second tier holds the first
   }
   EXPECT_EQ(t["rows"][1]["published_bullseye"].get<double>(), 70.22);
+  EXPECT_EQ(t["rows"][2]["published_bullseye"].get<double>(), 75.44);
+  if (fs::exists(*root + "/kimia99")) { // shape context with matching on Kimia-99: the ranks table
+    const CliRun k = sketchbench("bench retrieval --no-cache --dataset kimia99 --descriptor sc", dir);
+    ASSERT_EQ(k.status, 0) << k.err;
+    const json tables = json::parse(k.out)["tables"];
+    ASSERT_EQ(tables["kimia99"]["rows"].size(), 1u);
+    const json row = tables["kimia99"]["rows"][0];
+    EXPECT_EQ(row["descriptor"], "sc");
+    EXPECT_GE(row["rank1"].get<int>(), 90); // of 99 (measured 99; Belongie et al. report 97)
+    EXPECT_LE(row["rank10"].get<int>(), row["rank1"].get<int>());
+  }
   if (fs::exists(*root + "/psb-dev")) { // the PSB subset, first 4 classes: 3D descriptors and synthetic sketch queries
-    const CliRun p = sketchbench("bench retrieval --quick --dataset psb --descriptor d2,lfd,galif", dir);
+    const CliRun p = sketchbench("bench retrieval --no-cache --quick --dataset psb --descriptor d2,lfd,galif,spectrum,esf,vfh", dir);
     ASSERT_EQ(p.status, 0) << p.err;
     const json rows = json::parse(p.out)["tables"]["summary"]["rows"];
-    ASSERT_EQ(rows.size(), 3u);
+    ASSERT_EQ(rows.size(), 6u);
     for (const auto& row : rows) {
       EXPECT_GT(row["queries"].get<int>(), 10);
-      EXPECT_GT(row["nn"].get<double>(), 0.25) << row["descriptor"]; // above the 1/4 of chance among 4 classes (measured 0.5-0.9)
+      EXPECT_GT(row["nn"].get<double>(), 0.25) << row["descriptor"]; // above the 1/4 of chance among 4 classes (measured 0.4-0.9)
     }
     EXPECT_EQ(rows[1]["published_nn"].get<double>(), 0.657);
   }
-  const CliRun bad = sketchbench("bench retrieval --quick --descriptor sc", dir);
+  const CliRun bad = sketchbench("bench retrieval --quick --descriptor esf", dir); // a 3D descriptor on silhouettes
   EXPECT_NE(bad.status, 0);
-  EXPECT_NE(bad.err.find("not built"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find("does not apply"), std::string::npos) << bad.err;
 }
 
 TEST(Cli, BoxesPoseTurnsAProjectsChainAlongAStroke) {

@@ -1,4 +1,5 @@
 // MakeHuman hm08 templates, on ../shared/datasets/makehuman-hm08 (skipped when absent).
+#include <cstdlib>
 #include <filesystem>
 
 #include <gtest/gtest.h>
@@ -6,8 +7,11 @@
 #include "algorithms/core/error.h"
 #include "algorithms/core/mesh_validation.h"
 #include "datasets/dataset_paths.h"
+#include "algorithms/primitives/primitives.h"
 #include "datasets/makehuman.h"
+#include "datasets/shape_sets.h"
 #include "tests/test_util.h"
+#include "workbench/filters/mesh_io.h"
 
 using namespace sb;
 
@@ -110,4 +114,50 @@ TEST(MakeHuman, TemplatesOfTheThesisSizesCarryTheirSkinWeights) {
   EXPECT_LT(diffs[diffs.size() / 2], 0.002 * diag);
   EXPECT_LT(diffs[diffs.size() * 9 / 10], 0.01 * diag);
   EXPECT_THROW(makeHumanTemplate(d, "male-averagemuscle-averageweight-rest@lots"), Error);
+}
+
+// makehuman:DIR as a retrieval collection: the variant names and their
+// classes; a folder of Class/<mesh> folders read as classes; a MakeHuman data
+// folder generating its templates once into the cache, then reusing them.
+TEST(MakeHumanSet, VariantsClassesAndFolders) {
+  const auto variants = makeHumanTemplateSet();
+  ASSERT_EQ(variants.size(), 36u);
+  EXPECT_EQ(variants.front(), "female-minmuscle-minweight-A");
+  EXPECT_EQ(makeHumanSetClass("male-maxmuscle-averageweight-T"), "male-T");
+  EXPECT_THROW(makeHumanSetClass("male"), Error);
+  for (const auto& v : variants) EXPECT_NO_THROW(parseHumanVariant(v)) << v;
+
+  // Exported characters: two class folders, one empty folder ignored.
+  sb::test::TempDir dir;
+  namespace fs = std::filesystem;
+  for (const char* cls : {"giants", "dwarves", "empty"}) fs::create_directories(dir.path().string() + "/" + cls);
+  writeMesh(boxPrimitive({0, 0, 0}, {1, 3, 1}), dir.path().string() + "/giants/g1.obj");
+  writeMesh(boxPrimitive({0, 0, 0}, {1, 3.2, 1}), dir.path().string() + "/giants/g2.off");
+  writeMesh(boxPrimitive({0, 0, 0}, {1, 1, 1}), dir.path().string() + "/dwarves/d1.obj");
+  const MeshSet s = loadMeshSet("makehuman:" + dir.path().string());
+  EXPECT_EQ(s.classNames, (std::vector<std::string>{"dwarves", "giants"}));
+  EXPECT_EQ(s.files.size(), 3u);
+  EXPECT_EQ(s.classes, (std::vector<int>{0, 1, 1}));
+  EXPECT_THROW(loadMeshSet("makehuman:" + dir.path().string() + "/empty"), Error); // neither kind of folder
+}
+
+TEST(MakeHumanSet, GeneratedOnceIntoTheCache) {
+  SB_REQUIRE_MAKEHUMAN();
+  sb::test::TempDir cache;
+  const char* before = std::getenv("SKETCHBENCH_CACHE_DIR");
+  const std::string saved = before ? before : "";
+  setenv("SKETCHBENCH_CACHE_DIR", cache.path().c_str(), 1);
+  const MeshSet s = loadMeshSet("makehuman:" + mhDir, 1); // the first class only: female-A, 9 templates
+  ASSERT_EQ(s.files.size(), 9u);
+  EXPECT_EQ(s.classNames, (std::vector<std::string>{"female-A"}));
+  for (const auto& f : s.files) EXPECT_TRUE(std::filesystem::exists(f)) << f;
+  EXPECT_EQ(s.folder.rfind(cache.path().string(), 0), 0u); // inside the cache
+  const TriMesh m = readMesh(s.files[4]);
+  EXPECT_EQ(m.faceCount(), 26756);
+  const auto stamp = std::filesystem::last_write_time(s.files[0]);
+  const MeshSet again = loadMeshSet("makehuman:" + mhDir, 1);
+  EXPECT_EQ(again.files, s.files);
+  EXPECT_EQ(std::filesystem::last_write_time(again.files[0]), stamp); // reused, not generated again
+  if (before) setenv("SKETCHBENCH_CACHE_DIR", saved.c_str(), 1);
+  else unsetenv("SKETCHBENCH_CACHE_DIR");
 }

@@ -9,6 +9,7 @@
 #include <QDoubleSpinBox>
 #include <QMouseEvent>
 #include <QListWidget>
+#include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTreeWidget>
 #include <QUndoStack>
@@ -860,6 +861,32 @@ private slots:
     if (cameraAtStart) doc->setViewCamera(*cameraAtStart);
     QCOMPARE(doc->sourceMesh().faceCount(), facesAtStart);
     QVERIFY(doc->sketch().strokes.size() != sketch.strokes.size());
+  }
+
+  // The descriptor precision-recall panel on the embedded CGAL set: the chosen
+  // descriptors (the dataset combo's choices follow the data set's kind), one
+  // PR curve per descriptor, one summary row each; refusals change nothing.
+  void descriptorPanelComparesChosenDescriptors() {
+    auto* combo = w->findChild<QComboBox*>("prDataset");
+    auto* choices = w->findChild<QListWidget*>("prDescriptors");
+    QVERIFY(combo && choices);
+    combo->setCurrentText("mpeg7");
+    QCOMPARE(choices->item(0)->text(), QString("fd")); // silhouette descriptors for a silhouette set
+    combo->setCurrentText("cgal");
+    QCOMPARE(choices->item(0)->text(), QString("d2"));
+    QVERIFY(!w->runDescriptorComparison("cgal", {}, true));          // nothing chosen: refused
+    QVERIFY(!w->runDescriptorComparison("cgal", {"zernike"}, true)); // a silhouette descriptor on meshes: refused
+    QVERIFY(w->runDescriptorComparison("cgal", {"d2", "spectrum", "esf"}, true));
+    QCOMPARE(w->descriptorChart()->plotCount(), 3);
+    QTableWidget* table = w->descriptorTable();
+    QCOMPARE(table->rowCount(), 3);
+    QCOMPARE(table->item(0, 1)->text(), QString("d2"));
+    QCOMPARE(table->item(2, 1)->text(), QString("esf"));
+    QTest::qWait(100);
+    QVERIFY(w->grab().toImage().save(QString(SB_BINARY_DIR) + "/gui-test-descriptor-pr.png"));
+    const QImage panel = w->descriptorChart()->parentWidget()->grab().toImage();
+    QVERIFY(grayVariance(panel) > 10.0); // curves and table drawn, not a blank panel
+    QVERIFY(panel.save(QString(SB_BINARY_DIR) + "/gui-test-descriptor-pr-panel.png"));
   }
 
   void screenshotShowsSketchAndModel() {

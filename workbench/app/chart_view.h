@@ -8,6 +8,11 @@
 #include "workbench/app/vtk_view_widget.h"
 
 class vtkContextView;
+class QTableWidget;
+
+namespace sb {
+struct ResultsTable;
+}
 
 namespace sb::app {
 
@@ -22,5 +27,8 @@ public:
 private:
   vtkSmartPointer<vtkContextView> view_;
 };
+
+// Shows a results table (its columns with units as headers, cells as the report prints them).
+void fillResultsTable(QTableWidget* widget, const sb::ResultsTable& table);
 
 } // namespace sb::app

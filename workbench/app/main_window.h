@@ -189,6 +189,13 @@ public:
   bool loadRetrievedTemplate(int rank);
   int retrievalResultCount() const;
   QString retrievalResultName(int rank) const;
+  // The descriptor precision-recall panel (Evaluation tab; report section
+  // "retrieval"): the chosen descriptors on the chosen data set (a spec such as
+  // "cgal", "psb", "mpeg7" or "kimia99:DIR"), with a progress dialog; fills the
+  // PR chart and the summary table.
+  bool runDescriptorComparison(const QString& dataset, const QStringList& descriptors, bool quick);
+  ChartView* descriptorChart() const { return prChart_; }
+  QTableWidget* descriptorTable() const { return prTable_; }
   bool paintDetailAt(const Eigen::Vector3d& world);
   void clearPaint();
   int paintedVertexCount() const;
@@ -303,6 +310,11 @@ private:
   std::shared_ptr<RetrievalState> retrieval_;
   QListWidget* retrievalList_ = nullptr;
   QLabel* retrievalStatus_ = nullptr;
+  ChartView* prChart_ = nullptr;
+  QTableWidget* prTable_ = nullptr;
+  QComboBox* prDataset_ = nullptr;
+  QListWidget* prDescriptors_ = nullptr;
+  void refreshDescriptorChoices();
   // A surface actor in the 3D view (its own mapper, the given colour), for overlays such as boxes and primitives.
   vtkSmartPointer<vtkActor> addSceneActor(double r, double g, double b);
   void refreshPrimitives();

@@ -577,18 +577,8 @@ bool MainWindow::runSfsSweep(const QString& sweep) {
     const std::string file = "sfs_sweep_" + sweep.toStdString() + ".png", table = "sweep_" + sweep.toStdString();
     for (const auto& c : r.charts)
       if (c.file == file) sweepChart_->setChart(c.spec);
-    for (const auto& t : r.tables) {
-      if (t.name != table) continue;
-      sweepTable_->clear();
-      sweepTable_->setColumnCount(static_cast<int>(t.columns.size()));
-      sweepTable_->setRowCount(static_cast<int>(t.rows.size()));
-      QStringList headers;
-      for (const auto& c : t.columns) headers << QString::fromStdString(c.name + (c.unit.empty() ? "" : " (" + c.unit + ")"));
-      sweepTable_->setHorizontalHeaderLabels(headers);
-      for (int i = 0; i < static_cast<int>(t.rows.size()); ++i)
-        for (int j = 0; j < static_cast<int>(t.rows[i].size()); ++j)
-          sweepTable_->setItem(i, j, new QTableWidgetItem(QString::fromStdString(sb::cellToString(t.rows[i][j]))));
-    }
+    for (const auto& t : r.tables)
+      if (t.name == table) fillResultsTable(sweepTable_, t);
     evaluation_->setCurrentWidget(sweepChart_->parentWidget());
     log(tr("SFS sweep of %1 done").arg(sweep));
   });

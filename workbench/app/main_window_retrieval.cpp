@@ -4,7 +4,12 @@
 // with the camera of its best view, as the template workflow continues from
 // there. Like the other docks it only assembles the pipeline
 // (algorithms/retrieval, datasets/model_collection.h).
+#include <QCheckBox>
+#include <QComboBox>
 #include <QCoreApplication>
+#include <QHeaderView>
+#include <QTabWidget>
+#include <QTableWidget>
 #include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -22,7 +27,10 @@
 #include "algorithms/core/error.h"
 #include "algorithms/core/timer.h"
 #include "algorithms/retrieval/sketch_index.h"
+#include "datasets/dataset_paths.h"
 #include "datasets/model_collection.h"
+#include "evaluation/report.h"
+#include "workbench/app/chart_view.h"
 #include "workbench/app/commands.h"
 #include "workbench/app/document.h"
 #include "workbench/app/main_window.h"
@@ -90,6 +98,106 @@ void MainWindow::buildRetrievalDock() {
   menu->addAction(tr("Retrieve from sketch"), this, [this] { retrieveFromSketch(); });
   dock->toggleViewAction()->setText(tr("Retrieval panel"));
   menu->addAction(dock->toggleViewAction());
+
+  // The descriptor precision-recall panel, beside the other evaluation panels.
+  auto* pr = new QWidget;
+  auto* pl = new QVBoxLayout(pr);
+  auto* row = new QHBoxLayout;
+  prDataset_ = new QComboBox;
+  prDataset_->setObjectName("prDataset");
+  prDataset_->setEditable(true); // any spec: psb:DIR, mpeg7:DIR, ...
+  prDataset_->setToolTip(tr("cgal (embedded), psb, makehuman, mpeg7, kimia99, tari (research sets), or NAME:DIR"));
+  prDataset_->addItem("cgal");
+  if (sb::datasetsRoot())
+    for (const char* name : {"kimia99", "mpeg7", "tari", "psb", "makehuman"}) prDataset_->addItem(name);
+  auto* browse = new QPushButton(tr("Folder..."));
+  auto* quick = new QCheckBox(tr("quick"));
+  quick->setObjectName("prQuick");
+  quick->setToolTip(tr("the first classes only (10 silhouette classes, 4 mesh classes)"));
+  auto* runPr = new QPushButton(tr("Compare"));
+  runPr->setObjectName("runDescriptorComparison");
+  row->addWidget(new QLabel(tr("Data set:")));
+  row->addWidget(prDataset_, 1);
+  row->addWidget(browse);
+  row->addWidget(quick);
+  row->addWidget(runPr);
+  pl->addLayout(row);
+  prDescriptors_ = new QListWidget;
+  prDescriptors_->setObjectName("prDescriptors");
+  prDescriptors_->setFlow(QListView::LeftToRight);
+  prDescriptors_->setWrapping(true);
+  prDescriptors_->setMaximumHeight(56);
+  pl->addWidget(prDescriptors_);
+  prChart_ = new ChartView;
+  prChart_->setObjectName("prChart");
+  pl->addWidget(prChart_, 3);
+  prTable_ = new QTableWidget;
+  prTable_->setObjectName("prTable");
+  prTable_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  pl->addWidget(prTable_, 2);
+  evaluation_->addTab(pr, tr("Descriptor precision-recall"));
+  refreshDescriptorChoices();
+  connect(prDataset_, &QComboBox::currentTextChanged, this, [this] { refreshDescriptorChoices(); });
+  connect(browse, &QPushButton::clicked, this, [this] {
+    const QString dir = QFileDialog::getExistingDirectory(this, tr("Data set folder (MPEG-7, Kimia-99, Tari-1000, PSB or MakeHuman)"));
+    if (dir.isEmpty()) return;
+    const QString kind = QInputDialog::getItem(this, tr("Data set kind"), tr("The folder holds:"), {"mpeg7", "kimia99", "tari", "psb", "makehuman"}, 0, false);
+    if (!kind.isEmpty()) prDataset_->setCurrentText(kind + ":" + dir);
+  });
+  connect(runPr, &QPushButton::clicked, this, [this, quick] {
+    QStringList chosen;
+    for (int i = 0; i < prDescriptors_->count(); ++i)
+      if (prDescriptors_->item(i)->checkState() == Qt::Checked) chosen << prDescriptors_->item(i)->text();
+    runDescriptorComparison(prDataset_->currentText(), chosen, quick->isChecked());
+  });
+}
+
+// The descriptors that apply to the chosen data set's kind (silhouettes or
+// meshes); the slow ones start unchecked.
+void MainWindow::refreshDescriptorChoices() {
+  const QString spec = prDataset_->currentText();
+  const QString kind = spec.section(':', 0, 0);
+  const bool meshes = kind == "cgal" || kind == "psb" || kind == "makehuman";
+  const QStringList names = meshes ? QStringList{"d2", "shd", "lfd", "spectrum", "esf", "vfh", "galif"}
+                                   : QStringList{"fd", "zernike", "art", "css", "sift-bof", "sc"};
+  const QStringList slow = {"galif", "sc"};
+  prDescriptors_->clear();
+  for (const QString& n : names) {
+    auto* item = new QListWidgetItem(n, prDescriptors_);
+    item->setFlags(item->flags() | Qt::ItemIsUserCheckable);
+    item->setCheckState(slow.contains(n) ? Qt::Unchecked : Qt::Checked);
+  }
+}
+
+bool MainWindow::runDescriptorComparison(const QString& dataset, const QStringList& descriptors, bool quick) {
+  return guarded(tr("Compare descriptors on %1").arg(dataset), [&] {
+    if (descriptors.isEmpty()) throw sb::Error(sb::ErrorCode::InvalidArgument, "choose at least one descriptor to compare");
+    std::unique_ptr<QProgressDialog> dialog;
+    if (interactive_) {
+      dialog = std::make_unique<QProgressDialog>(tr("Comparing descriptors..."), tr("Cancel"), 0, 100, this);
+      dialog->setWindowModality(Qt::WindowModal);
+      dialog->setMinimumDuration(200);
+    }
+    sb::ReportContext ctx;
+    ctx.quick = quick;
+    ctx.dataset = dataset.toStdString();
+    for (const QString& d : descriptors) ctx.descriptors.push_back(d.toStdString());
+    ctx.command = "workbench: descriptor precision-recall on " + ctx.dataset;
+    ctx.progress = [&](double f, const std::string& msg) {
+      if (!dialog) return true;
+      dialog->setValue(static_cast<int>(100 * f));
+      dialog->setLabelText(QString::fromStdString(msg));
+      QCoreApplication::processEvents();
+      return !dialog->wasCanceled();
+    };
+    sb::Timer t;
+    const sb::SectionResult r = sb::retrievalSection(ctx);
+    if (r.tables.empty() || r.charts.empty()) throw sb::Error(sb::ErrorCode::InvalidArgument, r.summary);
+    prChart_->setChart(r.charts.front().spec);
+    fillResultsTable(prTable_, r.tables.front());
+    evaluation_->setCurrentWidget(prChart_->parentWidget());
+    log(tr("%1 descriptors compared on %2 in %3 s").arg(descriptors.size()).arg(dataset).arg(t.milliseconds() / 1000.0, 0, 'f', 1));
+  });
 }
 
 bool MainWindow::buildRetrievalIndex(const QString& dataset, const sb::IndexParams* params, int maxClasses) {

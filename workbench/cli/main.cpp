@@ -422,10 +422,13 @@ int main(int argc, char** argv) {
   cBenchSfs->add_option("--out", benchSfsOut, "write a report folder (tables, CSV, charts, previews) instead of JSON on stdout");
   std::string benchRetDataset, benchRetOut;
   std::vector<std::string> benchRetDescriptors;
-  bool benchRetQuick = false;
-  auto* cBenchRet = cBench->add_subcommand("retrieval", "2D descriptors on a silhouette data set: PSB measures, bull's-eye / Kimia ranks, PR curve");
-  cBenchRet->add_option("--dataset", benchRetDataset, "mpeg7:DIR, kimia99:DIR, tari:DIR or a short name (default mpeg7)");
-  cBenchRet->add_option("--descriptor", benchRetDescriptors, "descriptors, comma-separated: fd, zernike (default: both)")->delimiter(',');
+  bool benchRetQuick = false, benchRetNoCache = false;
+  auto* cBenchRet = cBench->add_subcommand("retrieval", "shape descriptors on a data set: PSB measures, bull's-eye / Kimia ranks, PR curve, GALIF speed");
+  cBenchRet->add_option("--dataset", benchRetDataset, "mpeg7:DIR, kimia99:DIR, tari:DIR (silhouettes), psb:DIR, cgal (meshes) or a short name (default mpeg7)");
+  cBenchRet->add_option("--descriptor", benchRetDescriptors,
+                        "comma-separated: fd, zernike, art, sc, css, sift-bof (silhouettes); d2, shd, lfd, spectrum, esf, vfh, galif (meshes). "
+                        "Default: every one for the data set (sc on MPEG-7: about a million matchings, 11 min on 2 cores, then cached)")->delimiter(',');
+  cBenchRet->add_flag("--no-cache", benchRetNoCache, "recompute distance matrices instead of reusing cached ones (datasets/cache/retrieval)");
   cBenchRet->add_flag("--quick", benchRetQuick, "the first 10 classes only");
   cBenchRet->add_option("--out", benchRetOut, "write a report folder (tables, CSV, PR chart) instead of JSON on stdout");
   std::string benchDefDataset;
@@ -606,6 +609,7 @@ int main(int argc, char** argv) {
         o.only = {id};
         o.dataset = dataset;
         o.descriptors = descriptors;
+        o.cache = !benchRetNoCache;
         o.command = commandLine(argc, argv);
         const sb::ReportOutcome r = sb::writeReport(o, stderrProgress());
         for (const auto& f : r.failedSections) std::fprintf(stderr, "sketchbench: error: section %s\n", f.c_str());
@@ -616,6 +620,7 @@ int main(int argc, char** argv) {
       ctx.quick = quick;
       ctx.dataset = dataset;
       ctx.descriptors = descriptors;
+      ctx.cache = !benchRetNoCache;
       ctx.command = commandLine(argc, argv);
       ctx.progress = stderrProgress();
       emit({{"section", id}, {"tables", sectionTablesJson(section(ctx))}}, "");

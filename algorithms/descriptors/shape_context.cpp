@@ -1,0 +1,214 @@
+#include "algorithms/descriptors/shape_context.h"
+
+#include <cmath>
+#include <limits>
+
+#include <Eigen/LU>
+
+#include "algorithms/core/error.h"
+#include "algorithms/descriptors/shape2d.h"
+
+namespace sb {
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+
+double meanPairwiseDistance(const Eigen::MatrixX2d& P) {
+  const Eigen::Index n = P.rows();
+  double s = 0;
+  for (Eigen::Index i = 0; i < n; ++i)
+    for (Eigen::Index j = i + 1; j < n; ++j) s += (P.row(i) - P.row(j)).norm();
+  return n > 1 ? s / (0.5 * static_cast<double>(n) * static_cast<double>(n - 1)) : 0.0;
+}
+
+// U(r) = r^2 log r^2, the TPS kernel.
+double tpsKernel(double r2) { return r2 > 0 ? r2 * std::log(r2) : 0.0; }
+} // namespace
+
+Eigen::MatrixXd shapeContextHistograms(const Eigen::MatrixX2d& P, const ShapeContextParams& p) {
+  if (p.radialBins < 1 || p.angularBins < 1 || !(p.rInner > 0) || !(p.rOuter > p.rInner))
+    throw Error(ErrorCode::InvalidArgument, "shape context: radialBins, angularBins >= 1 and 0 < rInner < rOuter");
+  const Eigen::Index n = P.rows();
+  const double mean = meanPairwiseDistance(P);
+  if (!(mean > 0)) throw Error(ErrorCode::InvalidArgument, "shape context: every point coincides");
+  const int bins = p.radialBins * p.angularBins;
+  const double logIn = std::log(p.rInner), logStep = (std::log(p.rOuter) - logIn) / p.radialBins;
+  Eigen::MatrixXd H = Eigen::MatrixXd::Zero(n, bins);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    for (Eigen::Index j = 0; j < n; ++j) {
+      if (i == j) continue;
+      const Eigen::RowVector2d d = P.row(j) - P.row(i);
+      const double r = d.norm() / mean;
+      if (r >= p.rOuter) continue;
+      const int rb = r < p.rInner ? 0 : std::min(p.radialBins - 1, static_cast<int>((std::log(r) - logIn) / logStep));
+      double a = std::atan2(d.y(), d.x());
+      if (a < 0) a += 2 * kPi;
+      const int ab = std::min(p.angularBins - 1, static_cast<int>(a / (2 * kPi) * p.angularBins));
+      H(i, rb * p.angularBins + ab) += 1.0;
+    }
+    const double s = H.row(i).sum();
+    if (s > 0) H.row(i) /= s;
+  }
+  return H;
+}
+
+ShapeContext shapeContextDescriptor(const cv::Mat& silhouette, const ShapeContextParams& p) {
+  if (p.points < 3) throw Error(ErrorCode::InvalidArgument, "shape context: points >= 3");
+  const Polyline2 c = resampleClosed(silhouetteContour(silhouette), p.points);
+  ShapeContext sc;
+  sc.points.resize(p.points, 2);
+  for (int i = 0; i < p.points; ++i) sc.points.row(i) = c.points[static_cast<std::size_t>(i)].transpose();
+  sc.histograms = shapeContextHistograms(sc.points, p);
+  if (p.mirror) {
+    Eigen::MatrixX2d flipped = sc.points;
+    flipped.col(0) *= -1.0;
+    sc.mirrored = shapeContextHistograms(flipped, p);
+  }
+  return sc;
+}
+
+Eigen::MatrixXd shapeContextCost(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
+  if (a.cols() != b.cols()) throw Error(ErrorCode::InvalidArgument, "shape context: histograms of different sizes");
+  // Histograms as columns (contiguous per point); branch-free inner loop: where
+  // u + v = 0 the numerator is 0 too, so a tiny denominator adds nothing.
+  const Eigen::MatrixXd At = a.transpose(), Bt = b.transpose();
+  const Eigen::Index K = a.cols();
+  Eigen::MatrixXd C(a.rows(), b.rows());
+  for (Eigen::Index j = 0; j < b.rows(); ++j) {
+    const double* v = Bt.col(j).data();
+    for (Eigen::Index i = 0; i < a.rows(); ++i) {
+      const double* u = At.col(i).data();
+      double s = 0;
+      for (Eigen::Index k = 0; k < K; ++k) {
+        const double d = u[k] - v[k];
+        s += d * d / (u[k] + v[k] + 1e-300);
+      }
+      C(i, j) = 0.5 * s;
+    }
+  }
+  return C;
+}
+
+std::vector<int> linearAssignment(const Eigen::MatrixXd& cost, double* total) {
+  const int n = static_cast<int>(cost.rows());
+  if (cost.cols() != n) throw Error(ErrorCode::InvalidArgument, "assignment: the cost matrix is not square");
+  if (!cost.allFinite()) throw Error(ErrorCode::InvalidArgument, "assignment: the cost matrix has non-finite entries");
+  // Shortest augmenting paths with row/column potentials u, v (1-based; column 0 is the virtual start).
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<double> u(static_cast<std::size_t>(n) + 1, 0.0), v(static_cast<std::size_t>(n) + 1, 0.0);
+  std::vector<int> rowOf(static_cast<std::size_t>(n) + 1, 0), way(static_cast<std::size_t>(n) + 1, 0);
+  for (int i = 1; i <= n; ++i) {
+    rowOf[0] = i;
+    int j0 = 0;
+    std::vector<double> minv(static_cast<std::size_t>(n) + 1, inf);
+    std::vector<char> used(static_cast<std::size_t>(n) + 1, 0);
+    do {
+      used[static_cast<std::size_t>(j0)] = 1;
+      const int i0 = rowOf[static_cast<std::size_t>(j0)];
+      double delta = inf;
+      int j1 = 0;
+      for (int j = 1; j <= n; ++j) {
+        if (used[static_cast<std::size_t>(j)]) continue;
+        const double cur = cost(i0 - 1, j - 1) - u[static_cast<std::size_t>(i0)] - v[static_cast<std::size_t>(j)];
+        if (cur < minv[static_cast<std::size_t>(j)]) minv[static_cast<std::size_t>(j)] = cur, way[static_cast<std::size_t>(j)] = j0;
+        if (minv[static_cast<std::size_t>(j)] < delta) delta = minv[static_cast<std::size_t>(j)], j1 = j;
+      }
+      for (int j = 0; j <= n; ++j) {
+        if (used[static_cast<std::size_t>(j)]) {
+          u[static_cast<std::size_t>(rowOf[static_cast<std::size_t>(j)])] += delta;
+          v[static_cast<std::size_t>(j)] -= delta;
+        } else {
+          minv[static_cast<std::size_t>(j)] -= delta;
+        }
+      }
+      j0 = j1;
+    } while (rowOf[static_cast<std::size_t>(j0)] != 0);
+    do { // augment along the path
+      const int j1 = way[static_cast<std::size_t>(j0)];
+      rowOf[static_cast<std::size_t>(j0)] = rowOf[static_cast<std::size_t>(j1)];
+      j0 = j1;
+    } while (j0);
+  }
+  std::vector<int> colOf(static_cast<std::size_t>(n), -1);
+  for (int j = 1; j <= n; ++j) colOf[static_cast<std::size_t>(rowOf[static_cast<std::size_t>(j)] - 1)] = j - 1;
+  if (total) {
+    *total = 0;
+    for (int i = 0; i < n; ++i) *total += cost(i, colOf[static_cast<std::size_t>(i)]);
+  }
+  return colOf;
+}
+
+namespace {
+// D_sc: each point's best match over the other shape, averaged both ways.
+double scDistance(const Eigen::MatrixXd& C) {
+  return C.rowwise().minCoeff().mean() + C.colwise().minCoeff().mean();
+}
+
+// A regularised TPS from `src` to `dst` (rows matched); returns the warped src
+// and the bending energy trace(W^T K W) (Belongie's I_f), scale-free: both
+// point sets are first divided by src's mean pairwise distance.
+Eigen::MatrixX2d tpsWarp(const Eigen::MatrixX2d& src, const Eigen::MatrixX2d& dst, double beta, double* bending) {
+  const Eigen::Index n = src.rows();
+  const double scale = meanPairwiseDistance(src);
+  const Eigen::MatrixX2d X = src / scale, Y = dst / scale;
+  Eigen::MatrixXd L = Eigen::MatrixXd::Zero(n + 3, n + 3);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    for (Eigen::Index j = 0; j < n; ++j) L(i, j) = tpsKernel((X.row(i) - X.row(j)).squaredNorm());
+    L(i, i) += beta; // lambda in units of the (now unit) mean distance squared
+    L(i, n) = L(n, i) = 1.0;
+    L(i, n + 1) = L(n + 1, i) = X(i, 0);
+    L(i, n + 2) = L(n + 2, i) = X(i, 1);
+  }
+  Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(n + 3, 2);
+  rhs.topRows(n) = Y;
+  const Eigen::MatrixXd sol = L.partialPivLu().solve(rhs);
+  if (!sol.allFinite()) {
+    if (bending) *bending = 0;
+    return src;
+  }
+  const Eigen::MatrixXd W = sol.topRows(n);
+  Eigen::MatrixXd K = L.topLeftCorner(n, n);
+  K.diagonal().array() -= beta;
+  if (bending) *bending = std::max(0.0, (W.transpose() * K * W).trace());
+  Eigen::MatrixX2d out(n, 2);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    Eigen::RowVector2d q = sol.row(n) + X(i, 0) * sol.row(n + 1) + X(i, 1) * sol.row(n + 2);
+    for (Eigen::Index j = 0; j < n; ++j) q += K(i, j) * W.row(j);
+    out.row(i) = q * scale;
+  }
+  return out;
+}
+} // namespace
+
+double shapeContextDistance(const ShapeContext& a, const ShapeContext& b, const ShapeContextParams& p) {
+  if (a.points.rows() != a.histograms.rows() || b.points.rows() != b.histograms.rows() || a.histograms.cols() != b.histograms.cols())
+    throw Error(ErrorCode::InvalidArgument, "shape context: descriptors of different parameters");
+  if (p.mirror && a.mirrored.rows() == a.histograms.rows() && p.iterations <= 0) {
+    ShapeContextParams plain = p;
+    plain.mirror = false;
+    ShapeContext am{a.points, a.mirrored, {}};
+    am.points.col(0) *= -1.0;
+    return std::min(shapeContextDistance(a, b, plain), shapeContextDistance(am, b, plain));
+  }
+  Eigen::MatrixXd C = shapeContextCost(a.histograms, b.histograms);
+  const bool square = a.points.rows() == b.points.rows();
+  const auto finalDistance = [&](const Eigen::MatrixXd& cost) {
+    if (!p.matchedCost || !square) return scDistance(cost);
+    double total = 0;
+    linearAssignment(cost, &total);
+    return total / static_cast<double>(cost.rows());
+  };
+  if (p.iterations <= 0 || !square) return finalDistance(C);
+  Eigen::MatrixX2d warped = a.points;
+  double bending = 0;
+  for (int it = 0; it < p.iterations; ++it) {
+    const std::vector<int> match = linearAssignment(C);
+    Eigen::MatrixX2d target(warped.rows(), 2);
+    for (Eigen::Index i = 0; i < warped.rows(); ++i) target.row(i) = b.points.row(match[static_cast<std::size_t>(i)]);
+    warped = tpsWarp(a.points, target, p.regularisation, &bending);
+    C = shapeContextCost(shapeContextHistograms(warped, p), b.histograms);
+  }
+  return finalDistance(C) + p.bendingWeight * bending;
+}
+
+} // namespace sb
