@@ -18,6 +18,7 @@
 #include "algorithms/primitives/primitive_editing.h"
 #include "algorithms/core/camera.h"
 #include "algorithms/core/polyline.h"
+#include "algorithms/core/progress.h"
 #include "algorithms/core/tri_mesh.h"
 
 class QUndoStack;
@@ -25,6 +26,7 @@ class QTreeWidget;
 class QTreeWidgetItem;
 class QPlainTextEdit;
 class QTableWidget;
+class QProgressDialog;
 class QTabWidget;
 class QActionGroup;
 class QListWidget;
@@ -315,6 +317,10 @@ private:
   QComboBox* prDataset_ = nullptr;
   QListWidget* prDescriptors_ = nullptr;
   void refreshDescriptorChoices();
+  // Long work: a modal progress dialog with Cancel (none when not interactive,
+  // e.g. under the GUI tests) and the ProgressFn that drives it.
+  std::unique_ptr<QProgressDialog> makeProgressDialog(const QString& label);
+  static sb::ProgressFn dialogProgress(QProgressDialog* dialog);
   // A surface actor in the 3D view (its own mapper, the given colour), for overlays such as boxes and primitives.
   vtkSmartPointer<vtkActor> addSceneActor(double r, double g, double b);
   void refreshPrimitives();

@@ -557,22 +557,11 @@ bool MainWindow::runSfsSweep(const QString& sweep) {
   return guarded(tr("SFS sweep"), [&] {
     const QStringList known = {"mu", "iterations", "omega", "light"};
     if (!known.contains(sweep)) throw sb::Error(sb::ErrorCode::InvalidArgument, "unknown sweep '" + sweep.toStdString() + "' (mu, iterations, omega, light)");
-    std::unique_ptr<QProgressDialog> dialog;
-    if (interactive_) {
-      dialog = std::make_unique<QProgressDialog>(tr("Running the SFS sweeps..."), tr("Cancel"), 0, 100, this);
-      dialog->setWindowModality(Qt::WindowModal);
-      dialog->setMinimumDuration(200);
-    }
+    const std::unique_ptr<QProgressDialog> dialog = makeProgressDialog(tr("Running the SFS sweeps..."));
     sb::ReportContext ctx;
     ctx.quick = true;
     ctx.command = "workbench: SFS parameter sweeps";
-    ctx.progress = [&](double f, const std::string& msg) {
-      if (!dialog) return true;
-      dialog->setValue(static_cast<int>(100 * f));
-      dialog->setLabelText(QString::fromStdString(msg));
-      QCoreApplication::processEvents();
-      return !dialog->wasCanceled();
-    };
+    ctx.progress = dialogProgress(dialog.get());
     const sb::SectionResult r = sb::sfsSection(ctx);
     const std::string file = "sfs_sweep_" + sweep.toStdString() + ".png", table = "sweep_" + sweep.toStdString();
     for (const auto& c : r.charts)

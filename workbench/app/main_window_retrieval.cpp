@@ -169,27 +169,34 @@ void MainWindow::refreshDescriptorChoices() {
   }
 }
 
+std::unique_ptr<QProgressDialog> MainWindow::makeProgressDialog(const QString& label) {
+  if (!interactive_) return nullptr;
+  auto dialog = std::make_unique<QProgressDialog>(label, tr("Cancel"), 0, 100, this);
+  dialog->setWindowModality(Qt::WindowModal);
+  dialog->setMinimumDuration(200);
+  return dialog;
+}
+
+sb::ProgressFn MainWindow::dialogProgress(QProgressDialog* dialog) {
+  return [dialog](double f, const std::string& msg) {
+    if (!dialog) return true;
+    dialog->setValue(static_cast<int>(100 * f));
+    dialog->setLabelText(QString::fromStdString(msg));
+    QCoreApplication::processEvents();
+    return !dialog->wasCanceled();
+  };
+}
+
 bool MainWindow::runDescriptorComparison(const QString& dataset, const QStringList& descriptors, bool quick) {
   return guarded(tr("Compare descriptors on %1").arg(dataset), [&] {
     if (descriptors.isEmpty()) throw sb::Error(sb::ErrorCode::InvalidArgument, "choose at least one descriptor to compare");
-    std::unique_ptr<QProgressDialog> dialog;
-    if (interactive_) {
-      dialog = std::make_unique<QProgressDialog>(tr("Comparing descriptors..."), tr("Cancel"), 0, 100, this);
-      dialog->setWindowModality(Qt::WindowModal);
-      dialog->setMinimumDuration(200);
-    }
+    const std::unique_ptr<QProgressDialog> dialog = makeProgressDialog(tr("Comparing descriptors..."));
     sb::ReportContext ctx;
     ctx.quick = quick;
     ctx.dataset = dataset.toStdString();
     for (const QString& d : descriptors) ctx.descriptors.push_back(d.toStdString());
     ctx.command = "workbench: descriptor precision-recall on " + ctx.dataset;
-    ctx.progress = [&](double f, const std::string& msg) {
-      if (!dialog) return true;
-      dialog->setValue(static_cast<int>(100 * f));
-      dialog->setLabelText(QString::fromStdString(msg));
-      QCoreApplication::processEvents();
-      return !dialog->wasCanceled();
-    };
+    ctx.progress = dialogProgress(dialog.get());
     sb::Timer t;
     const sb::SectionResult r = sb::retrievalSection(ctx);
     if (r.tables.empty() || r.charts.empty()) throw sb::Error(sb::ErrorCode::InvalidArgument, r.summary);
@@ -203,22 +210,11 @@ bool MainWindow::runDescriptorComparison(const QString& dataset, const QStringLi
 bool MainWindow::buildRetrievalIndex(const QString& dataset, const sb::IndexParams* params, int maxClasses) {
   return guarded(tr("Build retrieval index of %1").arg(dataset), [&] {
     const std::vector<sb::ModelSource> collection = sb::modelCollection(dataset.toStdString(), maxClasses);
-    std::unique_ptr<QProgressDialog> dialog;
-    if (interactive_) {
-      dialog = std::make_unique<QProgressDialog>(tr("Building the retrieval index..."), tr("Cancel"), 0, 100, this);
-      dialog->setWindowModality(Qt::WindowModal);
-      dialog->setMinimumDuration(200);
-    }
+    const std::unique_ptr<QProgressDialog> dialog = makeProgressDialog(tr("Building the retrieval index..."));
     sb::Timer t;
     auto idx = std::make_unique<sb::SketchIndex>(sb::buildIndex(
         collection, sb::fileMeshLoader(), params ? *params : sb::IndexParams{}, dataset.toStdString(), 0, 1,
-        [&](double f, const std::string& msg) {
-          if (!dialog) return true;
-          dialog->setValue(static_cast<int>(100 * f));
-          dialog->setLabelText(QString::fromStdString(msg));
-          QCoreApplication::processEvents();
-          return !dialog->wasCanceled();
-        }));
+        dialogProgress(dialog.get())));
     retrieval_->index = std::move(idx);
     retrieval_->source = dataset;
     retrieval_->hits.clear();
