@@ -68,7 +68,7 @@ struct HumanTemplate {
 HumanTemplate makeHumanTemplate(const MakeHumanData& data, const HumanVariant& variant);
 
 // The template brought to about `triangles` (thesis Table 4: ~32K, ~39K,
-// ~80K) by one Loop step and quadric decimation (template_meshes.h), its skin
+// ~80K) by Loop steps and quadric decimation (template_meshes.h), its skin
 // weights carried along (transferSkinWeights: barycentric at the closest
 // point of the original surface). Bones are unchanged.
 HumanTemplate resizeHumanTemplate(const HumanTemplate& tpl, int triangles);

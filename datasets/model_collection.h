@@ -2,6 +2,7 @@
 // Mesh collections for the retrieval index (issue 4): a data set spec
 // (psb:DIR, cgal) as the index's model list, the mesh loader that reads them,
 // and query drawings read from a sketch JSON or an image.
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -12,10 +13,19 @@
 namespace sb {
 
 // Throws sb::Error for an unknown spec or a broken collection (shape_sets.h).
+// Besides the mesh sets (psb:DIR, makehuman:DIR, cgal), "variants:N" is N
+// generated variants of the labelled CGAL meshes (issue 7's scale run: a
+// collection of any size without files): variant i is base mesh i mod B,
+// seeded by i, stretched by 0.8-1.25 along each axis, bent about its vertical
+// axis by up to 20 degrees over its height and turned by up to 30 degrees;
+// its class is the base's. Its file is the pseudo-path "variant:BASE#i".
 std::vector<ModelSource> modelCollection(const std::string& spec, int maxClasses = 0);
 
-// Reads a model's file through the project's mesh I/O (workbench/filters/mesh_io.h).
+// Reads a model's file through the project's mesh I/O (workbench/filters/mesh_io.h),
+// or generates a "variant:BASE#i" (base meshes read once and kept).
 MeshLoader fileMeshLoader();
+// The variant of `base` for seed i (what fileMeshLoader returns for "variant:BASE#i").
+TriMesh meshVariant(const TriMesh& base, std::uint64_t seed);
 
 // The query drawing of a file: a sketch JSON (its strokes, fitted like the
 // views) or an image (PNG, GIF, PGM, ...: cropped to its ink and fitted).

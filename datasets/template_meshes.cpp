@@ -32,7 +32,9 @@ TriMesh decimateTo(const TriMesh& mesh, int target) {
 
 TriMesh templateOfSize(const TriMesh& mesh, int target) {
   if (mesh.faceCount() >= target) return decimateTo(mesh, target);
-  return decimateTo(loopSubdivide(mesh), target);
+  TriMesh m = loopSubdivide(mesh);
+  while (m.faceCount() < target) m = loopSubdivide(m); // large targets (the 1M-triangle scale run) need several steps
+  return decimateTo(m, target);
 }
 
 } // namespace sb

@@ -10,7 +10,8 @@ namespace sb {
 TriMesh loopSubdivide(const TriMesh& mesh);
 // Decimates to about `targetTriangles` (quadric error metric, topology kept).
 TriMesh decimateTo(const TriMesh& mesh, int targetTriangles);
-// `mesh` brought to about `targetTriangles`: decimated when larger, Loop-subdivided then decimated when smaller.
+// `mesh` brought to about `targetTriangles`: decimated when larger; when smaller, Loop-subdivided until
+// it is at least that large, then decimated.
 TriMesh templateOfSize(const TriMesh& mesh, int targetTriangles);
 
 } // namespace sb

@@ -240,7 +240,8 @@ SketchIndex buildIndex(const std::vector<ModelSource>& collection, const MeshLoa
       return !progress || progress(0.3 * f, m);
     });
   }
-  const auto [b, e] = shardRange(static_cast<int>(collection.size()), shard, shards);
+  const std::pair<int, int> range = shardRange(static_cast<int>(collection.size()), shard, shards);
+  const int b = range.first, e = range.second; // plain ints: C++17 lambdas cannot capture structured bindings (clang)
   idx.models.resize(static_cast<std::size_t>(e - b));
   std::mutex loadLock;
   parallelChunks(b, e, [&](int i) {

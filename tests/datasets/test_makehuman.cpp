@@ -9,6 +9,7 @@
 #include "datasets/dataset_paths.h"
 #include "algorithms/primitives/primitives.h"
 #include "datasets/makehuman.h"
+#include "datasets/model_collection.h"
 #include "datasets/shape_sets.h"
 #include "tests/test_util.h"
 #include "workbench/filters/mesh_io.h"
@@ -160,4 +161,28 @@ TEST(MakeHumanSet, GeneratedOnceIntoTheCache) {
   EXPECT_EQ(std::filesystem::last_write_time(again.files[0]), stamp); // reused, not generated again
   if (before) setenv("SKETCHBENCH_CACHE_DIR", saved.c_str(), 1);
   else unsetenv("SKETCHBENCH_CACHE_DIR");
+}
+
+// variants:N (issue 7's scale run): N labelled pseudo-models over the CGAL set,
+// generated deterministically (the same seed gives the same mesh), stretched
+// within 0.8-1.25 per axis, the topology of the base kept; bad counts refused.
+TEST(Variants, SeededVariantsOfTheCgalSet) {
+  if (!std::filesystem::exists(cgalDataDir())) GTEST_SKIP() << "CGAL demo meshes absent (./run setup)";
+  const std::vector<ModelSource> v = modelCollection("variants:7", 1); // the first class: humans
+  ASSERT_EQ(v.size(), 7u);
+  EXPECT_EQ(v[0].className, "humans");
+  EXPECT_EQ(v[6].name, "v6");
+  EXPECT_NE(v[0].file.find("variant:"), std::string::npos);
+  const MeshLoader load = fileMeshLoader();
+  const TriMesh a = load(v[0]), again = load(v[0]), b = load(v[4]); // v4 shares v0's base (4 humans)
+  const TriMesh base = readMesh(v[0].file.substr(8, v[0].file.rfind('#') - 8));
+  EXPECT_EQ(a.F, base.F);
+  EXPECT_TRUE(a.V == again.V);
+  EXPECT_FALSE(a.V == b.V);
+  const Eigen::RowVector3d ext = a.V.colwise().maxCoeff() - a.V.colwise().minCoeff(), ext0 = base.V.colwise().maxCoeff() - base.V.colwise().minCoeff();
+  EXPECT_GT(ext.y() / ext0.y(), 0.79);
+  EXPECT_LT(ext.y() / ext0.y(), 1.26); // y is stretched only (the bend turns about it)
+  EXPECT_THROW(modelCollection("variants:0"), Error);
+  EXPECT_THROW(modelCollection("variants:12x"), Error);
+  EXPECT_THROW(meshVariant(TriMesh{}, 1), Error);
 }

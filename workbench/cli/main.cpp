@@ -202,6 +202,9 @@ int main(int argc, char** argv) {
   cConv->add_flag("--clean", convClean, "validate and clean (merge duplicates, drop degenerate faces, fix non-manifold)");
   cConv->add_option("--merge-tolerance", convTol, "with --clean: merge distance as a fraction of the bbox diagonal")
       ->check(CLI::Range(0.0, 0.1));
+  int convLoop = 0;
+  cConv->add_option("--loop", convLoop, "Loop-subdivide N times after cleaning (4^N x the triangles; needs a manifold mesh)")
+      ->check(CLI::Range(0, 6));
 
   // render
   std::string renMesh, renView = "0,0", renOut, renStyle = "surface";
@@ -472,6 +475,7 @@ int main(int argc, char** argv) {
         for (const auto& c : r.report.changes()) changes.push_back(c);
         mesh = std::move(r.mesh);
       }
+      for (int k = 0; k < convLoop; ++k) mesh = sb::loopSubdivide(mesh);
       sb::writeMesh(mesh, convOut);
       emit({{"input", convIn},
             {"output", convOut},
@@ -479,6 +483,7 @@ int main(int argc, char** argv) {
             {"triangles", mesh.faceCount()},
             {"polygons_triangulated", info.polygonsTriangulated},
             {"cleaned", convClean},
+            {"loop_steps", convLoop},
             {"changes", changes},
             {"ms", t.milliseconds()}},
            "");

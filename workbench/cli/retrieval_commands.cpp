@@ -38,7 +38,7 @@ RetrievalCommands::RetrievalCommands(CLI::App& app) : o_(std::make_unique<Option
   auto* idx = app.add_subcommand("index", "the sketch-retrieval index (thesis 3.3.2): line-drawing views, GALIF bags of words");
   idx->require_subcommand(1);
   o.build = idx->add_subcommand("build", "build an index (or one shard of it) of a mesh collection");
-  o.build->add_option("--dataset", o.dataset, "psb:DIR (Class/m<id>.obj + .cla), makehuman:DIR (a MakeHuman data folder or Class/<mesh> folders) or cgal (the embedded default)")->required();
+  o.build->add_option("--dataset", o.dataset, "psb:DIR (Class/m<id>.obj + .cla), makehuman:DIR (a MakeHuman data folder or Class/<mesh> folders), cgal (the embedded default) or variants:N (N generated variants of the CGAL set: scale runs)")->required();
   o.build->add_option("--out", o.out, "the index file to write")->required();
   o.build->add_option("--shard", o.shard, "build shard i of n (0-based), e.g. 3/8; merge the shards with 'index merge'");
   o.build->add_option("--elevations", o.elevations, "camera circles' elevations in degrees (default -45,-15,15,45)")->delimiter(',');
