@@ -93,6 +93,17 @@ std::vector<std::pair<int, Eigen::Vector3d>> readTarget(const std::string& path,
   return out;
 }
 
+namespace {
+// A JSON vertex index: an integer in [0, nv) (a huge or fractional number is a
+// format error, not a conversion: found by fuzzing, mh_weights).
+int vertexIndexOf(const json& v, int nv, const std::string& path, const std::string& what) {
+  if (!v.is_number_integer()) bad(path, what + ": vertex index " + v.dump() + " is not an integer");
+  const long long i = v.get<long long>();
+  if (i < 0 || i >= nv) bad(path, what + " uses vertex " + std::to_string(i) + " (the mesh has " + std::to_string(nv) + ")");
+  return static_cast<int>(i);
+}
+} // namespace
+
 void parseMhskel(const std::string& text, const std::string& skelPath, int nv, MakeHumanData& d) {
   const json skel = parseJson(text, skelPath);
   d.boneNames.clear(), d.boneParents.clear(), d.headJoint.clear(), d.tailJoint.clear();
@@ -113,11 +124,7 @@ void parseMhskel(const std::string& text, const std::string& skelPath, int nv, M
         std::vector<int> idx;
         const json& list = joints.at(b.at(which == 0 ? "head" : "tail").get<std::string>());
         if (!list.is_array()) bad(skelPath, "joint of bone " + name + " is not a list of vertices");
-        for (const auto& v : list) {
-          const int i = v.get<int>();
-          if (i < 0 || i >= nv) bad(skelPath, "joint of bone " + name + " uses vertex " + std::to_string(i));
-          idx.push_back(i);
-        }
+        for (const auto& v : list) idx.push_back(vertexIndexOf(v, nv, skelPath, "joint of bone " + name));
         (which == 0 ? d.headJoint : d.tailJoint).push_back(idx);
       }
     }
@@ -139,9 +146,9 @@ SkinWeights parseMhw(const std::string& text, const std::string& wPath, int nv, 
       if (it == index.end()) continue; // weights of bones the rig does not have
       if (!list.is_array()) bad(wPath, "the weights of bone " + bone + " are not a list");
       for (const auto& pair : list) {
-        const int v = pair.at(0).get<int>();
+        const int v = vertexIndexOf(pair.at(0), nv, wPath, "weight of bone " + bone);
         const double w = pair.at(1).get<double>();
-        if (v < 0 || v >= nv || !(w >= 0) || !std::isfinite(w)) bad(wPath, "bad weight entry for bone " + bone);
+        if (!(w >= 0) || !std::isfinite(w)) bad(wPath, "bad weight entry for bone " + bone);
         trip.emplace_back(v, it->second, w);
       }
     }

@@ -121,8 +121,8 @@ std::string projectToString(const Project& project, const std::string& projectDi
   return j.dump(1) + "\n";
 }
 
-Project projectFromString(const std::string& text, const std::string& projectDir) {
-  const json j = parseJson(text, "project file");
+namespace {
+Project projectFromJsonUnchecked(const json& j, const std::string& projectDir) {
   if (!j.is_object() || j.value("format", std::string()) != "sketchbench-project")
     throw Error(ErrorCode::FileFormat, "not a SketchBench project (missing \"format\": \"sketchbench-project\")");
   const int version = j.value("version", 0);
@@ -202,6 +202,16 @@ Project projectFromString(const std::string& text, const std::string& projectDir
     return p;
   } catch (const json::exception& e) {
     throw Error(ErrorCode::FileFormat, std::string("project file has a missing or mistyped field: ") + e.what());
+  }
+}
+} // namespace
+
+Project projectFromString(const std::string& text, const std::string& projectDir) {
+  const json j = parseJson(text, "project file");
+  try {
+    return projectFromJsonUnchecked(j, projectDir);
+  } catch (const json::exception& e) { // a field of the wrong type (found by fuzzing: project)
+    throw Error(ErrorCode::FileFormat, std::string("project file: unexpected layout: ") + e.what());
   }
 }
 

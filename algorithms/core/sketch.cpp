@@ -68,7 +68,8 @@ json toJson(const Sketch& s) {
   return j;
 }
 
-Sketch sketchFromJson(const json& j) {
+namespace {
+Sketch sketchFromJsonUnchecked(const json& j) {
   if (!j.is_object() || j.value("format", std::string()) != "sketchbench-sketch")
     throw Error(ErrorCode::FileFormat, "not a SketchBench sketch (missing \"format\": \"sketchbench-sketch\")");
   const int version = j.value("version", 0);
@@ -120,6 +121,15 @@ Sketch sketchFromJson(const json& j) {
     return s;
   } catch (const json::exception& e) {
     throw Error(ErrorCode::FileFormat, std::string("sketch JSON has a missing or mistyped field: ") + e.what());
+  }
+}
+} // namespace
+
+Sketch sketchFromJson(const json& j) {
+  try {
+    return sketchFromJsonUnchecked(j);
+  } catch (const json::exception& e) { // a field of the wrong type (found by fuzzing: sketch)
+    throw Error(ErrorCode::FileFormat, std::string("sketch: unexpected layout: ") + e.what());
   }
 }
 

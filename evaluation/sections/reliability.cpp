@@ -1,14 +1,73 @@
-// Report section "reliability" (issue 7): what the reliability work measures
-// inside the report run itself. So far: SIGKILL during the save of a large
-// project (evaluation/crash_safety.h). The sanitizer run (./run test
-// --sanitize) reports through ctest, not here.
+// Report section "reliability" (issue 7): SIGKILL during the save of a large
+// project, measured inside the report run (evaluation/crash_safety.h); and the
+// figures of the runs too long for a report, read from the files they leave:
+// fuzzing (build-fuzz/fuzz-log.tsv, written by ./run fuzz: the latest run of
+// each target) and the sharded 10,000-model index
+// (reports/scale/scale.json, written by evaluation/scale/sharded_index.sh).
+// The sanitizer run (./run test --sanitize) reports through ctest, not here.
 #include <filesystem>
+#include <fstream>
+#include <optional>
+#include <map>
 #include <random>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
 
 #include "evaluation/crash_safety.h"
 #include "evaluation/report.h"
 
 namespace sb {
+
+namespace {
+
+// The latest line per target of ./run fuzz's log: time, target, seconds, executions, crash files, coverage.
+std::optional<ResultsTable> fuzzTable(const std::filesystem::path& log) {
+  std::ifstream in(log);
+  if (!in) return std::nullopt;
+  std::map<std::string, std::vector<std::string>> latest;
+  for (std::string line; std::getline(in, line);) {
+    std::vector<std::string> f;
+    std::stringstream ls(line);
+    for (std::string x; std::getline(ls, x, '\t');) f.push_back(x);
+    if (f.size() == 6) latest[f[1]] = f;
+  }
+  if (latest.empty()) return std::nullopt;
+  ResultsTable t;
+  t.name = "fuzzing";
+  t.title = "libFuzzer runs (./run fuzz NAME SECONDS; clang-14, ASan + UBSan): the latest run of each target";
+  t.source = log.string();
+  t.addColumn("target").addColumn("when").addColumn("seconds", "s").addColumn("executions").addColumn("crashes").addColumn("coverage_edges");
+  const auto num = [](const std::string& x) {
+    try {
+      return static_cast<long long>(std::stoll(x));
+    } catch (const std::exception&) {
+      return 0LL;
+    }
+  };
+  for (const auto& [target, f] : latest)
+    t.addRow({{"target", target}, {"when", f[0]}, {"seconds", num(f[2])}, {"executions", num(f[3])}, {"crashes", num(f[4])}, {"coverage_edges", num(f[5])}});
+  return t;
+}
+
+std::optional<ResultsTable> scaleTable(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  if (!in) return std::nullopt;
+  const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+  if (j.is_discarded() || !j.is_object() || !j.contains("models")) return std::nullopt;
+  ResultsTable t;
+  t.name = "scale_index";
+  t.title = "Sharded retrieval index (evaluation/scale/sharded_index.sh: variants:N, GNU parallel, merge, query)";
+  t.source = file.string();
+  t.addColumn("models").addColumn("shards").addColumn("parallel_jobs").addColumn("build_s", "s").addColumn("models_per_s")
+      .addColumn("merge_s", "s").addColumn("bytes_per_model", "B").addColumn("query_ms", "ms");
+  t.addRow({{"models", j.value("models", 0LL)}, {"shards", j.value("shards", 0LL)}, {"parallel_jobs", j.value("parallel_jobs", 0LL)},
+            {"build_s", j.value("build_s", 0.0)}, {"models_per_s", j.value("models_per_s", 0.0)}, {"merge_s", j.value("merge_s", 0.0)},
+            {"bytes_per_model", j.value("bytes_per_model", 0LL)}, {"query_ms", j.value("query_ms_median", 0.0)}});
+  return t;
+}
+
+} // namespace
 
 SectionResult reliabilitySection(const ReportContext& ctx) {
   namespace fs = std::filesystem;
@@ -43,6 +102,11 @@ SectionResult reliabilitySection(const ReportContext& ctx) {
               "Interrupted saves: kills that left the temporary file behind (the kill landed inside a write). Goal: 0 failures." +
               (s.firstFailure.empty() ? std::string() : " First failure: " + s.firstFailure + ".");
   r.tables = {t};
+  const std::filesystem::path source(SB_SOURCE_DIR);
+  if (auto f = fuzzTable(source / "build-fuzz" / "fuzz-log.tsv")) r.tables.push_back(*f);
+  else r.summary += " No fuzzing log (build-fuzz/fuzz-log.tsv): run ./run fuzz NAME [SECONDS].";
+  if (auto sc = scaleTable(source / "reports" / "scale" / "scale.json")) r.tables.push_back(*sc);
+  else r.summary += " No scale run (reports/scale/scale.json): run evaluation/scale/sharded_index.sh.";
   return r;
 }
 

@@ -135,7 +135,7 @@ DistanceRun shapeContextDistances(const std::vector<cv::Mat>& shapes, const Shap
     }
   }, std::max(1, N / 8));
   if (cancelled) throw Error(ErrorCode::Cancelled, "retrieval: shape-context matching cancelled");
-  if (symmetric) r.D.triangularView<Eigen::StrictlyLower>() = r.D.transpose();
+  if (symmetric) r.D.triangularView<Eigen::StrictlyLower>() = r.D.transpose().eval(); // no aliasing of the two halves
   r.msQuery = tq.milliseconds() * cv::getNumThreads() / N; // one query matched against every shape, one thread
   return r;
 }

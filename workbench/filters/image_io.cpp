@@ -32,9 +32,14 @@ int gifRead(GifFileType* gif, GifByteType* out, int n) {
 // First frame of a GIF as 8-bit BGR (palette applied, transparent -> background).
 cv::Mat readGif(const std::string& path, const std::string& data) {
   GifBuffer buf{&data};
+  // giflib's GifErrorString returns NULL for codes it does not know (found by fuzzing: image_*).
+  const auto gifError = [](int code) {
+    const char* m = GifErrorString(code);
+    return m ? std::string(m) : "giflib error " + std::to_string(code);
+  };
   int err = 0;
   GifFileType* gif = DGifOpen(&buf, gifRead, &err);
-  if (!gif) throw Error(ErrorCode::FileFormat, path + ": not a GIF image (" + GifErrorString(err) + ")");
+  if (!gif) throw Error(ErrorCode::FileFormat, path + ": not a GIF image (" + gifError(err) + ")");
   struct Closer {
     GifFileType* g;
     ~Closer() {
@@ -43,7 +48,7 @@ cv::Mat readGif(const std::string& path, const std::string& data) {
     }
   } closer{gif};
   if (DGifSlurp(gif) != GIF_OK || gif->ImageCount < 1)
-    throw Error(ErrorCode::FileFormat, path + ": corrupt GIF (" + GifErrorString(gif->Error) + ")");
+    throw Error(ErrorCode::FileFormat, path + ": corrupt GIF (" + gifError(gif->Error) + ")");
   const int W = gif->SWidth, H = gif->SHeight;
   if (W <= 0 || H <= 0 || static_cast<long long>(W) * H > (1LL << 28))
     throw Error(ErrorCode::FileFormat, path + ": GIF has an invalid size");
