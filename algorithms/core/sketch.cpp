@@ -82,10 +82,11 @@ Sketch sketchFromJsonUnchecked(const json& j) {
     Sketch s;
     if (j.contains("canvas")) {
       const auto c = vec2FromJson(j["canvas"], "sketch.canvas");
+      // Range first, then the conversion (a huge double cast to int is undefined: found by fuzzing, sketch).
+      if (!(c.x() >= 1 && c.y() >= 1 && c.x() <= 65536 && c.y() <= 65536))
+        throw Error(ErrorCode::FileFormat, "sketch.canvas must be two sizes in 1..65536");
       s.canvasWidth = static_cast<int>(c.x());
       s.canvasHeight = static_cast<int>(c.y());
-      if (s.canvasWidth <= 0 || s.canvasHeight <= 0 || s.canvasWidth > 65536 || s.canvasHeight > 65536)
-        throw Error(ErrorCode::FileFormat, "sketch.canvas must be two sizes in 1..65536");
     }
     const json& strokes = j.at("strokes");
     if (!strokes.is_array()) throw Error(ErrorCode::FileFormat, "sketch.strokes must be an array");
