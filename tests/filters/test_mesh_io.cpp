@@ -9,6 +9,7 @@
 #include "algorithms/core/file_util.h"
 #include "datasets/dataset_paths.h"
 #include "workbench/filters/mesh_io.h"
+#include "workbench/filters/vtp_check.h"
 #include "tests/test_util.h"
 
 using namespace sb;
@@ -130,6 +131,46 @@ TEST(MeshIo, MalformedFilesGiveNamedErrors) {
   } catch (const Error& e) {
     EXPECT_EQ(e.code(), ErrorCode::FileNotFound);
   }
+}
+
+// VTK's XML reader allocates what a VTP declares before reading it (a fuzzed
+// file made it ask for 6.5 GB); checkVtpSizes refuses impossible sizes first.
+TEST(MeshIo, VtpSizesAreCheckedBeforeVtkReadsThem) {
+  test::TempDir dir;
+  const std::string good = dir.file("cube.vtp");
+  writeMesh(test::unitCube(), good); // VTK's default: zlib-compressed appended raw arrays
+  const std::string text = readFile(good);
+  ASSERT_NE(text.find("compressor="), std::string::npos);
+  ASSERT_NE(text.find("format=\"appended\""), std::string::npos);
+  EXPECT_NO_THROW(checkVtpSizes(good, text));
+  // A Piece with 10^11 points in a file of a few KB.
+  std::string huge = text;
+  const std::size_t at = huge.find("NumberOfPoints=\"");
+  ASSERT_NE(at, std::string::npos);
+  huge.replace(at, std::strlen("NumberOfPoints=\"8"), "NumberOfPoints=\"100000000000");
+  expectReadError(dir.write("huge.vtp", huge), "points, more than a file");
+  // The block table of the first appended array overwritten: 0xffffffff blocks.
+  std::string blocks = text;
+  const std::size_t data = blocks.find('_', blocks.find("<AppendedData")) + 1;
+  for (int k = 0; k < 4; ++k) blocks[data + static_cast<std::size_t>(k)] = '\xff';
+  expectReadError(dir.write("blocks.vtp", blocks), "compressed blocks");
+  // A block size beyond any expansion of the file (the second header word).
+  const std::size_t word = text.find("header_type=\"UInt64\"") != std::string::npos ? 8 : 4;
+  std::string size = text;
+  for (std::size_t k = word; k < 2 * word; ++k) size[data + k] = '\x7f';
+  expectReadError(dir.write("size.vtp", size), "uncompressed bytes");
+  // An offset past the end, and an appended array without an appended section.
+  std::string offset = text;
+  const std::size_t o = offset.find("offset=\"0\"");
+  ASSERT_NE(o, std::string::npos);
+  offset.replace(o, std::strlen("offset=\"0\""), "offset=\"99999999\"");
+  expectReadError(dir.write("offset.vtp", offset), "beyond the end");
+  std::string noSection = text.substr(0, text.find("<AppendedData")) + "</VTKFile>\n";
+  expectReadError(dir.write("nosection.vtp", noSection), "no <AppendedData>");
+  // A count that is not a number.
+  std::string negative = text;
+  negative.replace(at, std::strlen("NumberOfPoints=\"8"), "NumberOfPoints=\"-8");
+  expectReadError(dir.write("negative.vtp", negative), "is not a count");
 }
 
 TEST(MeshIo, TruncatedBinaryPlyIsCaught) {

@@ -24,6 +24,7 @@
 #include "algorithms/core/error.h"
 #include "algorithms/core/file_util.h"
 #include "workbench/filters/vtk_conversions.h"
+#include "workbench/filters/vtp_check.h"
 
 namespace sb {
 
@@ -477,6 +478,7 @@ PolygonSoup parsePly(const std::string& path, const std::string& data) {
 PolygonSoup parseVtp(const std::string& path, const std::string& data) {
   if (data.find("<VTKFile") == std::string::npos || data.find("PolyData") == std::string::npos)
     formatError(path, "not a VTK XML PolyData file (no <VTKFile type=\"PolyData\">)");
+  checkVtpSizes(path, data); // VTK allocates what the file declares before reading it
   vtkNew<vtkXMLPolyDataReader> reader;
   reader->SetFileName(path.c_str());
   std::string errors;

@@ -1,0 +1,182 @@
+#include "workbench/filters/vtp_check.h"
+
+#include <algorithm>
+#include <cstdint>
+#include <cstring>
+#include <vector>
+
+#include "algorithms/core/error.h"
+
+namespace sb {
+
+namespace {
+
+// zlib's largest expansion is about 1032:1; with the headers, any array of a
+// file of L bytes decodes to fewer than kMaxRatio * L + kSlack bytes.
+constexpr double kMaxRatio = 1100.0;
+constexpr double kSlack = 65536.0;
+
+[[noreturn]] void fail(const std::string& path, const std::string& what) {
+  throw Error(ErrorCode::FileFormat, path + ": " + what);
+}
+
+// The value of attribute `name` in the tag text (between '<' and '>'); "" when absent.
+std::string attribute(const std::string& tag, const char* name) {
+  const std::string key = std::string(" ") + name + "=\"";
+  std::size_t at = tag.find(key);
+  if (at == std::string::npos) {
+    const std::string alt = std::string("\n") + name + "=\""; // attributes on their own lines
+    at = tag.find(alt);
+    if (at == std::string::npos) return {};
+  }
+  const std::size_t begin = at + key.size(), end = tag.find('"', begin);
+  return end == std::string::npos ? std::string() : tag.substr(begin, end - begin);
+}
+
+// A non-negative integer attribute (absent: 0); anything else is refused.
+double count(const std::string& path, const std::string& tag, const char* name) {
+  const std::string v = attribute(tag, name);
+  if (v.empty()) return 0;
+  double n = 0;
+  for (const char c : v) {
+    if (c < '0' || c > '9') fail(path, std::string("attribute ") + name + "=\"" + v + "\" is not a count");
+    n = n * 10 + (c - '0');
+  }
+  return n;
+}
+
+// Every tag named `element` (its text between '<' and '>') with where it ends.
+struct Tag {
+  std::string text;
+  std::size_t end;
+};
+std::vector<Tag> tags(const std::string& data, const char* element) {
+  std::vector<Tag> out;
+  const std::string open = std::string("<") + element;
+  for (std::size_t at = data.find(open); at != std::string::npos; at = data.find(open, at + 1)) {
+    const char next = at + open.size() < data.size() ? data[at + open.size()] : '\0';
+    if (next != ' ' && next != '\n' && next != '\t' && next != '\r' && next != '>' && next != '/') continue;
+    const std::size_t end = data.find('>', at);
+    if (end == std::string::npos) break;
+    out.push_back({data.substr(at, end - at + 1), end + 1});
+  }
+  return out;
+}
+
+int base64Value(char c) {
+  if (c >= 'A' && c <= 'Z') return c - 'A';
+  if (c >= 'a' && c <= 'z') return c - 'a' + 26;
+  if (c >= '0' && c <= '9') return c - '0' + 52;
+  if (c == '+') return 62;
+  if (c == '/') return 63;
+  return -1;
+}
+
+// Up to `bytes` bytes decoded from base64 text starting at `from` (whitespace skipped).
+std::vector<unsigned char> base64Prefix(const std::string& data, std::size_t from, std::size_t bytes) {
+  std::vector<unsigned char> out;
+  std::uint32_t acc = 0;
+  int bits = 0;
+  for (std::size_t i = from; i < data.size() && out.size() < bytes; ++i) {
+    const int v = base64Value(data[i]);
+    if (v < 0) {
+      if (data[i] == ' ' || data[i] == '\n' || data[i] == '\r' || data[i] == '\t') continue;
+      break; // '=' padding, '<' of the closing tag, or garbage
+    }
+    acc = (acc << 6) | static_cast<std::uint32_t>(v);
+    bits += 6;
+    if (bits >= 8) {
+      bits -= 8;
+      out.push_back(static_cast<unsigned char>((acc >> bits) & 0xff));
+    }
+  }
+  return out;
+}
+
+double word(const unsigned char* p, int size, bool bigEndian) {
+  std::uint64_t v = 0;
+  for (int k = 0; k < size; ++k) {
+    const int byte = bigEndian ? k : size - 1 - k;
+    v = (v << 8) | p[byte];
+  }
+  return static_cast<double>(v);
+}
+
+} // namespace
+
+void checkVtpSizes(const std::string& path, const std::string& data) {
+  const std::vector<Tag> file = tags(data, "VTKFile");
+  if (file.empty()) fail(path, "no <VTKFile> element");
+  const std::string& root = file.front().text;
+  const std::string headerType = attribute(root, "header_type");
+  const int headerSize = headerType.empty() || headerType == "UInt32" ? 4 : headerType == "UInt64" ? 8 : 0;
+  if (headerSize == 0) fail(path, "header_type=\"" + headerType + "\" (UInt32 or UInt64 expected)");
+  const bool compressed = !attribute(root, "compressor").empty();
+  const bool bigEndian = attribute(root, "byte_order") == "BigEndian";
+  const double length = static_cast<double>(data.size());
+  const double bound = kMaxRatio * length + kSlack;
+
+  // Element counts: each point takes 3 values of at least 4 bytes, each cell at least one offset and one index.
+  for (const Tag& piece : tags(data, "Piece")) {
+    const double points = count(path, piece.text, "NumberOfPoints");
+    double cells = 0;
+    for (const char* name : {"NumberOfVerts", "NumberOfLines", "NumberOfStrips", "NumberOfPolys"}) cells += count(path, piece.text, name);
+    if (points * 12.0 > bound) fail(path, "a Piece declares " + attribute(piece.text, "NumberOfPoints") + " points, more than a file of " + std::to_string(data.size()) + " bytes can hold");
+    if (cells * 8.0 > bound) fail(path, "a Piece declares more cells than a file of " + std::to_string(data.size()) + " bytes can hold");
+  }
+
+  // Where the appended data starts ('_' after <AppendedData>), and how it is encoded.
+  std::size_t appended = std::string::npos;
+  bool appendedBase64 = false;
+  const std::vector<Tag> app = tags(data, "AppendedData");
+  if (!app.empty()) {
+    appendedBase64 = attribute(app.front().text, "encoding") == "base64";
+    const std::size_t underscore = data.find('_', app.front().end);
+    if (underscore != std::string::npos) appended = underscore + 1;
+  }
+
+  for (const Tag& array : tags(data, "DataArray")) {
+    const std::string format = attribute(array.text, "format");
+    const std::string name = attribute(array.text, "Name");
+    const std::string what = "array '" + name + "'";
+    const double declared = count(path, array.text, "NumberOfTuples") * std::max(1.0, count(path, array.text, "NumberOfComponents"));
+    if (declared > bound) fail(path, what + " declares " + attribute(array.text, "NumberOfTuples") + " tuples, more than the file can hold");
+    std::size_t at = 0;
+    bool base64 = false;
+    double available = 0; // bytes of data from `at` to where this array's data must end
+    if (format == "appended") {
+      if (appended == std::string::npos) fail(path, what + " is appended but the file has no <AppendedData> section");
+      const double offset = count(path, array.text, "offset");
+      if (static_cast<double>(appended) + offset >= length) fail(path, what + " has offset " + attribute(array.text, "offset") + " beyond the end of the file");
+      at = appended + static_cast<std::size_t>(offset);
+      base64 = appendedBase64;
+    } else if (format == "binary") {
+      at = array.end;
+      base64 = true;
+    } else {
+      continue; // ascii: VTK reads the values it finds
+    }
+    available = length - static_cast<double>(at);
+    if (base64) available *= 0.75;
+    // The header: [bytes] uncompressed; [blocks, block size, last block size, compressed sizes...] compressed.
+    const std::size_t headBytes = static_cast<std::size_t>(headerSize) * (compressed ? 3 : 1);
+    std::vector<unsigned char> head;
+    if (base64) head = base64Prefix(data, at, headBytes);
+    else if (at + headBytes <= data.size()) head.assign(data.begin() + static_cast<std::ptrdiff_t>(at), data.begin() + static_cast<std::ptrdiff_t>(at + headBytes));
+    if (head.size() < headBytes) fail(path, what + ": its header runs past the end of the file");
+    if (!compressed) {
+      const double bytes = word(head.data(), headerSize, bigEndian);
+      if (bytes > available) fail(path, what + " declares " + std::to_string(static_cast<unsigned long long>(bytes)) + " bytes, past the end of the file");
+      continue;
+    }
+    const double blocks = word(head.data(), headerSize, bigEndian);
+    const double blockSize = word(head.data() + headerSize, headerSize, bigEndian);
+    const double lastSize = word(head.data() + 2 * headerSize, headerSize, bigEndian);
+    if (blocks * headerSize > available) fail(path, what + " declares " + std::to_string(static_cast<unsigned long long>(blocks)) + " compressed blocks, more than the file holds");
+    const double uncompressed = blocks > 0 ? (blocks - 1) * blockSize + (lastSize > 0 ? lastSize : blockSize) : 0;
+    if (blockSize > bound || lastSize > bound || uncompressed > bound)
+      fail(path, what + " declares " + std::to_string(static_cast<unsigned long long>(uncompressed)) + " uncompressed bytes, more than a file of " + std::to_string(data.size()) + " bytes can expand to");
+  }
+}
+
+} // namespace sb
