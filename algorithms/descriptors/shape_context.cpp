@@ -1,7 +1,9 @@
 #include "algorithms/descriptors/shape_context.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include <Eigen/LU>
 
@@ -21,6 +23,15 @@ double meanPairwiseDistance(const Eigen::MatrixX2d& P) {
   return n > 1 ? s / (0.5 * static_cast<double>(n) * static_cast<double>(n - 1)) : 0.0;
 }
 
+// The mirror image of a contour: x flipped and the order reversed, so that it
+// runs the same way round as the original (tangent frames and ordered matching
+// stay consistent).
+Eigen::MatrixX2d mirrorImage(const Eigen::MatrixX2d& P) {
+  Eigen::MatrixX2d m = P.colwise().reverse();
+  m.col(0) *= -1.0;
+  return m;
+}
+
 // U(r) = r^2 log r^2, the TPS kernel.
 double tpsKernel(double r2) { return r2 > 0 ? r2 * std::log(r2) : 0.0; }
 } // namespace
@@ -35,14 +46,21 @@ Eigen::MatrixXd shapeContextHistograms(const Eigen::MatrixX2d& P, const ShapeCon
   const double logIn = std::log(p.rInner), logStep = (std::log(p.rOuter) - logIn) / p.radialBins;
   Eigen::MatrixXd H = Eigen::MatrixXd::Zero(n, bins);
   for (Eigen::Index i = 0; i < n; ++i) {
+    double frame = 0; // the angle of the reference direction
+    if (p.rotationInvariant && n > 2) {
+      const Eigen::RowVector2d t = P.row((i + 1) % n) - P.row((i + n - 1) % n);
+      frame = std::atan2(t.y(), t.x());
+    }
     for (Eigen::Index j = 0; j < n; ++j) {
       if (i == j) continue;
       const Eigen::RowVector2d d = P.row(j) - P.row(i);
       const double r = d.norm() / mean;
       if (r >= p.rOuter) continue;
       const int rb = r < p.rInner ? 0 : std::min(p.radialBins - 1, static_cast<int>((std::log(r) - logIn) / logStep));
-      double a = std::atan2(d.y(), d.x());
+      double a = std::atan2(d.y(), d.x()) - frame;
       if (a < 0) a += 2 * kPi;
+      if (a < 0) a += 2 * kPi; // frame and atan2 each in [-pi, pi]
+      if (a >= 2 * kPi) a -= 2 * kPi;
       const int ab = std::min(p.angularBins - 1, static_cast<int>(a / (2 * kPi) * p.angularBins));
       H(i, rb * p.angularBins + ab) += 1.0;
     }
@@ -59,11 +77,7 @@ ShapeContext shapeContextDescriptor(const cv::Mat& silhouette, const ShapeContex
   sc.points.resize(p.points, 2);
   for (int i = 0; i < p.points; ++i) sc.points.row(i) = c.points[static_cast<std::size_t>(i)].transpose();
   sc.histograms = shapeContextHistograms(sc.points, p);
-  if (p.mirror) {
-    Eigen::MatrixX2d flipped = sc.points;
-    flipped.col(0) *= -1.0;
-    sc.mirrored = shapeContextHistograms(flipped, p);
-  }
+  if (p.mirror) sc.mirrored = shapeContextHistograms(mirrorImage(sc.points), p);
   return sc;
 }
 
@@ -138,6 +152,27 @@ std::vector<int> linearAssignment(const Eigen::MatrixXd& cost, double* total) {
   return colOf;
 }
 
+double orderedMatchingCost(const Eigen::MatrixXd& C, int shift, double skipCost) {
+  const Eigen::Index n = C.rows(), m = C.cols();
+  if (n == 0 || m == 0) throw Error(ErrorCode::InvalidArgument, "ordered matching: an empty cost matrix");
+  if (!(skipCost >= 0) || !std::isfinite(skipCost)) throw Error(ErrorCode::InvalidArgument, "ordered matching: skipCost must be finite and >= 0");
+  shift = static_cast<int>(((shift % m) + m) % m);
+  // One row of the table at a time: row[j] = the best alignment of rows 0..i-1 with columns 0..j-1.
+  std::vector<double> row(static_cast<std::size_t>(m) + 1);
+  for (Eigen::Index j = 0; j <= m; ++j) row[static_cast<std::size_t>(j)] = static_cast<double>(j) * skipCost;
+  for (Eigen::Index i = 1; i <= n; ++i) {
+    double diagonal = row[0];
+    row[0] = static_cast<double>(i) * skipCost;
+    for (Eigen::Index j = 1; j <= m; ++j) {
+      const double up = row[static_cast<std::size_t>(j)];
+      const double matched = diagonal + C(i - 1, (j - 1 + shift) % m);
+      row[static_cast<std::size_t>(j)] = std::min({matched, up + skipCost, row[static_cast<std::size_t>(j - 1)] + skipCost});
+      diagonal = up;
+    }
+  }
+  return row[static_cast<std::size_t>(m)];
+}
+
 namespace {
 // D_sc: each point's best match over the other shape, averaged both ways.
 double scDistance(const Eigen::MatrixXd& C) {
@@ -178,19 +213,29 @@ Eigen::MatrixX2d tpsWarp(const Eigen::MatrixX2d& src, const Eigen::MatrixX2d& ds
   }
   return out;
 }
-} // namespace
 
-double shapeContextDistance(const ShapeContext& a, const ShapeContext& b, const ShapeContextParams& p) {
-  if (a.points.rows() != a.histograms.rows() || b.points.rows() != b.histograms.rows() || a.histograms.cols() != b.histograms.cols())
-    throw Error(ErrorCode::InvalidArgument, "shape context: descriptors of different parameters");
-  if (p.mirror && a.mirrored.rows() == a.histograms.rows() && p.iterations <= 0) {
-    ShapeContextParams plain = p;
-    plain.mirror = false;
-    ShapeContext am{a.points, a.mirrored, {}};
-    am.points.col(0) *= -1.0;
-    return std::min(shapeContextDistance(a, b, plain), shapeContextDistance(am, b, plain));
+// The ordered alignment over the circular start offsets of smallest diagonal
+// cost (each diagonal term capped at two skips, what the alignment pays at
+// most for a pair), per point of the two shapes.
+double orderedDistance(const Eigen::MatrixXd& C, const ShapeContextParams& p) {
+  const Eigen::Index n = C.rows(), m = C.cols();
+  std::vector<std::pair<double, int>> shifts(static_cast<std::size_t>(m));
+  for (Eigen::Index s = 0; s < m; ++s) {
+    double d = 0;
+    for (Eigen::Index i = 0; i < n; ++i) d += std::min(C(i, (i * m / n + s) % m), 2 * p.skipCost);
+    shifts[static_cast<std::size_t>(s)] = {d, static_cast<int>(s)};
   }
+  const std::size_t tried = static_cast<std::size_t>(std::clamp<Eigen::Index>(p.shiftCandidates, 1, m));
+  std::partial_sort(shifts.begin(), shifts.begin() + static_cast<std::ptrdiff_t>(tried), shifts.end());
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < tried; ++k) best = std::min(best, orderedMatchingCost(C, shifts[k].second, p.skipCost));
+  return 2.0 * best / static_cast<double>(n + m);
+}
+
+// One matching of a (as it is) against b.
+double matchedDistance(const ShapeContext& a, const ShapeContext& b, const ShapeContextParams& p) {
   Eigen::MatrixXd C = shapeContextCost(a.histograms, b.histograms);
+  if (p.matching == ShapeContextMatching::Ordered) return orderedDistance(C, p);
   const bool square = a.points.rows() == b.points.rows();
   const auto finalDistance = [&](const Eigen::MatrixXd& cost) {
     if (!p.matchedCost || !square) return scDistance(cost);
@@ -209,6 +254,16 @@ double shapeContextDistance(const ShapeContext& a, const ShapeContext& b, const 
     C = shapeContextCost(shapeContextHistograms(warped, p), b.histograms);
   }
   return finalDistance(C) + p.bendingWeight * bending;
+}
+} // namespace
+
+double shapeContextDistance(const ShapeContext& a, const ShapeContext& b, const ShapeContextParams& p) {
+  if (a.points.rows() != a.histograms.rows() || b.points.rows() != b.histograms.rows() || a.histograms.cols() != b.histograms.cols())
+    throw Error(ErrorCode::InvalidArgument, "shape context: descriptors of different parameters");
+  const double plain = matchedDistance(a, b, p);
+  if (!p.mirror || a.mirrored.rows() != a.histograms.rows()) return plain;
+  const ShapeContext am{mirrorImage(a.points), a.mirrored, {}};
+  return std::min(plain, matchedDistance(am, b, p));
 }
 
 } // namespace sb

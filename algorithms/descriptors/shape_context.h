@@ -12,6 +12,15 @@
 // the other shape, averaged both ways) plus bendingWeight times the TPS
 // bending energy; or (matchedCost) the mean chi-square cost of the final
 // one-to-one assignment instead of D_sc.
+//
+// Angles are measured from each point's tangent by default (Belongie et al.
+// 2002, section 3.3: "the tangent vector as the positive x-axis", complete
+// rotation invariance): MPEG-7 holds rotated members in many classes, and the
+// absolute frame costs 20 bull's-eye points there (docs/methods/descriptors/sc.md).
+// The correspondence is either the one-to-one assignment above or (Ordered) the
+// order-preserving alignment of the two contours by dynamic programming with a
+// cost per unmatched point (Ling & Jacobs 2007, section 4), over the circular
+// start offsets whose diagonal cost is smallest.
 #include <vector>
 
 #include <Eigen/Core>
@@ -19,19 +28,28 @@
 
 namespace sb {
 
+// How the points of two shapes are put in correspondence.
+enum class ShapeContextMatching {
+  Assignment, // one-to-one, minimum total cost, order ignored (Hungarian; Belongie et al.)
+  Ordered,    // contour order kept, points may stay unmatched at skipCost each (DP; Ling & Jacobs)
+};
+
 struct ShapeContextParams {
   int points = 100;
   int radialBins = 5;
   int angularBins = 12;
   double rInner = 0.125; // of the mean pairwise distance (Belongie: 1/8)
   double rOuter = 2.0;   // (Belongie: 2)
-  int iterations = 0;    // TPS warps after the first matching (Belongie: 3 for MPEG-7 with appearance)
+  bool rotationInvariant = true; // angles from each point's tangent (false: from the image x axis)
+  ShapeContextMatching matching = ShapeContextMatching::Assignment;
+  double skipCost = 0.3;   // Ordered: the cost of one unmatched point (Ling & Jacobs' tau; chi-square costs are in [0, 1])
+  int shiftCandidates = 8; // Ordered: circular start offsets aligned (those of smallest diagonal cost)
+  int iterations = 0;    // Assignment: TPS warps after the first matching (Belongie: 3 for MPEG-7 with appearance)
   double regularisation = 1.0; // TPS lambda = regularisation x (mean distance)^2 (Belongie's beta; scale-free)
   double bendingWeight = 0.3;  // Belongie's 0.3 D_be
   bool matchedCost = true;     // the assignment's mean cost (true) or Belongie's D_sc (false)
-  // Also match the first shape's mirror image (x flipped) and keep the smaller distance (without TPS warps;
-  // twice the matchings). MPEG-7 classes hold mirrored shapes: on 14 of its classes (every fifth) bull's-eye
-  // 75.9 % against 72.1 % without. Off by default, as Belongie et al. match.
+  // Also match the first shape's mirror image (x flipped, contour order reversed) and keep the smaller
+  // distance (twice the matchings). MPEG-7 classes hold mirrored shapes (docs/methods/descriptors/sc.md).
   bool mirror = false;
 };
 
@@ -39,17 +57,27 @@ struct ShapeContextParams {
 struct ShapeContext {
   Eigen::MatrixX2d points;
   Eigen::MatrixXd histograms;
-  Eigen::MatrixXd mirrored; // the histograms of the points with x flipped (params.mirror; else empty)
+  Eigen::MatrixXd mirrored; // the histograms of the mirror image: x flipped, order reversed (params.mirror; else empty)
 };
 
 // Throws sb::Error (InvalidArgument) for an empty silhouette or points < 3.
 ShapeContext shapeContextDescriptor(const cv::Mat& silhouette, const ShapeContextParams& params = {});
-// The histograms of arbitrary points (as shapeContextDescriptor computes them).
+// The histograms of arbitrary points (as shapeContextDescriptor computes them);
+// with rotationInvariant the rows are taken as a closed contour in order (the
+// tangent at point i is the direction from point i-1 to point i+1).
 Eigen::MatrixXd shapeContextHistograms(const Eigen::MatrixX2d& points, const ShapeContextParams& params = {});
 // Chi-square cost matrix (eq 2.2): C(i, j) = 1/2 sum_k (a_ik - b_jk)^2 / (a_ik + b_jk).
 Eigen::MatrixXd shapeContextCost(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b);
 // The distance above; symmetric when iterations = 0. Throws for different parameters' sizes.
+// Ordered matching needs the points in contour order (as the descriptor samples them); it is
+// symmetric up to where each circular contour is cut open (within 0.1 % on the tests' shapes).
 double shapeContextDistance(const ShapeContext& a, const ShapeContext& b, const ShapeContextParams& params = {});
+
+// The order-preserving alignment cost of rows to columns of a cost matrix
+// (rows and columns each in contour order, columns read circularly from
+// `shift`): the minimum over monotone alignments of the matched costs plus
+// skipCost per unmatched row or column (dynamic programming, O(rows x cols)).
+double orderedMatchingCost(const Eigen::MatrixXd& cost, int shift, double skipCost);
 
 // Minimum-cost perfect assignment of rows to columns of a square cost matrix
 // (the Hungarian method with potentials, O(n^3)): result[i] is row i's column.

@@ -53,6 +53,26 @@ const std::map<std::string, double>& publishedBullseye() {
 } // namespace
 
 static std::vector<std::string> builtDescriptors2d() { return {"fd", "zernike", "art", "sc", "css", "sift-bof"}; }
+
+// Shape-context variants by name: "sc" (Belongie's assignment in the tangent
+// frame) with options appended by '+': mirror (the mirror image matched too),
+// ordered (Ling & Jacobs' order-preserving alignment), absolute (the image
+// frame, no rotation invariance). Throws for another option.
+static bool isShapeContextName(const std::string& name) { return name == "sc" || name.rfind("sc+", 0) == 0; }
+static ShapeContextParams shapeContextParamsOf(const std::string& name) {
+  ShapeContextParams p;
+  std::size_t at = 2;
+  while (at < name.size()) {
+    const std::size_t next = name.find('+', at + 1);
+    const std::string option = name.substr(at + 1, next == std::string::npos ? std::string::npos : next - at - 1);
+    if (option == "mirror") p.mirror = true;
+    else if (option == "ordered") p.matching = ShapeContextMatching::Ordered;
+    else if (option == "absolute") p.rotationInvariant = false;
+    else throw Error(ErrorCode::InvalidArgument, "descriptor '" + name + "': unknown shape-context option '" + option + "' (mirror, ordered, absolute)");
+    at = next == std::string::npos ? name.size() : next;
+  }
+  return p;
+}
 static std::vector<std::string> builtDescriptors3d() { return {"d2", "shd", "lfd", "spectrum", "esf", "vfh", "galif"}; }
 
 namespace {
@@ -71,7 +91,12 @@ std::string descriptorParamsText(const std::string& name) {
   if (name == "fd") { const FourierParams p; o << p.samples << ',' << p.coefficients; }
   else if (name == "zernike") { const ZernikeParams p; o << p.order << ',' << p.grid; }
   else if (name == "art") { const ArtParams p; o << p.radial << ',' << p.angular << ',' << p.grid; }
-  else if (name == "sc") { const ShapeContextParams p; o << p.points << ',' << p.radialBins << ',' << p.angularBins << ',' << p.rInner << ',' << p.rOuter << ',' << p.iterations << ',' << p.regularisation << ',' << p.bendingWeight << ',' << p.matchedCost << ',' << p.mirror; }
+  else if (isShapeContextName(name)) {
+    const ShapeContextParams p = shapeContextParamsOf(name);
+    o << p.points << ',' << p.radialBins << ',' << p.angularBins << ',' << p.rInner << ',' << p.rOuter << ',' << p.rotationInvariant << ','
+      << static_cast<int>(p.matching) << ',' << p.skipCost << ',' << p.shiftCandidates << ',' << p.iterations << ',' << p.regularisation << ','
+      << p.bendingWeight << ',' << p.matchedCost << ',' << p.mirror;
+  }
   else if (name == "css") { const CssParams p; o << p.samples << ',' << p.minHeight << ',' << p.alignRatio << ',' << p.maxShift << ',' << p.globalWeight << ',' << p.maxPasses; }
   else if (name == "sift-bof") { const SiftBofParams p; o << p.size << ',' << p.fill << ',' << p.blurSigma << ',' << p.words << ',' << p.trainingFeatures << ',' << p.seed; }
   else if (name == "d2") { const D2Params p; o << p.pairs << ',' << p.bins << ',' << p.maxRatio << ',' << p.seed; }
@@ -110,11 +135,10 @@ void throwFirstError(const std::vector<std::string>& errors, const std::vector<s
     if (!errors[i].empty()) throw Error(ErrorCode::InvalidArgument, files[i] + ": " + errors[i]);
 }
 
-// Shape context: every pair matched (linear assignment; symmetric without TPS
+// Shape context: every pair matched (linear assignment, or the ordered alignment, symmetric to 0.1 %; without TPS
 // warps, so only i < j is matched), rows in parallel, progress per row.
-DistanceRun shapeContextDistances(const std::vector<cv::Mat>& shapes, const ShapeSet& set, const ProgressFn& progress) {
+DistanceRun shapeContextDistances(const std::vector<cv::Mat>& shapes, const ShapeSet& set, const ShapeContextParams& p, const ProgressFn& progress) {
   const int N = static_cast<int>(shapes.size());
-  const ShapeContextParams p;
   std::vector<ShapeContext> d(static_cast<std::size_t>(N));
   Timer td;
   throwFirstError(describeAll(N, [&](int i) { d[static_cast<std::size_t>(i)] = shapeContextDescriptor(shapes[static_cast<std::size_t>(i)], p); }), set.files);
@@ -182,7 +206,7 @@ DistanceRun siftBofDistances(const std::vector<cv::Mat>& shapes, const ShapeSet&
 }
 
 DistanceRun silhouetteDistances(const std::string& name, const std::vector<cv::Mat>& shapes, const ShapeSet& set, const ProgressFn& progress) {
-  if (name == "sc") return shapeContextDistances(shapes, set, progress);
+  if (isShapeContextName(name)) return shapeContextDistances(shapes, set, shapeContextParamsOf(name), progress);
   if (name == "css") return cssDistances(shapes, set);
   if (name == "sift-bof") return siftBofDistances(shapes, set);
   const int N = static_cast<int>(shapes.size());
@@ -286,9 +310,13 @@ SectionResult retrievalSection(const ReportContext& ctx) {
   std::vector<std::string> names = ctx.descriptors.empty() ? (meshes ? builtDescriptors3d() : builtDescriptors2d()) : ctx.descriptors;
   for (const auto& n : names) {
     const auto built = meshes ? builtDescriptors3d() : builtDescriptors2d();
+    if (!meshes && isShapeContextName(n)) {
+      shapeContextParamsOf(n); // refuses unknown options
+      continue;
+    }
     if (std::find(built.begin(), built.end(), n) == built.end())
       throw Error(ErrorCode::InvalidArgument, "descriptor '" + n + "' does not apply to " + set.name +
-                                                  ": silhouette data sets take fd, zernike, art, sc, css, sift-bof; mesh collections take d2, shd, lfd, spectrum, esf, vfh, galif");
+                                                  ": silhouette data sets take fd, zernike, art, sc (sc+mirror, sc+ordered, sc+absolute), css, sift-bof; mesh collections take d2, shd, lfd, spectrum, esf, vfh, galif");
   }
   const int N = static_cast<int>(set.files.size());
   std::vector<cv::Mat> shapes(meshes ? 0 : static_cast<std::size_t>(N));
@@ -414,7 +442,7 @@ SectionResult retrievalSection(const ReportContext& ctx) {
         "(EVALUATION.md); bull's-eye: same-class shapes among the 40 nearest (itself included) over 20 per query. "
         "fd: centroid-distance Fourier descriptor (128 samples, 32 magnitudes / F0, L2); zernike: moment magnitudes up to "
         "order 12 on a 96 x 96 lattice over the unit disk around the centroid (L2); art: the MPEG-7 angular radial transform (3 x 12, L1); "
-        "sc: shape context (100 contour points, 5 x 12 log-polar bins, chi-square, the optimal assignment's mean cost; no TPS warps); "
+        "sc: shape context (100 contour points, 5 x 12 log-polar bins in each point's tangent frame, chi-square, the optimal assignment's mean cost; no TPS warps; sc+mirror also matches the mirror image, sc+ordered aligns the contours in order by DP, sc+absolute uses the image frame); "
         "css: curvature scale space peaks of a 200-point contour with circularity and eccentricity, shift- and mirror-aligned matching; "
         "sift-bof: OpenCV SIFT keypoints of the blurred silhouette, a 200-word k-means vocabulary of the set's own features, tf-idf, "
         "1 - cosine. Published figures from the papers (EVALUATION.md). Distance matrices are cached (from_cache).";

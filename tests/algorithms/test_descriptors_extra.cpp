@@ -56,7 +56,9 @@ cv::Mat rectangle(int size, int w, int h) {
 TEST(ShapeContext, LogPolarBinsByHand) {
   Eigen::MatrixX2d P(3, 2);
   P << 0, 0, 1, 0, 2, 0;
-  const Eigen::MatrixXd H = shapeContextHistograms(P);
+  ShapeContextParams absolute;
+  absolute.rotationInvariant = false;
+  const Eigen::MatrixXd H = shapeContextHistograms(P, absolute);
   ASSERT_EQ(H.cols(), 60);
   EXPECT_DOUBLE_EQ(H(0, 3 * 12 + 0), 0.5);
   EXPECT_DOUBLE_EQ(H(0, 4 * 12 + 0), 0.5);
@@ -70,6 +72,74 @@ TEST(ShapeContext, LogPolarBinsByHand) {
   EXPECT_DOUBLE_EQ(C(0, 2), 1.0);
   EXPECT_NEAR(C(0, 1), 0.5, 1e-12); // bin (3, 0) shared; (4, 0) and (3, 6) each 0.25 / 0.5; halved
   EXPECT_THROW(shapeContextHistograms(Eigen::MatrixX2d::Zero(3, 2)), Error);
+  // In the tangent frame (the default), read as the closed contour 0 -> 1 -> 2 -> 0: the tangent at 0 is
+  // P1 - P2 = (-1, 0) (frame angle pi), so the others, at angle 0, fall in bin 6; at 2 the tangent P0 - P1
+  // is (-1, 0) too and the others, at angle pi, fall in bin 0; at 1 the tangent P2 - P0 is the x axis.
+  const Eigen::MatrixXd T = shapeContextHistograms(P);
+  EXPECT_DOUBLE_EQ(T(0, 3 * 12 + 6), 0.5);
+  EXPECT_DOUBLE_EQ(T(0, 4 * 12 + 6), 0.5);
+  EXPECT_DOUBLE_EQ(T(2, 3 * 12 + 0), 0.5);
+  EXPECT_DOUBLE_EQ(T(2, 4 * 12 + 0), 0.5);
+  EXPECT_DOUBLE_EQ(T(1, 3 * 12 + 0), 0.5);
+  EXPECT_DOUBLE_EQ(T(1, 3 * 12 + 6), 0.5);
+}
+
+// The ordered alignment by hand, then against every monotone alignment of
+// small random matrices (choose k rows and k columns, match them in order, pay
+// skipCost for each of the others).
+TEST(ShapeContext, OrderedMatchingIsTheBestMonotoneAlignment) {
+  Eigen::MatrixXd C(3, 3);
+  C << 0, 1, 1, 1, 0, 1, 1, 1, 0;
+  EXPECT_DOUBLE_EQ(orderedMatchingCost(C, 0, 0.3), 0.0);
+  // Columns read from 1: (1, 2, 0). Best: rows 1, 2 with columns 1, 2 (cost 0), row 0 and column 0 skipped (0.6).
+  EXPECT_NEAR(orderedMatchingCost(C, 1, 0.3), 0.6, 1e-12);
+  EXPECT_NEAR(orderedMatchingCost(C, 1, 1.0), 2.0, 1e-12); // two skips (2.0) still beat the shifted diagonal (3.0)
+  EXPECT_NEAR(orderedMatchingCost(C, 4, 0.3), 0.6, 1e-12); // shifts are modulo the columns
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(0, 1);
+  for (int trial = 0; trial < 4; ++trial) {
+    const int n = 4, m = 5;
+    Eigen::MatrixXd R(n, m);
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < m; ++j) R(i, j) = u(rng);
+    const int shift = trial;
+    double best = 1e300;
+    for (int rows = 0; rows < (1 << n); ++rows)
+      for (int cols = 0; cols < (1 << m); ++cols) {
+        if (__builtin_popcount(rows) != __builtin_popcount(cols)) continue;
+        std::vector<int> ri, ci;
+        for (int i = 0; i < n; ++i) if (rows >> i & 1) ri.push_back(i);
+        for (int j = 0; j < m; ++j) if (cols >> j & 1) ci.push_back(j);
+        double s = 0.25 * (n + m - 2 * static_cast<int>(ri.size()));
+        for (std::size_t k = 0; k < ri.size(); ++k) s += R(ri[k], (ci[k] + shift) % m);
+        best = std::min(best, s);
+      }
+    EXPECT_NEAR(orderedMatchingCost(R, shift, 0.25), best, 1e-12);
+  }
+  EXPECT_THROW(orderedMatchingCost(Eigen::MatrixXd(0, 3), 0, 0.3), Error);
+  EXPECT_THROW(orderedMatchingCost(C, 0, -1.0), Error);
+}
+
+// The tangent frame makes the histograms, and so the distance, blind to rotation;
+// the image frame is not. A rotated star then matches itself with either matching.
+TEST(ShapeContext, TangentFrameIsRotationInvariant) {
+  const cv::Mat a = star(240, 5, 80, 35, 0.0, {120, 120}), turned = star(240, 5, 80, 35, 0.7, {120, 120});
+  const cv::Mat r = rectangle(240, 160, 40);
+  ShapeContextParams absolute;
+  absolute.rotationInvariant = false;
+  for (const ShapeContextMatching matching : {ShapeContextMatching::Assignment, ShapeContextMatching::Ordered}) {
+    ShapeContextParams p;
+    p.matching = matching;
+    absolute.matching = matching;
+    const ShapeContext sa = shapeContextDescriptor(a, p), st = shapeContextDescriptor(turned, p), sr = shapeContextDescriptor(r, p);
+    const double same = shapeContextDistance(sa, st, p), other = shapeContextDistance(sa, sr, p);
+    EXPECT_LT(same, 0.25 * other) << same << " vs " << other;
+    const double sameAbsolute = shapeContextDistance(shapeContextDescriptor(a, absolute), shapeContextDescriptor(turned, absolute), absolute);
+    EXPECT_GT(sameAbsolute, 2.0 * same) << sameAbsolute << " vs " << same;
+    // The assignment is symmetric; the ordered alignment up to where each circular contour is cut open.
+    const double ab = shapeContextDistance(sa, sr, p), ba = shapeContextDistance(sr, sa, p);
+    EXPECT_NEAR(ab, ba, matching == ShapeContextMatching::Assignment ? 1e-9 : 0.01 * ab);
+  }
 }
 
 TEST(ShapeContext, LinearAssignmentIsOptimal) {
@@ -129,6 +199,9 @@ TEST(ShapeContext, InvariantToTranslationAndScaleAndSeparatesShapes) {
   const ShapeContext sm = shapeContextDescriptor(star(200, 5, 80, 35, 0.0, {100, 100}), mirror);
   const ShapeContext am = shapeContextDescriptor(m, mirror), ap = shapeContextDescriptor(m, plain);
   EXPECT_LT(shapeContextDistance(sm, am, mirror), 0.5 * shapeContextDistance(a, ap, plain));
+  // The mirror image runs the contour the other way round: ordered matching finds it too.
+  mirror.matching = plain.matching = ShapeContextMatching::Ordered;
+  EXPECT_LT(shapeContextDistance(sm, am, mirror), 0.5 * shapeContextDistance(shapeContextDescriptor(star(200, 5, 80, 35, 0.0, {100, 100}), plain), ap, plain));
 }
 
 // A disk is convex: its curvature never changes sign, so its CSS image is

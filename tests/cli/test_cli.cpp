@@ -427,14 +427,19 @@ TEST(Cli, BenchRetrievalScoresDescriptorsOnMpeg7) {
   EXPECT_EQ(t["rows"][1]["published_bullseye"].get<double>(), 70.22);
   EXPECT_EQ(t["rows"][2]["published_bullseye"].get<double>(), 75.44);
   if (fs::exists(*root + "/kimia99")) { // shape context with matching on Kimia-99: the ranks table
-    const CliRun k = sketchbench("bench retrieval --no-cache --dataset kimia99 --descriptor sc", dir);
+    const CliRun k = sketchbench("bench retrieval --no-cache --dataset kimia99 --descriptor sc,sc+ordered+mirror", dir);
     ASSERT_EQ(k.status, 0) << k.err;
     const json tables = json::parse(k.out)["tables"];
-    ASSERT_EQ(tables["kimia99"]["rows"].size(), 1u);
-    const json row = tables["kimia99"]["rows"][0];
-    EXPECT_EQ(row["descriptor"], "sc");
-    EXPECT_GE(row["rank1"].get<int>(), 90); // of 99 (measured 99; Belongie et al. report 97)
-    EXPECT_LE(row["rank10"].get<int>(), row["rank1"].get<int>());
+    ASSERT_EQ(tables["kimia99"]["rows"].size(), 2u);
+    for (int v = 0; v < 2; ++v) {
+      const json row = tables["kimia99"]["rows"][v];
+      EXPECT_EQ(row["descriptor"], v == 0 ? "sc" : "sc+ordered+mirror");
+      EXPECT_GE(row["rank1"].get<int>(), 90); // of 99 (measured 99 both; Belongie et al. report 97)
+      EXPECT_LE(row["rank10"].get<int>(), row["rank1"].get<int>());
+    }
+    const CliRun unknown = sketchbench("bench retrieval --dataset kimia99 --descriptor sc+bogus", dir);
+    EXPECT_NE(unknown.status, 0);
+    EXPECT_NE(unknown.err.find("unknown shape-context option 'bogus'"), std::string::npos) << unknown.err;
   }
   if (fs::exists(*root + "/psb-dev")) { // the PSB subset, first 4 classes: 3D descriptors and synthetic sketch queries
     const CliRun p = sketchbench("bench retrieval --no-cache --quick --dataset psb --descriptor d2,lfd,galif,spectrum,esf,vfh", dir);

@@ -429,7 +429,7 @@ int main(int argc, char** argv) {
   auto* cBenchRet = cBench->add_subcommand("retrieval", "shape descriptors on a data set: PSB measures, bull's-eye / Kimia ranks, PR curve, GALIF speed");
   cBenchRet->add_option("--dataset", benchRetDataset, "mpeg7:DIR, kimia99:DIR, tari:DIR (silhouettes), psb:DIR, cgal (meshes) or a short name (default mpeg7)");
   cBenchRet->add_option("--descriptor", benchRetDescriptors,
-                        "comma-separated: fd, zernike, art, sc, css, sift-bof (silhouettes); d2, shd, lfd, spectrum, esf, vfh, galif (meshes). "
+                        "comma-separated: fd, zernike, art, sc, css, sift-bof (silhouettes; sc variants: sc+mirror, sc+ordered, sc+ordered+mirror, sc+absolute); d2, shd, lfd, spectrum, esf, vfh, galif (meshes). "
                         "Default: every one for the data set (sc on MPEG-7: about a million matchings, 11 min on 2 cores, then cached)")->delimiter(',');
   cBenchRet->add_flag("--no-cache", benchRetNoCache, "recompute distance matrices instead of reusing cached ones (datasets/cache/retrieval)");
   cBenchRet->add_flag("--quick", benchRetQuick, "the first 10 classes only");
