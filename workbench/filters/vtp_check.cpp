@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <vector>
 
@@ -93,6 +94,13 @@ std::vector<unsigned char> base64Prefix(const std::string& data, std::size_t fro
   return out;
 }
 
+// A count read from the file as text (it may exceed every integer type).
+std::string countText(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.0f", v);
+  return buf;
+}
+
 double word(const unsigned char* p, int size, bool bigEndian) {
   std::uint64_t v = 0;
   for (int k = 0; k < size; ++k) {
@@ -166,16 +174,16 @@ void checkVtpSizes(const std::string& path, const std::string& data) {
     if (head.size() < headBytes) fail(path, what + ": its header runs past the end of the file");
     if (!compressed) {
       const double bytes = word(head.data(), headerSize, bigEndian);
-      if (bytes > available) fail(path, what + " declares " + std::to_string(static_cast<unsigned long long>(bytes)) + " bytes, past the end of the file");
+      if (bytes > available) fail(path, what + " declares " + countText(bytes) + " bytes, past the end of the file");
       continue;
     }
     const double blocks = word(head.data(), headerSize, bigEndian);
     const double blockSize = word(head.data() + headerSize, headerSize, bigEndian);
     const double lastSize = word(head.data() + 2 * headerSize, headerSize, bigEndian);
-    if (blocks * headerSize > available) fail(path, what + " declares " + std::to_string(static_cast<unsigned long long>(blocks)) + " compressed blocks, more than the file holds");
+    if (blocks * headerSize > available) fail(path, what + " declares " + countText(blocks) + " compressed blocks, more than the file holds");
     const double uncompressed = blocks > 0 ? (blocks - 1) * blockSize + (lastSize > 0 ? lastSize : blockSize) : 0;
     if (blockSize > bound || lastSize > bound || uncompressed > bound)
-      fail(path, what + " declares " + std::to_string(static_cast<unsigned long long>(uncompressed)) + " uncompressed bytes, more than a file of " + std::to_string(data.size()) + " bytes can expand to");
+      fail(path, what + " declares " + countText(uncompressed) + " uncompressed bytes, more than a file of " + std::to_string(data.size()) + " bytes can expand to");
   }
 }
 
