@@ -67,5 +67,8 @@ set_tests_properties(gui.workbench PROPERTIES ENVIRONMENT "${SB_TEST_ENV}_gui;${
 add_test(NAME build.no_qt5_linked
   COMMAND sh -c "out=$(ldd \"$1\") || exit 2; echo \"$out\" | grep -q libQt6Widgets || { echo 'Qt 6 not linked'; exit 1; }; if echo \"$out\" | grep libQt5; then echo 'Qt 5 is linked'; exit 1; fi" sh $<TARGET_FILE:sketchbench>)
 
+# Security basics (issue 7): no process started with user-supplied strings.
+add_test(NAME reliability.no_shell_outs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/reliability/no_shell_outs.sh ${PROJECT_SOURCE_DIR})
+
 # Fuzz targets: corpus and crash-regression replays (and libFuzzer executables with SB_FUZZ=ON).
 add_subdirectory(fuzz)

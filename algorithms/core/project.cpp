@@ -16,17 +16,34 @@ using nlohmann::json;
 
 namespace {
 
+// Inside the project folder: the path relative to it; outside: the absolute
+// path (format 2: a file the user chose outside the folder is stored as such,
+// so that a relative path never needs to climb out of it).
 std::string relativeTo(const std::string& path, const std::string& dir) {
   if (path.empty()) return path;
   std::error_code ec;
   const fs::path rel = fs::relative(fs::absolute(path), fs::absolute(dir), ec);
-  return ec || rel.empty() ? fs::absolute(path).string() : rel.generic_string();
+  if (ec || rel.empty() || *rel.begin() == "..") return fs::absolute(path).lexically_normal().string();
+  return rel.generic_string();
 }
 
-std::string resolve(const std::string& path, const std::string& dir) {
+// A stored path made absolute. Format 2 refuses a relative path that leaves
+// the project folder ("../../x", "a/../../x"): only an absolute path, which
+// the user chose and can read in the file, may point elsewhere (issue 7,
+// security). Format 1 files, whose writer stored outside files as "../...",
+// are migrated: their paths resolve as written.
+std::string resolve(const std::string& path, const std::string& dir, int version, const std::string& what) {
   if (path.empty()) return path;
   const fs::path p(path);
-  return (p.is_absolute() ? p : fs::absolute(fs::path(dir) / p)).lexically_normal().string();
+  if (p.is_absolute()) return p.lexically_normal().string();
+  const fs::path base = fs::absolute(dir).lexically_normal();
+  const fs::path full = (base / p).lexically_normal();
+  if (version >= 2) {
+    const fs::path rel = full.lexically_relative(base);
+    if (rel.empty() || *rel.begin() == "..")
+      throw Error(ErrorCode::FileFormat, what + " '" + path + "' leaves the project folder (a file outside it is stored by its absolute path)");
+  }
+  return full.string();
 }
 
 json meshToJson(const TriMesh& m) {
@@ -136,7 +153,7 @@ Project projectFromJsonUnchecked(const json& j, const std::string& projectDir) {
     p.title = j.value("title", std::string("Untitled"));
     for (const auto& m : j.value("meshes", json::array())) {
       ProjectMesh pm;
-      pm.path = resolve(m.at("path").get<std::string>(), projectDir);
+      pm.path = resolve(m.at("path").get<std::string>(), projectDir, version, "mesh path");
       pm.name = m.value("name", fs::path(pm.path).filename().string());
       p.meshes.push_back(pm);
     }
@@ -152,7 +169,7 @@ Project projectFromJsonUnchecked(const json& j, const std::string& projectDir) {
       p.filters.push_back(pf);
     }
     if (j.contains("sketch")) p.sketch = sketchFromJson(j["sketch"]);
-    p.sketch.referenceImage = resolve(p.sketch.referenceImage, projectDir);
+    p.sketch.referenceImage = resolve(p.sketch.referenceImage, projectDir, version, "reference image path");
     if (j.contains("camera")) p.camera = cameraFromJson(j["camera"]);
     if (j.contains("guided_curves")) p.guidedCurves = curvesFromJson(j["guided_curves"], p.sketch, "guided_curves");
     if (j.contains("joint_pairs")) p.jointPairs = jointPairsFromJson(j["joint_pairs"]);

@@ -65,11 +65,14 @@ struct Project {
   std::vector<ProjectPrimitive> primitives; // the hybrid modeller's base mesh
 };
 
-constexpr int kProjectFormatVersion = 1;
+// 2: paths outside the project folder stored absolute, relative ones may not leave it;
+// 1: outside paths stored as "../..." (read and migrated: saved again as 2).
+constexpr int kProjectFormatVersion = 2;
 
-// Serialises with paths relative to `projectDir` (absolute when on another root).
+// Serialises with paths inside `projectDir` relative to it, others absolute.
 std::string projectToString(const Project& project, const std::string& projectDir);
-// Parses and resolves relative paths against `projectDir`. Newer versions are refused.
+// Parses and resolves relative paths against `projectDir`. Newer versions are
+// refused, and (format 2) relative paths that leave `projectDir`.
 Project projectFromString(const std::string& text, const std::string& projectDir);
 
 Project loadProject(const std::string& path);

@@ -1,10 +1,11 @@
 // Report section "reliability" (issue 7): SIGKILL during the save of a large
 // project, measured inside the report run (evaluation/crash_safety.h); and the
 // figures of the runs too long for a report, read from the files they leave:
-// fuzzing (build-fuzz/fuzz-log.tsv, written by ./run fuzz: the latest run of
-// each target) and the sharded 10,000-model index
+// fuzzing (build-fuzz/fuzz-log.tsv, written by ./run fuzz: summed per
+// target) and the sharded 10,000-model index
 // (reports/scale/scale.json, written by evaluation/scale/sharded_index.sh).
 // The sanitizer run (./run test --sanitize) reports through ctest, not here.
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <optional>
@@ -21,23 +22,12 @@ namespace sb {
 
 namespace {
 
-// The latest line per target of ./run fuzz's log: time, target, seconds, executions, crash files, coverage.
+// ./run fuzz's log summed per target (a line per run: time, target, seconds,
+// executions, crash files new in that run, coverage in edges): runs, total
+// seconds and executions, crashes found, the largest coverage reached.
 std::optional<ResultsTable> fuzzTable(const std::filesystem::path& log) {
   std::ifstream in(log);
   if (!in) return std::nullopt;
-  std::map<std::string, std::vector<std::string>> latest;
-  for (std::string line; std::getline(in, line);) {
-    std::vector<std::string> f;
-    std::stringstream ls(line);
-    for (std::string x; std::getline(ls, x, '\t');) f.push_back(x);
-    if (f.size() == 6) latest[f[1]] = f;
-  }
-  if (latest.empty()) return std::nullopt;
-  ResultsTable t;
-  t.name = "fuzzing";
-  t.title = "libFuzzer runs (./run fuzz NAME SECONDS; clang-14, ASan + UBSan): the latest run of each target";
-  t.source = log.string();
-  t.addColumn("target").addColumn("when").addColumn("seconds", "s").addColumn("executions").addColumn("crashes").addColumn("coverage_edges");
   const auto num = [](const std::string& x) {
     try {
       return static_cast<long long>(std::stoll(x));
@@ -45,8 +35,32 @@ std::optional<ResultsTable> fuzzTable(const std::filesystem::path& log) {
       return 0LL;
     }
   };
-  for (const auto& [target, f] : latest)
-    t.addRow({{"target", target}, {"when", f[0]}, {"seconds", num(f[2])}, {"executions", num(f[3])}, {"crashes", num(f[4])}, {"coverage_edges", num(f[5])}});
+  struct Total {
+    long long runs = 0, seconds = 0, executions = 0, crashes = 0, coverage = 0;
+    std::string last;
+  };
+  std::map<std::string, Total> totals;
+  for (std::string line; std::getline(in, line);) {
+    std::vector<std::string> f;
+    std::stringstream ls(line);
+    for (std::string x; std::getline(ls, x, '\t');) f.push_back(x);
+    if (f.size() != 6) continue;
+    Total& t = totals[f[1]];
+    ++t.runs;
+    t.seconds += num(f[2]);
+    t.executions += num(f[3]);
+    t.crashes += num(f[4]);
+    t.coverage = std::max(t.coverage, num(f[5]));
+    t.last = f[0];
+  }
+  if (totals.empty()) return std::nullopt;
+  ResultsTable t;
+  t.name = "fuzzing";
+  t.title = "libFuzzer runs (./run fuzz NAME SECONDS; clang-14, ASan + UBSan), summed per target over every run in the log";
+  t.source = log.string();
+  t.addColumn("target").addColumn("runs").addColumn("seconds", "s").addColumn("executions").addColumn("crashes").addColumn("coverage_edges").addColumn("last_run");
+  for (const auto& [target, x] : totals)
+    t.addRow({{"target", target}, {"runs", x.runs}, {"seconds", x.seconds}, {"executions", x.executions}, {"crashes", x.crashes}, {"coverage_edges", x.coverage}, {"last_run", x.last}});
   return t;
 }
 

@@ -199,6 +199,50 @@ TEST(Project, SaveLoadRoundTripWithRelativePaths) {
   EXPECT_EQ(back.sketch.strokes.size(), 1u);
 }
 
+// Security (issue 7): a relative path in a project file may not leave the
+// project folder; a file the user chose outside it is stored by its absolute
+// path. Format 1 files (which stored outside files as "../...") are migrated.
+TEST(Project, PathsCannotLeaveTheProjectFolder) {
+  test::TempDir dir, elsewhere;
+  namespace fs = std::filesystem;
+  Project p;
+  p.meshes.push_back({"outside", elsewhere.file("m.obj")});
+  saveProject(p, dir.file("p.sbproj"));
+  const std::string text = readFile(dir.file("p.sbproj"));
+  EXPECT_NE(text.find(fs::path(elsewhere.file("m.obj")).lexically_normal().string()), std::string::npos) << text;
+  EXPECT_EQ(text.find("\"../"), std::string::npos) << "no climbing relative path is written";
+  EXPECT_EQ(fs::path(loadProject(dir.file("p.sbproj")).meshes.at(0).path), fs::path(elsewhere.file("m.obj")).lexically_normal());
+
+  const auto project = [](int version, const std::string& mesh, const std::string& image) {
+    return R"({"format":"sketchbench-project","version":)" + std::to_string(version) + R"(,"meshes":[{"path":")" + mesh +
+           R"("}],"sketch":{"format":"sketchbench-sketch","version":1,"strokes":[],"reference_image":")" + image + R"("}})";
+  };
+  const auto expectRefused = [&](const std::string& text, const std::string& needle) {
+    try {
+      projectFromString(text, dir.path().string());
+      ADD_FAILURE() << "accepted " << text;
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+    }
+  };
+  expectRefused(project(2, "../evil.obj", ""), "mesh path '../evil.obj' leaves the project folder");
+  expectRefused(project(2, "sub/../../evil.obj", ""), "leaves the project folder");
+  expectRefused(project(2, "in.obj", "../../etc/ref.png"), "reference image path");
+  const Project inside = projectFromString(project(2, "sub/../in.obj", "img/ref.png"), dir.path().string());
+  EXPECT_EQ(fs::path(inside.meshes.at(0).path), (fs::path(dir.path()) / "in.obj").lexically_normal());
+  EXPECT_EQ(fs::path(inside.sketch.referenceImage), (fs::path(dir.path()) / "img/ref.png").lexically_normal());
+  // Format 1: "../" resolves as written, and is saved again as format 2 with the absolute path.
+  const std::string old = dir.write("old.sbproj", project(1, "../shared/m.obj", ""));
+  const Project migrated = loadProject(old);
+  const fs::path expected = (fs::path(dir.path()) / "../shared/m.obj").lexically_normal();
+  EXPECT_EQ(fs::path(migrated.meshes.at(0).path), expected);
+  saveProject(migrated, old);
+  const std::string again = readFile(old);
+  EXPECT_NE(again.find("\"version\": " + std::to_string(kProjectFormatVersion)), std::string::npos) << again;
+  EXPECT_NE(again.find(expected.string()), std::string::npos) << again;
+  EXPECT_EQ(fs::path(loadProject(old).meshes.at(0).path), expected);
+}
+
 TEST(Project, CorruptOrNewerFilesAreRefusedByName) {
   test::TempDir dir;
   const std::string bad = dir.write("bad.sbproj", "{\"format\":\"sketchbench-project\",\"version\":");

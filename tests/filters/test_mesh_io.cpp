@@ -159,6 +159,15 @@ TEST(MeshIo, VtpSizesAreCheckedBeforeVtkReadsThem) {
   std::string size = text;
   for (std::size_t k = word; k < 2 * word; ++k) size[data + k] = '\x7f';
   expectReadError(dir.write("size.vtp", size), "uncompressed bytes");
+  // No blocks where the Points array needs 8 points (VTK 9.1 then reads through a null block table: SEGV).
+  std::string empty = text;
+  for (std::size_t k = 0; k < word; ++k) empty[data + k] = '\0';
+  expectReadError(dir.write("empty.vtp", empty), "are needed");
+  // A mangled format attribute (VTK still reads the array as appended).
+  std::string format = text;
+  const std::size_t f = format.find("format=\"appended\"");
+  format.replace(f, std::strlen("format=\"appended\""), "formt=\"aappended\"");
+  expectReadError(dir.write("format.vtp", format), "has no format");
   // An offset past the end, and an appended array without an appended section.
   std::string offset = text;
   const std::size_t o = offset.find("offset=\"0\"");

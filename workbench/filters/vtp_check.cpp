@@ -101,6 +101,16 @@ std::string countText(double v) {
   return buf;
 }
 
+// Bytes per value of a VTK XML array type; 0 for a name VTK does not write.
+int typeSize(const std::string& type) {
+  if (type == "Int8" || type == "UInt8" || type == "Char" || type == "UChar") return 1;
+  if (type == "Int16" || type == "UInt16") return 2;
+  if (type == "Int32" || type == "UInt32" || type == "Float32") return 4;
+  if (type == "Int64" || type == "UInt64" || type == "Float64" || type == "IdType") return 8;
+  if (type == "String") return 1;
+  return 0;
+}
+
 double word(const unsigned char* p, int size, bool bigEndian) {
   std::uint64_t v = 0;
   for (int k = 0; k < size; ++k) {
@@ -125,8 +135,11 @@ void checkVtpSizes(const std::string& path, const std::string& data) {
   const double bound = kMaxRatio * length + kSlack;
 
   // Element counts: each point takes 3 values of at least 4 bytes, each cell at least one offset and one index.
+  double piecePoints = 0; // of the first Piece: what its Points array must hold
+  bool firstPiece = true;
   for (const Tag& piece : tags(data, "Piece")) {
     const double points = count(path, piece.text, "NumberOfPoints");
+    if (firstPiece) piecePoints = points, firstPiece = false;
     double cells = 0;
     for (const char* name : {"NumberOfVerts", "NumberOfLines", "NumberOfStrips", "NumberOfPolys"}) cells += count(path, piece.text, name);
     if (points * 12.0 > bound) fail(path, "a Piece declares " + attribute(piece.text, "NumberOfPoints") + " points, more than a file of " + std::to_string(data.size()) + " bytes can hold");
@@ -147,6 +160,12 @@ void checkVtpSizes(const std::string& path, const std::string& data) {
     const std::string format = attribute(array.text, "format");
     const std::string name = attribute(array.text, "Name");
     const std::string what = "array '" + name + "'";
+    if (format != "ascii" && format != "binary" && format != "appended")
+      fail(path, what + " has no format=\"ascii|binary|appended\"" + (format.empty() ? std::string() : " (format=\"" + format + "\")"));
+    const int valueSize = typeSize(attribute(array.text, "type"));
+    if (valueSize == 0) fail(path, what + " has an unknown type \"" + attribute(array.text, "type") + "\"");
+    // The bytes VTK will read for it where the counts say (the points of the first Piece).
+    const double needed = name == "Points" ? piecePoints * 3.0 * valueSize : 0.0;
     const double declared = count(path, array.text, "NumberOfTuples") * std::max(1.0, count(path, array.text, "NumberOfComponents"));
     if (declared > bound) fail(path, what + " declares " + attribute(array.text, "NumberOfTuples") + " tuples, more than the file can hold");
     std::size_t at = 0;
@@ -175,6 +194,7 @@ void checkVtpSizes(const std::string& path, const std::string& data) {
     if (!compressed) {
       const double bytes = word(head.data(), headerSize, bigEndian);
       if (bytes > available) fail(path, what + " declares " + countText(bytes) + " bytes, past the end of the file");
+      if (bytes < needed) fail(path, what + " holds " + countText(bytes) + " bytes where " + countText(needed) + " are needed");
       continue;
     }
     const double blocks = word(head.data(), headerSize, bigEndian);
@@ -184,6 +204,17 @@ void checkVtpSizes(const std::string& path, const std::string& data) {
     const double uncompressed = blocks > 0 ? (blocks - 1) * blockSize + (lastSize > 0 ? lastSize : blockSize) : 0;
     if (blockSize > bound || lastSize > bound || uncompressed > bound)
       fail(path, what + " declares " + countText(uncompressed) + " uncompressed bytes, more than a file of " + std::to_string(data.size()) + " bytes can expand to");
+    if (uncompressed < needed) fail(path, what + " holds " + countText(uncompressed) + " bytes where " + countText(needed) + " are needed");
+    // The compressed block sizes, all within the data that follows the table.
+    const std::size_t table = static_cast<std::size_t>(blocks) * static_cast<std::size_t>(headerSize);
+    std::vector<unsigned char> full;
+    if (base64) full = base64Prefix(data, at, headBytes + table);
+    else if (at + headBytes + table <= data.size()) full.assign(data.begin() + static_cast<std::ptrdiff_t>(at), data.begin() + static_cast<std::ptrdiff_t>(at + headBytes + table));
+    if (full.size() < headBytes + table) fail(path, what + ": its block table runs past the end of the file");
+    double compressedBytes = 0;
+    for (std::size_t k = 0; k < static_cast<std::size_t>(blocks); ++k) compressedBytes += word(full.data() + headBytes + k * static_cast<std::size_t>(headerSize), headerSize, bigEndian);
+    if (compressedBytes > available - static_cast<double>(headBytes + table))
+      fail(path, what + " declares " + countText(compressedBytes) + " compressed bytes, past the end of the file");
   }
 }
 
