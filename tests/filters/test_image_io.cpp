@@ -87,3 +87,25 @@ TEST(ImageIo, UnreadableFilesGiveNamedErrors) {
   expectError(dir.file("missing.png"), "not found");
   EXPECT_THROW(writeImage(dir.file("x.png"), cv::Mat()), Error);
 }
+
+// PNM headers are checked against the file's length before OpenCV allocates
+// (a fuzzed 21-byte P6 made it ask for 6 GB); unknown formats never reach OpenCV.
+TEST(ImageIo, PnmHeadersAndUnknownFormatsAreCheckedFirst) {
+  test::TempDir dir;
+  const cv::Mat small = readImage(dir.write("ok.pgm", "P2\n# a comment\n2 2\n255\n0 64 128 255\n"), ImageReadMode::Gray8);
+  ASSERT_EQ(small.rows, 2);
+  EXPECT_EQ(small.at<uchar>(1, 1), 255);
+  const auto expectError = [&](const std::string& name, const std::string& content, const std::string& needle) {
+    try {
+      readImage(dir.write(name, content), ImageReadMode::Gray8);
+      ADD_FAILURE() << "accepted " << name;
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(name), std::string::npos) << e.what();
+    }
+  };
+  expectError("huge.ppm", "P6\n99999 9999\n255\n]", "more than the file holds");
+  expectError("fuzzed.ppm", "P6\n99999P9999(699P9\n]", "malformed PNM header");
+  expectError("nomax.pgm", "P5\n4 4\n", "no maxval");
+  expectError("j2k.png", std::string("\0\0\0\x0cjP  \r\n\x87\n", 12), "not a readable image");
+}

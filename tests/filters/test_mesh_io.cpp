@@ -168,6 +168,10 @@ TEST(MeshIo, VtpSizesAreCheckedBeforeVtkReadsThem) {
   const std::size_t f = format.find("format=\"appended\"");
   format.replace(f, std::strlen("format=\"appended\""), "formt=\"aappended\"");
   expectReadError(dir.write("format.vtp", format), "has no format");
+  // Something before the appended data's '_' marker (VTK then reads the block tables from elsewhere: 7.5 GB asked).
+  std::string marker = text;
+  marker.insert(data - 1, "<x/>");
+  expectReadError(dir.write("marker.vtp", marker), "'_' marker");
   // An offset past the end, and an appended array without an appended section.
   std::string offset = text;
   const std::size_t o = offset.find("offset=\"0\"");

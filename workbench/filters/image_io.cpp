@@ -1,5 +1,8 @@
 #include "workbench/filters/image_io.h"
 
+#include <algorithm>
+#include <cctype>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <vector>
@@ -96,6 +99,53 @@ cv::Mat convert(const cv::Mat& img, ImageReadMode mode) {
   return out;
 }
 
+// The formats SketchBench reads, by their first bytes: PNG, PNM (P1-P6), TIFF,
+// JPEG, BMP. Anything else is refused before OpenCV, which would otherwise try
+// every codec it links (JPEG 2000, NITF and more through GDAL: a fuzzed input
+// kept OpenJPEG/GDAL busy for over 10 s per file).
+bool knownImageMagic(const std::string& d) {
+  const auto starts = [&](const char* m, std::size_t n) { return d.size() >= n && d.compare(0, n, m, n) == 0; };
+  if (starts("\x89PNG", 4) || starts("II*\0", 4) || starts("MM\0*", 4) || starts("\xFF\xD8\xFF", 3) || starts("BM", 2)) return true;
+  return d.size() >= 2 && d[0] == 'P' && d[1] >= '1' && d[1] <= '6';
+}
+
+// A PNM header (Netpbm: magic, width, height, maxval except for P1/P4; each
+// a decimal after whitespace or # comments) checked against the file's
+// length before OpenCV allocates width x height (a fuzzed 21-byte "P6" file
+// made it ask for 6 GB). Throws sb::Error naming the problem.
+void checkPnmHeader(const std::string& path, const std::string& d) {
+  const int kind = d[1] - '0';
+  std::size_t at = 2;
+  const auto number = [&](const char* what) {
+    for (;;) { // whitespace and comments
+      while (at < d.size() && std::isspace(static_cast<unsigned char>(d[at]))) ++at;
+      if (at < d.size() && d[at] == '#') {
+        while (at < d.size() && d[at] != '\n') ++at;
+        continue;
+      }
+      break;
+    }
+    if (at >= d.size() || !std::isdigit(static_cast<unsigned char>(d[at])))
+      throw Error(ErrorCode::FileFormat, path + ": malformed PNM header (no " + std::string(what) + ")");
+    double v = 0;
+    while (at < d.size() && std::isdigit(static_cast<unsigned char>(d[at]))) v = v * 10 + (d[at++] - '0');
+    if (at < d.size() && !std::isspace(static_cast<unsigned char>(d[at])) && d[at] != '#')
+      throw Error(ErrorCode::FileFormat, path + ": malformed PNM header (" + std::string(what) + " is not a number)");
+    return v;
+  };
+  const double w = number("width"), h = number("height");
+  const double maxval = kind == 1 || kind == 4 ? 1 : number("maxval");
+  if (w < 1 || h < 1 || maxval < 1 || maxval > 65535) throw Error(ErrorCode::FileFormat, path + ": PNM size or maxval out of range");
+  const double channels = kind == 3 || kind == 6 ? 3 : 1;
+  const double remaining = static_cast<double>(d.size() - std::min(d.size(), at + 1));
+  double needed = w * h * channels; // ASCII: at least one character per value
+  if (kind == 4) needed = std::ceil(w / 8) * h;
+  else if (kind >= 5) needed *= maxval > 255 ? 2 : 1;
+  if (needed > remaining)
+    throw Error(ErrorCode::FileFormat, path + ": PNM declares " + std::to_string(static_cast<long long>(std::min(w, 1e15))) + " x " +
+                                           std::to_string(static_cast<long long>(std::min(h, 1e15))) + " pixels, more than the file holds");
+}
+
 } // namespace
 
 cv::Mat readImage(const std::string& path, ImageReadMode mode) {
@@ -105,6 +155,9 @@ cv::Mat readImage(const std::string& path, ImageReadMode mode) {
   if (data.compare(0, 3, "GIF") == 0) {
     img = readGif(path, data);
   } else {
+    if (!knownImageMagic(data))
+      throw Error(ErrorCode::FileFormat, path + ": not a readable image (PNG, PGM, TIFF, JPEG, BMP or GIF expected)");
+    if (data[0] == 'P') checkPnmHeader(path, data);
     const std::vector<uchar> bytes(data.begin(), data.end());
     try {
       img = cv::imdecode(bytes, cv::IMREAD_UNCHANGED);
@@ -112,7 +165,7 @@ cv::Mat readImage(const std::string& path, ImageReadMode mode) {
       throw Error(ErrorCode::FileFormat, path + ": unreadable image (" + e.what() + ")");
     }
     if (img.empty())
-      throw Error(ErrorCode::FileFormat, path + ": not a readable image (PNG, PGM, TIFF, JPEG or GIF expected)");
+      throw Error(ErrorCode::FileFormat, path + ": not a readable image (PNG, PGM, TIFF, JPEG, BMP or GIF expected)");
   }
   if (img.depth() != CV_8U && img.depth() != CV_16U && img.depth() != CV_32F)
     throw Error(ErrorCode::FileFormat, path + ": unsupported pixel type (8/16-bit unsigned or 32-bit float expected)");

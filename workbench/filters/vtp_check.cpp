@@ -152,8 +152,12 @@ void checkVtpSizes(const std::string& path, const std::string& data) {
   const std::vector<Tag> app = tags(data, "AppendedData");
   if (!app.empty()) {
     appendedBase64 = attribute(app.front().text, "encoding") == "base64";
-    const std::size_t underscore = data.find('_', app.front().end);
-    if (underscore != std::string::npos) appended = underscore + 1;
+    // VTK takes the first character after the tag's whitespace as the marker; anything else makes it
+    // scan for data elsewhere and read block tables from the wrong place.
+    const std::size_t first = data.find_first_not_of(" \t\r\n", app.front().end);
+    if (first == std::string::npos || data[first] != '_')
+      fail(path, "the <AppendedData> section does not start with its '_' marker");
+    appended = first + 1;
   }
 
   for (const Tag& array : tags(data, "DataArray")) {
