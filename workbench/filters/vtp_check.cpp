@@ -136,10 +136,16 @@ void checkVtpSizes(const std::string& path, const std::string& data) {
 
   // Element counts: each point takes 3 values of at least 4 bytes, each cell at least one offset and one index.
   double piecePoints = 0; // of the first Piece: what its Points array must hold
+  double pieceCells[4] = {0, 0, 0, 0}; // and its Verts, Lines, Strips, Polys arrays
+  static const char* const kCellSections[4] = {"Verts", "Lines", "Strips", "Polys"};
   bool firstPiece = true;
   for (const Tag& piece : tags(data, "Piece")) {
     const double points = count(path, piece.text, "NumberOfPoints");
-    if (firstPiece) piecePoints = points, firstPiece = false;
+    if (firstPiece) {
+      piecePoints = points;
+      for (int k = 0; k < 4; ++k) pieceCells[k] = count(path, piece.text, (std::string("NumberOf") + kCellSections[k]).c_str());
+      firstPiece = false;
+    }
     double cells = 0;
     for (const char* name : {"NumberOfVerts", "NumberOfLines", "NumberOfStrips", "NumberOfPolys"}) cells += count(path, piece.text, name);
     if (points * 12.0 > bound) fail(path, "a Piece declares " + attribute(piece.text, "NumberOfPoints") + " points, more than a file of " + std::to_string(data.size()) + " bytes can hold");
@@ -169,7 +175,20 @@ void checkVtpSizes(const std::string& path, const std::string& data) {
     const int valueSize = typeSize(attribute(array.text, "type"));
     if (valueSize == 0) fail(path, what + " has an unknown type \"" + attribute(array.text, "type") + "\"");
     // The bytes VTK will read for it where the counts say (the points of the first Piece).
-    const double needed = name == "Points" ? piecePoints * 3.0 * valueSize : 0.0;
+    // A cell section's offsets hold one value per cell, its connectivity at least one (the section is
+    // the nearest opening tag before the array).
+    double needed = name == "Points" ? piecePoints * 3.0 * valueSize : 0.0;
+    if (name == "offsets" || name == "connectivity") {
+      const std::size_t start = array.end - array.text.size();
+      std::size_t nearest = 0;
+      int section = -1;
+      for (int k = 0; k < 4; ++k) {
+        const std::size_t at = data.rfind(std::string("<") + kCellSections[k], start);
+        if (at != std::string::npos && at >= nearest) nearest = at, section = k;
+      }
+      const std::size_t points = data.rfind("<Points", start);
+      if (section >= 0 && (points == std::string::npos || points < nearest)) needed = pieceCells[section] * valueSize;
+    }
     const double declared = count(path, array.text, "NumberOfTuples") * std::max(1.0, count(path, array.text, "NumberOfComponents"));
     if (declared > bound) fail(path, what + " declares " + attribute(array.text, "NumberOfTuples") + " tuples, more than the file can hold");
     std::size_t at = 0;
