@@ -98,6 +98,7 @@ std::string projectToString(const Project& project, const std::string& projectDi
     filters.push_back({{"type", f.type}, {"enabled", f.enabled}, {"properties", props}});
   }
   j["filters"] = filters;
+  if (!project.autosaveOf.empty()) j["autosave_of"] = fs::absolute(project.autosaveOf).lexically_normal().string();
   if (project.camera) j["camera"] = toJson(*project.camera);
   if (!project.guidedCurves.empty()) j["guided_curves"] = curvesToJson(project.guidedCurves);
   if (!project.jointPairs.empty()) j["joint_pairs"] = jointPairsToJson(project.jointPairs);
@@ -151,6 +152,11 @@ Project projectFromJsonUnchecked(const json& j, const std::string& projectDir) {
   try {
     Project p;
     p.title = j.value("title", std::string("Untitled"));
+    if (j.contains("autosave_of") && !j["autosave_of"].is_string())
+      throw Error(ErrorCode::FileFormat, "autosave_of must be a path (text)");
+    p.autosaveOf = j.value("autosave_of", std::string());
+    if (!p.autosaveOf.empty() && !fs::path(p.autosaveOf).is_absolute())
+      throw Error(ErrorCode::FileFormat, "autosave_of must be an absolute path (got '" + p.autosaveOf + "')");
     for (const auto& m : j.value("meshes", json::array())) {
       ProjectMesh pm;
       pm.path = resolve(m.at("path").get<std::string>(), projectDir, version, "mesh path");

@@ -63,6 +63,9 @@ struct Project {
   std::vector<JointPair> jointPairs;
   std::vector<ProjectBox> boxes; // Sketch-to-Box
   std::vector<ProjectPrimitive> primitives; // the hybrid modeller's base mesh
+  // Set in an autosave only: the project file it was taken from (absolute;
+  // "" for an untitled project), so that a recovered session saves back there.
+  std::string autosaveOf;
 };
 
 // 2: paths outside the project folder stored absolute, relative ones may not leave it;

@@ -243,6 +243,31 @@ TEST(Project, PathsCannotLeaveTheProjectFolder) {
   EXPECT_EQ(fs::path(loadProject(old).meshes.at(0).path), expected);
 }
 
+// An autosave names the project it was taken from (absolute), so recovery
+// saves back there; plain projects do not carry the field.
+TEST(Project, AutosaveNamesItsProjectByAbsolutePath) {
+  test::TempDir dir;
+  namespace fs = std::filesystem;
+  Project p;
+  saveProject(p, dir.file("plain.sbproj"));
+  EXPECT_EQ(readFile(dir.file("plain.sbproj")).find("autosave_of"), std::string::npos);
+  EXPECT_TRUE(loadProject(dir.file("plain.sbproj")).autosaveOf.empty());
+  p.autosaveOf = dir.file("work/../work.sbproj");
+  saveProject(p, dir.file("autosave.sbproj"));
+  EXPECT_EQ(fs::path(loadProject(dir.file("autosave.sbproj")).autosaveOf), fs::path(dir.file("work.sbproj")).lexically_normal());
+  const std::string relative = R"({"format":"sketchbench-project","version":2,"autosave_of":"work.sbproj"})";
+  const std::string number = R"({"format":"sketchbench-project","version":2,"autosave_of":3})";
+  for (const std::string& text : {relative, number}) {
+    try {
+      projectFromString(text, dir.file(""));
+      ADD_FAILURE() << "accepted " << text;
+    } catch (const Error& e) {
+      EXPECT_EQ(e.code(), ErrorCode::FileFormat);
+      EXPECT_NE(std::string(e.what()).find("autosave_of"), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST(Project, CorruptOrNewerFilesAreRefusedByName) {
   test::TempDir dir;
   const std::string bad = dir.write("bad.sbproj", "{\"format\":\"sketchbench-project\",\"version\":");

@@ -180,6 +180,20 @@ TEST(MeshIo, VtpSizesAreCheckedBeforeVtkReadsThem) {
   expectReadError(dir.write("offset.vtp", offset), "beyond the end");
   std::string noSection = text.substr(0, text.find("<AppendedData")) + "</VTKFile>\n";
   expectReadError(dir.write("nosection.vtp", noSection), "no <AppendedData>");
+  // A block size of zero (VTK divides by it: SIGFPE in ReadCompressedData).
+  std::string zeroBlock = text;
+  for (std::size_t k = word; k < 2 * word; ++k) zeroBlock[data + k] = '\0';
+  expectReadError(dir.write("zeroblock.vtp", zeroBlock), "block size must be positive");
+  // The polygons' offsets array emptied (no blocks) while the Piece has 12 polygons:
+  // VTK 9.1 then reads through a null block table (SEGV in ReadCellArray).
+  std::string cells = text;
+  const std::size_t polys = cells.find("<Polys>");
+  const std::size_t offsets = cells.find("Name=\"offsets\"", polys);
+  ASSERT_NE(offsets, std::string::npos);
+  const std::size_t attr = cells.find("offset=\"", offsets) + std::strlen("offset=\"");
+  const std::size_t cellData = data + std::stoul(cells.substr(attr, cells.find('"', attr) - attr));
+  for (std::size_t k = 0; k < word; ++k) cells[cellData + k] = '\0';
+  expectReadError(dir.write("cells.vtp", cells), "are needed");
   // A count that is not a number.
   std::string negative = text;
   negative.replace(at, std::strlen("NumberOfPoints=\"8"), "NumberOfPoints=\"-8");

@@ -8,6 +8,8 @@
 #include <QDir>
 #include <QDoubleSpinBox>
 #include <QMouseEvent>
+#include <QProcess>
+#include <QThread>
 #include <QListWidget>
 #include <QTableWidget>
 #include <QTemporaryDir>
@@ -905,15 +907,127 @@ private slots:
     QVERIFY(grayVariance(w->sketchPane()->grab().toImage()) > 10.0);
   }
 
+  // Autosave under SIGKILL (issue 7, item 4): a child workbench (this binary in
+  // --autosave-worker mode) adds large strokes and autosaves after each, and
+  // is killed at a random moment, many times over the same state folder. After
+  // every kill the autosave must load and be a state the worker had, never a
+  // torn mix; then recovery opens it as the unsaved state of the project it
+  // came from, saving writes that project and removes the autosave, and
+  // `sketchbench gui --recover` does the same from the command line.
+  void autosaveSurvivesSigkillAndIsRecovered() {
+    QTemporaryDir dir;
+    const QString state = dir.filePath("state"), project = QFileInfo(dir.filePath("work.sbproj")).absoluteFilePath();
+    QVERIFY(QDir().mkpath(state));
+    const QString autosave = QDir(state).filePath("autosave.sbproj");
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.insert("SKETCHBENCH_STATE_DIR", state);
+    std::mt19937 rng(23);
+    std::uniform_int_distribution<int> delayMs(0, 900);
+    const int trials = 12;
+    int intact = 0, interrupted = 0, maxStrokes = 0;
+    for (int t = 0; t < trials; ++t) {
+      QProcess worker;
+      worker.setProcessEnvironment(env);
+      worker.start(QCoreApplication::applicationFilePath(), {"--autosave-worker", project});
+      QVERIFY(worker.waitForStarted(10000));
+      QByteArray out;
+      while (!out.contains("autosaved") && worker.state() == QProcess::Running) {
+        worker.waitForReadyRead(20000);
+        out += worker.readAllStandardOutput();
+      }
+      QVERIFY2(out.contains("autosaved"), qPrintable("the worker did not autosave: " + worker.readAllStandardError()));
+      QThread::msleep(delayMs(rng));
+      worker.kill(); // SIGKILL
+      QVERIFY(worker.waitForFinished(10000));
+      for (const QString& f : QDir(state).entryList({".autosave.sbproj.tmp*"}, QDir::Files | QDir::Hidden)) {
+        ++interrupted; // a save in flight when the kill came: its temporary file is all it lost
+        QFile::remove(QDir(state).filePath(f));
+      }
+      const sb::Project q = sb::loadProject(autosave.toStdString()); // throws (fails) if torn
+      QCOMPARE(QString::fromStdString(q.autosaveOf), project);
+      QVERIFY(!q.sketch.strokes.empty());
+      for (std::size_t k = 0; k < q.sketch.strokes.size(); ++k) { // stroke k of the worker's run, whole
+        const auto& pts = q.sketch.strokes[k].points;
+        QCOMPARE(int(pts.size()), 3000);
+        QCOMPARE(pts.back().position.x(), double(k));
+      }
+      maxStrokes = std::max(maxStrokes, int(q.sketch.strokes.size()));
+      ++intact;
+    }
+    std::printf("autosave kill trials: %d, %d intact, %d interrupted saves, up to %d strokes (%.1f MB)\n", trials, intact,
+                interrupted, maxStrokes, QFileInfo(autosave).size() / 1e6);
+    QCOMPARE(intact, trials);
+
+    // Recovery in this process, pointed at the same state folder.
+    const QByteArray oldState = qgetenv("SKETCHBENCH_STATE_DIR");
+    qputenv("SKETCHBENCH_STATE_DIR", state.toUtf8());
+    {
+      const sb::Project saved = sb::loadProject(autosave.toStdString());
+      MainWindow r;
+      r.setInteractive(false);
+      QVERIFY(r.recoverAutosave());
+      QCOMPARE(r.document()->sketch().strokes.size(), saved.sketch.strokes.size());
+      QCOMPARE(r.document()->projectPath(), project);
+      QVERIFY(!r.undoStack()->isClean());
+      QVERIFY(r.windowTitle().startsWith("work.sbproj *"));
+      QVERIFY(!r.saveProjectAs(autosave)); // refused: the autosave is no place to keep work
+      QVERIFY(QFile::exists(autosave));
+      QVERIFY(r.saveProjectAs(r.document()->projectPath()));
+      QVERIFY(!QFile::exists(autosave));
+      const sb::Project kept = sb::loadProject(project.toStdString());
+      QCOMPARE(kept.sketch.strokes.size(), saved.sketch.strokes.size());
+      QVERIFY(kept.autosaveOf.empty()); // only autosaves say where they came from
+
+      // The command line: a scripted run recovers with --recover, and keeps the
+      // autosave when it quits with the recovered changes unsaved.
+      QVERIFY(r.recoverAutosave() == false); // nothing left to recover
+      sb::Project again = kept;
+      again.autosaveOf = project.toStdString();
+      again.sketch.strokes.pop_back();
+      sb::saveProject(again, autosave.toStdString());
+      QProcess gui;
+      gui.setProcessEnvironment(env);
+      gui.start(QString(SB_BINARY_DIR) + "/workbench/cli/sketchbench", {"gui", "--recover", "--quit-after", "200"});
+      QVERIFY(gui.waitForFinished(60000));
+      const QString said = gui.readAllStandardOutput();
+      QCOMPARE(gui.exitCode(), 0);
+      QVERIFY2(said.contains("recovered the autosave") && said.contains(project), qPrintable(said));
+      QVERIFY(QFile::exists(autosave));
+      QCOMPARE(sb::loadProject(autosave.toStdString()).sketch.strokes.size(), again.sketch.strokes.size());
+    }
+    qputenv("SKETCHBENCH_STATE_DIR", oldState);
+  }
+
   void cleanupTestCase() {
     delete w;
     w = nullptr;
   }
 };
 
+namespace {
+// The child of autosaveSurvivesSigkillAndIsRecovered: a workbench on an
+// untitled project saved as PROJECT, then one 3000-point stroke after another
+// (stroke k at x = k), autosaved three times after each, until it is killed.
+int autosaveWorker(const QString& project) {
+  MainWindow w;
+  w.setInteractive(false);
+  if (!w.saveProjectAs(project)) return 2;
+  for (int k = 0;; ++k) {
+    sb::Stroke s;
+    for (int i = 0; i < 3000; ++i) s.points.push_back({Eigen::Vector2d(k, 0.25 * i), 0.01 * i, 1.0});
+    w.undoStack()->push(new AddStrokeCommand(w.document(), s));
+    for (int again = 0; again < 3; ++again) // as the timer does while the user pauses: saves dominate the run
+      if (!w.writeAutosave()) return 3;
+    std::printf("autosaved %d\n", k + 1);
+    std::fflush(stdout);
+  }
+}
+} // namespace
+
 int main(int argc, char** argv) {
   setDefaultSurfaceFormat();
   QApplication app(argc, argv);
+  if (argc == 3 && QByteArray(argv[1]) == "--autosave-worker") return autosaveWorker(QString::fromLocal8Bit(argv[2]));
   WorkbenchTest t;
   return QTest::qExec(&t, argc, argv);
 }

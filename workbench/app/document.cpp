@@ -140,6 +140,7 @@ void Document::applyProjectFilters(const sb::Project& p) {
 
 sb::Project Document::snapshotProject() const {
   sb::Project p = project_;
+  p.autosaveOf.clear(); // only an autosave says where it came from (MainWindow::writeAutosave)
   p.meshes.clear();
   if (!meshPath_.isEmpty()) p.meshes.push_back({meshName_.toStdString(), meshPath_.toStdString()});
   p.filters.clear();

@@ -46,6 +46,9 @@ public:
   void newProject();
   sb::Project snapshotProject() const; // the project as it would be saved now
   const QString& projectPath() const { return projectPath_; }
+  void setProjectPath(const QString& path) { projectPath_ = path; }
+  // Of a loaded autosave: the project file it was taken from ("" = untitled).
+  QString autosaveOf() const { return QString::fromStdString(project_.autosaveOf); }
   // The 3D view's camera, stored in the project (not an undoable change).
   const std::optional<sb::Camera>& viewCamera() const { return project_.camera; }
   void setViewCamera(const sb::Camera& camera) { project_.camera = camera; }

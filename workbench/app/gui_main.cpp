@@ -11,6 +11,7 @@
 #include <vtkOutputWindow.h>
 
 #include "datasets/dataset_paths.h"
+#include "workbench/app/document.h"
 #include "workbench/app/main_window.h"
 
 namespace sb::app {
@@ -63,21 +64,32 @@ int runGui(const GuiOptions& options, int argc, char** argv) {
 
   // An autosave left behind means the last session did not close cleanly.
   const QString autosave = window.autosavePath();
-  QString toOpen = QString::fromStdString(options.project.empty() ? sb::defaultProjectPath() : options.project);
+  const QString toOpen = QString::fromStdString(options.project.empty() ? sb::defaultProjectPath() : options.project);
+  bool recover = false;
   if (QFileInfo::exists(autosave) && !options.noRecover) {
-    if (scripted) {
-      window.log(QObject::tr("an autosave from an earlier session exists at %1 (not recovered in a scripted run)").arg(autosave));
-    } else if (QMessageBox::question(nullptr, QObject::tr("SketchBench"),
-                                     QObject::tr("SketchBench did not close cleanly last time. Recover the autosaved project?"),
-                                     QMessageBox::Yes | QMessageBox::No) == QMessageBox::Yes) {
-      toOpen = autosave;
+    if (options.recover) {
+      recover = true;
+    } else if (scripted) {
+      window.log(QObject::tr("an autosave from an earlier session exists at %1 (not recovered in a scripted run; --recover opens it)").arg(autosave));
+    } else {
+      recover = QMessageBox::question(nullptr, QObject::tr("SketchBench"),
+                                      QObject::tr("SketchBench did not close cleanly last time. Recover the autosaved project?"),
+                                      QMessageBox::Yes | QMessageBox::No) == QMessageBox::Yes;
     }
+  } else if (options.recover) {
+    window.log(QObject::tr("--recover: there is no autosave at %1").arg(autosave));
   }
   window.show();
-  if (!window.openProject(toOpen) && !options.project.empty()) {
+  // A recovery that fails (an unreadable autosave) falls back to the project asked for.
+  const bool recovered = recover && window.recoverAutosave();
+  if (recovered) {
+    const QString origin = window.document()->projectPath();
+    std::printf("sketchbench: recovered the autosave %s (of %s); save it to keep it\n", qPrintable(autosave),
+                origin.isEmpty() ? "an untitled project" : qPrintable(origin));
+    std::fflush(stdout);
+  } else if (!window.openProject(toOpen) && !options.project.empty()) {
     std::fprintf(stderr, "sketchbench: error: cannot open project %s (see the log panel)\n", options.project.c_str());
   }
-  if (toOpen == autosave) window.log(QObject::tr("recovered the autosave; save it to keep it"));
 
   int exitCode = 0;
   if (!options.screenshot.empty()) {

@@ -9,6 +9,7 @@ struct GuiOptions {
   std::string screenshot; // save a PNG of the whole window after loading, then quit
   int quitAfterMs = -1;   // quit after this many ms (with --screenshot: when to take it)
   bool noRecover = false; // ignore an autosave left by a crash
+  bool recover = false;   // open that autosave without asking (scripts, tests)
 };
 
 // Sets the OpenGL surface format, creates the QApplication and runs the

@@ -449,6 +449,9 @@ bool MainWindow::openProject(const QString& path) {
 
 bool MainWindow::saveProjectAs(const QString& path) {
   return guarded(tr("Save project %1").arg(path), [&] {
+    if (QFileInfo(path).absoluteFilePath() == QFileInfo(autosavePath()).absoluteFilePath())
+      throw sb::Error(sb::ErrorCode::InvalidArgument,
+                      "that is the autosave file, which is overwritten while you work and removed on saving: choose another name");
     storeViewCamera();
     doc_->saveProject(path);
     undo_->setClean();
@@ -501,8 +504,24 @@ QString MainWindow::autosavePath() const {
 bool MainWindow::writeAutosave() {
   return guarded(tr("Autosave"), [&] {
     storeViewCamera();
-    sb::saveProject(doc_->snapshotProject(), autosavePath().toStdString());
+    sb::Project p = doc_->snapshotProject();
+    p.autosaveOf = doc_->projectPath().isEmpty() ? std::string() : QFileInfo(doc_->projectPath()).absoluteFilePath().toStdString();
+    sb::saveProject(p, autosavePath().toStdString());
     log(tr("autosaved to %1").arg(autosavePath()));
+  });
+}
+
+bool MainWindow::recoverAutosave() {
+  const QString path = autosavePath();
+  return guarded(tr("Recover the autosave %1").arg(path), [&] {
+    doc_->loadProject(path);
+    const QString origin = doc_->autosaveOf();
+    doc_->setProjectPath(origin);
+    undo_->clear();
+    undo_->resetClean(); // the recovered work lives only in the autosave until it is saved
+    refreshTitle();
+    log(origin.isEmpty() ? tr("recovered the autosave of an untitled project; save it to keep it")
+                         : tr("recovered the autosave of %1; save it to keep it").arg(origin));
   });
 }
 
@@ -517,7 +536,9 @@ void MainWindow::closeEvent(QCloseEvent* e) {
       if (p.isEmpty() || !saveProjectAs(p)) return e->ignore();
     }
   }
-  QFile::remove(autosavePath()); // a clean exit: nothing to recover
+  // Saved or discarded: nothing to recover. A scripted run (no questions asked)
+  // that leaves unsaved changes keeps the autosave for the next session.
+  if (interactive_ || undo_->isClean()) QFile::remove(autosavePath());
   e->accept();
 }
 

@@ -224,6 +224,10 @@ public:
   ChartView* qualityChart() const { return qualityChart_; }
   QString autosavePath() const;
   bool writeAutosave(); // public for tests: what the timer does
+  // Opens the autosave a crashed session left: the document belongs to the
+  // project the autosave was taken from (untitled if none) and is unsaved, so
+  // closing asks to save it and the autosave stays until then.
+  bool recoverAutosave();
 
 protected:
   void closeEvent(QCloseEvent* e) override;

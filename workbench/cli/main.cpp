@@ -185,6 +185,7 @@ int main(int argc, char** argv) {
   cGui->add_option("--screenshot", gui.screenshot, "save a PNG of the whole window after loading, then quit");
   cGui->add_option("--quit-after", gui.quitAfterMs, "quit after MS milliseconds (with --screenshot: when to take it)");
   cGui->add_flag("--no-recover", gui.noRecover, "ignore an autosave left by a crashed session");
+  cGui->add_flag("--recover", gui.recover, "open the autosave left by a crashed session without asking")->excludes("--no-recover");
 
   // info
   std::string infoMesh, infoOut;

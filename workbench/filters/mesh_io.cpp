@@ -32,6 +32,14 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// A count computed from a file's header, as text (it may exceed every integer
+// type: casting it was UB, found by fuzzing mesh_ply).
+std::string countText(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.0f", v);
+  return buf;
+}
+
 [[noreturn]] void formatError(const std::string& path, const std::string& what) {
   throw Error(ErrorCode::FileFormat, path + ": " + what);
 }
@@ -386,7 +394,7 @@ PolygonSoup parsePly(const std::string& path, const std::string& data) {
     minBytes += static_cast<double>(el.count) * (format == "ascii" ? 2.0 : std::max(row, 1.0));
   }
   if (minBytes > static_cast<double>(bodyBytes))
-    formatError(path, "header counts need at least " + std::to_string(static_cast<long long>(minBytes)) +
+    formatError(path, "header counts need at least " + countText(minBytes) +
                           " bytes of data but the file has " + std::to_string(bodyBytes) + " (truncated?)");
 
   PolygonSoup soup;

@@ -224,6 +224,11 @@ void checkVtpSizes(const std::string& path, const std::string& data) {
     const double blockSize = word(head.data() + headerSize, headerSize, bigEndian);
     const double lastSize = word(head.data() + 2 * headerSize, headerSize, bigEndian);
     if (blocks * headerSize > available) fail(path, what + " declares " + countText(blocks) + " compressed blocks, more than the file holds");
+    // VTK divides offsets by the block size and decompresses the last block into a
+    // buffer of one block (a zero block size was a fuzzed SIGFPE in ReadCompressedData).
+    if (blocks > 0 && (blockSize < 1 || lastSize > blockSize))
+      fail(path, what + " declares blocks of " + countText(blockSize) + " bytes with a last block of " + countText(lastSize) +
+                     " (the block size must be positive and the last block no larger)");
     const double uncompressed = blocks > 0 ? (blocks - 1) * blockSize + (lastSize > 0 ? lastSize : blockSize) : 0;
     if (blockSize > bound || lastSize > bound || uncompressed > bound)
       fail(path, what + " declares " + countText(uncompressed) + " uncompressed bytes, more than a file of " + std::to_string(data.size()) + " bytes can expand to");
