@@ -13,12 +13,15 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "" FORCE)
 endif()
 
-# ./run test --sanitize: AddressSanitizer + UndefinedBehaviorSanitizer in their
-# own build folder (build-sanitize/); undefined behaviour aborts the test.
+# AddressSanitizer + UndefinedBehaviorSanitizer builds. ./run fuzz and
+# ./run test --sanitize share one: SB_FUZZ (clang, ASan + UBSan plus
+# libFuzzer's coverage instrumentation) in build-fuzz/, which builds the
+# fuzz_* executables and every test, so the hour-long instrumented build of
+# all libraries is done once for both. SB_SANITIZE is the same without the
+# coverage instrumentation (any compiler; undefined behaviour aborts), for
+# builds outside ./run.
 option(SB_SANITIZE "Build with -fsanitize=address,undefined" OFF)
-# ./run fuzz: clang with libFuzzer's coverage instrumentation plus ASan and
-# UBSan, in build-fuzz/; only the fuzz_* executables are built there.
-option(SB_FUZZ "Build the libFuzzer executables (clang)" OFF)
+option(SB_FUZZ "Build with ASan, UBSan and libFuzzer's coverage instrumentation, and the fuzz_* executables (clang)" OFF)
 if(SB_FUZZ)
   add_compile_options(-fsanitize=address,undefined,fuzzer-no-link -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)

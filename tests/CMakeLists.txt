@@ -72,3 +72,12 @@ add_test(NAME reliability.no_shell_outs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}
 
 # Fuzz targets: corpus and crash-regression replays (and libFuzzer executables with SB_FUZZ=ON).
 add_subdirectory(fuzz)
+
+# ./run test --sanitize preloads this (tests/sanitizers/keep_libraries_loaded.c):
+# a dlclose that keeps libraries loaded, so LeakSanitizer can name them. Built
+# without instrumentation: it is loaded before the sanitizer runtime.
+if(SB_FUZZ OR SB_SANITIZE)
+  add_library(sb_keep_libraries_loaded SHARED sanitizers/keep_libraries_loaded.c)
+  target_compile_options(sb_keep_libraries_loaded PRIVATE -fno-sanitize=all)
+  set_target_properties(sb_keep_libraries_loaded PROPERTIES AUTOMOC OFF AUTOUIC OFF AUTORCC OFF)
+endif()

@@ -4,7 +4,8 @@
 // fuzzing (build-fuzz/fuzz-log.tsv, written by ./run fuzz: summed per
 // target) and the sharded 10,000-model index
 // (reports/scale/scale.json, written by evaluation/scale/sharded_index.sh).
-// The sanitizer run (./run test --sanitize) reports through ctest, not here.
+// The sanitizer runs (./run test --sanitize) are read from the log they leave
+// (build-fuzz/sanitize-log.tsv): tests, failures and duration of each run.
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
@@ -64,6 +65,30 @@ std::optional<ResultsTable> fuzzTable(const std::filesystem::path& log) {
   return t;
 }
 
+// ./run test --sanitize's log: a line per complete run (time, tests, failed, seconds).
+std::optional<ResultsTable> sanitizerTable(const std::filesystem::path& log) {
+  std::ifstream in(log);
+  if (!in) return std::nullopt;
+  ResultsTable t;
+  t.name = "sanitizers";
+  t.title = "./run test --sanitize: the unit, CLI and fuzz-replay tests under ASan + UBSan (clang-14), each complete run";
+  t.source = log.string();
+  t.addColumn("run").addColumn("tests").addColumn("failed").addColumn("seconds", "s");
+  for (std::string line; std::getline(in, line);) {
+    std::vector<std::string> f;
+    std::stringstream ls(line);
+    for (std::string x; std::getline(ls, x, '\t');) f.push_back(x);
+    if (f.size() != 4) continue;
+    try {
+      t.addRow({{"run", f[0]}, {"tests", std::stoll(f[1])}, {"failed", std::stoll(f[2])}, {"seconds", std::stoll(f[3])}});
+    } catch (const std::exception&) {
+      continue; // a damaged line: the others still count
+    }
+  }
+  if (t.rows.empty()) return std::nullopt;
+  return t;
+}
+
 std::optional<ResultsTable> scaleTable(const std::filesystem::path& file) {
   std::ifstream in(file);
   if (!in) return std::nullopt;
@@ -119,6 +144,8 @@ SectionResult reliabilitySection(const ReportContext& ctx) {
   const std::filesystem::path source(SB_SOURCE_DIR);
   if (auto f = fuzzTable(source / "build-fuzz" / "fuzz-log.tsv")) r.tables.push_back(*f);
   else r.summary += " No fuzzing log (build-fuzz/fuzz-log.tsv): run ./run fuzz NAME [SECONDS].";
+  if (auto sz = sanitizerTable(source / "build-fuzz" / "sanitize-log.tsv")) r.tables.push_back(*sz);
+  else r.summary += " No sanitizer run (build-fuzz/sanitize-log.tsv): run ./run test --sanitize.";
   if (auto sc = scaleTable(source / "reports" / "scale" / "scale.json")) r.tables.push_back(*sc);
   else r.summary += " No scale run (reports/scale/scale.json): run evaluation/scale/sharded_index.sh.";
   return r;

@@ -507,7 +507,8 @@ TEST(Cli, BoxesMuscleRetrievesAndFitsAMuscleIntoTheSketchedBox) {
   EXPECT_TRUE(fs::exists(dir.file("m.obj")));
   const CliRun g = sketchbench("boxes muscle --corners " + cfile + " --group calves", dir);
   ASSERT_EQ(g.status, 0) << g.err;
-  for (const auto& m : json::parse(g.out)["matches"]) EXPECT_EQ(m["group"], "calves");
+  const json grouped = json::parse(g.out); // the loop must not run over a member of a temporary (ASan: use after free)
+  for (const auto& m : grouped["matches"]) EXPECT_EQ(m["group"], "calves");
   const CliRun bad = sketchbench("boxes muscle --corners " + cfile + " --group wings", dir);
   EXPECT_NE(bad.status, 0);
   EXPECT_NE(bad.err.find("wings"), std::string::npos) << bad.err;
