@@ -994,6 +994,18 @@ private slots:
       QVERIFY2(said.contains("recovered the autosave") && said.contains(project), qPrintable(said));
       QVERIFY(QFile::exists(autosave));
       QCOMPARE(sb::loadProject(autosave.toStdString()).sketch.strokes.size(), again.sketch.strokes.size());
+
+      // A corrupt autosave: recovery is refused, the window keeps what it had, the file stays.
+      QFile broken(autosave);
+      QVERIFY(broken.open(QIODevice::WriteOnly | QIODevice::Truncate));
+      broken.write("{\"format\": \"sketchbench-project\", \"version\": 2, \"sketch\": ");
+      broken.close();
+      MainWindow c;
+      c.setInteractive(false);
+      QVERIFY(!c.recoverAutosave());
+      QVERIFY(c.document()->sketch().strokes.empty());
+      QVERIFY(c.undoStack()->isClean());
+      QVERIFY(QFile::exists(autosave));
     }
     qputenv("SKETCHBENCH_STATE_DIR", oldState);
   }
