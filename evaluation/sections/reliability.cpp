@@ -106,6 +106,89 @@ std::optional<ResultsTable> scaleTable(const std::filesystem::path& file) {
   return t;
 }
 
+// A JSON object written by a run outside the report (the GUI test's soak and
+// autosave trials, evaluation/scale/large_mesh.sh); nullopt when absent or damaged.
+std::optional<nlohmann::json> readFigures(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  if (!in) return std::nullopt;
+  nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+  if (j.is_discarded() || !j.is_object()) return std::nullopt;
+  return j;
+}
+
+// One row of `keys` (column name, unit) from a figures object; missing keys stay empty.
+ResultsTable figuresTable(const std::string& name, const std::string& title, const std::filesystem::path& source,
+                          const nlohmann::json& j, const std::vector<std::pair<std::string, std::string>>& keys) {
+  ResultsTable t;
+  t.name = name;
+  t.title = title;
+  t.source = source.string();
+  std::map<std::string, Cell> row;
+  for (const auto& [key, unit] : keys) {
+    t.addColumn(key, unit);
+    if (!j.contains(key)) continue;
+    const nlohmann::json& v = j[key];
+    if (v.is_number_integer()) row[key] = v.get<long long>();
+    else if (v.is_number()) row[key] = v.get<double>();
+    else if (v.is_boolean()) row[key] = std::string(v.get<bool>() ? "yes" : "no");
+    else if (v.is_string()) row[key] = v.get<std::string>();
+  }
+  t.addRow(row);
+  return t;
+}
+
+// The 1M+ triangle pipeline (evaluation/scale/large_mesh.sh): a row per step.
+std::optional<ResultsTable> largeMeshTable(const std::filesystem::path& file) {
+  const auto j = readFigures(file);
+  if (!j || !j->contains("steps") || !(*j)["steps"].is_array()) return std::nullopt;
+  ResultsTable t;
+  t.name = "large_mesh";
+  t.title = "One mesh of " + std::to_string(j->value("triangles", 0LL)) +
+            " triangles (the CGAL man, Loop-subdivided) through LME, contours and export (evaluation/scale/large_mesh.sh)";
+  t.source = file.string();
+  t.addColumn("step").addColumn("wall_s", "s").addColumn("peak_rss_mb", "MiB").addColumn("detail");
+  for (const auto& s : (*j)["steps"]) {
+    if (!s.is_object()) continue;
+    std::string detail;
+    if (s.contains("setup_ms")) detail = "setup " + std::to_string(s.value("setup_ms", 0.0) / 1000.0).substr(0, 5) + " s, solve " +
+                                         std::to_string(s.value("solve_ms", 0.0) / 1000.0).substr(0, 5) + " s, " +
+                                         std::to_string(s.value("region_vertices", 0LL)) + " region vertices";
+    if (s.contains("curves")) detail = std::to_string(s.value("curves", 0LL)) + " curves";
+    if (s.contains("obj_mb")) detail = std::to_string(s.value("obj_mb", 0.0)).substr(0, 5) + " MB OBJ";
+    t.addRow({{"step", s.value("step", std::string())}, {"wall_s", s.value("wall_s", 0.0)},
+              {"peak_rss_mb", s.value("peak_rss_mb", 0.0)}, {"detail", detail}});
+  }
+  return t;
+}
+
+// docs/bad-input.md: the rows of the catalogue per class (its first column),
+// each naming the test that covers it.
+std::optional<ResultsTable> badInputTable(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  if (!in) return std::nullopt;
+  std::map<std::string, long long> rows, tested;
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("| ", 0) != 0) continue;
+    const std::size_t end = line.find(" |", 2);
+    if (end == std::string::npos) continue;
+    const std::string cls = line.substr(2, end - 2);
+    if (cls == "level" || cls.find("---") != std::string::npos) continue; // the header
+    ++rows[cls];
+    // The last cell names the test: `Suite.Name` (or a script) in backticks.
+    const std::size_t last = line.find_last_of('|');
+    const std::size_t before = last == 0 ? std::string::npos : line.find_last_of('|', last - 1);
+    if (before != std::string::npos && line.find('`', before) < last) ++tested[cls];
+  }
+  if (rows.empty()) return std::nullopt;
+  ResultsTable t;
+  t.name = "bad_input";
+  t.title = "Bad-input catalogue (docs/bad-input.md): rows per class, each with the test that covers it";
+  t.source = file.string();
+  t.addColumn("class").addColumn("rows").addColumn("rows_with_a_test");
+  for (const auto& [cls, n] : rows) t.addRow({{"class", cls}, {"rows", n}, {"rows_with_a_test", tested[cls]}});
+  return t;
+}
+
 } // namespace
 
 SectionResult reliabilitySection(const ReportContext& ctx) {
@@ -146,6 +229,22 @@ SectionResult reliabilitySection(const ReportContext& ctx) {
   else r.summary += " No fuzzing log (build-fuzz/fuzz-log.tsv): run ./run fuzz NAME [SECONDS].";
   if (auto sz = sanitizerTable(source / "build-fuzz" / "sanitize-log.tsv")) r.tables.push_back(*sz);
   else r.summary += " No sanitizer run (build-fuzz/sanitize-log.tsv): run ./run test --sanitize.";
+  if (auto b = badInputTable(source / "docs" / "bad-input.md")) r.tables.push_back(*b);
+  const fs::path figures = source / "reports" / "reliability";
+  if (auto j = readFigures(figures / "autosave_kill.json"))
+    r.tables.push_back(figuresTable("autosave_kill", "SIGKILL of a workbench while it autosaves (GUI test autosaveSurvivesSigkillAndIsRecovered)",
+                                    figures / "autosave_kill.json", *j,
+                                    {{"trials", ""}, {"intact", ""}, {"failures", ""}, {"interrupted_saves", ""}, {"max_strokes", ""},
+                                     {"autosave_mb", "MB"}, {"recorded", ""}}));
+  else r.summary += " No autosave trial figures (reports/reliability/autosave_kill.json): run the GUI test.";
+  if (auto j = readFigures(figures / "soak.json"))
+    r.tables.push_back(figuresTable("soak", "GUI soak: seeded random actions, then undo to the start (GUI test soakRandomActionsUndoToTheStart; SKETCHBENCH_SOAK_ACTIONS)",
+                                    figures / "soak.json", *j,
+                                    {{"actions", ""}, {"refused", ""}, {"saves", ""}, {"unions", ""}, {"rss_start_mib", "MiB"},
+                                     {"rss_end_mib", "MiB"}, {"undo_to_start_exact", ""}, {"recorded", ""}}));
+  else r.summary += " No soak figures (reports/reliability/soak.json): run the GUI test.";
+  if (auto lm = largeMeshTable(source / "reports" / "scale" / "large_mesh.json")) r.tables.push_back(*lm);
+  else r.summary += " No large-mesh run (reports/scale/large_mesh.json): run evaluation/scale/large_mesh.sh.";
   if (auto sc = scaleTable(source / "reports" / "scale" / "scale.json")) r.tables.push_back(*sc);
   else r.summary += " No scale run (reports/scale/scale.json): run evaluation/scale/sharded_index.sh.";
   return r;

@@ -5,7 +5,11 @@
 #include <random>
 
 #include <QApplication>
+#include <QDateTime>
 #include <QDir>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QSaveFile>
 #include <QDoubleSpinBox>
 #include <QMouseEvent>
 #include <QProcess>
@@ -60,6 +64,20 @@ void drag(QWidget* w, const QPointF& from, const QPointF& to, int steps = 12) {
   QTest::mousePress(w, Qt::LeftButton, Qt::NoModifier, from.toPoint());
   for (int i = 1; i <= steps; ++i) QTest::mouseMove(w, (from + (to - from) * (double(i) / steps)).toPoint(), 5);
   QTest::mouseRelease(w, Qt::LeftButton, Qt::NoModifier, to.toPoint());
+}
+
+// Figures for the report's reliability section (reports/reliability/NAME.json,
+// read by evaluation/sections/reliability.cpp): what the last run measured.
+void recordFigures(const QString& name, const QJsonObject& figures) {
+  const QString dir = QString(SB_SOURCE_DIR) + "/reports/reliability";
+  QDir().mkpath(dir);
+  QSaveFile f(dir + "/" + name + ".json");
+  QJsonObject o = figures;
+  o["recorded"] = QDateTime::currentDateTimeUtc().toString(Qt::ISODate);
+  if (f.open(QIODevice::WriteOnly)) {
+    f.write(QJsonDocument(o).toJson());
+    f.commit();
+  }
 }
 
 double grayVariance(const QImage& img) {
@@ -813,6 +831,8 @@ private slots:
     QVERIFY(w->document()->sourceMesh().V == meshBefore.V);
     QVERIFY(w->document()->sourceMesh().F == meshBefore.F);
     QVERIFY(rssEnd - rssStart < 1024.0); // the history of every state, not a leak per action
+    recordFigures("soak", {{"actions", done}, {"refused", refused}, {"saves", saves}, {"unions", unions},
+                           {"rss_start_mib", rssStart}, {"rss_end_mib", rssEnd}, {"undo_to_start_exact", true}});
   }
 
   // Retrieval panel (issue 4): index two CGAL classes, sketch Homer's view
@@ -957,6 +977,9 @@ private slots:
     std::printf("autosave kill trials: %d, %d intact, %d interrupted saves, up to %d strokes (%.1f MB)\n", trials, intact,
                 interrupted, maxStrokes, QFileInfo(autosave).size() / 1e6);
     QCOMPARE(intact, trials);
+    recordFigures("autosave_kill", {{"trials", trials}, {"intact", intact}, {"failures", trials - intact},
+                                    {"interrupted_saves", interrupted}, {"max_strokes", maxStrokes},
+                                    {"autosave_mb", QFileInfo(autosave).size() / 1e6}});
 
     // Recovery in this process, pointed at the same state folder.
     const QByteArray oldState = qgetenv("SKETCHBENCH_STATE_DIR");
