@@ -81,3 +81,22 @@ if(SB_FUZZ OR SB_SANITIZE)
   target_compile_options(sb_keep_libraries_loaded PRIVATE -fno-sanitize=all)
   set_target_properties(sb_keep_libraries_loaded PROPERTIES AUTOMOC OFF AUTOUIC OFF AUTORCC OFF)
 endif()
+
+# CI's sanitizer subset (docs/reliability.md): the full ./run test --sanitize
+# needs an hour-long instrumented build, too long for CI; this compiles
+# algorithms/core (projects, sketches, sessions, atomic file writes, meshes and
+# their validation) once more with ASan + UBSan inside the normal build, with
+# its unit tests, in about a minute, and ctest runs it as sanitize.core.
+if(NOT SB_FUZZ AND NOT SB_SANITIZE AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  file(GLOB SB_CORE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/algorithms/core/*.cpp)
+  add_executable(sb_core_sanitized ${SB_CORE_SOURCES} algorithms/test_core.cpp algorithms/test_mesh_validation.cpp)
+  set_target_properties(sb_core_sanitized PROPERTIES AUTOMOC OFF AUTOUIC OFF AUTORCC OFF)
+  target_include_directories(sb_core_sanitized PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(sb_core_sanitized PRIVATE Eigen3::Eigen nlohmann_json::nlohmann_json CGAL::CGAL GTest::gtest_main)
+  target_compile_options(sb_core_sanitized PRIVATE -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  target_link_options(sb_core_sanitized PRIVATE -fsanitize=address,undefined)
+  sb_warnings(sb_core_sanitized)
+  add_test(NAME sanitize.core COMMAND sb_core_sanitized)
+  set_tests_properties(sanitize.core PROPERTIES ENVIRONMENT
+    "ASAN_OPTIONS=detect_leaks=1:detect_stack_use_after_return=1;UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1;${SB_TEST_ENV}")
+endif()
