@@ -13,6 +13,7 @@ sb_library(sb_algorithms
     core/bspline.cpp
     contours/occluding_contours.cpp
     contours/zero_set.cpp
+    contours/silhouette.cpp
     contours/curvature.cpp
     contours/suggestive_contours.cpp
     correspondence/contour_correspondence.cpp

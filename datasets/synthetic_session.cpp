@@ -5,6 +5,7 @@
 
 #include "algorithms/contours/occluding_contours.h"
 #include "algorithms/core/error.h"
+#include "algorithms/contours/silhouette.h"
 
 namespace sb {
 
@@ -16,25 +17,65 @@ Session syntheticSession(const TriMesh& mesh, const SyntheticSessionParams& p) {
   s.sketch.canvasWidth = s.sketch.canvasHeight = p.imageSize;
   s.sketch.camera = s.camera;
   const OccludingContours oc = occludingContours(mesh, s.camera);
-  // The longest chain in the image.
-  std::size_t best = 0;
-  double bestLen = -1;
-  const auto projected = projectCurves(oc.curves, s.camera);
-  for (std::size_t i = 0; i < projected.size(); ++i)
-    if (projected[i].length() > bestLen) {
-      bestLen = projected[i].length();
-      best = i;
+  // The visible outline: runs of contour points a person sees as the silhouette.
+  std::vector<SilhouetteRun> runs;
+  if (p.longestChain) {
+    std::size_t longest = 0;
+    const auto px = projectCurves(oc.curves, s.camera);
+    for (std::size_t i = 0; i < px.size(); ++i)
+      if (px[i].length() > px[longest].length()) longest = i;
+    if (px.empty()) throw Error(ErrorCode::InvalidSketch, "synthetic session: the view shows no contour");
+    SilhouetteRun all;
+    all.chain = static_cast<int>(longest);
+    Eigen::Vector3d c3;
+    double r = 0;
+    boundingSphere(mesh, c3, r);
+    const Eigen::Vector2d centre2 = s.camera.project(c3);
+    for (std::size_t i = 0; i < px[longest].size(); ++i) {
+      all.points.push_back(static_cast<int>(i));
+      all.outward.push_back((px[longest].points[i] - centre2).normalized()); // away from the centre
+      if (i) all.lengthPx += (px[longest].points[i] - px[longest].points[i - 1]).norm();
     }
-  if (bestLen < 20 * p.spacingPx) throw Error(ErrorCode::InvalidSketch, "synthetic session: the view shows no contour long enough");
-  const Polyline3& chain = oc.curves[best];
-  const int n = static_cast<int>(chain.size());
-  const int used = std::max(8, static_cast<int>(std::round(p.fraction * n)));
-  const int start = std::clamp(static_cast<int>(std::round(p.centre * n - used / 2.0)), 0, std::max(0, n - used));
+    runs.push_back(std::move(all));
+  } else {
+    runs = silhouetteRuns(mesh, oc, s.camera);
+  }
+  if (runs.empty()) throw Error(ErrorCode::InvalidSketch, "synthetic session: the view shows no outline");
+  std::size_t best = 0;
+  int centreIndex = -1; // position within the run where the stretch is centred
+  if (p.hasNear) {
+    const Eigen::Vector2d target(p.near.x() * s.camera.width, p.near.y() * s.camera.height);
+    double bestD = HUGE_VAL;
+    for (std::size_t r = 0; r < runs.size(); ++r) {
+      if (runs[r].lengthPx < 20 * p.spacingPx) continue;
+      const Polyline3& chain = oc.curves[static_cast<std::size_t>(runs[r].chain)];
+      for (std::size_t k = 0; k < runs[r].points.size(); ++k) {
+        const double dd = (s.camera.project(chain.points[static_cast<std::size_t>(runs[r].points[k])]) - target).norm();
+        if (dd < bestD) bestD = dd, best = r, centreIndex = static_cast<int>(k);
+      }
+    }
+    if (centreIndex < 0) throw Error(ErrorCode::InvalidSketch, "synthetic session: no outline long enough near the given point");
+  } else {
+    for (std::size_t r = 0; r < runs.size(); ++r)
+      if (runs[r].lengthPx > runs[best].lengthPx) best = r;
+  }
+  const SilhouetteRun& run = runs[best];
+  if (run.lengthPx < 20 * p.spacingPx) throw Error(ErrorCode::InvalidSketch, "synthetic session: the view shows no outline long enough");
+  const Polyline3& chain = oc.curves[static_cast<std::size_t>(run.chain)];
+  const int n = static_cast<int>(run.points.size());
+  int used = std::min(n, std::max(8, static_cast<int>(std::round(p.fraction * n))));
+  if (p.maxLengthPx > 0 && run.lengthPx > 0) used = std::min(used, std::max(8, static_cast<int>(n * p.maxLengthPx / run.lengthPx)));
+  const double at = centreIndex >= 0 ? centreIndex : p.centre * n;
+  const int start = std::clamp(static_cast<int>(std::round(at - used / 2.0)), 0, std::max(0, n - used));
   // The stretch of the chain, resampled uniformly by its arc length in the
   // image, as a stroke drawn on the surface in the 3D view and fitted with a
   // spline would be (edge crossings are spaced very unevenly).
   Polyline3 raw;
-  for (int i = start; i < std::min(n, start + used); ++i) raw.points.push_back(chain.points[static_cast<std::size_t>(i)]);
+  std::vector<Eigen::Vector2d> rawOutward;
+  for (int i = start; i < std::min(n, start + used); ++i) {
+    raw.points.push_back(chain.points[static_cast<std::size_t>(run.points[static_cast<std::size_t>(i)])]);
+    rawOutward.push_back(run.outward[static_cast<std::size_t>(i)]);
+  }
   SessionCurve curve;
   {
     std::vector<double> a3(raw.size(), 0.0);
@@ -60,12 +101,18 @@ Session syntheticSession(const TriMesh& mesh, const SyntheticSessionParams& p) {
   for (std::size_t i = 1; i < q.size(); ++i) arc[i] = arc[i - 1] + (q[i] - q[i - 1]).norm();
   const double L = arc.back();
   if (L < 10 * p.spacingPx) throw Error(ErrorCode::InvalidSketch, "synthetic session: the chosen contour is too short in the image");
-  // Push away from the image centre of the mesh.
-  Eigen::Vector3d c3;
-  double r = 0;
-  boundingSphere(mesh, c3, r);
-  const Eigen::Vector2d centre2 = s.camera.project(c3);
-
+  // The outward side along the stretch, smoothed over a window so that one
+  // noisy probe does not turn the push inwards.
+  std::vector<double> rawArc(raw.size(), 0.0);
+  for (std::size_t i = 1; i < raw.size(); ++i)
+    rawArc[i] = rawArc[i - 1] + (s.camera.project(raw.points[i]) - s.camera.project(raw.points[i - 1])).norm();
+  auto outwardAt = [&](double u) {
+    const double a0 = u * rawArc.back();
+    Eigen::Vector2d acc = Eigen::Vector2d::Zero();
+    for (std::size_t i = 0; i < raw.size(); ++i)
+      if (std::abs(rawArc[i] - a0) <= 15.0) acc += rawOutward[i];
+    return acc;
+  };
   std::mt19937_64 rng(p.seed);
   std::normal_distribution<double> jitter(0.0, p.jitterPx);
   Stroke stroke;
@@ -79,7 +126,7 @@ Session syntheticSession(const TriMesh& mesh, const SyntheticSessionParams& p) {
     const Eigen::Vector2d pt = (1 - t) * q[seg] + t * q[seg + 1];
     Eigen::Vector2d tangent = (q[seg + 1] - q[seg]).normalized();
     Eigen::Vector2d normal(-tangent.y(), tangent.x());
-    if (normal.dot(pt - centre2) < 0) normal = -normal;
+    if (normal.dot(outwardAt(a / L)) < 0) normal = -normal;
     const double u = a / L;
     const bool end = k == 0 || k == samples - 1;
     const Eigen::Vector2d pos = pt + p.amplitudePx * std::sin(M_PI * u) * normal +

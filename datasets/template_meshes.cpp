@@ -5,7 +5,13 @@
 #include <vtkPolyData.h>
 #include <vtkQuadricDecimation.h>
 
+#include <algorithm>
+#include <filesystem>
+
 #include "algorithms/core/error.h"
+#include "datasets/dataset_paths.h"
+#include "datasets/makehuman.h"
+#include "workbench/filters/mesh_io.h"
 #include "algorithms/core/mesh_validation.h"
 #include "workbench/filters/vtk_conversions.h"
 
@@ -35,6 +41,29 @@ TriMesh templateOfSize(const TriMesh& mesh, int target) {
   TriMesh m = loopSubdivide(mesh);
   while (m.faceCount() < target) m = loopSubdivide(m); // large targets (the 1M-triangle scale run) need several steps
   return decimateTo(m, target);
+}
+
+std::string templateMeshPath(const std::string& spec) {
+  return spec.rfind("cgal:", 0) == 0 ? cgalMesh(spec.substr(5)) : spec;
+}
+
+TriMesh loadTemplateMesh(const std::string& spec, std::optional<Rig>* rig) {
+  if (spec.rfind("makehuman:", 0) == 0) {
+    HumanTemplate h = makeHumanTemplate(loadMakeHuman(resolveDataset("makehuman").path), spec.substr(10));
+    if (rig) *rig = Rig{h.bones, h.weights};
+    return std::move(h.mesh);
+  }
+  return readMesh(templateMeshPath(spec));
+}
+
+std::vector<std::string> shippedSessionFiles() {
+  std::vector<std::string> out;
+  const std::filesystem::path dir = std::filesystem::path(SB_SOURCE_DIR) / "datasets" / "sessions";
+  std::error_code ec;
+  for (const auto& e : std::filesystem::directory_iterator(dir, ec))
+    if (e.path().extension() == ".json") out.push_back(e.path().string());
+  std::sort(out.begin(), out.end());
+  return out;
 }
 
 } // namespace sb

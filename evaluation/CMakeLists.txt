@@ -14,6 +14,7 @@ sb_library(sb_evaluation
     sections/reliability.cpp
     sections/retrieval.cpp
     deformation_metrics.cpp
+    deformation_gallery.cpp
     crash_safety.cpp
     retrieval_metrics.cpp
     distance_cache.cpp

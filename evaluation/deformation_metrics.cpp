@@ -50,33 +50,73 @@ std::vector<double> contourFitErrorsPx(const TriMesh& mesh, const Session& sessi
   return out;
 }
 
-DeformationQuality deformationQuality(const TriMesh& rest, const TriMesh& deformed, const Session& session,
-                                      const std::vector<int>& handles) {
+void meshDamage(const TriMesh& rest, const TriMesh& deformed, const std::vector<int>& handles,
+                const DeformationQualityParams& params, DeformationQuality& q) {
   if (rest.vertexCount() != deformed.vertexCount() || rest.faceCount() != deformed.faceCount())
     throw Error(ErrorCode::InvalidArgument, "deformation quality: the meshes differ in size");
+  const int nv = rest.vertexCount();
+  const double diag = boundingBox(rest).diagonal();
+  const double radius = params.farRadius * diag;
+  // Edge-path distance from the handles: within the radius is the moved region, beyond it "far".
+  const std::vector<double> dist = geodesicDistances(rest, handles, radius);
+  const auto nb = vertexNeighbours(rest);
+  const Eigen::VectorXd d0 = laplacianMagnitudes(rest.V, nb), d1 = laplacianMagnitudes(deformed.V, nb);
+  std::vector<char> isHandle(static_cast<std::size_t>(nv), 0);
+  for (int h : handles)
+    if (h >= 0 && h < nv) isHandle[static_cast<std::size_t>(h)] = 1;
+  double change = 0, base = 0, regionChange = 0, regionBase = 0;
+  q.farVertices = q.farMoved = 0;
+  q.farMoveMax = 0;
+  for (int i = 0; i < nv; ++i) {
+    const bool far = !(dist[static_cast<std::size_t>(i)] <= radius);
+    if (far) {
+      const double moved = (deformed.V.row(i) - rest.V.row(i)).norm() / diag;
+      ++q.farVertices;
+      q.farMoveMax = std::max(q.farMoveMax, moved);
+      q.farMoved += moved > params.farMoveTolerance ? 1 : 0;
+    }
+    if (isHandle[static_cast<std::size_t>(i)]) continue;
+    change += std::abs(d1[i] - d0[i]);
+    base += d0[i];
+    if (!far) {
+      regionChange += std::abs(d1[i] - d0[i]);
+      regionBase += d0[i];
+    }
+  }
+  q.detailChange = base > 0 ? change / base : 0.0;
+  q.regionDetailChange = regionBase > 0 ? regionChange / regionBase : 0.0;
+  // Flips: the deformed normal against the template's (a degenerate face has no normal: not counted here, but its
+  // smallest angle collapses).
+  const Eigen::MatrixX3d n0 = faceNormals(rest), n1 = faceNormals(deformed);
+  q.flippedFaces = 0;
+  for (Eigen::Index f = 0; f < n0.rows(); ++f) q.flippedFaces += n0.row(f).dot(n1.row(f)) < 0 ? 1 : 0;
+  const auto a0 = minAnglesDeg(rest), a1 = minAnglesDeg(deformed);
+  int collapsed = 0;
+  for (std::size_t f = 0; f < a0.size(); ++f) collapsed += a1[f] < 0.5 * a0[f] ? 1 : 0;
+  q.collapsedShare = a0.empty() ? 0.0 : static_cast<double>(collapsed) / a0.size();
+  q.minAngleDeg = a1.empty() ? 0.0 : *std::min_element(a1.begin(), a1.end());
+  q.maxEdgeStretch = q.maxEdgeCompression = 1;
+  for (int v = 0; v < nv; ++v)
+    for (int u : nb[static_cast<std::size_t>(v)]) {
+      if (u <= v) continue;
+      const double l0 = (rest.V.row(u) - rest.V.row(v)).norm();
+      if (!(l0 > 0)) continue;
+      const double ratio = (deformed.V.row(u) - deformed.V.row(v)).norm() / l0;
+      q.maxEdgeStretch = std::max(q.maxEdgeStretch, ratio);
+      q.maxEdgeCompression = std::min(q.maxEdgeCompression, ratio);
+    }
+}
+
+DeformationQuality deformationQuality(const TriMesh& rest, const TriMesh& deformed, const Session& session,
+                                      const std::vector<int>& handles, const DeformationQualityParams& params) {
   DeformationQuality q;
+  meshDamage(rest, deformed, handles, params, q);
   const std::vector<double> fit = contourFitErrorsPx(deformed, session);
   if (!fit.empty()) {
     q.fitMeanPx = std::accumulate(fit.begin(), fit.end(), 0.0) / fit.size();
     q.fitMaxPx = *std::max_element(fit.begin(), fit.end());
   }
-  const auto nb = vertexNeighbours(rest);
-  const Eigen::VectorXd d0 = laplacianMagnitudes(rest.V, nb), d1 = laplacianMagnitudes(deformed.V, nb);
-  std::vector<char> isHandle(static_cast<std::size_t>(rest.vertexCount()), 0);
-  for (int h : handles) isHandle[static_cast<std::size_t>(h)] = 1;
-  double change = 0, base = 0;
-  int n = 0;
-  for (int i = 0; i < rest.vertexCount(); ++i) {
-    if (isHandle[static_cast<std::size_t>(i)]) continue;
-    change += std::abs(d1[i] - d0[i]);
-    base += d0[i];
-    ++n;
-  }
-  q.detailChange = base > 0 ? change / base : 0.0;
-  const Eigen::MatrixX3d n0 = faceNormals(rest), n1 = faceNormals(deformed);
-  for (Eigen::Index f = 0; f < n0.rows(); ++f) q.flippedFaces += n0.row(f).dot(n1.row(f)) < 0 ? 1 : 0;
-  const auto angles = minAnglesDeg(deformed);
-  q.minAngleDeg = angles.empty() ? 0.0 : *std::min_element(angles.begin(), angles.end());
+  q.plausible = q.flippedFaces == 0 && q.farMoved == 0 && !fit.empty() && q.fitMeanPx < params.maxFitPx;
   return q;
 }
 

@@ -1,5 +1,7 @@
 #include "algorithms/core/mesh_topology.h"
 
+#include "algorithms/core/error.h"
+
 #include <algorithm>
 #include <cmath>
 #include <queue>
@@ -49,6 +51,38 @@ std::vector<int> geodesicRegion(const TriMesh& mesh, const std::vector<int>& see
   std::vector<int> out;
   for (int v = 0; v < mesh.vertexCount(); ++v)
     if (dist[v] <= radius) out.push_back(v);
+  return out;
+}
+
+std::vector<int> geodesicRegion(const TriMesh& mesh, const std::vector<int>& seeds, const std::vector<double>& radii) {
+  if (seeds.size() != radii.size()) throw Error(ErrorCode::InvalidArgument, "geodesic region: one radius per seed is needed");
+  const auto nb = vertexNeighbours(mesh);
+  std::vector<double> slack(static_cast<std::size_t>(mesh.vertexCount()), HUGE_VAL); // d(s, v) - radius_s
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
+  for (std::size_t i = 0; i < seeds.size(); ++i) {
+    const int s = seeds[i];
+    if (s < 0 || s >= mesh.vertexCount() || !(radii[i] >= 0)) continue;
+    if (-radii[i] < slack[static_cast<std::size_t>(s)]) {
+      slack[static_cast<std::size_t>(s)] = -radii[i];
+      queue.emplace(-radii[i], s);
+    }
+  }
+  while (!queue.empty()) {
+    const auto [d, v] = queue.top();
+    queue.pop();
+    if (d > slack[static_cast<std::size_t>(v)] || d > 0) continue;
+    for (int u : nb[static_cast<std::size_t>(v)]) {
+      const double nd = d + (mesh.V.row(u) - mesh.V.row(v)).norm();
+      if (nd < slack[static_cast<std::size_t>(u)] && nd <= 0) {
+        slack[static_cast<std::size_t>(u)] = nd;
+        queue.emplace(nd, u);
+      }
+    }
+  }
+  std::vector<int> out;
+  for (int v = 0; v < mesh.vertexCount(); ++v)
+    if (slack[static_cast<std::size_t>(v)] <= 0) out.push_back(v);
   return out;
 }
 

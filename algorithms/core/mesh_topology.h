@@ -14,6 +14,10 @@ std::vector<int> vertexComponents(const TriMesh& mesh, int* count = nullptr);
 
 // Vertices whose edge-path (Dijkstra) distance from any seed is at most `radius`, sorted.
 std::vector<int> geodesicRegion(const TriMesh& mesh, const std::vector<int>& seeds, double radius);
+// Vertices within a radius of their own of any seed: v is in the region when
+// min over seeds s of (d(s, v) - radius_s) <= 0 (one Dijkstra pass from every
+// seed started at -radius_s). Sorted.
+std::vector<int> geodesicRegion(const TriMesh& mesh, const std::vector<int>& seeds, const std::vector<double>& radii);
 // The edge-path (Dijkstra) distance of every vertex from the nearest seed, +inf beyond `radius`.
 std::vector<double> geodesicDistances(const TriMesh& mesh, const std::vector<int>& seeds, double radius);
 

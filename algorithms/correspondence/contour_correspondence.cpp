@@ -102,8 +102,46 @@ CurveCorrespondence correspondCurves(const Polyline2& sketch, const Polyline3& c
   return out;
 }
 
+std::vector<Eigen::Vector2d> smoothAlongCurve(const std::vector<Eigen::Vector2d, Eigen::aligned_allocator<Eigen::Vector2d>>& points,
+                                              const std::vector<Eigen::Vector2d>& values,
+                                              double sigma, const std::vector<int>& starts) {
+  if (points.size() != values.size()) throw Error(ErrorCode::InvalidArgument, "smoothing: points and values differ in number");
+  if (!(sigma > 0)) return values;
+  std::vector<Eigen::Vector2d> out(values.size());
+  std::vector<int> bounds = starts;
+  bounds.push_back(0);
+  bounds.push_back(static_cast<int>(points.size()));
+  std::sort(bounds.begin(), bounds.end());
+  bounds.erase(std::unique(bounds.begin(), bounds.end()), bounds.end());
+  for (std::size_t b = 0; b + 1 < bounds.size(); ++b) {
+    const int from = bounds[b], to = bounds[b + 1];
+    if (from >= to) continue;
+    std::vector<double> arc(static_cast<std::size_t>(to - from), 0.0);
+    for (int i = from + 1; i < to; ++i)
+      arc[static_cast<std::size_t>(i - from)] = arc[static_cast<std::size_t>(i - from - 1)] + (points[static_cast<std::size_t>(i)] - points[static_cast<std::size_t>(i - 1)]).norm();
+    for (int i = from; i < to; ++i) {
+      Eigen::Vector2d acc = Eigen::Vector2d::Zero();
+      double wsum = 0;
+      const double ai = arc[static_cast<std::size_t>(i - from)];
+      // Walk out both ways while within 3 sigma.
+      for (int j = i; j >= from && ai - arc[static_cast<std::size_t>(j - from)] <= 3 * sigma; --j) {
+        const double d = ai - arc[static_cast<std::size_t>(j - from)], w = std::exp(-0.5 * d * d / (sigma * sigma));
+        acc += w * values[static_cast<std::size_t>(j)];
+        wsum += w;
+      }
+      for (int j = i + 1; j < to && arc[static_cast<std::size_t>(j - from)] - ai <= 3 * sigma; ++j) {
+        const double d = arc[static_cast<std::size_t>(j - from)] - ai, w = std::exp(-0.5 * d * d / (sigma * sigma));
+        acc += w * values[static_cast<std::size_t>(j)];
+        wsum += w;
+      }
+      out[static_cast<std::size_t>(i)] = acc / wsum;
+    }
+  }
+  return out;
+}
+
 Handles handlesFromCorrespondence(const TriMesh& mesh, const CurveCorrespondence& corr, const Camera& camera,
-                                  HandleTargets mode) {
+                                  HandleTargets mode, double offsetSmoothingPx) {
   if (mesh.empty()) throw Error(ErrorCode::InvalidMesh, "correspondence needs a non-empty mesh");
   if (corr.sketch.points.size() != corr.contour.points.size() || corr.sketch.points.empty())
     throw Error(ErrorCode::InvalidArgument, "correspondence curves must have the same, non-zero number of points");
@@ -138,13 +176,16 @@ Handles handlesFromCorrespondence(const TriMesh& mesh, const CurveCorrespondence
   }
   std::vector<int> vertices(nq);
   std::vector<Eigen::Vector3d> targets(nq);
+  std::vector<Eigen::Vector2d> offsets(nq);
+  for (std::size_t i = 0; i < nq; ++i) offsets[i] = corr.sketch.points[i] - camera.project(corr.contour.points[i]);
+  if (mode == HandleTargets::ContourOffset && offsetSmoothingPx > 0)
+    offsets = smoothAlongCurve(corr.sketch.points, offsets, offsetSmoothingPx, corr.curveStarts);
   for (std::size_t i = 0; i < nq; ++i) {
     const int v = static_cast<int>(idx[i][0]);
     double depth = 0;
     camera.project(mesh.V.row(v).transpose(), &depth);
     Eigen::Vector2d pixel = corr.sketch.points[i];
-    if (mode == HandleTargets::ContourOffset)
-      pixel = camera.project(mesh.V.row(v).transpose()) + (corr.sketch.points[i] - camera.project(corr.contour.points[i]));
+    if (mode == HandleTargets::ContourOffset) pixel = camera.project(mesh.V.row(v).transpose()) + offsets[i];
     vertices[i] = v;
     targets[i] = camera.unproject(pixel, depth);
   }

@@ -27,6 +27,12 @@ struct AnchorPair {
 struct CorrespondenceParams {
   int evenRulePasses = 1; // applications of eq 3.8 after the counts are equal (0 = none)
   int maxAnchors = 10;    // the thesis allows up to 10 anchor pairs
+  // Gaussian smoothing (sigma, px of sketch arc length) of the 2D offsets that
+  // move the handles (HandleTargets::ContourOffset). A hand-drawn line wobbles
+  // by a fraction of a pixel from point to point; neighbouring handle vertices
+  // a tenth of a pixel apart (a toe's slivers) must not be pulled apart by that
+  // wobble, or their faces turn over. 0 = off (the offsets exactly as drawn).
+  double offsetSmoothingPx = 6.0;
 };
 
 // Both curves resampled to the same count; sketch[i] corresponds to contour[i].
@@ -34,6 +40,7 @@ struct CurveCorrespondence {
   Polyline2 sketch;
   Polyline3 contour;
   std::vector<int> anchorPoints; // indices of the anchors in the resampled curves
+  std::vector<int> curveStarts;  // where each sketched curve starts when several are concatenated (empty: one)
   int insertedSketch = 0, insertedContour = 0; // midpoints added by the odd rule
 };
 
@@ -73,7 +80,16 @@ Handles mergeHandleTargets(const std::vector<int>& vertices, const std::vector<E
 // Nearest vertices (FLANN KD-tree) of the contour points with their targets,
 // unprojected in `camera` at the depth each handle vertex has in that camera
 // (ALGORITHMS.md, item 11).
+// With `offsetSmoothingPx` > 0 the ContourOffset offsets are smoothed along
+// each curve first (see CorrespondenceParams::offsetSmoothingPx).
 Handles handlesFromCorrespondence(const TriMesh& mesh, const CurveCorrespondence& corr, const Camera& camera,
-                                  HandleTargets targets = HandleTargets::ContourOffset);
+                                  HandleTargets targets = HandleTargets::ContourOffset, double offsetSmoothingPx = 0.0);
+
+// Gaussian smoothing of per-point 2D values along polylines given by their
+// points (arc length in the same units as sigma); `starts` splits the
+// sequence into independent curves. Exposed for tests.
+std::vector<Eigen::Vector2d> smoothAlongCurve(const std::vector<Eigen::Vector2d, Eigen::aligned_allocator<Eigen::Vector2d>>& points,
+                                              const std::vector<Eigen::Vector2d>& values,
+                                              double sigma, const std::vector<int>& starts = {});
 
 } // namespace sb

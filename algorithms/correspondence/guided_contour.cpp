@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "algorithms/contours/occluding_contours.h"
+#include "algorithms/contours/silhouette.h"
 #include "algorithms/core/bspline.h"
 #include "algorithms/core/error.h"
 #include "algorithms/core/surface_locator.h"
@@ -32,7 +33,22 @@ SessionCurve guidedContourForStroke(const TriMesh& mesh, const Camera& camera, c
     throw Error(ErrorCode::InvalidSketch, "no stroke " + std::to_string(strokeIndex));
   const Stroke& stroke = sketch.strokes[static_cast<std::size_t>(strokeIndex)];
   if (stroke.points.size() < 2) throw Error(ErrorCode::InvalidSketch, "the stroke has fewer than two points");
-  const OccludingContours oc = occludingContours(mesh, camera);
+  const OccludingContours all = occludingContours(mesh, camera);
+  // Only what the user sees can be what they redraw: the visible stretches of
+  // the contour chains, each a candidate of its own (a chain that runs behind
+  // the face between two visible parts must not join them).
+  OccludingContours oc;
+  {
+    SilhouetteParams sp;
+    sp.outlineOnly = false;
+    for (const SilhouetteRun& run : silhouetteRuns(mesh, all, camera, sp)) {
+      Polyline3 part;
+      const Polyline3& chain = all.curves[static_cast<std::size_t>(run.chain)];
+      for (int i : run.points) part.points.push_back(chain.points[static_cast<std::size_t>(i)]);
+      part.closed = chain.closed && static_cast<int>(run.points.size()) == static_cast<int>(chain.points.size());
+      oc.curves.push_back(std::move(part));
+    }
+  }
   // The chain nearest to the stroke (mean distance of up to 16 stroke samples).
   int bestChain = -1;
   double bestScore = HUGE_VAL;
@@ -55,7 +71,7 @@ SessionCurve guidedContourForStroke(const TriMesh& mesh, const Camera& camera, c
   }
   if (bestChain < 0 || bestScore > params.maxDistancePx)
     throw Error(ErrorCode::InvalidSketch, "stroke " + std::to_string(strokeIndex) +
-                                              " is not near any occluding contour of the template in this view (nearest: " +
+                                              " is not near any visible occluding contour of the template in this view (nearest: " +
                                               (bestChain < 0 ? std::string("none") : std::to_string(static_cast<int>(bestScore)) + " px") +
                                               "); draw it along the silhouette shown under the sketch");
   const auto& chain = oc.curves[static_cast<std::size_t>(bestChain)];

@@ -134,8 +134,16 @@ LaplacianEditor::LaplacianEditor(const TriMesh& mesh, std::vector<int> handles, 
         if (!row.empty() && row.back().first == acc[k].first) row.back().second += acc[k].second;
         else row.push_back(acc[k]);
       }
-      for (auto& [u, w] : row) sum += w;
-      // Obtuse triangles can make the sum tiny or negative: fall back to uniform there.
+      // An edge opposite two obtuse angles has a negative cotangent weight: the
+      // Laplacian is then no longer an M-matrix and the solution overshoots
+      // (a wrist's far side moved by 17 mm for a 1 mm handle move). Clamp
+      // those weights at zero, as in the intrinsic-Delaunay-free practice of
+      // Pinkall & Polthier's weights on bad meshes.
+      for (auto& [u, w] : row) {
+        w = std::max(w, 0.0);
+        sum += w;
+      }
+      // A row of only clamped weights has nothing left: fall back to uniform there.
       if (!(sum > 1e-12)) {
         row.clear();
         for (int u : nb[v]) row.emplace_back(u, 1.0 / nb[v].size());

@@ -67,6 +67,7 @@ Handles sessionHandles(const TriMesh& mesh, const Session& session, const Corres
     const CurveCorrespondence cc =
         correspondCurves(strokePolyline(session.sketch.strokes[static_cast<std::size_t>(c.sketchStroke)]), c.guidedContour,
                          anchors, params);
+    all.curveStarts.push_back(static_cast<int>(all.sketch.points.size()));
     all.sketch.points.insert(all.sketch.points.end(), cc.sketch.points.begin(), cc.sketch.points.end());
     all.contour.points.insert(all.contour.points.end(), cc.contour.points.begin(), cc.contour.points.end());
     if (curves) curves->push_back(cc);
@@ -80,7 +81,18 @@ Handles sessionHandles(const TriMesh& mesh, const Session& session, const Corres
   if (outside * 2 > all.sketch.points.size())
     throw Error(ErrorCode::InvalidSketch, std::to_string(outside) + " of " + std::to_string(all.sketch.points.size()) +
                                               " sketch points lie far outside the session's view");
-  return handlesFromCorrespondence(mesh, all, session.camera, targets);
+  return handlesFromCorrespondence(mesh, all, session.camera, targets, params.offsetSmoothingPx);
+}
+
+std::vector<int> deformationRegion(const TriMesh& mesh, const Handles& handles, double radius, double falloff, double minRadius) {
+  const double diag = boundingBox(mesh).diagonal();
+  if (!(falloff > 0)) return geodesicRegion(mesh, handles.vertices, radius * diag);
+  std::vector<double> radii(handles.vertices.size());
+  for (std::size_t h = 0; h < handles.vertices.size(); ++h) {
+    const double moved = (handles.targets.row(static_cast<Eigen::Index>(h)) - mesh.V.row(handles.vertices[h])).norm();
+    radii[h] = std::clamp(falloff * moved, std::min(minRadius, radius) * diag, radius * diag);
+  }
+  return geodesicRegion(mesh, handles.vertices, radii);
 }
 
 TriMesh skeletonDeform(const TriMesh& mesh, const Rig& rig, const Session& session) {
@@ -132,7 +144,7 @@ TemplateDeformationResult deformTemplate(const TriMesh& input, const Session& se
   r.mesh = mesh;
   t.restart();
   std::vector<int> roi;
-  if (params.roiRadius > 0) roi = geodesicRegion(mesh, r.handles.vertices, params.roiRadius * boundingBox(mesh).diagonal());
+  if (params.roiRadius > 0) roi = deformationRegion(mesh, r.handles, params.roiRadius, params.roiFalloff, params.roiMinRadius);
   const double roiMs = t.milliseconds();
   r.regionVertices = roi.empty() ? mesh.vertexCount() : static_cast<int>(roi.size());
   switch (params.method) {

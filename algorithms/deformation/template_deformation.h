@@ -25,6 +25,13 @@ const char* correspondenceMethodName(CorrespondenceMethod method);
 DeformationMethod parseDeformationMethod(const std::string& name); // "mvc", "lme", "arap"
 const char* deformationMethodName(DeformationMethod method);
 
+// LME with cotangent weights (negative ones clamped): the template pipeline's default.
+inline LaplacianEditParams cotangentLaplacian() {
+  LaplacianEditParams p;
+  p.weights = LaplacianWeights::Cotangent;
+  return p;
+}
+
 struct TemplateDeformationParams {
   DeformationMethod method = DeformationMethod::Lme;
   CorrespondenceMethod correspondenceMethod = CorrespondenceMethod::Anchors;
@@ -32,9 +39,17 @@ struct TemplateDeformationParams {
   // a handle, as a fraction of the bounding-box diagonal; the rest stays fixed.
   // 0 = the whole components holding handles (ALGORITHMS.md, item 11).
   double roiRadius = 0.15;
+  // The region grows from each handle by its own radius: roiFalloff times how
+  // far the handle moves, between roiMinRadius and roiRadius (fractions of the
+  // diagonal). A handle that barely moves (a stroke's end, where the sketch
+  // meets the template) then frees only its neighbourhood: a hand hanging
+  // beyond the end of an arm stroke stays put instead of swinging about the
+  // pinned wrist. roiFalloff = 0: every handle gets roiRadius (the old region).
+  double roiFalloff = 6.0;
+  double roiMinRadius = 0.02;
   HandleTargets targets = HandleTargets::ContourOffset;
   CorrespondenceParams correspondence;
-  LaplacianEditParams lme;
+  LaplacianEditParams lme = cotangentLaplacian(); // uniform weights shear irregular meshes (toe slivers flip)
   MeanValueParams mvc;
   ArapParams arap;
   // The skeleton step's joint pairs proposed automatically (joint_pairing.h)
@@ -60,6 +75,10 @@ Handles sessionHandles(const TriMesh& mesh, const Session& session, const Corres
                        HandleTargets targets = HandleTargets::ContourOffset);
 // The baseline: every stroke of a curve matched by the HMM (guided contours and anchors unused).
 Handles sessionHandlesHmm(const TriMesh& mesh, const Session& session);
+
+// The region of interest of TemplateDeformationParams (roiRadius, roiFalloff,
+// roiMinRadius) for these handles: sorted vertex indices.
+std::vector<int> deformationRegion(const TriMesh& mesh, const Handles& handles, double radius, double falloff, double minRadius);
 
 // The skeleton step (3.3.5.1): the session's joint pairs ("BONE:head" or
 // "BONE:tail" of the rig <-> a named sketch joint) align the rig in the view

@@ -23,43 +23,6 @@ std::vector<ViewSpec> viewSpecs(const ViewRing& ring) {
   return out;
 }
 
-cv::Mat depthBuffer(const TriMesh& mesh, const Camera& camera) {
-  if (mesh.empty()) throw Error(ErrorCode::InvalidMesh, "cannot render an empty mesh");
-  const int W = camera.width, H = camera.height;
-  cv::Mat depth(H, W, CV_32F, cv::Scalar(std::numeric_limits<float>::infinity()));
-  const int n = mesh.vertexCount();
-  Eigen::MatrixX3d P(n, 3); // pixel x, y, depth
-  for (int i = 0; i < n; ++i) {
-    double d = 0;
-    const Eigen::Vector2d p = camera.project(mesh.V.row(i).transpose(), &d);
-    P.row(i) << p.x(), p.y(), d;
-  }
-  for (int f = 0; f < mesh.faceCount(); ++f) {
-    const Eigen::Vector3d a = P.row(mesh.F(f, 0)), b = P.row(mesh.F(f, 1)), c = P.row(mesh.F(f, 2));
-    const double area = (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());
-    if (!(std::abs(area) > 1e-12)) continue; // edge-on or degenerate: covered by its neighbours
-    const int x0 = std::max(0, static_cast<int>(std::floor(std::min({a.x(), b.x(), c.x()}))));
-    const int x1 = std::min(W - 1, static_cast<int>(std::ceil(std::max({a.x(), b.x(), c.x()}))));
-    const int y0 = std::max(0, static_cast<int>(std::floor(std::min({a.y(), b.y(), c.y()}))));
-    const int y1 = std::min(H - 1, static_cast<int>(std::ceil(std::max({a.y(), b.y(), c.y()}))));
-    for (int y = y0; y <= y1; ++y) {
-      float* row = depth.ptr<float>(y);
-      const double py = y + 0.5;
-      for (int x = x0; x <= x1; ++x) {
-        const double px = x + 0.5;
-        // Barycentric coordinates of the pixel centre (either winding).
-        const double wa = ((b.x() - px) * (c.y() - py) - (b.y() - py) * (c.x() - px)) / area;
-        const double wb = ((c.x() - px) * (a.y() - py) - (c.y() - py) * (a.x() - px)) / area;
-        const double wc = 1.0 - wa - wb;
-        if (wa < -1e-9 || wb < -1e-9 || wc < -1e-9) continue;
-        const float z = static_cast<float>(wa * a.z() + wb * b.z() + wc * c.z());
-        if (z < row[x]) row[x] = z;
-      }
-    }
-  }
-  return depth;
-}
-
 namespace {
 
 // Keeps the visible runs of a 3D curve (visibility sampled at most a pixel apart).

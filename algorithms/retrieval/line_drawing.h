@@ -15,6 +15,7 @@
 #include <opencv2/core.hpp>
 
 #include "algorithms/contours/curvature.h"
+#include "algorithms/contours/silhouette.h"
 #include "algorithms/contours/suggestive_contours.h"
 #include "algorithms/core/camera.h"
 #include "algorithms/core/polyline.h"
@@ -41,9 +42,6 @@ struct LineDrawingParams {
   SuggestiveContourParams suggestiveParams;
 };
 
-// Depth along the view direction per pixel (CV_32F; +inf where no triangle projects).
-// Throws sb::Error (InvalidMesh) for an empty mesh.
-cv::Mat depthBuffer(const TriMesh& mesh, const Camera& camera);
 
 // The visible lines of one view in pixel coordinates of `camera` (unfitted).
 // `curvatures` (of `mesh`) are needed for suggestive contours; pass nullptr to skip them.

@@ -12,7 +12,9 @@
 #include "datasets/synthetic_session.h"
 #include "datasets/template_meshes.h"
 #include "evaluation/benchmark.h"
+#include "evaluation/deformation_gallery.h"
 #include "evaluation/deformation_metrics.h"
+#include "workbench/filters/offscreen_renderer.h"
 #include "evaluation/report.h"
 #include "workbench/filters/mesh_io.h"
 
@@ -31,6 +33,12 @@ struct BenchTemplate {
   ViewSpec view{0, 0};
   std::string jointBone; // "BONE:tail" moved in the sketch by jointShiftPx (rigged templates)
   Eigen::Vector2d jointShiftPx = Eigen::Vector2d(0, 20);
+};
+
+struct GalleryEntry {
+  std::string name;
+  Session session;
+  std::vector<GalleryColumn> columns;
 };
 
 std::vector<BenchTemplate> benchTemplates(const ReportContext& ctx, std::string& sources) {
@@ -67,6 +75,7 @@ std::vector<BenchTemplate> benchTemplates(const ReportContext& ctx, std::string&
 } // namespace
 
 SectionResult deformationSection(const ReportContext& ctx) {
+  std::vector<GalleryEntry> galleries;
   std::string sources;
   const std::vector<BenchTemplate> templates = benchTemplates(ctx, sources);
   const int repeats = ctx.quick ? 3 : 5;
@@ -80,7 +89,9 @@ SectionResult deformationSection(const ReportContext& ctx) {
       .addColumn("correspondence_ms", "ms").addColumn("skeleton_ms", "ms").addColumn("setup_ms", "ms")
       .addColumn("solve_ms", "ms").addColumn("total_ms", "ms").addColumn("total_ms_min", "ms").addColumn("total_ms_max", "ms")
       .addColumn("fit_mean_px", "px@1024").addColumn("fit_max_px", "px@1024").addColumn("detail_change", "ratio")
-      .addColumn("flipped_faces").addColumn("min_angle_deg", "deg").addColumn("peak_mb", "MiB")
+      .addColumn("region_detail_change", "ratio").addColumn("flipped_faces").addColumn("collapsed_share", "ratio")
+      .addColumn("min_angle_deg", "deg").addColumn("max_edge_stretch", "x").addColumn("max_edge_compression", "x")
+      .addColumn("far_move_max", "of diag").addColumn("plausible").addColumn("peak_mb", "MiB")
       .addColumn("ratio_to_lme", "x").addColumn("ratio_to_arap", "x");
 
   int families = static_cast<int>(templates.size());
@@ -105,6 +116,7 @@ SectionResult deformationSection(const ReportContext& ctx) {
         if (b.name + ":tail" == bt.jointBone) session.sketch.joints.push_back({"j", session.camera.project(b.tail) + bt.jointShiftPx});
       if (!session.sketch.joints.empty()) session.jointPairs.push_back({bt.jointBone, "j"});
     }
+    GalleryEntry gallery{name, session, {}};
     for (CorrespondenceMethod cm : {CorrespondenceMethod::Anchors, CorrespondenceMethod::KraevoyHmm}) {
     std::map<DeformationMethod, double> totals;
     std::vector<std::map<std::string, Cell>> rows;
@@ -130,6 +142,10 @@ SectionResult deformationSection(const ReportContext& ctx) {
       // Quality against the template the final deformation started from (skinned when the skeleton step ran).
       const TriMesh start = last.skeletonApplied ? skeletonDeform(mesh, *rig, session) : mesh;
       const DeformationQuality q = deformationQuality(start, last.mesh, session, last.handles.vertices);
+      if (cm == CorrespondenceMethod::Anchors) {
+        if (gallery.columns.empty()) gallery.columns.push_back({"template", start});
+        gallery.columns.push_back({std::string(deformationMethodName(m)), last.mesh});
+      }
       totals[m] = total.medianMs;
       rows.push_back({{"mesh", name},
                       {"triangles", static_cast<long long>(mesh.faceCount())},
@@ -145,8 +161,14 @@ SectionResult deformationSection(const ReportContext& ctx) {
                       {"fit_mean_px", q.fitMeanPx},
                       {"fit_max_px", q.fitMaxPx},
                       {"detail_change", q.detailChange},
+                      {"region_detail_change", q.regionDetailChange},
                       {"flipped_faces", static_cast<long long>(q.flippedFaces)},
+                      {"collapsed_share", q.collapsedShare},
                       {"min_angle_deg", q.minAngleDeg},
+                      {"max_edge_stretch", q.maxEdgeStretch},
+                      {"max_edge_compression", q.maxEdgeCompression},
+                      {"far_move_max", q.farMoveMax},
+                      {"plausible", std::string(q.plausible ? "yes" : "no")},
                       {"peak_mb", peakMemoryMb()}});
     }
     for (auto& r : rows) {
@@ -156,8 +178,70 @@ SectionResult deformationSection(const ReportContext& ctx) {
       t.addRow(r);
     }
     }
+    galleries.push_back(std::move(gallery));
   }
   }
+
+  // The shipped sessions (datasets/sessions): every method and correspondence.
+  ResultsTable shipped;
+  shipped.name = "sessions";
+  shipped.title = "Shipped sessions (datasets/sessions): quality of every method and correspondence";
+  shipped.source = t.source;
+  shipped.addColumn("session").addColumn("template").addColumn("method").addColumn("correspondence").addColumn("handles")
+      .addColumn("total_ms", "ms").addColumn("fit_mean_px", "px@1024").addColumn("fit_max_px", "px@1024")
+      .addColumn("region_detail_change", "ratio").addColumn("flipped_faces").addColumn("collapsed_share", "ratio")
+      .addColumn("max_edge_stretch", "x").addColumn("max_edge_compression", "x").addColumn("far_move_max", "of diag")
+      .addColumn("plausible");
+  for (const std::string& file : shippedSessionFiles()) {
+    const Session session = loadSession(file);
+    const std::string stem = fs::path(file).stem().string();
+    reportProgress(ctx.progress, 0.99, "deformation: shipped session " + stem);
+    std::optional<Rig> rig;
+    const TriMesh mesh = loadTemplateMesh(session.templateMesh, &rig);
+    GalleryEntry gallery{stem, session, {{"template", mesh}}};
+    for (CorrespondenceMethod cm : {CorrespondenceMethod::Anchors, CorrespondenceMethod::KraevoyHmm})
+      for (DeformationMethod m : methods) {
+        TemplateDeformationParams params;
+        params.method = m;
+        params.correspondenceMethod = cm;
+        const TemplateDeformationResult r = deformTemplate(mesh, session, params, rig ? &*rig : nullptr);
+        const TriMesh start = r.skeletonApplied ? skeletonDeform(mesh, *rig, session) : mesh;
+        const DeformationQuality q = deformationQuality(start, r.mesh, session, r.handles.vertices);
+        if (cm == CorrespondenceMethod::Anchors) gallery.columns.push_back({deformationMethodName(m), r.mesh});
+        shipped.addRow({{"session", stem}, {"template", session.templateMesh}, {"method", std::string(deformationMethodName(m))},
+                        {"correspondence", std::string(correspondenceMethodName(cm))},
+                        {"handles", static_cast<long long>(r.handles.vertices.size())}, {"total_ms", r.totalMs},
+                        {"fit_mean_px", q.fitMeanPx}, {"fit_max_px", q.fitMaxPx}, {"region_detail_change", q.regionDetailChange},
+                        {"flipped_faces", static_cast<long long>(q.flippedFaces)}, {"collapsed_share", q.collapsedShare},
+                        {"max_edge_stretch", q.maxEdgeStretch}, {"max_edge_compression", q.maxEdgeCompression},
+                        {"far_move_max", q.farMoveMax}, {"plausible", std::string(q.plausible ? "yes" : "no")}});
+      }
+    galleries.push_back(std::move(gallery));
+  }
+
+  // The plausible share per method and correspondence, over the bench runs and the shipped sessions.
+  ResultsTable plausible;
+  plausible.name = "plausible";
+  plausible.title = "Plausible runs (0 flipped faces, no far vertex moved by more than 0.1% of the diagonal, mean fit < 1 px)";
+  plausible.source = t.source;
+  plausible.addColumn("method").addColumn("correspondence").addColumn("runs").addColumn("plausible").addColumn("share", "ratio")
+      .addColumn("flipped_faces_total");
+  for (DeformationMethod m : methods)
+    for (CorrespondenceMethod cm : {CorrespondenceMethod::Anchors, CorrespondenceMethod::KraevoyHmm}) {
+      long long runs = 0, ok = 0, flips = 0;
+      for (const ResultsTable* table : {&t, &shipped})
+        for (std::size_t r = 0; r < table->rows.size(); ++r) {
+          if (cellToString(table->at(r, "method")) != deformationMethodName(m) ||
+              cellToString(table->at(r, "correspondence")) != correspondenceMethodName(cm))
+            continue;
+          ++runs;
+          ok += cellToString(table->at(r, "plausible")) == "yes" ? 1 : 0;
+          flips += static_cast<long long>(table->number(r, "flipped_faces"));
+        }
+      plausible.addRow({{"method", std::string(deformationMethodName(m))}, {"correspondence", std::string(correspondenceMethodName(cm))},
+                        {"runs", runs}, {"plausible", ok}, {"share", runs ? static_cast<double>(ok) / runs : 0.0},
+                        {"flipped_faces_total", flips}});
+    }
 
   ResultsTable thesis;
   thesis.name = "thesis";
@@ -182,8 +266,19 @@ SectionResult deformationSection(const ReportContext& ctx) {
                 "the left forearm's end moved 20 px down in the sketch; skeleton_ms is that step); the CGAL man has no "
                 "joint pairs (skeleton_ms 0). Correspondence 'kraevoy-hmm' is the anchor-free HMM "
                 "baseline (Kraevoy et al. 2009, our implementation; the published 600 s is their whole method). Fit error: sketch points to the deformed model's occluding contour, px of a 1024 px view.";
+  out.tables.push_back(plausible);
   out.tables.push_back(t);
+  out.tables.push_back(shipped);
   out.tables.push_back(thesis);
+  // The gallery: each result seen, from the session's view, close up and from the side (needs X).
+  if (hasDisplay()) {
+    OffscreenRenderer renderer;
+    for (const GalleryEntry& g : galleries)
+      out.images.push_back({deformationGallery(g.columns, g.session, ctx.quick ? 224 : 288, renderer),
+                            "deformation_gallery_" + g.name + ".png",
+                            g.name + ": the template with the sketch (red), then MVC, LME and ARAP (anchored correspondence); "
+                            "rows: the session's view, close up on the sketch, from the side."});
+  }
   ResultsTable anchorsOnly = t;
   anchorsOnly.rows.clear();
   for (std::size_t r = 0; r < t.rows.size(); ++r)

@@ -5,6 +5,7 @@
 
 #include "algorithms/contours/curvature.h"
 #include "algorithms/contours/occluding_contours.h"
+#include "algorithms/contours/silhouette.h"
 #include "algorithms/contours/suggestive_contours.h"
 #include "algorithms/core/error.h"
 #include "tests/test_util.h"
@@ -154,4 +155,47 @@ TEST(SuggestiveContours, NoneOnASphereSomeAroundABump) {
       ++points;
     }
   EXPECT_GT(points, 10u);
+}
+
+// The visible outline (silhouette.h): a small sphere in front of a large one
+// hides part of the large one's contour; no run may use a hidden point.
+TEST(Silhouette, RunsKeepOnlyTheVisibleOutline) {
+  TriMesh big = test::uvSphere(1.0, 31, 96);
+  TriMesh small = test::uvSphere(0.4, 21, 64);
+  for (int v = 0; v < small.vertexCount(); ++v) small.V.row(v) += Eigen::RowVector3d(0.9, 0, 1.5); // in front, over the rim
+  TriMesh both = big;
+  both.V.conservativeResize(big.vertexCount() + small.vertexCount(), 3);
+  both.V.bottomRows(small.vertexCount()) = small.V;
+  both.F.conservativeResize(big.faceCount() + small.faceCount(), 3);
+  both.F.bottomRows(small.faceCount()) = small.F.array() + big.vertexCount();
+  Camera cam;
+  cam.position = Eigen::Vector3d(0, 0, 10);
+  cam.focalPoint = Eigen::Vector3d::Zero();
+  cam.up = Eigen::Vector3d(0, 1, 0);
+  cam.parallelScale = 1.6;
+  cam.width = cam.height = 512;
+  const OccludingContours oc = occludingContours(both, cam);
+  const auto runs = silhouetteRuns(both, oc, cam);
+  ASSERT_FALSE(runs.empty());
+  const Eigen::Vector2d smallCentre = cam.project(Eigen::Vector3d(0.9, 0, 1.5));
+  const double smallRadiusPx = 0.4 * 256 / 1.6;
+  double outlineLength = 0;
+  for (const auto& r : runs) {
+    outlineLength += r.lengthPx;
+    for (std::size_t k = 0; k < r.points.size(); ++k) {
+      const Eigen::Vector3d p = oc.curves[static_cast<std::size_t>(r.chain)].points[static_cast<std::size_t>(r.points[k])];
+      const Eigen::Vector2d q = cam.project(p);
+      // A point of the big sphere's rim behind the small sphere's disk is hidden.
+      if (p.z() < 1.0) {
+        EXPECT_GT((q - smallCentre).norm(), smallRadiusPx - 3) << "hidden rim point used at " << q.transpose();
+      }
+      // Outward normals point away from the shape that owns the point.
+      const Eigen::Vector2d owner = p.z() < 1.0 ? cam.project(Eigen::Vector3d::Zero()) : smallCentre;
+      if (r.outward[k].norm() > 0) {
+        EXPECT_GT(r.outward[k].dot(q - owner), 0.0);
+      }
+    }
+  }
+  // Most of the outline is found: the big circle less the hidden arc, plus the small circle's outer arc.
+  EXPECT_GT(outlineLength, 0.6 * 2 * M_PI * 160);
 }

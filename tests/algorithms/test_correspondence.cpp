@@ -204,3 +204,63 @@ TEST(GuidedContour, AStrokeDrawnOnASphereIsPickedOntoItsSurfaceAndSmoothed) {
   off.points = {Eigen::Vector2d(2, 2), Eigen::Vector2d(10, 3)};
   EXPECT_THROW(guidedContourFromDrawing(sphere, cam, off), Error);
 }
+
+// Sub-pixel wobble of a drawn line must not pull neighbouring handles apart:
+// the offsets are smoothed along the curve (CorrespondenceParams::offsetSmoothingPx).
+TEST(Correspondence, OffsetSmoothingRemovesWobbleAndKeepsTheBump) {
+  Polyline2 pts;
+  std::vector<Eigen::Vector2d> offsets;
+  for (int i = 0; i <= 100; ++i) {
+    pts.points.emplace_back(3.0 * i, 0.0); // a point every 3 px
+    const double bump = 12.0 * std::sin(M_PI * i / 100.0);
+    offsets.emplace_back(0.0, bump + (i % 2 ? 0.3 : -0.3)); // +-0.3 px wobble, alternating
+  }
+  const auto smooth = smoothAlongCurve(pts.points, offsets, 6.0);
+  double worstStep = 0, worstBump = 0;
+  for (int i = 1; i <= 100; ++i) worstStep = std::max(worstStep, std::abs(smooth[i].y() - smooth[i - 1].y()));
+  for (int i = 10; i <= 90; ++i) worstBump = std::max(worstBump, std::abs(smooth[i].y() - 12.0 * std::sin(M_PI * i / 100.0)));
+  EXPECT_LT(worstStep, 0.5);  // raw: 0.6 px and more between neighbours
+  EXPECT_LT(worstBump, 0.15); // the drawn shape is kept
+  // Separate curves are smoothed separately.
+  const auto split = smoothAlongCurve(pts.points, offsets, 6.0, {50});
+  Polyline2 first;
+  first.points.assign(pts.points.begin(), pts.points.begin() + 50);
+  const auto alone = smoothAlongCurve(first.points, std::vector<Eigen::Vector2d>(offsets.begin(), offsets.begin() + 50), 6.0);
+  EXPECT_NEAR(split[49].y(), alone[49].y(), 1e-12);
+  // Sigma 0: unchanged.
+  EXPECT_EQ(smoothAlongCurve(pts.points, offsets, 0.0)[7], offsets[7]);
+}
+
+// Hidden folds of the contour are never guided contours: a stroke drawn over
+// the place where a hidden stretch of the back sphere's rim projects matches
+// the visible outline, not the hidden rim.
+TEST(GuidedContour, HiddenContourStretchesAreNeverMatched) {
+  TriMesh big = test::uvSphere(1.0, 31, 96);
+  TriMesh small = test::uvSphere(0.4, 21, 64);
+  for (int v = 0; v < small.vertexCount(); ++v) small.V.row(v) += Eigen::RowVector3d(0.9, 0, 1.5);
+  TriMesh both = big;
+  both.V.conservativeResize(big.vertexCount() + small.vertexCount(), 3);
+  both.V.bottomRows(small.vertexCount()) = small.V;
+  both.F.conservativeResize(big.faceCount() + small.faceCount(), 3);
+  both.F.bottomRows(small.faceCount()) = small.F.array() + big.vertexCount();
+  Camera cam;
+  cam.position = Eigen::Vector3d(0, 0, 10);
+  cam.focalPoint = Eigen::Vector3d::Zero();
+  cam.up = Eigen::Vector3d(0, 1, 0);
+  cam.parallelScale = 1.6;
+  cam.width = cam.height = 512;
+  // A short stroke along the big rim where the small sphere hides it (around x = 1, y = 0, inside the small disk).
+  Sketch sk;
+  Stroke st;
+  for (int k = -5; k <= 5; ++k) {
+    const double a = 0.03 * k;
+    st.points.push_back({cam.project(Eigen::Vector3d(std::cos(a), std::sin(a), 0)), 0.0, 1.0});
+  }
+  sk.strokes.push_back(st);
+  try {
+    const SessionCurve c = guidedContourForStroke(both, cam, sk, 0);
+    for (const auto& p : c.guidedContour.points) EXPECT_GT(p.z(), 1.0) << "matched the hidden rim at " << p.transpose();
+  } catch (const Error&) {
+    SUCCEED(); // refusing is right too: what is drawn there is not visible
+  }
+}

@@ -10,6 +10,7 @@
 #include "algorithms/deformation/laplacian_editing.h"
 #include "algorithms/deformation/linear_blend_skinning.h"
 #include "algorithms/deformation/mean_value_encoding.h"
+#include "algorithms/deformation/template_deformation.h"
 #include "tests/test_util.h"
 
 using namespace sb;
@@ -211,4 +212,80 @@ TEST(Arap, RigidRotationOfAllHandlesIsReproduced) {
   ArapDeformer arap(s, handles, p);
   EXPECT_LT((arap.solve(rows(rigid, handles)) - rigid).rowwise().norm().maxCoeff(), 0.02);
   EXPECT_THROW(ArapDeformer(s, {}), Error);
+}
+
+// LME with uniform weights makes the displacement smooth per edge hop, not per
+// length: a sliver column in a strip folds over when the strip is pushed.
+// Cotangent weights (the template pipeline's default) give the geometric,
+// linear falloff and keep every face.
+TEST(LaplacianEditing, CotangentWeightsKeepSliversThatUniformWeightsFold) {
+  // A strip of 12 columns x 3 rows; column 6 sits 0.01 to the right of column 5 (a row of slivers).
+  std::vector<double> xs = {0, 1, 2, 3, 4, 5, 5.01, 6, 7, 8, 9, 10};
+  const int nx = static_cast<int>(xs.size()), ny = 3;
+  TriMesh m;
+  m.V.resize(nx * ny, 3);
+  for (int y = 0; y < ny; ++y)
+    for (int x = 0; x < nx; ++x) m.V.row(y * nx + x) << xs[static_cast<std::size_t>(x)], y, 0;
+  m.F.resize(2 * (nx - 1) * (ny - 1), 3);
+  int f = 0;
+  for (int y = 0; y + 1 < ny; ++y)
+    for (int x = 0; x + 1 < nx; ++x) {
+      const int a = y * nx + x, b = a + 1, c = a + nx + 1, d = a + nx;
+      m.F.row(f++) << a, b, c;
+      m.F.row(f++) << a, c, d;
+    }
+  // Handles: the left column pushed 0.5 to the right; the right column held.
+  std::vector<int> handles;
+  Eigen::MatrixX3d targets(2 * ny, 3);
+  for (int y = 0; y < ny; ++y) {
+    handles.push_back(y * nx);
+    targets.row(y) = m.V.row(y * nx) + Eigen::RowVector3d(0.5, 0, 0);
+  }
+  for (int y = 0; y < ny; ++y) {
+    handles.push_back(y * nx + nx - 1);
+    targets.row(ny + y) = m.V.row(y * nx + nx - 1);
+  }
+  auto flipped = [&](const Eigen::MatrixX3d& V) {
+    TriMesh d = m;
+    d.V = V;
+    const Eigen::MatrixX3d n0 = faceNormals(m), n1 = faceNormals(d);
+    int k = 0;
+    for (int i = 0; i < m.faceCount(); ++i) k += n0.row(i).dot(n1.row(i)) < 0 ? 1 : 0;
+    return k;
+  };
+  LaplacianEditParams uniform;
+  uniform.handleWeight = 100;
+  EXPECT_GT(flipped(laplacianEdit(m, handles, targets, uniform)), 0); // the defect
+  LaplacianEditParams cot = uniform;
+  cot.weights = LaplacianWeights::Cotangent;
+  const Eigen::MatrixX3d V = laplacianEdit(m, handles, targets, cot);
+  EXPECT_EQ(flipped(V), 0);
+  // The sliver keeps (almost) its width: the falloff is linear in x.
+  EXPECT_GT(V(6, 0) - V(5, 0), 0.005);
+}
+
+// The region of interest grows from each handle by its own move
+// (TemplateDeformationParams::roiFalloff): a handle that does not move frees
+// only the minimum radius around it.
+TEST(TemplateDeformation, RegionRadiusFollowsEachHandlesMove) {
+  const TriMesh g = test::grid(20); // vertices at integer (x, y), diagonal sqrt(800)
+  const double diag = std::sqrt(800.0);
+  Handles h;
+  h.vertices = {0, 20};                           // (0, 0) and (20, 0)
+  h.targets.resize(2, 3);
+  h.targets.row(0) = g.V.row(0);                  // not moved
+  h.targets.row(1) = g.V.row(20) + Eigen::RowVector3d(0, 0.5, 0); // moved by 0.5
+  // falloff 6: radii max(0.02 diag, 0) = 0.566 and 3.0 (both below the cap 0.15 diag = 4.24).
+  const std::vector<int> roi = deformationRegion(g, h, 0.15, 6.0, 0.02);
+  auto in = [&](int x, int y) { return std::binary_search(roi.begin(), roi.end(), y * 21 + x); };
+  EXPECT_TRUE(in(0, 0));
+  EXPECT_FALSE(in(1, 0));   // 1 > 0.566 from the still handle
+  EXPECT_TRUE(in(17, 0));   // 3 from the moved one
+  EXPECT_FALSE(in(16, 0));  // 4
+  EXPECT_TRUE(in(20, 3));
+  EXPECT_FALSE(in(20, 4));
+  // Falloff 0: one radius (0.15 diag) for both.
+  const std::vector<int> flat = deformationRegion(g, h, 0.15, 0.0, 0.02);
+  EXPECT_TRUE(std::binary_search(flat.begin(), flat.end(), 4));  // (4, 0): 4 < 4.24 from the still handle
+  (void)diag;
 }

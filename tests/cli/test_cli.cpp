@@ -219,7 +219,7 @@ TEST(Cli, ContoursOfTheManAsJsonAndPng) {
   EXPECT_GT(json::parse(sb::readFile(dir.file("s.json")))["suggestive"].size(), 10u);
 }
 
-TEST(Cli, DeformEveryShippedSessionWithEveryMethodFitsTheSketch) {
+TEST(Cli, DeformEveryShippedSessionWithEveryMethodIsPlausible) {
   SB_REQUIRE_CGAL();
   sb::test::TempDir dir;
   int sessions = 0;
@@ -231,7 +231,13 @@ TEST(Cli, DeformEveryShippedSessionWithEveryMethodFitsTheSketch) {
       const CliRun r = sketchbench("deform --session " + e.path().string() + " --method " + method + " --out " + out, dir);
       ASSERT_EQ(r.status, 0) << e.path() << " " << method << ": " << r.err;
       const json m = json::parse(r.out);
-      EXPECT_LT(m["fit_mean_px"].get<double>(), 2.0) << e.path() << " " << method; // the issue's bar
+      // A result that looks right (issue "Deformations that look right"): a sub-pixel fit, no face turned
+      // over, nothing far from the handles moved.
+      EXPECT_LT(m["fit_mean_px"].get<double>(), 1.0) << e.path() << " " << method;
+      EXPECT_EQ(m["flipped_faces"].get<int>(), 0) << e.path() << " " << method;
+      EXPECT_EQ(m["far_moved"].get<int>(), 0) << e.path() << " " << method;
+      EXPECT_GT(m["far_vertices"].get<int>(), 0) << e.path() << " " << method;
+      EXPECT_TRUE(m["plausible"].get<bool>()) << e.path() << " " << method;
       EXPECT_GT(m["handles"].get<int>(), 10);
       EXPECT_TRUE(fs::exists(out));
     }
@@ -300,7 +306,7 @@ TEST(Cli, AutomaticJointPairsOnACurveSkeleton) {
   SB_REQUIRE_CGAL();
   sb::test::TempDir dir;
   // The man's whole front contour as the sketch: it encloses a region, so the sketch has a skeleton.
-  ASSERT_EQ(sketchbench("session synth --template cgal:man.off --view 0,-90 --fraction 1 --amplitude 0 --out " + dir.file("s.json"), dir).status, 0);
+  ASSERT_EQ(sketchbench("session synth --template cgal:man.off --view 0,-90 --longest-chain --fraction 1 --amplitude 0 --out " + dir.file("s.json"), dir).status, 0);
   const CliRun d = sketchbench("deform --session " + dir.file("s.json") + " --joints auto --method lme --out " + dir.file("d.obj"), dir);
   ASSERT_EQ(d.status, 0) << d.err;
   const json m = json::parse(d.out);

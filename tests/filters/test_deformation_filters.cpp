@@ -70,7 +70,9 @@ TEST(HandleDeformFilter, MatchesTheAlgorithmAndFactorsOnce) {
   vtkSmartPointer<vtkPolyData> h = handlesData(ids, targets);
   f->SetInputData(1, h);
   updateOrThrow(f, "lme");
-  const Eigen::MatrixX3d expected = laplacianEdit(s, ids, targets);
+  LaplacianEditParams cot; // the filter's default: cotangent weights
+  cot.weights = LaplacianWeights::Cotangent;
+  const Eigen::MatrixX3d expected = laplacianEdit(s, ids, targets, cot);
   EXPECT_LT((fromPolyData(f->GetOutput()).V - expected).cwiseAbs().maxCoeff(), 1e-6); // targets pass through float points
   EXPECT_EQ(f->GetSetupCount(), 1);
   EXPECT_EQ(field(f->GetOutput(), "refactored"), 1);
@@ -82,7 +84,7 @@ TEST(HandleDeformFilter, MatchesTheAlgorithmAndFactorsOnce) {
   EXPECT_EQ(field(f->GetOutput(), "refactored"), 0);
   EXPECT_NEAR(f->GetOutput()->GetPoint(0)[2], 1.5, 0.05);
   // A parameter change factors again.
-  f->properties().set("CotangentWeights", true);
+  f->properties().set("CotangentWeights", false);
   updateOrThrow(f, "lme");
   EXPECT_EQ(f->GetSetupCount(), 2);
 }

@@ -5,6 +5,9 @@
 #include <random>
 
 #include <QApplication>
+#include <QDialog>
+#include <QLabel>
+#include <QPixmap>
 #include <QDateTime>
 #include <QDir>
 #include <QJsonDocument>
@@ -258,6 +261,26 @@ private slots:
     QTest::qWait(200);
     const QImage cmp = w->comparisonView()->grabFramebuffer();
     QVERIFY(grayVariance(cmp) > 50.0);
+    // The comparison window: four columns (template + sketch, MVC, LME, ARAP), three rows, large tiles.
+    QVERIFY(w->comparisonWindow() && w->comparisonWindow()->isVisible());
+    const QPixmap gallery = w->comparisonGallery()->pixmap();
+    QVERIFY2(gallery.width() >= 4 * 160 && gallery.height() >= 3 * 160,
+             qPrintable(QString("gallery %1 x %2").arg(gallery.width()).arg(gallery.height())));
+    QVERIFY(grayVariance(gallery.toImage()) > 50.0);
+    {
+      // Each column shows a mesh: a tile of every column differs from the white paper.
+      const QImage g = gallery.toImage();
+      const int tile = g.width() / 4;
+      for (int c = 0; c < 4; ++c) {
+        int ink = 0;
+        for (int y = 28; y < 28 + tile; y += 3)
+          for (int x = c * tile; x < (c + 1) * tile; x += 3) ink += qGray(g.pixel(x, y)) < 200 ? 1 : 0;
+        QVERIFY2(ink > 50, qPrintable(QString("column %1 is empty").arg(c)));
+      }
+      QVERIFY(g.save(QString(SB_BINARY_DIR) + "/gui-test-comparison-gallery.png"));
+    }
+    QVERIFY(w->comparisonWindow()->grab().toImage().save(QString(SB_BINARY_DIR) + "/gui-test-comparison-window.png"));
+    w->comparisonWindow()->hide();
     QVERIFY(w->grab().toImage().save(QString(SB_BINARY_DIR) + "/gui-test-deformation.png"));
     // Without a sketch camera the deformation says what to do.
     w->undoStack()->undo(); // the stroke

@@ -45,7 +45,15 @@
 #include "algorithms/skeleton/skin_weights.h"
 #include "datasets/dataset_paths.h"
 #include "datasets/makehuman.h"
+#include "evaluation/deformation_gallery.h"
 #include "evaluation/deformation_metrics.h"
+#include "workbench/filters/offscreen_renderer.h"
+#include <opencv2/imgproc.hpp>
+#include <QDialog>
+#include <QScreen>
+#include <QScrollArea>
+#include <QVBoxLayout>
+#include <QLabel>
 #include "workbench/filters/pipeline_util.h"
 #include "workbench/filters/template_pipeline.h"
 #include "workbench/filters/vtkSbHandleDeform.h"
@@ -236,8 +244,9 @@ void MainWindow::buildDocks() {
   auto* deform = new QSplitter(Qt::Horizontal);
   deformChart_ = new ChartView;
   deformChart_->setObjectName("deformationChart");
-  deformTable_ = new QTableWidget(0, 6);
-  deformTable_->setHorizontalHeaderLabels({tr("method"), tr("setup ms"), tr("solve ms"), tr("total ms"), tr("fit px"), tr("flipped")});
+  deformTable_ = new QTableWidget(0, 9);
+  deformTable_->setHorizontalHeaderLabels({tr("method"), tr("setup ms"), tr("solve ms"), tr("total ms"), tr("fit px"), tr("flipped"),
+                                           tr("collapsed %"), tr("far moved"), tr("plausible")});
   deformTable_->verticalHeader()->hide();
   compareView_ = new VtkViewWidget;
   compareView_->setObjectName("comparisonView");
@@ -1108,6 +1117,7 @@ bool MainWindow::compareDeformations() {
     chart.categories = {"set-up", "solve", "total"};
     deformTable_->setRowCount(0);
     compareView_->renderer()->RemoveAllViewProps();
+    std::vector<sb::GalleryColumn> galleryColumns{{"template + sketch", mesh}};
     const double width = (sb::boundingBox(mesh).max - sb::boundingBox(mesh).min).maxCoeff() * 1.1;
     int k = 0;
     for (const char* m : {"mvc", "lme", "arap"}) {
@@ -1118,7 +1128,9 @@ bool MainWindow::compareDeformations() {
       deformTable_->insertRow(row);
       const QStringList cells = {QString(m).toUpper(), QString::number(r.setupMs, 'f', 1), QString::number(r.solveMs, 'f', 1),
                                  QString::number(r.totalMs, 'f', 1), QString::number(q.fitMeanPx, 'f', 2),
-                                 QString::number(q.flippedFaces)};
+                                 QString::number(q.flippedFaces), QString::number(100 * q.collapsedShare, 'f', 2),
+                                 QString::number(q.farMoved), q.plausible ? tr("yes") : tr("no")};
+      galleryColumns.push_back({QString(m).toUpper().toStdString(), r.mesh});
       for (int c = 0; c < cells.size(); ++c) deformTable_->setItem(row, c, new QTableWidgetItem(cells[c]));
       // Side by side: each result shifted along the view's right axis.
       vtkNew<vtkPolyDataMapper> mapper;
@@ -1142,8 +1154,42 @@ bool MainWindow::compareDeformations() {
     compareView_->renderer()->ResetCamera();
     compareView_->update();
     evaluation_->setCurrentIndex(evaluation_->count() - 1);
+    showComparisonWindow(galleryColumns, session);
     log(tr("compared MVC (blue), LME (orange) and ARAP (green) on %1 curve(s)").arg(session.curves.size()));
   });
+}
+
+void MainWindow::showComparisonWindow(const std::vector<sb::GalleryColumn>& columns, const sb::Session& session) {
+  if (!compareWindow_) {
+    compareWindow_ = new QDialog(this);
+    compareWindow_->setObjectName("comparisonWindow");
+    compareWindow_->setWindowTitle(tr("Compare MVC / LME / ARAP"));
+    auto* layout = new QVBoxLayout(compareWindow_);
+    compareGallery_ = new QLabel;
+    compareGallery_->setObjectName("comparisonGallery");
+    compareGallery_->setAlignment(Qt::AlignCenter);
+    auto* scroll = new QScrollArea;
+    scroll->setWidget(compareGallery_);
+    scroll->setWidgetResizable(true);
+    layout->addWidget(scroll);
+    auto* note = new QLabel(tr("Rows: the sketch camera's view, close up on the sketch, from the side. "
+                               "The sketch is drawn in red over the template."));
+    note->setWordWrap(true);
+    layout->addWidget(note);
+  }
+  // Tiles as large as the screen allows for three rows and the columns.
+  const QRect avail = screen() ? screen()->availableGeometry() : QRect(0, 0, 1366, 768);
+  const int rows = 3, cols = static_cast<int>(columns.size());
+  const int tile = std::clamp(std::min((avail.height() - 160) / rows, (avail.width() - 80) / cols), 160, 480);
+  if (!galleryRenderer_) galleryRenderer_ = std::make_unique<sb::OffscreenRenderer>();
+  const cv::Mat img = sb::deformationGallery(columns, session, tile, *galleryRenderer_);
+  cv::Mat rgb;
+  cv::cvtColor(img, rgb, cv::COLOR_BGR2RGB);
+  compareGallery_->setPixmap(QPixmap::fromImage(QImage(rgb.data, rgb.cols, rgb.rows, static_cast<int>(rgb.step),
+                                                       QImage::Format_RGB888).copy()));
+  compareWindow_->resize(std::min(avail.width(), img.cols + 60), std::min(avail.height(), img.rows + 110));
+  compareWindow_->show();
+  compareWindow_->raise();
 }
 
 void MainWindow::refreshTitle() {

@@ -30,6 +30,7 @@ class QProgressDialog;
 class QTabWidget;
 class QActionGroup;
 class QListWidget;
+class QDialog;
 class QLabel;
 class QComboBox;
 class QDoubleSpinBox;
@@ -39,6 +40,8 @@ struct IndexParams;
 struct Rig;
 struct Session;
 struct TemplatePipelineOptions;
+struct GalleryColumn;
+class OffscreenRenderer;
 }
 class vtkActor;
 class vtkPolyData;
@@ -214,6 +217,9 @@ public:
   bool dragHandle(int handle, const Eigen::Vector3d& target); // solve + one undo step
   int handleFactorisations() const;                           // set-ups of the interactive editor
   VtkViewWidget* comparisonView() const { return compareView_; }
+  // The comparison window (template + sketch, MVC, LME, ARAP from the session's view, close up and from the side).
+  QDialog* comparisonWindow() const { return compareWindow_; }
+  QLabel* comparisonGallery() const { return compareGallery_; }
 
   Document* document() const { return doc_; }
   QUndoStack* undoStack() const { return undo_; }
@@ -261,6 +267,10 @@ private:
   ChartView* deformChart_;
   QTableWidget* deformTable_;
   VtkViewWidget* compareView_;
+  QDialog* compareWindow_ = nullptr;
+  std::unique_ptr<sb::OffscreenRenderer> galleryRenderer_;
+  void showComparisonWindow(const std::vector<sb::GalleryColumn>& columns, const sb::Session& session);
+  QLabel* compareGallery_ = nullptr;
   QTimer autosave_;
   bool interactive_ = true;
   int selectedStage_ = -1;

@@ -6,6 +6,7 @@
 #include <functional>
 #include <iostream>
 #include <optional>
+#include <sstream>
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -27,6 +28,7 @@
 #include "datasets/makehuman.h"
 #include "datasets/muscles.h"
 #include "datasets/synthetic_session.h"
+#include "evaluation/deformation_gallery.h"
 #include "evaluation/deformation_metrics.h"
 #include "algorithms/core/error.h"
 #include "algorithms/core/file_util.h"
@@ -106,21 +108,8 @@ ojson meshInfo(const std::string& path) {
           {"problems", problems}};
 }
 
-// "cgal:NAME" names an embedded CGAL demo mesh; anything else is a path.
-std::string meshPath(const std::string& spec) {
-  return spec.rfind("cgal:", 0) == 0 ? sb::cgalMesh(spec.substr(5)) : spec;
-}
-
-// A template: makehuman:VARIANT[@TRIANGLES] generates a MakeHuman template
-// with its rig (returned through `rig` when asked); anything else is a mesh.
-sb::TriMesh loadTemplate(const std::string& spec, std::optional<sb::Rig>* rig) {
-  if (spec.rfind("makehuman:", 0) == 0) {
-    sb::HumanTemplate h = sb::makeHumanTemplate(sb::loadMakeHuman(sb::resolveDataset("makehuman").path), spec.substr(10));
-    if (rig) *rig = sb::Rig{h.bones, h.weights};
-    return std::move(h.mesh);
-  }
-  return sb::readMesh(meshPath(spec));
-}
+std::string meshPath(const std::string& spec) { return sb::templateMeshPath(spec); }
+sb::TriMesh loadTemplate(const std::string& spec, std::optional<sb::Rig>* rig) { return sb::loadTemplateMesh(spec, rig); }
 
 // A stroke file: a sketch JSON (all its strokes) or {"points": [[x, y], ...]} (one stroke), view pixels.
 std::vector<sb::Polyline2> readStrokesFile(const std::string& path) {
@@ -236,6 +225,7 @@ int main(int argc, char** argv) {
   cSes->require_subcommand(1);
   std::string synTemplate, synView = "0,0", synOut;
   sb::SyntheticSessionParams synParams;
+  std::string synNear;
   auto* cSyn = cSes->add_subcommand("synth", "make a synthetic session from a template's own occluding contour");
   cSyn->add_option("--template", synTemplate, "mesh file, cgal:NAME or makehuman:VARIANT[@TRIANGLES]")->required();
   cSyn->add_option("--view", synView, "AZIMUTH,ELEVATION of the session camera");
@@ -243,6 +233,10 @@ int main(int argc, char** argv) {
   cSyn->add_option("--fraction", synParams.fraction, "share of the longest contour used")->check(CLI::Range(0.05, 1.0));
   cSyn->add_option("--centre", synParams.centre, "where along the contour (0..1)")->check(CLI::Range(0.0, 1.0));
   cSyn->add_option("--seed", synParams.seed, "seed of the hand jitter");
+  cSyn->add_option("--near", synNear, "X,Y: use the outline passing nearest this image point (fractions 0..1, y down)");
+  cSyn->add_option("--max-length", synParams.maxLengthPx, "longest guided contour, px of the session image");
+  cSyn->add_flag("--longest-chain", synParams.longestChain,
+                 "use the zero set's longest chain, hidden folds included (a whole-body loop; not what a person draws)");
   cSyn->add_option("--out", synOut, "session JSON")->required();
 
   // deform
@@ -254,6 +248,9 @@ int main(int argc, char** argv) {
   cDef->add_option("--method", defMethod, "mvc, lme or arap")->check(CLI::IsMember({"mvc", "lme", "arap"}));
   cDef->add_option("--out", defOut, "deformed mesh (obj, ply, stl, off, vtp, gltf)")->required();
   cDef->add_option("--metrics", defMetrics, "write timings and quality figures here as JSON (default: stdout)");
+  std::string defGallery;
+  cDef->add_option("--gallery", defGallery,
+                   "PNG: the template with the sketch and the result, from the session's view, close up and from the side (needs X)");
   std::string defCorr = "anchors";
   cDef->add_option("--correspondence", defCorr, "anchors (thesis 3.3.4) or kraevoy-hmm (the baseline)")
       ->check(CLI::IsMember({"anchors", "kraevoy-hmm"}));
@@ -557,6 +554,15 @@ int main(int argc, char** argv) {
     if (*cSyn) {
       const sb::TriMesh mesh = loadTemplate(synTemplate, nullptr);
       synParams.view = sb::parseViewSpec(synView);
+      if (!synNear.empty()) {
+        double x = 0, y = 0;
+        char comma = 0;
+        std::istringstream in(synNear);
+        if (!(in >> x >> comma >> y) || comma != ',' || x < 0 || x > 1 || y < 0 || y > 1)
+          throw sb::Error(sb::ErrorCode::InvalidArgument, "--near must be X,Y with both in [0, 1], not '" + synNear + "'");
+        synParams.hasNear = true;
+        synParams.near = Eigen::Vector2d(x, y);
+      }
       sb::Session s = sb::syntheticSession(mesh, synParams);
       s.templateMesh = synTemplate;
       sb::saveSession(s, synOut);
@@ -582,6 +588,11 @@ int main(int argc, char** argv) {
       mesh = r.start; // the template the final deformation started from
       sb::writeMesh(r.mesh, defOut);
       const sb::DeformationQuality q = sb::deformationQuality(mesh, r.mesh, session, r.handles.vertices);
+      if (!defGallery.empty()) {
+        sb::requireDisplay("sketchbench deform --gallery");
+        sb::OffscreenRenderer renderer;
+        sb::writeImage(defGallery, sb::deformationGallery({{"template + sketch", mesh}, {defMethod, r.mesh}}, session, 400, renderer));
+      }
       // How far the sketch asks the handles to move, in the session's pixels.
       double shiftMean = 0, shiftMax = 0;
       for (std::size_t h = 0; h < r.handles.vertices.size(); ++h) {
@@ -599,7 +610,11 @@ int main(int argc, char** argv) {
                                            : std::string("not applied (no joint pairs)")},
             {"joint_pairs", jointPairsJson(r.jointPairs)}, {"setup_ms", r.setupMs},
             {"solve_ms", r.solveMs}, {"total_ms", r.totalMs}, {"fit_mean_px", q.fitMeanPx}, {"fit_max_px", q.fitMaxPx},
-            {"detail_change", q.detailChange}, {"flipped_faces", q.flippedFaces}, {"min_angle_deg", q.minAngleDeg}},
+            {"detail_change", q.detailChange}, {"region_detail_change", q.regionDetailChange},
+            {"flipped_faces", q.flippedFaces}, {"collapsed_share", q.collapsedShare}, {"min_angle_deg", q.minAngleDeg},
+            {"max_edge_stretch", q.maxEdgeStretch}, {"max_edge_compression", q.maxEdgeCompression},
+            {"far_vertices", q.farVertices}, {"far_moved", q.farMoved}, {"far_move_max", q.farMoveMax},
+            {"plausible", q.plausible}},
            defMetrics);
       return 0;
     }

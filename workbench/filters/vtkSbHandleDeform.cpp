@@ -12,6 +12,7 @@
 #include "algorithms/core/error.h"
 #include "algorithms/core/mesh_topology.h"
 #include "algorithms/core/timer.h"
+#include "algorithms/deformation/template_deformation.h"
 #include "workbench/filters/pipeline_util.h"
 #include "workbench/filters/vtk_conversions.h"
 
@@ -20,6 +21,13 @@ vtkSbHandleDeform::vtkSbHandleDeform() {
   this->Table.addDouble("RoiRadius", "Region radius", 0.0, 10.0, 0.15, "fraction of bbox diagonal",
                         "vertices within this geodesic distance of a handle move; 0 = whole components",
                         [this] { return this->GetRoiRadius(); }, [this](double v) { this->SetRoiRadius(v); });
+  this->Table.addDouble("RoiFalloff", "Region falloff", 0.0, 1000.0, 6.0, "x handle move",
+                        "each handle frees vertices within this multiple of its own move (between the minimum and the "
+                        "region radius); 0 = the region radius for every handle",
+                        [this] { return this->GetRoiFalloff(); }, [this](double v) { this->SetRoiFalloff(v); });
+  this->Table.addDouble("RoiMinRadius", "Region minimum radius", 0.0, 10.0, 0.02, "fraction of bbox diagonal",
+                        "the smallest region around a handle that barely moves",
+                        [this] { return this->GetRoiMinRadius(); }, [this](double v) { this->SetRoiMinRadius(v); });
 }
 
 void vtkSbHandleDeform::PrintSelf(ostream& os, vtkIndent indent) {
@@ -58,7 +66,12 @@ int vtkSbHandleDeform::RequestData(vtkInformation*, vtkInformationVector** in, v
         this->GetMTime() != this->SetupFilterTime) {
       sb::Timer t;
       std::vector<int> roi;
-      if (this->RoiRadius > 0) roi = sb::geodesicRegion(mesh, handles, this->RoiRadius * sb::boundingBox(mesh).diagonal());
+      if (this->RoiRadius > 0) {
+        sb::Handles h;
+        h.vertices = handles;
+        h.targets = targets;
+        roi = sb::deformationRegion(mesh, h, this->RoiRadius, this->RoiFalloff, this->RoiMinRadius);
+      }
       this->RegionVertices = roi.empty() ? mesh.vertexCount() : static_cast<int>(roi.size());
       this->Setup(mesh, handles, roi);
       setupMs = t.milliseconds();

@@ -24,6 +24,12 @@ public:
   // bounding-box diagonal (0 = the whole components holding handles).
   vtkSetClampMacro(RoiRadius, double, 0.0, 10.0);
   vtkGetMacro(RoiRadius, double);
+  // Each handle frees vertices within RoiFalloff x its own move (at least
+  // RoiMinRadius, at most RoiRadius; template_deformation.h). 0 = RoiRadius for all.
+  vtkSetClampMacro(RoiFalloff, double, 0.0, 1000.0);
+  vtkGetMacro(RoiFalloff, double);
+  vtkSetClampMacro(RoiMinRadius, double, 0.0, 10.0);
+  vtkGetMacro(RoiMinRadius, double);
 
   void SetHandleConnection(vtkAlgorithmOutput* handles) { this->SetInputConnection(1, handles); }
   sb::PropertyTable& properties() override { return this->Table; }
@@ -41,6 +47,8 @@ protected:
   virtual Eigen::MatrixX3d Solve(const Eigen::MatrixX3d& targets) = 0;
 
   double RoiRadius = 0.15;
+  double RoiFalloff = 6.0;
+  double RoiMinRadius = 0.02;
   sb::PropertyTable Table;
 
 private:

@@ -8,7 +8,7 @@ vtkStandardNewMacro(vtkSbLaplacianDeform);
 
 vtkSbLaplacianDeform::vtkSbLaplacianDeform() {
   this->Table
-      .addBool("CotangentWeights", "Cotangent weights", false, "cotangent (normalised) instead of uniform Laplacian weights",
+      .addBool("CotangentWeights", "Cotangent weights", true, "cotangent (normalised) instead of uniform Laplacian weights",
                [this] { return this->GetCotangentWeights(); }, [this](bool v) { this->SetCotangentWeights(v); })
       .addDouble("HandleWeight", "Handle weight", 1e-3, 1e6, 10.0, "", "w of eq 3.12 (soft handle constraints)",
                  [this] { return this->GetHandleWeight(); }, [this](double v) { this->SetHandleWeight(v); })
