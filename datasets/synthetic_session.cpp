@@ -1,5 +1,6 @@
 #include "datasets/synthetic_session.h"
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -38,7 +39,45 @@ Session syntheticSession(const TriMesh& mesh, const SyntheticSessionParams& p) {
     }
     runs.push_back(std::move(all));
   } else {
-    runs = silhouetteRuns(mesh, oc, s.camera);
+    // A person redraws one smooth stretch of outline at a time: the runs are
+    // cut where the outline turns sharply (a crotch, an armpit, between toes),
+    // or the bump would push the two sides of a corner into each other.
+    for (const SilhouetteRun& r : silhouetteRuns(mesh, oc, s.camera)) {
+      const Polyline3& chain = oc.curves[static_cast<std::size_t>(r.chain)];
+      std::vector<Eigen::Vector2d> q;
+      for (int i : r.points) q.push_back(s.camera.project(chain.points[static_cast<std::size_t>(i)]));
+      std::vector<double> arc(q.size(), 0.0);
+      for (std::size_t k = 1; k < q.size(); ++k) arc[k] = arc[k - 1] + (q[k] - q[k - 1]).norm();
+      auto at = [&](double a) { // the point at arc length a (clamped)
+        std::size_t k = static_cast<std::size_t>(std::lower_bound(arc.begin(), arc.end(), a) - arc.begin());
+        return q[std::min(k, q.size() - 1)];
+      };
+      std::vector<char> corner(q.size(), 0);
+      for (std::size_t k = 0; k < q.size(); ++k) {
+        const Eigen::Vector2d in = q[k] - at(arc[k] - p.cornerWindowPx), out = at(arc[k] + p.cornerWindowPx) - q[k];
+        if (in.norm() > 1e-9 && out.norm() > 1e-9 && in.normalized().dot(out.normalized()) < std::cos(p.cornerDeg * M_PI / 180))
+          corner[k] = 1;
+      }
+      SilhouetteRun piece;
+      piece.chain = r.chain;
+      auto flush = [&] {
+        if (piece.points.size() >= 2) runs.push_back(piece);
+        piece.points.clear();
+        piece.outward.clear();
+        piece.lengthPx = 0;
+      };
+      for (std::size_t k = 0; k < q.size(); ++k) {
+        if (corner[k]) {
+          flush();
+          continue;
+        }
+        if (!piece.points.empty()) piece.lengthPx += (q[k] - q[k - 1]).norm();
+        piece.points.push_back(r.points[k]);
+        piece.outward.push_back(r.outward[k]);
+      }
+      flush();
+    }
+    if (runs.empty()) throw Error(ErrorCode::InvalidSketch, "synthetic session: the view shows no outline");
   }
   if (runs.empty()) throw Error(ErrorCode::InvalidSketch, "synthetic session: the view shows no outline");
   std::size_t best = 0;

@@ -30,6 +30,10 @@ struct SyntheticSessionParams {
   // and all (what sessions used before 2026-12: not what a person draws, but a
   // whole-body loop for tests of sketches that enclose a region).
   bool longestChain = false;
+  // The outline is cut where it turns by more than cornerDeg within
+  // cornerWindowPx on either side (a crotch, an armpit, the toes).
+  double cornerDeg = 60.0;
+  double cornerWindowPx = 8.0;
   double spacingPx = 3.0;         // sketch point spacing, px
   double jitterPx = 0.3;          // standard deviation of the hand jitter, px
   double contourDensity = 0.9;    // guided-contour points per sketch point (counts differ, as for a person)
