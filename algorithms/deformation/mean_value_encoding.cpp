@@ -123,9 +123,44 @@ MeanValueDeformer::MeanValueDeformer(const TriMesh& rest, std::vector<int> handl
         poly.emplace_back(e.dot(ti), e.dot(bi));
       }
       mvc = meanValueCoordinates(poly, Eigen::Vector2d::Zero(), w);
+      // A ring that is not star-shaped around the vertex in its tangent plane
+      // (thin fingers, creases) gives negative mean-value weights; the solve
+      // is then ill-conditioned and grows spikes. Such vertices take the
+      // mean-value weights of their 3D angles instead (below): the encoding
+      // stays exact, the offset absorbs the difference.
+      if (mvc)
+        for (double x : w)
+          if (!(x > 0)) {
+            mvc = false;
+            break;
+          }
       (void)ni;
     }
-    if (!mvc) w.assign(ring.size(), 1.0 / ring.size()); // boundary / degenerate rings
+    if (!mvc && closed[static_cast<std::size_t>(i)] && ring.size() >= 3) {
+      // Floater's mean-value weights from the 3D angles at the vertex: always
+      // positive and geometry-aware (uniform ones let slivers fold).
+      const Eigen::Vector3d vi = rest.V.row(i);
+      const std::size_t k = ring.size();
+      std::vector<double> angle(k);
+      bool ok = true;
+      for (std::size_t j = 0; j < k; ++j) {
+        const Eigen::Vector3d a = Eigen::Vector3d(rest.V.row(ring[j])) - vi, c = Eigen::Vector3d(rest.V.row(ring[(j + 1) % k])) - vi;
+        if (!(a.norm() > 1e-300 && c.norm() > 1e-300)) ok = false;
+        angle[j] = std::atan2(a.cross(c).norm(), a.dot(c));
+      }
+      double sum = 0;
+      w.assign(k, 0.0);
+      for (std::size_t j = 0; ok && j < k; ++j) {
+        w[j] = (std::tan(0.5 * angle[(j + k - 1) % k]) + std::tan(0.5 * angle[j])) /
+               (Eigen::Vector3d(rest.V.row(ring[j])) - vi).norm();
+        sum += w[j];
+      }
+      if (ok && sum > 0 && std::isfinite(sum)) {
+        for (double& x : w) x /= sum;
+        mvc = true;
+      }
+    }
+    if (!mvc) w.assign(ring.size(), 1.0 / ring.size()); // boundary or degenerate rings
     Eigen::Vector3d avg = Eigen::Vector3d::Zero();
     for (std::size_t k = 0; k < ring.size(); ++k) avg += w[k] * Eigen::Vector3d(rest.V.row(ring[k]));
     const Eigen::Vector3d e = Eigen::Vector3d(rest.V.row(i)) - avg;
@@ -217,9 +252,22 @@ Eigen::MatrixX3d MeanValueDeformer::solve(const Eigen::MatrixX3d& targets, const
   d.iterationsRun = 0;
   if (d.unknownVertex.empty()) return V;
   const double diag = boundingBox(d.rest).diagonal();
+  // G(V) = 1/2 sum |v_i - F_i(V)|^2 over the equation vertices (eq 3.10-3.11), frames of V itself.
+  auto energy = [&](const Eigen::MatrixX3d& X, Eigen::MatrixX3d& n, Eigen::MatrixX3d& t, Eigen::MatrixX3d& b) {
+    d.frames(X, n, t, b);
+    double g = 0;
+    for (int i : d.equationVertex) {
+      Eigen::RowVector3d f = d.offset(i, 0) * n.row(i) + d.offset(i, 1) * t.row(i) + d.offset(i, 2) * b.row(i);
+      const auto& ring = d.rings[static_cast<std::size_t>(i)];
+      for (std::size_t k = 0; k < ring.size(); ++k) f += d.weights[static_cast<std::size_t>(i)][k] * X.row(ring[k]);
+      g += 0.5 * (X.row(i) - f).squaredNorm();
+    }
+    return g;
+  };
+  Eigen::MatrixX3d n, t, b;
+  double g = energy(V, n, t, b);
   for (int it = 0; it < d.params.iterations; ++it) {
-    Eigen::MatrixX3d n, t, b;
-    d.frames(V, n, t, b); // lagged: fixed during this linear step
+    // Lagged frames (those of the current V) are fixed during this linear step.
     Eigen::MatrixX3d c(d.equationVertex.size(), 3);
     for (std::size_t r = 0; r < d.equationVertex.size(); ++r) {
       const int i = d.equationVertex[r];
@@ -229,14 +277,31 @@ Eigen::MatrixX3d MeanValueDeformer::solve(const Eigen::MatrixX3d& targets, const
     const Eigen::MatrixX3d x = d.solver.solve(rhs);
     if (d.solver.info() != Eigen::Success || !x.allFinite())
       throw Error(ErrorCode::NumericalFailure, "mean-value deformation: the back-substitution failed");
-    double step = 0;
-    for (std::size_t k = 0; k < d.unknownVertex.size(); ++k) {
-      const int v = d.unknownVertex[k];
-      step = std::max(step, (x.row(static_cast<Eigen::Index>(k)) - V.row(v)).norm());
-      V.row(v) = x.row(static_cast<Eigen::Index>(k));
+    // The lagged step can overshoot where frames turn fast (thin fingers grew
+    // spikes): take it only as far as G decreases, halving up to 5 times.
+    Eigen::MatrixX3d step(d.unknownVertex.size(), 3);
+    for (std::size_t k = 0; k < d.unknownVertex.size(); ++k)
+      step.row(static_cast<Eigen::Index>(k)) = x.row(static_cast<Eigen::Index>(k)) - V.row(d.unknownVertex[k]);
+    double scale = 1.0;
+    bool accepted = false;
+    Eigen::MatrixX3d trial = V;
+    for (int halving = 0; halving <= 5 && !accepted; ++halving, scale *= 0.5) {
+      for (std::size_t k = 0; k < d.unknownVertex.size(); ++k)
+        trial.row(d.unknownVertex[k]) = V.row(d.unknownVertex[k]) + scale * step.row(static_cast<Eigen::Index>(k));
+      Eigen::MatrixX3d tn, tt, tb;
+      const double gt = energy(trial, tn, tt, tb);
+      if (gt <= g || it == 0) { // the first step moves off the rest mesh, whose handles jumped: always taken
+        accepted = true;
+        V = trial;
+        g = gt;
+        n = std::move(tn);
+        t = std::move(tt);
+        b = std::move(tb);
+      }
     }
     ++d.iterationsRun;
-    if (step <= d.params.tolerance * diag) break;
+    const double moved = accepted ? scale * 2 * step.rowwise().norm().maxCoeff() : 0.0;
+    if (!accepted || moved <= d.params.tolerance * diag) break;
   }
   return V;
 }

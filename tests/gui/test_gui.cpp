@@ -209,7 +209,8 @@ private slots:
     QVERIFY(w->document()->sketch().camera.has_value());
     SketchPane* pane = w->sketchPane();
     QVERIFY(!pane->guides().empty()); // the silhouette is shown under the sketch
-    // Clear the strokes (undoable) and redraw a stretch of the longest guide 10 px outside it.
+    // Clear the strokes (undoable) and redraw a stretch of the longest guide fuller: up to 10 px outside it,
+    // meeting it at both ends, as a person redraws a part of the outline.
     sb::Sketch cleared = w->document()->sketch();
     cleared.strokes.clear();
     w->undoStack()->push(new SetSketchCommand(w->document(), cleared, "clear"));
@@ -225,7 +226,7 @@ private slots:
       const Eigen::Vector2d t = (longest->points[i + 1] - longest->points[i - 1]).normalized();
       Eigen::Vector2d n(-t.y(), t.x());
       if (n.dot(p - centre) < 0) n = -n;
-      path << pane->toWidget(p + 10.0 * n);
+      path << pane->toWidget(p + 10.0 * std::sin(M_PI * double(i - from) / double(to - from)) * n);
     }
     pane->setTool(SketchPane::Tool::Draw);
     QTest::mousePress(pane, Qt::LeftButton, Qt::NoModifier, path.front().toPoint());
@@ -280,6 +281,21 @@ private slots:
       QVERIFY(g.save(QString(SB_BINARY_DIR) + "/gui-test-comparison-gallery.png"));
     }
     QVERIFY(w->comparisonWindow()->grab().toImage().save(QString(SB_BINARY_DIR) + "/gui-test-comparison-window.png"));
+    // The same strokes as a session file for the command line.
+    const QString sessionFile = QString(SB_BINARY_DIR) + "/gui-test-session.json";
+    QVERIFY(w->exportSession(sessionFile));
+    QCOMPARE(sb::loadSession(sessionFile.toStdString()).curves.size(), std::size_t(1));
+    // Every method gives a plausible result for this stroke (no flipped face, nothing far moved, a fit).
+    QCOMPARE(w->deformationTable()->rowCount(), 3);
+    for (int row = 0; row < w->deformationTable()->rowCount(); ++row) {
+      const QString method = w->deformationTable()->item(row, 0)->text();
+      // Known defect (issue 21, left open): MVC folds a few faces of the hand below a forearm stroke
+      // (4 of 34,986 here) where LME and ARAP fold none.
+      if (method == "MVC") QEXPECT_FAIL("", "MVC folds a few faces of the hand below the stroke", Continue);
+      QVERIFY2(w->deformationTable()->item(row, 8)->text() == "yes",
+               qPrintable(method + ": flipped " + w->deformationTable()->item(row, 5)->text() + ", fit " +
+                          w->deformationTable()->item(row, 4)->text()));
+    }
     w->comparisonWindow()->hide();
     QVERIFY(w->grab().toImage().save(QString(SB_BINARY_DIR) + "/gui-test-deformation.png"));
     // Without a sketch camera the deformation says what to do.

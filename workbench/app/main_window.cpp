@@ -36,6 +36,7 @@
 #include <vtkRenderer.h>
 
 #include "algorithms/contours/occluding_contours.h"
+#include "algorithms/contours/silhouette.h"
 #include "algorithms/core/error.h"
 #include "algorithms/core/session.h"
 #include "algorithms/core/timer.h"
@@ -385,6 +386,10 @@ void MainWindow::buildActions() {
   deformMenu->addAction(tr("Laplacian editing (LME)"), this, [this] { deformToSketch("lme"); });
   deformMenu->addAction(tr("As-rigid-as-possible (ARAP)"), this, [this] { deformToSketch("arap"); });
   tpl->addAction(tr("Compare MVC / LME / ARAP"), this, [this] { compareDeformations(); });
+  tpl->addAction(tr("Export session..."), this, [this] {
+    const QString path = QFileDialog::getSaveFileName(this, tr("Export session"), QString(), tr("Sessions (*.json)"));
+    if (!path.isEmpty()) exportSession(path);
+  });
   tpl->addSeparator();
   guidedMode_ = tpl->addAction(tr("Draw guided contour on the mesh"));
   guidedMode_->setCheckable(true);
@@ -665,9 +670,21 @@ void MainWindow::refreshGuides() {
   guarded(tr("Contour guides"), [&] {
     vtkPolyData* pd = doc_->displayedMesh();
     const sb::TriMesh m = sb::fromPolyData(pd);
-    const sb::OccludingContours oc = sb::occludingContours(m, *doc_->sketch().camera);
-    sketch_->setGuides(sb::projectCurves(oc.curves, *doc_->sketch().camera));
-    vtkPolyDataMapper::SafeDownCast(contourActor_->GetMapper())->SetInputData(sb::polylinesToPolyData(oc.curves));
+    const sb::Camera& cam = *doc_->sketch().camera;
+    const sb::OccludingContours oc = sb::occludingContours(m, cam);
+    // Only the visible stretches guide the sketch: the zero set's folds behind
+    // the surface are not what a person sees or should redraw.
+    sb::SilhouetteParams sp;
+    sp.outlineOnly = false;
+    std::vector<sb::Polyline3> visible;
+    for (const sb::SilhouetteRun& run : sb::silhouetteRuns(m, oc, cam, sp)) {
+      if (run.points.size() < 3) continue;
+      sb::Polyline3 part;
+      for (int i : run.points) part.points.push_back(oc.curves[static_cast<std::size_t>(run.chain)].points[static_cast<std::size_t>(i)]);
+      visible.push_back(std::move(part));
+    }
+    sketch_->setGuides(sb::projectCurves(visible, cam));
+    vtkPolyDataMapper::SafeDownCast(contourActor_->GetMapper())->SetInputData(sb::polylinesToPolyData(visible));
     contourActor_->SetVisibility(true);
     view_->update();
   });
@@ -1156,6 +1173,18 @@ bool MainWindow::compareDeformations() {
     evaluation_->setCurrentIndex(evaluation_->count() - 1);
     showComparisonWindow(galleryColumns, session);
     log(tr("compared MVC (blue), LME (orange) and ARAP (green) on %1 curve(s)").arg(session.curves.size()));
+  });
+}
+
+bool MainWindow::exportSession(const QString& path) {
+  return guarded(tr("Export session"), [&] {
+    if (!doc_->hasMesh()) throw sb::Error(sb::ErrorCode::InvalidMesh, "there is no template mesh");
+    sb::Session session = sessionFromSketch(doc_->displayedTriMesh());
+    session.templateMesh = doc_->meshPath().toStdString();
+    sb::saveSession(session, path.toStdString());
+    log(tr("session written to %1 (%2 curve(s)); repeat it with: sketchbench deform --session %1 --out result.obj")
+            .arg(path)
+            .arg(session.curves.size()));
   });
 }
 

@@ -79,6 +79,8 @@ public:
   bool useViewAsSketchCamera();
   bool deformToSketch(const QString& method); // "mvc", "lme" or "arap"; undoable
   bool compareDeformations();                 // all three, side by side, timings in the Deformation tab
+  // The sketch, its guided contours and anchors as a session file, repeatable with `sketchbench deform --session`.
+  bool exportSession(const QString& path);
   ChartView* deformationChart() const { return deformChart_; }
 
   // The thesis's guided contour (3.3.3) and anchor pairs (3.3.4), drawn by
@@ -217,6 +219,7 @@ public:
   bool dragHandle(int handle, const Eigen::Vector3d& target); // solve + one undo step
   int handleFactorisations() const;                           // set-ups of the interactive editor
   VtkViewWidget* comparisonView() const { return compareView_; }
+  QTableWidget* deformationTable() const { return deformTable_; }
   // The comparison window (template + sketch, MVC, LME, ARAP from the session's view, close up and from the side).
   QDialog* comparisonWindow() const { return compareWindow_; }
   QLabel* comparisonGallery() const { return compareGallery_; }
