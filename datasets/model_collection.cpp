@@ -6,16 +6,79 @@
 #include <memory>
 #include <random>
 
+#include <nlohmann/json.hpp>
+
 #include "algorithms/core/error.h"
 #include "algorithms/core/file_util.h"
 #include "algorithms/core/sketch.h"
+#include "datasets/dataset_paths.h"
 #include "datasets/shape_sets.h"
 #include "workbench/filters/image_io.h"
 #include "workbench/filters/mesh_io.h"
 
 namespace sb {
 
+std::map<std::string, ModelFrame> readModelFrames(const std::string& path) {
+  std::map<std::string, ModelFrame> out;
+  const nlohmann::json j = nlohmann::json::parse(readFile(path), nullptr, false);
+  if (j.is_discarded() || !j.is_object() || j.value("format", std::string()) != "sketchbench-frames")
+    throw Error(ErrorCode::FileFormat, path + ": not a sketchbench-frames file");
+  if (!j.contains("models") || !j["models"].is_object()) throw Error(ErrorCode::FileFormat, path + ": \"models\" must be an object");
+  for (const auto& [name, m] : j["models"].items()) {
+    try {
+      if (!m.is_object() || !m.contains("up") || !m.contains("front") || !m["up"].is_string() || !m["front"].is_string())
+        throw Error(ErrorCode::FileFormat, "needs \"up\" and \"front\" axes such as \"+Z\"");
+      out[name] = makeModelFrame(parseAxis(m["up"].get<std::string>()), parseAxis(m["front"].get<std::string>()));
+    } catch (const Error& e) {
+      throw Error(ErrorCode::FileFormat, path + ": model '" + name + "': " + e.what());
+    }
+  }
+  return out;
+}
+
+namespace {
+// The frames of a collection's models: the project's file for the CGAL set,
+// then a frames.json beside the meshes (model by model, overriding).
+void assignFrames(std::vector<ModelSource>& models, const std::string& spec) {
+  std::map<std::string, ModelFrame> frames;
+  if (spec.rfind("cgal", 0) == 0 || spec.rfind("variants:", 0) == 0)
+    frames = readModelFrames((std::filesystem::path(SB_SOURCE_DIR) / "datasets" / "default" / "cgal_frames.json").string());
+  std::map<std::string, bool> seenDirs;
+  for (const auto& m : models) {
+    if (m.file.rfind("variant:", 0) == 0) continue;
+    const std::string dir = std::filesystem::path(m.file).parent_path().string();
+    if (seenDirs[dir]) continue;
+    seenDirs[dir] = true;
+    const std::filesystem::path f = std::filesystem::path(dir) / "frames.json";
+    if (std::filesystem::is_regular_file(f))
+      for (const auto& [name, frame] : readModelFrames(f.string())) frames[name] = frame;
+  }
+  for (auto& m : models) {
+    std::string stem = std::filesystem::path(m.file).stem().string();
+    if (m.file.rfind("variant:", 0) == 0) stem = std::filesystem::path(m.file.substr(8, m.file.rfind('#') - 8)).stem().string();
+    const auto it = frames.find(stem);
+    if (it != frames.end()) m.frame = it->second;
+  }
+}
+} // namespace
+
+ModelFrame modelFrameOfFile(const std::string& file) {
+  std::vector<ModelSource> one(1);
+  one[0].file = file;
+  std::error_code ec;
+  const auto dir = std::filesystem::weakly_canonical(std::filesystem::path(file).parent_path(), ec);
+  const auto cgalDir = std::filesystem::weakly_canonical(std::filesystem::path(cgalMesh("man.off")).parent_path(), ec);
+  assignFrames(one, dir == cgalDir ? "cgal" : "");
+  return one[0].frame;
+}
+
 std::vector<ModelSource> modelCollection(const std::string& spec, int maxClasses) {
+  std::vector<ModelSource> out = modelCollectionUnframed(spec, maxClasses);
+  assignFrames(out, spec);
+  return out;
+}
+
+std::vector<ModelSource> modelCollectionUnframed(const std::string& spec, int maxClasses) {
   if (spec.rfind("variants:", 0) == 0) {
     long long n = 0;
     try {
@@ -32,7 +95,7 @@ std::vector<ModelSource> modelCollection(const std::string& spec, int maxClasses
     for (long long i = 0; i < n; ++i) {
       const std::size_t b = static_cast<std::size_t>(i) % base.files.size();
       const int c = base.classes[b];
-      out.push_back({"v" + std::to_string(i), "variant:" + base.files[b] + "#" + std::to_string(i), base.classNames[static_cast<std::size_t>(c)], c});
+      out.push_back({"v" + std::to_string(i), "variant:" + base.files[b] + "#" + std::to_string(i), base.classNames[static_cast<std::size_t>(c)], c, {}});
     }
     return out;
   }
@@ -40,7 +103,7 @@ std::vector<ModelSource> modelCollection(const std::string& spec, int maxClasses
   std::vector<ModelSource> out;
   for (std::size_t i = 0; i < set.files.size(); ++i) {
     const int c = set.classes[i];
-    out.push_back({std::filesystem::path(set.files[i]).stem().string(), set.files[i], set.classNames[static_cast<std::size_t>(c)], c});
+    out.push_back({std::filesystem::path(set.files[i]).stem().string(), set.files[i], set.classNames[static_cast<std::size_t>(c)], c, {}});
   }
   return out;
 }

@@ -77,6 +77,38 @@ Camera cameraForView(const ViewSpec& view, const Eigen::Vector3d& center, double
   return c;
 }
 
+Eigen::Vector3d parseAxis(const std::string& text) {
+  std::string t = text;
+  double sign = 1;
+  if (!t.empty() && (t[0] == '+' || t[0] == '-')) {
+    sign = t[0] == '-' ? -1 : 1;
+    t = t.substr(1);
+  }
+  if (t == "x" || t == "X") return Eigen::Vector3d(sign, 0, 0);
+  if (t == "y" || t == "Y") return Eigen::Vector3d(0, sign, 0);
+  if (t == "z" || t == "Z") return Eigen::Vector3d(0, 0, sign);
+  throw Error(ErrorCode::InvalidArgument, "axis '" + text + "' is not one of +X, -X, +Y, -Y, +Z, -Z");
+}
+
+ModelFrame makeModelFrame(const Eigen::Vector3d& up, const Eigen::Vector3d& front) {
+  if (!(up.norm() > 0) || !(front.norm() > 0) || !up.allFinite() || !front.allFinite())
+    throw Error(ErrorCode::InvalidArgument, "a model frame needs non-zero up and front directions");
+  if (std::abs(up.normalized().dot(front.normalized())) > 1e-6)
+    throw Error(ErrorCode::InvalidArgument, "a model frame's up and front must be orthogonal");
+  return ModelFrame{up.normalized(), front.normalized()};
+}
+
+Camera cameraForView(const ViewSpec& view, const Eigen::Vector3d& center, double radius, int size, const ModelFrame& frame) {
+  Camera c = cameraForView(view, center, radius, size);
+  if (frame.isDefault()) return c;
+  // Canonical (x right, y up, z front) -> the model's world axes.
+  const Eigen::Vector3d up = frame.up.normalized(), front = frame.front.normalized(), right = up.cross(front);
+  auto toWorld = [&](const Eigen::Vector3d& v) { return Eigen::Vector3d(v.x() * right + v.y() * up + v.z() * front); };
+  c.position = center + toWorld(c.position - center);
+  c.up = toWorld(c.up);
+  return c;
+}
+
 Camera cameraForView(const ViewSpec& view, const TriMesh& mesh, int size) {
   Eigen::Vector3d center;
   double radius = 0;

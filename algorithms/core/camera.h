@@ -38,8 +38,23 @@ struct ViewSpec {
 // Parses "AZ,EL" (degrees, elevation in [-90, 90]); throws sb::Error with the offending text.
 ViewSpec parseViewSpec(const std::string& text);
 
+// The upright frame of a model: which world direction is its up and which its
+// front (issue 24: the CGAL man is Z-up; view specs are meant about +Y with
+// azimuth 0 looking at the front). The default is the view-spec convention.
+struct ModelFrame {
+  Eigen::Vector3d up{0, 1, 0};
+  Eigen::Vector3d front{0, 0, 1};
+  bool isDefault() const { return up == Eigen::Vector3d(0, 1, 0) && front == Eigen::Vector3d(0, 0, 1); }
+};
+// Parses "+Z", "-y", ... (one axis, optional sign); throws sb::Error naming the text.
+Eigen::Vector3d parseAxis(const std::string& text);
+// Throws sb::Error unless up and front are non-zero and orthogonal (they are normalised).
+ModelFrame makeModelFrame(const Eigen::Vector3d& up, const Eigen::Vector3d& front);
+
 // The camera of a view spec around a bounding sphere, for a square image of `size` pixels.
 Camera cameraForView(const ViewSpec& view, const Eigen::Vector3d& center, double radius, int size);
+// The same view taken in a model's upright frame: azimuth about frame.up, 0 looking at its front.
+Camera cameraForView(const ViewSpec& view, const Eigen::Vector3d& center, double radius, int size, const ModelFrame& frame);
 Camera cameraForView(const ViewSpec& view, const TriMesh& mesh, int size);
 
 nlohmann::json toJson(const Camera& camera);

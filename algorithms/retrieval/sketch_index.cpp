@@ -118,14 +118,14 @@ struct ModelViews {
   std::vector<cv::Mat> drawings;
 };
 
-ModelViews renderViews(const TriMesh& mesh, const IndexParams& params) {
+ModelViews renderViews(const TriMesh& mesh, const IndexParams& params, const ModelFrame& frame) {
   ModelViews out;
   boundingSphere(mesh, out.center, out.radius);
   Curvatures curv;
   const bool suggestive = params.lines.suggestive;
   if (suggestive) curv = principalCurvatures(mesh);
   for (const ViewSpec& v : viewSpecs(params.views)) {
-    const Camera cam = cameraForView(v, out.center, out.radius, params.views.size);
+    const Camera cam = cameraForView(v, out.center, out.radius, params.views.size, frame);
     std::vector<Polyline2> lines = visibleLines(mesh, cam, suggestive ? &curv : nullptr, params.lines);
     if (lines.empty()) {
       out.drawings.emplace_back(params.views.size, params.views.size, CV_8U, cv::Scalar(255));
@@ -188,7 +188,7 @@ Eigen::MatrixXf trainIndexVocabulary(const std::vector<ModelSource>& collection,
       mesh = load(src);
     }
     try {
-      const ModelViews mv = renderViews(mesh, params);
+      const ModelViews mv = renderViews(mesh, params, src.frame);
       std::vector<Eigen::MatrixXf> parts;
       Eigen::Index rows = 0;
       for (const cv::Mat& d : mv.drawings) parts.push_back(galifFeatures(d, params.galif)), rows += parts.back().rows();
@@ -218,7 +218,7 @@ Eigen::MatrixXf trainIndexVocabulary(const std::vector<ModelSource>& collection,
 IndexModel describeModel(const TriMesh& mesh, const ModelSource& source, const IndexParams& params, const Eigen::MatrixXf& vocabulary) {
   IndexModel m;
   m.source = source;
-  const ModelViews mv = renderViews(mesh, params);
+  const ModelViews mv = renderViews(mesh, params, source.frame);
   m.center = mv.center, m.radius = mv.radius;
   for (const cv::Mat& d : mv.drawings) m.views.push_back(quantizeFeatures(galifFeatures(d, params.galif), vocabulary));
   return m;
@@ -349,6 +349,8 @@ std::string serializeIndex(const SketchIndex& idx) {
                       {"position", m.position},
                       {"center", toJson(m.center)},
                       {"radius", m.radius},
+                      {"up", toJson(m.source.frame.up)},
+                      {"front", toJson(m.source.frame.front)},
                       {"views", m.views.size()}});
   const json header = {{"format", "sketchbench-index"},
                        {"format_version", kIndexFormatVersion},
@@ -421,6 +423,14 @@ SketchIndex parseIndex(const std::string& bytes, const std::string& what) {
       m.position = mj.at("position").get<int>();
       m.center = vec3FromJson(mj.at("center"), what + ": a model's center");
       m.radius = mj.at("radius").get<double>();
+      // Indices written before frames were stored are Y-up, front +Z.
+      if (mj.contains("up") || mj.contains("front")) {
+        try {
+          m.source.frame = makeModelFrame(vec3FromJson(mj.at("up"), what + ": a model's up"), vec3FromJson(mj.at("front"), what + ": a model's front"));
+        } catch (const Error& e) {
+          throw Error(ErrorCode::FileFormat, what + ": model " + m.source.name + ": " + e.what());
+        }
+      }
       if (mj.at("views").get<long long>() != views) throw Error(ErrorCode::FileFormat, what + ": model " + m.source.name + " has the wrong number of views");
       if (!(m.radius > 0) || !std::isfinite(m.radius)) throw Error(ErrorCode::FileFormat, what + ": model " + m.source.name + " has a bad radius");
       for (int v = 0; v < views; ++v) {
@@ -465,7 +475,8 @@ cv::Mat sketchDrawing(const Sketch& sketch, const IndexParams& params) {
   return rasterizeLines(applyFit(lines, fitDrawing(lines, params.views.size, params.lines.fill)), params.views.size, params.lines.lineWidth);
 }
 
-cv::Mat syntheticSketchQuery(const TriMesh& mesh, const IndexParams& params, const SketchNoise& noise, std::uint64_t seed, Camera* camera) {
+cv::Mat syntheticSketchQuery(const TriMesh& mesh, const IndexParams& params, const SketchNoise& noise, std::uint64_t seed, Camera* camera,
+                             const ModelFrame& frame) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> U(-1.0, 1.0);
   const auto specs = viewSpecs(params.views);
@@ -475,7 +486,7 @@ cv::Mat syntheticSketchQuery(const TriMesh& mesh, const IndexParams& params, con
   Eigen::Vector3d c;
   double r = 0;
   boundingSphere(mesh, c, r);
-  const Camera cam = cameraForView(v, c, r, params.views.size);
+  const Camera cam = cameraForView(v, c, r, params.views.size, frame);
   if (camera) *camera = cam;
   Curvatures curv;
   if (params.lines.suggestive) curv = principalCurvatures(mesh);
@@ -511,7 +522,8 @@ Camera viewCamera(const SketchIndex& index, int model, int view) {
   if (model < 0 || model >= static_cast<int>(index.models.size()) || view < 0 || view >= index.viewCount())
     throw Error(ErrorCode::InvalidArgument, "no view " + std::to_string(view) + " of model " + std::to_string(model) + " in the index");
   const IndexModel& m = index.models[static_cast<std::size_t>(model)];
-  return cameraForView(viewSpecs(index.params.views)[static_cast<std::size_t>(view)], m.center, m.radius, index.params.views.size);
+  return cameraForView(viewSpecs(index.params.views)[static_cast<std::size_t>(view)], m.center, m.radius, index.params.views.size,
+                       m.source.frame);
 }
 
 } // namespace sb

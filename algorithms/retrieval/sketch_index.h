@@ -46,6 +46,7 @@ struct ModelSource {
   std::string file;      // mesh path
   std::string className; // "" when unlabelled
   int classId = -1;
+  ModelFrame frame;      // the model's up and front: views are taken about its up axis
 };
 
 struct IndexModel {
@@ -93,6 +94,7 @@ SketchIndex buildIndex(const std::vector<ModelSource>& collection, const MeshLoa
                        const Eigen::MatrixXf* vocabulary = nullptr);
 
 // The bag of words of one model's views (what buildIndex stores per model).
+// The views are taken in source.frame.
 IndexModel describeModel(const TriMesh& mesh, const ModelSource& source, const IndexParams& params, const Eigen::MatrixXf& vocabulary);
 
 // Merges shards of one build (same parameters, data set, vocabulary and shard
@@ -121,7 +123,7 @@ cv::Mat sketchDrawing(const Sketch& sketch, const IndexParams& params);
 // sketchified (line_drawing.h) and fitted like the views. Seeded; the camera
 // it looked from is returned through `camera` when asked.
 cv::Mat syntheticSketchQuery(const TriMesh& mesh, const IndexParams& params, const SketchNoise& noise, std::uint64_t seed,
-                             Camera* camera = nullptr);
+                             Camera* camera = nullptr, const ModelFrame& frame = {});
 // Models ranked by their best view's similarity (ties by position); topK <= 0: all.
 std::vector<RetrievalHit> retrieve(const SketchIndex& index, const TermCounts& query, int topK = 10);
 // The camera of a model's view (the retrieved view fixes the camera of the

@@ -239,7 +239,7 @@ DistanceRun meshDistances(const std::string& name, const std::vector<TriMesh>& m
     IndexParams p;
     if (quick) p.views.azimuths = 4, p.vocabulary = 300, p.trainingModels = 12;
     std::vector<ModelSource> sources;
-    for (int i = 0; i < N; ++i) sources.push_back({"m" + std::to_string(i), set.files[static_cast<std::size_t>(i)], "", set.classes[static_cast<std::size_t>(i)]});
+    for (int i = 0; i < N; ++i) sources.push_back({"m" + std::to_string(i), set.files[static_cast<std::size_t>(i)], "", set.classes[static_cast<std::size_t>(i)], {}});
     Timer tb;
     const SketchIndex idx = buildIndex(sources, [&](const ModelSource& s) {
       return models[static_cast<std::size_t>(&s - sources.data())]; // buildIndex hands out references into `sources`

@@ -52,7 +52,7 @@ std::vector<TriMesh> tinyCollection() {
 
 std::vector<ModelSource> sourcesOf(int n) {
   std::vector<ModelSource> s;
-  for (int i = 0; i < n; ++i) s.push_back({"m" + std::to_string(i), "mesh" + std::to_string(i), "c" + std::to_string(i), i});
+  for (int i = 0; i < n; ++i) s.push_back({"m" + std::to_string(i), "mesh" + std::to_string(i), "c" + std::to_string(i), i, {}});
   return s;
 }
 
@@ -286,4 +286,67 @@ TEST(SketchIndex, SketchStrokesBecomeAFittedDrawing) {
   EXPECT_THROW(parseShard("1-3"), Error);
   EXPECT_EQ(parseShard("2/5"), (std::pair<int, int>(2, 5)));
   EXPECT_EQ(shardRange(10, 2, 3), (std::pair<int, int>(6, 10)));
+}
+
+// Upright models (issue 24): views turn about each model's own up axis.
+TEST(ModelFrames, ViewsOfAZUpModelTurnAboutZAndLookAtItsFront) {
+  const ModelFrame zUp = makeModelFrame(parseAxis("+Z"), parseAxis("-Y"));
+  const Eigen::Vector3d c(1, 2, 3);
+  const Camera front = cameraForView({0, 0}, c, 2.0, 128, zUp);
+  EXPECT_LT((front.up - Eigen::Vector3d(0, 0, 1)).norm(), 1e-12);
+  EXPECT_LT((front.position - (c + Eigen::Vector3d(0, -6, 0))).norm(), 1e-12); // in front: on -Y, 3 radii out
+  const Camera side = cameraForView({90, 0}, c, 2.0, 128, zUp);
+  EXPECT_LT((side.position - (c + Eigen::Vector3d(6, 0, 0))).norm(), 1e-12);  // right = up x front = +X
+  EXPECT_LT((side.up - Eigen::Vector3d(0, 0, 1)).norm(), 1e-12);
+  // The default frame is the view-spec convention.
+  const Camera plain = cameraForView({30, 15}, c, 2.0, 128), framed = cameraForView({30, 15}, c, 2.0, 128, ModelFrame{});
+  EXPECT_LT((plain.position - framed.position).norm(), 1e-12);
+  EXPECT_THROW(parseAxis("w"), Error);
+  EXPECT_THROW(makeModelFrame(parseAxis("+Z"), parseAxis("-Z")), Error);
+}
+
+TEST(ModelFrames, AnIndexedZUpMeshYieldsUprightViews) {
+  // A box five times taller along Z than wide: upright, every ring view is taller than wide.
+  TriMesh m = test::unitCube();
+  for (int v = 0; v < m.vertexCount(); ++v) m.V.row(v) = m.V.row(v).cwiseProduct(Eigen::RowVector3d(0.2, 0.2, 1.0));
+  SketchIndex idx;
+  idx.params.views.azimuths = 4;
+  IndexModel im;
+  im.source.frame = makeModelFrame(parseAxis("+Z"), parseAxis("-Y"));
+  boundingSphere(m, im.center, im.radius);
+  im.views.resize(static_cast<std::size_t>(idx.viewCount()));
+  idx.models.push_back(im);
+  LineDrawingParams lines;
+  lines.suggestive = false;
+  for (int v = 0; v < idx.viewCount(); ++v) {
+    const Camera cam = viewCamera(idx, 0, v);
+    const cv::Mat d = renderLineDrawing(m, cam, nullptr, lines);
+    std::vector<cv::Point> ink;
+    cv::findNonZero(d < 128, ink);
+    ASSERT_FALSE(ink.empty());
+    const cv::Rect box = cv::boundingRect(ink);
+    EXPECT_GT(box.height, 2 * box.width) << "view " << v;
+  }
+  // The same box without its frame lies on its side in the views at elevation 15 (the Y-up convention).
+  idx.models[0].source.frame = ModelFrame{};
+  std::vector<cv::Point> ink;
+  cv::findNonZero(renderLineDrawing(m, viewCamera(idx, 0, 2 * 4 + 1), nullptr, lines) < 128, ink);
+  EXPECT_LT(cv::boundingRect(ink).height, cv::boundingRect(ink).width);
+}
+
+TEST(ModelFrames, TheIndexFileKeepsEachModelsFrame) {
+  SketchIndex idx;
+  idx.params.views.azimuths = 1;
+  idx.params.views.elevationsDeg = {0};
+  idx.params.vocabulary = 2;
+  idx.vocabulary = Eigen::MatrixXf::Zero(2, galifDimension(idx.params.galif));
+  IndexModel im;
+  im.source.name = "man";
+  im.source.frame = makeModelFrame(parseAxis("+Z"), parseAxis("-Y"));
+  im.views.resize(1);
+  idx.models.push_back(im);
+  idx.collectionSize = 1;
+  const SketchIndex back = parseIndex(serializeIndex(idx));
+  EXPECT_LT((back.models[0].source.frame.up - Eigen::Vector3d(0, 0, 1)).norm(), 1e-12);
+  EXPECT_LT((back.models[0].source.frame.front - Eigen::Vector3d(0, -1, 0)).norm(), 1e-12);
 }

@@ -8,6 +8,7 @@
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include <opencv2/imgproc.hpp>
 #include <sys/wait.h>
 
 #include "algorithms/boxes/box_inference.h"
@@ -775,4 +776,25 @@ TEST(Cli, IndexShardsMergeAndRetrieveTheSketchedModel) {
   const CliRun blank = sketchbench("retrieve --index " + dir.file("m.sbidx") + " --sketch " + dir.file("blank.json"), dir);
   EXPECT_NE(blank.status, 0);
   EXPECT_EQ(std::count(blank.err.begin(), blank.err.end(), '\n'), 1) << blank.err;
+}
+
+TEST(Cli, ViewsOfTheZUpManAreUpright) {
+  SB_REQUIRE_CGAL();
+  sb::test::TempDir dir;
+  const CliRun v = sketchbench("views --mesh cgal:man.off --elevations 15 --azimuths 4 --size 128 --no-suggestive --out " + dir.file("v"), dir);
+  ASSERT_EQ(v.status, 0) << v.err;
+  const json cams = json::parse(sb::readFile(dir.file("v/cameras.json")));
+  EXPECT_EQ(cams["up"], json::array({0.0, 0.0, 1.0})); // from datasets/default/cgal_frames.json
+  for (int k = 0; k < 4; ++k) {
+    const cv::Mat d = sb::readImage(dir.file("v/view0" + std::to_string(k) + ".png"), sb::ImageReadMode::Gray8);
+    std::vector<cv::Point> ink;
+    cv::findNonZero(d < 128, ink);
+    ASSERT_FALSE(ink.empty());
+    EXPECT_GT(cv::boundingRect(ink).height, 1.5 * cv::boundingRect(ink).width) << "view " << k << " is not upright";
+  }
+  // --up/--front override the data set's convention (here: lying down again).
+  const CliRun lying = sketchbench("views --mesh cgal:man.off --elevations 15 --azimuths 1 --size 128 --no-suggestive --up +Y --front +Z --out " +
+                                       dir.file("l"), dir);
+  ASSERT_EQ(lying.status, 0) << lying.err;
+  EXPECT_NE(sketchbench("views --mesh cgal:man.off --up +Q --front +Z --out " + dir.file("x"), dir).status, 0);
 }

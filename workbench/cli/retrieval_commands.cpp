@@ -26,11 +26,11 @@ namespace sb::cli {
 
 struct RetrievalCommands::Options {
   CLI::App *build = nullptr, *merge = nullptr, *info = nullptr, *retrieve = nullptr, *views = nullptr;
-  std::string dataset, out, shard = "0/1", vocabularyFrom, index, sketch, mesh;
+  std::string dataset, out, shard = "0/1", vocabularyFrom, index, sketch, mesh, up, front;
   std::vector<std::string> inputs;
   std::vector<double> elevations;
   int azimuths = 8, size = 256, vocabulary = 1000, trainingModels = 24, maxClasses = 0, top = 10;
-  bool noSuggestive = false;
+  bool noSuggestive = false, outline = false;
 };
 
 RetrievalCommands::RetrievalCommands(CLI::App& app) : o_(std::make_unique<Options>()) {
@@ -49,6 +49,7 @@ RetrievalCommands::RetrievalCommands(CLI::App& app) : o_(std::make_unique<Option
   o.build->add_option("--vocabulary-from", o.vocabularyFrom, "reuse the vocabulary (and parameters) of this index instead of training one");
   o.build->add_option("--max-classes", o.maxClasses, "only the first N classes (quick runs)");
   o.build->add_flag("--no-suggestive", o.noSuggestive, "silhouette and occluding contours only");
+  o.build->add_flag("--outline", o.outline, "the silhouette alone (for outline sketches)");
   o.merge = idx->add_subcommand("merge", "merge the shards of one build into one index");
   o.merge->add_option("inputs", o.inputs, "shard index files")->required();
   o.merge->add_option("--out", o.out, "the merged index file")->required();
@@ -66,6 +67,9 @@ RetrievalCommands::RetrievalCommands(CLI::App& app) : o_(std::make_unique<Option
   o.views->add_option("--azimuths", o.azimuths, "views per circle (default 8)");
   o.views->add_option("--size", o.size, "image side (default 256)");
   o.views->add_flag("--no-suggestive", o.noSuggestive, "silhouette and occluding contours only");
+  o.views->add_flag("--outline", o.outline, "the silhouette alone");
+  o.views->add_option("--up", o.up, "the model's up axis, e.g. +Z (default: the data set's convention, datasets/default/cgal_frames.json)");
+  o.views->add_option("--front", o.front, "the model's front axis, e.g. -Y (with --up)");
 }
 
 RetrievalCommands::~RetrievalCommands() = default;
@@ -119,7 +123,8 @@ bool RetrievalCommands::run(int& status, const std::string& commandLine) {
   params.views.size = params.galif.size = o.size;
   params.vocabulary = o.vocabulary;
   params.trainingModels = o.trainingModels;
-  params.lines.suggestive = !o.noSuggestive;
+  params.lines.suggestive = !o.noSuggestive && !o.outline;
+  params.lines.occluding = !o.outline;
   if (o.build->parsed()) {
     const auto [shard, shards] = parseShard(o.shard);
     const std::vector<ModelSource> collection = modelCollection(o.dataset, o.maxClasses);
@@ -190,13 +195,18 @@ bool RetrievalCommands::run(int& status, const std::string& commandLine) {
     Eigen::Vector3d c;
     double r = 0;
     boundingSphere(mesh, c, r);
+    ModelFrame frame = modelFrameOfFile(meshPathOf(o.mesh));
+    if (!o.up.empty() || !o.front.empty()) {
+      if (o.up.empty() || o.front.empty()) throw Error(ErrorCode::InvalidArgument, "--up and --front go together");
+      frame = makeModelFrame(parseAxis(o.up), parseAxis(o.front));
+    }
     const Curvatures curv = params.lines.suggestive ? principalCurvatures(mesh) : Curvatures{};
     fs::create_directories(o.out);
     ojson views = ojson::array();
     Timer t;
     int k = 0;
     for (const ViewSpec& v : viewSpecs(params.views)) {
-      const Camera cam = cameraForView(v, c, r, params.views.size);
+      const Camera cam = cameraForView(v, c, r, params.views.size, frame);
       const cv::Mat d = renderLineDrawing(mesh, cam, params.lines.suggestive ? &curv : nullptr, params.lines);
       char name[32];
       std::snprintf(name, sizeof name, "view%02d.png", k++);
@@ -205,7 +215,8 @@ bool RetrievalCommands::run(int& status, const std::string& commandLine) {
                        {"camera", ojson::parse(nlohmann::json(toJson(cam)).dump())}});
     }
     const double ms = t.milliseconds();
-    const ojson j = {{"mesh", o.mesh}, {"out", o.out}, {"views", views}, {"ms_per_view", ms / std::max(1, k)}};
+    const ojson j = {{"mesh", o.mesh}, {"out", o.out}, {"up", {frame.up.x(), frame.up.y(), frame.up.z()}},
+                     {"front", {frame.front.x(), frame.front.y(), frame.front.z()}}, {"views", views}, {"ms_per_view", ms / std::max(1, k)}};
     atomicWriteFile((fs::path(o.out) / "cameras.json").string(), j.dump(2) + "\n");
     emit({{"mesh", o.mesh}, {"out", o.out}, {"views", k}, {"ms_per_view", ms / std::max(1, k)}}, "");
     return true;
