@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include "algorithms/core/camera.h"
 #include "algorithms/core/tri_mesh.h"
 
 namespace sb::test {
@@ -82,6 +83,31 @@ inline TriMesh grid(int n) {
       m.F.row(k++) << a, c, d;
     }
   return m;
+}
+
+// A unit sphere with a sphere of radius 0.4 in front of its rim (centre
+// (0.9, 0, 1.5)): seen along -Z, the small one hides a stretch of the big
+// one's outline (tests of visibility, silhouette.h).
+inline TriMesh sphereBeforeSphere() {
+  const TriMesh big = uvSphere(1.0, 31, 96);
+  TriMesh small = uvSphere(0.4, 21, 64);
+  for (int v = 0; v < small.vertexCount(); ++v) small.V.row(v) += Eigen::RowVector3d(0.9, 0, 1.5);
+  TriMesh both = big;
+  both.V.conservativeResize(big.vertexCount() + small.vertexCount(), 3);
+  both.V.bottomRows(small.vertexCount()) = small.V;
+  both.F.conservativeResize(big.faceCount() + small.faceCount(), 3);
+  both.F.bottomRows(small.faceCount()) = small.F.array() + big.vertexCount();
+  return both;
+}
+// Its camera: orthographic along -Z, 512 px, half height 1.6.
+inline Camera sphereBeforeSphereCamera() {
+  Camera cam;
+  cam.position = Eigen::Vector3d(0, 0, 10);
+  cam.focalPoint = Eigen::Vector3d::Zero();
+  cam.up = Eigen::Vector3d(0, 1, 0);
+  cam.parallelScale = 1.6;
+  cam.width = cam.height = 512;
+  return cam;
 }
 
 class TempDir {

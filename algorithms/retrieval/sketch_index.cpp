@@ -1,6 +1,8 @@
 // The sketch-retrieval index: build (parallel, sharded), merge, save/load, query.
 #include "algorithms/retrieval/sketch_index.h"
 
+#include <opencv2/imgproc.hpp>
+
 #include <algorithm>
 #include <cstring>
 #include <mutex>
@@ -220,7 +222,10 @@ IndexModel describeModel(const TriMesh& mesh, const ModelSource& source, const I
   m.source = source;
   const ModelViews mv = renderViews(mesh, params, source.frame);
   m.center = mv.center, m.radius = mv.radius;
-  for (const cv::Mat& d : mv.drawings) m.views.push_back(quantizeFeatures(galifFeatures(d, params.galif), vocabulary));
+  for (const cv::Mat& d : mv.drawings) {
+    m.views.push_back(quantizeFeatures(galifFeatures(d, params.galif), vocabulary));
+    m.aspects.push_back(static_cast<float>(drawingAspect(d)));
+  }
   return m;
 }
 
@@ -351,6 +356,7 @@ std::string serializeIndex(const SketchIndex& idx) {
                       {"radius", m.radius},
                       {"up", toJson(m.source.frame.up)},
                       {"front", toJson(m.source.frame.front)},
+                      {"aspects", m.aspects}, // [] when unknown
                       {"views", m.views.size()}});
   const json header = {{"format", "sketchbench-index"},
                        {"format_version", kIndexFormatVersion},
@@ -431,6 +437,15 @@ SketchIndex parseIndex(const std::string& bytes, const std::string& what) {
           throw Error(ErrorCode::FileFormat, what + ": model " + m.source.name + ": " + e.what());
         }
       }
+      if (mj.contains("aspects") && !(mj["aspects"].is_array() && mj["aspects"].empty())) {
+        if (!mj["aspects"].is_array() || mj["aspects"].size() != static_cast<std::size_t>(views))
+          throw Error(ErrorCode::FileFormat, what + ": model " + m.source.name + " has the wrong number of view aspects");
+        for (const auto& a : mj["aspects"]) {
+          if (!a.is_number() || !(a.get<double>() >= 0) || !std::isfinite(a.get<double>()))
+            throw Error(ErrorCode::FileFormat, what + ": model " + m.source.name + " has a bad view aspect");
+          m.aspects.push_back(a.get<float>());
+        }
+      }
       if (mj.at("views").get<long long>() != views) throw Error(ErrorCode::FileFormat, what + ": model " + m.source.name + " has the wrong number of views");
       if (!(m.radius > 0) || !std::isfinite(m.radius)) throw Error(ErrorCode::FileFormat, what + ": model " + m.source.name + " has a bad radius");
       for (int v = 0; v < views; ++v) {
@@ -496,7 +511,18 @@ cv::Mat syntheticSketchQuery(const TriMesh& mesh, const IndexParams& params, con
   return rasterizeLines(applyFit(sketch, fitDrawing(sketch, params.views.size, params.lines.fill)), params.views.size, params.lines.lineWidth);
 }
 
-std::vector<RetrievalHit> retrieve(const SketchIndex& index, const TermCounts& query, int topK) {
+double drawingAspect(const cv::Mat& drawing) {
+  if (drawing.empty()) return 0;
+  cv::Mat gray = drawing;
+  if (gray.channels() != 1) cv::cvtColor(drawing, gray, cv::COLOR_BGR2GRAY);
+  std::vector<cv::Point> ink;
+  cv::findNonZero(gray < 128, ink);
+  if (ink.empty()) return 0;
+  const cv::Rect box = cv::boundingRect(ink);
+  return static_cast<double>(box.width) / std::max(1, box.height);
+}
+
+std::vector<RetrievalHit> retrieve(const SketchIndex& index, const TermCounts& query, int topK, const ViewShapeOptions& options) {
   if (index.models.empty()) throw Error(ErrorCode::InvalidArgument, "the index holds no models");
   Eigen::VectorXf q = tfidf(query, index.idf);
   const float n = q.norm();
@@ -507,8 +533,12 @@ std::vector<RetrievalHit> retrieve(const SketchIndex& index, const TermCounts& q
   std::vector<RetrievalHit> hits(index.models.size());
   for (std::size_t m = 0; m < index.models.size(); ++m) {
     RetrievalHit h{static_cast<int>(m), 0, -1.0};
+    const auto& aspects = index.models[m].aspects;
+    const bool shaped = options.aspectWeight > 0 && options.queryAspect > 0 && aspects.size() == static_cast<std::size_t>(V);
     for (int v = 0; v < V; ++v) {
-      const double s = scores[static_cast<Eigen::Index>(m * static_cast<std::size_t>(V) + static_cast<std::size_t>(v))];
+      double s = scores[static_cast<Eigen::Index>(m * static_cast<std::size_t>(V) + static_cast<std::size_t>(v))];
+      if (shaped && aspects[static_cast<std::size_t>(v)] > 0)
+        s *= std::exp(-options.aspectWeight * std::abs(std::log(options.queryAspect / aspects[static_cast<std::size_t>(v)])));
       if (s > h.score) h.score = s, h.view = v;
     }
     hits[m] = h;

@@ -55,6 +55,9 @@ struct IndexModel {
   Eigen::Vector3d center = Eigen::Vector3d::Zero();
   double radius = 1;
   std::vector<TermCounts> views;    // one per view spec of params.views
+  // Width / height of each view's fitted drawing (its ink's bounding box);
+  // empty for indices written before they were stored.
+  std::vector<float> aspects;
 };
 
 struct SketchIndex {
@@ -124,8 +127,23 @@ cv::Mat sketchDrawing(const Sketch& sketch, const IndexParams& params);
 // it looked from is returned through `camera` when asked.
 cv::Mat syntheticSketchQuery(const TriMesh& mesh, const IndexParams& params, const SketchNoise& noise, std::uint64_t seed,
                              Camera* camera = nullptr, const ModelFrame& frame = {});
+// Width / height of a drawing's ink (0 for a blank drawing).
+double drawingAspect(const cv::Mat& drawing);
+
+// The bag of words forgets where the lines are: an edge-on turbine blade (one
+// tall thin rectangle) shares its long vertical strokes with a standing
+// person. With a query aspect (> 0) and a weight w, a view's cosine is scaled
+// by exp(-w |ln(aspect_query / aspect_view)|): a view twice as wide as the
+// query keeps exp(-0.69 w) of its score. w = 0 (or an index without aspects):
+// plain GALIF (eq 3.5).
+struct ViewShapeOptions {
+  double queryAspect = 0;
+  double aspectWeight = 0;
+};
+
 // Models ranked by their best view's similarity (ties by position); topK <= 0: all.
-std::vector<RetrievalHit> retrieve(const SketchIndex& index, const TermCounts& query, int topK = 10);
+std::vector<RetrievalHit> retrieve(const SketchIndex& index, const TermCounts& query, int topK = 10,
+                                   const ViewShapeOptions& options = {});
 // The camera of a model's view (the retrieved view fixes the camera of the
 // template workflow, thesis 3.3.2.2).
 Camera viewCamera(const SketchIndex& index, int model, int view);

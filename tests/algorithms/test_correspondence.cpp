@@ -235,20 +235,8 @@ TEST(Correspondence, OffsetSmoothingRemovesWobbleAndKeepsTheBump) {
 // the place where a hidden stretch of the back sphere's rim projects matches
 // the visible outline, not the hidden rim.
 TEST(GuidedContour, HiddenContourStretchesAreNeverMatched) {
-  TriMesh big = test::uvSphere(1.0, 31, 96);
-  TriMesh small = test::uvSphere(0.4, 21, 64);
-  for (int v = 0; v < small.vertexCount(); ++v) small.V.row(v) += Eigen::RowVector3d(0.9, 0, 1.5);
-  TriMesh both = big;
-  both.V.conservativeResize(big.vertexCount() + small.vertexCount(), 3);
-  both.V.bottomRows(small.vertexCount()) = small.V;
-  both.F.conservativeResize(big.faceCount() + small.faceCount(), 3);
-  both.F.bottomRows(small.faceCount()) = small.F.array() + big.vertexCount();
-  Camera cam;
-  cam.position = Eigen::Vector3d(0, 0, 10);
-  cam.focalPoint = Eigen::Vector3d::Zero();
-  cam.up = Eigen::Vector3d(0, 1, 0);
-  cam.parallelScale = 1.6;
-  cam.width = cam.height = 512;
+  const TriMesh both = test::sphereBeforeSphere();
+  const Camera cam = test::sphereBeforeSphereCamera();
   // A short stroke along the big rim where the small sphere hides it (around x = 1, y = 0, inside the small disk).
   Sketch sk;
   Stroke st;

@@ -350,3 +350,40 @@ TEST(ModelFrames, TheIndexFileKeepsEachModelsFrame) {
   EXPECT_LT((back.models[0].source.frame.up - Eigen::Vector3d(0, 0, 1)).norm(), 1e-12);
   EXPECT_LT((back.models[0].source.frame.front - Eigen::Vector3d(0, -1, 0)).norm(), 1e-12);
 }
+
+// The drawing-shape term (ViewShapeOptions): two models whose views have the
+// same words, one drawn tall and thin, one as wide as the query: with the term
+// the wide one ranks first, without it the tie keeps the collection order.
+TEST(ViewShape, AspectTermPrefersViewsShapedLikeTheQuery) {
+  SketchIndex idx;
+  idx.params.views.azimuths = 1;
+  idx.params.views.elevationsDeg = {0};
+  idx.params.vocabulary = 3;
+  idx.vocabulary = Eigen::MatrixXf::Zero(3, galifDimension(idx.params.galif));
+  for (int k = 0; k < 3; ++k) { // the third model's other word gives words 0 and 1 an idf
+    IndexModel m;
+    m.source.name = k == 0 ? "blade" : k == 1 ? "person" : "other";
+    m.position = k;
+    m.views = {k < 2 ? TermCounts{{0, 2.0f}, {1, 1.0f}} : TermCounts{{2, 1.0f}}};
+    m.aspects = {k == 0 ? 0.08f : k == 1 ? 0.45f : 1.0f};
+    idx.models.push_back(m);
+  }
+  idx.collectionSize = 3;
+  idx.finalize();
+  const TermCounts q{{0, 2.0f}, {1, 1.0f}};
+  EXPECT_EQ(retrieve(idx, q, 2)[0].model, 0); // plain GALIF: a tie, collection order
+  EXPECT_NEAR(retrieve(idx, q, 2)[0].score, retrieve(idx, q, 2)[1].score, 1e-6);
+  ViewShapeOptions o;
+  o.queryAspect = 0.5;
+  o.aspectWeight = 1.0;
+  const auto hits = retrieve(idx, q, 2, o);
+  EXPECT_EQ(hits[0].model, 1);
+  EXPECT_NEAR(hits[0].score / hits[1].score, std::exp(std::log(0.5 / 0.08) - std::log(0.5 / 0.45)), 1e-4);
+  // The aspects survive the index file.
+  EXPECT_NEAR(parseIndex(serializeIndex(idx)).models[1].aspects[0], 0.45f, 1e-6);
+  // A drawing's aspect: a 40 x 10 px black bar on white.
+  cv::Mat d(64, 64, CV_8U, cv::Scalar(255));
+  d(cv::Rect(5, 20, 40, 10)).setTo(0);
+  EXPECT_NEAR(drawingAspect(d), 4.0, 1e-12);
+  EXPECT_EQ(drawingAspect(cv::Mat(8, 8, CV_8U, cv::Scalar(255))), 0.0);
+}

@@ -10,24 +10,7 @@
 
 using namespace sb;
 
-namespace {
-// A flat n x n grid of unit squares in the z = 0 plane, two triangles each, normals +z.
-TriMesh grid(int n) {
-  TriMesh m;
-  m.V.resize((n + 1) * (n + 1), 3);
-  for (int y = 0; y <= n; ++y)
-    for (int x = 0; x <= n; ++x) m.V.row(y * (n + 1) + x) << x, y, 0;
-  m.F.resize(2 * n * n, 3);
-  int f = 0;
-  for (int y = 0; y < n; ++y)
-    for (int x = 0; x < n; ++x) {
-      const int a = y * (n + 1) + x, b = a + 1, c = a + n + 1, d = c + 1;
-      m.F.row(f++) << a, b, d;
-      m.F.row(f++) << a, d, c;
-    }
-  return m;
-}
-} // namespace
+using sb::test::grid;
 
 TEST(DeformationDamage, UnchangedMeshHasNoDamage) {
   const TriMesh m = grid(4);

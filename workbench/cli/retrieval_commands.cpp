@@ -30,6 +30,7 @@ struct RetrievalCommands::Options {
   std::vector<std::string> inputs;
   std::vector<double> elevations;
   int azimuths = 8, size = 256, vocabulary = 1000, trainingModels = 24, maxClasses = 0, top = 10;
+  double aspectWeight = ViewShapeOptions{}.aspectWeight;
   bool noSuggestive = false, outline = false;
 };
 
@@ -59,6 +60,8 @@ RetrievalCommands::RetrievalCommands(CLI::App& app) : o_(std::make_unique<Option
   o.retrieve->add_option("--index", o.index, "index file")->required();
   o.retrieve->add_option("--sketch", o.sketch, "a sketch JSON or an image of a drawing")->required();
   o.retrieve->add_option("--top", o.top, "how many models (default 10)");
+  o.retrieve->add_option("--aspect-weight", o.aspectWeight,
+                         "weight of the drawing-shape term (0 = plain GALIF; default " + std::to_string(ViewShapeOptions{}.aspectWeight) + ")");
   o.retrieve->add_option("--out", o.out, "write the JSON there instead of stdout");
   o.views = app.add_subcommand("views", "render a mesh's line-drawing views (thesis Fig. 20) as PNG files and cameras.json");
   o.views->add_option("--mesh", o.mesh, "mesh file or cgal:NAME")->required();
@@ -169,7 +172,10 @@ bool RetrievalCommands::run(int& status, const std::string& commandLine) {
     Timer tq;
     const cv::Mat drawing = queryDrawing(o.sketch, idx.params);
     const TermCounts q = describeDrawing(idx, drawing);
-    const std::vector<RetrievalHit> hits = retrieve(idx, q, o.top);
+    ViewShapeOptions ro;
+    ro.queryAspect = drawingAspect(drawing);
+    ro.aspectWeight = o.aspectWeight;
+    const std::vector<RetrievalHit> hits = retrieve(idx, q, o.top, ro);
     const double queryMs = tq.milliseconds();
     const auto specs = viewSpecs(idx.params.views);
     ojson results = ojson::array();
