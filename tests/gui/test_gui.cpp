@@ -6,6 +6,7 @@
 
 #include <QApplication>
 #include <QDialog>
+#include <QScreen>
 #include <QLabel>
 #include <QPixmap>
 #include <QDateTime>
@@ -281,6 +282,16 @@ private slots:
       QVERIFY(g.save(QString(SB_BINARY_DIR) + "/gui-test-comparison-gallery.png"));
     }
     QVERIFY(w->comparisonWindow()->grab().toImage().save(QString(SB_BINARY_DIR) + "/gui-test-comparison-window.png"));
+    // The whole screen, as a person sees it: the comparison window fits on it.
+    {
+      QTest::qWait(300);
+      const QRect screen = w->comparisonWindow()->screen()->availableGeometry();
+      const QRect frame = w->comparisonWindow()->frameGeometry();
+      QVERIFY2(frame.width() <= screen.width() && frame.height() <= screen.height(),
+               qPrintable(QString("comparison window %1 x %2 on a %3 x %4 screen").arg(frame.width()).arg(frame.height())
+                              .arg(screen.width()).arg(screen.height())));
+      QVERIFY(w->comparisonWindow()->screen()->grabWindow(0).save(QString(SB_BINARY_DIR) + "/gui-test-comparison-screen.png"));
+    }
     // The same strokes as a session file for the command line.
     const QString sessionFile = QString(SB_BINARY_DIR) + "/gui-test-session.json";
     QVERIFY(w->exportSession(sessionFile));
