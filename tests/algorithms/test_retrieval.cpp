@@ -334,12 +334,20 @@ TEST(ModelFrames, AnIndexedZUpMeshYieldsUprightViews) {
   EXPECT_LT(cv::boundingRect(ink).height, cv::boundingRect(ink).width);
 }
 
-TEST(ModelFrames, TheIndexFileKeepsEachModelsFrame) {
+namespace {
+// An empty index of one view per model (azimuth 0, elevation 0) with a zero vocabulary of `words`.
+SketchIndex oneViewIndex(int words) {
   SketchIndex idx;
   idx.params.views.azimuths = 1;
   idx.params.views.elevationsDeg = {0};
-  idx.params.vocabulary = 2;
-  idx.vocabulary = Eigen::MatrixXf::Zero(2, galifDimension(idx.params.galif));
+  idx.params.vocabulary = words;
+  idx.vocabulary = Eigen::MatrixXf::Zero(words, galifDimension(idx.params.galif));
+  return idx;
+}
+} // namespace
+
+TEST(ModelFrames, TheIndexFileKeepsEachModelsFrame) {
+  SketchIndex idx = oneViewIndex(2);
   IndexModel im;
   im.source.name = "man";
   im.source.frame = makeModelFrame(parseAxis("+Z"), parseAxis("-Y"));
@@ -355,11 +363,7 @@ TEST(ModelFrames, TheIndexFileKeepsEachModelsFrame) {
 // same words, one drawn tall and thin, one as wide as the query: with the term
 // the wide one ranks first, without it the tie keeps the collection order.
 TEST(ViewShape, AspectTermPrefersViewsShapedLikeTheQuery) {
-  SketchIndex idx;
-  idx.params.views.azimuths = 1;
-  idx.params.views.elevationsDeg = {0};
-  idx.params.vocabulary = 3;
-  idx.vocabulary = Eigen::MatrixXf::Zero(3, galifDimension(idx.params.galif));
+  SketchIndex idx = oneViewIndex(3);
   for (int k = 0; k < 3; ++k) { // the third model's other word gives words 0 and 1 an idf
     IndexModel m;
     m.source.name = k == 0 ? "blade" : k == 1 ? "person" : "other";

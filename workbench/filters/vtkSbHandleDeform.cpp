@@ -18,14 +18,18 @@
 
 vtkSbHandleDeform::vtkSbHandleDeform() {
   this->SetNumberOfInputPorts(2);
-  this->Table.addDouble("RoiRadius", "Region radius", 0.0, 10.0, 0.15, "fraction of bbox diagonal",
+  const sb::TemplateDeformationParams defaults; // one source for the region's defaults
+  this->RoiRadius = defaults.roiRadius;
+  this->RoiFalloff = defaults.roiFalloff;
+  this->RoiMinRadius = defaults.roiMinRadius;
+  this->Table.addDouble("RoiRadius", "Region radius", 0.0, 10.0, defaults.roiRadius, "fraction of bbox diagonal",
                         "vertices within this geodesic distance of a handle move; 0 = whole components",
                         [this] { return this->GetRoiRadius(); }, [this](double v) { this->SetRoiRadius(v); });
-  this->Table.addDouble("RoiFalloff", "Region falloff", 0.0, 1000.0, 6.0, "x handle move",
+  this->Table.addDouble("RoiFalloff", "Region falloff", 0.0, 1000.0, defaults.roiFalloff, "x handle move",
                         "each handle frees vertices within this multiple of its own move (between the minimum and the "
                         "region radius); 0 = the region radius for every handle",
                         [this] { return this->GetRoiFalloff(); }, [this](double v) { this->SetRoiFalloff(v); });
-  this->Table.addDouble("RoiMinRadius", "Region minimum radius", 0.0, 10.0, 0.02, "fraction of bbox diagonal",
+  this->Table.addDouble("RoiMinRadius", "Region minimum radius", 0.0, 10.0, defaults.roiMinRadius, "fraction of bbox diagonal",
                         "the smallest region around a handle that barely moves",
                         [this] { return this->GetRoiMinRadius(); }, [this](double v) { this->SetRoiMinRadius(v); });
 }

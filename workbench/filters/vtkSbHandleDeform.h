@@ -46,9 +46,10 @@ protected:
   virtual void Setup(const sb::TriMesh& mesh, const std::vector<int>& handles, const std::vector<int>& roi) = 0;
   virtual Eigen::MatrixX3d Solve(const Eigen::MatrixX3d& targets) = 0;
 
-  double RoiRadius = 0.15;
-  double RoiFalloff = 6.0;
-  double RoiMinRadius = 0.02;
+  // Defaults: the template pipeline's (sb::TemplateDeformationParams), set in the constructor.
+  double RoiRadius = 0;
+  double RoiFalloff = 0;
+  double RoiMinRadius = 0;
   sb::PropertyTable Table;
 
 private:

@@ -1,5 +1,7 @@
 #include "workbench/filters/vtkSbLaplacianDeform.h"
 
+#include "algorithms/deformation/template_deformation.h"
+
 #include <vtkObjectFactory.h>
 
 #include "algorithms/deformation/laplacian_editing.h"
@@ -7,8 +9,9 @@
 vtkStandardNewMacro(vtkSbLaplacianDeform);
 
 vtkSbLaplacianDeform::vtkSbLaplacianDeform() {
+  this->CotangentWeights = sb::TemplateDeformationParams{}.lme.weights == sb::LaplacianWeights::Cotangent;
   this->Table
-      .addBool("CotangentWeights", "Cotangent weights", true, "cotangent (normalised) instead of uniform Laplacian weights",
+      .addBool("CotangentWeights", "Cotangent weights", this->CotangentWeights, "cotangent (normalised) instead of uniform Laplacian weights",
                [this] { return this->GetCotangentWeights(); }, [this](bool v) { this->SetCotangentWeights(v); })
       .addDouble("HandleWeight", "Handle weight", 1e-3, 1e6, 10.0, "", "w of eq 3.12 (soft handle constraints)",
                  [this] { return this->GetHandleWeight(); }, [this](double v) { this->SetHandleWeight(v); })

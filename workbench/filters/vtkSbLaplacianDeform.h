@@ -29,7 +29,7 @@ protected:
   void Setup(const sb::TriMesh& mesh, const std::vector<int>& handles, const std::vector<int>& roi) override;
   Eigen::MatrixX3d Solve(const Eigen::MatrixX3d& targets) override;
 
-  bool CotangentWeights = true;
+  bool CotangentWeights = true; // set from sb::TemplateDeformationParams in the constructor
   double HandleWeight = 10.0;
   int RotationIterations = 0;
 
