@@ -52,6 +52,7 @@ sb_library(sb_algorithms
     descriptors/sift_bof.cpp
     retrieval/line_drawing.cpp
     retrieval/sketch_index.cpp
+    retrieval/region_layout.cpp
   PUBLIC
     Eigen3::Eigen
     nlohmann_json::nlohmann_json

@@ -18,6 +18,7 @@ sb_library(sb_evaluation
     crash_safety.cpp
     retrieval_metrics.cpp
     distance_cache.cpp
+    sketch_queries.cpp
   PUBLIC
     sb_datasets
     VTK::ChartsCore VTK::ViewsContext2D VTK::RenderingContext2D VTK::RenderingContextOpenGL2

@@ -72,7 +72,14 @@ KillDuringSaveStats killDuringSaveTrials(const std::string& dir, int trials, int
         }
       }
     }
-    std::this_thread::sleep_for(std::chrono::microseconds(delayUs(rng)));
+    if (t % 2 == 0) {
+      std::this_thread::sleep_for(std::chrono::microseconds(delayUs(rng)));
+    } else {
+      // Every other trial kills the moment a save's temporary file exists: on a
+      // loaded machine random delays alone may never land inside a write.
+      Timer waited;
+      while (leftoverTemps(dir) == 0 && waited.milliseconds() < 10000.0) std::this_thread::sleep_for(std::chrono::microseconds(50));
+    }
     ::kill(child, SIGKILL);
     int status = 0;
     ::waitpid(child, &status, 0);

@@ -1,7 +1,9 @@
 #pragma once
 // Crash safety of project saves (issue 7, item 4): a child process saves a
 // large project over and over, alternating two versions, and is killed with
-// SIGKILL at a random moment; after each kill the project file must load and
+// SIGKILL at a random moment (every other trial: as soon as a save's
+// temporary file exists, so that kills land inside writes even on a loaded
+// machine); after each kill the project file must load and
 // be one of the two versions, never a torn mix. Linux (fork/kill).
 #include <cstdint>
 #include <string>

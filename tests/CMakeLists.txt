@@ -37,6 +37,7 @@ add_executable(sb_unit_tests
   evaluation/test_results.cpp
   evaluation/test_crash_safety.cpp
   evaluation/test_retrieval_metrics.cpp
+  evaluation/test_sketch_queries.cpp
   evaluation/test_deformation_metrics.cpp
   reliability/test_bad_input.cpp
   datasets/test_makehuman.cpp

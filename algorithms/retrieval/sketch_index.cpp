@@ -43,6 +43,13 @@ json toJson(const IndexParams& p) {
             {"samples", p.galif.samples},
             {"min_ink", p.galif.minInk},
             {"size", p.galif.size}}},
+          {"layout",
+           {{"grid", p.layout.grid},
+            {"blur_cells", p.layout.blurCells},
+            {"gap_min", p.layout.gapMin},
+            {"gap_max", p.layout.gapMax},
+            {"min_fill", p.layout.minFill},
+            {"ink_threshold", p.layout.inkThreshold}}},
           {"vocabulary", p.vocabulary},
           {"training_models", p.trainingModels},
           {"training_features", p.trainingFeatures},
@@ -77,6 +84,19 @@ IndexParams indexParamsFromJson(const json& j) {
     p.galif.samples = g.at("samples").get<int>();
     p.galif.minInk = g.at("min_ink").get<double>();
     p.galif.size = g.at("size").get<int>();
+    if (j.contains("layout")) {
+      const json& y = j.at("layout");
+      p.layout.grid = y.at("grid").get<int>();
+      p.layout.blurCells = y.at("blur_cells").get<double>();
+      p.layout.gapMin = y.at("gap_min").get<int>();
+      p.layout.gapMax = y.at("gap_max").get<int>();
+      p.layout.minFill = y.at("min_fill").get<double>();
+      p.layout.inkThreshold = y.at("ink_threshold").get<double>();
+    } else {
+      p.layout.grid = 0; // parameters written before layouts existed
+    }
+    if (p.layout.grid < 0 || p.layout.grid > 256 || !(p.layout.blurCells >= 0) || p.layout.gapMin < 1 || p.layout.gapMax < p.layout.gapMin)
+      throw Error(ErrorCode::FileFormat, "index layout parameters out of range");
     p.vocabulary = j.at("vocabulary").get<int>();
     p.trainingModels = j.at("training_models").get<int>();
     p.trainingFeatures = j.at("training_features").get<int>();
@@ -225,6 +245,8 @@ IndexModel describeModel(const TriMesh& mesh, const ModelSource& source, const I
   for (const cv::Mat& d : mv.drawings) {
     m.views.push_back(quantizeFeatures(galifFeatures(d, params.galif), vocabulary));
     m.aspects.push_back(static_cast<float>(drawingAspect(d)));
+    const bool blank = cv::countNonZero(d < params.layout.inkThreshold) == 0;
+    m.layouts.push_back(params.layout.grid > 0 && !blank ? drawingLayout(d, params.layout) : std::vector<std::uint8_t>{});
   }
   return m;
 }
@@ -376,9 +398,14 @@ std::string serializeIndex(const SketchIndex& idx) {
   for (Eigen::Index r = 0; r < idx.vocabulary.rows(); ++r)
     for (Eigen::Index c = 0; c < idx.vocabulary.cols(); ++c) put<float>(out, idx.vocabulary(r, c));
   for (const auto& m : idx.models)
-    for (const auto& v : m.views) {
+    for (std::size_t k = 0; k < m.views.size(); ++k) {
+      const TermCounts& v = m.views[k];
       put<std::uint32_t>(out, static_cast<std::uint32_t>(v.size()));
       for (const auto& [w, c] : v) put<std::uint32_t>(out, w), put<float>(out, c);
+      const std::vector<std::uint8_t> none;
+      const std::vector<std::uint8_t>& y = k < m.layouts.size() ? m.layouts[k] : none;
+      put<std::uint32_t>(out, static_cast<std::uint32_t>(y.size()));
+      out.append(reinterpret_cast<const char*>(y.data()), y.size());
     }
   return out;
 }
@@ -461,6 +488,12 @@ SketchIndex parseIndex(const std::string& bytes, const std::string& what) {
           tc.emplace_back(w, c);
         }
         m.views.push_back(std::move(tc));
+        const auto ln = rd.get<std::uint32_t>("a view's layout size");
+        const std::uint32_t cells = static_cast<std::uint32_t>(idx.params.layout.grid * idx.params.layout.grid);
+        if (ln != 0 && ln != cells) throw Error(ErrorCode::FileFormat, what + ": model " + m.source.name + " has a layout of the wrong size");
+        rd.need(ln, "a view's layout");
+        m.layouts.emplace_back(bytes.begin() + static_cast<std::ptrdiff_t>(rd.at), bytes.begin() + static_cast<std::ptrdiff_t>(rd.at + ln));
+        rd.at += ln;
       }
       idx.models.push_back(std::move(m));
     }
@@ -530,22 +563,37 @@ std::vector<RetrievalHit> retrieve(const SketchIndex& index, const TermCounts& q
   q /= n;
   const Eigen::VectorXf scores = index.weights * q;
   const int V = index.viewCount();
+  if (!(options.layoutWeight >= 0 && options.layoutWeight <= 1)) throw Error(ErrorCode::InvalidArgument, "the layout weight must be in [0, 1]");
+  const double wl = options.layoutWeight;
   std::vector<RetrievalHit> hits(index.models.size());
   for (std::size_t m = 0; m < index.models.size(); ++m) {
     RetrievalHit h{static_cast<int>(m), 0, -1.0};
     const auto& aspects = index.models[m].aspects;
+    const auto& layouts = index.models[m].layouts;
     const bool shaped = options.aspectWeight > 0 && options.queryAspect > 0 && aspects.size() == static_cast<std::size_t>(V);
+    const bool laid = wl > 0 && !options.queryLayout.empty() && layouts.size() == static_cast<std::size_t>(V);
     for (int v = 0; v < V; ++v) {
-      double s = scores[static_cast<Eigen::Index>(m * static_cast<std::size_t>(V) + static_cast<std::size_t>(v))];
+      const double g = scores[static_cast<Eigen::Index>(m * static_cast<std::size_t>(V) + static_cast<std::size_t>(v))];
+      const double l = laid ? layoutSimilarity(options.queryLayout, layouts[static_cast<std::size_t>(v)]) : -1.0;
+      double s = laid ? (1 - wl) * g + wl * l : g;
       if (shaped && aspects[static_cast<std::size_t>(v)] > 0)
         s *= std::exp(-options.aspectWeight * std::abs(std::log(options.queryAspect / aspects[static_cast<std::size_t>(v)])));
-      if (s > h.score) h.score = s, h.view = v;
+      if (s > h.score) h.score = s, h.view = v, h.galif = g, h.layout = l;
     }
     hits[m] = h;
   }
   std::stable_sort(hits.begin(), hits.end(), [](const RetrievalHit& a, const RetrievalHit& b) { return a.score > b.score; });
   if (topK > 0 && hits.size() > static_cast<std::size_t>(topK)) hits.resize(static_cast<std::size_t>(topK));
   return hits;
+}
+
+ViewShapeOptions queryShape(const SketchIndex& index, const cv::Mat& drawing, double aspectWeight, double layoutWeight) {
+  ViewShapeOptions o;
+  o.queryAspect = drawingAspect(drawing);
+  o.aspectWeight = aspectWeight;
+  o.layoutWeight = layoutWeight;
+  if (index.params.layout.grid > 0 && layoutWeight > 0) o.queryLayout = drawingLayout(drawing, index.params.layout);
+  return o;
 }
 
 Camera viewCamera(const SketchIndex& index, int model, int view) {

@@ -8,7 +8,8 @@
 // File layout (little endian): "SBINDEX" NUL, u32 format version, u32 header
 // bytes, a JSON header (parameters, data set, shard, models with their class,
 // bounding sphere and view count), the vocabulary (words x dim float32), and
-// per model and view u32 n followed by n pairs (u32 word, float32 count).
+// per model and view u32 n followed by n pairs (u32 word, float32 count),
+// then u32 m (0 or the layout grid squared) and m layout bytes.
 // Every count is checked against the bytes left before it is used.
 #include <cstdint>
 #include <functional>
@@ -24,15 +25,18 @@
 #include "algorithms/core/sketch.h"
 #include "algorithms/descriptors/galif.h"
 #include "algorithms/retrieval/line_drawing.h"
+#include "algorithms/retrieval/region_layout.h"
 
 namespace sb {
 
-constexpr int kIndexFormatVersion = 1;
+// 2: per view the region layout (region_layout.h) after its words.
+constexpr int kIndexFormatVersion = 2;
 
 struct IndexParams {
   ViewRing views;
   LineDrawingParams lines;
   GalifParams galif;
+  LayoutParams layout;            // the views' region layouts (grid 0: none stored)
   int vocabulary = 1000;          // words
   int trainingModels = 24;        // models (spread over the whole collection) whose views train the vocabulary
   int trainingFeatures = 60000;   // at most this many features go into k-means
@@ -58,6 +62,9 @@ struct IndexModel {
   // Width / height of each view's fitted drawing (its ink's bounding box);
   // empty for indices written before they were stored.
   std::vector<float> aspects;
+  // Each view's region layout (region_layout.h: params.layout.grid^2 bytes;
+  // empty for a view without lines or an index without layouts).
+  std::vector<std::vector<std::uint8_t>> layouts;
 };
 
 struct SketchIndex {
@@ -114,7 +121,9 @@ SketchIndex parseIndex(const std::string& bytes, const std::string& what = "inde
 struct RetrievalHit {
   int model = 0;      // into index.models
   int view = 0;       // best view
-  double score = 0;   // cosine similarity of the best view (eq 3.5)
+  double score = 0;   // the best view's score: the cosine of eq 3.5, with the shape terms (ViewShapeOptions)
+  double galif = 0;   // that view's GALIF cosine alone
+  double layout = -1; // and its region-layout similarity (-1: not used)
 };
 
 // Term counts of a query drawing (size x size, as rasterizeLines makes).
@@ -132,14 +141,23 @@ double drawingAspect(const cv::Mat& drawing);
 
 // The bag of words forgets where the lines are: an edge-on turbine blade (one
 // tall thin rectangle) shares its long vertical strokes with a standing
-// person. With a query aspect (> 0) and a weight w, a view's cosine is scaled
-// by exp(-w |ln(aspect_query / aspect_view)|): a view twice as wide as the
-// query keeps exp(-0.69 w) of its score. w = 0 (or an index without aspects):
-// plain GALIF (eq 3.5).
+// person. Two terms put the drawing's shape back:
+//  - the region layout (region_layout.h): a view's score becomes
+//    (1 - wl) cos + wl layoutSimilarity(query, view), wl = layoutWeight;
+//  - the aspect: with a query aspect (> 0) and a weight wa, the score is
+//    scaled by exp(-wa |ln(aspect_query / aspect_view)|).
+// wl = wa = 0 (or an index without layouts and aspects): plain GALIF (eq 3.5).
+// The defaults are chosen on the CGAL set's sketch queries and reported on
+// the PSB subset (bench retrieval's sketch_queries table; docs/methods/sketch-retrieval.md).
 struct ViewShapeOptions {
   double queryAspect = 0;
   double aspectWeight = 0;
+  std::vector<std::uint8_t> queryLayout;
+  double layoutWeight = 0.75;
 };
+// The query's aspect and layout for `index` (its layout parameters), with the given weights.
+ViewShapeOptions queryShape(const SketchIndex& index, const cv::Mat& drawing, double aspectWeight = ViewShapeOptions{}.aspectWeight,
+                            double layoutWeight = ViewShapeOptions{}.layoutWeight);
 
 // Models ranked by their best view's similarity (ties by position); topK <= 0: all.
 std::vector<RetrievalHit> retrieve(const SketchIndex& index, const TermCounts& query, int topK = 10,

@@ -29,6 +29,8 @@
 #include "evaluation/distance_cache.h"
 #include "evaluation/report.h"
 #include "evaluation/retrieval_metrics.h"
+#include "evaluation/sketch_queries.h"
+#include "datasets/model_collection.h"
 #include "workbench/filters/image_io.h"
 
 namespace sb {
@@ -285,6 +287,127 @@ DistanceRun meshDistances(const std::string& name, const std::vector<TriMesh>& m
   return r;
 }
 
+
+// The index variants the sketch-query table compares (issue 24): the full
+// line drawing (silhouette, occluding and suggestive contours) and the
+// outline alone.
+struct IndexVariant {
+  std::string name;
+  IndexParams params;
+};
+std::vector<IndexVariant> sketchIndexVariants(bool quick) {
+  IndexParams base;
+  if (quick) base.views.azimuths = 4, base.vocabulary = 300, base.trainingModels = 12;
+  IndexParams outline = base;
+  outline.lines.occluding = false, outline.lines.suggestive = false;
+  return {{"full", base}, {"outline", outline}};
+}
+
+// The class a collection calls its humans (-1: none).
+int humanClassOf(const std::vector<std::string>& classNames) {
+  for (const char* name : {"humans", "Humanoid", "human"}) {
+    const auto it = std::find(classNames.begin(), classNames.end(), name);
+    if (it != classNames.end()) return static_cast<int>(it - classNames.begin());
+  }
+  return -1;
+}
+
+// The classes the goals name (issue 24): humans and quadrupeds on the CGAL
+// set, every class elsewhere (empty = all).
+std::vector<int> goalClassesOf(const std::string& set, const std::vector<std::string>& classNames) {
+  std::vector<int> out;
+  if (set != "cgal") return out;
+  for (std::size_t c = 0; c < classNames.size(); ++c)
+    if (classNames[c] == "humans" || classNames[c] == "quadrupeds") out.push_back(static_cast<int>(c));
+  return out;
+}
+
+// The sketch_queries table: sketch-like queries (evaluation/sketch_queries.h)
+// of every model against indices of the whole collection.
+ResultsTable sketchQueryTable(const std::string& spec, const MeshSet& set, const std::vector<TriMesh>& models, bool quick, const ProgressFn& progress) {
+  ResultsTable t;
+  t.name = "sketch_queries";
+  t.title = "Sketch-like queries on " + set.name + " (outline, or outline and half the interior lines; cameras between the views)";
+  t.source = "sketchbench bench retrieval --dataset " + spec + " --descriptor galif" + (quick ? " --quick" : "");
+  t.addColumn("dataset").addColumn("index").addColumn("sketch").addColumn("layout_weight").addColumn("aspect_weight").addColumn("queries").addColumn("p_at_1")
+      .addColumn("p_at_5").addColumn("nn").addColumn("ft").addColumn("dcg").addColumn("goal_classes").addColumn("goal_p_at_1")
+      .addColumn("held_out_p_at_1").addColumn("held_out_goal_p_at_1").addColumn("own_at_1").addColumn("own_median_rank").addColumn("human_at_1").addColumn("makehuman_human_at_1").addColumn("ms_median", "ms");
+  std::vector<ModelSource> sources = modelCollection(spec, quick ? 4 : 0);
+  if (sources.size() != models.size()) throw Error(ErrorCode::InvalidArgument, "sketch queries: the collection changed while it was read");
+  const int human = humanClassOf(set.classNames);
+  const std::vector<int> goal = goalClassesOf(set.name, set.classNames);
+  std::string goalText;
+  for (int c : goal) goalText += (goalText.empty() ? "" : "+") + set.classNames[static_cast<std::size_t>(c)];
+  // MakeHuman bodies as drawings of people outside the index (where the data are there).
+  std::vector<TriMesh> bodies;
+  std::vector<ModelFrame> bodyFrames;
+  if (human >= 0 && set.name != "makehuman") {
+    const auto root = datasetsRoot();
+    if (root && std::filesystem::exists(*root + "/makehuman-hm08")) {
+      const MeshSet mh = loadMeshSet("makehuman", 0, progress);
+      const std::size_t step = quick ? 9 : 3; // every third body (12), or one per class (4)
+      for (std::size_t i = 0; i < mh.files.size(); i += step) bodies.push_back(readMesh(mh.files[i])), bodyFrames.push_back(modelFrameOfFile(mh.files[i]));
+    }
+  }
+  const std::vector<IndexVariant> variants = sketchIndexVariants(quick);
+  // (layout, aspect) weights: plain GALIF, each term alone, both, and the defaults.
+  const ViewShapeOptions defaults;
+  std::vector<std::pair<double, double>> weightPairs = {{0.0, 0.0}, {0.0, 0.5}, {0.5, 0.0}, {0.75, 0.0}, {0.75, 0.5}, {0.5, 0.5}};
+  if (std::find(weightPairs.begin(), weightPairs.end(), std::make_pair(defaults.layoutWeight, defaults.aspectWeight)) == weightPairs.end())
+    weightPairs.emplace_back(defaults.layoutWeight, defaults.aspectWeight);
+  int step = 0;
+  for (const IndexVariant& v : variants) {
+    reportProgress(progress, static_cast<double>(step++) / variants.size(), "sketch queries: building the " + v.name + " index");
+    const SketchIndex idx = buildIndex(sources, [&](const ModelSource& s) { return models[static_cast<std::size_t>(&s - sources.data())]; }, v.params,
+                                       set.name);
+    for (const bool interior : {false, true}) {
+      for (const auto& [w, a] : weightPairs) {
+        SketchQueryOptions o;
+        o.style.interior = interior;
+        o.perModel = quick ? 1 : 3;
+        o.shape.aspectWeight = a;
+        o.shape.layoutWeight = w;
+        const std::vector<SketchQueryRecord> rec = runSketchQueries(idx, models, o);
+        const SketchQuerySummary all = summarizeSketchQueries(rec), g = summarizeSketchQueries(rec, goal);
+        Cell humanAt1 = std::string("-"), foreignAt1 = std::string("-");
+        if (human >= 0) {
+          int n = 0, hit = 0;
+          for (const auto& r : rec)
+            if (r.classId == human && r.scored) ++n, hit += r.p1 > 0; // the sketch protocol: its own model counts
+          if (n > 0) humanAt1 = hit / static_cast<double>(n);
+          if (!bodies.empty()) {
+            const auto fr = runForeignSketchQueries(idx, bodies, bodyFrames, std::vector<int>(bodies.size(), human), o);
+            int fh = 0;
+            for (const auto& r : fr) fh += !r.topClasses.empty() && r.topClasses.front() == human;
+            foreignAt1 = fh / static_cast<double>(fr.size());
+          }
+        }
+        t.addRow({{"dataset", set.name + (quick ? " (first 4 classes)" : "")},
+                  {"index", v.name},
+                  {"sketch", std::string(interior ? "outline+interior" : "outline")},
+                  {"layout_weight", w},
+                  {"aspect_weight", a},
+                  {"queries", static_cast<long long>(all.queries)},
+                  {"p_at_1", all.p1},
+                  {"p_at_5", all.p5},
+                  {"nn", all.nn},
+                  {"ft", all.ft},
+                  {"dcg", all.dcg},
+                  {"goal_classes", goalText.empty() ? std::string("all") : goalText},
+                  {"goal_p_at_1", g.p1},
+                  {"held_out_p_at_1", all.heldP1},
+                  {"held_out_goal_p_at_1", g.heldP1},
+                  {"own_at_1", all.trueAt1},
+                  {"own_median_rank", all.medianTrueRank},
+                  {"human_at_1", humanAt1},
+                  {"makehuman_human_at_1", foreignAt1},
+                  {"ms_median", all.medianMs}});
+      }
+    }
+  }
+  return t;
+}
+
 } // namespace
 
 SectionResult retrievalSection(const ReportContext& ctx) {
@@ -436,7 +559,12 @@ SectionResult retrievalSection(const ReportContext& ctx) {
         "galif: one synthetic sketch per model (a random ring view turned by up to 10 degrees, wobbled, broken and over-stroked lines) "
         "against the GALIF index of every model's 32 line-drawing views, the sketched model held apart; ms_per_descriptor is per "
         "view for galif, whose speed rows (galif_speed) time the index built for the measures. Published figures: the full PSB test "
-        "set (ours is a 14-class subset: compare the order, not the values). Distance matrices are cached (from_cache)."
+        "set (ours is a 14-class subset: compare the order, not the values). Distance matrices are cached (from_cache). "
+        "With galif, the sketch_queries table (issue 24): per model three sketch-like queries (a random camera between the views, "
+        "elevation -20 to 30; the outline alone, or with half the interior lines; wobbled, broken, over-stroked; jittered fill and offset) "
+        "against the full and the outline index, with GALIF alone, the aspect term, the region layout (region_layout.h) and both; "
+        "p_at_1 etc. follow the sketch protocol (the query's own model is a target), held_out_* leave it out, human_at_1 is the share "
+        "of human queries with a human first, makehuman_human_at_1 the same for MakeHuman bodies outside the index."
       : "Silhouettes as given (non-zero = shape; dark-on-light ones inverted), each descriptor on every shape, every shape queried "
         "against the rest. nn, ft, st, e, dcg, map: micro averages of the PSB measures "
         "(EVALUATION.md); bull's-eye: same-class shapes among the 40 nearest (itself included) over 20 per query. "
@@ -447,6 +575,11 @@ SectionResult retrievalSection(const ReportContext& ctx) {
         "sift-bof: OpenCV SIFT keypoints of the blurred silhouette, a 200-word k-means vocabulary of the set's own features, tf-idf, "
         "1 - cosine. Published figures from the papers (EVALUATION.md). Distance matrices are cached (from_cache).";
   out.tables.push_back(t);
+  if (meshes && std::find(names.begin(), names.end(), "galif") != names.end()) {
+    MeshSet m;
+    m.name = set.name, m.folder = set.folder, m.files = set.files, m.classes = set.classes, m.classNames = set.classNames;
+    out.tables.push_back(sketchQueryTable(spec, m, models, ctx.quick, ctx.progress));
+  }
   if (!kimia.rows.empty()) out.tables.push_back(kimia);
   if (!speed.rows.empty()) out.tables.push_back(speed);
   out.charts.push_back({pr, "retrieval_pr_" + set.name + ".png"});

@@ -391,3 +391,87 @@ TEST(ViewShape, AspectTermPrefersViewsShapedLikeTheQuery) {
   EXPECT_NEAR(drawingAspect(d), 4.0, 1e-12);
   EXPECT_EQ(drawingAspect(cv::Mat(8, 8, CV_8U, cv::Scalar(255))), 0.0);
 }
+
+// The region a drawing encloses and its layout (region_layout.h), on drawings
+// whose regions are known.
+namespace {
+cv::Mat circleDrawing(int size, cv::Point c, int r, double gapDeg = 0) {
+  cv::Mat d(size, size, CV_8U, cv::Scalar(255));
+  cv::ellipse(d, c, cv::Size(r, r), 0, gapDeg / 2, 360 - gapDeg / 2, cv::Scalar(0), 1, cv::LINE_AA);
+  return d;
+}
+} // namespace
+
+TEST(RegionLayout, AClosedOutlineEnclosesItsDisc) {
+  const cv::Mat region = drawingRegion(circleDrawing(256, {128, 128}, 80));
+  EXPECT_NEAR(cv::countNonZero(region), M_PI * 80 * 80, 0.04 * M_PI * 80 * 80);
+  EXPECT_EQ(region.at<uchar>(128, 128), 255);
+  EXPECT_EQ(region.at<uchar>(10, 10), 0);
+}
+
+TEST(RegionLayout, GapsBetweenStrokesDoNotLetThePaperIn) {
+  // A 6-degree gap (8 px of a radius-80 circle): the region is still the disc.
+  const cv::Mat region = drawingRegion(circleDrawing(256, {128, 128}, 80, 6));
+  EXPECT_NEAR(cv::countNonZero(region), M_PI * 80 * 80, 0.06 * M_PI * 80 * 80);
+  EXPECT_EQ(region.at<uchar>(128, 128), 255);
+  // A line encloses nothing: its thickened ink, a small area.
+  cv::Mat line(256, 256, CV_8U, cv::Scalar(255));
+  cv::line(line, {40, 128}, {216, 128}, cv::Scalar(0), 1, cv::LINE_AA);
+  EXPECT_LT(cv::countNonZero(drawingRegion(line)), 176 * 8);
+  EXPECT_THROW(drawingRegion(cv::Mat(64, 64, CV_8U, cv::Scalar(255))), Error);
+}
+
+TEST(RegionLayout, LayoutsIgnoreScaleAndPositionButNotShape) {
+  const LayoutParams p;
+  const auto big = drawingLayout(circleDrawing(256, {128, 128}, 100), p);
+  const auto smallOffCentre = drawingLayout(circleDrawing(256, {70, 90}, 40), p);
+  ASSERT_EQ(big.size(), static_cast<std::size_t>(p.grid * p.grid));
+  EXPECT_NEAR(layoutSimilarity(big, big), 1.0, 1e-12);
+  EXPECT_GT(layoutSimilarity(big, smallOffCentre), 0.9);
+  // A tall thin bar against the disc: little overlap.
+  cv::Mat bar(256, 256, CV_8U, cv::Scalar(255));
+  cv::rectangle(bar, cv::Rect(118, 20, 20, 216), cv::Scalar(0), 1);
+  const auto tall = drawingLayout(bar, p);
+  EXPECT_LT(layoutSimilarity(big, tall), 0.35);
+  // Ruzicka similarity by hand: sum(min) / sum(max).
+  EXPECT_NEAR(layoutSimilarity({10, 0, 5}, {5, 5, 5}), (5.0 + 0 + 5) / (10.0 + 5 + 5), 1e-12);
+  EXPECT_EQ(layoutSimilarity({}, {}), 0.0);
+  EXPECT_EQ(layoutSimilarity({1, 2}, {1}), 0.0);
+}
+
+// The layout term (ViewShapeOptions::layoutWeight): two models whose views
+// have the same words, one drawn as a disc, one as a bar; a disc query ranks
+// the disc first only with the term, by (1 - w) cos + w layout.
+TEST(ViewShape, LayoutTermPrefersViewsThatEncloseTheSameRegion) {
+  SketchIndex idx = oneViewIndex(3);
+  const cv::Mat disc = circleDrawing(256, {128, 128}, 90);
+  cv::Mat bar(256, 256, CV_8U, cv::Scalar(255));
+  cv::rectangle(bar, cv::Rect(118, 20, 20, 216), cv::Scalar(0), 1);
+  for (int k = 0; k < 3; ++k) {
+    IndexModel m;
+    m.source.name = k == 0 ? "bar" : k == 1 ? "disc" : "other";
+    m.position = k;
+    m.views = {k < 2 ? TermCounts{{0, 2.0f}, {1, 1.0f}} : TermCounts{{2, 1.0f}}};
+    m.layouts = {drawingLayout(k == 1 ? disc : bar, idx.params.layout)};
+    idx.models.push_back(m);
+  }
+  idx.collectionSize = 3;
+  idx.finalize();
+  const TermCounts q{{0, 2.0f}, {1, 1.0f}};
+  ViewShapeOptions off = queryShape(idx, disc, 0.0, 0.0);
+  EXPECT_EQ(retrieve(idx, q, 2, off)[0].model, 0); // a tie: collection order
+  const ViewShapeOptions on = queryShape(idx, disc, 0.0, 0.75);
+  const auto hits = retrieve(idx, q, 2, on);
+  EXPECT_EQ(hits[0].model, 1);
+  EXPECT_NEAR(hits[0].layout, 1.0, 1e-12);
+  EXPECT_NEAR(hits[0].score, 0.25 * hits[0].galif + 0.75 * hits[0].layout, 1e-9);
+  ViewShapeOptions bad = on;
+  bad.layoutWeight = 1.5;
+  EXPECT_THROW(retrieve(idx, q, 2, bad), Error);
+  // Layouts survive the index file; a layout of the wrong size is refused.
+  const SketchIndex back = parseIndex(serializeIndex(idx));
+  EXPECT_EQ(back.models[1].layouts[0], idx.models[1].layouts[0]);
+  SketchIndex wrong = idx;
+  wrong.models[1].layouts[0].resize(7);
+  EXPECT_THROW(parseIndex(serializeIndex(wrong)), Error);
+}

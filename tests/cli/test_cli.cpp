@@ -406,7 +406,9 @@ TEST(Cli, BenchSfsWritesTheMethodAndSweepTables) {
   EXPECT_LT(mu.back()["energy_ratio"].get<double>(), mu.front()["energy_ratio"].get<double>());
   // Tsai-Shah cannot move under frontal light: at slant 0 its energy ratio is 1.
   for (const auto& row : tables["sweep_light"]["rows"])
-    if (row["method"] == "tsai-shah" && row["slant_deg"].get<double>() == 0.0) EXPECT_NEAR(row["energy_ratio"].get<double>(), 1.0, 1e-12);
+    if (row["method"] == "tsai-shah" && row["slant_deg"].get<double>() == 0.0) {
+      EXPECT_NEAR(row["energy_ratio"].get<double>(), 1.0, 1e-12);
+    }
   EXPECT_EQ(tables["speed"]["rows"].size(), 5u);
 }
 
@@ -776,6 +778,66 @@ TEST(Cli, IndexShardsMergeAndRetrieveTheSketchedModel) {
   const CliRun blank = sketchbench("retrieve --index " + dir.file("m.sbidx") + " --sketch " + dir.file("blank.json"), dir);
   EXPECT_NE(blank.status, 0);
   EXPECT_EQ(std::count(blank.err.begin(), blank.err.end(), '\n'), 1) << blank.err;
+}
+
+// The sketch_queries table on a quick run (issue 24): both indices, both
+// sketch kinds, every weight pair; measured on this run (seeded): outline
+// sketches against the full index reach P@1 0.63 with GALIF alone and 0.84
+// with the region layout (0.75).
+TEST(Cli, BenchRetrievalMeasuresSketchLikeQueries) {
+  SB_REQUIRE_CGAL();
+  sb::test::TempDir dir;
+  const CliRun r = sketchbench("bench retrieval --quick --no-cache --dataset cgal --descriptor galif", dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json t = json::parse(r.out)["tables"]["sketch_queries"];
+  for (const char* col : {"index", "sketch", "layout_weight", "aspect_weight", "queries", "p_at_1", "p_at_5", "nn", "ft", "dcg", "goal_p_at_1",
+                          "held_out_p_at_1", "own_at_1", "own_median_rank", "human_at_1", "makehuman_human_at_1", "ms_median"})
+    EXPECT_TRUE(t["columns"].contains(col)) << col;
+  ASSERT_EQ(t["rows"].size(), 24u); // 2 indices x 2 sketch kinds x 6 weight pairs
+  double plain = -1, laid = -1;
+  for (const auto& row : t["rows"]) {
+    EXPECT_GT(row["queries"].get<int>(), 10);
+    for (const char* m : {"p_at_1", "p_at_5", "held_out_p_at_1", "own_at_1"}) {
+      EXPECT_GE(row[m].get<double>(), 0.0);
+      EXPECT_LE(row[m].get<double>(), 1.0);
+    }
+    EXPECT_LE(row["held_out_p_at_1"].get<double>(), row["p_at_1"].get<double>() + 1e-12); // holding the own model out cannot help
+    if (row["index"] == "full" && row["sketch"] == "outline" && row["aspect_weight"].get<double>() == 0.0) {
+      if (row["layout_weight"].get<double>() == 0.0) plain = row["p_at_1"].get<double>();
+      if (row["layout_weight"].get<double>() == 0.75) laid = row["p_at_1"].get<double>();
+    }
+  }
+  ASSERT_GE(plain, 0.0);
+  EXPECT_GT(laid, plain + 0.1);
+}
+
+// The default project's sample sketch (a standing figure, front view) against
+// the default index of the CGAL set: GALIF alone ranks the edge-on turbine
+// blade first; with the region layout a human template is among the first
+// three (measured: camel, homer, turbine: the camel's rear view encloses
+// nearly the sample's region; docs/methods/sketch-retrieval.md).
+TEST(Cli, SampleSketchRetrievesAHumanTemplateAmongTheFirstFromTheCgalIndex) {
+  SB_REQUIRE_CGAL();
+  sb::test::TempDir dir;
+  const CliRun b = sketchbench("index build --dataset cgal --out " + dir.file("cgal.sbidx"), dir);
+  ASSERT_EQ(b.status, 0) << b.err;
+  const std::string sketch = std::string(SB_SOURCE_DIR) + "/datasets/default/sample_sketch.json";
+  const CliRun plain = sketchbench("retrieve --index " + dir.file("cgal.sbidx") + " --sketch " + sketch + " --top 3 --layout-weight 0", dir);
+  ASSERT_EQ(plain.status, 0) << plain.err;
+  EXPECT_NE(json::parse(plain.out)["results"][0]["class"], "humans");
+  const CliRun r = sketchbench("retrieve --index " + dir.file("cgal.sbidx") + " --sketch " + sketch + " --top 3 --query-png " + dir.file("q.png"), dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json res = json::parse(r.out)["results"];
+  ASSERT_EQ(res.size(), 3u);
+  bool human = false;
+  for (const auto& h : res) {
+    human = human || h["class"] == "humans";
+    EXPECT_GE(h["layout"].get<double>(), 0.0);
+    EXPECT_NEAR(h["score"].get<double>(), 0.25 * h["galif"].get<double>() + 0.75 * h["layout"].get<double>(), 1e-9);
+  }
+  EXPECT_TRUE(human) << r.out;
+  const cv::Mat q = sb::readImage(dir.file("q.png"), sb::ImageReadMode::Gray8);
+  EXPECT_EQ(q.cols, 2 * q.rows); // the drawing beside its region
 }
 
 TEST(Cli, ViewsOfTheZUpManAreUpright) {

@@ -6,6 +6,7 @@
 
 #include <QApplication>
 #include <QDialog>
+#include <QCheckBox>
 #include <QScreen>
 #include <QLabel>
 #include <QPixmap>
@@ -933,6 +934,59 @@ private slots:
     if (cameraAtStart) doc->setViewCamera(*cameraAtStart);
     QCOMPARE(doc->sourceMesh().faceCount(), facesAtStart);
     QVERIFY(doc->sketch().strokes.size() != sketch.strokes.size());
+  }
+
+  // Live retrieval (issue 24): with the dock's Live box checked, each stroke
+  // queues a query off the GUI thread; strokes that come faster than queries
+  // supersede them, and only the newest sketch's top five are shown, with the
+  // time of descriptor + ranking in the dock.
+  void retrievalPanelRetrievesLiveWhileDrawing() {
+    sb::IndexParams p;
+    p.views.elevationsDeg = {15};
+    p.views.azimuths = 4;
+    p.views.size = p.galif.size = 128;
+    p.vocabulary = 40;
+    p.trainingModels = 4;
+    p.lines.suggestive = false;
+    QVERIFY(w->buildRetrievalIndex("cgal", &p, 2));
+    auto* live = w->findChild<QCheckBox*>("retrievalLive");
+    QVERIFY(live);
+    QVERIFY(live->isChecked()); // on by default
+    Document* doc = w->document();
+    const int undoAtStart = w->undoStack()->index();
+    const sb::TriMesh homer = sb::readMesh(sb::cgalMesh("homer.off"));
+    const sb::Camera cam = sb::cameraForView({90, 15}, homer, 600);
+    std::vector<sb::Stroke> strokes;
+    for (const auto& line : sb::visibleLines(homer, cam, nullptr, p.lines)) {
+      sb::Stroke st;
+      for (const auto& q : line.points) st.points.push_back({q + Eigen::Vector2d(100, 50), 0, 1});
+      if (line.closed && !line.points.empty()) st.points.push_back(st.points.front());
+      strokes.push_back(st);
+    }
+    QVERIFY(!strokes.empty());
+    // Stroke by stroke, as fast as the pen goes: each is one undoable step.
+    sb::Sketch sketch = doc->sketch();
+    sketch.strokes.clear();
+    for (const sb::Stroke& st : strokes) {
+      sketch.strokes.push_back(st);
+      w->undoStack()->push(new SetSketchCommand(doc, sketch, "stroke"));
+    }
+    QVERIFY(QTest::qWaitFor([&] { return !w->liveRetrievalPending(); }, 60000));
+    QCOMPARE(w->retrievalResultCount(), 5);
+    QCOMPARE(w->retrievalResultName(0), QString("homer")); // the whole sketch's ranking, not a partial one's
+    QVERIFY(w->lastRetrievalMs() > 0);
+    auto* status = w->findChild<QLabel*>("retrievalStatus");
+    QVERIFY(status && status->text().contains("live") && status->text().contains("ms"));
+    QCOMPARE(w->findChild<QListWidget*>("retrievalList")->count(), 5);
+    QTest::qWait(100);
+    QVERIFY(w->screen()->grabWindow(0).save(QString(SB_BINARY_DIR) + "/gui-test-live-retrieval-screen.png"));
+    // Off: a stroke changes nothing in the list.
+    w->setLiveRetrieval(false);
+    w->undoStack()->undo();
+    QVERIFY(!w->liveRetrievalPending());
+    QCOMPARE(w->retrievalResultName(0), QString("homer"));
+    while (w->undoStack()->index() > undoAtStart) w->undoStack()->undo();
+    w->setLiveRetrieval(true);
   }
 
   // The descriptor precision-recall panel on the embedded CGAL set: the chosen

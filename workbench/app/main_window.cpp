@@ -191,6 +191,7 @@ vtkSmartPointer<vtkActor> MainWindow::addSceneActor(double r, double g, double b
 }
 
 MainWindow::~MainWindow() {
+  stopLiveRetrieval(); // no live query may call back into a window being destroyed
   // Children die in creation order; the undo stack's clear() signals must not
   // reach panels whose document is already gone.
   QObject::disconnect(undo_, nullptr, this, nullptr);

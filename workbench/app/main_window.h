@@ -21,6 +21,10 @@
 #include "algorithms/core/progress.h"
 #include "algorithms/core/tri_mesh.h"
 
+namespace sb {
+struct RetrievalHit;
+}
+
 class QUndoStack;
 class QTreeWidget;
 class QTreeWidgetItem;
@@ -30,6 +34,7 @@ class QProgressDialog;
 class QTabWidget;
 class QActionGroup;
 class QListWidget;
+class QCheckBox;
 class QDialog;
 class QLabel;
 class QComboBox;
@@ -196,6 +201,13 @@ public:
   bool loadRetrievedTemplate(int rank);
   int retrievalResultCount() const;
   QString retrievalResultName(int rank) const;
+  // Live retrieval (issue 24): with the dock's "Live" box checked (the
+  // default), each change of the sketch queues a query off the GUI thread; a
+  // newer stroke supersedes an older query (its result is dropped). The top
+  // five replace the list when the newest query is done.
+  void setLiveRetrieval(bool on);
+  bool liveRetrievalPending() const;   // a live query is queued or running
+  double lastRetrievalMs() const;      // descriptor + ranking of the last shown result
   // The descriptor precision-recall panel (Evaluation tab; report section
   // "retrieval"): the chosen descriptors on the chosen data set (a spec such as
   // "cgal", "psb", "mpeg7" or "kimia99:DIR"), with a progress dialog; fills the
@@ -329,6 +341,10 @@ private:
   std::shared_ptr<RetrievalState> retrieval_;
   QListWidget* retrievalList_ = nullptr;
   QLabel* retrievalStatus_ = nullptr;
+  QCheckBox* retrievalLive_ = nullptr;
+  void scheduleLiveRetrieval();
+  void stopLiveRetrieval();
+  void showRetrievalHits(const std::vector<sb::RetrievalHit>& hits, double ms, const QString& how);
   ChartView* prChart_ = nullptr;
   QTableWidget* prTable_ = nullptr;
   QComboBox* prDataset_ = nullptr;

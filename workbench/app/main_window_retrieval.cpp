@@ -22,7 +22,12 @@
 #include <QPixmap>
 #include <QProgressDialog>
 #include <QPushButton>
+#include <QThreadPool>
 #include <QVBoxLayout>
+
+#include <atomic>
+#include <map>
+#include <set>
 
 #include "algorithms/core/error.h"
 #include "algorithms/core/timer.h"
@@ -39,15 +44,50 @@
 namespace sb::app {
 
 struct MainWindow::RetrievalState {
-  std::unique_ptr<sb::SketchIndex> index;
+  std::shared_ptr<const sb::SketchIndex> index; // shared with a running live query
   std::vector<sb::RetrievalHit> hits;
   QString source; // index file or data set spec
+  double lastMs = 0;
+  // Best-view thumbnails by (model, view), for the current index.
+  std::map<std::pair<int, int>, cv::Mat> thumbs;
+  // Live queries run one at a time on their own pool; each carries the
+  // generation it was asked for, and only the newest one's result is shown.
+  QThreadPool pool;
+  std::atomic<unsigned> generation{0};
+  std::atomic<int> pending{0};
+  void reset(std::shared_ptr<const sb::SketchIndex> idx, const QString& from) {
+    ++generation; // queries of the old index are stale
+    index = std::move(idx);
+    source = from;
+    hits.clear();
+    thumbs.clear();
+  }
 };
 
 namespace {
 QPixmap drawingPixmap(const cv::Mat& gray) {
+  if (gray.empty()) return {};
   QImage img(gray.data, gray.cols, gray.rows, static_cast<int>(gray.step), QImage::Format_Grayscale8);
   return QPixmap::fromImage(img.copy());
+}
+
+// The best view's line drawing of a hit (CPU rasterised: safe off the GUI
+// thread); empty when the model's file is gone since the build.
+cv::Mat hitThumbnail(const sb::SketchIndex& idx, const sb::RetrievalHit& h) {
+  try {
+    const sb::TriMesh mesh = sb::readMesh(idx.models[static_cast<std::size_t>(h.model)].source.file);
+    sb::LineDrawingParams lines = idx.params.lines;
+    lines.suggestive = false; // thumbnails: silhouette and occluding contours are enough
+    return sb::renderLineDrawing(mesh, sb::viewCamera(idx, h.model, h.view), nullptr, lines);
+  } catch (const sb::Error&) {
+    return {};
+  }
+}
+
+// Descriptor + ranking of a sketch: the GALIF words and the drawing's region layout (sketch_index.h).
+std::vector<sb::RetrievalHit> rankSketch(const sb::SketchIndex& idx, const sb::Sketch& sketch, int topK) {
+  const cv::Mat drawing = sb::sketchDrawing(sketch, idx.params);
+  return sb::retrieve(idx, sb::describeDrawing(idx, drawing), topK, sb::queryShape(idx, drawing));
 }
 } // namespace
 
@@ -63,6 +103,12 @@ void MainWindow::buildRetrievalDock() {
   auto* retrieveButton = new QPushButton(tr("Retrieve from sketch"));
   retrieveButton->setObjectName("retrieveButton");
   buttons->addWidget(retrieveButton);
+  retrievalLive_ = new QCheckBox(tr("Live"));
+  retrievalLive_->setObjectName("retrievalLive");
+  retrievalLive_->setChecked(true);
+  retrievalLive_->setToolTip(tr("Retrieve the top five after each stroke, without blocking the pen"));
+  buttons->addWidget(retrievalLive_);
+  retrieval_->pool.setMaxThreadCount(1);
   layout->addLayout(buttons);
   retrievalList_ = new QListWidget;
   retrievalList_->setObjectName("retrievalList");
@@ -79,6 +125,7 @@ void MainWindow::buildRetrievalDock() {
   if (auto* hybrid = findChild<QDockWidget*>("hybridDock")) tabifyDockWidget(hybrid, dock);
   if (auto* hybrid = findChild<QDockWidget*>("hybridDock")) hybrid->raise();
   connect(retrieveButton, &QPushButton::clicked, this, [this] { retrieveFromSketch(); });
+  connect(doc_, &Document::sketchChanged, this, [this] { scheduleLiveRetrieval(); });
   connect(retrievalList_, &QListWidget::itemDoubleClicked, this, [this](QListWidgetItem* item) { loadRetrievedTemplate(retrievalList_->row(item)); });
 
   QMenu* menu = menuBar()->addMenu(tr("&Retrieval"));
@@ -215,9 +262,7 @@ bool MainWindow::buildRetrievalIndex(const QString& dataset, const sb::IndexPara
     auto idx = std::make_unique<sb::SketchIndex>(sb::buildIndex(
         collection, sb::fileMeshLoader(), params ? *params : sb::IndexParams{}, dataset.toStdString(), 0, 1,
         dialogProgress(dialog.get())));
-    retrieval_->index = std::move(idx);
-    retrieval_->source = dataset;
-    retrieval_->hits.clear();
+    retrieval_->reset(std::move(idx), dataset);
     retrievalList_->clear();
     retrievalStatus_->setText(tr("index of %1: %2 models x %3 views (built in %4 s)")
                                   .arg(dataset)
@@ -231,9 +276,7 @@ bool MainWindow::buildRetrievalIndex(const QString& dataset, const sb::IndexPara
 bool MainWindow::openRetrievalIndex(const QString& path) {
   return guarded(tr("Open index %1").arg(path), [&] {
     auto idx = std::make_unique<sb::SketchIndex>(sb::loadIndex(path.toStdString()));
-    retrieval_->index = std::move(idx);
-    retrieval_->source = path;
-    retrieval_->hits.clear();
+    retrieval_->reset(std::move(idx), path);
     retrievalList_->clear();
     retrievalStatus_->setText(tr("index %1: %2 models x %3 views").arg(QFileInfo(path).fileName()).arg(retrieval_->index->models.size()).arg(retrieval_->index->viewCount()));
     log(retrievalStatus_->text());
@@ -251,35 +294,93 @@ bool MainWindow::saveRetrievalIndex(const QString& path) {
 bool MainWindow::retrieveFromSketch(int topK) {
   return guarded(tr("Retrieve from sketch"), [&] {
     if (!retrieval_->index) throw sb::Error(sb::ErrorCode::InvalidArgument, "there is no retrieval index: Retrieval > Build index of the CGAL set, or open one");
-    const sb::SketchIndex& idx = *retrieval_->index;
+    ++retrieval_->generation; // a live query still running is superseded
     sb::Timer t;
-    const cv::Mat drawing = sb::sketchDrawing(doc_->sketch(), idx.params);
-    retrieval_->hits = sb::retrieve(idx, sb::describeDrawing(idx, drawing), topK);
+    const std::vector<sb::RetrievalHit> hits = rankSketch(*retrieval_->index, doc_->sketch(), topK);
     const double ms = t.milliseconds();
+    for (const sb::RetrievalHit& h : hits)
+      if (!retrieval_->thumbs.count({h.model, h.view})) retrieval_->thumbs[{h.model, h.view}] = hitThumbnail(*retrieval_->index, h);
     if (auto* dock = findChild<QDockWidget*>("retrievalDock")) dock->raise(); // show the ranking
-    retrievalList_->clear();
-    for (const sb::RetrievalHit& h : retrieval_->hits) {
-      const sb::IndexModel& m = idx.models[static_cast<std::size_t>(h.model)];
-      QPixmap thumb;
-      try { // the best view's line drawing; a model file gone since the build still gets listed
-        const sb::TriMesh mesh = sb::readMesh(m.source.file);
-        sb::LineDrawingParams lines = idx.params.lines;
-        lines.suggestive = false; // thumbnails: silhouette and occluding contours are enough
-        thumb = drawingPixmap(sb::renderLineDrawing(mesh, sb::viewCamera(idx, h.model, h.view), nullptr, lines));
-      } catch (const sb::Error&) {
-      }
-      auto* item = new QListWidgetItem(QIcon(thumb), QString("%1\n%2  %3").arg(QString::fromStdString(m.source.name),
-                                                                              QString::fromStdString(m.source.className))
-                                                                  .arg(h.score, 0, 'f', 3));
-      retrievalList_->addItem(item);
-    }
-    log(tr("retrieved %1 models in %2 ms; best: %3 (score %4)")
-            .arg(retrieval_->hits.size())
-            .arg(ms, 0, 'f', 1)
-            .arg(retrieval_->hits.empty() ? QString("-") : QString::fromStdString(idx.models[static_cast<std::size_t>(retrieval_->hits[0].model)].source.name))
-            .arg(retrieval_->hits.empty() ? 0.0 : retrieval_->hits[0].score, 0, 'f', 3));
+    showRetrievalHits(hits, ms, tr("retrieved"));
   });
 }
+
+void MainWindow::showRetrievalHits(const std::vector<sb::RetrievalHit>& hits, double ms, const QString& how) {
+  const sb::SketchIndex& idx = *retrieval_->index;
+  retrieval_->hits = hits;
+  retrieval_->lastMs = ms;
+  retrievalList_->clear();
+  for (const sb::RetrievalHit& h : hits) {
+    const sb::IndexModel& m = idx.models[static_cast<std::size_t>(h.model)];
+    const auto thumb = retrieval_->thumbs.find({h.model, h.view});
+    auto* item = new QListWidgetItem(QIcon(drawingPixmap(thumb == retrieval_->thumbs.end() ? cv::Mat() : thumb->second)),
+                                     QString("%1\n%2  %3").arg(QString::fromStdString(m.source.name), QString::fromStdString(m.source.className)).arg(h.score, 0, 'f', 3));
+    retrievalList_->addItem(item);
+  }
+  const QString best = hits.empty() ? QString("-") : QString::fromStdString(idx.models[static_cast<std::size_t>(hits[0].model)].source.name);
+  retrievalStatus_->setText(tr("%1 (%2 models x %3 views): %4 in %5 ms (descriptor + ranking); best: %6")
+                                .arg(retrieval_->source)
+                                .arg(idx.models.size())
+                                .arg(idx.viewCount())
+                                .arg(how)
+                                .arg(ms, 0, 'f', 1)
+                                .arg(best));
+  log(tr("%1 %2 models in %3 ms; best: %4 (score %5)").arg(how).arg(hits.size()).arg(ms, 0, 'f', 1).arg(best).arg(hits.empty() ? 0.0 : hits[0].score, 0, 'f', 3));
+}
+
+void MainWindow::scheduleLiveRetrieval() {
+  if (!retrievalLive_ || !retrievalLive_->isChecked() || !retrieval_->index) return;
+  if (doc_->sketch().strokes.empty()) return;
+  const unsigned gen = ++retrieval_->generation;
+  std::shared_ptr<RetrievalState> state = retrieval_; // the worker keeps the state (and the index) alive
+  std::shared_ptr<const sb::SketchIndex> idx = retrieval_->index;
+  const sb::Sketch sketch = doc_->sketch();
+  std::set<std::pair<int, int>> cached;
+  for (const auto& [key, img] : retrieval_->thumbs) cached.insert(key);
+  ++state->pending;
+  state->pool.start([this, state, idx, sketch, gen, cached] {
+    struct Done {
+      std::atomic<int>& n;
+      ~Done() { --n; }
+    } done{state->pending};
+    if (state->generation != gen) return; // a newer stroke came first
+    std::vector<sb::RetrievalHit> hits;
+    double ms = 0;
+    try {
+      sb::Timer t;
+      hits = rankSketch(*idx, sketch, 5);
+      ms = t.milliseconds();
+    } catch (const sb::Error&) {
+      return; // an unfinished sketch without lines the index knows: keep the last ranking
+    }
+    std::map<std::pair<int, int>, cv::Mat> thumbs;
+    for (const sb::RetrievalHit& h : hits) {
+      if (state->generation != gen) return;
+      if (!cached.count({h.model, h.view})) thumbs[{h.model, h.view}] = hitThumbnail(*idx, h);
+    }
+    if (state->generation != gen) return;
+    ++state->pending; // held until the GUI thread has shown it
+    QMetaObject::invokeMethod(this, [this, state, idx, hits, ms, gen, thumbs] {
+      --state->pending;
+      if (state->generation != gen || state->index != idx) return;
+      for (const auto& [key, img] : thumbs) state->thumbs[key] = img;
+      showRetrievalHits(hits, ms, tr("live"));
+    }, Qt::QueuedConnection);
+  });
+}
+
+void MainWindow::stopLiveRetrieval() {
+  if (!retrieval_) return;
+  ++retrieval_->generation;
+  retrieval_->pool.clear();
+  retrieval_->pool.waitForDone();
+}
+
+void MainWindow::setLiveRetrieval(bool on) {
+  if (retrievalLive_) retrievalLive_->setChecked(on);
+}
+bool MainWindow::liveRetrievalPending() const { return retrieval_ && retrieval_->pending > 0; }
+double MainWindow::lastRetrievalMs() const { return retrieval_ ? retrieval_->lastMs : 0.0; }
 
 bool MainWindow::loadRetrievedTemplate(int rank) {
   return guarded(tr("Load retrieved template"), [&] {

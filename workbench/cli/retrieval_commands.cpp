@@ -26,11 +26,11 @@ namespace sb::cli {
 
 struct RetrievalCommands::Options {
   CLI::App *build = nullptr, *merge = nullptr, *info = nullptr, *retrieve = nullptr, *views = nullptr;
-  std::string dataset, out, shard = "0/1", vocabularyFrom, index, sketch, mesh, up, front;
+  std::string dataset, out, shard = "0/1", vocabularyFrom, index, sketch, mesh, up, front, queryPng;
   std::vector<std::string> inputs;
   std::vector<double> elevations;
   int azimuths = 8, size = 256, vocabulary = 1000, trainingModels = 24, maxClasses = 0, top = 10;
-  double aspectWeight = ViewShapeOptions{}.aspectWeight;
+  double aspectWeight = ViewShapeOptions{}.aspectWeight, layoutWeight = ViewShapeOptions{}.layoutWeight;
   bool noSuggestive = false, outline = false;
 };
 
@@ -62,6 +62,10 @@ RetrievalCommands::RetrievalCommands(CLI::App& app) : o_(std::make_unique<Option
   o.retrieve->add_option("--top", o.top, "how many models (default 10)");
   o.retrieve->add_option("--aspect-weight", o.aspectWeight,
                          "weight of the drawing-shape term (0 = plain GALIF; default " + std::to_string(ViewShapeOptions{}.aspectWeight) + ")");
+  o.retrieve->add_option("--layout-weight", o.layoutWeight,
+                         "weight of the region-layout term in [0, 1] (0 = plain GALIF; default " + std::to_string(ViewShapeOptions{}.layoutWeight) + ")")
+      ->check(CLI::Range(0.0, 1.0));
+  o.retrieve->add_option("--query-png", o.queryPng, "also write what the index compares: the fitted query drawing beside the region it encloses (PNG)");
   o.retrieve->add_option("--out", o.out, "write the JSON there instead of stdout");
   o.views = app.add_subcommand("views", "render a mesh's line-drawing views (thesis Fig. 20) as PNG files and cameras.json");
   o.views->add_option("--mesh", o.mesh, "mesh file or cgal:NAME")->required();
@@ -172,9 +176,12 @@ bool RetrievalCommands::run(int& status, const std::string& commandLine) {
     Timer tq;
     const cv::Mat drawing = queryDrawing(o.sketch, idx.params);
     const TermCounts q = describeDrawing(idx, drawing);
-    ViewShapeOptions ro;
-    ro.queryAspect = drawingAspect(drawing);
-    ro.aspectWeight = o.aspectWeight;
+    const ViewShapeOptions ro = queryShape(idx, drawing, o.aspectWeight, o.layoutWeight);
+    if (!o.queryPng.empty()) {
+      cv::Mat both;
+      cv::hconcat(drawing, 255 - drawingRegion(drawing, idx.params.layout), both);
+      writeImage(o.queryPng, both);
+    }
     const std::vector<RetrievalHit> hits = retrieve(idx, q, o.top, ro);
     const double queryMs = tq.milliseconds();
     const auto specs = viewSpecs(idx.params.views);
@@ -191,7 +198,9 @@ bool RetrievalCommands::run(int& status, const std::string& commandLine) {
                          {"azimuth_deg", specs[static_cast<std::size_t>(h.view)].azimuthDeg},
                          {"elevation_deg", specs[static_cast<std::size_t>(h.view)].elevationDeg},
                          {"camera", ojson::parse(nlohmann::json(toJson(cam)).dump())},
-                         {"score", h.score}});
+                         {"score", h.score},
+                         {"galif", h.galif},
+                         {"layout", h.layout >= 0 ? ojson(h.layout) : ojson(nullptr)}});
     }
     emit({{"index", o.index}, {"sketch", o.sketch}, {"features", q.size()}, {"load_ms", loadMs}, {"query_ms", queryMs}, {"results", results}}, o.out);
     return true;
