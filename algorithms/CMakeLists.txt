@@ -53,6 +53,7 @@ sb_library(sb_algorithms
     retrieval/line_drawing.cpp
     retrieval/sketch_index.cpp
     retrieval/region_layout.cpp
+    retrieval/upright_frame.cpp
   PUBLIC
     Eigen3::Eigen
     nlohmann_json::nlohmann_json

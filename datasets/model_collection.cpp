@@ -36,6 +36,12 @@ std::map<std::string, ModelFrame> readModelFrames(const std::string& path) {
   return out;
 }
 
+void writeModelFrames(const std::string& path, const std::map<std::string, ModelFrame>& frames, const std::string& about) {
+  nlohmann::ordered_json j = {{"format", "sketchbench-frames"}, {"version", 1}, {"about", about}, {"models", nlohmann::ordered_json::object()}};
+  for (const auto& [name, f] : frames) j["models"][name] = {{"up", axisName(f.up)}, {"front", axisName(f.front)}};
+  atomicWriteFile(path, j.dump(2) + "\n");
+}
+
 namespace {
 // The frames of a collection's models: the project's file for the CGAL set,
 // then a frames.json beside the meshes (model by model, overriding).

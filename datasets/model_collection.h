@@ -34,6 +34,8 @@ std::vector<ModelSource> modelCollectionUnframed(const std::string& spec, int ma
 // "models": {"man": {"up": "+Z", "front": "-Y"}, ...}} keyed by file stem.
 // Throws sb::Error (FileFormat) naming the file and the model.
 std::map<std::string, ModelFrame> readModelFrames(const std::string& path);
+// Writes such a file (atomically); `about` goes into its "about" field.
+void writeModelFrames(const std::string& path, const std::map<std::string, ModelFrame>& frames, const std::string& about);
 
 // Reads a model's file through the project's mesh I/O (workbench/filters/mesh_io.h),
 // or generates a "variant:BASE#i" (base meshes read once and kept).

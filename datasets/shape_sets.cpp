@@ -95,10 +95,10 @@ const std::vector<std::pair<std::string, std::vector<std::string>>>& cgalMeshCla
   // Labels this project assigns to Debian's libcgal-demo meshes (issue 4: the embedded default set).
   static const std::vector<std::pair<std::string, std::vector<std::string>>> classes = {
       {"humans", {"man.off", "homer.off", "armadillo.off"}},
-      {"quadrupeds", {"elephant.off", "camel.off", "cow.off", "bull.off", "bear.off", "pig.off", "elk.off", "lion.off", "dino.off",
+      {"quadrupeds", {"elephant.off", "camel.off", "cow.off", "bull.off", "bear.off", "pig.off", "elk.off", "dino.off",
                       "diplodocus.off", "triceratops.off"}},
       {"hands", {"hand.off"}},
-      {"heads", {"head.off", "lion-head.off", "nefertiti.off", "mannequin-devil.off"}}, // the mannequin-devil is a bust
+      {"heads", {"head.off", "lion-head.off", "nefertiti.off", "mannequin-devil.off", "lion.off"}}, // the mannequin-devil is a bust, the lion a lion's head
       {"mechanical", {"fandisk.off", "rotor.off", "pinion.off", "turbine.off", "blade.off", "anchor.off", "couplingdown.off", "joint.off"}},
       {"blobs", {"sphere.off", "ellipsoid.off", "geosphere.off", "blobby.off", "blob-closed.off", "icosahedron.off"}},
       {"tori", {"3torus.off", "double-torus-example.off", "eight.off", "knot1.off", "knot2.off", "handle.off"}}};

@@ -90,6 +90,13 @@ Eigen::Vector3d parseAxis(const std::string& text) {
   throw Error(ErrorCode::InvalidArgument, "axis '" + text + "' is not one of +X, -X, +Y, -Y, +Z, -Z");
 }
 
+std::string axisName(const Eigen::Vector3d& axis) {
+  for (int k = 0; k < 3; ++k)
+    if (std::abs(std::abs(axis[k]) - 1.0) < 1e-9 && std::abs(axis[(k + 1) % 3]) < 1e-9 && std::abs(axis[(k + 2) % 3]) < 1e-9)
+      return std::string(axis[k] > 0 ? "+" : "-") + "XYZ"[k];
+  throw Error(ErrorCode::InvalidArgument, "the direction is not a world axis");
+}
+
 ModelFrame makeModelFrame(const Eigen::Vector3d& up, const Eigen::Vector3d& front) {
   if (!(up.norm() > 0) || !(front.norm() > 0) || !up.allFinite() || !front.allFinite())
     throw Error(ErrorCode::InvalidArgument, "a model frame needs non-zero up and front directions");

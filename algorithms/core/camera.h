@@ -48,6 +48,8 @@ struct ModelFrame {
 };
 // Parses "+Z", "-y", ... (one axis, optional sign); throws sb::Error naming the text.
 Eigen::Vector3d parseAxis(const std::string& text);
+// The inverse: "+X" ... "-Z" for a unit world axis; throws sb::Error for another direction.
+std::string axisName(const Eigen::Vector3d& axis);
 // Throws sb::Error unless up and front are non-zero and orthogonal (they are normalised).
 ModelFrame makeModelFrame(const Eigen::Vector3d& up, const Eigen::Vector3d& front);
 

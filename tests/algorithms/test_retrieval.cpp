@@ -12,6 +12,7 @@
 #include "algorithms/primitives/primitives.h"
 #include "algorithms/retrieval/line_drawing.h"
 #include "algorithms/retrieval/sketch_index.h"
+#include "algorithms/retrieval/upright_frame.h"
 #include "tests/test_util.h"
 
 using namespace sb;
@@ -474,4 +475,49 @@ TEST(ViewShape, LayoutTermPrefersViewsThatEncloseTheSameRegion) {
   SketchIndex wrong = idx;
   wrong.models[1].layouts[0].resize(7);
   EXPECT_THROW(parseIndex(serializeIndex(wrong)), Error);
+}
+
+// Upright frames where a data set has none (upright_frame.h), on box figures
+// whose up, right and front are known.
+namespace {
+// A four-legged animal standing on -Z (Z up), its body along X, legs at the corners.
+TriMesh boxAnimal() {
+  std::vector<TriMesh> parts{boxPrimitive({0, 0, 1.0}, {2.0, 0.8, 0.6})};
+  for (const double x : {-0.8, 0.8})
+    for (const double y : {-0.3, 0.3}) parts.push_back(boxPrimitive({x, y, 0.35}, {0.15, 0.15, 0.7}));
+  parts.push_back(boxPrimitive({1.15, 0, 1.45}, {0.4, 0.4, 0.5})); // the head, up and in front (+X)
+  return concatenateMeshes(parts);
+}
+// A person standing on -Y (Y up), facing -Z: two legs apart, a body, a head, arms down.
+TriMesh boxPerson() {
+  return concatenateMeshes({boxPrimitive({-0.2, 0.5, 0}, {0.18, 1.0, 0.2}), boxPrimitive({0.2, 0.5, 0}, {0.18, 1.0, 0.2}),
+                            boxPrimitive({0, 1.35, 0}, {0.6, 0.7, 0.3}), boxPrimitive({0, 1.9, -0.05}, {0.25, 0.3, 0.3}),
+                            boxPrimitive({-0.4, 1.35, 0}, {0.12, 0.65, 0.12}), boxPrimitive({0.4, 1.35, 0}, {0.12, 0.65, 0.12})});
+}
+} // namespace
+
+TEST(UprightFrame, AnAnimalStandsOnItsLegsWhicheverAxisIsUp) {
+  const UprightEstimate e = estimateUprightFrame(boxAnimal());
+  EXPECT_EQ(e.rightAxis, 1); // mirrored left-right across Y = 0
+  EXPECT_LT(e.mirrorResidual[1], 0.7 * std::min(e.mirrorResidual[0], e.mirrorResidual[2]));
+  EXPECT_LT((e.frame.up - Eigen::Vector3d(0, 0, 1)).norm(), 1e-12) << e.frame.up.transpose();
+  EXPECT_LT((e.frame.front - Eigen::Vector3d(1, 0, 0)).norm(), 1e-12) << e.frame.front.transpose(); // the head leans forward
+  EXPECT_GT(e.upScore, e.runnerUpScore);
+  // Turned upside down, the estimate turns with it.
+  TriMesh flipped = boxAnimal();
+  flipped.V.col(2) *= -1;
+  flipped.V.col(1) *= -1; // keep the faces' orientation (a rotation by 180 degrees about X)
+  EXPECT_LT((estimateUprightFrame(flipped).frame.up - Eigen::Vector3d(0, 0, -1)).norm(), 1e-12);
+}
+
+TEST(UprightFrame, APersonStandsOnTheFeetNotOnTheBack) {
+  const UprightEstimate e = estimateUprightFrame(boxPerson());
+  EXPECT_EQ(e.rightAxis, 0);
+  EXPECT_LT((e.frame.up - Eigen::Vector3d(0, 1, 0)).norm(), 1e-12) << e.frame.up.transpose();
+  EXPECT_THROW(estimateUprightFrame(TriMesh{}), Error);
+  UprightParams bad;
+  bad.contactSlab = 0;
+  EXPECT_THROW(estimateUprightFrame(boxPerson(), bad), Error);
+  EXPECT_EQ(axisName(Eigen::Vector3d(0, 0, -1)), "-Z");
+  EXPECT_THROW(axisName(Eigen::Vector3d(1, 1, 0).normalized()), Error);
 }

@@ -18,6 +18,7 @@
 #include "algorithms/primitives/primitives.h"
 #include "algorithms/sfs/shape_from_shading.h"
 #include "datasets/dataset_paths.h"
+#include "datasets/model_collection.h"
 #include "datasets/makehuman.h"
 #include "workbench/filters/image_io.h"
 #include "workbench/filters/mesh_io.h"
@@ -814,8 +815,9 @@ TEST(Cli, BenchRetrievalMeasuresSketchLikeQueries) {
 // The default project's sample sketch (a standing figure, front view) against
 // the default index of the CGAL set: GALIF alone ranks the edge-on turbine
 // blade first; with the region layout a human template is among the first
-// three (measured: camel, homer, turbine: the camel's rear view encloses
-// nearly the sample's region; docs/methods/sketch-retrieval.md).
+// three (measured: homer 0.588, camel 0.586, triceratops: the camel's rear
+// view encloses nearly the sample's region, so the test asks for the first
+// three, not the first; docs/methods/sketch-retrieval.md).
 TEST(Cli, SampleSketchRetrievesAHumanTemplateAmongTheFirstFromTheCgalIndex) {
   SB_REQUIRE_CGAL();
   sb::test::TempDir dir;
@@ -838,6 +840,27 @@ TEST(Cli, SampleSketchRetrievesAHumanTemplateAmongTheFirstFromTheCgalIndex) {
   EXPECT_TRUE(human) << r.out;
   const cv::Mat q = sb::readImage(dir.file("q.png"), sb::ImageReadMode::Gray8);
   EXPECT_EQ(q.cols, 2 * q.rows); // the drawing beside its region
+}
+
+// Estimated upright frames (issue 24) against the CGAL set's table: measured
+// 10 of its 13 humans and quadrupeds agree (the man's +Z among them); the
+// estimates are written as a frames file that collections read back.
+TEST(Cli, FramesEstimatesUprightFramesAndWritesAFramesFile) {
+  SB_REQUIRE_CGAL();
+  sb::test::TempDir dir;
+  const CliRun r = sketchbench("frames --dataset cgal --max-classes 2 --out " + dir.file("frames.json"), dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = json::parse(r.out);
+  EXPECT_EQ(j["models"].get<int>(), 13);
+  EXPECT_GE(j["up_agrees"].get<int>(), 9);
+  bool man = false;
+  for (const auto& m : j["model_list"])
+    if (m["name"] == "man") man = m["estimated_up"] == "+Z" && m["up_agrees"].get<bool>();
+  EXPECT_TRUE(man);
+  const auto frames = sb::readModelFrames(dir.file("frames.json"));
+  ASSERT_EQ(frames.size(), 13u);
+  EXPECT_LT((frames.at("man").up - Eigen::Vector3d(0, 0, 1)).norm(), 1e-12);
+  EXPECT_NE(sketchbench("frames --dataset nowhere:/none", dir).status, 0);
 }
 
 TEST(Cli, ViewsOfTheZUpManAreUpright) {

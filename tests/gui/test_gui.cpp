@@ -97,6 +97,32 @@ double grayVariance(const QImage& img) {
   const double mean = sum / n;
   return sum2 / n - mean * mean;
 }
+// A small retrieval index's parameters (one ring of 4 views at 128 px) for the retrieval panel's tests.
+sb::IndexParams smallIndexParams() {
+  sb::IndexParams p;
+  p.views.elevationsDeg = {15};
+  p.views.azimuths = 4;
+  p.views.size = p.galif.size = 128;
+  p.vocabulary = 40;
+  p.trainingModels = 4;
+  p.lines.suggestive = false;
+  return p;
+}
+
+// Homer's visible lines from azimuth 90, elevation 15 as the strokes a person draws on the canvas.
+std::vector<sb::Stroke> homerStrokes(const sb::LineDrawingParams& lines) {
+  const sb::TriMesh homer = sb::readMesh(sb::cgalMesh("homer.off"));
+  const sb::Camera cam = sb::cameraForView({90, 15}, homer, 600);
+  std::vector<sb::Stroke> strokes;
+  for (const auto& line : sb::visibleLines(homer, cam, nullptr, lines)) {
+    sb::Stroke st;
+    for (const auto& q : line.points) st.points.push_back({q + Eigen::Vector2d(100, 50), 0, 1});
+    if (line.closed && !line.points.empty()) st.points.push_back(st.points.front());
+    strokes.push_back(st);
+  }
+  return strokes;
+}
+
 } // namespace
 
 class WorkbenchTest : public QObject {
@@ -890,13 +916,7 @@ private slots:
   // (its visible lines as strokes), retrieve, load the best template with its
   // view's camera, then undo back to the start.
   void retrievalPanelRetrievesAndLoadsTheSketchedTemplate() {
-    sb::IndexParams p;
-    p.views.elevationsDeg = {15};
-    p.views.azimuths = 4;
-    p.views.size = p.galif.size = 128;
-    p.vocabulary = 40;
-    p.trainingModels = 4;
-    p.lines.suggestive = false;
+    const sb::IndexParams p = smallIndexParams();
     QVERIFY(!w->retrieveFromSketch()); // no index yet: refused, nothing changes
     QVERIFY(w->buildRetrievalIndex("cgal", &p, 2));
     Document* doc = w->document();
@@ -905,15 +925,8 @@ private slots:
     const int facesAtStart = doc->sourceMesh().faceCount();
     // The user's sketch: Homer from azimuth 90, elevation 15, drawn on the canvas.
     const sb::TriMesh homer = sb::readMesh(sb::cgalMesh("homer.off"));
-    const sb::Camera cam = sb::cameraForView({90, 15}, homer, 600);
     sb::Sketch sketch = doc->sketch();
-    sketch.strokes.clear();
-    for (const auto& line : sb::visibleLines(homer, cam, nullptr, p.lines)) {
-      sb::Stroke st;
-      for (const auto& q : line.points) st.points.push_back({q + Eigen::Vector2d(100, 50), 0, 1});
-      if (line.closed && !line.points.empty()) st.points.push_back(st.points.front());
-      sketch.strokes.push_back(st);
-    }
+    sketch.strokes = homerStrokes(p.lines);
     w->undoStack()->push(new SetSketchCommand(doc, sketch, "retrieval sketch"));
     QVERIFY(w->retrieveFromSketch(3));
     QCOMPARE(w->retrievalResultCount(), 3);
@@ -941,28 +954,14 @@ private slots:
   // supersede them, and only the newest sketch's top five are shown, with the
   // time of descriptor + ranking in the dock.
   void retrievalPanelRetrievesLiveWhileDrawing() {
-    sb::IndexParams p;
-    p.views.elevationsDeg = {15};
-    p.views.azimuths = 4;
-    p.views.size = p.galif.size = 128;
-    p.vocabulary = 40;
-    p.trainingModels = 4;
-    p.lines.suggestive = false;
+    const sb::IndexParams p = smallIndexParams();
     QVERIFY(w->buildRetrievalIndex("cgal", &p, 2));
     auto* live = w->findChild<QCheckBox*>("retrievalLive");
     QVERIFY(live);
     QVERIFY(live->isChecked()); // on by default
     Document* doc = w->document();
     const int undoAtStart = w->undoStack()->index();
-    const sb::TriMesh homer = sb::readMesh(sb::cgalMesh("homer.off"));
-    const sb::Camera cam = sb::cameraForView({90, 15}, homer, 600);
-    std::vector<sb::Stroke> strokes;
-    for (const auto& line : sb::visibleLines(homer, cam, nullptr, p.lines)) {
-      sb::Stroke st;
-      for (const auto& q : line.points) st.points.push_back({q + Eigen::Vector2d(100, 50), 0, 1});
-      if (line.closed && !line.points.empty()) st.points.push_back(st.points.front());
-      strokes.push_back(st);
-    }
+    const std::vector<sb::Stroke> strokes = homerStrokes(p.lines);
     QVERIFY(!strokes.empty());
     // Stroke by stroke, as fast as the pen goes: each is one undoable step.
     sb::Sketch sketch = doc->sketch();

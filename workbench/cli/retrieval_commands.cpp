@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,7 @@
 #include "algorithms/core/file_util.h"
 #include "algorithms/core/timer.h"
 #include "algorithms/retrieval/sketch_index.h"
+#include "algorithms/retrieval/upright_frame.h"
 #include "datasets/dataset_paths.h"
 #include "datasets/model_collection.h"
 #include "workbench/filters/image_io.h"
@@ -25,7 +27,7 @@ using ojson = nlohmann::ordered_json;
 namespace sb::cli {
 
 struct RetrievalCommands::Options {
-  CLI::App *build = nullptr, *merge = nullptr, *info = nullptr, *retrieve = nullptr, *views = nullptr;
+  CLI::App *build = nullptr, *merge = nullptr, *info = nullptr, *retrieve = nullptr, *views = nullptr, *frames = nullptr;
   std::string dataset, out, shard = "0/1", vocabularyFrom, index, sketch, mesh, up, front, queryPng;
   std::vector<std::string> inputs;
   std::vector<double> elevations;
@@ -67,6 +69,11 @@ RetrievalCommands::RetrievalCommands(CLI::App& app) : o_(std::make_unique<Option
       ->check(CLI::Range(0.0, 1.0));
   o.retrieve->add_option("--query-png", o.queryPng, "also write what the index compares: the fitted query drawing beside the region it encloses (PNG)");
   o.retrieve->add_option("--out", o.out, "write the JSON there instead of stdout");
+  o.frames = app.add_subcommand("frames", "estimate each model's upright frame (up, front) and compare it with the data set's convention; "
+                                          "--out writes the estimates as a frames.json to put beside the meshes (and edit)");
+  o.frames->add_option("--dataset", o.dataset, "a mesh collection: cgal, psb:DIR, makehuman:DIR (Class/<mesh> folders)")->required();
+  o.frames->add_option("--max-classes", o.maxClasses, "only the first N classes");
+  o.frames->add_option("--out", o.out, "write the estimated frames there (a sketchbench-frames file)");
   o.views = app.add_subcommand("views", "render a mesh's line-drawing views (thesis Fig. 20) as PNG files and cameras.json");
   o.views->add_option("--mesh", o.mesh, "mesh file or cgal:NAME")->required();
   o.views->add_option("--out", o.out, "output folder")->required();
@@ -203,6 +210,34 @@ bool RetrievalCommands::run(int& status, const std::string& commandLine) {
                          {"layout", h.layout >= 0 ? ojson(h.layout) : ojson(nullptr)}});
     }
     emit({{"index", o.index}, {"sketch", o.sketch}, {"features", q.size()}, {"load_ms", loadMs}, {"query_ms", queryMs}, {"results", results}}, o.out);
+    return true;
+  }
+  if (o.frames->parsed()) {
+    const std::vector<ModelSource> collection = modelCollection(o.dataset, o.maxClasses);
+    const MeshLoader load = fileMeshLoader();
+    ojson models = ojson::array();
+    std::map<std::string, ModelFrame> estimates;
+    int upAgrees = 0, bothAgree = 0;
+    Timer t;
+    for (const ModelSource& m : collection) {
+      const UprightEstimate e = estimateUprightFrame(load(m));
+      estimates[std::filesystem::path(m.file).stem().string()] = e.frame;
+      const bool up = (e.frame.up - m.frame.up).norm() < 1e-9, front = (e.frame.front - m.frame.front).norm() < 1e-9;
+      upAgrees += up, bothAgree += up && front;
+      models.push_back({{"name", m.name}, {"class", m.className}, {"convention_up", axisName(m.frame.up)},
+                        {"convention_front", axisName(m.frame.front)}, {"estimated_up", axisName(e.frame.up)},
+                        {"estimated_front", axisName(e.frame.front)}, {"up_agrees", up}, {"front_agrees", front},
+                        {"right_axis", std::string(1, "XYZ"[e.rightAxis])},
+                        {"mirror_residuals", {e.mirrorResidual[0], e.mirrorResidual[1], e.mirrorResidual[2]}},
+                        {"up_score", e.upScore}, {"runner_up_score", e.runnerUpScore}});
+    }
+    const double ms = t.milliseconds();
+    if (!o.out.empty())
+      writeModelFrames(o.out, estimates, "Estimated by sketchbench frames --dataset " + o.dataset +
+                                             " (mirror axis, ground contact, top lean); edit any model whose views lie on their side, "
+                                             "and put the file beside the meshes as frames.json.");
+    emit({{"dataset", o.dataset}, {"models", collection.size()}, {"up_agrees", upAgrees}, {"up_and_front_agree", bothAgree},
+          {"ms_per_model", collection.empty() ? 0.0 : ms / collection.size()}, {"out", o.out}, {"model_list", models}}, "");
     return true;
   }
   if (o.views->parsed()) {
