@@ -24,6 +24,7 @@ const std::vector<ReportSection>& reportSections() {
       {"boxes", "Sketch-to-Box: box inference", boxesSection},
       {"sfs", "Shape from shading and detail (thesis ch. 4)", sfsSection},
       {"retrieval", "Shape retrieval: 2D descriptors", retrievalSection},
+      {"sketch_retrieval", "Sketch retrieval: sketch-like queries of the template collections", sketchRetrievalSection},
       {"reliability", "Reliability: crash-safe saving", reliabilitySection},
   };
   return sections;

@@ -326,7 +326,7 @@ std::vector<int> goalClassesOf(const std::string& set, const std::vector<std::st
 // of every model against indices of the whole collection.
 ResultsTable sketchQueryTable(const std::string& spec, const MeshSet& set, const std::vector<TriMesh>& models, bool quick, const ProgressFn& progress) {
   ResultsTable t;
-  t.name = "sketch_queries";
+  t.name = "sketch_queries_" + set.name;
   t.title = "Sketch-like queries on " + set.name + " (outline, or outline and half the interior lines; cameras between the views)";
   t.source = "sketchbench bench retrieval --dataset " + spec + " --descriptor galif" + (quick ? " --quick" : "");
   t.addColumn("dataset").addColumn("index").addColumn("sketch").addColumn("layout_weight").addColumn("aspect_weight").addColumn("queries").addColumn("p_at_1")
@@ -578,11 +578,42 @@ SectionResult retrievalSection(const ReportContext& ctx) {
   if (meshes && std::find(names.begin(), names.end(), "galif") != names.end()) {
     MeshSet m;
     m.name = set.name, m.folder = set.folder, m.files = set.files, m.classes = set.classes, m.classNames = set.classNames;
-    out.tables.push_back(sketchQueryTable(spec, m, models, ctx.quick, ctx.progress));
+    ResultsTable q = sketchQueryTable(spec, m, models, ctx.quick, ctx.progress);
+    q.name = "sketch_queries";
+    out.tables.push_back(q);
   }
   if (!kimia.rows.empty()) out.tables.push_back(kimia);
   if (!speed.rows.empty()) out.tables.push_back(speed);
   out.charts.push_back({pr, "retrieval_pr_" + set.name + ".png"});
+  return out;
+}
+
+SectionResult sketchRetrievalSection(const ReportContext& ctx) {
+  SectionResult out;
+  std::vector<std::string> specs = {"cgal"};
+  const auto root = datasetsRoot();
+  if (!ctx.quick && root) {
+    if (std::filesystem::exists(*root + "/psb-dev")) specs.push_back("psb");
+    if (std::filesystem::exists(*root + "/makehuman-hm08")) specs.push_back("makehuman");
+  }
+  for (std::size_t k = 0; k < specs.size(); ++k) {
+    const std::string& spec = specs[k];
+    const ProgressFn sub = [&](double f, const std::string& m) {
+      return !ctx.progress || ctx.progress((static_cast<double>(k) + f) / static_cast<double>(specs.size()), spec + ": " + m);
+    };
+    const MeshSet set = loadMeshSet(spec, ctx.quick ? 4 : 0, sub);
+    std::vector<TriMesh> models;
+    for (const std::string& f : set.files) models.push_back(readMesh(f));
+    out.tables.push_back(sketchQueryTable(spec, set, models, ctx.quick, sub));
+  }
+  out.summary = "Per model of each template collection, sketch-like queries (evaluation/sketch_queries.h: a random camera between the "
+                "indexed views, elevation -20 to 30 degrees; the outline alone or with half the interior lines; wobbled, broken and "
+                "over-stroked; jittered fill and offset) against the full and the outline index of the collection, with GALIF alone, "
+                "the aspect term, the region layout (the default, 0.75) and both. p_at_1 etc.: the sketch protocol (the query's own "
+                "model is a target); held_out_*: without it; human_at_1: human queries with a human first; makehuman_human_at_1: "
+                "MakeHuman bodies outside the index drawn the same way, with a human first. The weights were chosen on the CGAL set. "
+                "The PSB subset and the MakeHuman set are measured where ../shared/datasets (or SKETCHBENCH_DATASETS) holds them, "
+                "in full runs" + std::string(ctx.quick ? "; this quick run: the CGAL set's first 4 classes, 4 views per circle, 300 words." : ".");
   return out;
 }
 

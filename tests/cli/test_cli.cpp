@@ -182,6 +182,8 @@ TEST(Cli, QuickReportWritesHtmlJsonAndCharts) {
   EXPECT_TRUE(j["sections"]["sfs"]["tables"].contains("sweep_light"));
   EXPECT_EQ(j["sections"]["sfs"]["charts"].size(), 5u);
   EXPECT_TRUE(fs::exists(dir.file("rep/sfs_previews.png")));
+  // Sketch retrieval (issue 24): the CGAL set's sketch-query table (the research sets join in full runs).
+  EXPECT_EQ(j["sections"]["sketch_retrieval"]["tables"]["sketch_queries_cgal"]["rows"].size(), 24u);
   // Reliability: no SIGKILL during a save tore the project.
   const json& k = j["sections"]["reliability"]["tables"]["kill_during_save"]["rows"][0];
   EXPECT_EQ(k["failures"].get<long long>(), 0);

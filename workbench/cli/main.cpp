@@ -328,7 +328,7 @@ int main(int argc, char** argv) {
   auto* cRep = app.add_subcommand("report", "run the benchmarks and write the report (needs an X display for charts)");
   cRep->add_option("--out", rep.outDir, "report folder");
   cRep->add_flag("--quick", rep.quick, "fewer meshes and repeats (CI-sized)");
-  cRep->add_option("--section", rep.only, "only these sections (repeatable): environment, mesh_io, deformation, boxes, sfs, retrieval, reliability");
+  cRep->add_option("--section", rep.only, "only these sections (repeatable): environment, mesh_io, deformation, boxes, sfs, retrieval, sketch_retrieval, reliability");
 
   // boxes
   auto* cBoxes = app.add_subcommand("boxes", "Sketch-to-Box (thesis chapter 5)");
