@@ -26,9 +26,12 @@ sb_library(sb_algorithms
     skeleton/skin_weights.cpp
     skeleton/curve_skeleton.cpp
     skeleton/joint_pairing.cpp
+    skeleton/limb_pairing.cpp
     deformation/mean_value_encoding.cpp
     deformation/arap.cpp
     deformation/template_deformation.cpp
+    deformation/model_from_sketch.cpp
+    correspondence/outline_matching.cpp
     core/session.cpp
     boxes/box_inference.cpp
     boxes/box_fit.cpp

@@ -13,12 +13,14 @@ sb_library(sb_evaluation
     sections/sfs.cpp
     sections/reliability.cpp
     sections/retrieval.cpp
+    sections/modelling.cpp
     deformation_metrics.cpp
     deformation_gallery.cpp
     crash_safety.cpp
     retrieval_metrics.cpp
     distance_cache.cpp
     sketch_queries.cpp
+    modelling_metrics.cpp
   PUBLIC
     sb_datasets
     VTK::ChartsCore VTK::ViewsContext2D VTK::RenderingContext2D VTK::RenderingContextOpenGL2

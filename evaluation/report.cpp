@@ -25,6 +25,7 @@ const std::vector<ReportSection>& reportSections() {
       {"sfs", "Shape from shading and detail (thesis ch. 4)", sfsSection},
       {"retrieval", "Shape retrieval: 2D descriptors", retrievalSection},
       {"sketch_retrieval", "Sketch retrieval: sketch-like queries of the template collections", sketchRetrievalSection},
+      {"modelling", "Modelling from a sketch: the whole online phase on the sketch set", modellingSection},
       {"reliability", "Reliability: crash-safe saving", reliabilitySection},
   };
   return sections;

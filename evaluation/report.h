@@ -84,5 +84,7 @@ SectionResult retrievalSection(const ReportContext& ctx);
 // sketch_queries table of the CGAL set, and of the PSB subset and the
 // MakeHuman set where the research data are there (full runs only).
 SectionResult sketchRetrievalSection(const ReportContext& ctx);
+// Modelling from one full-body sketch (issue 19) on the shipped sketch set.
+SectionResult modellingSection(const ReportContext& ctx);
 
 } // namespace sb

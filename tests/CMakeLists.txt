@@ -13,6 +13,7 @@ add_executable(sb_unit_tests
   algorithms/test_deformation.cpp
   algorithms/test_correspondence.cpp
   algorithms/test_skeleton.cpp
+  algorithms/test_modelling.cpp
   algorithms/test_skin_weights.cpp
   algorithms/test_boxes.cpp
   algorithms/test_cage.cpp

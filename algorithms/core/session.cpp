@@ -69,6 +69,7 @@ json toJson(const Session& s) {
             {"sketch", toJson(s.sketch)},       {"curves", curvesToJson(s.curves)},
             {"joint_pairs", jointPairsToJson(s.jointPairs)}};
   if (!s.templateMesh.empty()) j["template"] = s.templateMesh;
+  if (!s.boneScales.empty()) j["bone_scales"] = s.boneScales;
   return j;
 }
 
@@ -88,6 +89,15 @@ Session sessionFromJson(const json& j) {
     if (!curves.is_array() || curves.empty()) throw Error(ErrorCode::InvalidSketch, "the session has no curves");
     s.curves = curvesFromJson(curves, s.sketch, "session.curves");
     s.jointPairs = jointPairsFromJson(j.value("joint_pairs", json::array()));
+    if (j.contains("bone_scales")) {
+      const json& bs = j.at("bone_scales");
+      if (!bs.is_object()) throw Error(ErrorCode::FileFormat, "bone_scales must be an object of bone name -> factor");
+      for (const auto& [name, v] : bs.items()) {
+        const double f = v.get<double>();
+        if (!(f > 0.05 && f < 20)) throw Error(ErrorCode::FileFormat, "bone_scales: bone " + name + " has factor " + v.dump() + " (expected 0.05 to 20)");
+        s.boneScales[name] = f;
+      }
+    }
     return s;
   } catch (const json::exception& e) {
     throw Error(ErrorCode::FileFormat, std::string("session JSON has a missing or mistyped field: ") + e.what());

@@ -4,6 +4,7 @@
 // the guided occluding contour drawn on the template with the anchor pairs
 // that tie them, plus the joint pairs for the skeleton step. JSON,
 // "format": "sketchbench-session", versioned like the sketch and project.
+#include <map>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,9 @@ struct Session {
   Sketch sketch;
   std::vector<SessionCurve> curves;
   std::vector<JointPair> jointPairs;
+  // The skeleton step's thickening of each bone about its axis (factor of
+  // the cross-section; model_from_sketch.h measures them on the sketch).
+  std::map<std::string, double> boneScales;
 };
 
 constexpr int kSessionFormatVersion = 1;

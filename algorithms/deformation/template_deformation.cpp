@@ -85,6 +85,13 @@ Handles sessionHandles(const TriMesh& mesh, const Session& session, const Corres
 }
 
 std::vector<int> deformationRegion(const TriMesh& mesh, const Handles& handles, double radius, double falloff, double minRadius) {
+  for (int v : handles.vertices)
+    if (v < 0 || v >= mesh.vertexCount())
+      throw Error(ErrorCode::InvalidArgument, "handle vertex " + std::to_string(v) + " is not a vertex of the mesh (" +
+                                                  std::to_string(mesh.vertexCount()) + " vertices)");
+  if (handles.targets.rows() != static_cast<Eigen::Index>(handles.vertices.size()))
+    throw Error(ErrorCode::InvalidArgument, "the handles have " + std::to_string(handles.targets.rows()) + " targets for " +
+                                                std::to_string(handles.vertices.size()) + " vertices");
   const double diag = boundingBox(mesh).diagonal();
   if (!(falloff > 0)) return geodesicRegion(mesh, handles.vertices, radius * diag);
   std::vector<double> radii(handles.vertices.size());
@@ -93,6 +100,19 @@ std::vector<int> deformationRegion(const TriMesh& mesh, const Handles& handles, 
     radii[h] = std::clamp(falloff * moved, std::min(minRadius, radius) * diag, radius * diag);
   }
   return geodesicRegion(mesh, handles.vertices, radii);
+}
+
+Eigen::Affine3d boneThickening(const Bone& bone, double factor) {
+  const Eigen::Vector3d axis = bone.tail - bone.head;
+  Eigen::Matrix3d S = factor * Eigen::Matrix3d::Identity();
+  if (axis.norm() > 0) {
+    const Eigen::Vector3d a = axis.normalized();
+    S += (1.0 - factor) * a * a.transpose(); // the axis keeps its length
+  }
+  Eigen::Affine3d t = Eigen::Affine3d::Identity();
+  t.linear() = S;
+  t.translation() = bone.head - S * bone.head;
+  return t;
 }
 
 TriMesh skeletonDeform(const TriMesh& mesh, const Rig& rig, const Session& session) {
@@ -106,14 +126,22 @@ TriMesh skeletonDeform(const TriMesh& mesh, const Rig& rig, const Session& sessi
       throw Error(ErrorCode::InvalidSketch, "joint pair names sketch joint '" + jp.sketchJoint + "', which the sketch lacks");
     targets[jp.templateJoint] = it->position;
   }
+  std::vector<Eigen::Affine3d> transforms = alignBonesInView(rig.bones, session.camera, targets);
+  // Thickening about each bone's rest axis, applied before its pose (not inherited by children).
+  for (const auto& [name, factor] : session.boneScales) {
+    const auto it = std::find_if(rig.bones.begin(), rig.bones.end(), [&](const Bone& b) { return b.name == name; });
+    if (it == rig.bones.end()) throw Error(ErrorCode::InvalidSketch, "bone_scales names bone '" + name + "', which the rig lacks");
+    transforms[static_cast<std::size_t>(it - rig.bones.begin())] =
+        transforms[static_cast<std::size_t>(it - rig.bones.begin())] * boneThickening(*it, factor);
+  }
   TriMesh out = mesh;
-  out.V = linearBlendSkinning(mesh.V, rig.weights, alignBonesInView(rig.bones, session.camera, targets));
+  out.V = linearBlendSkinning(mesh.V, rig.weights, transforms);
   out.N.resize(0, 3);
   return out;
 }
 
 bool prepareSkeletonStep(const TriMesh& mesh, const Rig* rig, bool automaticJoints, Session& session, Rig& rigOut) {
-  if (session.jointPairs.empty() && !automaticJoints) return false;
+  if (session.jointPairs.empty() && session.boneScales.empty() && !automaticJoints) return false;
   if (!rig) rigOut = curveSkeletonRig(mesh);
   if (automaticJoints) session = withAutomaticJointPairs(session, rig ? rig->bones : rigOut.bones);
   return true;

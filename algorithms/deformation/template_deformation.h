@@ -84,7 +84,11 @@ std::vector<int> deformationRegion(const TriMesh& mesh, const Handles& handles, 
 // "BONE:tail" of the rig <-> a named sketch joint) align the rig in the view
 // plane and skin the mesh (eq 3.9). Throws sb::Error when the session pairs
 // joints the rig lacks or names missing sketch joints.
+// The session's bone_scales thicken their bones about the rest axis first.
 TriMesh skeletonDeform(const TriMesh& mesh, const Rig& rig, const Session& session);
+
+// Scaling by `factor` across a bone's axis (through its head), its length kept.
+Eigen::Affine3d boneThickening(const Bone& bone, double factor);
 
 // The skeleton step's inputs made complete. `rig` is the template's own rig
 // or null: then, when the step applies, the curve-skeleton rig of `mesh`

@@ -28,7 +28,9 @@ SkinWeights diffuseSkinWeights(const TriMesh& mesh, const std::vector<int>& bone
 struct CurveSkeletonParams {
   double maxBoneLengthRatio = 0.15; // a skeleton branch is split into bones no longer than this x the mesh's bounding diagonal
   double pruneLengthRatio = 0.05;   // end branches shorter than this x the diagonal are pruned (spurs of the flow)
-  int weightIterations = 20;        // diffusion steps of the automatic weights
+  // Diffusion steps of the automatic weights: with 20 a crease stays where a
+  // shoulder meets its arm when the whole limb turns (issue 19).
+  int weightIterations = 80;
 };
 
 // A rig for a mesh without one: CGAL's mean-curvature-flow skeleton

@@ -98,6 +98,7 @@ TEST(CurveSkeleton, AnElongatedEllipsoidGivesAChainAlongItsLongAxis) {
   m.V.col(0) *= 4.0; // long axis x, half-length 4
   CurveSkeletonParams p;
   p.maxBoneLengthRatio = 0.2; // diagonal ~8.5: bones <= 1.7
+  p.weightIterations = 20;    // little diffusion: the tip stays with its own bone (the default 80 blurs bones this short)
   const Rig rig = curveSkeletonRig(m, p);
   ASSERT_GE(rig.bones.size(), 2u); // the long branch is cut at least once
   double minX = 1e9, maxXAll = -1e9;

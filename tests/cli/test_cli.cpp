@@ -22,6 +22,7 @@
 #include "datasets/makehuman.h"
 #include "workbench/filters/image_io.h"
 #include "workbench/filters/mesh_io.h"
+#include "workbench/filters/mesh_io.h"
 #include "algorithms/core/mesh_validation.h"
 #include "tests/test_util.h"
 
@@ -184,6 +185,16 @@ TEST(Cli, QuickReportWritesHtmlJsonAndCharts) {
   EXPECT_TRUE(fs::exists(dir.file("rep/sfs_previews.png")));
   // Sketch retrieval (issue 24): the CGAL set's sketch-query table (the research sets join in full runs).
   EXPECT_EQ(j["sections"]["sketch_retrieval"]["tables"]["sketch_queries_cgal"]["rows"].size(), 24u);
+  // Modelling from a sketch (issue 19): two CGAL sketches x three methods, the summary per method, the gallery.
+  const json& ms = j["sections"]["modelling"]["tables"];
+  EXPECT_EQ(ms["sketches"]["rows"].size(), 6u);
+  EXPECT_EQ(ms["summary"]["rows"].size(), 3u);
+  for (const auto& row : ms["sketches"]["rows"]) {
+    if (row["error"].is_null()) {
+      EXPECT_GT(row["iou_final"].get<double>(), 0.0) << row;
+    }
+  }
+  EXPECT_TRUE(fs::exists(dir.file("rep/modelling_stages.png")));
   // Reliability: no SIGKILL during a save tore the project.
   const json& k = j["sections"]["reliability"]["tables"]["kill_during_save"]["rows"][0];
   EXPECT_EQ(k["failures"].get<long long>(), 0);
@@ -884,4 +895,46 @@ TEST(Cli, ViewsOfTheZUpManAreUpright) {
                                        dir.file("l"), dir);
   ASSERT_EQ(lying.status, 0) << lying.err;
   EXPECT_NE(sketchbench("views --mesh cgal:man.off --up +Q --front +Z --out " + dir.file("x"), dir).status, 0);
+}
+
+// Issue 19: the whole online phase from the shipped full-body sketch, end to end.
+TEST(Cli, ModelFromTheSampleSketchFollowsItAndReplaysAsASession) {
+  SB_REQUIRE_CGAL();
+  sb::test::TempDir dir;
+  const std::string sketch = std::string(SB_SOURCE_DIR) + "/datasets/default/sample_sketch.json";
+  const std::string out = dir.file("model.obj"), session = dir.file("session.json");
+  const CliRun r = sketchbench("model --sketch " + sketch + " --template " + cgal("man.off") + " --method arap --out " + out +
+                                   " --session-out " + session,
+                               dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json m = json::parse(r.out);
+  // The skeleton step poses and thickens the slim, wide-legged man towards the chunky sketch; the
+  // final deformation brings the outline closer still.
+  EXPECT_GT(m["iou_skeleton"].get<double>(), m["iou_placed"].get<double>() + 0.1) << r.out;
+  EXPECT_GT(m["iou_final"].get<double>(), 0.55) << r.out;
+  EXPECT_LT(m["fit_mean_px"].get<double>(), m["fit_placed_mean_px"].get<double>()) << r.out;
+  EXPECT_GE(m["curves"].get<int>(), 3);
+  EXPECT_GE(m["joint_pairs"].size(), 4u);
+  EXPECT_EQ(m["skeleton"], "applied");
+  // `sketchbench deform` replays the saved session into the same model.
+  const std::string replay = dir.file("replay.obj");
+  const CliRun d = sketchbench("deform --session " + session + " --template " + cgal("man.off") + " --method arap --out " + replay, dir);
+  ASSERT_EQ(d.status, 0) << d.err;
+  const sb::TriMesh a = sb::readMesh(out), b = sb::readMesh(replay);
+  ASSERT_EQ(a.vertexCount(), b.vertexCount());
+  EXPECT_LT((a.V - b.V).rowwise().norm().maxCoeff(), 1e-4 * sb::boundingBox(a).diagonal());
+}
+
+TEST(Cli, ModelRefusesSketchesThatEncloseNothingNamingTheStage) {
+  SB_REQUIRE_CGAL();
+  sb::test::TempDir dir;
+  sb::Sketch one;
+  sb::Stroke s;
+  for (int i = 0; i < 50; ++i) s.points.push_back({Eigen::Vector2d(100 + 10 * i, 200 + 8 * i), 0.01 * i, 1.0});
+  one.strokes = {s};
+  sb::atomicWriteFile(dir.file("line.json"), sb::sketchToString(one));
+  const CliRun r = sketchbench("model --sketch " + dir.file("line.json") + " --template " + cgal("man.off") + " --out " + dir.file("m.obj"), dir);
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.err.find("model from sketch: sketch region"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir.file("m.obj")));
 }

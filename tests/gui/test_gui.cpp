@@ -1136,6 +1136,43 @@ private slots:
     qputenv("SKETCHBENCH_STATE_DIR", oldState);
   }
 
+  // Issue 19: Template > Model from sketch on the default project's sample
+  // sketch gives a character that follows it, in one undo step.
+  void modelFromSketchFollowsTheSampleSketchAndUndoes() {
+    QVERIFY(w->openProject(QString::fromStdString(sb::defaultProjectPath())));
+    const sb::TriMesh before = w->document()->displayedTriMesh();
+    const int undoBefore = w->undoStack()->count();
+    QVERIFY(w->modelFromSketch("arap"));
+    const auto& run = w->lastModelRun();
+    QVERIFY2(run.iou > 0.55, qPrintable(QString("silhouette overlap %1").arg(run.iou)));
+    // Every silhouette stroke point counts, the far arms of the chunky sample too (see docs/methods/model-from-sketch.md).
+    QVERIFY2(run.fitMeanPx < 40, qPrintable(QString("fit %1 px").arg(run.fitMeanPx)));
+    QVERIFY(run.curves >= 3);
+    QVERIFY(run.jointPairs >= 4);
+    const sb::TriMesh after = w->document()->displayedTriMesh();
+    QCOMPARE(after.vertexCount(), before.vertexCount());
+    QVERIFY((after.V - before.V).norm() > 1e-3);
+    QCOMPARE(int(w->document()->guidedCurves().size()), run.curves);
+    QCOMPARE(int(w->document()->jointPairs().size()), run.jointPairs);
+    QCOMPARE(w->undoStack()->count(), undoBefore + 1);
+    QTest::qWait(200);
+    QVERIFY(w->grab().toImage().save(QString(SB_BINARY_DIR) + "/gui-test-model-from-sketch.png"));
+    // One undo restores the template, the sketch and its (empty) curves and joint pairs.
+    w->undoStack()->undo();
+    QVERIFY((w->document()->displayedTriMesh().V - before.V).norm() < 1e-9);
+    QCOMPARE(int(w->document()->sketch().strokes.size()), 2);
+    QVERIFY(w->document()->guidedCurves().empty());
+    QVERIFY(w->document()->jointPairs().empty());
+    // An empty sketch: a clear refusal, nothing changed.
+    w->undoStack()->redo();
+    const int count = w->undoStack()->count();
+    sb::Sketch empty = w->document()->sketch();
+    empty.strokes.clear();
+    w->document()->setSketch(empty);
+    QVERIFY(!w->modelFromSketch("lme"));
+    QCOMPARE(w->undoStack()->count(), count);
+  }
+
   void cleanupTestCase() {
     delete w;
     w = nullptr;

@@ -46,8 +46,11 @@
 #include "algorithms/skeleton/skin_weights.h"
 #include "datasets/dataset_paths.h"
 #include "datasets/makehuman.h"
+#include "datasets/rig_cache.h"
 #include "evaluation/deformation_gallery.h"
 #include "evaluation/deformation_metrics.h"
+#include "evaluation/modelling_metrics.h"
+#include "algorithms/deformation/model_from_sketch.h"
 #include "workbench/filters/offscreen_renderer.h"
 #include <opencv2/imgproc.hpp>
 #include <QDialog>
@@ -382,6 +385,13 @@ void MainWindow::buildActions() {
   });
   QMenu* tpl = menuBar()->addMenu(tr("&Template"));
   tpl->addAction(tr("Sketch in this view"), this, [this] { useViewAsSketchCamera(); });
+  QMenu* modelMenu = tpl->addMenu(tr("Model from sketch"));
+  modelMenu->setToolTipsVisible(true);
+  modelMenu->setToolTip(tr("The whole sketch at once: the template placed under it, posed and thickened by the skeleton step, "
+                           "then fitted to the outline (thesis 3.2, Fig. 16)"));
+  modelMenu->addAction(tr("Laplacian editing (LME)"), this, [this] { modelFromSketch("lme"); });
+  modelMenu->addAction(tr("Mean-value encoding (MVC)"), this, [this] { modelFromSketch("mvc"); });
+  modelMenu->addAction(tr("As-rigid-as-possible (ARAP)"), this, [this] { modelFromSketch("arap"); });
   QMenu* deformMenu = tpl->addMenu(tr("Deform to sketch"));
   deformMenu->addAction(tr("Mean-value encoding (MVC)"), this, [this] { deformToSketch("mvc"); });
   deformMenu->addAction(tr("Laplacian editing (LME)"), this, [this] { deformToSketch("lme"); });
@@ -882,7 +892,7 @@ const sb::Rig& MainWindow::templateRig() {
   if (!curveRig_) {
     const WaitCursor wait;
     sb::Timer t;
-    curveRig_ = std::make_shared<const sb::Rig>(sb::curveSkeletonRig(doc_->sourceMesh()));
+    curveRig_ = std::make_shared<const sb::Rig>(sb::cachedCurveSkeletonRig(doc_->sourceMesh()));
     log(tr("curve skeleton of the template (mean-curvature flow): %1 bones in %2 ms").arg(curveRig_->bones.size()).arg(t.milliseconds(), 0, 'f', 0));
   }
   return *curveRig_;
@@ -1119,6 +1129,58 @@ bool MainWindow::deformToSketch(const QString& method) {
             .arg(r.setupMs, 0, 'f', 1)
             .arg(r.solveMs, 0, 'f', 1)
             .arg(q.fitMeanPx, 0, 'f', 2));
+  });
+}
+
+bool MainWindow::modelFromSketch(const QString& method) {
+  return guarded(tr("Model from sketch (%1)").arg(method.toUpper()), [&] {
+    if (!doc_->hasMesh()) throw sb::Error(sb::ErrorCode::InvalidMesh, "there is no template mesh");
+    if (doc_->sketch().strokes.empty())
+      throw sb::Error(sb::ErrorCode::InvalidSketch, "the sketch is empty: draw the character's outline in the sketch pane first");
+    const WaitCursor wait;
+    const sb::TriMesh mesh = doc_->displayedTriMesh();
+    view_->renderer()->ResetCameraClippingRange();
+    const sb::Sketch& sketch = doc_->sketch();
+    const sb::Camera view = sb::cameraFromVtk(view_->renderer()->GetActiveCamera(), sketch.canvasWidth, sketch.canvasHeight);
+    sb::ModelFromSketchParams params;
+    params.deformation.method = sb::parseDeformationMethod(method.toStdString());
+    const bool ownRig = doc_->rig() && doc_->rig()->weights.rows() == mesh.vertexCount();
+    const sb::Rig rig = ownRig ? *doc_->rig() : sb::cachedCurveSkeletonRig(mesh);
+    const sb::ModelFromSketchResult r = sb::modelFromSketch(mesh, &rig, view, sketch, params);
+    const QString text = tr("Model from sketch (%1)").arg(method.toUpper());
+    undo_->beginMacro(text);
+    // The user's strokes stay as drawn; the silhouette pieces the curves use follow them.
+    sb::Sketch kept = r.session.sketch;
+    kept.strokes = sketch.strokes;
+    kept.strokes.insert(kept.strokes.end(), r.session.sketch.strokes.begin(), r.session.sketch.strokes.end());
+    std::vector<sb::SessionCurve> curves = r.session.curves;
+    for (auto& c : curves) c.sketchStroke += static_cast<int>(sketch.strokes.size());
+    undo_->push(new SetJointPairsCommand(doc_, kept, r.session.jointPairs, text));
+    undo_->push(new SetGuidedCurvesCommand(doc_, curves, text));
+    undo_->push(new ReplaceMeshCommand(doc_, r.mesh, doc_->meshName(), doc_->meshPath(), false, text));
+    undo_->endMacro();
+    sb::DeformationQuality damage;
+    sb::meshDamage(r.skinned, r.mesh, r.handles.vertices, {}, damage);
+    lastModelRun_.iou = sb::maskIoU(r.region, sb::projectionMask(r.mesh, r.session.camera));
+    lastModelRun_.fitMeanPx = sb::summarizeFit(sb::strokeToSilhouettePx(r.mesh, r.session.camera, sketch, &r.region)).meanPx;
+    lastModelRun_.totalMs = r.totalMs;
+    lastModelRun_.curves = static_cast<int>(r.session.curves.size());
+    lastModelRun_.jointPairs = static_cast<int>(r.session.jointPairs.size());
+    lastModelRun_.flippedFaces = damage.flippedFaces;
+    for (const auto& m : r.messages) log(QString::fromStdString(m));
+    log(tr("%1: %2 joint pairs, %3 guided contours, silhouette overlap %4, fit %5 px (mean), %6 flipped faces, %7 ms "
+           "(rig %8, skeleton step %9, contours %10, deformation %11)")
+            .arg(text)
+            .arg(lastModelRun_.jointPairs)
+            .arg(lastModelRun_.curves)
+            .arg(lastModelRun_.iou, 0, 'f', 3)
+            .arg(lastModelRun_.fitMeanPx, 0, 'f', 2)
+            .arg(lastModelRun_.flippedFaces)
+            .arg(r.totalMs, 0, 'f', 0)
+            .arg(r.rigMs, 0, 'f', 0)
+            .arg(r.skeletonMs, 0, 'f', 0)
+            .arg(r.contoursMs, 0, 'f', 0)
+            .arg(r.correspondenceMs + r.setupMs + r.solveMs, 0, 'f', 0));
   });
 }
 

@@ -83,6 +83,16 @@ public:
   // strokes drawn along the silhouette shown under the sketch deform the mesh.
   bool useViewAsSketchCamera();
   bool deformToSketch(const QString& method); // "mvc", "lme" or "arap"; undoable
+  // The whole online phase from the sketch (issue 19; model_from_sketch.h):
+  // the shown template placed under the sketch from the 3D view's direction,
+  // the skeleton step, automatic guided contours and the final deformation;
+  // one undo step restores sketch, curves, joint pairs and mesh.
+  bool modelFromSketch(const QString& method);
+  struct ModelRunSummary {
+    double iou = 0, fitMeanPx = 0, totalMs = 0;
+    int curves = 0, jointPairs = 0, flippedFaces = 0;
+  };
+  const ModelRunSummary& lastModelRun() const { return lastModelRun_; }
   bool compareDeformations();                 // all three, side by side, timings in the Deformation tab
   // The sketch, its guided contours and anchors as a session file, repeatable with `sketchbench deform --session`.
   bool exportSession(const QString& path);
@@ -310,6 +320,7 @@ private:
   QAction* anchorMode_ = nullptr;
   QAction* autoJoints_ = nullptr;
   QAction* jointMode_ = nullptr;
+  ModelRunSummary lastModelRun_;
   std::shared_ptr<const sb::Rig> curveRig_; // the curve skeleton of the shown mesh, built on demand
   const sb::Rig& templateRig();             // the document's rig, or the curve skeleton
   void jointModeToggled(bool on);

@@ -27,6 +27,7 @@
 #include "datasets/dataset_paths.h"
 #include "datasets/makehuman.h"
 #include "datasets/muscles.h"
+#include "datasets/rig_cache.h"
 #include "datasets/synthetic_session.h"
 #include "evaluation/deformation_gallery.h"
 #include "evaluation/deformation_metrics.h"
@@ -44,6 +45,7 @@
 #include "algorithms/core/timer.h"
 #include "evaluation/report.h"
 #include "workbench/app/gui_main.h"
+#include "workbench/cli/model_commands.h"
 #include "workbench/cli/retrieval_commands.h"
 #include "workbench/filters/image_io.h"
 #include "workbench/filters/mesh_io.h"
@@ -328,7 +330,7 @@ int main(int argc, char** argv) {
   auto* cRep = app.add_subcommand("report", "run the benchmarks and write the report (needs an X display for charts)");
   cRep->add_option("--out", rep.outDir, "report folder");
   cRep->add_flag("--quick", rep.quick, "fewer meshes and repeats (CI-sized)");
-  cRep->add_option("--section", rep.only, "only these sections (repeatable): environment, mesh_io, deformation, boxes, sfs, retrieval, sketch_retrieval, reliability");
+  cRep->add_option("--section", rep.only, "only these sections (repeatable): environment, mesh_io, deformation, boxes, sfs, retrieval, sketch_retrieval, modelling, reliability");
 
   // boxes
   auto* cBoxes = app.add_subcommand("boxes", "Sketch-to-Box (thesis chapter 5)");
@@ -408,6 +410,12 @@ int main(int argc, char** argv) {
   cBenchIo->add_flag("--quick", benchQuick, "two meshes only");
   std::string benchDataset, benchDefOut;
   bool benchDefQuick = false;
+  bool benchModelQuick = false;
+  std::string benchModelOut, benchModelSet;
+  auto* cBenchModel = cBench->add_subcommand("modelling", "the whole online phase from full-body sketches (issue 19) on the sketch set, MVC / LME / ARAP");
+  cBenchModel->add_flag("--quick", benchModelQuick, "two CGAL sketches");
+  cBenchModel->add_option("--out", benchModelOut, "write a report folder (tables, CSV, charts, gallery) instead of JSON on stdout");
+  cBenchModel->add_option("--set", benchModelSet, "a sketch-set folder (sketchbench sketchset; default: datasets/sketch_set)");
   auto* cBenchDef = cBench->add_subcommand("deformation", "MVC vs LME vs ARAP timings and quality (needs X for --out charts)");
   cBenchDef->add_flag("--quick", benchDefQuick, "one template size, 3 repeats");
   cBenchDef->add_option("--out", benchDefOut, "write a report folder (tables, CSV, charts) instead of JSON on stdout");
@@ -438,6 +446,7 @@ int main(int argc, char** argv) {
   cRep->add_option("--dataset", rep.dataset, "data set for the sections that read meshes (default: cgal)");
 
   sb::cli::RetrievalCommands retrievalCommands(app);
+  sb::cli::ModelCommands modelCommands(app);
 
   try {
     app.parse(argc, argv);
@@ -581,8 +590,11 @@ int main(int argc, char** argv) {
       sb::TemplatePipelineOptions po;
       po.method = defMethod;
       po.correspondence = defCorr;
-      po.rig = rig ? &*rig : nullptr;
       po.automaticJoints = defJoints == "auto";
+      // A template without a rig: its curve skeleton from the rig cache, so a session made on it replays (rig_cache.h).
+      const bool ownRig = rig.has_value();
+      if (!rig && (!session.jointPairs.empty() || !session.boneScales.empty() || po.automaticJoints)) rig = sb::cachedCurveSkeletonRig(mesh);
+      po.rig = rig ? &*rig : nullptr;
       po.what = defSession;
       const sb::TemplatePipelineRun r = sb::runTemplatePipeline(mesh, session, po);
       mesh = r.start; // the template the final deformation started from
@@ -606,7 +618,7 @@ int main(int argc, char** argv) {
             {"triangles", mesh.faceCount()}, {"handles", r.handles.vertices.size()}, {"merged_points", r.handles.mergedPoints},
             {"correspondence_ms", r.correspondenceMs}, {"skeleton_ms", r.skeletonMs},
             {"skeleton", r.skeletonApplied ? "applied (" + std::to_string(r.jointPairs.size()) + " joint pairs, " +
-                                                 std::to_string(r.rigBones) + (rig ? " rig bones)" : " curve-skeleton bones)")
+                                                 std::to_string(r.rigBones) + (ownRig ? " rig bones)" : " curve-skeleton bones)")
                                            : std::string("not applied (no joint pairs)")},
             {"joint_pairs", jointPairsJson(r.jointPairs)}, {"setup_ms", r.setupMs},
             {"solve_ms", r.solveMs}, {"total_ms", r.totalMs}, {"fit_mean_px", q.fitMeanPx}, {"fit_max_px", q.fitMaxPx},
@@ -648,6 +660,7 @@ int main(int argc, char** argv) {
       return 0;
     };
     if (*cBenchDef) return runBench("deformation", sb::deformationSection, benchDefOut, benchDefQuick, benchDefDataset, {});
+    if (*cBenchModel) return runBench("modelling", sb::modellingSection, benchModelOut, benchModelQuick, benchModelSet, {});
     if (*cSk) {
       const nlohmann::json j = nlohmann::json::parse(sb::readFile(skIn), nullptr, false);
       if (j.is_discarded()) throw sb::Error(sb::ErrorCode::FileFormat, skIn + ": not valid JSON");
@@ -967,6 +980,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (int status = 0; retrievalCommands.run(status, commandLine(argc, argv))) return status;
+    if (int status = 0; modelCommands.run(status)) return status;
     if (*cBenchBox) return runBench("boxes", sb::boxesSection, benchBoxOut, benchBoxQuick, "", {});
     if (*cBenchRet) return runBench("retrieval", sb::retrievalSection, benchRetOut, benchRetQuick, benchRetDataset, benchRetDescriptors);
     if (*cBenchSfs) return runBench("sfs", sb::sfsSection, benchSfsOut, benchSfsQuick, "", {});

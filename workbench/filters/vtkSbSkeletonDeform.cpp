@@ -46,7 +46,7 @@ int vtkSbSkeletonDeform::RequestData(vtkInformation*, vtkInformationVector** in,
   try {
     sb::Timer t;
     this->UsedPairs.clear();
-    const bool apply = this->Session && (!this->Session->jointPairs.empty() || this->AutomaticJoints);
+    const bool apply = this->Session && (!this->Session->jointPairs.empty() || !this->Session->boneScales.empty() || this->AutomaticJoints);
     if (apply) {
       const sb::TriMesh mesh = sb::fromPolyData(input);
       if (!this->Rig && (!this->BuiltRig || this->BuiltRigTime < input->GetMTime())) {

@@ -1,0 +1,231 @@
+#include "algorithms/deformation/model_from_sketch.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <opencv2/imgproc.hpp>
+
+#include "algorithms/contours/silhouette.h"
+#include "algorithms/core/error.h"
+#include "algorithms/core/timer.h"
+#include "algorithms/skeleton/skin_weights.h"
+
+namespace sb {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// Height, vertical centre and horizontal centroid of a region's pixels.
+struct RegionFrame {
+  double top = 0, bottom = 0, cx = 0;
+  double height() const { return bottom - top; }
+};
+
+bool regionFrame(const cv::Mat& mask, RegionFrame& out) {
+  std::vector<cv::Point> pts;
+  cv::findNonZero(mask, pts);
+  if (pts.empty()) return false;
+  const cv::Rect box = cv::boundingRect(pts);
+  double sx = 0;
+  for (const auto& p : pts) sx += p.x + 0.5;
+  out.top = box.y;
+  out.bottom = box.y + box.height;
+  out.cx = sx / static_cast<double>(pts.size());
+  return box.height > 0;
+}
+
+Camera orthographicOf(const Camera& view) {
+  Camera c = view;
+  if (!c.orthographic) {
+    const double dist = (view.focalPoint - view.position).norm();
+    c.parallelScale = dist * std::tan(0.5 * view.viewAngleDeg * kPi / 180.0);
+    c.orthographic = true;
+  }
+  return c;
+}
+
+// The region's borders (outer and holes) as closed strokes on the sketch's canvas.
+Sketch regionOutlineSketch(const cv::Mat& region, const Sketch& like) {
+  std::vector<std::vector<cv::Point>> chains;
+  cv::findContours(region.clone(), chains, cv::RETR_LIST, cv::CHAIN_APPROX_SIMPLE);
+  Sketch out;
+  out.canvasWidth = like.canvasWidth;
+  out.canvasHeight = like.canvasHeight;
+  for (const auto& c : chains) {
+    if (c.size() < 3) continue;
+    Stroke s;
+    for (const auto& p : c) s.points.push_back({Eigen::Vector2d(p.x + 0.5, p.y + 0.5), 0.0, 1.0});
+    s.points.push_back(s.points.front());
+    out.strokes.push_back(std::move(s));
+  }
+  return out;
+}
+
+[[noreturn]] void stageError(const std::string& stage, const Error& e) {
+  throw Error(e.code(), "model from sketch: " + stage + ": " + e.what());
+}
+
+} // namespace
+
+std::map<std::string, double> boneThicknessFromSketch(const TriMesh& mesh, const Rig& rig, const Session& session, const cv::Mat& region,
+                                                      const ModelFromSketchParams& params) {
+  JointTargets targets;
+  for (const auto& jp : session.jointPairs)
+    for (const auto& j : session.sketch.joints)
+      if (j.name == jp.sketchJoint) targets[jp.templateJoint] = j.position;
+  const std::vector<Eigen::Affine3d> T = alignBonesInView(rig.bones, session.camera, targets);
+  Session posedOnly = session;
+  posedOnly.boneScales.clear();
+  const TriMesh posed = skeletonDeform(mesh, rig, posedOnly);
+  const cv::Mat mask = depthBuffer(posed, session.camera) < std::numeric_limits<float>::infinity();
+  if (mask.size() != region.size()) throw Error(ErrorCode::Internal, "bone thickness: the sketch region and the camera differ in size");
+  cv::Mat dtT, dtS;
+  cv::distanceTransform(mask, dtT, cv::DIST_L2, 3);
+  cv::distanceTransform(region, dtS, cv::DIST_L2, 3);
+  auto at = [](const cv::Mat& m, const Eigen::Vector2d& p) {
+    const int x = static_cast<int>(std::floor(p.x())), y = static_cast<int>(std::floor(p.y()));
+    return x >= 0 && y >= 0 && x < m.cols && y < m.rows ? static_cast<double>(m.at<float>(y, x)) : 0.0;
+  };
+  std::map<std::string, double> out;
+  for (std::size_t b = 0; b < rig.bones.size(); ++b) {
+    const Eigen::Vector2d h = session.camera.project(T[b] * rig.bones[b].head), t = session.camera.project(T[b] * rig.bones[b].tail);
+    if ((t - h).norm() < 6.0) continue; // seen end-on: no width across it in the image
+    std::vector<double> ratios;
+    for (double f = 0.2; f <= 0.81; f += 0.15) {
+      const Eigen::Vector2d p = h + f * (t - h);
+      const double a = at(dtT, p), s = at(dtS, p);
+      if (a >= 2.0 && s >= 2.0) ratios.push_back(s / a);
+    }
+    if (ratios.size() < 3) continue;
+    std::nth_element(ratios.begin(), ratios.begin() + static_cast<std::ptrdiff_t>(ratios.size() / 2), ratios.end());
+    const double r = std::clamp(ratios[ratios.size() / 2], params.minThickening, params.maxThickening);
+    if (std::abs(r - 1.0) > 0.05) out[rig.bones[b].name] = r;
+  }
+  return out;
+}
+
+Camera fitCameraToRegion(const TriMesh& mesh, const Camera& view, const cv::Mat& region) {
+  const Camera ortho = orthographicOf(view);
+  const cv::Mat depth = depthBuffer(mesh, ortho);
+  RegionFrame t, s;
+  if (!regionFrame(depth < std::numeric_limits<float>::infinity(), t))
+    throw Error(ErrorCode::InvalidArgument, "the template does not show in its view");
+  if (region.empty() || !regionFrame(region, s)) throw Error(ErrorCode::InvalidArgument, "the sketch region is empty");
+  const double scale = s.height() / t.height();             // sketch px per template-view px
+  const double ppw = 0.5 * ortho.height / ortho.parallelScale * scale; // sketch px per world unit
+  Camera fit = ortho;
+  fit.width = region.cols;
+  fit.height = region.rows;
+  fit.parallelScale = 0.5 * fit.height / ppw;
+  const double z = (ortho.focalPoint - ortho.position).norm();
+  const Eigen::Vector3d anchor = ortho.unproject(Eigen::Vector2d(t.cx, 0.5 * (t.top + t.bottom)), z);
+  const Eigen::Vector2d shown = fit.project(anchor), wanted(s.cx, 0.5 * (s.top + s.bottom));
+  const Eigen::Vector2d centre(0.5 * fit.width, 0.5 * fit.height);
+  const Eigen::Vector3d shift = fit.unproject(centre + (shown - wanted), z) - fit.unproject(centre, z);
+  fit.position += shift;
+  fit.focalPoint += shift;
+  return fit;
+}
+
+ModelFromSketchResult modelFromSketch(const TriMesh& mesh, const Rig* rig, const Camera& view, const Sketch& sketch,
+                                      const ModelFromSketchParams& params, const ProgressFn& progress) {
+  if (mesh.empty()) throw Error(ErrorCode::InvalidMesh, "model from sketch: the template mesh is empty");
+  if (rig && rig->weights.rows() != mesh.vertexCount())
+    throw Error(ErrorCode::InvalidArgument, "model from sketch: the rig's weights do not match the template's vertices");
+  Timer total, t;
+  ModelFromSketchResult r;
+  r.viewCamera = view;
+
+  reportProgress(progress, 0.0, "the sketch's region");
+  try {
+    r.region = sketchRegion(sketch);
+  } catch (const Error& e) {
+    stageError("sketch region", e);
+  }
+  r.regionMs = t.milliseconds();
+
+  t.restart();
+  Session session;
+  session.sketch = sketch;
+  session.sketch.joints.clear();
+  session.sketch.anchors.clear();
+  try {
+    session.camera = fitCameraToRegion(mesh, view, r.region);
+  } catch (const Error& e) {
+    stageError("placement", e);
+  }
+  session.sketch.camera = session.camera;
+  r.placementMs = t.milliseconds();
+
+  // The skeleton step: pair the sketch skeleton's joints with the rig's, skin.
+  r.skinned = mesh;
+  if (params.skeletonStep) {
+    reportProgress(progress, 0.15, "the template's rig");
+    t.restart();
+    try {
+      r.rig = rig ? *rig : curveSkeletonRig(mesh, params.curveSkeleton);
+    } catch (const Error& e) {
+      stageError("template rig (curve skeleton)", e);
+    }
+    r.rigMs = t.milliseconds();
+    reportProgress(progress, 0.35, "the skeleton step");
+    t.restart();
+    try {
+      // The skeleton of the region the strokes enclose, its gaps already bridged.
+      r.limbs = pairLimbs(sketchSkeleton(regionOutlineSketch(r.region, sketch), params.sketchSkeleton), r.rig.bones, session.camera, params.pairing);
+      if (r.limbs.pairs.empty())
+        throw Error(ErrorCode::InvalidSketch, "no limb of the sketch's skeleton pairs with a limb of the template's (draw the character in the template's view)");
+      session.sketch.joints = r.limbs.sketchJoints;
+      session.jointPairs = r.limbs.jointPairs;
+      if (params.thickenBones) session.boneScales = boneThicknessFromSketch(mesh, r.rig, session, r.region, params);
+      r.skinned = skeletonDeform(mesh, r.rig, session);
+      r.skeletonApplied = true;
+    } catch (const Error& e) {
+      stageError("skeleton step", e);
+    }
+    r.skeletonMs = t.milliseconds();
+  }
+
+  // Automatic guided contours on the aligned template.
+  reportProgress(progress, 0.5, "guided contours");
+  t.restart();
+  try {
+    r.matching = matchStrokesToOutline(session.sketch, r.region, projectedOutline(r.skinned, session.camera, params.outline), params.matching);
+  } catch (const Error& e) {
+    stageError("guided contours", e);
+  }
+  session.sketch = r.matching.sketch;
+  session.curves = r.matching.curves;
+  r.messages = r.matching.messages;
+  r.contoursMs = t.milliseconds();
+
+  // The final deformation, replayed from the session exactly as `sketchbench deform` does.
+  reportProgress(progress, 0.65, std::string("the final deformation (") + deformationMethodName(params.deformation.method) + ")");
+  TemplateDeformationParams dp = params.deformation;
+  dp.automaticJoints = false;
+  // The skeleton step is done: deform the skinned mesh with the curves alone
+  // (replaying the whole session from the template skins it identically).
+  Session curvesOnly = session;
+  curvesOnly.jointPairs.clear();
+  curvesOnly.boneScales.clear();
+  TemplateDeformationResult d;
+  try {
+    d = deformTemplate(r.skinned, curvesOnly, dp);
+  } catch (const Error& e) {
+    stageError(std::string("final deformation (") + deformationMethodName(dp.method) + ")", e);
+  }
+  r.mesh = std::move(d.mesh);
+  r.handles = std::move(d.handles);
+  r.correspondenceMs = d.correspondenceMs;
+  r.setupMs = d.setupMs;
+  r.solveMs = d.solveMs;
+  r.regionVertices = d.regionVertices;
+  r.session = std::move(session);
+  r.totalMs = total.milliseconds();
+  reportProgress(progress, 1.0, "done");
+  return r;
+}
+
+} // namespace sb

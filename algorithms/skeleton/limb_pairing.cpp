@@ -1,0 +1,186 @@
+#include "algorithms/skeleton/limb_pairing.h"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <tuple>
+
+#include "algorithms/core/error.h"
+
+namespace sb {
+
+double Limb::length() const {
+  double l = 0;
+  for (std::size_t i = 1; i < path.size(); ++i) l += (path[i] - path[i - 1]).norm();
+  return l;
+}
+
+namespace {
+
+// The point at arc-length share `f` (0..1) along a path.
+Eigen::Vector2d along(const std::vector<Eigen::Vector2d>& path, double f) {
+  double total = 0;
+  for (std::size_t i = 1; i < path.size(); ++i) total += (path[i] - path[i - 1]).norm();
+  double want = std::clamp(f, 0.0, 1.0) * total;
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    const double seg = (path[i] - path[i - 1]).norm();
+    if (want <= seg && seg > 0) return path[i - 1] + (want / seg) * (path[i] - path[i - 1]);
+    want -= seg;
+  }
+  return path.back();
+}
+
+} // namespace
+
+std::vector<Limb> sketchLimbs(const SketchSkeleton& s) {
+  const int nj = static_cast<int>(s.joints.size());
+  std::vector<std::vector<int>> incident(static_cast<std::size_t>(nj));
+  for (int b = 0; b < static_cast<int>(s.bones.size()); ++b) {
+    incident[static_cast<std::size_t>(s.bones[static_cast<std::size_t>(b)].first)].push_back(b);
+    incident[static_cast<std::size_t>(s.bones[static_cast<std::size_t>(b)].second)].push_back(b);
+  }
+  std::vector<Limb> out;
+  for (int e = 0; e < nj; ++e) {
+    if (incident[static_cast<std::size_t>(e)].size() != 1) continue;
+    Limb limb;
+    std::vector<char> used(s.bones.size(), 0);
+    int cur = e;
+    while (true) {
+      int next = -1;
+      for (int b : incident[static_cast<std::size_t>(cur)])
+        if (!used[static_cast<std::size_t>(b)]) next = b;
+      if (next < 0) break;
+      used[static_cast<std::size_t>(next)] = 1;
+      const auto& [a, z] = s.bones[static_cast<std::size_t>(next)];
+      std::vector<Eigen::Vector2d> p = s.branches[static_cast<std::size_t>(next)];
+      if (a != cur) std::reverse(p.begin(), p.end());
+      limb.path.insert(limb.path.end(), p.begin() + (limb.path.empty() ? 0 : 1), p.end());
+      cur = a == cur ? z : a;
+      if (incident[static_cast<std::size_t>(cur)].size() != 2) break;
+    }
+    if (limb.path.size() < 2) continue;
+    std::reverse(limb.path.begin(), limb.path.end()); // base (junction) first
+    out.push_back(std::move(limb));
+  }
+  return out;
+}
+
+std::vector<Limb> rigLimbs(const std::vector<Bone>& bones, const Camera& camera, double significantShare) {
+  const int n = static_cast<int>(bones.size());
+  std::vector<std::vector<int>> kids(static_cast<std::size_t>(n));
+  std::vector<int> roots;
+  for (int b = 0; b < n; ++b) {
+    const int p = bones[static_cast<std::size_t>(b)].parent;
+    if (p >= n) throw Error(ErrorCode::InvalidArgument, "rig limbs: bone " + bones[static_cast<std::size_t>(b)].name + " has an unknown parent");
+    (p >= 0 ? kids[static_cast<std::size_t>(p)] : roots).push_back(b);
+  }
+  std::vector<Eigen::Vector2d> head(static_cast<std::size_t>(n)), tail(static_cast<std::size_t>(n));
+  double lo = HUGE_VAL, hi = -HUGE_VAL;
+  for (int b = 0; b < n; ++b) {
+    head[static_cast<std::size_t>(b)] = camera.project(bones[static_cast<std::size_t>(b)].head);
+    tail[static_cast<std::size_t>(b)] = camera.project(bones[static_cast<std::size_t>(b)].tail);
+    lo = std::min({lo, head[static_cast<std::size_t>(b)].y(), tail[static_cast<std::size_t>(b)].y()});
+    hi = std::max({hi, head[static_cast<std::size_t>(b)].y(), tail[static_cast<std::size_t>(b)].y()});
+  }
+  const double threshold = significantShare * std::max(hi - lo, 1e-9);
+  // Longest projected path from each bone's head down its subtree.
+  std::vector<double> reach(static_cast<std::size_t>(n), -1);
+  std::function<double(int, int)> reachOf = [&](int b, int depth) -> double {
+    if (depth > n) throw Error(ErrorCode::InvalidArgument, "rig limbs: the bone hierarchy has a cycle");
+    double& r = reach[static_cast<std::size_t>(b)];
+    if (r >= 0) return r;
+    double best = 0;
+    for (int c : kids[static_cast<std::size_t>(b)]) best = std::max(best, reachOf(c, depth + 1));
+    return r = (tail[static_cast<std::size_t>(b)] - head[static_cast<std::size_t>(b)]).norm() + best;
+  };
+  for (int b = 0; b < n; ++b) reachOf(b, 0);
+  std::vector<Limb> out;
+  // Walks a chain from `b`; a chain that ends in a significant junction is torso, not a limb.
+  std::function<void(int)> walk = [&](int start) {
+    Limb limb;
+    limb.path.push_back(head[static_cast<std::size_t>(start)]);
+    int b = start;
+    while (true) {
+      limb.bones.push_back(b);
+      limb.path.push_back(tail[static_cast<std::size_t>(b)]);
+      std::vector<int> longKids;
+      for (int c : kids[static_cast<std::size_t>(b)])
+        if (reach[static_cast<std::size_t>(c)] >= threshold) longKids.push_back(c);
+      if (longKids.size() >= 2) {
+        for (int c : longKids) walk(c);
+        return; // torso
+      }
+      if (kids[static_cast<std::size_t>(b)].empty()) break;
+      b = *std::max_element(kids[static_cast<std::size_t>(b)].begin(), kids[static_cast<std::size_t>(b)].end(),
+                            [&](int x, int y) { return reach[static_cast<std::size_t>(x)] < reach[static_cast<std::size_t>(y)]; });
+    }
+    if (limb.length() >= threshold) out.push_back(std::move(limb));
+  };
+  // Several long roots meet at one point too (a pelvis): each is its own limb.
+  std::vector<int> longRoots;
+  for (int r : roots)
+    if (reach[static_cast<std::size_t>(r)] >= threshold) longRoots.push_back(r);
+  for (int r : longRoots) walk(r);
+  return out;
+}
+
+LimbPairing pairLimbs(const SketchSkeleton& sketch, const std::vector<Bone>& bones, const Camera& camera, const LimbPairingParams& params) {
+  if (bones.empty()) throw Error(ErrorCode::InvalidArgument, "limb pairing: the template has no bones");
+  LimbPairing out;
+  out.rig = rigLimbs(bones, camera, params.significantShare);
+  if (out.rig.empty()) throw Error(ErrorCode::InvalidArgument, "limb pairing: the template's rig has no limbs");
+  double lo = HUGE_VAL, hi = -HUGE_VAL; // the whole rig's image height (limbs leave the torso out)
+  for (const Bone& b : bones)
+    for (const Eigen::Vector3d& q : {b.head, b.tail}) lo = std::min(lo, camera.project(q).y()), hi = std::max(hi, camera.project(q).y());
+  const double height = std::max(hi - lo, 1e-9);
+  for (Limb& l : sketchLimbs(sketch))
+    if (l.length() >= params.minSketchLimbShare * height) out.sketch.push_back(std::move(l));
+  if (out.sketch.empty()) throw Error(ErrorCode::InvalidSketch, "limb pairing: the sketch's skeleton has no limbs (no ends)");
+  std::vector<std::tuple<double, int, int>> costs;
+  for (int s = 0; s < static_cast<int>(out.sketch.size()); ++s)
+    for (int r = 0; r < static_cast<int>(out.rig.size()); ++r) {
+      const Limb& a = out.sketch[static_cast<std::size_t>(s)];
+      const Limb& b = out.rig[static_cast<std::size_t>(r)];
+      const Eigen::Vector2d da = a.path.back() - a.path.front(), db = b.path.back() - b.path.front();
+      const double cosAngle = da.norm() > 0 && db.norm() > 0 ? da.dot(db) / (da.norm() * db.norm()) : 0.0;
+      const double c = (a.path.back() - b.path.back()).norm() / height + params.directionWeight * (1.0 - cosAngle);
+      if (c <= params.maxCost) costs.emplace_back(c, s, r);
+    }
+  std::sort(costs.begin(), costs.end());
+  std::vector<char> sUsed(out.sketch.size(), 0), rUsed(out.rig.size(), 0);
+  for (const auto& [c, s, r] : costs) {
+    if (sUsed[static_cast<std::size_t>(s)] || rUsed[static_cast<std::size_t>(r)]) continue;
+    sUsed[static_cast<std::size_t>(s)] = rUsed[static_cast<std::size_t>(r)] = 1;
+    out.pairs.emplace_back(s, r);
+  }
+  std::sort(out.pairs.begin(), out.pairs.end());
+  for (const auto& [s, r] : out.pairs) {
+    const Limb& rl = out.rig[static_cast<std::size_t>(r)];
+    // The sketch limb from where it passes the rig limb's base: a sketch's arm
+    // runs from the chest's junction, a rig's from the shoulder.
+    Limb sl = out.sketch[static_cast<std::size_t>(s)];
+    std::size_t from = 0;
+    for (std::size_t i = 1; i + 1 < sl.path.size(); ++i)
+      if ((sl.path[i] - rl.path.front()).squaredNorm() < (sl.path[from] - rl.path.front()).squaredNorm()) from = i;
+    sl.path.erase(sl.path.begin(), sl.path.begin() + static_cast<std::ptrdiff_t>(from));
+    const Eigen::Vector2d ds = sl.path.back() - sl.path.front(), dr = rl.path.back() - rl.path.front();
+    const double turn = ds.norm() > 0 && dr.norm() > 0
+                            ? std::acos(std::clamp(ds.dot(dr) / (ds.norm() * dr.norm()), -1.0, 1.0)) * 180.0 / 3.14159265358979323846
+                            : 0.0;
+    out.turnDeg.push_back(turn);
+    if (turn < params.minTurnDeg) continue;
+    const double total = std::max(rl.length(), 1e-9);
+    double run = 0;
+    for (std::size_t k = 0; k < rl.bones.size(); ++k) {
+      const double step = (rl.path[k + 1] - rl.path[k]).norm();
+      run += step;
+      if (step < 2.0) continue; // a bone seen end-on has no direction in the image to turn
+      const std::string name = "limb" + std::to_string(s) + "." + std::to_string(k);
+      out.sketchJoints.push_back({name, along(sl.path, run / total)});
+      out.jointPairs.push_back({bones[static_cast<std::size_t>(rl.bones[k])].name + ":tail", name});
+    }
+  }
+  return out;
+}
+
+} // namespace sb

@@ -1,0 +1,211 @@
+#include "workbench/cli/model_commands.h"
+
+#include <iostream>
+#include <optional>
+
+#include <CLI/CLI.hpp>
+#include <opencv2/imgproc.hpp>
+#include <nlohmann/json.hpp>
+
+#include "algorithms/core/error.h"
+#include "algorithms/core/file_util.h"
+#include "algorithms/core/project.h"
+#include "algorithms/core/timer.h"
+#include "algorithms/deformation/model_from_sketch.h"
+#include "algorithms/retrieval/sketch_index.h"
+#include "datasets/dataset_paths.h"
+#include "datasets/model_collection.h"
+#include "datasets/rig_cache.h"
+#include "datasets/sketch_set.h"
+#include "datasets/template_meshes.h"
+#include "evaluation/deformation_gallery.h"
+#include "evaluation/deformation_metrics.h"
+#include "evaluation/modelling_metrics.h"
+#include "workbench/filters/image_io.h"
+#include "workbench/filters/mesh_io.h"
+#include "workbench/filters/offscreen_renderer.h"
+
+namespace sb::cli {
+
+using ojson = nlohmann::ordered_json;
+
+struct ModelCommands::Options {
+  CLI::App* model = nullptr;
+  std::string sketch, index, templ, view = "0,0", method = "lme", out, sessionOut, metrics, gallery, matchingPng;
+  bool noSkeleton = false;
+  CLI::App* set = nullptr;
+  std::string setOut;
+  bool setNoMakeHuman = false;
+};
+
+ModelCommands::ModelCommands(CLI::App& app) : o_(std::make_unique<Options>()) {
+  registerSketchSet(app);
+  Options& o = *o_;
+  o.model = app.add_subcommand("model", "model a character from one full-body sketch (thesis 3.2, Fig. 16): retrieval or a given template, "
+                                        "placement, skeleton step, automatic guided contours, final deformation");
+  o.model->add_option("--sketch", o.sketch, "sketch JSON, session JSON or project file (its strokes)")->required();
+  auto* idx = o.model->add_option("--index", o.index, "an index of templates (sketchbench index build): the best model and view are used");
+  o.model->add_option("--template", o.templ, "mesh file, cgal:NAME or makehuman:VARIANT[@TRIANGLES] (with its rig)")->excludes(idx);
+  o.model->add_option("--view", o.view, "with --template: the view the sketch shows, AZIMUTH,ELEVATION in the model's upright frame");
+  o.model->add_option("--method", o.method, "final deformation: mvc, lme or arap")->check(CLI::IsMember({"mvc", "lme", "arap"}));
+  o.model->add_option("--out", o.out, "the model (obj, ply, stl, off, vtp, gltf)")->required();
+  o.model->add_option("--session-out", o.sessionOut, "the session it built (sketchbench deform replays it; the workbench opens it)");
+  o.model->add_option("--metrics", o.metrics, "stage times and fit figures as JSON (default: stdout)");
+  o.model->add_option("--gallery", o.gallery, "PNG: sketch over the placed template, after the skeleton step and the model, front and side (needs X)");
+  o.model->add_option("--matching-png", o.matchingPng,
+                      "PNG: the sketch's region (grey), the aligned template's outline (blue), the matched stroke pieces (red) and "
+                      "their anchors tied to the outline (green)");
+  o.model->add_flag("--no-skeleton", o.noSkeleton, "skip the skeleton step (placement, then contours and deformation)");
+}
+
+ModelCommands::~ModelCommands() = default;
+
+void ModelCommands::registerSketchSet(CLI::App& app) {
+  Options& o = *o_;
+  o.set = app.add_subcommand("sketchset", "regenerate the modelling sketch set (datasets/sketch_set: full-body sketches of posed "
+                                          "characters that are not the templates, with their recipes)");
+  o.set->add_option("--out", o.setOut, "folder (manifest.json and one sketch per recipe)")->required();
+  o.set->add_flag("--no-makehuman", o.setNoMakeHuman, "only the CGAL characters (no MakeHuman data needed)");
+}
+
+namespace {
+
+Sketch readSketchAny(const std::string& path) {
+  const nlohmann::json j = nlohmann::json::parse(readFile(path), nullptr, false);
+  if (j.is_discarded()) throw Error(ErrorCode::FileFormat, path + ": not valid JSON");
+  const std::string format = j.value("format", std::string());
+  if (format == "sketchbench-session") return sessionFromJson(j).sketch;
+  if (format == "sketchbench-project") return loadProject(path).sketch;
+  return sketchFromJson(j);
+}
+
+// The automatic guided contours drawn in the session camera's image.
+cv::Mat matchingImage(const ModelFromSketchResult& r) {
+  const Camera& cam = r.session.camera;
+  cv::Mat img(cam.height, cam.width, CV_8UC3, cv::Scalar(255, 255, 255));
+  img.setTo(cv::Scalar(225, 225, 225), r.region);
+  for (const auto& loop : projectedOutline(r.skinned, cam)) {
+    std::vector<cv::Point> pts;
+    for (const auto& p : loop.pixels) pts.emplace_back(cvRound(p.x()), cvRound(p.y()));
+    cv::polylines(img, pts, true, cv::Scalar(200, 90, 30), 1, cv::LINE_AA);
+  }
+  for (const auto& c : r.session.curves) {
+    const Stroke& st = r.session.sketch.strokes[static_cast<std::size_t>(c.sketchStroke)];
+    std::vector<cv::Point> pts;
+    for (const auto& p : st.points) pts.emplace_back(cvRound(p.position.x()), cvRound(p.position.y()));
+    cv::polylines(img, pts, false, cv::Scalar(40, 40, 220), 2, cv::LINE_AA);
+    for (const auto& [si, ci] : c.anchors) {
+      const Eigen::Vector2d a = st.points[static_cast<std::size_t>(si)].position;
+      const Eigen::Vector2d b = cam.project(c.guidedContour.points[static_cast<std::size_t>(ci)]);
+      cv::line(img, cv::Point(cvRound(a.x()), cvRound(a.y())), cv::Point(cvRound(b.x()), cvRound(b.y())), cv::Scalar(40, 170, 40), 1, cv::LINE_AA);
+      cv::circle(img, cv::Point(cvRound(a.x()), cvRound(a.y())), 3, cv::Scalar(40, 170, 40), -1);
+    }
+  }
+  // The skeleton step's limbs: the template's before the step (magenta), the sketch's (orange), targets (dots).
+  auto poly = [&](const std::vector<Eigen::Vector2d>& path, const cv::Scalar& colour) {
+    std::vector<cv::Point> pts;
+    for (const auto& p : path) pts.emplace_back(cvRound(p.x()), cvRound(p.y()));
+    cv::polylines(img, pts, false, colour, 1, cv::LINE_AA);
+  };
+  for (const auto& l : r.limbs.rig) poly(l.path, cv::Scalar(200, 40, 200));
+  for (const auto& l : r.limbs.sketch) poly(l.path, cv::Scalar(0, 140, 255));
+  for (const auto& j : r.limbs.sketchJoints) cv::circle(img, cv::Point(cvRound(j.position.x()), cvRound(j.position.y())), 2, cv::Scalar(0, 100, 200), -1);
+  for (const auto& [s, t] : r.limbs.pairs) {
+    const auto& a = r.limbs.sketch[static_cast<std::size_t>(s)].path.back();
+    const auto& b = r.limbs.rig[static_cast<std::size_t>(t)].path.back();
+    cv::line(img, cv::Point(cvRound(a.x()), cvRound(a.y())), cv::Point(cvRound(b.x()), cvRound(b.y())), cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+  }
+  return img;
+}
+
+} // namespace
+
+bool ModelCommands::run(int& status) {
+  const Options& o = *o_;
+  if (o.set && o.set->parsed()) {
+    const bool mh = !o.setNoMakeHuman && datasetsRoot().has_value();
+    const auto entries = writeSketchSet(o.setOut, defaultSketchRecipes(mh));
+    std::cout << ojson({{"out", o.setOut}, {"sketches", entries.size()}, {"makehuman", mh}}).dump(2) << "\n";
+    status = 0;
+    return true;
+  }
+  if (!o.model->parsed()) return false;
+  const Sketch sketch = readSketchAny(o.sketch);
+  std::optional<Rig> rig;
+  std::string tplSpec = o.templ;
+  Camera view;
+  ojson retrieval = nullptr;
+  TriMesh mesh;
+  if (!o.index.empty()) {
+    Timer t;
+    const SketchIndex idx = loadIndex(o.index);
+    const cv::Mat drawing = sketchDrawing(sketch, idx.params);
+    const auto hits = retrieve(idx, describeDrawing(idx, drawing), 3, queryShape(idx, drawing));
+    if (hits.empty()) throw Error(ErrorCode::InvalidSketch, "retrieval: the index returned no template for this sketch");
+    const IndexModel& m = idx.models[static_cast<std::size_t>(hits.front().model)];
+    tplSpec = m.source.file;
+    view = viewCamera(idx, hits.front().model, hits.front().view);
+    retrieval = {{"index", o.index}, {"model", m.source.name}, {"class", m.source.className}, {"view", hits.front().view},
+                 {"score", hits.front().score}, {"ms", t.milliseconds()}};
+    mesh = loadTemplateMesh(tplSpec, &rig);
+  } else {
+    if (o.templ.empty()) throw Error(ErrorCode::InvalidArgument, "model: give --template or --index");
+    mesh = loadTemplateMesh(tplSpec, &rig);
+    const std::string path = templateMeshPath(tplSpec);
+    const ModelFrame frame = tplSpec.rfind("makehuman:", 0) == 0 ? ModelFrame{} : modelFrameOfFile(path);
+    const BoundingBox box = boundingBox(mesh);
+    view = cameraForView(parseViewSpec(o.view), box.center(), 0.5 * box.diagonal(), 1024, frame);
+  }
+  ModelFromSketchParams params;
+  params.deformation.method = parseDeformationMethod(o.method);
+  params.skeletonStep = !o.noSkeleton;
+  bool rigCached = false;
+  const Rig useRig = rig ? *rig : cachedCurveSkeletonRig(mesh, params.curveSkeleton, &rigCached);
+  const ModelFromSketchResult r = modelFromSketch(mesh, &useRig, view, sketch, params);
+  writeMesh(r.mesh, o.out);
+  Session session = r.session;
+  session.templateMesh = tplSpec;
+  if (!o.sessionOut.empty()) saveSession(session, o.sessionOut);
+
+  // Figures: the overlap with the sketch's region at each stage, the fit of the silhouette strokes, damage.
+  const Camera& cam = session.camera;
+  const double iouPlaced = maskIoU(r.region, projectionMask(mesh, cam));
+  const double iouSkinned = maskIoU(r.region, projectionMask(r.skinned, cam));
+  const double iouModel = maskIoU(r.region, projectionMask(r.mesh, cam));
+  const FitSummary fitPlaced = summarizeFit(strokeToSilhouettePx(mesh, cam, sketch, &r.region));
+  const FitSummary fit = summarizeFit(strokeToSilhouettePx(r.mesh, cam, sketch, &r.region));
+  DeformationQuality dq;
+  meshDamage(r.skinned, r.mesh, r.handles.vertices, {}, dq);
+  const DeformationQuality contour = deformationQuality(r.skinned, r.mesh, session, r.handles.vertices);
+  if (!o.matchingPng.empty()) writeImage(o.matchingPng, matchingImage(r));
+  if (!o.gallery.empty()) {
+    requireDisplay("sketchbench model --gallery");
+    OffscreenRenderer renderer;
+    writeImage(o.gallery, deformationGallery({{"template", mesh}, {"skeleton step", r.skinned}, {o.method, r.mesh}}, session, 360, renderer));
+  }
+  ojson pairs = ojson::array();
+  for (const auto& jp : session.jointPairs) pairs.push_back({jp.templateJoint, jp.sketchJoint});
+  ojson messages = ojson::array();
+  for (const auto& m : r.messages) messages.push_back(m);
+  const bool success = fit.meanPx < 2.0 && iouModel > 0.9 && dq.flippedFaces == 0;
+  const ojson j = {{"sketch", o.sketch}, {"template", tplSpec}, {"retrieval", retrieval}, {"method", o.method}, {"out", o.out},
+                   {"session", o.sessionOut.empty() ? ojson(nullptr) : ojson(o.sessionOut)},
+                   {"triangles", mesh.faceCount()}, {"strokes", sketch.strokes.size()}, {"curves", session.curves.size()},
+                   {"interior_strokes", r.matching.interiorStrokes.size()}, {"messages", messages},
+                   {"skeleton", r.skeletonApplied ? "applied" : "not applied"}, {"rig", rig ? "template" : (rigCached ? "curve skeleton (cached)" : "curve skeleton (built and cached)")},
+                   {"joint_pairs", pairs}, {"handles", r.handles.vertices.size()}, {"region_vertices", r.regionVertices},
+                   {"iou_placed", iouPlaced}, {"iou_skeleton", iouSkinned}, {"iou_final", iouModel},
+                   {"fit_placed_mean_px", fitPlaced.meanPx}, {"fit_mean_px", fit.meanPx}, {"fit_p95_px", fit.p95Px}, {"fit_max_px", fit.maxPx},
+                   {"contour_fit_mean_px", contour.fitMeanPx}, {"flipped_faces", dq.flippedFaces}, {"collapsed_share", dq.collapsedShare},
+                   {"success", success},
+                   {"ms", {{"region", r.regionMs}, {"placement", r.placementMs}, {"rig", r.rigMs}, {"skeleton", r.skeletonMs},
+                           {"contours", r.contoursMs}, {"correspondence", r.correspondenceMs}, {"setup", r.setupMs},
+                           {"solve", r.solveMs}, {"total", r.totalMs}}}};
+  const std::string text = j.dump(2) + "\n";
+  if (o.metrics.empty()) std::cout << text;
+  else atomicWriteFile(o.metrics, text);
+  status = 0;
+  return true;
+}
+
+} // namespace sb::cli
