@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <random>
 
 #include <nlohmann/json.hpp>
@@ -10,6 +11,7 @@
 
 #include "algorithms/core/error.h"
 #include "algorithms/core/file_util.h"
+#include "algorithms/contours/silhouette.h"
 #include "algorithms/correspondence/outline_matching.h"
 #include "algorithms/deformation/linear_blend_skinning.h"
 #include "algorithms/deformation/model_from_sketch.h"
@@ -226,7 +228,8 @@ Sketch drawSketchOfTruth(const TriMesh& truth, const Camera& camera, const Sketc
     const int k = l == 0 ? recipe.strokes : 1;
     const int start = static_cast<int>(u(rng) * n);
     std::vector<int> cuts;
-    for (int c = 0; c < k; ++c) cuts.push_back(start + c * n / k + static_cast<int>((u(rng) - 0.5) * 0.3 * n / k));
+    // The first cut is the loop's start itself: the last stroke ends there (a jittered first cut left a gap of up to 0.15 n / k).
+    for (int c = 0; c < k; ++c) cuts.push_back(start + c * n / k + (c == 0 ? 0 : static_cast<int>((u(rng) - 0.5) * 0.3 * n / k)));
     cuts.push_back(start + n);
     for (int c = 0; c < k; ++c) {
       const int gap = static_cast<int>(std::lround(u(rng) * recipe.gapPx / op.spacingPx));
@@ -272,6 +275,12 @@ std::vector<SketchSetEntry> writeSketchSet(const std::string& dir, const std::ve
     e.recipe = r;
     const TriMesh truth = posedTruth(r, &e.truthCamera);
     const Sketch sk = drawSketchOfTruth(truth, e.truthCamera, r);
+    // A sketch of the set encloses its character: its region covers most of the truth's projection.
+    const cv::Mat region = sketchRegion(sk);
+    const cv::Mat mask = depthBuffer(truth, e.truthCamera) < std::numeric_limits<float>::infinity();
+    const double cover = static_cast<double>(cv::countNonZero(region & mask)) / std::max(1, cv::countNonZero(mask));
+    if (cover < 0.9)
+      throw Error(ErrorCode::Internal, "sketch set: the sketch of " + r.name + " encloses only " + std::to_string(cover) + " of its character");
     e.sketchFile = r.name + ".json";
     atomicWriteFile((fs::path(dir) / e.sketchFile).string(), toJson(sk).dump() + "\n");
     manifest["sketches"].push_back({{"recipe", toJson(r)}, {"sketch", e.sketchFile}, {"truth_camera", toJson(e.truthCamera)}});

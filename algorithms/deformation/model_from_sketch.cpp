@@ -88,10 +88,18 @@ std::map<std::string, double> boneThicknessFromSketch(const TriMesh& mesh, const
     const int x = static_cast<int>(std::floor(p.x())), y = static_cast<int>(std::floor(p.y()));
     return x >= 0 && y >= 0 && x < m.cols && y < m.rows ? static_cast<double>(m.at<float>(y, x)) : 0.0;
   };
-  std::map<std::string, double> out;
+  // Small bones (fingers, toes, a jaw) keep their size: the sketch's region says nothing reliable about them.
+  double lo = HUGE_VAL, hi = -HUGE_VAL;
+  for (std::size_t b = 0; b < rig.bones.size(); ++b)
+    for (const Eigen::Vector3d& q : {rig.bones[b].head, rig.bones[b].tail}) {
+      const double y = session.camera.project(T[b] * q).y();
+      lo = std::min(lo, y), hi = std::max(hi, y);
+    }
+  const double minLength = std::max(6.0, params.minThickenedBoneShare * (hi - lo));
+  std::vector<double> scale(rig.bones.size(), 1.0);
   for (std::size_t b = 0; b < rig.bones.size(); ++b) {
     const Eigen::Vector2d h = session.camera.project(T[b] * rig.bones[b].head), t = session.camera.project(T[b] * rig.bones[b].tail);
-    if ((t - h).norm() < 6.0) continue; // seen end-on: no width across it in the image
+    if ((t - h).norm() < minLength) continue; // small, or seen end-on: no width across it in the image
     std::vector<double> ratios;
     for (double f = 0.2; f <= 0.81; f += 0.15) {
       const Eigen::Vector2d p = h + f * (t - h);
@@ -100,9 +108,24 @@ std::map<std::string, double> boneThicknessFromSketch(const TriMesh& mesh, const
     }
     if (ratios.size() < 3) continue;
     std::nth_element(ratios.begin(), ratios.begin() + static_cast<std::ptrdiff_t>(ratios.size() / 2), ratios.end());
-    const double r = std::clamp(ratios[ratios.size() / 2], params.minThickening, params.maxThickening);
-    if (std::abs(r - 1.0) > 0.05) out[rig.bones[b].name] = r;
+    scale[b] = std::clamp(ratios[ratios.size() / 2], params.minThickening, params.maxThickening);
   }
+  // Neighbouring bones blend in the skinning: a big step of scale between a
+  // parent and a child folds the surface at their joint. Each scale is
+  // averaged with its parent's and children's (twice).
+  for (int pass = 0; pass < 2; ++pass) {
+    std::vector<double> sum(scale), count(scale.size(), 1.0);
+    for (std::size_t b = 0; b < rig.bones.size(); ++b) {
+      const int p = rig.bones[b].parent;
+      if (p < 0) continue;
+      sum[b] += scale[static_cast<std::size_t>(p)], count[b] += 1;
+      sum[static_cast<std::size_t>(p)] += scale[b], count[static_cast<std::size_t>(p)] += 1;
+    }
+    for (std::size_t b = 0; b < scale.size(); ++b) scale[b] = sum[b] / count[b];
+  }
+  std::map<std::string, double> out;
+  for (std::size_t b = 0; b < rig.bones.size(); ++b)
+    if (std::abs(scale[b] - 1.0) > 0.02) out[rig.bones[b].name] = scale[b];
   return out;
 }
 

@@ -54,6 +54,8 @@ struct ModelFromSketchParams {
   // skeleton step, and the final deformation is left the small differences.
   bool thickenBones = true;
   double minThickening = 0.75, maxThickening = 1.6;
+  double minThickenedBoneShare = 0.05; // shorter bones (share of the posed rig's image height) keep their size
+  // (each scale is then averaged twice with its parent's and children's, so neighbours blend without a fold)
   OutlineParams outline;
   OutlineMatchParams matching;
 };

@@ -17,6 +17,8 @@ double Limb::length() const {
 
 namespace {
 
+constexpr double kMaxTurn = 110.0 * 3.14159265358979323846 / 180.0; // a limb's chain does not turn back more than this
+
 // The point at arc-length share `f` (0..1) along a path.
 Eigen::Vector2d along(const std::vector<Eigen::Vector2d>& path, double f) {
   double total = 0;
@@ -110,9 +112,19 @@ std::vector<Limb> rigLimbs(const std::vector<Bone>& bones, const Camera& camera,
         for (int c : longKids) walk(c);
         return; // torso
       }
-      if (kids[static_cast<std::size_t>(b)].empty()) break;
-      b = *std::max_element(kids[static_cast<std::size_t>(b)].begin(), kids[static_cast<std::size_t>(b)].end(),
-                            [&](int x, int y) { return reach[static_cast<std::size_t>(x)] < reach[static_cast<std::size_t>(y)]; });
+      // Onwards along the child of longest reach among those that carry on in
+      // about the same direction: a head's jaw and tongue turn back down, a
+      // hand's middle finger carries on.
+      const Eigen::Vector2d dir = tail[static_cast<std::size_t>(b)] - head[static_cast<std::size_t>(b)];
+      int next = -1;
+      for (int c : kids[static_cast<std::size_t>(b)]) {
+        const Eigen::Vector2d d = tail[static_cast<std::size_t>(c)] - head[static_cast<std::size_t>(c)];
+        const bool onwards = dir.norm() < 1e-9 || d.norm() < 1e-9 || d.dot(dir) > std::cos(kMaxTurn) * d.norm() * dir.norm();
+        const bool tiny = reach[static_cast<std::size_t>(c)] < 0.25 * threshold; // an eye, a toe's last joint
+        if (onwards && !tiny && (next < 0 || reach[static_cast<std::size_t>(c)] > reach[static_cast<std::size_t>(next)])) next = c;
+      }
+      if (next < 0) break;
+      b = next;
     }
     if (limb.length() >= threshold) out.push_back(std::move(limb));
   };

@@ -7,8 +7,12 @@
 //  - a sketch limb is the path of the 2D skeleton from an end (a hand, a
 //    foot, the head) through bends to the first junction;
 //  - a rig limb is a chain of bones from a significant junction (at least
-//    two long subtrees meet: the pelvis, the chest) to the farthest end of
-//    one long subtree (fingers and toes, short subtrees, follow their limb);
+//    two long subtrees meet: the pelvis, the chest) down one long subtree,
+//    onwards along the child of longest reach that does not turn back (by
+//    more than 110 degrees) and is not tiny (a quarter of a long subtree): a
+//    hand's middle finger carries on, a head's jaw and tongue turn back and
+//    its eyes are tiny, so the head's chain ends at its top; the other
+//    fingers and toes follow their limb;
 //  - limbs are paired greedily, cheapest first, one to one, by how far their
 //    ends lie apart (share of the template's image height) plus how much
 //    their directions (base to end) differ;

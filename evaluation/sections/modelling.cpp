@@ -80,7 +80,8 @@ SectionResult modellingSection(const ReportContext& ctx) {
   t.addColumn("fit_mean_px", "px@1024");
   t.addColumn("fit_p95_px", "px@1024");
   t.addColumn("truth_distance", "% of diag");
-  t.addColumn("flipped_faces");
+  t.addColumn("flipped_faces");  // against the template
+  t.addColumn("flipped_final");  // by the final deformation alone
   t.addColumn("skeleton_ms", "ms");
   t.addColumn("contours_ms", "ms");
   t.addColumn("deformation_ms", "ms");
@@ -128,11 +129,12 @@ SectionResult modellingSection(const ReportContext& ctx) {
         p.deformation.method = parseDeformationMethod(m);
         const ModelFromSketchResult r = modelFromSketch(mt.mesh, &mt.rig, mt.view, sketch, p);
         const Camera& cam = r.session.camera;
-        DeformationQuality dq;
-        meshDamage(r.skinned, r.mesh, r.handles.vertices, {}, dq);
+        DeformationQuality dq, total;
+        meshDamage(r.skinned, r.mesh, r.handles.vertices, {}, dq);   // the final deformation's own damage
+        meshDamage(mt.mesh, r.mesh, r.handles.vertices, {}, total);  // the model against the template: the skeleton step's too
         const FitSummary fit = summarizeFit(strokeToSilhouettePx(r.mesh, cam, sketch, &r.region));
         const double iou = maskIoU(r.region, projectionMask(r.mesh, cam));
-        const bool success = fit.meanPx < 2.0 && iou > 0.9 && dq.flippedFaces == 0;
+        const bool success = fit.meanPx < 2.0 && iou > 0.9 && total.flippedFaces == 0;
         row["curves"] = static_cast<long long>(r.session.curves.size());
         row["joint_pairs"] = static_cast<long long>(r.session.jointPairs.size());
         row["iou_placed"] = maskIoU(r.region, projectionMask(mt.mesh, cam));
@@ -141,7 +143,8 @@ SectionResult modellingSection(const ReportContext& ctx) {
         row["fit_mean_px"] = fit.meanPx;
         row["fit_p95_px"] = fit.p95Px;
         row["truth_distance"] = alignedSurfaceDistancePercent(r.mesh, cam, truth, e.truthCamera, ctx.quick ? 1500 : 3000);
-        row["flipped_faces"] = static_cast<long long>(dq.flippedFaces);
+        row["flipped_faces"] = static_cast<long long>(total.flippedFaces);
+        row["flipped_final"] = static_cast<long long>(dq.flippedFaces);
         row["skeleton_ms"] = r.skeletonMs;
         row["contours_ms"] = r.contoursMs;
         row["deformation_ms"] = r.correspondenceMs + r.setupMs + r.solveMs;

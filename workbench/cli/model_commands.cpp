@@ -32,7 +32,7 @@ using ojson = nlohmann::ordered_json;
 struct ModelCommands::Options {
   CLI::App* model = nullptr;
   std::string sketch, index, templ, view = "0,0", method = "lme", out, sessionOut, metrics, gallery, matchingPng;
-  bool noSkeleton = false;
+  bool noSkeleton = false, noThicken = false;
   CLI::App* set = nullptr;
   std::string setOut;
   bool setNoMakeHuman = false;
@@ -56,6 +56,7 @@ ModelCommands::ModelCommands(CLI::App& app) : o_(std::make_unique<Options>()) {
                       "PNG: the sketch's region (grey), the aligned template's outline (blue), the matched stroke pieces (red) and "
                       "their anchors tied to the outline (green)");
   o.model->add_flag("--no-skeleton", o.noSkeleton, "skip the skeleton step (placement, then contours and deformation)");
+  o.model->add_flag("--no-thicken", o.noThicken, "the skeleton step poses the bones but does not thicken them");
 }
 
 ModelCommands::~ModelCommands() = default;
@@ -159,6 +160,7 @@ bool ModelCommands::run(int& status) {
   ModelFromSketchParams params;
   params.deformation.method = parseDeformationMethod(o.method);
   params.skeletonStep = !o.noSkeleton;
+  params.thickenBones = !o.noThicken;
   bool rigCached = false;
   const Rig useRig = rig ? *rig : cachedCurveSkeletonRig(mesh, params.curveSkeleton, &rigCached);
   const ModelFromSketchResult r = modelFromSketch(mesh, &useRig, view, sketch, params);
@@ -174,8 +176,9 @@ bool ModelCommands::run(int& status) {
   const double iouModel = maskIoU(r.region, projectionMask(r.mesh, cam));
   const FitSummary fitPlaced = summarizeFit(strokeToSilhouettePx(mesh, cam, sketch, &r.region));
   const FitSummary fit = summarizeFit(strokeToSilhouettePx(r.mesh, cam, sketch, &r.region));
-  DeformationQuality dq;
+  DeformationQuality dq, total;
   meshDamage(r.skinned, r.mesh, r.handles.vertices, {}, dq);
+  meshDamage(mesh, r.mesh, r.handles.vertices, {}, total);
   const DeformationQuality contour = deformationQuality(r.skinned, r.mesh, session, r.handles.vertices);
   if (!o.matchingPng.empty()) writeImage(o.matchingPng, matchingImage(r));
   if (!o.gallery.empty()) {
@@ -187,7 +190,7 @@ bool ModelCommands::run(int& status) {
   for (const auto& jp : session.jointPairs) pairs.push_back({jp.templateJoint, jp.sketchJoint});
   ojson messages = ojson::array();
   for (const auto& m : r.messages) messages.push_back(m);
-  const bool success = fit.meanPx < 2.0 && iouModel > 0.9 && dq.flippedFaces == 0;
+  const bool success = fit.meanPx < 2.0 && iouModel > 0.9 && total.flippedFaces == 0;
   const ojson j = {{"sketch", o.sketch}, {"template", tplSpec}, {"retrieval", retrieval}, {"method", o.method}, {"out", o.out},
                    {"session", o.sessionOut.empty() ? ojson(nullptr) : ojson(o.sessionOut)},
                    {"triangles", mesh.faceCount()}, {"strokes", sketch.strokes.size()}, {"curves", session.curves.size()},
@@ -196,7 +199,7 @@ bool ModelCommands::run(int& status) {
                    {"joint_pairs", pairs}, {"handles", r.handles.vertices.size()}, {"region_vertices", r.regionVertices},
                    {"iou_placed", iouPlaced}, {"iou_skeleton", iouSkinned}, {"iou_final", iouModel},
                    {"fit_placed_mean_px", fitPlaced.meanPx}, {"fit_mean_px", fit.meanPx}, {"fit_p95_px", fit.p95Px}, {"fit_max_px", fit.maxPx},
-                   {"contour_fit_mean_px", contour.fitMeanPx}, {"flipped_faces", dq.flippedFaces}, {"collapsed_share", dq.collapsedShare},
+                   {"contour_fit_mean_px", contour.fitMeanPx}, {"flipped_faces", total.flippedFaces}, {"flipped_final", dq.flippedFaces}, {"collapsed_share", dq.collapsedShare},
                    {"success", success},
                    {"ms", {{"region", r.regionMs}, {"placement", r.placementMs}, {"rig", r.rigMs}, {"skeleton", r.skeletonMs},
                            {"contours", r.contoursMs}, {"correspondence", r.correspondenceMs}, {"setup", r.setupMs},
