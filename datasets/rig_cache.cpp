@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <sstream>
 
+#include <unistd.h>
+
 #include <nlohmann/json.hpp>
 
 #include "algorithms/core/error.h"
@@ -100,9 +102,20 @@ Rig cachedCurveSkeletonRig(const TriMesh& mesh, const CurveSkeletonParams& param
   }
   Rig rig = curveSkeletonRig(mesh, params);
   if (fromCache) *fromCache = false;
+  // The first rig stored wins: a process that built its own at the same time
+  // (tests run side by side) takes the stored one, so all of them agree.
   try {
     fs::create_directories(path.parent_path());
-    atomicWriteFile(path.string(), rigToJson(rig).dump());
+    const fs::path temp = path.string() + ".tmp" + std::to_string(::getpid());
+    atomicWriteFile(temp.string(), rigToJson(rig).dump());
+    std::error_code linkError;
+    fs::create_hard_link(temp, path, linkError); // fails when another process stored one first
+    fs::remove(temp, ec);
+    if (linkError) {
+      Rig stored = rigFromJson(nlohmann::json::parse(readFile(path.string())), mesh.vertexCount());
+      if (fromCache) *fromCache = true;
+      return stored;
+    }
   } catch (const std::exception&) {
     // A read-only checkout: the rig is still returned, only not kept.
   }

@@ -12,7 +12,8 @@
 namespace sb {
 
 // The rig of `mesh` from the cache, or curveSkeletonRig(mesh, params) stored
-// there first (atomically; an unreadable cache file is rebuilt). `fromCache`
+// there first (atomically, the first process to store one wins; an
+// unreadable cache file is rebuilt). `fromCache`
 // says which. Throws what curveSkeletonRig throws.
 Rig cachedCurveSkeletonRig(const TriMesh& mesh, const CurveSkeletonParams& params = {}, bool* fromCache = nullptr);
 
