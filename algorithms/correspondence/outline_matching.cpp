@@ -171,6 +171,7 @@ OutlineMatching matchStrokesToOutline(const Sketch& sketch, const cv::Mat& regio
   }
 
   OutlineMatching out;
+  std::vector<std::vector<int>> alongOf; // per piece: each stroke point's unwrapped outline position
   out.sketch = sketch;
   out.sketch.strokes.clear();
   for (int s = 0; s < static_cast<int>(sketch.strokes.size()); ++s) {
@@ -221,6 +222,7 @@ OutlineMatching matchStrokesToOutline(const Sketch& sketch, const cv::Mat& regio
       piece.outlineTo = to;
       piece.meanDistancePx = meanDist;
       out.pieces.push_back(piece);
+      alongOf.emplace_back(unwrapped.begin() + first, unwrapped.begin() + last + 1);
     };
     for (int i = 0; i < n; ++i) {
       const bool usable = onSilhouette[static_cast<std::size_t>(i)] && dist[static_cast<std::size_t>(i)] <= params.maxDistancePx;
@@ -266,15 +268,7 @@ OutlineMatching matchStrokesToOutline(const Sketch& sketch, const cv::Mat& regio
     const int dir = piece.outlineTo >= piece.outlineFrom ? 1 : -1;
     const int count = std::abs(piece.outlineTo - piece.outlineFrom) + 1;
     for (int j = 0; j < count; ++j) curve.guidedContour.points.push_back(loop.surface[static_cast<std::size_t>(wrap(piece.outlineFrom + dir * j, size))]);
-    // The unwrapped outline position of each stroke point, recomputed along the piece.
-    std::vector<int> along(stroke.points.size(), piece.outlineFrom);
-    for (std::size_t i = 1; i < stroke.points.size(); ++i) {
-      double d;
-      const Sample m = nearest(stroke.points[i].position, d);
-      int step = m.index - wrap(along[i - 1], size);
-      step = wrap(step + size / 2, size) - size / 2;
-      along[i] = m.loop == piece.loop ? along[i - 1] + step : along[i - 1];
-    }
+    const std::vector<int>& along = alongOf[k];
     // Corners of the outline stretch, sharpest first, as anchors where the stroke passes them in order.
     std::vector<std::pair<double, int>> corners; // (turn, contour index)
     for (int j = window; j + window < count; ++j) {
