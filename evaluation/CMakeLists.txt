@@ -16,6 +16,7 @@ sb_library(sb_evaluation
     sections/modelling.cpp
     deformation_metrics.cpp
     deformation_gallery.cpp
+    line_figures.cpp
     crash_safety.cpp
     retrieval_metrics.cpp
     distance_cache.cpp
@@ -32,6 +33,7 @@ file(STRINGS "${SB_PCL_INCLUDE_DIR}/pcl/pcl_config.h" _pcl_ver REGEX "#define PC
 string(REGEX REPLACE ".*\"(.*)\".*" "\\1" _pcl_ver "${_pcl_ver}")
 target_compile_definitions(sb_evaluation PRIVATE
   SB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  SB_BINARY_DIR="${CMAKE_BINARY_DIR}"
   SB_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
   SB_QT_VERSION="${Qt6_VERSION}"
   SB_PCL_VERSION="${_pcl_ver}"

@@ -120,4 +120,20 @@ DeformationQuality deformationQuality(const TriMesh& rest, const TriMesh& deform
   return q;
 }
 
+HandleShift handleShift(const Camera& camera, const TriMesh& rest, const std::vector<int>& vertices, const Eigen::MatrixX3d& targets) {
+  if (targets.rows() != static_cast<Eigen::Index>(vertices.size()))
+    throw Error(ErrorCode::InvalidArgument, "handle shift: " + std::to_string(vertices.size()) + " handles but " +
+                                                std::to_string(targets.rows()) + " targets");
+  HandleShift s;
+  for (std::size_t h = 0; h < vertices.size(); ++h) {
+    if (vertices[h] < 0 || vertices[h] >= rest.vertexCount())
+      throw Error(ErrorCode::InvalidArgument, "handle shift: vertex " + std::to_string(vertices[h]) + " is not a vertex of the mesh");
+    const double d = (camera.project(targets.row(static_cast<Eigen::Index>(h)).transpose()) -
+                      camera.project(rest.V.row(vertices[h]).transpose())).norm();
+    s.meanPx += d / static_cast<double>(vertices.size());
+    s.maxPx = std::max(s.maxPx, d);
+  }
+  return s;
+}
+
 } // namespace sb

@@ -38,6 +38,14 @@ struct DeformationQuality {
   bool plausible = false;        // flippedFaces == 0, farMoved == 0, fitMeanPx < maxFitPx
 };
 
+// How far the sketch asks the handles to move: the distance in the camera's
+// pixels between each handle vertex of `rest` and its target (one row of
+// `targets` per vertex).
+struct HandleShift {
+  double meanPx = 0, maxPx = 0;
+};
+HandleShift handleShift(const Camera& camera, const TriMesh& rest, const std::vector<int>& vertices, const Eigen::MatrixX3d& targets);
+
 // Distances in pixels of a 1024 px view: the session camera's pixels scaled by 1024 / max(width, height).
 // `rest` is the template the final deformation started from; `deformed` has its vertices and faces.
 DeformationQuality deformationQuality(const TriMesh& rest, const TriMesh& deformed, const Session& session,

@@ -40,6 +40,7 @@ add_executable(sb_unit_tests
   evaluation/test_retrieval_metrics.cpp
   evaluation/test_sketch_queries.cpp
   evaluation/test_deformation_metrics.cpp
+  evaluation/test_line_figures.cpp
   reliability/test_bad_input.cpp
   datasets/test_makehuman.cpp
   datasets/test_muscles.cpp)
@@ -49,7 +50,12 @@ sb_warnings(sb_unit_tests)
 vtk_module_autoinit(TARGETS sb_unit_tests MODULES ${SB_VTK_AUTOINIT_MODULES})
 gtest_discover_tests(sb_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${SB_TEST_ENV};${SB_TEST_CACHE}")
 
-add_executable(sb_cli_tests cli/test_cli.cpp)
+# One file per subcommand (workbench/cli/commands/NAME.cpp -> cli/test_NAME.cpp).
+add_executable(sb_cli_tests
+  cli/test_main.cpp cli/test_info.cpp cli/test_convert.cpp cli/test_render.cpp cli/test_contours.cpp
+  cli/test_session.cpp cli/test_deform.cpp cli/test_skeleton.cpp cli/test_templates.cpp cli/test_sfs.cpp
+  cli/test_detail.cpp cli/test_primitives.cpp cli/test_report.cpp cli/test_boxes.cpp cli/test_bench.cpp
+  cli/test_retrieval.cpp cli/test_model.cpp)
 target_link_libraries(sb_cli_tests PRIVATE sb_datasets GTest::gtest_main)
 target_compile_definitions(sb_cli_tests PRIVATE
   SB_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SB_CLI="$<TARGET_FILE:sketchbench>")
@@ -63,8 +69,35 @@ target_link_libraries(sb_gui_tests PRIVATE sb_app Qt6::Test)
 target_compile_definitions(sb_gui_tests PRIVATE SB_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SB_BINARY_DIR="${CMAKE_BINARY_DIR}")
 sb_warnings(sb_gui_tests)
 vtk_module_autoinit(TARGETS sb_gui_tests MODULES ${SB_VTK_AUTOINIT_MODULES})
-add_test(NAME gui.workbench COMMAND sb_gui_tests)
-set_tests_properties(gui.workbench PROPERTIES ENVIRONMENT "${SB_TEST_ENV}_gui;${SB_TEST_CACHE}" TIMEOUT 300)
+# One ctest entry per test function (each a fresh process and window), run
+# one at a time: they share the X display, and screen grabs and keyboard
+# focus must not see another test's window.
+file(STRINGS gui/test_gui.cpp SB_GUI_SLOTS REGEX "^  void [A-Za-z0-9_]+\\(\\) {")
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gui/test_gui.cpp)
+foreach(line ${SB_GUI_SLOTS})
+  string(REGEX REPLACE "^  void ([A-Za-z0-9_]+)\\(\\) {.*" "\\1" slot "${line}")
+  if(slot MATCHES "^(init|cleanup|initTestCase|cleanupTestCase)$")
+    continue()
+  endif()
+  add_test(NAME gui.workbench.${slot} COMMAND sb_gui_tests ${slot})
+  set_tests_properties(gui.workbench.${slot} PROPERTIES
+    ENVIRONMENT "${SB_TEST_ENV}_gui_${slot};${SB_TEST_CACHE}" TIMEOUT 300 RESOURCE_LOCK gui_display)
+endforeach()
+
+# The workspaces at screen level, each size on its own Xvfb screen (xvfb-run
+# gives the test its own display; the lock keeps two xvfb-run -a from racing
+# for one display number).
+add_executable(sb_workspace_tests gui/test_workspaces.cpp)
+target_link_libraries(sb_workspace_tests PRIVATE sb_app Qt6::Test)
+target_compile_definitions(sb_workspace_tests PRIVATE SB_BINARY_DIR="${CMAKE_BINARY_DIR}")
+sb_warnings(sb_workspace_tests)
+vtk_module_autoinit(TARGETS sb_workspace_tests MODULES ${SB_VTK_AUTOINIT_MODULES})
+foreach(screen 1366x768 1920x1080)
+  add_test(NAME gui.workspaces_${screen}
+    COMMAND xvfb-run -a -s "-screen 0 ${screen}x24" $<TARGET_FILE:sb_workspace_tests>)
+  set_tests_properties(gui.workspaces_${screen} PROPERTIES
+    ENVIRONMENT "${SB_TEST_ENV}_workspaces_${screen};${SB_TEST_CACHE}" TIMEOUT 300 RESOURCE_LOCK xvfb_run)
+endforeach()
 
 # Debian's VTK Qt module is Qt 5: the GUI binary must link Qt 6 and never Qt 5.
 add_test(NAME build.no_qt5_linked

@@ -9,9 +9,23 @@
 #include <gtest/gtest.h>
 
 #include "algorithms/core/camera.h"
+#include "algorithms/core/error.h"
 #include "algorithms/core/tri_mesh.h"
 
 namespace sb::test {
+
+// The call throws sb::Error of class `code` whose message contains `needle`
+// (case-sensitive): a bad input is refused with the right class and a message
+// that names the problem.
+template <class Fn> void expectError(ErrorCode code, Fn&& fn, const std::string& needle) {
+  try {
+    fn();
+    ADD_FAILURE() << "no error; expected " << errorCodeName(code) << " mentioning '" << needle << "'";
+  } catch (const Error& e) {
+    EXPECT_EQ(errorCodeName(e.code()), std::string(errorCodeName(code))) << "message: " << e.what();
+    EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << "message: " << e.what();
+  }
+}
 
 // A unit cube [0,1]^3: 8 vertices, 12 outward-facing triangles.
 inline TriMesh unitCube() {

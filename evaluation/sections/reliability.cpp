@@ -230,19 +230,20 @@ SectionResult reliabilitySection(const ReportContext& ctx) {
   if (auto sz = sanitizerTable(source / "build-fuzz" / "sanitize-log.tsv")) r.tables.push_back(*sz);
   else r.summary += " No sanitizer run (build-fuzz/sanitize-log.tsv): run ./run test --sanitize.";
   if (auto b = badInputTable(source / "docs" / "bad-input.md")) r.tables.push_back(*b);
-  const fs::path figures = source / "reports" / "reliability";
+  // The GUI test records its trial figures in the build tree, never in the sources.
+  const fs::path figures = fs::path(SB_BINARY_DIR) / "reports" / "reliability";
   if (auto j = readFigures(figures / "autosave_kill.json"))
     r.tables.push_back(figuresTable("autosave_kill", "SIGKILL of a workbench while it autosaves (GUI test autosaveSurvivesSigkillAndIsRecovered)",
                                     figures / "autosave_kill.json", *j,
                                     {{"trials", ""}, {"intact", ""}, {"failures", ""}, {"interrupted_saves", ""}, {"max_strokes", ""},
                                      {"autosave_mb", "MB"}, {"recorded", ""}}));
-  else r.summary += " No autosave trial figures (reports/reliability/autosave_kill.json): run the GUI test.";
+  else r.summary += " No autosave trial figures (" + (figures / "autosave_kill.json").string() + "): run the GUI test.";
   if (auto j = readFigures(figures / "soak.json"))
     r.tables.push_back(figuresTable("soak", "GUI soak: seeded random actions, then undo to the start (GUI test soakRandomActionsUndoToTheStart; SKETCHBENCH_SOAK_ACTIONS)",
                                     figures / "soak.json", *j,
                                     {{"actions", ""}, {"refused", ""}, {"saves", ""}, {"unions", ""}, {"rss_start_mib", "MiB"},
                                      {"rss_end_mib", "MiB"}, {"undo_to_start_exact", ""}, {"recorded", ""}}));
-  else r.summary += " No soak figures (reports/reliability/soak.json): run the GUI test.";
+  else r.summary += " No soak figures (" + (figures / "soak.json").string() + "): run the GUI test.";
   if (auto lm = largeMeshTable(source / "reports" / "scale" / "large_mesh.json")) r.tables.push_back(*lm);
   else r.summary += " No large-mesh run (reports/scale/large_mesh.json): run evaluation/scale/large_mesh.sh.";
   if (auto sc = scaleTable(source / "reports" / "scale" / "scale.json")) r.tables.push_back(*sc);

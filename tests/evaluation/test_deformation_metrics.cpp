@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "algorithms/core/camera.h"
+#include "algorithms/core/error.h"
 #include "algorithms/core/session.h"
 #include "evaluation/deformation_metrics.h"
 #include "tests/test_util.h"
@@ -119,4 +120,39 @@ TEST(DeformationDamage, PlausibleNeedsNoFlipsNoFarMovesAndAFit) {
   Session off = s;
   for (auto& p : off.sketch.strokes[0].points) p.position.x() += 20;
   EXPECT_FALSE(deformationQuality(m, m, off, {1}).plausible);
+}
+
+// The default camera is orthographic with a parallel scale of 1: the 1024 px
+// image spans 2 world units, 512 px per unit. A handle pushed 0.5 sideways
+// moves 256 px; one pushed along the view direction does not move at all.
+TEST(HandleShift, IsTheProjectedDistanceOfEachHandleToItsTarget) {
+  const TriMesh square = test::unitSquare();
+  const Camera cam;
+  Eigen::MatrixX3d targets(2, 3);
+  targets.row(0) = square.V.row(0) + Eigen::RowVector3d(0.5, 0, 0);
+  targets.row(1) = square.V.row(2) + Eigen::RowVector3d(0, 0, 3);
+  const HandleShift s = handleShift(cam, square, {0, 2}, targets);
+  EXPECT_NEAR(s.maxPx, 256.0, 1e-9);
+  EXPECT_NEAR(s.meanPx, 128.0, 1e-9);
+  const HandleShift none = handleShift(cam, square, {}, Eigen::MatrixX3d(0, 3));
+  EXPECT_EQ(none.meanPx, 0.0);
+  EXPECT_EQ(none.maxPx, 0.0);
+}
+
+TEST(HandleShift, RefusesMismatchedTargetsAndUnknownVertices) {
+  const TriMesh square = test::unitSquare();
+  try {
+    handleShift(Camera{}, square, {0, 1}, Eigen::MatrixX3d::Zero(1, 3));
+    ADD_FAILURE() << "no error for 2 handles and 1 target";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::InvalidArgument);
+    EXPECT_NE(std::string(e.what()).find("2 handles but 1 targets"), std::string::npos) << e.what();
+  }
+  try {
+    handleShift(Camera{}, square, {7}, Eigen::MatrixX3d::Zero(1, 3));
+    ADD_FAILURE() << "no error for vertex 7 of a 4-vertex mesh";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::InvalidArgument);
+    EXPECT_NE(std::string(e.what()).find("vertex 7"), std::string::npos) << e.what();
+  }
 }

@@ -26,19 +26,11 @@
 #include "workbench/filters/mesh_io.h"
 
 using namespace sb;
+using sb::test::expectError;
 namespace fs = std::filesystem;
 
 namespace {
 
-// The call throws sb::Error whose message contains `needle` (case-sensitive).
-template <class Fn> void expectError(Fn&& fn, const std::string& needle) {
-  try {
-    fn();
-    ADD_FAILURE() << "no error; expected one mentioning '" << needle << "'";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << "message: " << e.what();
-  }
-}
 
 std::string write(const test::TempDir& d, const std::string& name, const std::string& bytes) {
   std::ofstream(d.file(name), std::ios::binary) << bytes;
@@ -60,20 +52,20 @@ TriMesh tetra() {
 
 TEST(BadInput, EmptyFilesNameTheFile) {
   test::TempDir d;
-  for (const char* name : {"e.obj", "e.ply", "e.off", "e.stl", "e.vtp"}) expectError([&] { readMesh(write(d, name, "")); }, name);
-  expectError([&] { readImage(write(d, "e.png", "")); }, "e.png");
-  expectError([&] { loadProject(write(d, "e.sbproj", "")); }, "e.sbproj");
-  expectError([&] { loadBoxCorners(write(d, "e.json", "")); }, "e.json");
+  for (const char* name : {"e.obj", "e.ply", "e.off", "e.stl", "e.vtp"}) expectError(ErrorCode::FileFormat, [&] { readMesh(write(d, name, "")); }, name);
+  expectError(ErrorCode::FileFormat, [&] { readImage(write(d, "e.png", "")); }, "e.png");
+  expectError(ErrorCode::FileFormat, [&] { loadProject(write(d, "e.sbproj", "")); }, "e.sbproj");
+  expectError(ErrorCode::FileFormat, [&] { loadBoxCorners(write(d, "e.json", "")); }, "e.json");
 }
 
 TEST(BadInput, TruncatedFilesAreCaught) {
   test::TempDir d;
-  expectError([&] { readMesh(write(d, "t.off", "OFF\n4 4 0\n0 0 0\n1 0 0\n")); }, "t.off");
-  expectError([&] { readMesh(write(d, "t.ply", "ply\nformat binary_little_endian 1.0\nelement vertex 100\nproperty float x\n"
+  expectError(ErrorCode::FileFormat, [&] { readMesh(write(d, "t.off", "OFF\n4 4 0\n0 0 0\n1 0 0\n")); }, "t.off");
+  expectError(ErrorCode::FileFormat, [&] { readMesh(write(d, "t.ply", "ply\nformat binary_little_endian 1.0\nelement vertex 100\nproperty float x\n"
                                                 "property float y\nproperty float z\nend_header\n\x01\x02")); }, "t.ply");
-  expectError([&] { loadProject(write(d, "t.sbproj", R"({"format": "sketchbench-project", "version": 1, "title": "x)")); }, "t.sbproj");
+  expectError(ErrorCode::FileFormat, [&] { loadProject(write(d, "t.sbproj", R"({"format": "sketchbench-project", "version": 1, "title": "x)")); }, "t.sbproj");
   // A PNG cut after its signature.
-  expectError([&] { readImage(write(d, "t.png", std::string("\x89PNG\r\n\x1a\n\0\0\0\rIHDR", 16))); }, "t.png");
+  expectError(ErrorCode::FileFormat, [&] { readImage(write(d, "t.png", std::string("\x89PNG\r\n\x1a\n\0\0\0\rIHDR", 16))); }, "t.png");
 }
 
 TEST(BadInput, BinaryGarbageWithAMeshExtension) {
@@ -93,28 +85,28 @@ TEST(BadInput, BinaryGarbageWithAMeshExtension) {
 TEST(BadInput, WrongExtension) {
   test::TempDir d;
   // A PNG named .obj, an OBJ named .png, an unknown extension.
-  expectError([&] { readMesh(write(d, "img.obj", std::string("\x89PNG\r\n\x1a\n", 8) + std::string(100, 'x'))); }, "img.obj");
-  expectError([&] { readImage(write(d, "mesh.png", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")); }, "mesh.png");
-  expectError([&] { readMesh(write(d, "m.xyz", "v 0 0 0\n")); }, "m.xyz");
+  expectError(ErrorCode::FileFormat, [&] { readMesh(write(d, "img.obj", std::string("\x89PNG\r\n\x1a\n", 8) + std::string(100, 'x'))); }, "img.obj");
+  expectError(ErrorCode::FileFormat, [&] { readImage(write(d, "mesh.png", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")); }, "mesh.png");
+  expectError(ErrorCode::FileFormat, [&] { readMesh(write(d, "m.xyz", "v 0 0 0\n")); }, "m.xyz");
 }
 
 TEST(BadInput, HugeCountsAreCheckedAgainstTheFileLength) {
   test::TempDir d;
-  expectError([&] { readMesh(write(d, "h.off", "OFF\n2000000000 2000000000 0\n0 0 0\n")); }, "h.off");
-  expectError([&] { readMesh(write(d, "h.ply", "ply\nformat binary_little_endian 1.0\nelement vertex 4000000000\nproperty float x\n"
+  expectError(ErrorCode::FileFormat, [&] { readMesh(write(d, "h.off", "OFF\n2000000000 2000000000 0\n0 0 0\n")); }, "h.off");
+  expectError(ErrorCode::FileFormat, [&] { readMesh(write(d, "h.ply", "ply\nformat binary_little_endian 1.0\nelement vertex 4000000000\nproperty float x\n"
                                                 "property float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n")); }, "h.ply");
   std::string stl(80, ' ');
   const std::uint32_t count = 0xFFFFFFF0u; // binary STL claiming 4 billion triangles in a 84-byte file
   stl.append(reinterpret_cast<const char*>(&count), 4);
-  expectError([&] { readMesh(write(d, "h.stl", stl)); }, "h.stl");
+  expectError(ErrorCode::FileFormat, [&] { readMesh(write(d, "h.stl", stl)); }, "h.stl");
 }
 
 // --- mesh level --------------------------------------------------------------
 
 TEST(BadInput, NonFiniteCoordinatesAreRefusedAtLoad) {
   test::TempDir d;
-  expectError([&] { readMesh(write(d, "n.obj", "v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n")); }, "n.obj");
-  expectError([&] { readMesh(write(d, "i.obj", "v 0 0 0\nv inf 0 0\nv 0 1 0\nf 1 2 3\n")); }, "i.obj");
+  expectError(ErrorCode::FileFormat, [&] { readMesh(write(d, "n.obj", "v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n")); }, "n.obj");
+  expectError(ErrorCode::FileFormat, [&] { readMesh(write(d, "i.obj", "v 0 0 0\nv inf 0 0\nv 0 1 0\nf 1 2 3\n")); }, "i.obj");
   TriMesh m = tetra();
   m.V(1, 0) = std::nan("");
   EXPECT_EQ(validateMesh(m).nonFiniteVertices, 1);
@@ -122,8 +114,8 @@ TEST(BadInput, NonFiniteCoordinatesAreRefusedAtLoad) {
 
 TEST(BadInput, OutOfRangeIndicesAreRefused) {
   test::TempDir d;
-  expectError([&] { readMesh(write(d, "o.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n")); }, "o.obj");
-  expectError([&] { readMesh(write(d, "z.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n")); }, "z.obj"); // OBJ is 1-based
+  expectError(ErrorCode::FileFormat, [&] { readMesh(write(d, "o.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n")); }, "o.obj");
+  expectError(ErrorCode::FileFormat, [&] { readMesh(write(d, "z.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n")); }, "z.obj"); // OBJ is 1-based
   TriMesh m = tetra();
   m.F(0, 2) = 7;
   EXPECT_EQ(validateMesh(m).outOfRangeFaces, 1);
@@ -164,7 +156,7 @@ TEST(BadInput, NonManifoldOpenAndDisconnectedMeshesAreReported) {
   // Algorithms that need a closed solid say so.
   TriMesh open = tetra();
   open.F.conservativeResize(3, 3);
-  expectError([&] { joinMeshes(open, tetra()); }, "closed");
+  expectError(ErrorCode::InvalidMesh, [&] { joinMeshes(open, tetra()); }, "closed");
 }
 
 // --- sketch level --------------------------------------------------------------
@@ -173,15 +165,15 @@ TEST(BadInput, EmptyAndOnePointSketches) {
   Polyline2 none, one;
   one.points = {Eigen::Vector2d(3, 4)};
   for (const char* type : {"cylinder", "ellipsoid", "box"}) {
-    expectError([&] { primitiveFromStroke(type, none); }, "at least 2 points");
-    expectError([&] { primitiveFromStroke(type, one); }, "at least 2 points");
+    expectError(ErrorCode::InvalidSketch, [&] { primitiveFromStroke(type, none); }, "at least 2 points");
+    expectError(ErrorCode::InvalidSketch, [&] { primitiveFromStroke(type, one); }, "at least 2 points");
   }
   Polyline2 still;
   still.points = {Eigen::Vector2d(3, 4), Eigen::Vector2d(3, 4)};
-  expectError([&] { primitiveFromStroke("cylinder", still); }, "no length");
-  expectError([&] { sketchFromString(R"({"canvas": [0, 0], "strokes": []})"); }, "sketchbench-sketch"); // not a sketch file
-  expectError([&] { sketchFromString(R"({"format": "sketchbench-sketch", "version": 1, "canvas": [0, 0], "strokes": []})"); }, "canvas");
-  expectError([&] { sketchFromString(R"({"format": "sketchbench-sketch", "version": 1, "strokes": [{"points": [[1, 2, 0, 0.5], [1, "x", 1, 0.5]]}]})"); },
+  expectError(ErrorCode::InvalidSketch, [&] { primitiveFromStroke("cylinder", still); }, "no length");
+  expectError(ErrorCode::FileFormat, [&] { sketchFromString(R"({"canvas": [0, 0], "strokes": []})"); }, "sketchbench-sketch"); // not a sketch file
+  expectError(ErrorCode::FileFormat, [&] { sketchFromString(R"({"format": "sketchbench-sketch", "version": 1, "canvas": [0, 0], "strokes": []})"); }, "canvas");
+  expectError(ErrorCode::FileFormat, [&] { sketchFromString(R"({"format": "sketchbench-sketch", "version": 1, "strokes": [{"points": [[1, 2, 0, 0.5], [1, "x", 1, 0.5]]}]})"); },
               "");
 }
 
@@ -193,7 +185,7 @@ TEST(BadInput, SelfIntersectingStrokeGivesANamedRefusalNotABrokenMesh) {
     loop.points.emplace_back(100 + 12 * std::cos(t) + 2 * t, 100 + 12 * std::sin(t));
   }
   ProjectPrimitive p = primitiveFromStroke("cylinder", loop, 15, 10);
-  expectError([&] { baseMesh({p}); }, "intersects itself");
+  expectError(ErrorCode::InvalidMesh, [&] { baseMesh({p}); }, "intersects itself");
 }
 
 TEST(BadInput, StrokeOutsideTheViewHitsNothing) {
@@ -201,23 +193,22 @@ TEST(BadInput, StrokeOutsideTheViewHitsNothing) {
   const TriMesh box = boxPrimitive(Eigen::Vector3d(50, -50, 0), Eigen::Vector3d(40, 40, 40));
   Polyline2 away;
   away.points = {Eigen::Vector2d(5000, 5000), Eigen::Vector2d(5000, 5100)};
-  expectError([&] { cutPlaneFromStroke(box, away); }, "");
+  expectError(ErrorCode::InvalidSketch, [&] { cutPlaneFromStroke(box, away); }, "");
 }
 
 // --- solver level ------------------------------------------------------------------
 
 TEST(BadInput, SolversWithoutHandlesOrWithSingularSystems) {
-  expectError([&] { LaplacianEditor(tetra(), {}); }, "handle");
+  expectError(ErrorCode::InvalidArgument, [&] { LaplacianEditor(tetra(), {}); }, "handle");
+  // Every vertex in one plane, one point twice: a degenerate solid. One
+  // handle at rest pins the system, which solves and gives the mesh back.
   TriMesh flat = tetra();
-  flat.V.col(2).setZero(); // every vertex in one plane, one point twice: a degenerate solid
+  flat.V.col(2).setZero();
   flat.V.row(3) = flat.V.row(0);
-  try {
-    LaplacianEditor e(flat, {0});
-    const Eigen::MatrixX3d out = e.solve(flat.V.topRows(1));
-    EXPECT_TRUE(out.allFinite()); // solved: then finite
-  } catch (const Error& e) {
-    SUCCEED() << e.what(); // or refused by name
-  }
+  LaplacianEditor e(flat, {0});
+  const Eigen::MatrixX3d out = e.solve(flat.V.topRows(1));
+  ASSERT_TRUE(out.allFinite());
+  EXPECT_LT((out - flat.V).cwiseAbs().maxCoeff(), 1e-9);
 }
 
 TEST(BadInput, DivergentShapeFromShadingIsNotSilentNaN) {
@@ -227,22 +218,15 @@ TEST(BadInput, DivergentShapeFromShadingIsNotSilentNaN) {
   SfsParams wild;
   wild.mu = 1e12;
   wild.iterations = 50;
-  try {
-    const SfsResult r = yangHan(renderShading(z, R), m, R, wild);
-    EXPECT_TRUE(cv::checkRange(r.height)) << "a non-finite height came back without an error";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("diverged"), std::string::npos) << e.what();
-  }
-  // A grazing light with a huge Kalman gain: Tsai-Shah finite or refused, never NaN.
+  // A step of 1e12: the descent keeps its heights finite (it never hands back NaN).
+  const SfsResult yh = yangHan(renderShading(z, R), m, R, wild);
+  EXPECT_TRUE(cv::checkRange(yh.height)) << "a non-finite height came back without an error";
+  // A grazing light with a huge Kalman gain: Tsai-Shah stays finite too.
   TsaiShahParams ts;
   ts.W = 1e-300;
   ts.iterations = 30;
-  try {
-    const SfsResult r = tsaiShah(renderShading(z, R), m, R, ts);
-    EXPECT_TRUE(cv::checkRange(r.height));
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("diverged"), std::string::npos) << e.what();
-  }
+  const SfsResult tsr = tsaiShah(renderShading(z, R), m, R, ts);
+  EXPECT_TRUE(cv::checkRange(tsr.height));
 }
 
 TEST(BadInput, RankDeficientBoxAndDetailInputs) {
@@ -253,5 +237,5 @@ TEST(BadInput, RankDeficientBoxAndDetailInputs) {
   // A relief seen edge-on has no heights to sample.
   TriMesh edgeOn = tetra();
   edgeOn.V.col(1).setZero();
-  expectError([&] { ReliefSampler s(edgeOn); }, "edge-on");
+  expectError(ErrorCode::InvalidMesh, [&] { ReliefSampler s(edgeOn); }, "edge-on");
 }

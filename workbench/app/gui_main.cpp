@@ -13,6 +13,7 @@
 #include "datasets/dataset_paths.h"
 #include "workbench/app/document.h"
 #include "workbench/app/main_window.h"
+#include "workbench/app/workspaces.h"
 
 namespace sb::app {
 
@@ -50,6 +51,12 @@ void setDefaultSurfaceFormat() {
 }
 
 int runGui(const GuiOptions& options, int argc, char** argv) {
+  std::optional<Workspace> workspace;
+  if (!options.workspace.empty() && !(workspace = workspaceFromName(QString::fromStdString(options.workspace)))) {
+    std::fprintf(stderr, "sketchbench: error: unknown workspace '%s' (Template, Hybrid, Boxes or Retrieval)\n",
+                 options.workspace.c_str());
+    return 2;
+  }
   setDefaultSurfaceFormat();
   QApplication app(argc, argv);
   QApplication::setApplicationName("SketchBench");
@@ -58,6 +65,10 @@ int runGui(const GuiOptions& options, int argc, char** argv) {
   MainWindow window;
   const bool scripted = !options.screenshot.empty() || options.quitAfterMs >= 0;
   window.setInteractive(!scripted);
+  // A user's own arrangement of the docks is kept between sessions; scripted
+  // runs (screenshots, --quit-after) always show the default layout.
+  if (!scripted) window.enableLayoutPersistence();
+  if (workspace) window.setWorkspace(*workspace);
   vtkNew<LogOutputWindow> out;
   out->window = &window;
   vtkOutputWindow::SetInstance(out);

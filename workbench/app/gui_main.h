@@ -7,6 +7,7 @@ namespace sb::app {
 struct GuiOptions {
   std::string project;    // "" = the embedded default project
   std::string screenshot; // save a PNG of the whole window after loading, then quit
+  std::string workspace;  // Template, Hybrid, Boxes or Retrieval (default: the last one used)
   int quitAfterMs = -1;   // quit after this many ms (with --screenshot: when to take it)
   bool noRecover = false; // ignore an autosave left by a crash
   bool recover = false;   // open that autosave without asking (scripts, tests)

@@ -9,6 +9,10 @@
 #include <QDateTime>
 #include <QDir>
 #include <QDockWidget>
+#include <QScreen>
+#include <QShowEvent>
+#include <QTabBar>
+#include <QToolButton>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QHeaderView>
@@ -76,6 +80,7 @@
 #include "workbench/app/property_panel.h"
 #include "workbench/app/sketch_pane.h"
 #include "workbench/app/vtk_view_widget.h"
+#include "workbench/app/workspaces.h"
 #include "workbench/filters/mesh_io.h"
 #include "workbench/filters/vtk_camera.h"
 #include "workbench/filters/vtk_conversions.h"
@@ -120,6 +125,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
 
   buildDocks();
   buildActions();
+  buildTemplateDock();
+  buildWorkspaces();
   view_->installEventFilter(this);
 
   connect(sketch_, &SketchPane::strokeDrawn, this, [this](const sb::Stroke& s) { strokeFinished(s); });
@@ -180,7 +187,14 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
 
   refreshPipelineBrowser();
   refreshTitle();
-  resize(1500, 950);
+  // 1500x950, or most of a larger screen; fitToScreen shrinks it onto a smaller one.
+  QSize size(1500, 950);
+  if (QScreen* s = screen()) {
+    const QSize avail = s->availableGeometry().size();
+    size = size.expandedTo(QSize(int(0.85 * avail.width()), int(0.88 * avail.height())));
+  }
+  resize(size);
+  fitToScreen();
 }
 
 vtkSmartPointer<vtkActor> MainWindow::addSceneActor(double r, double g, double b) {
@@ -204,30 +218,31 @@ MainWindow::~MainWindow() {
 
 void MainWindow::buildDocks() {
   setDockNestingEnabled(true);
+  // The left column runs the full height; the evaluation and log panels sit under the views.
+  setCorner(Qt::BottomLeftCorner, Qt::LeftDockWidgetArea);
+  setCorner(Qt::TopLeftCorner, Qt::LeftDockWidgetArea);
   pipeline_ = new QTreeWidget;
   pipeline_->setObjectName("pipelineBrowser");
   pipeline_->setHeaderLabels({tr("Pipeline"), tr("Output")});
   pipeline_->header()->setSectionResizeMode(QHeaderView::ResizeToContents);
-  auto* pipeDock = new QDockWidget(tr("Pipeline browser"), this);
-  pipeDock->setObjectName("pipelineDock");
-  pipeDock->setWidget(pipeline_);
-  addDockWidget(Qt::LeftDockWidgetArea, pipeDock);
+  pipelineDock_ = new QDockWidget(tr("Pipeline browser"), this);
+  pipelineDock_->setObjectName("pipelineDock");
+  pipelineDock_->setWidget(pipeline_);
+  addDockWidget(Qt::LeftDockWidgetArea, pipelineDock_);
 
   properties_ = new PropertyPanel;
   properties_->setObjectName("propertyPanel");
-  auto* propDock = new QDockWidget(tr("Properties"), this);
-  propDock->setObjectName("propertiesDock");
-  propDock->setWidget(properties_);
-  addDockWidget(Qt::LeftDockWidgetArea, propDock);
+  propertiesDock_ = new QDockWidget(tr("Properties"), this);
+  propertiesDock_->setObjectName("propertiesDock");
+  propertiesDock_->setWidget(scrollable(properties_));
+  addDockWidget(Qt::LeftDockWidgetArea, propertiesDock_);
 
   auto* history = new QUndoView(undo_);
   history->setEmptyLabel(tr("<opened project>"));
-  auto* histDock = new QDockWidget(tr("Undo history"), this);
-  histDock->setObjectName("historyDock");
-  histDock->setWidget(history);
-  addDockWidget(Qt::LeftDockWidgetArea, histDock);
-  tabifyDockWidget(propDock, histDock);
-  propDock->raise();
+  historyDock_ = new QDockWidget(tr("Undo history"), this);
+  historyDock_->setObjectName("historyDock");
+  historyDock_->setWidget(history);
+  addDockWidget(Qt::LeftDockWidgetArea, historyDock_);
 
   evaluation_ = new QTabWidget;
   evaluation_->setObjectName("evaluationTabs");
@@ -259,22 +274,20 @@ void MainWindow::buildDocks() {
   deform->addWidget(deformTable_);
   deform->addWidget(compareView_);
   evaluation_->addTab(deform, tr("Deformation: MVC vs LME vs ARAP"));
-  auto* evalDock = new QDockWidget(tr("Evaluation"), this);
-  evalDock->setObjectName("evaluationDock");
-  evalDock->setWidget(evaluation_);
-  addDockWidget(Qt::BottomDockWidgetArea, evalDock);
+  evaluationDock_ = new QDockWidget(tr("Evaluation"), this);
+  evaluationDock_->setObjectName("evaluationDock");
+  evaluationDock_->setWidget(evaluation_);
+  addDockWidget(Qt::BottomDockWidgetArea, evaluationDock_);
 
   log_ = new QPlainTextEdit;
   log_->setObjectName("logPanel");
   log_->setReadOnly(true);
   log_->setMaximumBlockCount(5000);
-  auto* logDock = new QDockWidget(tr("Log"), this);
-  logDock->setObjectName("logDock");
-  logDock->setWidget(log_);
-  addDockWidget(Qt::BottomDockWidgetArea, logDock);
-  splitDockWidget(evalDock, logDock, Qt::Horizontal);
-  resizeDocks({evalDock, logDock}, {700, 400}, Qt::Horizontal);
-  resizeDocks({evalDock}, {260}, Qt::Vertical);
+  logDock_ = new QDockWidget(tr("Log"), this);
+  logDock_->setObjectName("logDock");
+  logDock_->setWidget(log_);
+  addDockWidget(Qt::BottomDockWidgetArea, logDock_);
+  // Where each dock goes is the workspace's layout (buildWorkspaces).
 
   connect(pipeline_, &QTreeWidget::currentItemChanged, this, [this](QTreeWidgetItem* item) {
     selectedStage_ = item ? item->data(0, Qt::UserRole).toInt() : -1;
@@ -296,6 +309,114 @@ void MainWindow::buildDocks() {
     if (selectedStage_ < 0) return;
     guarded(tr("Set %1").arg(QString::fromStdString(name)),
             [&] { undo_->push(new SetPropertyCommand(doc_, selectedStage_, name, v)); });
+  });
+}
+
+void MainWindow::buildTemplateDock() {
+  // The Template workspace's tools: the Template menu's actions as buttons.
+  templateDock_ = new QDockWidget(tr("Template"), this);
+  templateDock_->setObjectName("templateDock");
+  QWidget* buttons = actionButtons(templateMenu_);
+  buttons->setObjectName("templateTools");
+  templateDock_->setWidget(scrollable(buttons));
+  addDockWidget(Qt::LeftDockWidgetArea, templateDock_);
+}
+
+void MainWindow::buildWorkspaces() {
+  Workspaces::Docks docks;
+  docks.tools = {templateDock_, hybridDock_, boxesDock_, retrievalDock_};
+  docks.pipeline = pipelineDock_;
+  docks.properties = propertiesDock_;
+  docks.history = historyDock_;
+  docks.evaluation = evaluationDock_;
+  docks.log = logDock_;
+  // Each evaluation panel scrolls inside the bottom row rather than setting its height.
+  for (int i = 0; i < evaluation_->count(); ++i) {
+    const QString label = evaluation_->tabText(i);
+    QWidget* page = evaluation_->widget(i);
+    evaluation_->removeTab(i);
+    evaluation_->insertTab(i, scrollable(page), label);
+  }
+  evaluation_->setCurrentIndex(0);
+  workspaces_ = new Workspaces(this, docks);
+  QToolBar* bar = addToolBar(tr("Workspaces"));
+  bar->setObjectName("workspaceToolbar");
+  bar->setMovable(false);
+  bar->addWidget(workspaces_->switcher());
+  connect(workspaces_, &Workspaces::currentChanged, this, [this](Workspace ws) {
+    endInteractionModes();
+    // The evaluation panel that belongs to the workspace comes to the front.
+    if (ws == Workspace::Hybrid) showEvaluationPanel(sweepChart_);
+    else if (ws == Workspace::Retrieval) showEvaluationPanel(prChart_);
+    else if (ws == Workspace::Template) showEvaluationPanel(qualityChart_);
+    log(tr("%1 workspace").arg(workspaceName(ws)));
+  });
+
+  QMenu* wsMenu = viewMenu_->addMenu(tr("Workspace"));
+  for (int i = 0; i < kWorkspaceCount; ++i) {
+    const auto ws = static_cast<Workspace>(i);
+    QAction* a = wsMenu->addAction(workspaceName(ws), this, [this, ws] { setWorkspace(ws); });
+    a->setShortcut(QKeySequence(Qt::CTRL | static_cast<Qt::Key>(Qt::Key_1 + i)));
+  }
+  // Every dock and toolbar, to bring back one that was closed.
+  QMenu* panels = viewMenu_->addMenu(tr("Panels"));
+  connect(panels, &QMenu::aboutToShow, this, [this, panels] {
+    panels->clear();
+    QMenu* all = createPopupMenu();
+    for (QAction* a : all->actions()) panels->addAction(a);
+    all->deleteLater();
+  });
+  viewMenu_->addAction(tr("Reset layout"), this, [this] {
+    fitToScreen();
+    workspaces_->resetLayout();
+  });
+  workspaces_->applyDefaultLayout();
+}
+
+void MainWindow::showEvaluationPanel(QWidget* inside) {
+  for (int i = 0; i < evaluation_->count(); ++i)
+    if (evaluation_->widget(i) == inside || evaluation_->widget(i)->isAncestorOf(inside)) evaluation_->setCurrentIndex(i);
+}
+
+void MainWindow::setWorkspace(Workspace ws) { workspaces_->setCurrent(ws); }
+Workspace MainWindow::workspace() const { return workspaces_->current(); }
+
+void MainWindow::enableLayoutPersistence(const QString& settingsFile) {
+  workspaces_->enablePersistence(settingsFile);
+  workspaces_->restore();
+}
+
+void MainWindow::endInteractionModes() {
+  for (QAction* a : {guidedMode_, anchorMode_, jointMode_, boxMode_, vertexEditMode_, paintMode_})
+    if (a && a->isChecked()) a->setChecked(false);
+  if (!primitiveTool_.isEmpty()) setPrimitiveTool(QString());
+  if (sculptTool_) setSculptTool(std::nullopt);
+}
+
+void MainWindow::fitToScreen() {
+  QScreen* s = screen();
+  if (!s) return;
+  const QRect avail = s->availableGeometry();
+  // The frame a window manager adds (none before the window is shown, or without one).
+  const int frameW = frameGeometry().width() - width(), frameH = frameGeometry().height() - height();
+  const QSize size(std::min(width(), avail.width() - frameW), std::min(height(), avail.height() - frameH));
+  if (size != this->size()) resize(size);
+  QRect frame = frameGeometry();
+  frame.moveLeft(std::clamp(frame.left(), avail.left(), std::max(avail.left(), avail.right() - frame.width() + 1)));
+  frame.moveTop(std::clamp(frame.top(), avail.top(), std::max(avail.top(), avail.bottom() - frame.height() + 1)));
+  if (frame.topLeft() != frameGeometry().topLeft()) move(frame.topLeft());
+}
+
+void MainWindow::showEvent(QShowEvent* e) {
+  QMainWindow::showEvent(e);
+  if (shownOnce_) return;
+  shownOnce_ = true;
+  fitToScreen();
+  // The workspace's arrangement again once the window has its size on its
+  // screen (dock sizes set before the first layout pass are scaled away).
+  QTimer::singleShot(0, this, [this] {
+    fitToScreen();
+    workspaces_->showCurrent();
   });
 }
 
@@ -373,7 +494,7 @@ void MainWindow::buildActions() {
   tools->addAction(undo);
   tools->addAction(redo);
   tools->addSeparator();
-  QMenu* viewMenu = menuBar()->addMenu(tr("&View"));
+  QMenu* viewMenu = viewMenu_ = menuBar()->addMenu(tr("&View"));
   QAction* reset = viewMenu->addAction(tr("Reset camera"), this, [this] { refreshMeshView(true); });
   tools->addAction(reset);
   QAction* edges = viewMenu->addAction(tr("Show triangle edges"));
@@ -383,7 +504,7 @@ void MainWindow::buildActions() {
     actor_->GetProperty()->SetEdgeColor(0.3, 0.3, 0.35);
     view_->update();
   });
-  QMenu* tpl = menuBar()->addMenu(tr("&Template"));
+  QMenu* tpl = templateMenu_ = menuBar()->addMenu(tr("&Template"));
   tpl->addAction(tr("Sketch in this view"), this, [this] { useViewAsSketchCamera(); });
   QMenu* modelMenu = tpl->addMenu(tr("Model from sketch"));
   modelMenu->setToolTipsVisible(true);
@@ -564,6 +685,7 @@ void MainWindow::closeEvent(QCloseEvent* e) {
   // Saved or discarded: nothing to recover. A scripted run (no questions asked)
   // that leaves unsaved changes keeps the autosave for the next session.
   if (interactive_ || undo_->isClean()) QFile::remove(autosavePath());
+  workspaces_->save();
   e->accept();
 }
 
@@ -1233,7 +1355,7 @@ bool MainWindow::compareDeformations() {
     cam->SetViewUp(session.camera.up.data());
     compareView_->renderer()->ResetCamera();
     compareView_->update();
-    evaluation_->setCurrentIndex(evaluation_->count() - 1);
+    showEvaluationPanel(deformChart_);
     showComparisonWindow(galleryColumns, session);
     log(tr("compared MVC (blue), LME (orange) and ARAP (green) on %1 curve(s)").arg(session.curves.size()));
   });

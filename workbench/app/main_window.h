@@ -36,6 +36,8 @@ class QActionGroup;
 class QListWidget;
 class QCheckBox;
 class QDialog;
+class QDockWidget;
+class QMenu;
 class QLabel;
 class QComboBox;
 class QDoubleSpinBox;
@@ -60,6 +62,8 @@ class SketchPane;
 class VtkViewWidget;
 class PropertyPanel;
 class ChartView;
+class Workspaces;
+enum class Workspace;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -69,6 +73,18 @@ public:
 
   // false: errors go to the log only (tests, --screenshot runs); no modal dialogs.
   void setInteractive(bool interactive) { interactive_ = interactive; }
+
+  // Workspaces (workspaces.h): Template, Hybrid, Boxes, Retrieval, each with
+  // its docks and tools. Switching ends the interaction mode of the one left.
+  Workspaces* workspaces() const { return workspaces_; }
+  void setWorkspace(Workspace ws);
+  Workspace workspace() const;
+  // Keeps the window's arrangement per user (QSettings; a settings file for
+  // tests) and restores the last one now. Off by default: tests and scripted
+  // runs start from the default layout.
+  void enableLayoutPersistence(const QString& settingsFile = {});
+  // Sizes and places the window inside its screen's available area (frame included).
+  void fitToScreen();
 
   // Each returns false (and reports why) when it failed; nothing is lost then.
   bool openProject(const QString& path);
@@ -262,11 +278,24 @@ public:
 
 protected:
   void closeEvent(QCloseEvent* e) override;
+  void showEvent(QShowEvent* e) override;
   bool eventFilter(QObject* watched, QEvent* event) override;
 
 private:
   void buildActions();
   void buildDocks();
+  void buildTemplateDock();
+  void buildWorkspaces();
+  void endInteractionModes();
+  void showEvaluationPanel(QWidget* inside); // brings the evaluation tab holding this widget to the front
+  Workspaces* workspaces_ = nullptr;
+  QDockWidget* templateDock_ = nullptr;
+  QDockWidget *boxesDock_ = nullptr, *hybridDock_ = nullptr, *retrievalDock_ = nullptr;
+  QDockWidget *pipelineDock_ = nullptr, *propertiesDock_ = nullptr, *historyDock_ = nullptr, *evaluationDock_ = nullptr,
+              *logDock_ = nullptr;
+  QMenu *templateMenu_ = nullptr, *viewMenu_ = nullptr;
+  QAction* boxFinish_ = nullptr;
+  bool shownOnce_ = false;
   void refreshMeshView(bool resetCamera);
   void refreshPipelineBrowser();
   void refreshEvaluation();

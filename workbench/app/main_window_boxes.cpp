@@ -7,6 +7,8 @@
 #include <QAction>
 #include <QActionGroup>
 #include <QDockWidget>
+#include <QVBoxLayout>
+#include <QLabel>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QInputDialog>
@@ -31,6 +33,7 @@
 #include "workbench/app/commands.h"
 #include "workbench/app/document.h"
 #include "workbench/app/main_window.h"
+#include "workbench/app/workspaces.h"
 #include "workbench/app/sketch_pane.h"
 #include "workbench/app/vtk_view_widget.h"
 #include "workbench/filters/mesh_io.h"
@@ -78,10 +81,9 @@ void MainWindow::buildBoxMenu() {
   partList_ = new QListWidget;
   partList_->setObjectName("partList");
   partList_->setSelectionMode(QAbstractItemView::ExtendedSelection);
-  auto* dock = new QDockWidget(tr("Boxes"), this);
-  dock->setObjectName("boxesDock");
-  dock->setWidget(partList_);
-  addDockWidget(Qt::LeftDockWidgetArea, dock);
+  boxesDock_ = new QDockWidget(tr("Boxes"), this);
+  boxesDock_->setObjectName("boxesDock");
+  addDockWidget(Qt::LeftDockWidgetArea, boxesDock_);
   connect(partList_, &QListWidget::itemSelectionChanged, this, [this] { refreshBoxMeshes(); });
 
   QMenu* boxes = menuBar()->addMenu(tr("&Boxes"));
@@ -155,6 +157,19 @@ void MainWindow::buildBoxMenu() {
     const QString path = QFileDialog::getSaveFileName(this, tr("Export boxy character"), QString(), tr("Meshes (*.obj *.ply *.stl *.off *.vtp)"));
     if (!path.isEmpty()) exportBoxyCharacter(path);
   });
+
+  // The Boxes workspace's dock: the parts over the Boxes menu's tools.
+  auto* panel = new QWidget;
+  panel->setObjectName("boxesPanel");
+  auto* layout = new QVBoxLayout(panel);
+  layout->setContentsMargins(0, 0, 0, 0);
+  partList_->setMinimumHeight(90);
+  layout->addWidget(new QLabel(tr("Parts")));
+  layout->addWidget(partList_, 1);
+  QWidget* buttons = actionButtons(boxes);
+  buttons->setObjectName("boxesTools");
+  layout->addWidget(buttons);
+  boxesDock_->setWidget(scrollable(panel));
 }
 
 void MainWindow::setBoxMode(bool on) { boxMode_->setChecked(on); }

@@ -47,6 +47,7 @@
 #include "workbench/app/main_window.h"
 #include "workbench/app/sketch_pane.h"
 #include "workbench/app/vtk_view_widget.h"
+#include "workbench/app/workspaces.h"
 #include "workbench/filters/image_io.h"
 #include "workbench/filters/vtk_conversions.h"
 
@@ -152,10 +153,11 @@ void MainWindow::buildHybridMenu() {
   reliefPreview_->setMinimumHeight(140);
   reliefPreview_->setAlignment(Qt::AlignCenter);
   layout->addWidget(reliefPreview_);
-  auto* dock = new QDockWidget(tr("Hybrid"), this);
-  dock->setObjectName("hybridDock");
-  dock->setWidget(panel);
-  addDockWidget(Qt::LeftDockWidgetArea, dock);
+  hybridDock_ = new QDockWidget(tr("Hybrid"), this);
+  hybridDock_->setObjectName("hybridDock");
+  panel->setObjectName("hybridPanel");
+  hybridDock_->setWidget(scrollable(panel));
+  addDockWidget(Qt::LeftDockWidgetArea, hybridDock_);
   connect(primitiveList_, &QListWidget::itemSelectionChanged, this, [this] {
     const auto sel = selectedPrimitives();
     if (sel.size() == 1) {
@@ -568,7 +570,7 @@ bool MainWindow::runSfsSweep(const QString& sweep) {
       if (c.file == file) sweepChart_->setChart(c.spec);
     for (const auto& t : r.tables)
       if (t.name == table) fillResultsTable(sweepTable_, t);
-    evaluation_->setCurrentWidget(sweepChart_->parentWidget());
+    showEvaluationPanel(sweepChart_);
     log(tr("SFS sweep of %1 done").arg(sweep));
   });
 }

@@ -39,6 +39,7 @@
 #include "workbench/app/commands.h"
 #include "workbench/app/document.h"
 #include "workbench/app/main_window.h"
+#include "workbench/app/workspaces.h"
 #include "workbench/filters/mesh_io.h"
 
 namespace sb::app {
@@ -117,13 +118,10 @@ void MainWindow::buildRetrievalDock() {
   retrievalList_->setResizeMode(QListView::Adjust);
   retrievalList_->setToolTip(tr("Models ranked by their best view; double-click to load the template with that view's camera"));
   layout->addWidget(retrievalList_);
-  auto* dock = new QDockWidget(tr("Retrieval"), this);
-  dock->setObjectName("retrievalDock");
-  dock->setWidget(panel);
-  addDockWidget(Qt::LeftDockWidgetArea, dock);
-  // A tab beside the Hybrid dock: the modelling views keep their size.
-  if (auto* hybrid = findChild<QDockWidget*>("hybridDock")) tabifyDockWidget(hybrid, dock);
-  if (auto* hybrid = findChild<QDockWidget*>("hybridDock")) hybrid->raise();
+  retrievalDock_ = new QDockWidget(tr("Retrieval"), this);
+  retrievalDock_->setObjectName("retrievalDock");
+  retrievalDock_->setWidget(panel);
+  addDockWidget(Qt::LeftDockWidgetArea, retrievalDock_);
   connect(retrieveButton, &QPushButton::clicked, this, [this] { retrieveFromSketch(); });
   connect(doc_, &Document::sketchChanged, this, [this] { scheduleLiveRetrieval(); });
   connect(retrievalList_, &QListWidget::itemDoubleClicked, this, [this](QListWidgetItem* item) { loadRetrievedTemplate(retrievalList_->row(item)); });
@@ -143,8 +141,8 @@ void MainWindow::buildRetrievalDock() {
     if (!p.isEmpty()) saveRetrievalIndex(p);
   });
   menu->addAction(tr("Retrieve from sketch"), this, [this] { retrieveFromSketch(); });
-  dock->toggleViewAction()->setText(tr("Retrieval panel"));
-  menu->addAction(dock->toggleViewAction());
+  retrievalDock_->toggleViewAction()->setText(tr("Retrieval panel"));
+  menu->addAction(retrievalDock_->toggleViewAction());
 
   // The descriptor precision-recall panel, beside the other evaluation panels.
   auto* pr = new QWidget;
@@ -249,7 +247,7 @@ bool MainWindow::runDescriptorComparison(const QString& dataset, const QStringLi
     if (r.tables.empty() || r.charts.empty()) throw sb::Error(sb::ErrorCode::InvalidArgument, r.summary);
     prChart_->setChart(r.charts.front().spec);
     fillResultsTable(prTable_, r.tables.front());
-    evaluation_->setCurrentWidget(prChart_->parentWidget());
+    showEvaluationPanel(prChart_);
     log(tr("%1 descriptors compared on %2 in %3 s").arg(descriptors.size()).arg(dataset).arg(t.milliseconds() / 1000.0, 0, 'f', 1));
   });
 }
@@ -300,7 +298,9 @@ bool MainWindow::retrieveFromSketch(int topK) {
     const double ms = t.milliseconds();
     for (const sb::RetrievalHit& h : hits)
       if (!retrieval_->thumbs.count({h.model, h.view})) retrieval_->thumbs[{h.model, h.view}] = hitThumbnail(*retrieval_->index, h);
-    if (auto* dock = findChild<QDockWidget*>("retrievalDock")) dock->raise(); // show the ranking
+    // Show the ranking: in the Retrieval workspace unless the user keeps the Retrieval dock in this one.
+    if (!retrievalDock_->isVisibleTo(this)) setWorkspace(Workspace::Retrieval);
+    retrievalDock_->raise();
     showRetrievalHits(hits, ms, tr("retrieved"));
   });
 }

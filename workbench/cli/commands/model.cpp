@@ -1,4 +1,5 @@
-#include "workbench/cli/model_commands.h"
+#include "workbench/cli/commands/model.h"
+#include "workbench/cli/commands/command.h"
 
 #include <iostream>
 #include <optional>
@@ -20,6 +21,7 @@
 #include "datasets/template_meshes.h"
 #include "evaluation/deformation_gallery.h"
 #include "evaluation/deformation_metrics.h"
+#include "evaluation/line_figures.h"
 #include "evaluation/modelling_metrics.h"
 #include "workbench/filters/image_io.h"
 #include "workbench/filters/mesh_io.h"
@@ -80,46 +82,10 @@ Sketch readSketchAny(const std::string& path) {
   return sketchFromJson(j);
 }
 
-// The automatic guided contours drawn in the session camera's image.
-cv::Mat matchingImage(const ModelFromSketchResult& r) {
-  const Camera& cam = r.session.camera;
-  cv::Mat img(cam.height, cam.width, CV_8UC3, cv::Scalar(255, 255, 255));
-  img.setTo(cv::Scalar(225, 225, 225), r.region);
-  for (const auto& loop : projectedOutline(r.skinned, cam)) {
-    std::vector<cv::Point> pts;
-    for (const auto& p : loop.pixels) pts.emplace_back(cvRound(p.x()), cvRound(p.y()));
-    cv::polylines(img, pts, true, cv::Scalar(200, 90, 30), 1, cv::LINE_AA);
-  }
-  for (const auto& c : r.session.curves) {
-    const Stroke& st = r.session.sketch.strokes[static_cast<std::size_t>(c.sketchStroke)];
-    std::vector<cv::Point> pts;
-    for (const auto& p : st.points) pts.emplace_back(cvRound(p.position.x()), cvRound(p.position.y()));
-    cv::polylines(img, pts, false, cv::Scalar(40, 40, 220), 2, cv::LINE_AA);
-    for (const auto& [si, ci] : c.anchors) {
-      const Eigen::Vector2d a = st.points[static_cast<std::size_t>(si)].position;
-      const Eigen::Vector2d b = cam.project(c.guidedContour.points[static_cast<std::size_t>(ci)]);
-      cv::line(img, cv::Point(cvRound(a.x()), cvRound(a.y())), cv::Point(cvRound(b.x()), cvRound(b.y())), cv::Scalar(40, 170, 40), 1, cv::LINE_AA);
-      cv::circle(img, cv::Point(cvRound(a.x()), cvRound(a.y())), 3, cv::Scalar(40, 170, 40), -1);
-    }
-  }
-  // The skeleton step's limbs: the template's before the step (magenta), the sketch's (orange), targets (dots).
-  auto poly = [&](const std::vector<Eigen::Vector2d>& path, const cv::Scalar& colour) {
-    std::vector<cv::Point> pts;
-    for (const auto& p : path) pts.emplace_back(cvRound(p.x()), cvRound(p.y()));
-    cv::polylines(img, pts, false, colour, 1, cv::LINE_AA);
-  };
-  for (const auto& l : r.limbs.rig) poly(l.path, cv::Scalar(200, 40, 200));
-  for (const auto& l : r.limbs.sketch) poly(l.path, cv::Scalar(0, 140, 255));
-  for (const auto& j : r.limbs.sketchJoints) cv::circle(img, cv::Point(cvRound(j.position.x()), cvRound(j.position.y())), 2, cv::Scalar(0, 100, 200), -1);
-  for (const auto& [s, t] : r.limbs.pairs) {
-    const auto& a = r.limbs.sketch[static_cast<std::size_t>(s)].path.back();
-    const auto& b = r.limbs.rig[static_cast<std::size_t>(t)].path.back();
-    cv::line(img, cv::Point(cvRound(a.x()), cvRound(a.y())), cv::Point(cvRound(b.x()), cvRound(b.y())), cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
-  }
-  return img;
-}
 
 } // namespace
+
+bool ModelCommands::parsed() const { return (o_->set && o_->set->parsed()) || o_->model->parsed(); }
 
 bool ModelCommands::run(int& status) {
   const Options& o = *o_;
@@ -180,7 +146,7 @@ bool ModelCommands::run(int& status) {
   meshDamage(r.skinned, r.mesh, r.handles.vertices, {}, dq);
   meshDamage(mesh, r.mesh, r.handles.vertices, {}, total);
   const DeformationQuality contour = deformationQuality(r.skinned, r.mesh, session, r.handles.vertices);
-  if (!o.matchingPng.empty()) writeImage(o.matchingPng, matchingImage(r));
+  if (!o.matchingPng.empty()) writeImage(o.matchingPng, sb::modelMatchingFigure(r));
   if (!o.gallery.empty()) {
     requireDisplay("sketchbench model --gallery");
     OffscreenRenderer renderer;
@@ -210,5 +176,23 @@ bool ModelCommands::run(int& status) {
   status = 0;
   return true;
 }
+
+namespace {
+class ModelCommand final : public Command {
+public:
+  explicit ModelCommand(CLI::App& app) : c_(app) {}
+  bool parsed() const override { return c_.parsed(); }
+  int run(const RunContext&) override {
+    int status = 1;
+    c_.run(status);
+    return status;
+  }
+
+private:
+  ModelCommands c_;
+};
+} // namespace
+
+std::unique_ptr<Command> makeModelCommands(CLI::App& app) { return std::make_unique<ModelCommand>(app); }
 
 } // namespace sb::cli

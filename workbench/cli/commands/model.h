@@ -15,6 +15,7 @@ class ModelCommands {
 public:
   explicit ModelCommands(CLI::App& app); // registers the subcommand
   ~ModelCommands();
+  bool parsed() const; // one of its subcommands was given
   // Runs the parsed subcommand: true (and `status` set) when ours was given.
   bool run(int& status);
 

@@ -1,4 +1,5 @@
-#include "workbench/cli/retrieval_commands.h"
+#include "workbench/cli/commands/retrieval.h"
+#include "workbench/cli/commands/command.h"
 
 #include <cstdio>
 #include <filesystem>
@@ -127,6 +128,11 @@ ojson indexSummary(const SketchIndex& idx, const std::string& path) {
 std::string meshPathOf(const std::string& spec) { return spec.rfind("cgal:", 0) == 0 ? cgalMesh(spec.substr(5)) : spec; }
 
 } // namespace
+
+bool RetrievalCommands::parsed() const {
+  const Options& o = *o_;
+  return o.build->parsed() || o.merge->parsed() || o.info->parsed() || o.retrieve->parsed() || o.frames->parsed() || o.views->parsed();
+}
 
 bool RetrievalCommands::run(int& status, const std::string& commandLine) {
   Options& o = *o_;
@@ -273,5 +279,23 @@ bool RetrievalCommands::run(int& status, const std::string& commandLine) {
   }
   return false;
 }
+
+namespace {
+class RetrievalCommand final : public Command {
+public:
+  explicit RetrievalCommand(CLI::App& app) : c_(app) {}
+  bool parsed() const override { return c_.parsed(); }
+  int run(const RunContext& ctx) override {
+    int status = 1;
+    c_.run(status, ctx.commandLine);
+    return status;
+  }
+
+private:
+  RetrievalCommands c_;
+};
+} // namespace
+
+std::unique_ptr<Command> makeRetrievalCommands(CLI::App& app) { return std::make_unique<RetrievalCommand>(app); }
 
 } // namespace sb::cli

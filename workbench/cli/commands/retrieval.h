@@ -14,6 +14,7 @@ class RetrievalCommands {
 public:
   explicit RetrievalCommands(CLI::App& app); // registers the subcommands
   ~RetrievalCommands();
+  bool parsed() const; // one of its subcommands was given
   // Runs the parsed subcommand: true (and `status` set) when one of ours was given.
   bool run(int& status, const std::string& commandLine);
 

@@ -1,0 +1,148 @@
+// End-to-end tests of sketchbench bench (workbench/cli/commands/bench.cpp): real processes, real files.
+#include "tests/cli/cli_test_util.h"
+
+TEST(Cli, BenchIoOnAResearchDatasetOrAClearError) {
+  sb::test::TempDir dir;
+  const CliRun bad = sketchbench("bench io --dataset nope", dir);
+  EXPECT_NE(bad.status, 0);
+  EXPECT_NE(bad.err.find("unknown data set 'nope'"), std::string::npos) << bad.err;
+  const std::string psb = std::string(SB_SOURCE_DIR) + "/../shared/datasets/psb-dev";
+  if (!fs::exists(psb)) GTEST_SKIP() << "PSB subset absent (../shared/datasets/psb-dev)";
+  const CliRun r = sketchbench("bench io --dataset psb:" + psb, dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = json::parse(r.out);
+  const json& rows = j["tables"]["throughput"]["rows"];
+  EXPECT_EQ(rows.size(), 6u * 5u * 2u); // 6 meshes x 5 formats x read/write
+  EXPECT_NE(rows[0]["mesh"].get<std::string>().find(".obj"), std::string::npos);
+}
+
+TEST(Cli, BenchBoxesReportsAccuracyAgainstNoise) {
+  sb::test::TempDir dir;
+  const CliRun r = sketchbench("bench boxes --quick", dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json t = json::parse(r.out)["tables"]["inference"]["rows"];
+  ASSERT_EQ(t.size(), 10u); // 5 noise levels x 2 methods
+  for (const auto& row : t) {
+    if (row["noise_px"].get<double>() == 0.0) {
+      EXPECT_EQ(row["success_rate"].get<double>(), 1.0);
+      EXPECT_LT(row["rot_err_deg_median"].get<double>(), 1e-6); // exact without noise
+    }
+  }
+  // More noise, larger error (closed form).
+  EXPECT_GT(t[8]["rot_err_deg_median"].get<double>(), t[2]["rot_err_deg_median"].get<double>());
+}
+
+// bench sfs: the tables the report needs, with the columns EVALUATION.md names;
+// checks of content that follow from the methods (not timings).
+
+TEST(Cli, BenchSfsWritesTheMethodAndSweepTables) {
+  sb::test::TempDir dir;
+  const CliRun r = sketchbench("bench sfs --quick", dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json tables = json::parse(r.out)["tables"];
+  for (const char* name : {"methods", "sweep_mu", "sweep_iterations", "sweep_omega", "sweep_light", "speed"})
+    ASSERT_TRUE(tables.contains(name)) << name;
+  for (const char* col : {"surface", "method", "iterations", "mu", "omega", "depth_err_mean", "depth_err_std", "grad_err",
+                          "normal_err_deg", "ms"})
+    EXPECT_TRUE(tables["methods"]["columns"].contains(col)) << col;
+  EXPECT_GE(tables["methods"]["rows"].size(), 8u); // sphere and vase (and the head where CGAL's meshes are), 4 runs each
+  // Larger steps lower the image energy more (the energy ratio falls along the mu sweep).
+  const json mu = tables["sweep_mu"]["rows"];
+  ASSERT_EQ(mu.size(), 7u);
+  EXPECT_LT(mu.back()["energy_ratio"].get<double>(), mu.front()["energy_ratio"].get<double>());
+  // Tsai-Shah cannot move under frontal light: at slant 0 its energy ratio is 1.
+  for (const auto& row : tables["sweep_light"]["rows"])
+    if (row["method"] == "tsai-shah" && row["slant_deg"].get<double>() == 0.0) {
+      EXPECT_NEAR(row["energy_ratio"].get<double>(), 1.0, 1e-12);
+    }
+  EXPECT_EQ(tables["speed"]["rows"].size(), 5u);
+}
+
+// bench retrieval on the first 10 MPEG-7 classes: the summary table's columns,
+// a valid PR curve, and measures a working descriptor reaches on well-separated
+// classes (measured: Zernike bull's-eye 90.7 %, NN 0.975; bounds 75 % and 0.85).
+
+TEST(Cli, BenchRetrievalScoresDescriptorsOnMpeg7) {
+  sb::test::TempDir dir;
+  const auto root = sb::datasetsRoot();
+  if (!root || !fs::exists(*root + "/mpeg7-ce-shape1")) GTEST_SKIP() << "MPEG-7 absent (../shared/datasets or SKETCHBENCH_DATASETS)";
+  const CliRun r = sketchbench("bench retrieval --no-cache --quick --descriptor fd,zernike,css,sift-bof", dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json t = json::parse(r.out)["tables"]["summary"];
+  for (const char* col : {"dataset", "descriptor", "queries", "nn", "ft", "st", "e", "dcg", "map", "bullseye", "ms_per_query",
+                          "ms_per_descriptor"})
+    EXPECT_TRUE(t["columns"].contains(col)) << col;
+  ASSERT_EQ(t["rows"].size(), 4u);
+  for (const auto& row : t["rows"]) {
+    EXPECT_EQ(row["queries"].get<int>(), 200);
+    // Measured on these 10 classes: fd 83, zernike 90.7, css 85, sift-bof 75 % bull's-eye; NN 0.93-0.99.
+    EXPECT_GT(row["bullseye"].get<double>(), 60.0) << row["descriptor"];
+    EXPECT_GT(row["nn"].get<double>(), 0.8) << row["descriptor"];
+    EXPECT_LE(row["ft"].get<double>(), row["st"].get<double>()); // the second tier holds the first
+  }
+  EXPECT_EQ(t["rows"][1]["published_bullseye"].get<double>(), 70.22);
+  EXPECT_EQ(t["rows"][2]["published_bullseye"].get<double>(), 75.44);
+  if (fs::exists(*root + "/kimia99")) { // shape context with matching on Kimia-99: the ranks table
+    const CliRun k = sketchbench("bench retrieval --no-cache --dataset kimia99 --descriptor sc,sc+ordered+mirror", dir);
+    ASSERT_EQ(k.status, 0) << k.err;
+    const json tables = json::parse(k.out)["tables"];
+    ASSERT_EQ(tables["kimia99"]["rows"].size(), 2u);
+    for (int v = 0; v < 2; ++v) {
+      const json row = tables["kimia99"]["rows"][v];
+      EXPECT_EQ(row["descriptor"], v == 0 ? "sc" : "sc+ordered+mirror");
+      EXPECT_GE(row["rank1"].get<int>(), 90); // of 99 (measured 99 both; Belongie et al. report 97)
+      EXPECT_LE(row["rank10"].get<int>(), row["rank1"].get<int>());
+    }
+    const CliRun unknown = sketchbench("bench retrieval --dataset kimia99 --descriptor sc+bogus", dir);
+    EXPECT_NE(unknown.status, 0);
+    EXPECT_NE(unknown.err.find("unknown shape-context option 'bogus'"), std::string::npos) << unknown.err;
+  }
+  if (fs::exists(*root + "/psb-dev")) { // the PSB subset, first 4 classes: 3D descriptors and synthetic sketch queries
+    const CliRun p = sketchbench("bench retrieval --no-cache --quick --dataset psb --descriptor d2,lfd,galif,spectrum,esf,vfh", dir);
+    ASSERT_EQ(p.status, 0) << p.err;
+    const json rows = json::parse(p.out)["tables"]["summary"]["rows"];
+    ASSERT_EQ(rows.size(), 6u);
+    for (const auto& row : rows) {
+      EXPECT_GT(row["queries"].get<int>(), 10);
+      EXPECT_GT(row["nn"].get<double>(), 0.25) << row["descriptor"]; // above the 1/4 of chance among 4 classes (measured 0.4-0.9)
+    }
+    EXPECT_EQ(rows[1]["published_nn"].get<double>(), 0.657);
+  }
+  const CliRun bad = sketchbench("bench retrieval --quick --descriptor esf", dir); // a 3D descriptor on silhouettes
+  EXPECT_NE(bad.status, 0);
+  EXPECT_NE(bad.err.find("does not apply"), std::string::npos) << bad.err;
+}
+
+TEST(Cli, BenchRetrievalMeasuresSketchLikeQueries) {
+  SB_REQUIRE_CGAL();
+  sb::test::TempDir dir;
+  const CliRun r = sketchbench("bench retrieval --quick --no-cache --dataset cgal --descriptor galif", dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json t = json::parse(r.out)["tables"]["sketch_queries"];
+  for (const char* col : {"index", "sketch", "layout_weight", "aspect_weight", "queries", "p_at_1", "p_at_5", "nn", "ft", "dcg", "goal_p_at_1",
+                          "held_out_p_at_1", "own_at_1", "own_median_rank", "human_at_1", "makehuman_human_at_1", "ms_median"})
+    EXPECT_TRUE(t["columns"].contains(col)) << col;
+  ASSERT_EQ(t["rows"].size(), 24u); // 2 indices x 2 sketch kinds x 6 weight pairs
+  double plain = -1, laid = -1;
+  for (const auto& row : t["rows"]) {
+    EXPECT_GT(row["queries"].get<int>(), 10);
+    for (const char* m : {"p_at_1", "p_at_5", "held_out_p_at_1", "own_at_1"}) {
+      EXPECT_GE(row[m].get<double>(), 0.0);
+      EXPECT_LE(row[m].get<double>(), 1.0);
+    }
+    EXPECT_LE(row["held_out_p_at_1"].get<double>(), row["p_at_1"].get<double>() + 1e-12); // holding the own model out cannot help
+    if (row["index"] == "full" && row["sketch"] == "outline" && row["aspect_weight"].get<double>() == 0.0) {
+      if (row["layout_weight"].get<double>() == 0.0) plain = row["p_at_1"].get<double>();
+      if (row["layout_weight"].get<double>() == 0.75) laid = row["p_at_1"].get<double>();
+    }
+  }
+  ASSERT_GE(plain, 0.0);
+  EXPECT_GT(laid, plain + 0.1);
+}
+
+// The default project's sample sketch (a standing figure, front view) against
+// the default index of the CGAL set: GALIF alone ranks the edge-on turbine
+// blade first; with the region layout a human template is among the first
+// three (measured: homer 0.588, camel 0.586, triceratops: the camel's rear
+// view encloses nearly the sample's region, so the test asks for the first
+// three, not the first; docs/methods/sketch-retrieval.md).

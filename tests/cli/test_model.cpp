@@ -1,0 +1,46 @@
+// End-to-end tests of sketchbench model (workbench/cli/commands/model.cpp): real processes, real files.
+#include "tests/cli/cli_test_util.h"
+
+TEST(Cli, ModelFromTheSampleSketchFollowsItAndReplaysAsASession) {
+  SB_REQUIRE_CGAL();
+  sb::test::TempDir dir;
+  const std::string sketch = std::string(SB_SOURCE_DIR) + "/datasets/default/sample_sketch.json";
+  const std::string out = dir.file("model.obj"), session = dir.file("session.json");
+  const CliRun r = sketchbench("model --sketch " + sketch + " --template " + cgal("man.off") + " --method arap --out " + out +
+                                   " --session-out " + session,
+                               dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json m = json::parse(r.out);
+  // The skeleton step poses and thickens the slim, wide-legged man towards the chunky sketch; the
+  // final deformation brings the outline closer still.
+  // (The man's curve skeleton differs from one fresh build of the rig cache to the next: CGAL's flow is not
+  // deterministic, rig_cache.h. Seen over rebuilt rigs: IoU 0.44 placed, 0.55-0.64 after the skeleton step.)
+  EXPECT_GT(m["iou_skeleton"].get<double>(), m["iou_placed"].get<double>() + 0.05) << r.out;
+  EXPECT_GT(m["iou_final"].get<double>(), 0.5) << r.out;
+  EXPECT_LT(m["fit_mean_px"].get<double>(), m["fit_placed_mean_px"].get<double>()) << r.out;
+  EXPECT_GE(m["iou_final"].get<double>(), m["iou_skeleton"].get<double>() - 0.03) << r.out;
+  EXPECT_GE(m["curves"].get<int>(), 1);
+  EXPECT_GE(m["joint_pairs"].size(), 4u);
+  EXPECT_EQ(m["skeleton"], "applied");
+  // `sketchbench deform` replays the saved session into the same model.
+  const std::string replay = dir.file("replay.obj");
+  const CliRun d = sketchbench("deform --session " + session + " --template " + cgal("man.off") + " --method arap --out " + replay, dir);
+  ASSERT_EQ(d.status, 0) << d.err;
+  const sb::TriMesh a = sb::readMesh(out), b = sb::readMesh(replay);
+  ASSERT_EQ(a.vertexCount(), b.vertexCount());
+  EXPECT_LT((a.V - b.V).rowwise().norm().maxCoeff(), 1e-4 * sb::boundingBox(a).diagonal());
+}
+
+TEST(Cli, ModelRefusesSketchesThatEncloseNothingNamingTheStage) {
+  SB_REQUIRE_CGAL();
+  sb::test::TempDir dir;
+  sb::Sketch one;
+  sb::Stroke s;
+  for (int i = 0; i < 50; ++i) s.points.push_back({Eigen::Vector2d(100 + 10 * i, 200 + 8 * i), 0.01 * i, 1.0});
+  one.strokes = {s};
+  sb::atomicWriteFile(dir.file("line.json"), sb::sketchToString(one));
+  const CliRun r = sketchbench("model --sketch " + dir.file("line.json") + " --template " + cgal("man.off") + " --out " + dir.file("m.obj"), dir);
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.err.find("model from sketch: sketch region"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir.file("m.obj")));
+}
