@@ -11,6 +11,7 @@ sb_library(sb_algorithms
     core/mesh_topology.cpp
     core/surface_locator.cpp
     core/bspline.cpp
+    core/param_schema.cpp
     contours/occluding_contours.cpp
     contours/zero_set.cpp
     contours/silhouette.cpp
@@ -36,7 +37,7 @@ sb_library(sb_algorithms
     boxes/box_inference.cpp
     boxes/box_fit.cpp
     boxes/box_io.cpp
-    boxes/cage_deformation.cpp
+    deformation/cage_deformation.cpp
     boxes/line_of_action.cpp
     boxes/sculpt.cpp
     boxes/sculpt_shape.cpp

@@ -1,5 +1,5 @@
 #pragma once
-// Mesh collections for the retrieval index (issue 4): a data set spec
+// Mesh collections for the retrieval index: a data set spec
 // (psb:DIR, cgal) as the index's model list, the mesh loader that reads them,
 // and query drawings read from a sketch JSON or an image.
 #include <cstdint>
@@ -15,12 +15,12 @@ namespace sb {
 
 // Throws sb::Error for an unknown spec or a broken collection (shape_sets.h).
 // Besides the mesh sets (psb:DIR, makehuman:DIR, cgal), "variants:N" is N
-// generated variants of the labelled CGAL meshes (issue 7's scale run: a
+// generated variants of the labelled CGAL meshes (the scale run: a
 // collection of any size without files): variant i is base mesh i mod B,
 // seeded by i, stretched by 0.8-1.25 along each axis, bent about its vertical
 // axis by up to 20 degrees over its height and turned by up to 30 degrees;
 // its class is the base's. Its file is the pseudo-path "variant:BASE#i".
-// Each model's upright frame (issue 24) comes from the data set's convention:
+// Each model's upright frame comes from the data set's convention:
 // PSB and MakeHuman are Y-up, front +Z; the CGAL set's exceptions (the man
 // and the mannequin-devil are Z-up, ...) are in datasets/default/cgal_frames.json;
 // a frames.json beside a collection's meshes overrides, model by model.

@@ -11,7 +11,7 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 
-#include "algorithms/boxes/cage_deformation.h"
+#include "algorithms/deformation/cage_deformation.h"
 #include "algorithms/core/error.h"
 #include "datasets/makehuman.h"
 #include "workbench/filters/vtk_conversions.h"

@@ -7,7 +7,7 @@
 // Gottschalk et al. 1996) whose root box is the entry's OBB representation.
 // Retrieval compares the user's box with those OBBs; the retrieved muscle is
 // fitted into the box by a cage deformation (3D mean value coordinates,
-// algorithms/boxes/cage_deformation.h) of its OBB cage.
+// algorithms/deformation/cage_deformation.h) of its OBB cage.
 #include <memory>
 #include <string>
 #include <vector>

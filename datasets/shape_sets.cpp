@@ -92,7 +92,7 @@ std::vector<std::pair<std::string, std::vector<int>>> parseClaFile(const std::st
 }
 
 const std::vector<std::pair<std::string, std::vector<std::string>>>& cgalMeshClasses() {
-  // Labels this project assigns to Debian's libcgal-demo meshes (issue 4: the embedded default set).
+  // Labels this project assigns to Debian's libcgal-demo meshes (the embedded default set).
   static const std::vector<std::pair<std::string, std::vector<std::string>>> classes = {
       {"humans", {"man.off", "homer.off", "armadillo.off"}},
       {"quadrupeds", {"elephant.off", "camel.off", "cow.off", "bull.off", "bear.off", "pig.off", "elk.off", "dino.off",

@@ -1,5 +1,5 @@
 #pragma once
-// 2D silhouette data sets for the retrieval benchmarks (issue 4; EVALUATION.md
+// 2D silhouette data sets for the retrieval benchmarks (EVALUATION.md
 // "2D protocols"): MPEG-7 CE-Shape-1 (`mpeg7:DIR`, GIF, the class the name
 // before the last '-'), Kimia-99 (`kimia99:DIR`, trainimage{class}_{i}.png) and
 // Tari-1000 (`tari:DIR`, obj{class}_{i}.png); short names resolve under the

@@ -1,5 +1,5 @@
 #pragma once
-// The modelling sketch set (issue 19): full-body sketches drawn, by a seeded
+// The modelling sketch set: full-body sketches drawn, by a seeded
 // generator, from the silhouettes of characters that are not the templates:
 // MakeHuman variants (when ../shared/datasets holds the MakeHuman data) and
 // CGAL characters, posed and proportioned differently from the templates

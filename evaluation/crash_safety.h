@@ -1,5 +1,5 @@
 #pragma once
-// Crash safety of project saves (issue 7, item 4): a child process saves a
+// Crash safety of project saves: a child process saves a
 // large project over and over, alternating two versions, and is killed with
 // SIGKILL at a random moment (every other trial: as soon as a save's
 // temporary file exists, so that kills land inside writes even on a loaded

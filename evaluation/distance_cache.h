@@ -1,5 +1,5 @@
 #pragma once
-// A disk cache of retrieval distance matrices (issue 4: "distance matrices are
+// A disk cache of retrieval distance matrices ("distance matrices are
 // cached per data set and parameters"), so a long run (shape context on
 // MPEG-7: about a million matchings) is paid once. The key names the
 // descriptor, its parameters, the cache format and every input file with its

@@ -1,5 +1,5 @@
 #pragma once
-// How well a model follows a whole-character sketch (issue 19; EVALUATION.md,
+// How well a model follows a whole-character sketch (EVALUATION.md,
 // Modelling from a sketch): the overlap of the sketch's enclosed region with
 // the model's projection, the distance from the silhouette strokes to the
 // model's visible outline, and the two-sided distance to the mesh the sketch

@@ -80,11 +80,11 @@ SectionResult boxesSection(const ReportContext& ctx);
 SectionResult sfsSection(const ReportContext& ctx);
 SectionResult reliabilitySection(const ReportContext& ctx);
 SectionResult retrievalSection(const ReportContext& ctx);
-// Sketch-like queries against the template collections (issue 24): the
+// Sketch-like queries against the template collections: the
 // sketch_queries table of the CGAL set, and of the PSB subset and the
 // MakeHuman set where the research data are there (full runs only).
 SectionResult sketchRetrievalSection(const ReportContext& ctx);
-// Modelling from one full-body sketch (issue 19) on the shipped sketch set.
+// Modelling from one full-body sketch on the shipped sketch set.
 SectionResult modellingSection(const ReportContext& ctx);
 
 } // namespace sb

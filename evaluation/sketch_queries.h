@@ -1,5 +1,5 @@
 #pragma once
-// Sketch-like retrieval queries and their measures (issue 24; EVALUATION.md
+// Sketch-like retrieval queries and their measures (EVALUATION.md
 // "Sketch queries"). Where no human sketches of a collection exist, a query is
 // made from a model the way a person draws it: seen from a random camera
 // between the indexed views (any azimuth, near eye level), its outline (the

@@ -8,7 +8,7 @@
 #include <ceres/rotation.h>
 
 #include "algorithms/boxes/box_inference.h"
-#include "algorithms/boxes/detail/ceres_options.h"
+#include "algorithms/boxes/ceres_options.h"
 #include "algorithms/core/error.h"
 
 namespace sb {

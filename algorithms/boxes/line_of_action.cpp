@@ -7,7 +7,7 @@
 #include <ceres/ceres.h>
 #include <Eigen/Geometry>
 
-#include "algorithms/boxes/detail/ceres_options.h"
+#include "algorithms/boxes/ceres_options.h"
 #include "algorithms/core/error.h"
 
 namespace sb {

@@ -39,7 +39,7 @@ struct ViewSpec {
 ViewSpec parseViewSpec(const std::string& text);
 
 // The upright frame of a model: which world direction is its up and which its
-// front (issue 24: the CGAL man is Z-up; view specs are meant about +Y with
+// front (the CGAL man is Z-up; view specs are meant about +Y with
 // azimuth 0 looking at the front). The default is the view-spec convention.
 struct ModelFrame {
   Eigen::Vector3d up{0, 1, 0};

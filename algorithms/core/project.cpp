@@ -29,8 +29,8 @@ std::string relativeTo(const std::string& path, const std::string& dir) {
 
 // A stored path made absolute. Format 2 refuses a relative path that leaves
 // the project folder ("../../x", "a/../../x"): only an absolute path, which
-// the user chose and can read in the file, may point elsewhere (issue 7,
-// security). Format 1 files, whose writer stored outside files as "../...",
+// the user chose and can read in the file, may point elsewhere (a
+// security rule). Format 1 files, whose writer stored outside files as "../...",
 // are migrated: their paths resolve as written.
 std::string resolve(const std::string& path, const std::string& dir, int version, const std::string& what) {
   if (path.empty()) return path;

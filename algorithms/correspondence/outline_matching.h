@@ -1,5 +1,5 @@
 #pragma once
-// Automatic guided contours for a whole sketch (issue 19; thesis 3.3.3-3.3.4).
+// Automatic guided contours for a whole sketch (thesis 3.3.3-3.3.4).
 // In the thesis the user draws, for each sketched curve, the occluding
 // contour it redraws on the template (the guided contour) and ties the two by
 // anchors. Here both are proposed from the sketch alone:

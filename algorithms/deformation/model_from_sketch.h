@@ -1,5 +1,5 @@
 #pragma once
-// The thesis's online phase in one action (section 3.2, Fig. 16; issue 19):
+// The thesis's online phase in one action (section 3.2, Fig. 16):
 // a whole-character sketch and a template (retrieved, with the view it was
 // found in) become a model whose silhouette follows the sketch.
 //

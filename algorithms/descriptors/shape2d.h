@@ -1,6 +1,6 @@
 #pragma once
 // 2D shape descriptors of binary silhouettes (thesis chapter 2; ALGORITHMS.md
-// chapter 2; issue 4): the Fourier descriptor of the centroid distance and
+// chapter 2): the Fourier descriptor of the centroid distance and
 // Zernike moments. Each has its parameters in a Params struct and a distance.
 // Silhouettes are CV_8U images, non-zero inside the shape.
 #include <opencv2/core.hpp>

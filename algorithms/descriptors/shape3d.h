@@ -1,5 +1,5 @@
 #pragma once
-// 3D shape descriptors (thesis chapter 2; issue 4): the D2 shape distribution
+// 3D shape descriptors (thesis chapter 2): the D2 shape distribution
 // (Osada et al. 2002), the light field descriptor (Chen et al. 2003) and the
 // spherical harmonics descriptor (Kazhdan, Funkhouser, Rusinkiewicz 2003).
 #include <cstdint>

@@ -72,7 +72,7 @@ cv::Mat renderLineDrawing(const TriMesh& mesh, const Camera& camera, const Curva
 // (InvalidSketch) for an image without ink.
 cv::Mat normalizeDrawingImage(const cv::Mat& gray, int size, double fill = 0.9);
 
-// Synthetic sketch queries (issue 4: where no human sketches exist): a view's
+// Synthetic sketch queries (where no human sketches exist): a view's
 // lines made to look hand-drawn, seeded. Each line is resampled every
 // `spacing` pixels and displaced along its normal by a smooth random wobble
 // (amplitude `jitter`, wavelength about `wavelength` pixels), broken with

@@ -1,5 +1,5 @@
 #pragma once
-// The region a drawing encloses, and its coarse layout (issue 24). A bag of
+// The region a drawing encloses, and its coarse layout. A bag of
 // GALIF words forgets where the lines are: an edge-on turbine blade (one tall
 // rectangle) shares its long vertical strokes with a standing person, a camel
 // its legs with a table. What the bag forgets, the filled outline keeps: a

@@ -1,5 +1,5 @@
 #pragma once
-// The sketch-retrieval index (thesis 3.3.2.3; issue 4): per model and view
+// The sketch-retrieval index (thesis 3.3.2.3): per model and view
 // (line-drawing views, line_drawing.h) the GALIF bag of words (galif.h), with
 // the vocabulary and every parameter that made it; built in parallel with
 // progress and cancellation, in shards (`--shard i/n`) that merge into one
@@ -130,7 +130,7 @@ struct RetrievalHit {
 TermCounts describeDrawing(const SketchIndex& index, const cv::Mat& drawing);
 // The query drawing of a sketch's strokes (fitted like the views).
 cv::Mat sketchDrawing(const Sketch& sketch, const IndexParams& params);
-// A synthetic sketch query of a model (issue 4): a random ring view turned by
+// A synthetic sketch query of a model: a random ring view turned by
 // up to noise.viewJitterDeg in azimuth and elevation, its visible lines
 // sketchified (line_drawing.h) and fitted like the views. Seeded; the camera
 // it looked from is returned through `camera` when asked.

@@ -1,6 +1,6 @@
 #pragma once
-// Estimating a model's upright frame where its data set has no convention
-// (issue 24). The retrieval index turns its views about each model's up axis
+// Estimating a model's upright frame where its data set has no convention.
+// The retrieval index turns its views about each model's up axis
 // (ModelFrame, camera.h); a character lying on its back gives views no
 // sketch resembles. Characters and animals are modelled axis-aligned, so the
 // estimate picks signed world axes:

@@ -271,6 +271,43 @@ SfsResult tsaiShah(const cv::Mat& image, const cv::Mat& mask, const Reflectance&
   return out;
 }
 
+const ParamSchema<ShapeFromShadingOptions>& shapeFromShadingSchema() {
+  using O = ShapeFromShadingOptions;
+  static const ParamSchema<O> schema = [] {
+    ParamSchema<O> s("shape from shading", "thesis 4.3.2.1; Yang & Han 2007; Tsai & Shah 1994");
+    s.choice("Method", "Method", +[](O& o) -> std::string& { return o.method; }, {"yang-han", "tsai-shah"},
+             "Yang-Han descent on the hybrid reflectance, or the Tsai-Shah linear baseline", "thesis 4.3.2.1")
+        .real("Mu", "Step mu", +[](O& o) -> double& { return o.yangHan.mu; }, 1e-6, 10, "",
+              "Yang-Han gradient step (0.5 distorts the relief, Fig. 56)", "thesis 4.4, Fig. 56")
+        .integer("Iterations", "Iterations (Yang-Han)", +[](O& o) -> int& { return o.yangHan.iterations; }, 0, 100000, "",
+                 "gradient steps of Yang-Han", "thesis 4.4")
+        .integer("TsaiShahIterations", "Iterations (Tsai-Shah)", +[](O& o) -> int& { return o.tsaiShah.iterations; }, 0, 100000,
+                 "", "Newton steps of Tsai-Shah (usually 1-2 on synthetic images)", "Tsai & Shah 1994")
+        .real("KalmanNoise", "Measurement noise W (Tsai-Shah)", +[](O& o) -> double& { return o.tsaiShah.W; }, 1e-12, 1, "",
+              "the measurement noise of Tsai-Shah's Kalman form", "Tsai & Shah 1994")
+        .real("InitialVariance", "Initial variance S0 (Tsai-Shah)", +[](O& o) -> double& { return o.tsaiShah.S0; }, 1e-12, 1e12,
+              "", "the initial state variance of Tsai-Shah's Kalman form", "Tsai & Shah 1994")
+        .real("Omega", "Specular share w", +[](O& o) -> double& { return o.omega; }, 0, 1, "",
+              "share of the specular term in the hybrid reflectance", "thesis eq 4.6")
+        .real("Exponent", "Specular exponent K", +[](O& o) -> double& { return o.exponent; }, 1, 1000, "",
+              "sharpness of the specular term", "thesis eq 4.6")
+        .real("LightX", "Light x", +[](O& o) -> double& { return o.light.x(); }, -1e3, 1e3, "", "light direction along the columns",
+              "thesis 4.3.2.1")
+        .real("LightY", "Light y", +[](O& o) -> double& { return o.light.y(); }, -1e3, 1e3, "", "light direction down the rows",
+              "thesis 4.3.2.1")
+        .real("LightZ", "Light z", +[](O& o) -> double& { return o.light.z(); }, 1e-6, 1e3, "",
+              "light direction towards the viewer (> 0)", "thesis 4.3.2.1");
+    return s;
+  }();
+  return schema;
+}
+
+SfsResult shapeFromShading(const cv::Mat& image, const cv::Mat& mask, const ShapeFromShadingOptions& o, const ProgressFn& progress) {
+  if (o.method == "tsai-shah") return tsaiShah(image, mask, o.reflectance(), o.tsaiShah, progress);
+  if (o.method == "yang-han") return yangHan(image, mask, o.reflectance(), o.yangHan, progress);
+  throw Error(ErrorCode::InvalidArgument, "shape from shading: unknown method '" + o.method + "' (yang-han or tsai-shah)");
+}
+
 SfsErrors sfsErrors(const cv::Mat& height, const cv::Mat& truth, const cv::Mat& mask) {
   if (height.size() != truth.size() || height.size() != mask.size() || height.type() != CV_64F || truth.type() != CV_64F ||
       mask.type() != CV_8U)

@@ -9,6 +9,9 @@
 
 #include <Eigen/Core>
 
+#include <string>
+
+#include "algorithms/core/param_schema.h"
 #include "algorithms/core/progress.h"
 #include "algorithms/core/tri_mesh.h"
 
@@ -100,6 +103,26 @@ struct TsaiShahParams {
 
 SfsResult tsaiShah(const cv::Mat& image, const cv::Mat& mask, const Reflectance& R, const TsaiShahParams& params = {},
                    const ProgressFn& progress = {});
+
+// Everything one shape-from-shading run takes: the method, its parameters,
+// the light and the reflectance. Its schema is the one source of these
+// parameters for the filter, the command line and the workbench.
+struct ShapeFromShadingOptions {
+  std::string method = "yang-han"; // or "tsai-shah"
+  SfsParams yangHan;
+  TsaiShahParams tsaiShah;
+  double omega = 0;     // specular share w of the hybrid reflectance (eq 4.6)
+  double exponent = 20; // specular exponent K (eq 4.6)
+  Eigen::Vector3d light{0, 0, 1}; // x along columns, y down the rows, z towards the viewer (> 0)
+
+  Reflectance reflectance() const { return Reflectance::fromLight(light, omega, exponent); }
+};
+
+const ParamSchema<ShapeFromShadingOptions>& shapeFromShadingSchema();
+
+// The chosen method on `image` inside `mask`.
+SfsResult shapeFromShading(const cv::Mat& image, const cv::Mat& mask, const ShapeFromShadingOptions& options,
+                           const ProgressFn& progress = {});
 
 struct SfsErrors {
   double depthMean = 0, depthStd = 0; // |a z + b - z_gt| after the least-squares scale a and offset b, px

@@ -1,6 +1,6 @@
 #pragma once
-// Limb-by-limb pairing of a sketch skeleton with a template rig (issue 19;
-// thesis 3.3.5.1). Pairing single joints by proximity (joint_pairing.h)
+// Limb-by-limb pairing of a sketch skeleton with a template rig (thesis
+// 3.3.5.1). Pairing single joints by proximity (joint_pairing.h)
 // fails as soon as the pose differs: a raised arm's hand lies nearer the
 // template's head than its hand. Limbs keep the structure:
 //

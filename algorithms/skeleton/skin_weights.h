@@ -29,7 +29,7 @@ struct CurveSkeletonParams {
   double maxBoneLengthRatio = 0.15; // a skeleton branch is split into bones no longer than this x the mesh's bounding diagonal
   double pruneLengthRatio = 0.05;   // end branches shorter than this x the diagonal are pruned (spurs of the flow)
   // Diffusion steps of the automatic weights: with 20 a crease stays where a
-  // shoulder meets its arm when the whole limb turns (issue 19).
+  // shoulder meets its arm when the whole limb turns.
   int weightIterations = 80;
 };
 

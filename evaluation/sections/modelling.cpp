@@ -1,4 +1,4 @@
-// Report section "modelling" (issue 19): the whole online phase (sketch ->
+// Report section "modelling": the whole online phase (sketch ->
 // placement -> skeleton step -> automatic guided contours -> MVC / LME /
 // ARAP) on the shipped sketch set (datasets/sketch_set), each sketch drawn
 // from a character that is not its template, with the figures of

@@ -1,4 +1,4 @@
-// Report section "reliability" (issue 7): SIGKILL during the save of a large
+// Report section "reliability": SIGKILL during the save of a large
 // project, measured inside the report run (evaluation/crash_safety.h); and the
 // figures of the runs too long for a report, read from the files they leave:
 // fuzzing (build-fuzz/fuzz-log.tsv, written by ./run fuzz: summed per

@@ -1,4 +1,4 @@
-// Report section "retrieval" (issue 4; EVALUATION.md): 2D descriptors on a
+// Report section "retrieval" (EVALUATION.md): 2D descriptors on a
 // silhouette data set (MPEG-7 by default, Kimia-99, Tari-1000): the PSB
 // measures, the bull's-eye (MPEG-7, Tari) or the ranks 1-10 (Kimia-99), the
 // 20-point precision-recall curve, and the time per descriptor and per query,
@@ -288,7 +288,7 @@ DistanceRun meshDistances(const std::string& name, const std::vector<TriMesh>& m
 }
 
 
-// The index variants the sketch-query table compares (issue 24): the full
+// The index variants the sketch-query table compares: the full
 // line drawing (silhouette, occluding and suggestive contours) and the
 // outline alone.
 struct IndexVariant {
@@ -312,7 +312,7 @@ int humanClassOf(const std::vector<std::string>& classNames) {
   return -1;
 }
 
-// The classes the goals name (issue 24): humans and quadrupeds on the CGAL
+// The classes the goals name: humans and quadrupeds on the CGAL
 // set, every class elsewhere (empty = all).
 std::vector<int> goalClassesOf(const std::string& set, const std::vector<std::string>& classNames) {
   std::vector<int> out;
@@ -516,7 +516,7 @@ SectionResult retrievalSection(const ReportContext& ctx) {
               {"ms_per_query", msQuery},
               {"ms_per_descriptor", msDescriptor},
               {"from_cache", std::string(fromCache ? "yes" : "no")}});
-    if (run.index) { // the GALIF speed rows (issue 4: <= 20 ms, <= 10 ms for 100 x 32, build <= 60 s for 100 x 32)
+    if (run.index) { // the GALIF speed rows (<= 20 ms, <= 10 ms for 100 x 32, build <= 60 s for 100 x 32)
       const SketchIndex& idx = *run.index;
       const long long models = static_cast<long long>(idx.models.size()), views = idx.viewCount();
       const TimingStats desc = measure([&] { (void)describeDrawing(idx, run.sketch); }, 15, 2);
@@ -560,7 +560,7 @@ SectionResult retrievalSection(const ReportContext& ctx) {
         "against the GALIF index of every model's 32 line-drawing views, the sketched model held apart; ms_per_descriptor is per "
         "view for galif, whose speed rows (galif_speed) time the index built for the measures. Published figures: the full PSB test "
         "set (ours is a 14-class subset: compare the order, not the values). Distance matrices are cached (from_cache). "
-        "With galif, the sketch_queries table (issue 24): per model three sketch-like queries (a random camera between the views, "
+        "With galif, the sketch_queries table: per model three sketch-like queries (a random camera between the views, "
         "elevation -20 to 30; the outline alone, or with half the interior lines; wobbled, broken, over-stroked; jittered fill and offset) "
         "against the full and the outline index, with GALIF alone, the aspect term, the region layout (region_layout.h) and both; "
         "p_at_1 etc. follow the sketch protocol (the query's own model is a target), held_out_* leave it out, human_at_1 is the share "

@@ -6,7 +6,7 @@
 #include <Eigen/Geometry>
 
 #include "algorithms/boxes/box_inference.h"
-#include "algorithms/boxes/cage_deformation.h"
+#include "algorithms/deformation/cage_deformation.h"
 #include "algorithms/core/error.h"
 #include "tests/test_util.h"
 

@@ -199,7 +199,7 @@ TEST(Project, SaveLoadRoundTripWithRelativePaths) {
   EXPECT_EQ(back.sketch.strokes.size(), 1u);
 }
 
-// Security (issue 7): a relative path in a project file may not leave the
+// Security: a relative path in a project file may not leave the
 // project folder; a file the user chose outside it is stored by its absolute
 // path. Format 1 files (which stored outside files as "../...") are migrated.
 TEST(Project, PathsCannotLeaveTheProjectFolder) {

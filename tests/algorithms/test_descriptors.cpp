@@ -1,4 +1,4 @@
-// 2D shape descriptors (issue 4) on shapes whose answers are known: the
+// 2D shape descriptors on shapes whose answers are known: the
 // Zernike radial polynomials in closed form, a disk's vanishing non-radial
 // moments and Fourier coefficients, invariance to rotation, scale and
 // translation, and the data set naming rules.

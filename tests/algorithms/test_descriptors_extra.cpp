@@ -1,6 +1,6 @@
 // The shape context with linear assignment and TPS, curvature scale space,
 // SIFT + bag of features (2D), the shape spectrum and PCL's ESF and VFH (3D)
-// (issue 4), on inputs whose answers are known: hand-computed log-polar bins,
+//, on inputs whose answers are known: hand-computed log-polar bins,
 // assignments against exhaustive search, a convex shape without CSS peaks and
 // a star with one peak per arm, a sphere's caps and a saddle's saddles.
 #include <algorithm>

@@ -73,7 +73,9 @@ TEST(ExponentialMap, IsExactOnAnIrregularTiltedPlane) {
   const ExponentialMap disk = discreteExponentialMap(g, seed, p);
   for (int v = 0; v < g.vertexCount(); ++v) {
     EXPECT_EQ(disk.contains(v), disk.distance[v] <= 3.0);
-    if (!disk.contains(v)) EXPECT_TRUE(std::isnan(disk.uv(v, 0)));
+    if (!disk.contains(v)) {
+      EXPECT_TRUE(std::isnan(disk.uv(v, 0)));
+    }
   }
   EXPECT_LT(disk.order.size(), 60u);
 }

@@ -1,4 +1,4 @@
-// Modelling from one sketch (issue 19): the template's outline, the sketch's
+// Modelling from one sketch: the template's outline, the sketch's
 // region, the automatic stroke-to-outline matching, limb pairing, bone
 // thickening and the camera placement, on small hand-made inputs whose
 // answers are known.

@@ -1,4 +1,4 @@
-// Line-drawing views, GALIF + bag of features and the retrieval index (issue 4),
+// Line-drawing views, GALIF + bag of features and the retrieval index,
 // on small meshes and drawings whose answers are known.
 #include <cmath>
 #include <filesystem>
@@ -289,7 +289,7 @@ TEST(SketchIndex, SketchStrokesBecomeAFittedDrawing) {
   EXPECT_EQ(shardRange(10, 2, 3), (std::pair<int, int>(6, 10)));
 }
 
-// Upright models (issue 24): views turn about each model's own up axis.
+// Upright models: views turn about each model's own up axis.
 TEST(ModelFrames, ViewsOfAZUpModelTurnAboutZAndLookAtItsFront) {
   const ModelFrame zUp = makeModelFrame(parseAxis("+Z"), parseAxis("-Y"));
   const Eigen::Vector3d c(1, 2, 3);

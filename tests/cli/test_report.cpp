@@ -21,9 +21,9 @@ TEST(Cli, QuickReportWritesHtmlJsonAndCharts) {
   EXPECT_TRUE(j["sections"]["sfs"]["tables"].contains("sweep_light"));
   EXPECT_EQ(j["sections"]["sfs"]["charts"].size(), 5u);
   EXPECT_TRUE(fs::exists(dir.file("rep/sfs_previews.png")));
-  // Sketch retrieval (issue 24): the CGAL set's sketch-query table (the research sets join in full runs).
+  // Sketch retrieval: the CGAL set's sketch-query table (the research sets join in full runs).
   EXPECT_EQ(j["sections"]["sketch_retrieval"]["tables"]["sketch_queries_cgal"]["rows"].size(), 24u);
-  // Modelling from a sketch (issue 19): two CGAL sketches x three methods, the summary per method, the gallery.
+  // Modelling from a sketch: two CGAL sketches x three methods, the summary per method, the gallery.
   const json& ms = j["sections"]["modelling"]["tables"];
   EXPECT_EQ(ms["sketches"]["rows"].size(), 6u);
   EXPECT_EQ(ms["summary"]["rows"].size(), 3u);

@@ -46,7 +46,7 @@ TEST(Cli, IndexShardsMergeAndRetrieveTheSketchedModel) {
   EXPECT_EQ(std::count(blank.err.begin(), blank.err.end(), '\n'), 1) << blank.err;
 }
 
-// The sketch_queries table on a quick run (issue 24): both indices, both
+// The sketch_queries table on a quick run: both indices, both
 // sketch kinds, every weight pair; measured on this run (seeded): outline
 // sketches against the full index reach P@1 0.63 with GALIF alone and 0.84
 // with the region layout (0.75).
@@ -75,7 +75,7 @@ TEST(Cli, SampleSketchRetrievesAHumanTemplateAmongTheFirstFromTheCgalIndex) {
   EXPECT_EQ(q.cols, 2 * q.rows); // the drawing beside its region
 }
 
-// Estimated upright frames (issue 24) against the CGAL set's table: measured
+// Estimated upright frames against the CGAL set's table: measured
 // 10 of its 13 humans and quadrupeds agree (the man's +Z among them); the
 // estimates are written as a frames file that collections read back.
 

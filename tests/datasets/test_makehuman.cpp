@@ -163,7 +163,7 @@ TEST(MakeHumanSet, GeneratedOnceIntoTheCache) {
   else unsetenv("SKETCHBENCH_CACHE_DIR");
 }
 
-// variants:N (issue 7's scale run): N labelled pseudo-models over the CGAL set,
+// variants:N (the scale run): N labelled pseudo-models over the CGAL set,
 // generated deterministically (the same seed gives the same mesh), stretched
 // within 0.8-1.25 per axis, the topology of the base kept; bad counts refused.
 TEST(Variants, SeededVariantsOfTheCgalSet) {

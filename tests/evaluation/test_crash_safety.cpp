@@ -1,4 +1,4 @@
-// Crash-safe saving (issue 7, item 4): SIGKILL in the middle of saving a large
+// Crash-safe saving: SIGKILL in the middle of saving a large
 // project, many times at random moments; the project file must always load as
 // one of the two versions being saved.
 #include <gtest/gtest.h>

@@ -1,5 +1,5 @@
 #pragma once
-// Fuzz targets (issue 7, item 2): every reader of outside input, fed raw
+// Fuzz targets: every reader of outside input, fed raw
 // bytes. A target returns normally when the reader accepts the input or
 // refuses it with sb::Error (the clean refusal every reader promises); any
 // other exception, a crash, a sanitizer report or a hang is a finding.

@@ -820,8 +820,15 @@ private slots:
     QVERIFY(cv::imwrite(dir.filePath("photo.png").toStdString(), img8));
     QVERIFY(!w->transferDetail()); // nothing painted, no relief: refused, nothing lost
     QVERIFY(w->openReliefPhoto(dir.filePath("photo.png")));
-    w->findChild<QComboBox*>("sfsMethod")->setCurrentText("tsai-shah");
-    w->findChild<QSpinBox*>("sfsIterations")->setValue(2);
+    // The SFS panel is generated from the method's schema: the photo's light, Tsai-Shah.
+    auto* sfs = w->findChild<PropertyPanel*>("sfsProperties");
+    QVERIFY(sfs);
+    QCOMPARE(sfs->editorCount(), int(sb::shapeFromShadingSchema().fields().size()));
+    QCOMPARE(sfs->findChild<QSpinBox*>("property_TsaiShahIterations")->value(), sb::TsaiShahParams{}.iterations);
+    sfs->findChild<QComboBox*>("property_Method")->setCurrentText("tsai-shah");
+    sfs->findChild<QDoubleSpinBox*>("property_LightX")->setValue(0.3);
+    sfs->findChild<QDoubleSpinBox*>("property_LightY")->setValue(0.2);
+    QVERIFY(sfs->grab().toImage().save(QString(SB_BINARY_DIR) + "/gui-test-sfs-panel.png"));
     w->findChild<QDoubleSpinBox*>("reliefScale")->setValue(3.0);
     QVERIFY(w->computeRelief());
     QVERIFY(!w->reliefMesh().empty());
@@ -852,7 +859,7 @@ private slots:
     w->modelView()->renderer()->ResetCameraClippingRange();
   }
 
-  // Soak (issue 7, item 5): a long run of seeded random actions (mouse strokes,
+  // Soak: a long run of seeded random actions (mouse strokes,
   // primitives, mirror, transforms, levels, undo/redo, saves with a reload
   // check, the occasional union); then undo back to the start must restore the
   // document exactly. RSS at start and end is printed (the undo history keeps
@@ -938,7 +945,7 @@ private slots:
                            {"rss_start_mib", rssStart}, {"rss_end_mib", rssEnd}, {"undo_to_start_exact", true}});
   }
 
-  // Retrieval panel (issue 4): index two CGAL classes, sketch Homer's view
+  // Retrieval panel: index two CGAL classes, sketch Homer's view
   // (its visible lines as strokes), retrieve, load the best template with its
   // view's camera, then undo back to the start.
   void retrievalPanelRetrievesAndLoadsTheSketchedTemplate() {
@@ -975,7 +982,7 @@ private slots:
     QVERIFY(doc->sketch().strokes.size() != sketch.strokes.size());
   }
 
-  // Live retrieval (issue 24): with the dock's Live box checked, each stroke
+  // Live retrieval: with the dock's Live box checked, each stroke
   // queues a query off the GUI thread; strokes that come faster than queries
   // supersede them, and only the newest sketch's top five are shown, with the
   // time of descriptor + ranking in the dock.
@@ -1056,7 +1063,7 @@ private slots:
     QVERIFY(grayVariance(w->sketchPane()->grab().toImage()) > 10.0);
   }
 
-  // Autosave under SIGKILL (issue 7, item 4): a child workbench (this binary in
+  // Autosave under SIGKILL: a child workbench (this binary in
   // --autosave-worker mode) adds large strokes and autosaves after each, and
   // is killed at a random moment, many times over the same state folder. After
   // every kill the autosave must load and be a state the worker had, never a

@@ -1,4 +1,4 @@
-// The bad-input catalogue (issue 7, item 3; docs/bad-input.md): one test per
+// The bad-input catalogue (docs/bad-input.md): one test per
 // row, each feeding the class of bad input to the public entry point and
 // checking the clear error it must give (or the report that names the defect).
 // No row may crash, hang or return NaN silently.

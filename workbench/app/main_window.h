@@ -20,6 +20,8 @@
 #include "algorithms/core/polyline.h"
 #include "algorithms/core/progress.h"
 #include "algorithms/core/tri_mesh.h"
+#include "algorithms/sfs/shape_from_shading.h"
+#include "workbench/filters/property_table.h"
 
 namespace sb {
 struct RetrievalHit;
@@ -99,7 +101,7 @@ public:
   // strokes drawn along the silhouette shown under the sketch deform the mesh.
   bool useViewAsSketchCamera();
   bool deformToSketch(const QString& method); // "mvc", "lme" or "arap"; undoable
-  // The whole online phase from the sketch (issue 19; model_from_sketch.h):
+  // The whole online phase from the sketch (model_from_sketch.h):
   // the shown template placed under the sketch from the 3D view's direction,
   // the skeleton step, automatic guided contours and the final deformation;
   // one undo step restores sketch, curves, joint pairs and mesh.
@@ -227,7 +229,7 @@ public:
   bool loadRetrievedTemplate(int rank);
   int retrievalResultCount() const;
   QString retrievalResultName(int rank) const;
-  // Live retrieval (issue 24): with the dock's "Live" box checked (the
+  // Live retrieval: with the dock's "Live" box checked (the
   // default), each change of the sketch queues a query off the GUI thread; a
   // newer stroke supersedes an older query (its result is dropped). The top
   // five replace the list when the newest query is done.
@@ -404,10 +406,13 @@ private:
   void appendPrimitiveOverlay(std::vector<sb::Polyline2>& lines) const;
   QString primitiveTool_;
   QListWidget* primitiveList_ = nullptr;
-  QDoubleSpinBox *primRadius_ = nullptr, *falloffRadius_ = nullptr, *paintRadius_ = nullptr, *sfsMu_ = nullptr,
-                 *lightX_ = nullptr, *lightY_ = nullptr, *reliefScale_ = nullptr;
-  QSpinBox *sfsIterations_ = nullptr, *primLevel_ = nullptr;
-  QComboBox *sfsMethod_ = nullptr, *sweepChoice_ = nullptr;
+  QDoubleSpinBox *primRadius_ = nullptr, *falloffRadius_ = nullptr, *paintRadius_ = nullptr, *reliefScale_ = nullptr;
+  QSpinBox* primLevel_ = nullptr;
+  QComboBox* sweepChoice_ = nullptr;
+  // Shape from shading's parameters, edited in a panel generated from its schema.
+  sb::ShapeFromShadingOptions sfsOptions_;
+  sb::PropertyTable sfsTable_;
+  PropertyPanel* sfsPanel_ = nullptr;
   QLabel* reliefPreview_ = nullptr;
   QAction *vertexEditMode_ = nullptr, *paintMode_ = nullptr;
   QActionGroup* primitiveActions_ = nullptr;

@@ -45,6 +45,7 @@
 #include "workbench/app/commands.h"
 #include "workbench/app/document.h"
 #include "workbench/app/main_window.h"
+#include "workbench/app/property_panel.h"
 #include "workbench/app/sketch_pane.h"
 #include "workbench/app/vtk_view_widget.h"
 #include "workbench/app/workspaces.h"
@@ -128,26 +129,22 @@ void MainWindow::buildHybridMenu() {
   });
   falloffRadius_ = spin(0.01, 1e4, 30, 1, 2, "falloffRadius");
   form->addRow(tr("Vertex edit falloff radius"), falloffRadius_);
-  sfsMethod_ = new QComboBox;
-  sfsMethod_->addItems({"yang-han", "tsai-shah"});
-  sfsMethod_->setObjectName("sfsMethod");
-  form->addRow(tr("SFS method"), sfsMethod_);
-  sfsMu_ = spin(1e-4, 10, 0.02, 0.01, 4, "sfsMu");
-  form->addRow(tr("Step mu (Yang-Han)"), sfsMu_);
-  sfsIterations_ = new QSpinBox;
-  sfsIterations_->setRange(0, 100000);
-  sfsIterations_->setValue(10);
-  sfsIterations_->setObjectName("sfsIterations");
-  form->addRow(tr("Iterations"), sfsIterations_);
-  lightX_ = spin(-10, 10, 0.3, 0.05, 3, "lightX");
-  lightY_ = spin(-10, 10, 0.2, 0.05, 3, "lightY");
-  form->addRow(tr("Light x (columns)"), lightX_);
-  form->addRow(tr("Light y (rows down; z = 1)"), lightY_);
   reliefScale_ = spin(-100, 100, 1.0, 0.1, 2, "reliefScale");
   form->addRow(tr("Relief height scale"), reliefScale_);
   paintRadius_ = spin(0.01, 1e4, 40, 1, 2, "paintRadius");
   form->addRow(tr("Paint brush radius"), paintRadius_);
   layout->addLayout(form);
+  // Shape from shading: the panel generated from its schema, the same
+  // parameters (names, defaults, ranges) as the filter and `sketchbench sfs`.
+  sfsTable_.addSchema(sb::shapeFromShadingSchema(), &sfsOptions_);
+  sfsPanel_ = new PropertyPanel;
+  sfsPanel_->setObjectName("sfsProperties");
+  sfsPanel_->setTable(&sfsTable_, tr("Shape from shading"));
+  connect(sfsPanel_, &PropertyPanel::edited, this, [this](const std::string& name, const sb::PropertyValue& v) {
+    guarded(tr("Set %1").arg(QString::fromStdString(name)), [&] { sfsTable_.set(name, v); });
+    sfsPanel_->refresh();
+  });
+  layout->addWidget(sfsPanel_);
   reliefPreview_ = new QLabel(tr("no relief yet: Hybrid > Open photo for relief"));
   reliefPreview_->setObjectName("reliefPreview");
   reliefPreview_->setMinimumHeight(140);
@@ -480,24 +477,13 @@ bool MainWindow::computeRelief() {
     cv::Mat image;
     photo_.convertTo(image, CV_64F, 1.0 / 255);
     const cv::Mat mask = photo_ > 0;
-    const sb::Reflectance R = sb::Reflectance::fromLight(Eigen::Vector3d(lightX_->value(), lightY_->value(), 1.0));
-    sb::SfsResult r;
-    if (sfsMethod_->currentText() == "tsai-shah") {
-      sb::TsaiShahParams p;
-      p.iterations = sfsIterations_->value();
-      r = sb::tsaiShah(image, mask, R, p);
-    } else {
-      sb::SfsParams p;
-      p.mu = sfsMu_->value();
-      p.iterations = sfsIterations_->value();
-      r = sb::yangHan(image, mask, R, p);
-    }
+    const sb::SfsResult r = sb::shapeFromShading(image, mask, sfsOptions_);
     relief_ = sb::reliefMesh(r.height, mask, reliefScale_->value());
     const cv::Mat g = sb::heightPreview(r.height, mask);
     const QImage img(g.data, g.cols, g.rows, static_cast<int>(g.step), QImage::Format_Grayscale8);
     reliefPreview_->setPixmap(QPixmap::fromImage(img.copy()).scaled(200, 200, Qt::KeepAspectRatio, Qt::FastTransformation));
     log(tr("relief (%1): %2 x %3 px, %4 triangles, energy %5 -> %6, %7 ms")
-            .arg(sfsMethod_->currentText()).arg(photo_.cols).arg(photo_.rows).arg(relief_.faceCount())
+            .arg(QString::fromStdString(sfsOptions_.method)).arg(photo_.cols).arg(photo_.rows).arg(relief_.faceCount())
             .arg(r.energy.front(), 0, 'g', 4).arg(r.energy.back(), 0, 'g', 4).arg(r.ms, 0, 'f', 1));
   });
 }

@@ -1,4 +1,4 @@
-// The workbench's retrieval panel (thesis 3.3.2; issue 4): build or open a
+// The workbench's retrieval panel (thesis 3.3.2): build or open a
 // sketch-retrieval index, rank its models for the sketch in the sketch pane
 // (thumbnails of their best views with scores), and load the chosen template
 // with the camera of its best view, as the template workflow continues from

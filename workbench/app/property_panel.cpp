@@ -8,6 +8,8 @@
 #include <QLineEdit>
 #include <QSpinBox>
 #include <QVBoxLayout>
+#include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace sb::app {
@@ -60,7 +62,11 @@ void PropertyPanel::setTable(sb::PropertyTable* table, const QString& title) {
     }
     case sb::PropertyType::Double: {
       auto* sp = new QDoubleSpinBox;
-      sp->setDecimals(6);
+      // Enough decimals for the smallest positive value the range or the default holds (a step of 1e-6 shows).
+      double smallest = 1e-4;
+      for (double v : {spec.min, std::get<double>(spec.defaultValue)})
+        if (v > 0) smallest = std::min(smallest, v);
+      sp->setDecimals(std::clamp(static_cast<int>(std::ceil(-std::log10(smallest))) + 2, 6, 16));
       sp->setRange(spec.min, spec.max);
       sp->setSingleStep((spec.max - spec.min) / 100.0);
       connect(sp, qOverload<double>(&QDoubleSpinBox::valueChanged), this, [this, name](double v) {

@@ -8,6 +8,7 @@ sb_library(sb_vtk
     vtp_check.cpp
     image_io.cpp
     property_table.cpp
+    filter_registry.cpp
     vtkSbMeshClean.cpp
     vtkSbOccludingContours.cpp
     vtkSbBoxInference.cpp

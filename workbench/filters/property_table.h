@@ -9,24 +9,15 @@
 #include <variant>
 #include <vector>
 
+#include "algorithms/core/param_schema.h"
+
 namespace sb {
 
-enum class PropertyType { Bool, Int, Double, Enum, String };
-const char* propertyTypeName(PropertyType type);
-
-using PropertyValue = std::variant<bool, long long, double, std::string>;
-std::string toString(const PropertyValue& value);
-
-struct PropertySpec {
-  std::string name;  // identifier, e.g. "MergeTolerance"
-  std::string label; // shown in the GUI, e.g. "Merge tolerance"
-  PropertyType type = PropertyType::Double;
-  double min = 0, max = 0; // inclusive range (Int, Double)
-  PropertyValue defaultValue;
-  std::vector<std::string> choices; // Enum only
-  std::string unit;                 // e.g. "fraction of bbox diagonal"
-  std::string doc;                  // one line
-};
+// The property types and values are the parameter schemas' (param_schema.h).
+using PropertyType = ParamType;
+using PropertyValue = ParamValue;
+using PropertySpec = ParamSpec;
+inline const char* propertyTypeName(PropertyType type) { return paramTypeName(type); }
 
 class PropertyTable {
 public:
@@ -45,6 +36,18 @@ public:
   PropertyTable& addEnum(const std::string& name, const std::string& label, std::vector<std::string> choices,
                          const std::string& def, const std::string& doc, std::function<std::string()> get,
                          std::function<void(const std::string&)> set);
+
+  // Every parameter of a method's schema, bound to `params` (which must
+  // outlive the table); `modified` runs after each successful set.
+  template <class P> PropertyTable& addSchema(const ParamSchema<P>& schema, P* params, std::function<void()> modified = {}) {
+    for (const auto& f : schema.fields())
+      add(f.spec, [params, get = f.get] { return get(*params); },
+          [params, set = f.set, modified](const PropertyValue& v) {
+            set(*params, v);
+            if (modified) modified();
+          });
+    return *this;
+  }
 
   const std::vector<PropertySpec>& specs() const { return specs_; }
   bool has(const std::string& name) const;

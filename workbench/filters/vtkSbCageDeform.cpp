@@ -7,7 +7,7 @@
 #include <vtkObjectFactory.h>
 #include <vtkPolyData.h>
 
-#include "algorithms/boxes/cage_deformation.h"
+#include "algorithms/deformation/cage_deformation.h"
 #include "algorithms/core/error.h"
 #include "algorithms/core/timer.h"
 #include "workbench/filters/pipeline_util.h"

@@ -1,6 +1,6 @@
 #pragma once
 // vtkSbCageDeform: a mesh carried by its cage (3D mean value coordinates of
-// a closed triangle cage, Ju et al. 2005; algorithms/boxes/cage_deformation).
+// a closed triangle cage, Ju et al. 2005; algorithms/deformation/cage_deformation).
 // Input 0: the mesh. Input 1: the cage at rest. Input 2: the same cage
 // deformed (same vertices, same order). Output: the mesh deformed. The
 // coordinates are computed once and kept while inputs 0 and 1 are unchanged,

@@ -7,6 +7,7 @@
 // "energy_last", "ms".
 #include <vtkImageAlgorithm.h>
 
+#include "algorithms/sfs/shape_from_shading.h"
 #include "workbench/filters/property_table.h"
 
 class vtkSbShapeFromShading : public vtkImageAlgorithm, public sb::PropertyProvider {
@@ -16,6 +17,7 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   sb::PropertyTable& properties() override { return this->Table; }
+  const sb::ShapeFromShadingOptions& GetOptions() const { return this->Options; }
   std::string displayName() const override { return "Shape from shading"; }
 
 protected:
@@ -26,8 +28,6 @@ protected:
 private:
   vtkSbShapeFromShading(const vtkSbShapeFromShading&) = delete;
   void operator=(const vtkSbShapeFromShading&) = delete;
-  std::string Method = "yang-han";
-  double Mu = 0.02, Omega = 0, Exponent = 20, Light[3] = {0, 0, 1};
-  int Iterations = 10, TsaiShahIterations = 2;
+  sb::ShapeFromShadingOptions Options; // its properties are sb::shapeFromShadingSchema()'s
   sb::PropertyTable Table;
 };

@@ -1,5 +1,5 @@
 #pragma once
-// Sizes in a VTK XML PolyData file checked before VTK reads it (issue 7,
+// Sizes in a VTK XML PolyData file checked before VTK reads it (the rule:
 // "no reader trusts sizes or counts from a file before checking them against
 // the file's length"). VTK 9.1's vtkXMLPolyDataReader allocates what the file
 // declares (the element counts of each Piece, the block table of a compressed

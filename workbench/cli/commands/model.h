@@ -1,5 +1,5 @@
 #pragma once
-// `sketchbench model` (issue 19): the thesis's whole online phase from one
+// `sketchbench model`: the thesis's whole online phase from one
 // full-body sketch (algorithms/deformation/model_from_sketch.h), with the
 // template given or retrieved from an index. Kept apart from main.cpp like
 // the retrieval subcommands.

@@ -1,5 +1,5 @@
 #pragma once
-// The retrieval subcommands of sketchbench (issue 4): index build / merge /
+// The retrieval subcommands of sketchbench: index build / merge /
 // info, retrieve, views. Kept apart from main.cpp; they assemble the same
 // pipeline the GUI's retrieval panel uses (datasets/model_collection.h).
 #include <memory>

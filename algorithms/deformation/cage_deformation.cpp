@@ -1,4 +1,4 @@
-#include "algorithms/boxes/cage_deformation.h"
+#include "algorithms/deformation/cage_deformation.h"
 
 #include <cmath>
 
