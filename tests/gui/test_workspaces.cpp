@@ -10,6 +10,7 @@
 #include <QScreen>
 #include <QSettings>
 #include <QTabBar>
+#include <QTabWidget>
 #include <QTemporaryDir>
 #include <QtTest>
 
@@ -85,6 +86,12 @@ private slots:
       auto* bar = w->findChild<QTabBar*>("workspaceSwitcher");
       QVERIFY(bar);
       QCOMPARE(bar->tabText(bar->currentIndex()), name);
+
+      // The workspace's evaluation panel is in front.
+      auto* tabs = w->findChild<QTabWidget*>("evaluationTabs");
+      QVERIFY(tabs);
+      const char* front = ws == Workspace::Hybrid ? "SFS parameter sweeps" : ws == Workspace::Retrieval ? "Descriptor precision-recall" : "Mesh quality";
+      QCOMPARE(tabs->tabText(tabs->currentIndex()), QString(front));
 
       const QList<QDockWidget*> docks = seenDocks(*w);
       QStringList names;

@@ -348,7 +348,7 @@ void MainWindow::buildWorkspaces() {
     // The evaluation panel that belongs to the workspace comes to the front.
     if (ws == Workspace::Hybrid) showEvaluationPanel(sweepChart_);
     else if (ws == Workspace::Retrieval) showEvaluationPanel(prChart_);
-    else if (ws == Workspace::Template) showEvaluationPanel(qualityChart_);
+    else showEvaluationPanel(qualityChart_); // Template and Boxes: the mesh's quality
     log(tr("%1 workspace").arg(workspaceName(ws)));
   });
 
