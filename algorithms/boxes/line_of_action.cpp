@@ -7,10 +7,24 @@
 #include <ceres/ceres.h>
 #include <Eigen/Geometry>
 
-#include "algorithms/boxes/ceres_options.h"
+#include <ceres/ceres.h>
 #include "algorithms/core/error.h"
 
 namespace sb {
+
+namespace {
+// The small dense problems of the box module (box_fit.cpp and line_of_action.cpp
+// use the same settings): dense QR, Levenberg-Marquardt, quiet.
+ceres::Solver::Options smallDenseProblemOptions(int maxIterations = 50) {
+  ceres::Solver::Options opt;
+  opt.linear_solver_type = ceres::DENSE_QR;
+  opt.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
+  opt.max_num_iterations = maxIterations;
+  opt.logging_type = ceres::SILENT;
+  return opt;
+}
+} // namespace
+
 
 namespace {
 // The stroke as a cubic Hermite curve through its points (Catmull-Rom
