@@ -225,7 +225,10 @@ OutlineMatching matchStrokesToOutline(const Sketch& sketch, const cv::Mat& regio
       alongOf.emplace_back(unwrapped.begin() + first, unwrapped.begin() + last + 1);
     };
     for (int i = 0; i < n; ++i) {
-      const bool usable = onSilhouette[static_cast<std::size_t>(i)] && dist[static_cast<std::size_t>(i)] <= params.maxDistancePx;
+      const Sample& near = match[static_cast<std::size_t>(i)];
+      const auto& excluded = outline[static_cast<std::size_t>(near.loop)].excluded;
+      const bool usable = onSilhouette[static_cast<std::size_t>(i)] && dist[static_cast<std::size_t>(i)] <= params.maxDistancePx &&
+                          !(static_cast<std::size_t>(near.index) < excluded.size() && excluded[static_cast<std::size_t>(near.index)]);
       if (!usable) {
         closePiece(start, i - 1);
         start = -1;

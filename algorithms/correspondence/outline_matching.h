@@ -40,6 +40,7 @@ struct OutlineLoop {
   std::vector<Eigen::Vector2d> pixels;  // closed (the last joins the first), evenly spaced
   std::vector<Eigen::Vector3d> surface; // the surface point behind each pixel
   bool hole = false;                    // the border of a hole (between an arm and the body)
+  std::vector<char> excluded;           // samples no stroke may be matched to (empty: none); see modelFromSketch's fold release
 };
 
 struct OutlineParams {

@@ -211,39 +211,88 @@ ModelFromSketchResult modelFromSketch(const TriMesh& mesh, const Rig* rig, const
     r.skeletonMs = t.milliseconds();
   }
 
-  // Automatic guided contours on the aligned template.
-  reportProgress(progress, 0.5, "guided contours");
-  t.restart();
+  // Automatic guided contours on the aligned template, then the final
+  // deformation, replayed from the session exactly as `sketchbench deform`
+  // does; again with the outline near any fold left out (fold release).
+  std::vector<OutlineLoop> outline;
   try {
-    r.matching = matchStrokesToOutline(session.sketch, r.region, projectedOutline(r.skinned, session.camera, params.outline), params.matching);
+    outline = projectedOutline(r.skinned, session.camera, params.outline);
   } catch (const Error& e) {
     stageError("guided contours", e);
   }
-  session.sketch = r.matching.sketch;
-  session.curves = r.matching.curves;
-  r.messages = r.matching.messages;
-  r.contoursMs = t.milliseconds();
-
-  // The final deformation, replayed from the session exactly as `sketchbench deform` does.
-  reportProgress(progress, 0.65, std::string("the final deformation (") + deformationMethodName(params.deformation.method) + ")");
   TemplateDeformationParams dp = params.deformation;
   dp.automaticJoints = false;
-  // The skeleton step is done: deform the skinned mesh with the curves alone
-  // (replaying the whole session from the template skins it identically).
-  Session curvesOnly = session;
-  curvesOnly.jointPairs.clear();
-  curvesOnly.boneScales.clear();
+  const Eigen::MatrixX3d restNormals = faceNormals(r.skinned);
+  const double diagonal = (r.skinned.V.colwise().maxCoeff() - r.skinned.V.colwise().minCoeff()).norm();
+  const Sketch sketchPlaced = session.sketch;
   TemplateDeformationResult d;
-  try {
-    d = deformTemplate(r.skinned, curvesOnly, dp);
-  } catch (const Error& e) {
-    stageError(std::string("final deformation (") + deformationMethodName(dp.method) + ")", e);
+  for (int round = 0;; ++round) {
+    reportProgress(progress, 0.5, "guided contours");
+    t.restart();
+    OutlineMatching matching;
+    try {
+      matching = matchStrokesToOutline(sketchPlaced, r.region, outline, params.matching);
+    } catch (const Error& e) {
+      if (round == 0) stageError("guided contours", e);
+      break; // the release took every stretch: keep the previous round
+    }
+    const double contoursMs = t.milliseconds();
+    reportProgress(progress, 0.65, std::string("the final deformation (") + deformationMethodName(params.deformation.method) + ")");
+    // The skeleton step is done: deform the skinned mesh with the curves alone
+    // (replaying the whole session from the template skins it identically).
+    Session curvesOnly = session;
+    curvesOnly.sketch = matching.sketch;
+    curvesOnly.curves = matching.curves;
+    curvesOnly.jointPairs.clear();
+    curvesOnly.boneScales.clear();
+    TemplateDeformationResult attempt;
+    try {
+      attempt = deformTemplate(r.skinned, curvesOnly, dp);
+    } catch (const Error& e) {
+      if (round == 0) stageError(std::string("final deformation (") + deformationMethodName(dp.method) + ")", e);
+      break;
+    }
+    session.sketch = matching.sketch;
+    session.curves = matching.curves;
+    r.matching = std::move(matching);
+    r.contoursMs += contoursMs;
+    // Stage times add up over the rounds: the user waits for all of them.
+    r.correspondenceMs += attempt.correspondenceMs;
+    r.setupMs += attempt.setupMs;
+    r.solveMs += attempt.solveMs;
+    d = std::move(attempt);
+    r.foldRounds = round;
+    // Faces the deformation turned over, and the outline samples near them.
+    const Eigen::MatrixX3d n = faceNormals(d.mesh);
+    std::vector<Eigen::Vector3d> folds;
+    for (Eigen::Index f = 0; f < n.rows(); ++f)
+      if (restNormals.row(f).dot(n.row(f)) < 0)
+        folds.push_back((r.skinned.V.row(r.skinned.F(f, 0)) + r.skinned.V.row(r.skinned.F(f, 1)) + r.skinned.V.row(r.skinned.F(f, 2))).transpose() / 3.0);
+    if (folds.empty() || round >= params.foldReleaseRounds) break;
+    const double radius = params.foldReleaseRadius * (round + 1) * diagonal;
+    int released = 0;
+    for (OutlineLoop& loop : outline) {
+      loop.excluded.resize(loop.pixels.size(), 0);
+      for (std::size_t i = 0; i < loop.surface.size(); ++i) {
+        if (loop.excluded[i]) continue;
+        for (const Eigen::Vector3d& c : folds)
+          if ((loop.surface[i] - c).squaredNorm() < radius * radius) {
+            loop.excluded[i] = 1;
+            ++released;
+            break;
+          }
+      }
+    }
+    if (released == 0) break; // the folds lie away from every guided contour
+    r.releasedSamples += released;
   }
+  r.messages = r.matching.messages;
+  if (r.releasedSamples > 0)
+    r.messages.push_back("the outline near " + std::string(r.foldRounds == 1 ? "a fold" : "folds") + " of the final deformation (" +
+                         std::to_string(r.releasedSamples) + " outline samples) was left unmatched, the deformation run " +
+                         std::to_string(r.foldRounds) + " more time(s)");
   r.mesh = std::move(d.mesh);
   r.handles = std::move(d.handles);
-  r.correspondenceMs = d.correspondenceMs;
-  r.setupMs = d.setupMs;
-  r.solveMs = d.solveMs;
   r.regionVertices = d.regionVertices;
   r.session = std::move(session);
   r.totalMs = total.milliseconds();

@@ -58,6 +58,13 @@ struct ModelFromSketchParams {
   // (each scale is then averaged twice with its parent's and children's, so neighbours blend without a fold)
   OutlineParams outline;
   OutlineMatchParams matching;
+  // Fold release: where the final deformation turns faces over (thin
+  // fingers, a sole seen edge-on pulled onto a wobbly line), the outline
+  // near them (foldReleaseRadius of the bounding-box diagonal, growing by as
+  // much each round) is taken out of the matching and the deformation run
+  // again, at most foldReleaseRounds times. 0 rounds: no release.
+  int foldReleaseRounds = 3;
+  double foldReleaseRadius = 0.02;
 };
 
 struct ModelFromSketchResult {
@@ -72,6 +79,8 @@ struct ModelFromSketchResult {
   LimbPairing limbs;       // the skeleton step's limb pairs (empty when it did not apply)
   cv::Mat region;          // the sketch's enclosed region (canvas)
   std::vector<std::string> messages; // what was ignored or could not be used
+  int foldRounds = 0;                // final deformations run again by the fold release
+  int releasedSamples = 0;           // outline samples the fold release took out of the matching
   // Stage times, ms.
   double regionMs = 0, placementMs = 0, rigMs = 0, skeletonMs = 0, contoursMs = 0, correspondenceMs = 0, setupMs = 0, solveMs = 0,
          totalMs = 0;

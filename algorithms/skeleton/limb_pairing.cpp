@@ -17,7 +17,8 @@ double Limb::length() const {
 
 namespace {
 
-constexpr double kMaxTurn = 110.0 * 3.14159265358979323846 / 180.0; // a limb's chain does not turn back more than this
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kMaxTurn = 110.0 * kPi / 180.0; // a limb's chain does not turn back more than this
 
 // The point at arc-length share `f` (0..1) along a path.
 Eigen::Vector2d along(const std::vector<Eigen::Vector2d>& path, double f) {
@@ -32,7 +33,87 @@ Eigen::Vector2d along(const std::vector<Eigen::Vector2d>& path, double f) {
   return path.back();
 }
 
+double angleDeg(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  return std::acos(std::clamp(a.dot(b) / (a.norm() * b.norm()), -1.0, 1.0)) * 180.0 / kPi;
+}
+
 } // namespace
+
+std::vector<LimbSegment> limbSegments(const Limb& limb, const LimbPairingParams& params) {
+  const std::size_t n = limb.bones.size();
+  if (limb.path.size() != n + 1) throw Error(ErrorCode::InvalidArgument, "limb segments: a rig limb's path must have one point per bone and its base");
+  std::vector<double> len(n);
+  double total = 0;
+  for (std::size_t k = 0; k < n; ++k) total += len[k] = (limb.path[k + 1] - limb.path[k]).norm();
+  if (n == 0 || total < 1e-9) return {};
+  // Straight runs: a bone that turns away from its run's direction starts a
+  // new one (bones seen end-on join the run they are in).
+  std::vector<LimbSegment> runs;
+  for (std::size_t k = 0; k < n; ++k) {
+    const int b = static_cast<int>(k);
+    if (runs.empty()) {
+      runs.push_back({b, b});
+      continue;
+    }
+    LimbSegment& cur = runs.back();
+    const Eigen::Vector2d dir = limb.path[k] - limb.path[static_cast<std::size_t>(cur.first)];
+    const Eigen::Vector2d d = limb.path[k + 1] - limb.path[k];
+    const bool tiny = len[k] < params.minSegmentShare * total || dir.norm() < 1e-9;
+    if (tiny || angleDeg(dir, d) <= params.segmentTurnDeg) cur.last = b;
+    else runs.push_back({b, b});
+  }
+  auto length = [&](const LimbSegment& r) {
+    double l = 0;
+    for (int k = r.first; k <= r.last; ++k) l += len[static_cast<std::size_t>(k)];
+    return l;
+  };
+  // Tiny runs (a hand's last bones, a wobble of a curve skeleton) join the run before.
+  std::vector<LimbSegment> merged;
+  for (const LimbSegment& r : runs) {
+    if (!merged.empty() && length(r) < params.minSegmentShare * total) merged.back().last = r.last;
+    else merged.push_back(r);
+  }
+  // A short first run that leaves the limb's line (a clavicle, a hip bone)
+  // stays: the limb turns at its end, the shoulder or the hip.
+  // So does a longer first run across the limb's line (a curve skeleton's
+  // arm starts at the neck and runs along the shoulder); one as long as the
+  // rest is an upper arm bent at the elbow, and turns.
+  if (merged.size() > 1) {
+    const LimbSegment& first = merged.front();
+    const Eigen::Vector2d across = limb.path[static_cast<std::size_t>(first.last) + 1] - limb.path[static_cast<std::size_t>(first.first)];
+    const Eigen::Vector2d onwards = limb.path.back() - limb.path[static_cast<std::size_t>(first.last) + 1];
+    const bool crosses = across.norm() > 1e-9 && onwards.norm() > 1e-9 && angleDeg(across, onwards) > params.baseTurnDeg;
+    if (length(first) < params.baseShare * total || (crosses && length(first) < params.baseCrossShare * total)) merged.erase(merged.begin());
+  }
+  // A long straight run (an arm hanging straight) bends where it may: at
+  // the joint nearest its middle (the elbow, the knee).
+  std::vector<LimbSegment> out;
+  for (const LimbSegment& r : merged) {
+    const double l = length(r);
+    if (r.first == r.last || l < params.splitShare * total) {
+      out.push_back(r);
+      continue;
+    }
+    int best = r.first;
+    double acc = 0, bestGap = HUGE_VAL;
+    for (int k = r.first; k < r.last; ++k) {
+      acc += len[static_cast<std::size_t>(k)];
+      if (std::abs(acc - 0.5 * l) < bestGap) bestGap = std::abs(acc - 0.5 * l), best = k;
+    }
+    double upper = 0;
+    for (int k = r.first; k <= best; ++k) upper += len[static_cast<std::size_t>(k)];
+    if (std::min(upper, l - upper) < 2.0 * params.minSegmentShare * total) { // no joint near the middle: one piece
+      out.push_back(r);
+      continue;
+    }
+    out.push_back({r.first, best});
+    out.push_back({best + 1, r.last});
+  }
+  // A segment begins at a bone long enough to have a direction in the image.
+  for (LimbSegment& r : out)
+    while (r.first < r.last && len[static_cast<std::size_t>(r.first)] < 2.0) ++r.first;
+  return out;
+}
 
 std::vector<Limb> sketchLimbs(const SketchSkeleton& s) {
   const int nj = static_cast<int>(s.joints.size());
@@ -168,28 +249,40 @@ LimbPairing pairLimbs(const SketchSkeleton& sketch, const std::vector<Bone>& bon
   std::sort(out.pairs.begin(), out.pairs.end());
   for (const auto& [s, r] : out.pairs) {
     const Limb& rl = out.rig[static_cast<std::size_t>(r)];
-    // The sketch limb from where it passes the rig limb's base: a sketch's arm
-    // runs from the chest's junction, a rig's from the shoulder.
-    Limb sl = out.sketch[static_cast<std::size_t>(s)];
+    const Limb& whole = out.sketch[static_cast<std::size_t>(s)];
+    const std::vector<LimbSegment> segments = limbSegments(rl, params);
+    // The sketch limb from where it passes the first turned segment's pivot:
+    // a sketch's arm runs from the chest's junction, a rig's from the shoulder.
+    const Eigen::Vector2d pivot0 = rl.path[static_cast<std::size_t>(segments.empty() ? 0 : segments.front().first)];
+    std::vector<Eigen::Vector2d> sl = whole.path;
     std::size_t from = 0;
-    for (std::size_t i = 1; i + 1 < sl.path.size(); ++i)
-      if ((sl.path[i] - rl.path.front()).squaredNorm() < (sl.path[from] - rl.path.front()).squaredNorm()) from = i;
-    sl.path.erase(sl.path.begin(), sl.path.begin() + static_cast<std::ptrdiff_t>(from));
-    const Eigen::Vector2d ds = sl.path.back() - sl.path.front(), dr = rl.path.back() - rl.path.front();
-    const double turn = ds.norm() > 0 && dr.norm() > 0
-                            ? std::acos(std::clamp(ds.dot(dr) / (ds.norm() * dr.norm()), -1.0, 1.0)) * 180.0 / 3.14159265358979323846
-                            : 0.0;
-    out.turnDeg.push_back(turn);
-    if (turn < params.minTurnDeg) continue;
-    const double total = std::max(rl.length(), 1e-9);
-    double run = 0;
-    for (std::size_t k = 0; k < rl.bones.size(); ++k) {
-      const double step = (rl.path[k + 1] - rl.path[k]).norm();
-      run += step;
-      if (step < 2.0) continue; // a bone seen end-on has no direction in the image to turn
-      const std::string name = "limb" + std::to_string(s) + "." + std::to_string(k);
-      out.sketchJoints.push_back({name, along(sl.path, run / total)});
-      out.jointPairs.push_back({bones[static_cast<std::size_t>(rl.bones[k])].name + ":tail", name});
+    for (std::size_t i = 1; i + 1 < sl.size(); ++i)
+      if ((sl[i] - pivot0).squaredNorm() < (sl[from] - pivot0).squaredNorm()) from = i;
+    sl.erase(sl.begin(), sl.begin() + static_cast<std::ptrdiff_t>(from));
+    const Eigen::Vector2d ds = sl.back() - sl.front(), dr = rl.path.back() - pivot0;
+    out.turnDeg.push_back(ds.norm() > 0 && dr.norm() > 0 ? angleDeg(dr, ds) : 0.0);
+    if (segments.empty()) continue;
+    // Arc length of the rig limb from the first pivot to each path point.
+    std::vector<double> run(rl.path.size(), 0.0);
+    for (std::size_t k = 1; k < rl.path.size(); ++k) run[k] = run[k - 1] + (rl.path[k] - rl.path[k - 1]).norm();
+    const double base = run[static_cast<std::size_t>(segments.front().first)];
+    const double total = std::max(run.back() - base, 1e-9);
+    // Pose the limb segment by segment in the image, as alignBonesInView
+    // will: each segment turns about its pivot so that its end lands on the
+    // sketch limb at the same share of length; everything beyond turns with it.
+    std::vector<Eigen::Vector2d> P = rl.path;
+    for (const LimbSegment& seg : segments) {
+      const std::size_t a = static_cast<std::size_t>(seg.first), z = static_cast<std::size_t>(seg.last) + 1;
+      const Eigen::Vector2d target = along(sl, (run[z] - base) / total);
+      const Eigen::Vector2d cur = P[z] - P[a], want = target - P[a];
+      if (cur.norm() < 1e-9 || want.norm() < 1e-9) continue;
+      const double angle = std::atan2(cur.x() * want.y() - cur.y() * want.x(), cur.dot(want));
+      if (std::abs(angle) * 180.0 / kPi < params.minTurnDeg) continue;
+      const Eigen::Rotation2Dd R(angle);
+      for (std::size_t k = a + 1; k < P.size(); ++k) P[k] = P[a] + R * (P[k] - P[a]);
+      const std::string name = "limb" + std::to_string(s) + "." + std::to_string(seg.first);
+      out.sketchJoints.push_back({name, P[a + 1]});
+      out.jointPairs.push_back({bones[static_cast<std::size_t>(rl.bones[a])].name + ":tail", name});
     }
   }
   return out;

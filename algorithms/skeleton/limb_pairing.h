@@ -16,11 +16,19 @@
 //  - limbs are paired greedily, cheapest first, one to one, by how far their
 //    ends lie apart (share of the template's image height) plus how much
 //    their directions (base to end) differ;
-//  - every joint of a paired rig limb gets a target on the sketch limb at the
-//    same share of its length, measured from the sketch limb's point nearest
-//    the rig limb's base (a sketch's arm starts at the chest, a rig's at the
-//    shoulder), so the limb bends and turns as drawn
-//    (alignBonesInView then turns each bone towards its target).
+//  - a paired rig limb is posed as a chain of a few rigid segments
+//    (limbSegments): its straight runs of bones, a first run that is short
+//    or crosses the limb's line (a clavicle, a hip bone, a curve skeleton's
+//    stretch from the neck along the shoulder) left as it is, a long
+//    straight run split at the joint nearest its middle (the elbow, the
+//    knee). Segment by segment, base first, each turns about its pivot so
+//    that its end lands on the sketch limb at the same share of length,
+//    measured from the sketch limb's point nearest the first pivot (a
+//    sketch's arm starts at the chest, a rig's at the shoulder); the turned
+//    position of the segment's first bone's tail is that bone's target
+//    (alignBonesInView turns it there, and the bones after it follow).
+//    Aiming every bone at the medial axis instead zig-zags the chain along
+//    the axis's wobble and folds the skin at each joint.
 #include <string>
 #include <vector>
 
@@ -38,11 +46,14 @@ struct LimbPairingParams {
   double minSketchLimbShare = 0.06; // shorter sketch limbs (left-over spurs) are not paired: share of the template's image height
   double directionWeight = 0.5;   // cost = end distance / height + weight * (1 - cos(direction angle))
   double maxCost = 0.6;
-  // A paired limb that points within this angle of its sketch limb is left
-  // as it is (the final deformation takes up the rest): turning a limb about
-  // a joint placed off its centre (a curve skeleton's shoulder) dents the
-  // surface, worth it only for a real change of pose.
-  double minTurnDeg = 12.0;
+  // A segment that turns by less than this is left as it is (the final
+  // deformation takes up the rest).
+  double minTurnDeg = 3.0;
+  // limbSegments: a bone turning more than segmentTurnDeg from its run starts a new run; runs shorter than
+  // minSegmentShare of the limb join the previous one; a first run shorter than baseShare, or shorter than
+  // baseCrossShare and turning more than baseTurnDeg from the rest of the limb, stays put; runs longer than
+  // splitShare are split at their middle joint.
+  double segmentTurnDeg = 30.0, minSegmentShare = 0.08, baseShare = 0.25, baseTurnDeg = 50.0, baseCrossShare = 0.4, splitShare = 0.4;
 };
 
 struct Limb {
@@ -56,10 +67,18 @@ std::vector<Limb> sketchLimbs(const SketchSkeleton& skeleton);
 // The limbs of a rig seen in a camera (path: the first bone's head, then every bone's tail).
 std::vector<Limb> rigLimbs(const std::vector<Bone>& bones, const Camera& camera, double significantShare = 0.15);
 
+// A run of bones of a rig limb turned as one (indices into Limb::bones, inclusive).
+struct LimbSegment {
+  int first = 0, last = 0;
+};
+// The rigid segments a rig limb is posed by (see above), base first. Throws
+// sb::Error (InvalidArgument) when the limb's path does not match its bones.
+std::vector<LimbSegment> limbSegments(const Limb& limb, const LimbPairingParams& params = {});
+
 struct LimbPairing {
   std::vector<Limb> sketch, rig;
   std::vector<std::pair<int, int>> pairs; // (sketch limb, rig limb)
-  std::vector<double> turnDeg;            // per pair: the angle between the limbs' directions
+  std::vector<double> turnDeg;            // per pair: the angle between the limbs' directions (from the first pivot)
   std::vector<SketchPoint> sketchJoints;  // the targets, named "limbK.J"
   std::vector<JointPair> jointPairs;      // "BONE:tail" <-> "limbK.J"
 };

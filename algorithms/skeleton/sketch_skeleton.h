@@ -24,7 +24,7 @@ struct SketchSkeletonParams {
 struct SketchSkeleton {
   std::vector<Eigen::Vector2d> joints;    // canvas pixels
   std::vector<double> jointRadius;        // distance to the region's border, px
-  std::vector<int> jointDegree;           // 1 = end, >= 3 = junction
+  std::vector<int> jointDegree;           // bones meeting at the joint: 1 = end, >= 3 = junction
   std::vector<std::pair<int, int>> bones; // joint index pairs
   std::vector<std::vector<Eigen::Vector2d>> branches; // the pixel path of each bone
 };

@@ -252,6 +252,71 @@ TEST(LimbPairing, RaisedArmsPairWithTheRigsArmsAndTurnThem) {
   EXPECT_EQ(p.turnDeg.size(), p.pairs.size());
 }
 
+TEST(LimbSegments, AClavicleStaysAndAStraightArmBendsAtItsMiddleJoint) {
+  // A clavicle sideways, then four bones straight down: 10 + 4 x 20 px.
+  Limb arm;
+  arm.path = {{0, 0}, {10, 0}, {10, 20}, {10, 40}, {10, 60}, {10, 80}};
+  arm.bones = {0, 1, 2, 3, 4};
+  const std::vector<LimbSegment> s = limbSegments(arm);
+  ASSERT_EQ(s.size(), 2u);
+  EXPECT_EQ(s[0].first, 1); // the upper arm: bones 1-2 (the clavicle, bone 0, keeps its place)
+  EXPECT_EQ(s[0].last, 2);
+  EXPECT_EQ(s[1].first, 3); // the forearm: bones 3-4
+  EXPECT_EQ(s[1].last, 4);
+  // A long first run across the limb (a curve skeleton's neck-to-shoulder stretch) stays too.
+  Limb wide = arm;
+  wide.path = {{0, 0}, {40, 0}, {40, 20}, {40, 40}, {40, 60}, {40, 80}};
+  EXPECT_EQ(limbSegments(wide).front().first, 1);
+  // A bent limb is posed at its bend; the bones of a tiny hand ride on the forearm.
+  Limb bent;
+  bent.path = {{0, 0}, {0, 50}, {50, 50}, {52, 51}};
+  bent.bones = {0, 1, 2};
+  const std::vector<LimbSegment> b = limbSegments(bent);
+  ASSERT_EQ(b.size(), 2u);
+  EXPECT_EQ(b[0].first, 0);
+  EXPECT_EQ(b[0].last, 0);
+  EXPECT_EQ(b[1].first, 1);
+  EXPECT_EQ(b[1].last, 2);
+  Limb broken = arm;
+  broken.bones.pop_back();
+  EXPECT_THROW(limbSegments(broken), Error);
+}
+
+TEST(LimbPairing, AStraightRigArmFollowsASketchedElbowBendWithTwoRigidSegments) {
+  // A rig arm hanging straight down from the shoulder in four bones, after a
+  // short clavicle; a head and a leg give the junction. The sketch's upper
+  // arm hangs as the rig's, its forearm points sideways. Upper arm and
+  // forearm turn as two rigid pieces, the hand lands on the sketch's hand.
+  const std::vector<Bone> bones = {{"spine", -1, {0, 0, 0}, {0, 1, 0}},       {"clav", 0, {0, 1, 0}, {0.3, 1, 0}},
+                                   {"up1", 1, {0.3, 1, 0}, {0.3, 0.6, 0}},    {"up2", 2, {0.3, 0.6, 0}, {0.3, 0.2, 0}},
+                                   {"lo1", 3, {0.3, 0.2, 0}, {0.3, -0.2, 0}}, {"lo2", 4, {0.3, -0.2, 0}, {0.3, -0.6, 0}},
+                                   {"head", 0, {0, 1, 0}, {0, 1.5, 0}},       {"leg", -1, {0, 0, 0}, {-0.3, -1, 0}}};
+  const Camera cam = cameraForView({0, 0}, Eigen::Vector3d(0, 0.25, 0), 3.0, 400);
+  auto px = [&](double x, double y) { return cam.project({x, y, 0}); };
+  SketchSkeleton sk;
+  sk.joints = {px(0, 1), px(1.1, 0.2), px(0, 1.5), px(-0.3, -1)};
+  sk.jointDegree = {3, 1, 1, 1};
+  sk.jointRadius = {5, 5, 5, 5};
+  sk.bones = {{0, 1}, {0, 2}, {0, 3}};
+  sk.branches = {{px(0, 1), px(0.3, 1), px(0.3, 0.6), px(0.3, 0.2), px(0.7, 0.2), px(1.1, 0.2)},
+                 {px(0, 1), px(0, 1.5)},
+                 {px(0, 1), px(0, 0), px(-0.3, -1)}};
+  LimbPairingParams params;
+  params.maxCost = 2.0; // pairing is not what this test is about
+  const LimbPairing p = pairLimbs(sk, bones, cam, params);
+  JointTargets targets;
+  for (const auto& jp : p.jointPairs)
+    for (const auto& s : p.sketchJoints)
+      if (s.name == jp.sketchJoint) targets[jp.templateJoint] = s.position;
+  // One target on the arm: the forearm's first bone (the upper arm already hangs as drawn, the clavicle stays).
+  EXPECT_EQ(targets.count("lo1:tail"), 1u);
+  EXPECT_EQ(targets.count("clav:tail") + targets.count("up1:tail") + targets.count("up2:tail") + targets.count("lo2:tail"), 0u);
+  const auto T = alignBonesInView(bones, cam, targets);
+  EXPECT_LT((T[3] * bones[3].tail - Eigen::Vector3d(0.3, 0.2, 0)).norm(), 0.02); // the elbow stays
+  EXPECT_LT((T[5] * bones[5].tail - Eigen::Vector3d(1.1, 0.2, 0)).norm(), 0.02); // the hand on the sketch's
+  EXPECT_LT((T[4] * bones[4].tail - Eigen::Vector3d(0.7, 0.2, 0)).norm(), 0.02); // the forearm straight
+}
+
 TEST(LimbPairing, ASketchWithoutEndsIsRefused) {
   const std::vector<Bone> bones = {{"a", -1, {0, 0, 0}, {0, 1, 0}}, {"b", 0, {0, 1, 0}, {1, 1, 0}}, {"c", 0, {0, 1, 0}, {-1, 1, 0}}};
   SketchSkeleton ring;

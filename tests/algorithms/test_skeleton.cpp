@@ -1,13 +1,40 @@
 // Skeleton alignment in the view plane (thesis 3.3.5.1).
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+#include <numeric>
+
+#include <nlohmann/json.hpp>
+
 #include "algorithms/core/error.h"
+#include "algorithms/deformation/model_from_sketch.h"
 #include "algorithms/skeleton/skeleton.h"
 #include "algorithms/skeleton/sketch_skeleton.h"
 
 using namespace sb;
 
 namespace {
+// Components and ends of a skeleton's graph.
+struct GraphShape {
+  int components = 0, ends = 0;
+};
+GraphShape graphShape(const SketchSkeleton& s) {
+  std::vector<int> parent(s.joints.size());
+  std::iota(parent.begin(), parent.end(), 0);
+  auto root = [&](int x) {
+    while (parent[static_cast<std::size_t>(x)] != x) x = parent[static_cast<std::size_t>(x)];
+    return x;
+  };
+  for (const auto& [a, b] : s.bones) parent[static_cast<std::size_t>(root(a))] = root(b);
+  GraphShape g;
+  for (int j = 0; j < static_cast<int>(s.joints.size()); ++j) {
+    g.components += root(j) == j ? 1 : 0;
+    g.ends += s.jointDegree[static_cast<std::size_t>(j)] == 1 ? 1 : 0;
+  }
+  return g;
+}
+
 std::vector<Bone> arm() {
   return {{"upper", -1, {0, 0, 0}, {1, 0, 0}}, {"lower", 0, {1, 0, 0}, {2, 0, 0}}};
 }
@@ -95,6 +122,37 @@ TEST(SketchSkeleton, APlusShapeHasFourEndsAndAJunction) {
   }
   EXPECT_EQ(ends, 4);
   EXPECT_GE(junctions, 1);
+  // One tree: every bone joins the rest, no loop.
+  EXPECT_EQ(graphShape(s).components, 1);
+  EXPECT_EQ(s.bones.size() + 1, s.joints.size());
+  for (std::size_t j = 0; j < s.joints.size(); ++j) {
+    int degree = 0;
+    for (const auto& [a, b] : s.bones) degree += (a == static_cast<int>(j)) + (b == static_cast<int>(j));
+    EXPECT_EQ(degree, s.jointDegree[j]) << "joint " << j;
+  }
+}
+
+TEST(SketchSkeleton, EveryFullBodySketchOfTheSetIsOneTreeWithAHeadHandsAndFeet) {
+  // The modelling sketch set's MakeHuman outlines (wobbly, over-sketched, with
+  // gaps; datasets/sketch_set, kept in the project): thinning leaves
+  // junctions two pixels wide and node pixels beside branches, which once
+  // split these skeletons into pieces (an arm's branch running on up the
+  // neck, the other arm and a leg loose), so that no limb paired.
+  const std::filesystem::path dir = std::filesystem::path(SB_SOURCE_DIR) / "datasets/sketch_set";
+  int sketches = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind("mh", 0) != 0 || entry.path().extension() != ".json") continue;
+    std::ifstream in(entry.path());
+    const Sketch sketch = sketchFromJson(nlohmann::json::parse(in));
+    const SketchSkeleton s = sketchSkeleton(sketch, modelSketchSkeleton());
+    const GraphShape g = graphShape(s);
+    EXPECT_EQ(g.components, 1) << name;
+    EXPECT_EQ(s.bones.size() + 1, s.joints.size()) << name;
+    EXPECT_GE(g.ends, 5) << name;
+    ++sketches;
+  }
+  EXPECT_GE(sketches, 20);
 }
 
 TEST(SketchSkeleton, OpenStrokesEncloseNothing) {

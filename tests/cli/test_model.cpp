@@ -31,6 +31,30 @@ TEST(Cli, ModelFromTheSampleSketchFollowsItAndReplaysAsASession) {
   EXPECT_LT((a.V - b.V).rowwise().norm().maxCoeff(), 1e-4 * sb::boundingBox(a).diagonal());
 }
 
+TEST(Cli, ModelFromASetSketchOfAnotherBodyGivesAFoldFreeCharacterOnItsOutline) {
+  // A sketch of the set (datasets/sketch_set): a thin male MakeHuman body in
+  // an A pose, arms raised and legs apart against the template's rest pose,
+  // drawn in six wobbly strokes with gaps; the template is the average male.
+  const std::string mh = std::string(SB_SOURCE_DIR) + "/../shared/datasets/makehuman-hm08";
+  if (!fs::exists(mh)) GTEST_SKIP() << "MakeHuman hm08 data absent (../shared/datasets/makehuman-hm08)";
+  sb::test::TempDir dir;
+  const std::string sketch = std::string(SB_SOURCE_DIR) + "/datasets/sketch_set/mh5-male-minmuscle-minweight-A.json";
+  const CliRun r = sketchbench("model --sketch " + sketch + " --template makehuman:male-averagemuscle-averageweight-rest@12000 --method lme --out " +
+                                   dir.file("m.obj"),
+                               dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json m = json::parse(r.out);
+  // The skeleton step turns the arms and the legs (a segment already as drawn is left).
+  EXPECT_GE(m["joint_pairs"].size(), 4u) << r.out;
+  EXPECT_GT(m["iou_skeleton"].get<double>(), m["iou_placed"].get<double>() + 0.2) << r.out;
+  // The model lies on the sketch and no face is turned over (the fold release takes the outline
+  // of the fingers out of the matching where they folded).
+  EXPECT_GT(m["iou_final"].get<double>(), 0.9) << r.out;
+  EXPECT_LT(m["fit_mean_px"].get<double>(), 2.0) << r.out;
+  EXPECT_EQ(m["flipped_faces"].get<int>(), 0) << r.out;
+  EXPECT_TRUE(m["success"].get<bool>()) << r.out;
+}
+
 TEST(Cli, ModelRefusesSketchesThatEncloseNothingNamingTheStage) {
   SB_REQUIRE_CGAL();
   sb::test::TempDir dir;

@@ -1,6 +1,7 @@
 #include "workbench/cli/commands/model.h"
 #include "workbench/cli/commands/command.h"
 
+#include <filesystem>
 #include <iostream>
 #include <optional>
 
@@ -33,7 +34,7 @@ using ojson = nlohmann::ordered_json;
 
 struct ModelCommands::Options {
   CLI::App* model = nullptr;
-  std::string sketch, index, templ, view = "0,0", method = "lme", out, sessionOut, metrics, gallery, matchingPng;
+  std::string sketch, index, templ, view = "0,0", method = "lme", out, stagesOut, sessionOut, metrics, gallery, matchingPng;
   bool noSkeleton = false, noThicken = false;
   CLI::App* set = nullptr;
   std::string setOut;
@@ -51,6 +52,8 @@ ModelCommands::ModelCommands(CLI::App& app) : o_(std::make_unique<Options>()) {
   o.model->add_option("--view", o.view, "with --template: the view the sketch shows, AZIMUTH,ELEVATION in the model's upright frame");
   o.model->add_option("--method", o.method, "final deformation: mvc, lme or arap")->check(CLI::IsMember({"mvc", "lme", "arap"}));
   o.model->add_option("--out", o.out, "the model (obj, ply, stl, off, vtp, gltf)")->required();
+  o.model->add_option("--stages-out", o.stagesOut,
+                      "a folder for the template as placed and the mesh after the skeleton step (template.obj, skeleton_step.obj), vertex for vertex like the model");
   o.model->add_option("--session-out", o.sessionOut, "the session it built (sketchbench deform replays it; the workbench opens it)");
   o.model->add_option("--metrics", o.metrics, "stage times and fit figures as JSON (default: stdout)");
   o.model->add_option("--gallery", o.gallery, "PNG: sketch over the placed template, after the skeleton step and the model, front and side (needs X)");
@@ -131,6 +134,11 @@ bool ModelCommands::run(int& status) {
   const Rig useRig = rig ? *rig : cachedCurveSkeletonRig(mesh, params.curveSkeleton, &rigCached);
   const ModelFromSketchResult r = modelFromSketch(mesh, &useRig, view, sketch, params);
   writeMesh(r.mesh, o.out);
+  if (!o.stagesOut.empty()) {
+    std::filesystem::create_directories(o.stagesOut);
+    writeMesh(mesh, (std::filesystem::path(o.stagesOut) / "template.obj").string());
+    writeMesh(r.skinned, (std::filesystem::path(o.stagesOut) / "skeleton_step.obj").string());
+  }
   Session session = r.session;
   session.templateMesh = tplSpec;
   if (!o.sessionOut.empty()) saveSession(session, o.sessionOut);
@@ -154,6 +162,15 @@ bool ModelCommands::run(int& status) {
   }
   ojson pairs = ojson::array();
   for (const auto& jp : session.jointPairs) pairs.push_back({jp.templateJoint, jp.sketchJoint});
+  ojson limbs = ojson::array(); // the skeleton step's limb pairs: which sketch limb drives which rig limb, and by how much it turns
+  for (std::size_t k = 0; k < r.limbs.pairs.size(); ++k) {
+    const auto& [s, t] = r.limbs.pairs[k];
+    ojson bones = ojson::array();
+    for (int b : r.limbs.rig[static_cast<std::size_t>(t)].bones) bones.push_back(r.rig.bones[static_cast<std::size_t>(b)].name);
+    limbs.push_back({{"sketch_limb", s}, {"rig_bones", bones}, {"turn_deg", k < r.limbs.turnDeg.size() ? r.limbs.turnDeg[k] : 0.0}});
+  }
+  ojson scales = ojson::object();
+  for (const auto& [bone, sc] : session.boneScales) scales[bone] = sc;
   ojson messages = ojson::array();
   for (const auto& m : r.messages) messages.push_back(m);
   const bool success = fit.meanPx < 2.0 && iouModel > 0.9 && total.flippedFaces == 0;
@@ -162,7 +179,7 @@ bool ModelCommands::run(int& status) {
                    {"triangles", mesh.faceCount()}, {"strokes", sketch.strokes.size()}, {"curves", session.curves.size()},
                    {"interior_strokes", r.matching.interiorStrokes.size()}, {"messages", messages},
                    {"skeleton", r.skeletonApplied ? "applied" : "not applied"}, {"rig", rig ? "template" : (rigCached ? "curve skeleton (cached)" : "curve skeleton (built and cached)")},
-                   {"joint_pairs", pairs}, {"handles", r.handles.vertices.size()}, {"region_vertices", r.regionVertices},
+                   {"joint_pairs", pairs}, {"limbs", limbs}, {"bone_scales", scales}, {"handles", r.handles.vertices.size()}, {"region_vertices", r.regionVertices},
                    {"iou_placed", iouPlaced}, {"iou_skeleton", iouSkinned}, {"iou_final", iouModel},
                    {"fit_placed_mean_px", fitPlaced.meanPx}, {"fit_mean_px", fit.meanPx}, {"fit_p95_px", fit.p95Px}, {"fit_max_px", fit.maxPx},
                    {"contour_fit_mean_px", contour.fitMeanPx}, {"flipped_faces", total.flippedFaces}, {"flipped_final", dq.flippedFaces}, {"collapsed_share", dq.collapsedShare},
