@@ -24,7 +24,7 @@ sb_library(sb_evaluation
     modelling_metrics.cpp
   PUBLIC
     sb_datasets
-    VTK::ChartsCore VTK::ViewsContext2D VTK::RenderingContext2D VTK::RenderingContextOpenGL2
+    VTK::ChartsCore VTK::CommonColor VTK::ViewsContext2D VTK::RenderingContext2D VTK::RenderingContextOpenGL2
     VTK::IOImage VTK::RenderingFreeType)
 vtk_module_autoinit(TARGETS sb_evaluation MODULES ${SB_VTK_AUTOINIT_MODULES})
 

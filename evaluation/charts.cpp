@@ -7,6 +7,8 @@
 #include <vtkChartHistogram2D.h>
 #include <vtkChartLegend.h>
 #include <vtkChartXY.h>
+#include <vtkColor.h>
+#include <vtkColorSeries.h>
 #include <vtkColorTransferFunction.h>
 #include <vtkContextScene.h>
 #include <vtkContextView.h>
@@ -73,6 +75,8 @@ void validateChart(const ChartSpec& spec) {
   for (const auto& s : spec.series) {
     if (s.x.size() != s.y.size() || s.x.empty())
       throw Error(ErrorCode::InvalidArgument, "chart '" + spec.title + "': series '" + s.name + "' needs equal, non-empty x and y");
+    if (spec.stacked && s.x != spec.series.front().x)
+      throw Error(ErrorCode::InvalidArgument, "chart '" + spec.title + "': stacked series '" + s.name + "' must share the first series' x");
     if (!s.yError.empty() && s.yError.size() != s.y.size())
       throw Error(ErrorCode::InvalidArgument, "chart '" + spec.title + "': series '" + s.name + "' has a wrong error-bar count");
   }
@@ -120,7 +124,36 @@ vtkSmartPointer<vtkChartXY> makeChart(const ChartSpec& spec) {
   styleAxis(chart->GetAxis(vtkAxis::BOTTOM), spec.xLabel);
   styleAxis(chart->GetAxis(vtkAxis::LEFT), spec.yLabel);
   if (spec.logY) chart->GetAxis(vtkAxis::LEFT)->SetLogScale(true);
-  for (std::size_t si = 0; si < spec.series.size(); ++si) {
+  if (spec.type == ChartType::Bar && spec.stacked) {
+    // One bar plot: the first series as the base, each further one stacked
+    // on top (vtkPlotBar's input arrays 2, 3, ...), one label and colour each.
+    vtkNew<vtkTable> table;
+    vtkNew<vtkDoubleArray> x;
+    x->SetName("x");
+    for (double v : spec.series.front().x) x->InsertNextValue(v);
+    table->AddColumn(x);
+    vtkNew<vtkStringArray> labels;
+    vtkNew<vtkColorSeries> colours;
+    colours->SetColorScheme(vtkColorSeries::CUSTOM);
+    colours->ClearColors();
+    for (std::size_t si = 0; si < spec.series.size(); ++si) {
+      const ChartSeries& s = spec.series[si];
+      vtkNew<vtkDoubleArray> y;
+      y->SetName(("s" + std::to_string(si)).c_str());
+      for (double v : s.y) y->InsertNextValue(v);
+      table->AddColumn(y);
+      labels->InsertNextValue(s.name);
+      const unsigned char* col = kPalette[si % 8];
+      colours->AddColor(vtkColor3ub(col[0], col[1], col[2]));
+    }
+    auto* bar = vtkPlotBar::SafeDownCast(chart->AddPlot(vtkChart::BAR));
+    bar->SetInputData(table, "x", "s0");
+    for (std::size_t si = 1; si < spec.series.size(); ++si) bar->SetInputArray(static_cast<int>(si) + 1, "s" + std::to_string(si));
+    bar->SetColorSeries(colours);
+    bar->SetLabels(labels);
+    chart->SetShowLegend(true);
+  }
+  for (std::size_t si = 0; si < spec.series.size() && !(spec.type == ChartType::Bar && spec.stacked); ++si) {
     const ChartSeries& s = spec.series[si];
     const unsigned char* col = kPalette[si % 8];
     vtkSmartPointer<vtkTable> table = seriesTable(s);
@@ -164,6 +197,12 @@ vtkSmartPointer<vtkChartXY> makeChart(const ChartSpec& spec) {
     double hi = 0;
     for (const auto& s : spec.series)
       for (double v : s.y) hi = std::max(hi, v);
+    if (spec.stacked)
+      for (std::size_t i = 0; i < spec.series.front().y.size(); ++i) {
+        double sum = 0;
+        for (const auto& s : spec.series) sum += i < s.y.size() ? s.y[i] : 0.0;
+        hi = std::max(hi, sum);
+      }
     if (!spec.logY) {
       y->SetBehavior(vtkAxis::FIXED);
       y->SetRange(0, hi > 0 ? hi * 1.1 : 1.0);

@@ -27,6 +27,7 @@ struct ChartSpec {
   std::string title, xLabel, yLabel;
   std::vector<ChartSeries> series;
   std::vector<std::string> categories; // Bar: one label per x = 0, 1, ...
+  bool stacked = false;                 // Bar: the series stacked on one another (one bar per x), not side by side
   bool logY = false;
   // HeatMap: values(row, col) drawn as cells, row 0 at the bottom.
   Eigen::MatrixXd heat;

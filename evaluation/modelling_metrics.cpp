@@ -22,6 +22,15 @@ double maskIoU(const cv::Mat& a, const cv::Mat& b) {
   return uni > 0 ? static_cast<double>(inter) / uni : 0.0;
 }
 
+double sketchIoU(const cv::Mat& sketchRegion, const cv::Mat& projection) {
+  if (sketchRegion.type() != CV_8U) throw Error(ErrorCode::InvalidArgument, "sketch IoU: the sketch region must be CV_8U");
+  cv::Mat centre;
+  // sketchRegion's 3 px lines reach 2 px beyond their centre once the inside is filled (measured: a square drawn
+  // on 100..300 fills 98..302, on any canvas: the line width is in canvas pixels).
+  cv::erode(sketchRegion, centre, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(5, 5)));
+  return maskIoU(centre, projection);
+}
+
 std::vector<double> strokeToSilhouettePx(const TriMesh& mesh, const Camera& camera, const Sketch& sketch, const cv::Mat* region,
                                          double tolPx) {
   const cv::Mat mask = projectionMask(mesh, camera);

@@ -20,6 +20,13 @@ cv::Mat projectionMask(const TriMesh& mesh, const Camera& camera);
 // |A n B| / |A u B| of two masks of one size (0 when both are empty).
 double maskIoU(const cv::Mat& a, const cv::Mat& b);
 
+// The overlap of a sketch's enclosed region (sketchRegion: the strokes drawn
+// 3 px wide, the inside filled) with a model's projection. The region is
+// first eroded by the 2 px its border lies beyond the strokes' centre lines:
+// with the ink counted, a model lying exactly on the lines loses a 2 px band
+// all round, about 0.08 of the IoU on a slim figure in a 1024 px canvas.
+double sketchIoU(const cv::Mat& sketchRegion, const cv::Mat& projection);
+
 // Distance of every point of the strokes to the border of the mesh's
 // projection in the camera (the visible silhouette), px scaled to a 1024 px view.
 // With `region` (the sketch's enclosed region, sketchRegion), only the points

@@ -42,6 +42,7 @@ add_executable(sb_unit_tests
   evaluation/test_retrieval_metrics.cpp
   evaluation/test_sketch_queries.cpp
   evaluation/test_deformation_metrics.cpp
+  evaluation/test_modelling_metrics.cpp
   evaluation/test_line_figures.cpp
   reliability/test_bad_input.cpp
   datasets/test_makehuman.cpp

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <set>
 
 #include <opencv2/imgproc.hpp>
 
@@ -204,6 +205,41 @@ ModelFromSketchResult modelFromSketch(const TriMesh& mesh, const Rig* rig, const
       session.jointPairs = r.limbs.jointPairs;
       if (params.thickenBones) session.boneScales = boneThicknessFromSketch(mesh, r.rig, session, r.region, params);
       r.skinned = skeletonDeform(mesh, r.rig, session);
+      // Thickening release: neighbouring bones thickened about different
+      // axes (a clavicle's, an upper arm's) can turn the skin between them
+      // over in the blend. The bones that carry the turned faces (weight over
+      // 0.1 at one of their corners) move halfway
+      // back to their own size, with their parents and children, and the mesh
+      // is skinned again.
+      const Eigen::MatrixX3d rest = faceNormals(mesh);
+      for (int round = 0; round < params.thickeningReleaseRounds && !session.boneScales.empty(); ++round) {
+        const Eigen::MatrixX3d now = faceNormals(r.skinned);
+        std::set<int> hit;
+        for (Eigen::Index f = 0; f < now.rows(); ++f) {
+          if (rest.row(f).dot(now.row(f)) >= 0) continue;
+          for (int c = 0; c < 3; ++c)
+            for (SkinWeights::InnerIterator it(r.rig.weights, mesh.F(f, c)); it; ++it)
+              if (it.value() > 0.1) hit.insert(static_cast<int>(it.col()));
+        }
+        if (hit.empty()) break;
+        std::set<int> release = hit;
+        for (int b : hit) {
+          if (r.rig.bones[static_cast<std::size_t>(b)].parent >= 0) release.insert(r.rig.bones[static_cast<std::size_t>(b)].parent);
+          for (int c = 0; c < static_cast<int>(r.rig.bones.size()); ++c)
+            if (r.rig.bones[static_cast<std::size_t>(c)].parent == b) release.insert(c);
+        }
+        bool changed = false;
+        for (int b : release) {
+          const auto it = session.boneScales.find(r.rig.bones[static_cast<std::size_t>(b)].name);
+          if (it == session.boneScales.end()) continue;
+          it->second = 1.0 + 0.5 * (it->second - 1.0);
+          if (std::abs(it->second - 1.0) <= 0.02) session.boneScales.erase(it);
+          changed = true;
+        }
+        if (!changed) break;
+        r.skinned = skeletonDeform(mesh, r.rig, session);
+        ++r.thickeningReleases;
+      }
       r.skeletonApplied = true;
     } catch (const Error& e) {
       stageError("skeleton step", e);

@@ -55,6 +55,7 @@ struct ModelFromSketchParams {
   bool thickenBones = true;
   double minThickening = 0.75, maxThickening = 1.6;
   double minThickenedBoneShare = 0.05; // shorter bones (share of the posed rig's image height) keep their size
+  int thickeningReleaseRounds = 4;      // bones under skin the thickening turned over go halfway back, at most this often
   // (each scale is then averaged twice with its parent's and children's, so neighbours blend without a fold)
   OutlineParams outline;
   OutlineMatchParams matching;
@@ -79,6 +80,7 @@ struct ModelFromSketchResult {
   LimbPairing limbs;       // the skeleton step's limb pairs (empty when it did not apply)
   cv::Mat region;          // the sketch's enclosed region (canvas)
   std::vector<std::string> messages; // what was ignored or could not be used
+  int thickeningReleases = 0;        // times the thickening release re-skinned the mesh
   int foldRounds = 0;                // final deformations run again by the fold release
   int releasedSamples = 0;           // outline samples the fold release took out of the matching
   // Stage times, ms.

@@ -133,12 +133,12 @@ SectionResult modellingSection(const ReportContext& ctx) {
         meshDamage(r.skinned, r.mesh, r.handles.vertices, {}, dq);   // the final deformation's own damage
         meshDamage(mt.mesh, r.mesh, r.handles.vertices, {}, total);  // the model against the template: the skeleton step's too
         const FitSummary fit = summarizeFit(strokeToSilhouettePx(r.mesh, cam, sketch, &r.region));
-        const double iou = maskIoU(r.region, projectionMask(r.mesh, cam));
+        const double iou = sketchIoU(r.region, projectionMask(r.mesh, cam));
         const bool success = fit.meanPx < 2.0 && iou > 0.9 && total.flippedFaces == 0;
         row["curves"] = static_cast<long long>(r.session.curves.size());
         row["joint_pairs"] = static_cast<long long>(r.session.jointPairs.size());
-        row["iou_placed"] = maskIoU(r.region, projectionMask(mt.mesh, cam));
-        row["iou_skeleton"] = maskIoU(r.region, projectionMask(r.skinned, cam));
+        row["iou_placed"] = sketchIoU(r.region, projectionMask(mt.mesh, cam));
+        row["iou_skeleton"] = sketchIoU(r.region, projectionMask(r.skinned, cam));
         row["iou_final"] = iou;
         row["fit_mean_px"] = fit.meanPx;
         row["fit_p95_px"] = fit.p95Px;
@@ -204,21 +204,26 @@ SectionResult modellingSection(const ReportContext& ctx) {
               {"fit_mean_px_median", median(fit)}, {"truth_distance_median", median(dist)},
               {"flipped_free_share", n ? static_cast<double>(clean) / n : 0.0}, {"total_ms_median", median(total)}});
   }
-  // The stage times (medians), one bar group per stage.
+  // The stage times (medians), stacked: one bar per method, its height the whole action.
   ChartSpec chart;
   chart.type = ChartType::Bar;
-  chart.title = "Modelling from a sketch: median stage times (retrieval and the template's rig excluded)";
+  chart.stacked = true;
+  chart.title = "Modelling from a sketch: median stage times, stacked (retrieval and the template's rig excluded)";
   chart.yLabel = "ms";
-  chart.categories = {"region + placement", "skeleton step", "guided contours", "correspondence + set-up", "solve"};
-  for (const char* m : methods) {
-    ChartSeries cs{m, {}, {}, {}};
-    for (int k = 0; k < 5; ++k) {
+  const char* stageNames[5] = {"region + placement", "skeleton step", "guided contours", "correspondence + set-up", "solve"};
+  std::vector<const char*> shown;
+  for (const char* m : methods)
+    if (!stages[m].empty()) shown.push_back(m);
+  for (const char* m : shown) chart.categories.push_back(m);
+  for (int k = 0; k < 5 && !shown.empty(); ++k) {
+    ChartSeries cs{stageNames[k], {}, {}, {}};
+    for (std::size_t i = 0; i < shown.size(); ++i) {
       std::vector<double> v;
-      for (const auto& st : stages[m]) v.push_back(st[static_cast<std::size_t>(k)]);
-      cs.x.push_back(k);
+      for (const auto& st : stages[shown[i]]) v.push_back(st[static_cast<std::size_t>(k)]);
+      cs.x.push_back(static_cast<double>(i));
       cs.y.push_back(median(v));
     }
-    if (!stages[m].empty()) chart.series.push_back(cs);
+    chart.series.push_back(cs);
   }
   if (!chart.series.empty()) out.charts.push_back({chart, "modelling_stages.png"});
   std::string rigs;

@@ -112,6 +112,44 @@ TEST(Charts, EveryChartTypeRendersToAPng) {
   }
 }
 
+TEST(Charts, StackedBarsPutEachSeriesOnTopOfThePrevious) {
+  SB_REQUIRE_DISPLAY();
+  test::TempDir dir;
+  ChartSpec c;
+  c.type = ChartType::Bar;
+  c.stacked = true;
+  c.categories = {"a", "b"};
+  c.series.push_back({"base", {0, 1}, {20, 20}, {}});
+  c.series.push_back({"top", {0, 1}, {10, 10}, {}});
+  const std::string p = dir.file("stacked.png");
+  renderChartPng(c, p, 400, 300);
+  cv::Mat img = readImage(p, ImageReadMode::Color8);
+  // The topmost row of each series' colour (palette: blue, then orange). Side
+  // by side the orange bars (10) would end below the blue ones (20); stacked
+  // they end above them, at 30.
+  auto topRow = [&](int b, int g, int r) {
+    for (int y = 0; y < img.rows; ++y)
+      for (int x = 0; x < img.cols * 3 / 4; ++x) { // the legend sits on the right
+        const cv::Vec3b v = img.at<cv::Vec3b>(y, x);
+        if (std::abs(v[0] - b) < 8 && std::abs(v[1] - g) < 8 && std::abs(v[2] - r) < 8) return y;
+      }
+    return img.rows;
+  };
+  const int blue = topRow(178, 114, 0), orange = topRow(0, 159, 230);
+  ASSERT_LT(blue, img.rows);
+  ASSERT_LT(orange, img.rows);
+  EXPECT_LT(orange, blue);
+  // The same series side by side: the orange bars end lower.
+  c.stacked = false;
+  renderChartPng(c, p, 400, 300);
+  img = readImage(p, ImageReadMode::Color8);
+  EXPECT_GT(topRow(0, 159, 230), topRow(178, 114, 0));
+  c.stacked = true;
+  ChartSpec bad = c;
+  bad.series[1].x = {0, 2};
+  EXPECT_THROW(validateChart(bad), Error);
+}
+
 TEST(Report, EnvironmentSectionWritesAllFiles) {
   SB_REQUIRE_DISPLAY();
   test::TempDir dir;

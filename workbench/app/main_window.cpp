@@ -1283,7 +1283,7 @@ bool MainWindow::modelFromSketch(const QString& method) {
     undo_->endMacro();
     sb::DeformationQuality damage;
     sb::meshDamage(r.skinned, r.mesh, r.handles.vertices, {}, damage);
-    lastModelRun_.iou = sb::maskIoU(r.region, sb::projectionMask(r.mesh, r.session.camera));
+    lastModelRun_.iou = sb::sketchIoU(r.region, sb::projectionMask(r.mesh, r.session.camera));
     lastModelRun_.fitMeanPx = sb::summarizeFit(sb::strokeToSilhouettePx(r.mesh, r.session.camera, sketch, &r.region)).meanPx;
     lastModelRun_.totalMs = r.totalMs;
     lastModelRun_.curves = static_cast<int>(r.session.curves.size());

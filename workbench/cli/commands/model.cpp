@@ -145,9 +145,9 @@ bool ModelCommands::run(int& status) {
 
   // Figures: the overlap with the sketch's region at each stage, the fit of the silhouette strokes, damage.
   const Camera& cam = session.camera;
-  const double iouPlaced = maskIoU(r.region, projectionMask(mesh, cam));
-  const double iouSkinned = maskIoU(r.region, projectionMask(r.skinned, cam));
-  const double iouModel = maskIoU(r.region, projectionMask(r.mesh, cam));
+  const double iouPlaced = sketchIoU(r.region, projectionMask(mesh, cam));
+  const double iouSkinned = sketchIoU(r.region, projectionMask(r.skinned, cam));
+  const double iouModel = sketchIoU(r.region, projectionMask(r.mesh, cam));
   const FitSummary fitPlaced = summarizeFit(strokeToSilhouettePx(mesh, cam, sketch, &r.region));
   const FitSummary fit = summarizeFit(strokeToSilhouettePx(r.mesh, cam, sketch, &r.region));
   DeformationQuality dq, total;
