@@ -207,11 +207,18 @@ ModelFromSketchResult modelFromSketch(const TriMesh& mesh, const Rig* rig, const
       r.skinned = skeletonDeform(mesh, r.rig, session);
       // Thickening release: neighbouring bones thickened about different
       // axes (a clavicle's, an upper arm's) can turn the skin between them
-      // over in the blend. The bones that carry the turned faces (weight over
-      // 0.1 at one of their corners) move halfway
+      // over in the blend. The bones that carry the faces turned over against
+      // the unthickened pose (weight over 0.1 at one of their corners) move halfway
       // back to their own size, with their parents and children, and the mesh
       // is skinned again.
-      const Eigen::MatrixX3d rest = faceNormals(mesh);
+      // Faces count against the posed, unthickened skin: folds of the pose
+      // itself (a curve skeleton's shoulder) are not the thickening's to undo.
+      Eigen::MatrixX3d rest;
+      if (!session.boneScales.empty()) {
+        Session posedOnly = session;
+        posedOnly.boneScales.clear();
+        rest = faceNormals(skeletonDeform(mesh, r.rig, posedOnly));
+      }
       for (int round = 0; round < params.thickeningReleaseRounds && !session.boneScales.empty(); ++round) {
         const Eigen::MatrixX3d now = faceNormals(r.skinned);
         std::set<int> hit;
