@@ -271,6 +271,29 @@ LimbPairing pairLimbs(const SketchSkeleton& sketch, const std::vector<Bone>& bon
     // will: each segment turns about its pivot so that its end lands on the
     // sketch limb at the same share of length; everything beyond turns with it.
     std::vector<Eigen::Vector2d> P = rl.path;
+    // A base run that stays (a clavicle) follows a big turn of the first
+    // segment by a third of the turn beyond baseFollowFromDeg: the
+    // scapulohumeral rhythm (the shoulder rises as the arm goes up).
+    if (segments.front().first > 0 && params.baseFollowShare > 0) {
+      const LimbSegment& seg = segments.front();
+      const std::size_t a = static_cast<std::size_t>(seg.first), z = static_cast<std::size_t>(seg.last) + 1;
+      const Eigen::Vector2d target = along(sl, (run[z] - base) / total);
+      const Eigen::Vector2d cur = P[z] - P[a], want = target - P[a];
+      if (cur.norm() > 1e-9 && want.norm() > 1e-9) {
+        const double angle = std::atan2(cur.x() * want.y() - cur.y() * want.x(), cur.dot(want));
+        const double beyond = std::abs(angle) - params.baseFollowFromDeg * kPi / 180.0;
+        // The first bone of the base with a direction in the image turns.
+        std::size_t b0 = 0;
+        while (b0 + 1 < a && (P[b0 + 1] - P[b0]).norm() < 2.0) ++b0;
+        if (beyond > 0 && (P[b0 + 1] - P[b0]).norm() >= 2.0) {
+          const Eigen::Rotation2Dd R(std::copysign(params.baseFollowShare * beyond, angle));
+          for (std::size_t k = b0 + 1; k < P.size(); ++k) P[k] = P[b0] + R * (P[k] - P[b0]);
+          const std::string name = "limb" + std::to_string(s) + ".base";
+          out.sketchJoints.push_back({name, P[b0 + 1]});
+          out.jointPairs.push_back({bones[static_cast<std::size_t>(rl.bones[b0])].name + ":tail", name});
+        }
+      }
+    }
     for (const LimbSegment& seg : segments) {
       const std::size_t a = static_cast<std::size_t>(seg.first), z = static_cast<std::size_t>(seg.last) + 1;
       const Eigen::Vector2d target = along(sl, (run[z] - base) / total);

@@ -54,6 +54,10 @@ struct LimbPairingParams {
   // baseCrossShare and turning more than baseTurnDeg from the rest of the limb, stays put; runs longer than
   // splitShare are split at their middle joint.
   double segmentTurnDeg = 30.0, minSegmentShare = 0.08, baseShare = 0.25, baseTurnDeg = 50.0, baseCrossShare = 0.4, splitShare = 0.4;
+  // A base run that stays turns by baseFollowShare of the first segment's turn beyond baseFollowFromDeg (the
+  // scapulohumeral rhythm: about one degree of shoulder girdle for two at the shoulder joint past the first
+  // 30 degrees of abduction). 0: the base never turns.
+  double baseFollowShare = 1.0 / 3.0, baseFollowFromDeg = 30.0;
 };
 
 struct Limb {

@@ -317,6 +317,43 @@ TEST(LimbPairing, AStraightRigArmFollowsASketchedElbowBendWithTwoRigidSegments) 
   EXPECT_LT((T[4] * bones[4].tail - Eigen::Vector3d(0.7, 0.2, 0)).norm(), 0.02); // the forearm straight
 }
 
+TEST(LimbPairing, AnArmRaisedFarLiftsItsClavicleByAThirdOfTheTurnBeyondThirtyDegrees) {
+  // The arm of the elbow test hangs straight down from a clavicle; the sketch
+  // raises it 90 degrees, straight out sideways from the shoulder. The
+  // clavicle follows by (90 - 30) / 3 = 20 degrees, the arm does the rest.
+  const std::vector<Bone> bones = {{"spine", -1, {0, 0, 0}, {0, 1, 0}},       {"clav", 0, {0, 1, 0}, {0.3, 1, 0}},
+                                   {"up1", 1, {0.3, 1, 0}, {0.3, 0.6, 0}},    {"up2", 2, {0.3, 0.6, 0}, {0.3, 0.2, 0}},
+                                   {"lo1", 3, {0.3, 0.2, 0}, {0.3, -0.2, 0}}, {"lo2", 4, {0.3, -0.2, 0}, {0.3, -0.6, 0}},
+                                   {"head", 0, {0, 1, 0}, {0, 1.5, 0}},       {"leg", -1, {0, 0, 0}, {-0.3, -1, 0}}};
+  const Camera cam = cameraForView({0, 0}, Eigen::Vector3d(0, 0.25, 0), 3.0, 400);
+  auto px = [&](double x, double y) { return cam.project({x, y, 0}); };
+  SketchSkeleton sk;
+  sk.joints = {px(0, 1), px(1.9, 1), px(0, 1.5), px(-0.3, -1)};
+  sk.jointDegree = {3, 1, 1, 1};
+  sk.jointRadius = {5, 5, 5, 5};
+  sk.bones = {{0, 1}, {0, 2}, {0, 3}};
+  sk.branches = {{px(0, 1), px(0.3, 1), px(1.1, 1), px(1.9, 1)}, {px(0, 1), px(0, 1.5)}, {px(0, 1), px(0, 0), px(-0.3, -1)}};
+  LimbPairingParams params;
+  params.maxCost = 2.0;
+  const LimbPairing p = pairLimbs(sk, bones, cam, params);
+  JointTargets targets;
+  for (const auto& jp : p.jointPairs)
+    for (const auto& s : p.sketchJoints)
+      if (s.name == jp.sketchJoint) targets[jp.templateJoint] = s.position;
+  ASSERT_EQ(targets.count("clav:tail"), 1u);
+  const auto T = alignBonesInView(bones, cam, targets);
+  const Eigen::Vector3d c = T[1] * bones[1].tail - bones[1].head;
+  EXPECT_NEAR(std::atan2(c.y(), c.x()) * 180.0 / 3.14159265358979323846, 20.0, 1.0);
+  // The shoulder rose by 0.3 sin 20; the arm still aims along the sketch's line: the hand lands on it.
+  const Eigen::Vector3d hand = T[5] * bones[5].tail, shoulder = T[2] * bones[2].head;
+  EXPECT_NEAR(shoulder.y(), 1.0 + 0.3 * std::sin(20.0 * 3.14159265358979323846 / 180.0), 0.01);
+  EXPECT_NEAR(hand.y(), 1.0, 0.03);
+  EXPECT_GT(hand.x(), 1.4);
+  // Without the rhythm the clavicle keeps its place.
+  params.baseFollowShare = 0;
+  for (const auto& jp : pairLimbs(sk, bones, cam, params).jointPairs) EXPECT_NE(jp.templateJoint, "clav:tail");
+}
+
 TEST(LimbPairing, ASketchWithoutEndsIsRefused) {
   const std::vector<Bone> bones = {{"a", -1, {0, 0, 0}, {0, 1, 0}}, {"b", 0, {0, 1, 0}, {1, 1, 0}}, {"c", 0, {0, 1, 0}, {-1, 1, 0}}};
   SketchSkeleton ring;
