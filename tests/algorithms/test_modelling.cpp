@@ -218,6 +218,29 @@ TEST(OutlineMatching, StrokesFarFromTheOutlineMatchNothing) {
   EXPECT_THROW(matchStrokesToOutline(sk, filledBox(400, 250, 250, 390, 390), {loop}), Error);
 }
 
+namespace {
+
+// A rig whose right arm hangs straight down in four bones after a short
+// clavicle; a spine, a head and a leg give the junction. Front camera.
+std::vector<Bone> hangingArmRig() {
+  return {{"spine", -1, {0, 0, 0}, {0, 1, 0}},       {"clav", 0, {0, 1, 0}, {0.3, 1, 0}},
+          {"up1", 1, {0.3, 1, 0}, {0.3, 0.6, 0}},    {"up2", 2, {0.3, 0.6, 0}, {0.3, 0.2, 0}},
+          {"lo1", 3, {0.3, 0.2, 0}, {0.3, -0.2, 0}}, {"lo2", 4, {0.3, -0.2, 0}, {0.3, -0.6, 0}},
+          {"head", 0, {0, 1, 0}, {0, 1.5, 0}},       {"leg", -1, {0, 0, 0}, {-0.3, -1, 0}}};
+}
+Camera hangingArmCamera() { return cameraForView({0, 0}, Eigen::Vector3d(0, 0.25, 0), 3.0, 400); }
+
+// The joint targets a limb pairing gives alignBonesInView.
+JointTargets limbTargets(const LimbPairing& p) {
+  JointTargets targets;
+  for (const auto& jp : p.jointPairs)
+    for (const auto& s : p.sketchJoints)
+      if (s.name == jp.sketchJoint) targets[jp.templateJoint] = s.position;
+  return targets;
+}
+
+} // namespace
+
 TEST(LimbPairing, RaisedArmsPairWithTheRigsArmsAndTurnThem) {
   // A T-figure rig: a spine, two arms out sideways, a head; front camera.
   const std::vector<Bone> bones = {{"spine", -1, {0, -1, 0}, {0, 1, 0}},
@@ -242,10 +265,7 @@ TEST(LimbPairing, RaisedArmsPairWithTheRigsArmsAndTurnThem) {
   const LimbPairing p = pairLimbs(sk, bones, cam);
   // Both arms turned (45 degrees > minTurnDeg); the head not (0 degrees).
   ASSERT_EQ(p.jointPairs.size(), 2u);
-  JointTargets targets;
-  for (const auto& jp : p.jointPairs)
-    for (const auto& s : p.sketchJoints)
-      if (s.name == jp.sketchJoint) targets[jp.templateJoint] = s.position;
+  const JointTargets targets = limbTargets(p);
   const auto T = alignBonesInView(bones, cam, targets);
   EXPECT_LT((T[1] * bones[1].tail - Eigen::Vector3d(-0.7071, 1.7071, 0)).norm(), 0.02);
   EXPECT_LT((T[2] * bones[2].tail - Eigen::Vector3d(0.7071, 1.7071, 0)).norm(), 0.02);
@@ -287,11 +307,8 @@ TEST(LimbPairing, AStraightRigArmFollowsASketchedElbowBendWithTwoRigidSegments) 
   // short clavicle; a head and a leg give the junction. The sketch's upper
   // arm hangs as the rig's, its forearm points sideways. Upper arm and
   // forearm turn as two rigid pieces, the hand lands on the sketch's hand.
-  const std::vector<Bone> bones = {{"spine", -1, {0, 0, 0}, {0, 1, 0}},       {"clav", 0, {0, 1, 0}, {0.3, 1, 0}},
-                                   {"up1", 1, {0.3, 1, 0}, {0.3, 0.6, 0}},    {"up2", 2, {0.3, 0.6, 0}, {0.3, 0.2, 0}},
-                                   {"lo1", 3, {0.3, 0.2, 0}, {0.3, -0.2, 0}}, {"lo2", 4, {0.3, -0.2, 0}, {0.3, -0.6, 0}},
-                                   {"head", 0, {0, 1, 0}, {0, 1.5, 0}},       {"leg", -1, {0, 0, 0}, {-0.3, -1, 0}}};
-  const Camera cam = cameraForView({0, 0}, Eigen::Vector3d(0, 0.25, 0), 3.0, 400);
+  const std::vector<Bone> bones = hangingArmRig();
+  const Camera cam = hangingArmCamera();
   auto px = [&](double x, double y) { return cam.project({x, y, 0}); };
   SketchSkeleton sk;
   sk.joints = {px(0, 1), px(1.1, 0.2), px(0, 1.5), px(-0.3, -1)};
@@ -304,10 +321,7 @@ TEST(LimbPairing, AStraightRigArmFollowsASketchedElbowBendWithTwoRigidSegments) 
   LimbPairingParams params;
   params.maxCost = 2.0; // pairing is not what this test is about
   const LimbPairing p = pairLimbs(sk, bones, cam, params);
-  JointTargets targets;
-  for (const auto& jp : p.jointPairs)
-    for (const auto& s : p.sketchJoints)
-      if (s.name == jp.sketchJoint) targets[jp.templateJoint] = s.position;
+  const JointTargets targets = limbTargets(p);
   // One target on the arm: the forearm's first bone (the upper arm already hangs as drawn, the clavicle stays).
   EXPECT_EQ(targets.count("lo1:tail"), 1u);
   EXPECT_EQ(targets.count("clav:tail") + targets.count("up1:tail") + targets.count("up2:tail") + targets.count("lo2:tail"), 0u);
@@ -321,11 +335,8 @@ TEST(LimbPairing, AnArmRaisedFarLiftsItsClavicleByAThirdOfTheTurnBeyondThirtyDeg
   // The arm of the elbow test hangs straight down from a clavicle; the sketch
   // raises it 90 degrees, straight out sideways from the shoulder. The
   // clavicle follows by (90 - 30) / 3 = 20 degrees, the arm does the rest.
-  const std::vector<Bone> bones = {{"spine", -1, {0, 0, 0}, {0, 1, 0}},       {"clav", 0, {0, 1, 0}, {0.3, 1, 0}},
-                                   {"up1", 1, {0.3, 1, 0}, {0.3, 0.6, 0}},    {"up2", 2, {0.3, 0.6, 0}, {0.3, 0.2, 0}},
-                                   {"lo1", 3, {0.3, 0.2, 0}, {0.3, -0.2, 0}}, {"lo2", 4, {0.3, -0.2, 0}, {0.3, -0.6, 0}},
-                                   {"head", 0, {0, 1, 0}, {0, 1.5, 0}},       {"leg", -1, {0, 0, 0}, {-0.3, -1, 0}}};
-  const Camera cam = cameraForView({0, 0}, Eigen::Vector3d(0, 0.25, 0), 3.0, 400);
+  const std::vector<Bone> bones = hangingArmRig();
+  const Camera cam = hangingArmCamera();
   auto px = [&](double x, double y) { return cam.project({x, y, 0}); };
   SketchSkeleton sk;
   sk.joints = {px(0, 1), px(1.9, 1), px(0, 1.5), px(-0.3, -1)};
@@ -336,10 +347,7 @@ TEST(LimbPairing, AnArmRaisedFarLiftsItsClavicleByAThirdOfTheTurnBeyondThirtyDeg
   LimbPairingParams params;
   params.maxCost = 2.0;
   const LimbPairing p = pairLimbs(sk, bones, cam, params);
-  JointTargets targets;
-  for (const auto& jp : p.jointPairs)
-    for (const auto& s : p.sketchJoints)
-      if (s.name == jp.sketchJoint) targets[jp.templateJoint] = s.position;
+  const JointTargets targets = limbTargets(p);
   ASSERT_EQ(targets.count("clav:tail"), 1u);
   const auto T = alignBonesInView(bones, cam, targets);
   const Eigen::Vector3d c = T[1] * bones[1].tail - bones[1].head;
