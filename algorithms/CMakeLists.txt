@@ -39,6 +39,7 @@ sb_library(sb_algorithms
     boxes/box_io.cpp
     deformation/cage_deformation.cpp
     boxes/line_of_action.cpp
+    boxes/small_dense_solve.cpp
     boxes/sculpt.cpp
     boxes/sculpt_shape.cpp
     boxes/box_parts.cpp

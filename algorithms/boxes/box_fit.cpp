@@ -8,23 +8,11 @@
 #include <ceres/rotation.h>
 
 #include "algorithms/boxes/box_inference.h"
+#include "algorithms/boxes/small_dense_solve.h"
 #include <ceres/ceres.h>
 #include "algorithms/core/error.h"
 
 namespace sb {
-
-namespace {
-// The small dense problems of the box module (box_fit.cpp and line_of_action.cpp
-// use the same settings): dense QR, Levenberg-Marquardt, quiet.
-ceres::Solver::Options smallDenseProblemOptions(int maxIterations = 50) {
-  ceres::Solver::Options opt;
-  opt.linear_solver_type = ceres::DENSE_QR;
-  opt.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
-  opt.max_num_iterations = maxIterations;
-  opt.logging_type = ceres::SILENT;
-  return opt;
-}
-} // namespace
 
 
 namespace {
@@ -74,15 +62,10 @@ Eigen::Vector3d rotationAxisAngleLM(const Eigen::Matrix3d& R, int* iterations) {
     double w[3] = {s[0], s[1], s[2]};
     ceres::Problem problem;
     problem.AddResidualBlock(new ceres::AutoDiffCostFunction<RotationResidual, 9, 3>(new RotationResidual{R}), nullptr, w);
-    ceres::Solver::Options opt = smallDenseProblemOptions(100);
-    opt.function_tolerance = 1e-16;
-    opt.gradient_tolerance = 1e-16;
-    opt.parameter_tolerance = 1e-14;
-    ceres::Solver::Summary sum;
-    ceres::Solve(opt, &problem, &sum);
-    its += static_cast<int>(sum.iterations.size());
-    if (sum.final_cost < bestCost) {
-      bestCost = sum.final_cost;
+    const SmallDenseSummary sum = solveSmallDense(problem, {100, true});
+    its += sum.iterations;
+    if (sum.finalCost < bestCost) {
+      bestCost = sum.finalCost;
       best = Eigen::Vector3d(w[0], w[1], w[2]);
     }
     if (bestCost < 1e-20) break;
@@ -107,10 +90,8 @@ BoxSolution fitBox(const std::map<char, Eigen::Vector2d>& corners, const BoxSolu
     problem.AddResidualBlock(cost, nullptr, w, len, origin);
   }
   for (int i = 0; i < 3; ++i) problem.SetParameterLowerBound(len, i, 1e-6);
-  const ceres::Solver::Options opt = smallDenseProblemOptions();
-  ceres::Solver::Summary sum;
-  ceres::Solve(opt, &problem, &sum);
-  if (!sum.IsSolutionUsable()) throw Error(ErrorCode::NumericalFailure, "the box fit did not converge: " + sum.BriefReport());
+  const SmallDenseSummary sum = solveSmallDense(problem);
+  if (!sum.usable) throw Error(ErrorCode::NumericalFailure, "the box fit did not converge: " + sum.report);
   BoxSolution s;
   s.rotation = matrixOf(w);
   s.lengths = Eigen::Vector3d(len[0], len[1], len[2]);
@@ -118,7 +99,7 @@ BoxSolution fitBox(const std::map<char, Eigen::Vector2d>& corners, const BoxSolu
   s.depth = start.depth;
   rotationAxisAngle(s.rotation, s.axis, s.angleDeg);
   s.angleDeg *= 180.0 / M_PI;
-  s.residualPx = std::sqrt(2.0 * sum.final_cost / static_cast<double>(corners.size()));
+  s.residualPx = std::sqrt(2.0 * sum.finalCost / static_cast<double>(corners.size()));
   return s;
 }
 

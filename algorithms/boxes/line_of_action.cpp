@@ -1,5 +1,6 @@
 // Ceres stays in this .cpp (ARCHITECTURE.md, build speed).
 #include "algorithms/boxes/line_of_action.h"
+#include "algorithms/boxes/small_dense_solve.h"
 
 #include <algorithm>
 #include <cmath>
@@ -11,19 +12,6 @@
 #include "algorithms/core/error.h"
 
 namespace sb {
-
-namespace {
-// The small dense problems of the box module (box_fit.cpp and line_of_action.cpp
-// use the same settings): dense QR, Levenberg-Marquardt, quiet.
-ceres::Solver::Options smallDenseProblemOptions(int maxIterations = 50) {
-  ceres::Solver::Options opt;
-  opt.linear_solver_type = ceres::DENSE_QR;
-  opt.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
-  opt.max_num_iterations = maxIterations;
-  opt.logging_type = ceres::SILENT;
-  return opt;
-}
-} // namespace
 
 
 namespace {
@@ -144,9 +132,7 @@ LineOfActionResult fitLineOfAction(const BoneChain2D& start, const Polyline2& st
       cost->SetNumResiduals(4);
       problem.AddResidualBlock(cost, nullptr, root, angles.data());
     }
-    const ceres::Solver::Options opt = smallDenseProblemOptions();
-    ceres::Solver::Summary sum;
-    ceres::Solve(opt, &problem, &sum);
+    solveSmallDense(problem);
     r.chain.root = Eigen::Vector2d(root[0], root[1]);
     r.chain.angles = angles;
     // Correspondence step (eq 5.5): each joint's closest stroke point, in order along the stroke.
