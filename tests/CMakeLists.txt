@@ -34,6 +34,7 @@ add_executable(sb_unit_tests
   filters/test_image_io.cpp
   filters/test_property_table.cpp
   filters/test_filter_registry.cpp
+  filters/test_data_io.cpp
   filters/test_rendering.cpp
   filters/test_deformation_filters.cpp
   filters/test_hybrid_filters.cpp
@@ -58,7 +59,7 @@ add_executable(sb_cli_tests
   cli/test_main.cpp cli/test_info.cpp cli/test_convert.cpp cli/test_render.cpp cli/test_contours.cpp
   cli/test_session.cpp cli/test_deform.cpp cli/test_skeleton.cpp cli/test_templates.cpp cli/test_sfs.cpp
   cli/test_detail.cpp cli/test_primitives.cpp cli/test_report.cpp cli/test_boxes.cpp cli/test_bench.cpp
-  cli/test_retrieval.cpp cli/test_model.cpp cli/test_filters.cpp)
+  cli/test_retrieval.cpp cli/test_model.cpp cli/test_filters.cpp cli/test_filter.cpp)
 target_link_libraries(sb_cli_tests PRIVATE sb_datasets GTest::gtest_main)
 target_compile_definitions(sb_cli_tests PRIVATE
   SB_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SB_CLI="$<TARGET_FILE:sketchbench>")

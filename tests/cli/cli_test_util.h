@@ -34,10 +34,11 @@ struct CliRun {
   std::string out, err;
 };
 
-// Runs sketchbench with `args` (a fixed, test-controlled string), capturing stdout and stderr.
-inline CliRun sketchbench(const std::string& args, const sb::test::TempDir& dir) {
+// Runs sketchbench with `args` (a fixed, test-controlled string), capturing
+// stdout and stderr; `withoutDisplay` runs it with DISPLAY unset.
+inline CliRun sketchbench(const std::string& args, const sb::test::TempDir& dir, bool withoutDisplay = false) {
   const std::string errFile = dir.file("stderr.txt");
-  const std::string cmd = std::string(SB_CLI) + " " + args + " 2>" + errFile;
+  const std::string cmd = std::string(withoutDisplay ? "env -u DISPLAY " : "") + SB_CLI + " " + args + " 2>" + errFile;
   CliRun r;
   std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(cmd.c_str(), "r"), pclose);
   std::array<char, 4096> buf;

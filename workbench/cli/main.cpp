@@ -1,8 +1,8 @@
 // sketchbench: the command line of SketchBench. Each subcommand (one file
 // under commands/) assembles the same pipeline the GUI uses; results are JSON
-// on stdout or in --out; errors are one line on stderr and a non-zero exit
-// status: 2 for bad input (InvalidArgument), 1 for every other failure, and
-// CLI11's own codes for unparsable command lines.
+// on stdout or in --out; errors are one line on stderr and an exit status
+// naming their class (exit_status.h: 2 bad argument, 3 file not found, ...),
+// and CLI11's own codes (100 and above) for unparsable command lines.
 #include <cstdio>
 #include <string>
 
@@ -11,6 +11,7 @@
 
 #include "algorithms/core/error.h"
 #include "workbench/cli/commands/command.h"
+#include "workbench/cli/exit_status.h"
 
 namespace {
 
@@ -26,6 +27,7 @@ int main(int argc, char** argv) {
   CLI::App app{"SketchBench: sketch-based 3D character modelling workbench and benchmarks"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "sketchbench 0.1.0");
+  app.footer(sb::cli::exitStatusTable());
   const sb::cli::CommandList commands = sb::cli::registerCommands(app);
 
   try {
@@ -43,7 +45,7 @@ int main(int argc, char** argv) {
       if (c->parsed()) return c->run(ctx);
   } catch (const sb::Error& e) {
     std::fprintf(stderr, "sketchbench: error: %s\n", e.what());
-    return e.code() == sb::ErrorCode::InvalidArgument ? 2 : 1;
+    return sb::cli::exitStatus(e.code());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "sketchbench: error: %s\n", e.what());
     return 1;

@@ -5,6 +5,7 @@ sb_library(sb_vtk
     vtk_conversions.cpp
     vtk_camera.cpp
     mesh_io.cpp
+    data_io.cpp
     vtp_check.cpp
     image_io.cpp
     property_table.cpp

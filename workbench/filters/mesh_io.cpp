@@ -18,13 +18,12 @@
 #include <vtkPLYWriter.h>
 #include <vtkPolyData.h>
 #include <vtkSTLWriter.h>
-#include <vtkXMLPolyDataReader.h>
 #include <vtkXMLPolyDataWriter.h>
 
 #include "algorithms/core/error.h"
 #include "algorithms/core/file_util.h"
+#include "workbench/filters/data_io.h"
 #include "workbench/filters/vtk_conversions.h"
-#include "workbench/filters/vtp_check.h"
 
 namespace sb {
 
@@ -484,26 +483,7 @@ PolygonSoup parsePly(const std::string& path, const std::string& data) {
 
 // -------------------------------------------------------------------- VTP
 PolygonSoup parseVtp(const std::string& path, const std::string& data) {
-  if (data.find("<VTKFile") == std::string::npos || data.find("PolyData") == std::string::npos)
-    formatError(path, "not a VTK XML PolyData file (no <VTKFile type=\"PolyData\">)");
-  checkVtpSizes(path, data); // VTK allocates what the file declares before reading it
-  vtkNew<vtkXMLPolyDataReader> reader;
-  reader->SetFileName(path.c_str());
-  std::string errors;
-  vtkNew<vtkCallbackCommand> onError;
-  onError->SetClientData(&errors);
-  onError->SetCallback([](vtkObject*, unsigned long, void* client, void* call) {
-    auto* msg = static_cast<std::string*>(client);
-    if (msg->empty() && call) *msg = static_cast<const char*>(call);
-  });
-  reader->AddObserver(vtkCommand::ErrorEvent, onError);
-  reader->AddObserver(vtkCommand::WarningEvent, onError);
-  reader->Update();
-  if (!errors.empty() || reader->GetErrorCode() != 0) {
-    std::string first = errors.substr(0, errors.find('\n'));
-    formatError(path, "VTK XML reader failed" + (first.empty() ? std::string() : ": " + first));
-  }
-  return polygonSoupFromPolyData(reader->GetOutput());
+  return polygonSoupFromPolyData(parseVtpPolyData(path, data));
 }
 
 template <class Writer> void writeWithVtk(Writer* writer, const std::string& path) {

@@ -12,6 +12,7 @@
 #include <vtkNew.h>
 
 #include "algorithms/core/error.h"
+#include "workbench/filters/property_table.h"
 #include "workbench/filters/vtkSbArapDeform.h"
 #include "workbench/filters/vtkSbLaplacianDeform.h"
 #include "workbench/filters/vtkSbMeanValueDeform.h"
@@ -41,26 +42,46 @@ void observeUpstream(vtkAlgorithm* a, vtkCallbackCommand* cb, std::vector<std::p
 }
 } // namespace
 
-void updateOrThrow(vtkAlgorithm* algorithm, const std::string& what) {
+int failRequest(vtkAlgorithm* filter, const Error& error) {
+  if (auto* p = dynamic_cast<PropertyProvider*>(filter)) p->setLastFailure(error.code());
+  vtkErrorWithObjectMacro(filter, << error.what());
+  return 0;
+}
+
+namespace {
+struct FirstFailure {
   std::string message;
+  ErrorCode code = ErrorCode::NumericalFailure;
+};
+
+ErrorCode failureClass(vtkObject* caller) {
+  if (auto* p = dynamic_cast<PropertyProvider*>(caller)) return p->lastFailure();
+  const std::string cls = caller ? caller->GetClassName() : "";
+  return cls.find("Reader") != std::string::npos ? ErrorCode::FileFormat : ErrorCode::NumericalFailure;
+}
+} // namespace
+
+void updateOrThrow(vtkAlgorithm* algorithm, const std::string& what) {
+  FirstFailure failure;
   vtkNew<vtkCallbackCommand> cb;
-  cb->SetClientData(&message);
-  cb->SetCallback([](vtkObject*, unsigned long, void* client, void* call) {
-    auto* m = static_cast<std::string*>(client);
-    if (m->empty() && call) {
+  cb->SetClientData(&failure);
+  cb->SetCallback([](vtkObject* caller, unsigned long, void* client, void* call) {
+    auto* f = static_cast<FirstFailure*>(client);
+    if (f->message.empty() && call) {
       std::string text = static_cast<const char*>(call);
       // VTK prefixes "ERROR: In file, line N\nvtkClass (0x...): " - keep the sentence.
       const auto colon = text.find("): ");
       if (colon != std::string::npos) text = text.substr(colon + 3);
       while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
-      *m = text;
+      f->message = text;
+      f->code = failureClass(caller);
     }
   });
   std::vector<std::pair<vtkObject*, unsigned long>> tags;
   observeUpstream(algorithm, cb, tags);
   algorithm->Update();
   for (const auto& [a, tag] : tags) a->RemoveObserver(tag);
-  if (!message.empty()) throw Error(ErrorCode::NumericalFailure, what + ": " + message);
+  if (!failure.message.empty()) throw Error(failure.code, what + ": " + failure.message);
 }
 
 vtkSmartPointer<vtkSbHandleDeform> newHandleDeformFilter(const std::string& method) {

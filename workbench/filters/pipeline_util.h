@@ -13,9 +13,19 @@ class vtkSbHandleDeform;
 
 namespace sb {
 
+class Error;
+
 // Updates `algorithm` (and everything upstream); throws sb::Error with the
-// first error message of any filter of the pipeline.
+// first error message of any filter of the pipeline and that filter's error
+// class (a SketchBench filter's sb::Error keeps its code through failRequest;
+// a failing VTK reader is a FileFormat error, any other VTK filter's failure
+// a NumericalFailure).
 void updateOrThrow(vtkAlgorithm* algorithm, const std::string& what);
+
+// What a SketchBench filter's RequestData does with an sb::Error: records its
+// class on the filter (PropertyProvider::lastFailure), reports the message
+// through vtkErrorMacro and returns 0, the failed request.
+int failRequest(vtkAlgorithm* filter, const Error& error);
 
 // Adds a named double array with these values to the data object's field
 // data (how the filters report their figures: timings, residuals, counts).

@@ -9,9 +9,12 @@
 #include <variant>
 #include <vector>
 
+#include "algorithms/core/error.h"
 #include "algorithms/core/param_schema.h"
 
 namespace sb {
+
+struct Session;
 
 // The property types and values are the parameter schemas' (param_schema.h).
 using PropertyType = ParamType;
@@ -76,6 +79,24 @@ public:
   virtual PropertyTable& properties() = 0;
   // A short name for the pipeline browser, e.g. "Mesh clean".
   virtual std::string displayName() const = 0;
+
+  // The class of the filter's last failure (sb::failRequest sets it before
+  // the filter reports the error), so that updateOrThrow() rethrows the
+  // sb::Error with its own code: bad input stays bad input through a pipeline.
+  ErrorCode lastFailure() const { return lastFailure_; }
+  void setLastFailure(ErrorCode code) { lastFailure_ = code; }
+
+private:
+  ErrorCode lastFailure_ = ErrorCode::Internal;
+};
+
+// A filter that reads a template session (the sketch strokes, the guided
+// contours, the joint pairs: algorithms/core/session.h) besides its input
+// ports. `sketchbench filter --session FILE` and the pipelines give it one.
+class SessionConsumer {
+public:
+  virtual ~SessionConsumer() = default;
+  virtual void SetSession(const Session& session) = 0;
 };
 
 } // namespace sb

@@ -8,6 +8,7 @@
 #include "algorithms/core/error.h"
 #include "algorithms/primitives/primitives.h"
 #include "workbench/filters/vtk_conversions.h"
+#include "workbench/filters/pipeline_util.h"
 
 vtkStandardNewMacro(vtkSbBox);
 
@@ -33,8 +34,7 @@ int vtkSbBox::RequestData(vtkInformation*, vtkInformationVector**, vtkInformatio
     output->ShallowCopy(sb::toPolyData(sb::boxPrimitive(Eigen::Vector3d(this->Centre[0], this->Centre[1], this->Centre[2]),
                                                         Eigen::Vector3d(this->Lengths[0], this->Lengths[1], this->Lengths[2]))));
   } catch (const sb::Error& e) {
-    vtkErrorMacro(<< e.what());
-    return 0;
+    return sb::failRequest(this, e);
   }
   return 1;
 }

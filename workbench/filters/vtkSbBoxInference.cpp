@@ -57,8 +57,7 @@ int vtkSbBoxInference::RequestData(vtkInformation*, vtkInformationVector** in, v
     add("lengths", {s.lengths.x(), s.lengths.y(), s.lengths.z()});
     add("rotation", {R(0, 0), R(0, 1), R(0, 2), R(1, 0), R(1, 1), R(1, 2), R(2, 0), R(2, 1), R(2, 2)});
   } catch (const sb::Error& e) {
-    vtkErrorMacro(<< e.what());
-    return 0;
+    return sb::failRequest(this, e);
   }
   return 1;
 }

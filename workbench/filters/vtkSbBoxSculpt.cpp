@@ -93,8 +93,7 @@ int vtkSbBoxSculpt::RequestData(vtkInformation*, vtkInformationVector** in, vtkI
     sb::addFieldValues(output, "volume", {sb::meshVolume(result)});
     sb::addFieldValues(output, "ms", {ms});
   } catch (const sb::Error& e) {
-    vtkErrorMacro(<< e.what());
-    return 0;
+    return sb::failRequest(this, e);
   }
   return 1;
 }

@@ -49,8 +49,7 @@ int vtkSbCageDeform::RequestData(vtkInformation*, vtkInformationVector** in, vtk
     add("deform_ms", t.milliseconds());
     add("encoded", encode ? 1 : 0);
   } catch (const sb::Error& e) {
-    vtkErrorMacro(<< e.what());
-    return 0;
+    return sb::failRequest(this, e);
   }
   return 1;
 }

@@ -15,6 +15,7 @@
 #include "algorithms/core/timer.h"
 #include "algorithms/deformation/template_deformation.h"
 #include "workbench/filters/vtk_conversions.h"
+#include "workbench/filters/pipeline_util.h"
 
 vtkStandardNewMacro(vtkSbContourCorrespondence);
 
@@ -46,10 +47,10 @@ void vtkSbContourCorrespondence::PrintSelf(ostream& os, vtkIndent indent) {
 int vtkSbContourCorrespondence::RequestData(vtkInformation*, vtkInformationVector** in, vtkInformationVector* out) {
   vtkPolyData* input = vtkPolyData::GetData(in[0]);
   vtkPolyData* output = vtkPolyData::GetData(out);
-  if (!this->Session) {
-    vtkErrorMacro(<< "no session: call SetSession first");
-    return 0;
-  }
+  if (!this->Session)
+    return sb::failRequest(this, sb::Error(sb::ErrorCode::InvalidArgument,
+                                           "contour correspondence: no session (the sketch strokes and their guided contours) "
+                                           "was given"));
   try {
     sb::Timer t;
     const sb::TriMesh mesh = sb::fromPolyData(input);
@@ -81,8 +82,7 @@ int vtkSbContourCorrespondence::RequestData(vtkInformation*, vtkInformationVecto
     merged->InsertNextValue(h.mergedPoints);
     output->GetFieldData()->AddArray(merged);
   } catch (const sb::Error& e) {
-    vtkErrorMacro(<< e.what());
-    return 0;
+    return sb::failRequest(this, e);
   }
   return 1;
 }

@@ -12,13 +12,13 @@
 #include "algorithms/core/session.h"
 #include "workbench/filters/property_table.h"
 
-class vtkSbContourCorrespondence : public vtkPolyDataAlgorithm, public sb::PropertyProvider {
+class vtkSbContourCorrespondence : public vtkPolyDataAlgorithm, public sb::PropertyProvider, public sb::SessionConsumer {
 public:
   static vtkSbContourCorrespondence* New();
   vtkTypeMacro(vtkSbContourCorrespondence, vtkPolyDataAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  void SetSession(const sb::Session& session);
+  void SetSession(const sb::Session& session) override;
   const sb::Session* GetSession() const { return this->Session.get(); }
 
   // Applications of the even rule (eq 3.8) after equalising the counts.

@@ -77,8 +77,7 @@ int vtkSbDetailTransfer::RequestData(vtkInformation*, vtkInformationVector** in,
     sb::addFieldValues(output, "max_displacement", {r.maxDisplacement});
     sb::addFieldValues(output, "ms", {r.msRefine + r.msMap + r.msDisplace});
   } catch (const sb::Error& e) {
-    vtkErrorMacro(<< e.what());
-    return 0;
+    return sb::failRequest(this, e);
   }
   return 1;
 }

@@ -51,8 +51,7 @@ int vtkSbEllipsoid::RequestData(vtkInformation*, vtkInformationVector**, vtkInfo
     output->ShallowCopy(sb::toPolyData(m));
     sb::addFieldValues(output, "ms", {t.milliseconds()});
   } catch (const sb::Error& e) {
-    vtkErrorMacro(<< e.what());
-    return 0;
+    return sb::failRequest(this, e);
   }
   return 1;
 }

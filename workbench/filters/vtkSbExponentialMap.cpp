@@ -64,8 +64,7 @@ int vtkSbExponentialMap::RequestData(vtkInformation*, vtkInformationVector** in,
     sb::addFieldValues(output, "mapped", {static_cast<double>(m.order.size())});
     sb::addFieldValues(output, "ms", {ms});
   } catch (const sb::Error& e) {
-    vtkErrorMacro(<< e.what());
-    return 0;
+    return sb::failRequest(this, e);
   }
   return 1;
 }

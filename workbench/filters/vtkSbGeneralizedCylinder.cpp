@@ -52,8 +52,7 @@ int vtkSbGeneralizedCylinder::RequestData(vtkInformation*, vtkInformationVector*
     sb::addFieldValues(output, "rings", {static_cast<double>(c.spine.size())});
     sb::addFieldValues(output, "ms", {t.milliseconds()});
   } catch (const sb::Error& e) {
-    vtkErrorMacro(<< e.what());
-    return 0;
+    return sb::failRequest(this, e);
   }
   return 1;
 }

@@ -97,8 +97,7 @@ int vtkSbHandleDeform::RequestData(vtkInformation*, vtkInformationVector** in, v
     add("region_vertices", this->RegionVertices);
     add("refactored", refactored ? 1 : 0);
   } catch (const sb::Error& e) {
-    vtkErrorMacro(<< e.what());
-    return 0;
+    return sb::failRequest(this, e);
   }
   return 1;
 }

@@ -81,8 +81,7 @@ int vtkSbLineOfAction::RequestData(vtkInformation*, vtkInformationVector** in, v
     sb::addFieldValues(output, "fit_err_px", {r.fitErrorPx});
     sb::addFieldValues(output, "iterations", {static_cast<double>(r.iterations)});
   } catch (const sb::Error& e) {
-    vtkErrorMacro(<< e.what());
-    return 0;
+    return sb::failRequest(this, e);
   }
   return 1;
 }

@@ -10,6 +10,7 @@
 
 #include "algorithms/core/error.h"
 #include "workbench/filters/vtk_conversions.h"
+#include "workbench/filters/pipeline_util.h"
 
 vtkStandardNewMacro(vtkSbMeshClean);
 
@@ -52,6 +53,10 @@ int vtkSbMeshClean::RequestData(vtkInformation*, vtkInformationVector** inputVec
   this->Changes.clear();
   this->Remaining.clear();
   try {
+    if (input->GetNumberOfPoints() > 0 && input->GetNumberOfPolys() == 0)
+      throw sb::Error(sb::ErrorCode::InvalidMesh, "mesh clean: the input has " + std::to_string(input->GetNumberOfPoints()) +
+                                                      " points but no faces (" + std::to_string(input->GetNumberOfLines()) +
+                                                      " lines): it is not a surface mesh");
     sb::CleanParams params;
     params.mergeTolerance = this->MergeTolerance;
     params.removeNonManifoldFaces = this->RemoveNonManifoldFaces;
@@ -83,8 +88,7 @@ int vtkSbMeshClean::RequestData(vtkInformation*, vtkInformationVector** inputVec
     for (const auto& c : this->Changes) log->InsertNextValue(c);
     fd->AddArray(log);
   } catch (const sb::Error& e) {
-    vtkErrorMacro(<< e.what());
-    return 0;
+    return sb::failRequest(this, e);
   }
   return 1;
 }

@@ -13,6 +13,7 @@
 #include "algorithms/contours/occluding_contours.h"
 #include "algorithms/core/error.h"
 #include "workbench/filters/vtk_conversions.h"
+#include "workbench/filters/pipeline_util.h"
 
 vtkStandardNewMacro(vtkSbOccludingContours);
 
@@ -67,8 +68,7 @@ int vtkSbOccludingContours::RequestData(vtkInformation*, vtkInformationVector** 
     band->GetPointData()->AddArray(ndotv);
     band->GetPointData()->AddArray(flag);
   } catch (const sb::Error& e) {
-    vtkErrorMacro(<< e.what());
-    return 0;
+    return sb::failRequest(this, e);
   }
   return 1;
 }

@@ -34,8 +34,7 @@ int vtkSbPrimitiveUnion::RequestData(vtkInformation*, vtkInformationVector** in,
     sb::addFieldValues(output, "perturbed", {static_cast<double>(r.perturbed)});
     sb::addFieldValues(output, "ms", {r.ms});
   } catch (const sb::Error& e) {
-    vtkErrorMacro(<< e.what());
-    return 0;
+    return sb::failRequest(this, e);
   }
   return 1;
 }

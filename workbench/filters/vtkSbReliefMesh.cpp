@@ -12,6 +12,7 @@
 #include "algorithms/core/error.h"
 #include "algorithms/sfs/shape_from_shading.h"
 #include "workbench/filters/vtk_conversions.h"
+#include "workbench/filters/pipeline_util.h"
 
 vtkStandardNewMacro(vtkSbReliefMesh);
 
@@ -60,8 +61,7 @@ int vtkSbReliefMesh::RequestData(vtkInformation*, vtkInformationVector** in, vtk
     }
     output->ShallowCopy(grid);
   } catch (const sb::Error& e) {
-    vtkErrorMacro(<< e.what());
-    return 0;
+    return sb::failRequest(this, e);
   }
   return 1;
 }

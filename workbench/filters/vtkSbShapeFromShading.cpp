@@ -60,8 +60,7 @@ int vtkSbShapeFromShading::RequestData(vtkInformation*, vtkInformationVector** i
     sb::addFieldValues(output, "energy_last", {r.energy.back()});
     sb::addFieldValues(output, "ms", {r.ms});
   } catch (const sb::Error& e) {
-    vtkErrorMacro(<< e.what());
-    return 0;
+    return sb::failRequest(this, e);
   }
   return 1;
 }

@@ -66,8 +66,7 @@ int vtkSbSkeletonDeform::RequestData(vtkInformation*, vtkInformationVector** in,
     add("rig_bones", apply ? static_cast<double>(this->GetUsedRig()->bones.size()) : 0.0);
     add("joint_pairs", static_cast<double>(this->UsedPairs.size()));
   } catch (const sb::Error& e) {
-    vtkErrorMacro(<< e.what());
-    return 0;
+    return sb::failRequest(this, e);
   }
   return 1;
 }

@@ -17,14 +17,14 @@
 #include "algorithms/skeleton/skeleton.h"
 #include "workbench/filters/property_table.h"
 
-class vtkSbSkeletonDeform : public vtkPolyDataAlgorithm, public sb::PropertyProvider {
+class vtkSbSkeletonDeform : public vtkPolyDataAlgorithm, public sb::PropertyProvider, public sb::SessionConsumer {
 public:
   static vtkSbSkeletonDeform* New();
   vtkTypeMacro(vtkSbSkeletonDeform, vtkPolyDataAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   void SetRig(const sb::Rig& rig);
-  void SetSession(const sb::Session& session);
+  void SetSession(const sb::Session& session) override;
 
   vtkSetMacro(AutomaticJoints, bool);
   vtkGetMacro(AutomaticJoints, bool);

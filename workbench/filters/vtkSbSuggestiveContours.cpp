@@ -12,6 +12,7 @@
 #include "algorithms/contours/suggestive_contours.h"
 #include "algorithms/core/error.h"
 #include "workbench/filters/vtk_conversions.h"
+#include "workbench/filters/pipeline_util.h"
 
 vtkStandardNewMacro(vtkSbSuggestiveContours);
 
@@ -61,8 +62,7 @@ int vtkSbSuggestiveContours::RequestData(vtkInformation*, vtkInformationVector**
     n->InsertNextValue(static_cast<int>(sc.curves.size()));
     output->GetFieldData()->AddArray(n);
   } catch (const sb::Error& e) {
-    vtkErrorMacro(<< e.what());
-    return 0;
+    return sb::failRequest(this, e);
   }
   return 1;
 }

@@ -1,0 +1,205 @@
+// End-to-end tests of `sketchbench filter` (workbench/cli/commands/filter.cpp):
+// registered filters run headless on files, chained through the files they
+// write, and the exit status of each class of failure (workbench/cli/exit_status.h).
+#include <vtkCellData.h>
+#include <vtkIntArray.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkImageData.h>
+
+#include "tests/cli/cli_test_util.h"
+#include "workbench/filters/data_io.h"
+#include "workbench/filters/vtk_conversions.h"
+
+namespace {
+
+// A Lambertian sphere lit from (0.3, 0.2, 1), as tests/cli/test_sfs.cpp draws it.
+std::string shadedSphere(const sb::test::TempDir& dir) {
+  cv::Mat z, m, img8;
+  sb::sphereHeight(48, 20, z, m);
+  cv::Mat shaded = sb::renderShading(z, sb::Reflectance::fromLight(Eigen::Vector3d(0.3, 0.2, 1.0)));
+  shaded.setTo(0, m == 0);
+  shaded.convertTo(img8, CV_8U, 255.0);
+  img8.setTo(1, (img8 == 0) & (m != 0)); // the object's pixels stay non-zero: the default mask
+  const std::string path = dir.file("sphere.png");
+  sb::writeImage(path, img8);
+  return path;
+}
+
+} // namespace
+
+TEST(CliFilter, MeshCleanThenOccludingContoursChainThroughFiles) {
+  SB_REQUIRE_CGAL();
+  sb::test::TempDir dir;
+  const CliRun clean = sketchbench("filter vtkSbMeshClean -i " + cgal("man.off") + " -o " + dir.file("clean.vtp"), dir);
+  ASSERT_EQ(clean.status, 0) << clean.err;
+  const json cj = json::parse(clean.out);
+  EXPECT_EQ(cj["outputs"][0]["points"], 17495);
+  EXPECT_EQ(cj["outputs"][0]["field_data"]["validate.components"], 1.0);
+
+  // Both output ports written; the band mesh keeps its point arrays through the VTP file.
+  const CliRun oc = sketchbench("filter vtkSbOccludingContours -i " + dir.file("clean.vtp") + " --set Azimuth=90 --set BandThreshold=0.2 -o " +
+                                    dir.file("lines.vtp") + " -o " + dir.file("band.vtp"),
+                                dir);
+  ASSERT_EQ(oc.status, 0) << oc.err;
+  const json oj = json::parse(oc.out);
+  EXPECT_EQ(oj["properties"]["Azimuth"], "90");
+  EXPECT_EQ(oj["properties"]["BandThreshold"], "0.2");
+  vtkSmartPointer<vtkPolyData> lines = sb::readPolyDataFile(dir.file("lines.vtp"));
+  vtkSmartPointer<vtkPolyData> band = sb::readPolyDataFile(dir.file("band.vtp"));
+  EXPECT_GT(lines->GetNumberOfLines(), 0);
+  EXPECT_EQ(lines->GetNumberOfLines(), oj["outputs"][0]["lines"].get<vtkIdType>());
+  ASSERT_TRUE(band->GetPointData()->GetArray("contour_band"));
+  ASSERT_TRUE(band->GetPointData()->GetArray("ndotv"));
+  EXPECT_EQ(band->GetNumberOfPoints(), 17495);
+
+  // Another view gives other contours: the property reached the filter.
+  const CliRun front = sketchbench("filter vtkSbOccludingContours -i " + dir.file("clean.vtp") + " -o " + dir.file("front.vtp"), dir);
+  ASSERT_EQ(front.status, 0) << front.err;
+  EXPECT_NE(json::parse(front.out)["outputs"][0]["points"], oj["outputs"][0]["points"]);
+}
+
+TEST(CliFilter, ShapeFromShadingThenReliefMeshKeepTheMaskInTheVti) {
+  sb::test::TempDir dir;
+  const std::string image = shadedSphere(dir);
+  const std::string light = " --set LightX=0.3 --set LightY=0.2 --set LightZ=1";
+  const CliRun sfs = sketchbench("filter vtkSbShapeFromShading -i " + image + light + " --set Iterations=30 -o " + dir.file("h.vti"), dir);
+  ASSERT_EQ(sfs.status, 0) << sfs.err;
+  EXPECT_EQ(json::parse(sfs.out)["outputs"][0]["dimensions"], json::array({48, 48, 1}));
+  vtkSmartPointer<vtkImageData> h = sb::readImageDataFile(dir.file("h.vti"));
+  ASSERT_TRUE(h->GetPointData()->GetArray("mask"));
+  const json field = json::parse(sfs.out)["outputs"][0]["field_data"];
+  EXPECT_LT(field["energy_last"].get<double>(), field["energy_first"].get<double>());
+  // The same filter and schema as `sketchbench sfs`: the same heights.
+  const CliRun cmd = sketchbench("sfs " + image + " --light 0.3,0.2,1 --iterations 30 --out " + dir.file("h.tiff"), dir);
+  ASSERT_EQ(cmd.status, 0) << cmd.err;
+  const cv::Mat viaCommand = sb::readImage(dir.file("h.tiff"));
+  const cv::Mat viaFilter = sb::toMat(h);
+  ASSERT_EQ(viaCommand.size(), viaFilter.size());
+  EXPECT_LT(cv::norm(viaCommand, viaFilter, cv::NORM_INF), 1e-5);
+
+  const CliRun relief = sketchbench("filter vtkSbReliefMesh -i " + dir.file("h.vti") + " -o " + dir.file("relief.obj"), dir);
+  ASSERT_EQ(relief.status, 0) << relief.err;
+  const sb::TriMesh m = sb::readMesh(dir.file("relief.obj"));
+  // Only the masked disc is meshed: fewer vertices than the 48 x 48 grid.
+  EXPECT_GT(m.vertexCount(), 100);
+  EXPECT_LT(m.vertexCount(), 48 * 48);
+
+  // A float height map cannot be a PNG: refused before the run, nothing written.
+  const CliRun png = sketchbench("filter vtkSbShapeFromShading -i " + image + " -o " + dir.file("h.obj"), dir);
+  EXPECT_EQ(png.status, 2);
+  EXPECT_NE(png.err.find("vtkImageData is written as vti, png, tif"), std::string::npos) << png.err;
+  EXPECT_FALSE(fs::exists(dir.file("h.obj")));
+}
+
+TEST(CliFilter, CorrespondenceThenLaplacianEditingFromASession) {
+  SB_REQUIRE_CGAL();
+  sb::test::TempDir dir;
+  ASSERT_EQ(sketchbench("session synth --template " + cgal("man.off") + " --view 0,0 --out " + dir.file("s.json"), dir).status, 0);
+  const CliRun none = sketchbench("filter vtkSbContourCorrespondence -i " + cgal("man.off") + " -o " + dir.file("h.vtp"), dir);
+  EXPECT_EQ(none.status, 2);
+  EXPECT_NE(none.err.find("give --session FILE"), std::string::npos) << none.err;
+
+  const CliRun corr = sketchbench("filter vtkSbContourCorrespondence -i " + cgal("man.off") + " --session " + dir.file("s.json") +
+                                      " -o " + dir.file("h.vtp"),
+                                  dir);
+  ASSERT_EQ(corr.status, 0) << corr.err;
+  EXPECT_GT(json::parse(corr.out)["outputs"][0]["points"].get<int>(), 0);
+  const CliRun lme = sketchbench("filter vtkSbLaplacianDeform -i " + cgal("man.off") + " -i " + dir.file("h.vtp") + " -o " +
+                                     dir.file("lme.obj"),
+                                 dir);
+  ASSERT_EQ(lme.status, 0) << lme.err;
+  const sb::TriMesh before = sb::readMesh(cgal("man.off")), after = sb::readMesh(dir.file("lme.obj"));
+  ASSERT_EQ(after.vertexCount(), before.vertexCount());
+  ASSERT_EQ(after.faceCount(), before.faceCount());
+  const double moved = (after.V - before.V).rowwise().norm().maxCoeff();
+  EXPECT_GT(moved, 1e-4) << "the handles moved nothing";
+  EXPECT_GT(json::parse(lme.out)["outputs"][0]["field_data"]["region_vertices"].get<double>(), 0);
+
+  const CliRun extra = sketchbench("filter vtkSbMeshClean -i " + cgal("man.off") + " --session " + dir.file("s.json") + " -o " +
+                                       dir.file("c.vtp"),
+                                   dir);
+  EXPECT_EQ(extra.status, 2);
+  EXPECT_NE(extra.err.find("reads no session"), std::string::npos) << extra.err;
+}
+
+TEST(CliFilter, PortsAndPropertiesAreCheckedBeforeAnyWork) {
+  sb::test::TempDir dir;
+  const std::string obj = dir.write("tri.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+  const CliRun twoIn = sketchbench("filter vtkSbMeshClean -i " + obj + " -i " + obj + " -o " + dir.file("c.vtp"), dir);
+  EXPECT_EQ(twoIn.status, 2);
+  EXPECT_NE(twoIn.err.find("takes 1 --input file(s), 2 were given"), std::string::npos) << twoIn.err;
+  const CliRun noIn = sketchbench("filter vtkSbLaplacianDeform -i " + obj + " -o " + dir.file("d.obj"), dir);
+  EXPECT_EQ(noIn.status, 2);
+  EXPECT_NE(noIn.err.find("needs an --input for port 1 (vtkPolyData)"), std::string::npos) << noIn.err;
+  const CliRun badName = sketchbench("filter vtkSbMeshClean -i " + obj + " --set Tolerance=1 -o " + dir.file("c.vtp"), dir);
+  EXPECT_EQ(badName.status, 2);
+  EXPECT_NE(badName.err.find("unknown property 'Tolerance' (known: MergeTolerance"), std::string::npos) << badName.err;
+  const CliRun badValue = sketchbench("filter vtkSbOccludingContours -i " + obj + " --set BandThreshold=2 -o " + dir.file("l.vtp"), dir);
+  EXPECT_EQ(badValue.status, 2);
+  EXPECT_NE(badValue.err.find("BandThreshold"), std::string::npos) << badValue.err;
+  const CliRun noEq = sketchbench("filter vtkSbMeshClean -i " + obj + " --set MergeTolerance -o " + dir.file("c.vtp"), dir);
+  EXPECT_EQ(noEq.status, 2);
+  const CliRun outs = sketchbench("filter vtkSbMeshClean -i " + obj + " -o " + dir.file("a.vtp") + " -o " + dir.file("b.vtp"), dir);
+  EXPECT_EQ(outs.status, 2);
+  EXPECT_NE(outs.err.find("has 1 output port(s)"), std::string::npos) << outs.err;
+  const CliRun unknown = sketchbench("filter vtkSbNope -o " + dir.file("a.vtp"), dir);
+  EXPECT_EQ(unknown.status, 2);
+  // A source filter (no input ports) takes only properties.
+  const CliRun ell = sketchbench("filter vtkSbEllipsoid --set A=2 -o " + dir.file("e.off"), dir);
+  ASSERT_EQ(ell.status, 0) << ell.err;
+  EXPECT_GT(sb::readMesh(dir.file("e.off")).vertexCount(), 10);
+}
+
+// One command per class of failure, each failing for its own reason: the
+// status names the class (docs/cli.md), through the filters too.
+TEST(CliFilter, ExitStatusNamesTheClassOfTheFailure) {
+  sb::test::TempDir dir;
+  const std::string obj = dir.write("tri.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+  EXPECT_EQ(sketchbench("filter vtkSbMeshClean -i " + obj + " --set MergeTolerance=-1 -o " + dir.file("c.vtp"), dir).status, 2);
+  EXPECT_EQ(sketchbench("filter vtkSbMeshClean -i " + dir.file("absent.obj") + " -o " + dir.file("c.vtp"), dir).status, 3);
+  EXPECT_EQ(sketchbench("filter vtkSbMeshClean -i " + dir.write("bad.obj", "v 0 0\nf 1 2 3\n") + " -o " + dir.file("c.vtp"), dir).status, 4);
+  EXPECT_EQ(sketchbench("filter vtkSbReliefMesh -i " + dir.write("bad.vti", "<VTKFile type=\"PolyData\">") + " -o " + dir.file("r.obj"), dir)
+                .status,
+            4);
+
+  // Lines are no surface: the filter's InvalidMesh comes through updateOrThrow as 5.
+  vtkNew<vtkPolyData> lines;
+  vtkNew<vtkPoints> pts;
+  pts->InsertNextPoint(0, 0, 0);
+  pts->InsertNextPoint(1, 0, 0);
+  lines->SetPoints(pts);
+  vtkNew<vtkCellArray> cells;
+  const vtkIdType ids[2] = {0, 1};
+  cells->InsertNextCell(2, ids);
+  lines->SetLines(cells);
+  sb::writePolyDataFile(lines, dir.file("lines.vtp"));
+  const CliRun mesh = sketchbench("filter vtkSbMeshClean -i " + dir.file("lines.vtp") + " -o " + dir.file("c.vtp"), dir);
+  EXPECT_EQ(mesh.status, 5) << mesh.err;
+  EXPECT_NE(mesh.err.find("no faces"), std::string::npos) << mesh.err;
+
+  // A box corner given twice is an invalid sketch (box inference, through the filter): 6.
+  vtkNew<vtkPolyData> corners;
+  vtkNew<vtkPoints> cp;
+  vtkNew<vtkIntArray> label;
+  label->SetName("corner");
+  for (char c : std::string("ABCA")) {
+    cp->InsertNextPoint(10.0 * cp->GetNumberOfPoints(), 5, 0);
+    label->InsertNextValue(c);
+  }
+  corners->SetPoints(cp);
+  corners->GetPointData()->AddArray(label);
+  sb::writePolyDataFile(corners, dir.file("corners.vtp"));
+  const CliRun sketch = sketchbench("filter vtkSbBoxInference -i " + dir.file("corners.vtp") + " -o " + dir.file("box.vtp"), dir);
+  EXPECT_EQ(sketch.status, 6) << sketch.err;
+  EXPECT_NE(sketch.err.find("box corner A is given twice"), std::string::npos) << sketch.err;
+
+  // Rendering without an X display: 8.
+  const CliRun display = sketchbench("render " + obj + " --out " + dir.file("r.png"), dir, /*withoutDisplay=*/true);
+  EXPECT_EQ(display.status, 8) << display.err;
+  // A write into a folder that does not exist: 10, and nothing half-written.
+  EXPECT_EQ(sketchbench("filter vtkSbEllipsoid -o " + dir.file("no/such/dir/e.obj"), dir).status, 10);
+  // The table is in --help.
+  EXPECT_NE(sketchbench("--help", dir).out.find("6 invalid sketch, 7 numerical failure"), std::string::npos);
+}
