@@ -12,6 +12,7 @@ sb_library(sb_algorithms
     core/surface_locator.cpp
     core/bspline.cpp
     core/param_schema.cpp
+    core/pipeline_graph.cpp
     contours/occluding_contours.cpp
     contours/zero_set.cpp
     contours/silhouette.cpp

@@ -8,6 +8,9 @@
 #include <vtkPolyData.h>
 #include <vtkImageData.h>
 
+#include <map>
+#include <sstream>
+
 #include "tests/cli/cli_test_util.h"
 #include "workbench/filters/data_io.h"
 #include "workbench/filters/vtk_conversions.h"
@@ -202,4 +205,88 @@ TEST(CliFilter, ExitStatusNamesTheClassOfTheFailure) {
   EXPECT_EQ(sketchbench("filter vtkSbEllipsoid -o " + dir.file("no/such/dir/e.obj"), dir).status, 10);
   // The table is in --help.
   EXPECT_NE(sketchbench("--help", dir).out.find("6 invalid sketch, 7 numerical failure"), std::string::npos);
+}
+
+// `sketchbench pipeline run` executes a saved graph headless: every filter
+// node's every output written, the same geometry as the same filters run one
+// by one with `sketchbench filter`.
+TEST(CliPipeline, RunsASavedGraphToTheSameOutputsAsItsFiltersOneByOne) {
+  SB_REQUIRE_CGAL();
+  sb::test::TempDir dir;
+  ASSERT_EQ(sketchbench("session synth --template " + cgal("man.off") + " --view 0,0 --out " + dir.file("s.json"), dir).status, 0);
+  const std::string pipeline = dir.write("p.json", R"({"format": "sketchbench-pipeline", "version": 1, "nodes": [
+    {"id": "man", "file": ")" + cgal("man.off") + R"("},
+    {"id": "clean", "filter": "vtkSbMeshClean", "inputs": ["man"]},
+    {"id": "side", "filter": "vtkSbOccludingContours", "inputs": ["clean"], "properties": {"Azimuth": 90}},
+    {"id": "handles", "filter": "vtkSbContourCorrespondence", "inputs": ["clean"], "session": "s.json"},
+    {"id": "lme", "filter": "vtkSbLaplacianDeform", "inputs": ["clean", "handles"], "properties": {"RoiRadius": 0.05}}]})");
+  const CliRun r = sketchbench("pipeline run " + pipeline + " --out " + dir.file("out") + " --progress json", dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = json::parse(r.out);
+  ASSERT_EQ(j["nodes"].size(), 4u);
+  std::map<std::string, json> byId;
+  for (const auto& n : j["nodes"]) byId[n["id"]] = n;
+  EXPECT_EQ(byId["side"]["outputs"].size(), 2u);
+  for (const char* f : {"clean.vtp", "side.vtp", "side.1.vtp", "handles.vtp", "lme.vtp"})
+    EXPECT_TRUE(fs::exists(dir.file(std::string("out/") + f))) << f;
+  // One JSON object per progress update on stderr, ending at 1.
+  std::istringstream lines(r.err);
+  std::string line, last;
+  int updates = 0;
+  while (std::getline(lines, line))
+    if (!line.empty() && line[0] == '{') {
+      const json p = json::parse(line);
+      EXPECT_TRUE(p.contains("progress") && p.contains("message")) << line;
+      last = line, ++updates;
+    }
+  EXPECT_EQ(updates, 6);
+  EXPECT_EQ(json::parse(last)["progress"], 1.0);
+
+  // The same filters, one by one through files: the same geometry.
+  ASSERT_EQ(sketchbench("filter vtkSbMeshClean -i " + cgal("man.off") + " -o " + dir.file("c.vtp"), dir).status, 0);
+  ASSERT_EQ(sketchbench("filter vtkSbContourCorrespondence -i " + dir.file("c.vtp") + " --session " + dir.file("s.json") + " -o " +
+                            dir.file("h.vtp"),
+                        dir)
+                .status,
+            0);
+  const CliRun lme = sketchbench("filter vtkSbLaplacianDeform -i " + dir.file("c.vtp") + " -i " + dir.file("h.vtp") +
+                                     " --set RoiRadius=0.05 -o " + dir.file("lme.vtp"),
+                                 dir);
+  ASSERT_EQ(lme.status, 0) << lme.err;
+  EXPECT_EQ(json::parse(lme.out)["outputs"][0]["hash"], byId["lme"]["outputs"][0]["hash"]);
+  // The default radius deforms differently: the hash sees properties.
+  const CliRun other = sketchbench("filter vtkSbLaplacianDeform -i " + dir.file("c.vtp") + " -i " + dir.file("h.vtp") + " -o " +
+                                       dir.file("lme2.vtp"),
+                                   dir);
+  EXPECT_NE(json::parse(other.out)["outputs"][0]["hash"], byId["lme"]["outputs"][0]["hash"]);
+
+  // `pipeline show` lists the nodes in execution order.
+  const CliRun show = sketchbench("pipeline show " + pipeline, dir);
+  ASSERT_EQ(show.status, 0) << show.err;
+  EXPECT_EQ(json::parse(show.out)["nodes"][0]["id"], "man");
+}
+
+TEST(CliPipeline, RunsAProjectsPipelineAndRefusesBrokenGraphsByName) {
+  SB_REQUIRE_CGAL();
+  sb::test::TempDir dir;
+  sb::Project p;
+  p.meshes.push_back({"man", cgal("man.off")});
+  p.filters.push_back({"vtkSbMeshClean", true, {{"MergeTolerance", "0.01"}}});
+  sb::saveProject(p, dir.file("p.sbproj"));
+  const CliRun r = sketchbench("pipeline run " + dir.file("p.sbproj"), dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = json::parse(r.out);
+  ASSERT_EQ(j["nodes"].size(), 1u);
+  EXPECT_LT(j["nodes"][0]["outputs"][0]["points"].get<int>(), 17495); // a 1% merge tolerance merges vertices
+
+  const std::string head = R"({"format": "sketchbench-pipeline", "version": 1, "nodes": [)";
+  const CliRun cycle = sketchbench("pipeline run " + dir.write("c.json", head + R"({"id": "a", "filter": "vtkSbMeshClean", "inputs": ["a"]}]})"), dir);
+  EXPECT_EQ(cycle.status, 4);
+  EXPECT_NE(cycle.err.find("cycle: a -> a"), std::string::npos) << cycle.err;
+  const CliRun unknown = sketchbench(
+      "pipeline run " + dir.write("u.json", head + R"({"id": "m", "file": ")" + cgal("man.off") + R"("}, {"id": "x", "filter": "vtkSbNope", "inputs": ["m"]}]})"),
+      dir);
+  EXPECT_EQ(unknown.status, 2);
+  EXPECT_NE(unknown.err.find("node 'x': no filter 'vtkSbNope'"), std::string::npos) << unknown.err;
+  EXPECT_EQ(sketchbench("pipeline run " + dir.file("absent.json"), dir).status, 3);
 }

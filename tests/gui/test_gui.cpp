@@ -27,8 +27,10 @@
 #include <QtTest>
 #include <Eigen/Geometry>
 #include <vtkCamera.h>
+#include <vtkPolyData.h>
 #include <vtkRenderer.h>
 
+#include "workbench/filters/pipeline_runner.h"
 #include "algorithms/boxes/box_inference.h"
 #include "algorithms/retrieval/line_drawing.h"
 #include "algorithms/retrieval/sketch_index.h"
@@ -197,6 +199,27 @@ private slots:
     QCOMPARE(std::get<double>(table.get("MergeTolerance")), 0.0);
     QCOMPARE(spin->value(), 0.0); // the panel follows undo
     QCOMPARE(w->document()->displayedTriMesh().vertexCount(), w->document()->sourceMesh().vertexCount());
+  }
+
+  // What the workbench shows, the saved project runs to headless: the same
+  // filters with the same properties (sketchbench pipeline run PROJECT).
+  void savedPipelineRunsHeadlessToTheSameMesh() {
+    QTreeWidget* tree = w->pipelineBrowser();
+    tree->setCurrentItem(tree->topLevelItem(0)->child(0));
+    auto* spin = w->propertyPanel()->findChild<QDoubleSpinBox*>("property_MergeTolerance");
+    QVERIFY(spin);
+    spin->setValue(0.02);
+    const std::string shown = sb::geometryHash(w->document()->displayedMesh());
+    QTemporaryDir dir;
+    const QString path = dir.filePath("p.sbproj");
+    QVERIFY(w->saveProjectAs(path));
+    sb::PipelineRunner runner(sb::pipelineOfProject(sb::loadProject(path.toStdString())));
+    runner.run();
+    QCOMPARE(runner.graph().nodes.size(), std::size_t(2)); // the mesh and its clean
+    QCOMPARE(sb::geometryHash(runner.output("vtkSbMeshClean")), shown);
+    // The hash tells meshes apart: undoing the edit shows another mesh.
+    w->undoStack()->undo();
+    QVERIFY(sb::geometryHash(w->document()->displayedMesh()) != shown);
   }
 
   void saveLoadAndCorruptFilesLoseNothing() {

@@ -21,6 +21,7 @@ add_executable(sketchbench
   commands/bench.cpp
   commands/filters.cpp
   commands/filter.cpp
+  commands/pipeline.cpp
   commands/retrieval.cpp
   commands/model.cpp)
 target_link_libraries(sketchbench PRIVATE sb_app CLI11::CLI11)

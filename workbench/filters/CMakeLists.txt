@@ -32,6 +32,7 @@ sb_library(sb_vtk
     vtkSbMeanValueDeform.cpp
     vtkSbArapDeform.cpp
     pipeline_util.cpp
+    pipeline_runner.cpp
     template_pipeline.cpp
     offscreen_renderer.cpp
   PUBLIC

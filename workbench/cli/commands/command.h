@@ -51,6 +51,7 @@ std::unique_ptr<Command> makeBoxesCommand(CLI::App& app);      // boxes.cpp
 std::unique_ptr<Command> makeBenchCommand(CLI::App& app);      // bench.cpp
 std::unique_ptr<Command> makeFiltersCommand(CLI::App& app);    // filters.cpp
 std::unique_ptr<Command> makeFilterCommand(CLI::App& app);     // filter.cpp
+std::unique_ptr<Command> makePipelineCommand(CLI::App& app);   // pipeline.cpp: run, show
 std::unique_ptr<Command> makeRetrievalCommands(CLI::App& app); // retrieval.cpp: index, retrieve, frames, views
 std::unique_ptr<Command> makeModelCommands(CLI::App& app);     // model.cpp: model, sketchset
 

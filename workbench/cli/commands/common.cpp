@@ -4,6 +4,11 @@
 #include <iostream>
 #include <unistd.h>
 
+#include <vtkDataArray.h>
+#include <vtkFieldData.h>
+#include <vtkImageData.h>
+#include <vtkPolyData.h>
+
 #include "algorithms/core/error.h"
 #include "algorithms/core/file_util.h"
 #include "algorithms/core/mesh_validation.h"
@@ -12,6 +17,7 @@
 #include "algorithms/skeleton/skeleton.h"
 #include "datasets/template_meshes.h"
 #include "evaluation/report.h"
+#include "workbench/filters/pipeline_runner.h"
 #include "workbench/filters/mesh_io.h"
 
 namespace sb::cli {
@@ -28,6 +34,14 @@ sb::ProgressFn stderrProgress() {
       std::fprintf(stderr, "[%3d%%] %s\n", static_cast<int>(100 * f), msg.c_str());
     }
     last = msg;
+    return true;
+  };
+}
+
+sb::ProgressFn jsonProgress() {
+  return [](double f, const std::string& msg) {
+    std::fprintf(stderr, "%s\n", ojson({{"progress", f}, {"message", msg}}).dump().c_str());
+    std::fflush(stderr);
     return true;
   };
 }
@@ -109,5 +123,36 @@ ojson sectionTablesJson(const sb::SectionResult& r) {
   for (const auto& t : r.tables) tables[t.name] = ojson::parse(t.toJsonText());
   return tables;
 }
+
+ojson fieldDataJson(vtkDataObject* data) {
+  ojson j = ojson::object();
+  vtkFieldData* fd = data->GetFieldData();
+  for (int a = 0; fd && a < fd->GetNumberOfArrays(); ++a) {
+    vtkDataArray* arr = fd->GetArray(a);
+    if (!arr || !arr->GetName()) continue;
+    ojson values = ojson::array();
+    for (vtkIdType t = 0; t < arr->GetNumberOfTuples() && t < 64; ++t)
+      for (int c = 0; c < arr->GetNumberOfComponents(); ++c) values.push_back(arr->GetComponent(t, c));
+    j[arr->GetName()] = values.size() == 1 ? values[0] : values;
+  }
+  return j;
+}
+
+ojson dataObjectJson(vtkDataObject* data, const std::string& file) {
+  ojson j = {{"file", file}, {"type", data->GetClassName()}};
+  if (auto* pd = vtkPolyData::SafeDownCast(data)) {
+    j["points"] = pd->GetNumberOfPoints();
+    j["polygons"] = pd->GetNumberOfPolys();
+    j["lines"] = pd->GetNumberOfLines();
+  } else if (auto* im = vtkImageData::SafeDownCast(data)) {
+    int dims[3];
+    im->GetDimensions(dims);
+    j["dimensions"] = {dims[0], dims[1], dims[2]};
+  }
+  j["hash"] = sb::geometryHash(data);
+  j["field_data"] = fieldDataJson(data);
+  return j;
+}
+
 
 } // namespace sb::cli

@@ -12,6 +12,8 @@
 #include "algorithms/core/progress.h"
 #include "algorithms/core/tri_mesh.h"
 
+class vtkDataObject;
+
 namespace sb {
 struct Rig;
 struct JointPair;
@@ -37,6 +39,15 @@ ojson meshInfo(const std::string& path);
 // A stroke file: a sketch JSON (all its strokes) or {"points": [[x, y], ...]} (one stroke), view pixels.
 std::vector<sb::Polyline2> readStrokesFile(const std::string& path);
 sb::Polyline2 readStrokeFile(const std::string& path); // its last stroke
+
+// A pipeline output: its file, type, size (points, polygons, lines or image
+// dimensions), geometry hash (pipeline_runner.h) and field data (the figures
+// the filter reported: timings, residuals, counts).
+ojson dataObjectJson(vtkDataObject* data, const std::string& file);
+// Field data arrays by name (a single value as a number, else a list of the first 64 tuples).
+ojson fieldDataJson(vtkDataObject* data);
+// Progress as one JSON object per update on stderr ({"progress": f, "message": m}), for scripts and CI.
+sb::ProgressFn jsonProgress();
 
 ojson jointPairsJson(const std::vector<sb::JointPair>& pairs);
 ojson polylineJson(const std::vector<Eigen::Vector3d, Eigen::aligned_allocator<Eigen::Vector3d>>& pts);

@@ -10,10 +10,6 @@
 
 #include <vtkAlgorithm.h>
 #include <vtkDataObject.h>
-#include <vtkDataSet.h>
-#include <vtkFieldData.h>
-#include <vtkImageData.h>
-#include <vtkPolyData.h>
 
 #include "algorithms/core/error.h"
 #include "algorithms/core/file_util.h"
@@ -56,35 +52,6 @@ std::vector<std::vector<std::string>> assignInputs(const sb::FilterDescription& 
     throw sb::Error(sb::ErrorCode::InvalidArgument, d.info->name + " takes " + std::to_string(next) + " --input file(s), " +
                                                         std::to_string(files.size()) + " were given; its input ports: " + portList(d.inputs));
   return byPort;
-}
-
-ojson fieldDataJson(vtkDataObject* data) {
-  ojson j = ojson::object();
-  vtkFieldData* fd = data->GetFieldData();
-  for (int a = 0; fd && a < fd->GetNumberOfArrays(); ++a) {
-    vtkDataArray* arr = fd->GetArray(a);
-    if (!arr || !arr->GetName()) continue;
-    ojson values = ojson::array();
-    for (vtkIdType t = 0; t < arr->GetNumberOfTuples() && t < 64; ++t)
-      for (int c = 0; c < arr->GetNumberOfComponents(); ++c) values.push_back(arr->GetComponent(t, c));
-    j[arr->GetName()] = values.size() == 1 ? values[0] : values;
-  }
-  return j;
-}
-
-ojson outputJson(vtkDataObject* data, const std::string& file) {
-  ojson j = {{"file", file}, {"type", data->GetClassName()}};
-  if (auto* pd = vtkPolyData::SafeDownCast(data)) {
-    j["points"] = pd->GetNumberOfPoints();
-    j["polygons"] = pd->GetNumberOfPolys();
-    j["lines"] = pd->GetNumberOfLines();
-  } else if (auto* im = vtkImageData::SafeDownCast(data)) {
-    int dims[3];
-    im->GetDimensions(dims);
-    j["dimensions"] = {dims[0], dims[1], dims[2]};
-  }
-  j["field_data"] = fieldDataJson(data);
-  return j;
 }
 
 // The extensions a port's data can be written as (data_io.h), checked before the run.
@@ -158,7 +125,7 @@ public:
     for (std::size_t p = 0; p < outs_.size(); ++p) {
       vtkDataObject* out = filter->GetOutputDataObject(static_cast<int>(p));
       sb::writeDataFile(out, outs_[p]);
-      outputs.push_back(outputJson(out, outs_[p]));
+      outputs.push_back(dataObjectJson(out, outs_[p]));
     }
     ojson props = ojson::object();
     for (const auto& s : table.specs()) props[s.name] = toString(table.get(s.name));

@@ -8,7 +8,7 @@ CommandList registerCommands(CLI::App& app) {
   CommandList all;
   for (auto make : {makeGuiCommand, makeInfoCommand, makeConvertCommand, makeRenderCommand, makeContoursCommand, makeSessionCommand,
                     makeDeformCommand, makeSkeletonCommand, makeTemplatesCommand, makeSfsCommand, makeDetailCommand,
-                    makePrimitivesCommand, makeReportCommand, makeBoxesCommand, makeBenchCommand, makeFiltersCommand, makeFilterCommand, makeRetrievalCommands,
+                    makePrimitivesCommand, makeReportCommand, makeBoxesCommand, makeBenchCommand, makeFiltersCommand, makeFilterCommand, makePipelineCommand, makeRetrievalCommands,
                     makeModelCommands})
     all.push_back(make(app));
   return all;

@@ -1,0 +1,142 @@
+// Pipeline graphs (algorithms/core/pipeline_graph.h) and their runner
+// (workbench/filters/pipeline_runner.h) on small hand-made graphs.
+#include <gtest/gtest.h>
+#include <vtkPolyData.h>
+
+#include "algorithms/core/file_util.h"
+#include "algorithms/core/pipeline_graph.h"
+#include "algorithms/core/project.h"
+#include "tests/test_util.h"
+#include "workbench/filters/data_io.h"
+#include "workbench/filters/mesh_io.h"
+#include "workbench/filters/pipeline_runner.h"
+#include "workbench/filters/vtk_conversions.h"
+
+using namespace sb;
+using sb::test::expectError;
+
+namespace {
+std::string graphText(const std::string& nodes) { return R"({"format": "sketchbench-pipeline", "version": 1, "nodes": [)" + nodes + "]}"; }
+
+// A cube with one vertex duplicated at 1e-3 from its twin: a merge tolerance
+// of 0.01 (of the diagonal) merges it, 0 keeps it.
+std::string nearDuplicateCube(const sb::test::TempDir& dir) {
+  TriMesh m = sb::test::unitCube();
+  m.V.conservativeResize(9, 3);
+  m.V.row(8) = m.V.row(0) + Eigen::RowVector3d(1e-3, 0, 0);
+  for (int f = 0; f < m.faceCount(); ++f)
+    if (m.F(f, 0) == 0) {
+      m.F(f, 0) = 8;
+      break;
+    }
+  writeMesh(m, dir.file("cube.obj"));
+  return dir.file("cube.obj");
+}
+} // namespace
+
+TEST(PipelineGraph, ParsesBranchesPortsAndRepeatableInputsAndRoundTrips) {
+  sb::test::TempDir dir;
+  const PipelineGraph g = pipelineFromString(graphText(R"(
+    {"id": "m", "file": "sub/m.off"},
+    {"id": "a", "filter": "vtkSbMeshClean", "inputs": ["m"], "properties": {"MergeTolerance": 0.5, "RemoveNonManifoldFaces": false}},
+    {"id": "u", "filter": "vtkSbPrimitiveUnion", "inputs": [["a", "m:0"]]},
+    {"id": "c", "filter": "vtkSbOccludingContours", "inputs": ["a"]},
+    {"id": "z", "filter": "vtkSbMeshClean", "inputs": ["c:1"], "session": "s.json"})"),
+                                             dir.file(""));
+  ASSERT_EQ(g.nodes.size(), 5u);
+  EXPECT_EQ(g.nodes[0].file, dir.file("sub/m.off"));
+  EXPECT_TRUE(g.nodes[0].isSource());
+  ASSERT_EQ(g.nodes[2].inputs.size(), 1u);
+  ASSERT_EQ(g.nodes[2].inputs[0].size(), 2u);
+  EXPECT_EQ(g.nodes[2].inputs[0][1].node, "m");
+  EXPECT_EQ(g.nodes[4].inputs[0][0].port, 1);
+  EXPECT_EQ(g.node("a").properties.size(), 2u);
+  EXPECT_EQ(g.node("a").properties[0].second, "0.5");
+  EXPECT_EQ(g.node("a").properties[1].second, "false");
+  // Every node after what it reads.
+  const std::vector<int> order = g.order();
+  std::vector<int> at(order.size());
+  for (std::size_t i = 0; i < order.size(); ++i) at[order[i]] = static_cast<int>(i);
+  EXPECT_LT(at[0], at[1]);
+  EXPECT_LT(at[1], at[2]);
+  EXPECT_LT(at[3], at[4]);
+  // Saved and read again: the same graph, paths relative to the file.
+  const std::string text = pipelineToString(g, dir.file(""));
+  EXPECT_NE(text.find("\"sub/m.off\""), std::string::npos) << text;
+  const PipelineGraph back = pipelineFromString(text, dir.file(""));
+  EXPECT_EQ(pipelineToString(back, dir.file("")), text);
+  EXPECT_EQ(back.node("z").session, dir.file("s.json"));
+}
+
+TEST(PipelineGraph, RefusesCyclesUnknownNodesAndMalformedNodesByName) {
+  expectError(ErrorCode::FileFormat, [] {
+    pipelineFromString(graphText(R"({"id": "a", "filter": "vtkSbMeshClean", "inputs": ["b"]},
+                                    {"id": "b", "filter": "vtkSbMeshClean", "inputs": ["a"]})"), "/tmp");
+  }, "cycle: a -> b -> a");
+  expectError(ErrorCode::FileFormat, [] { pipelineFromString(graphText(R"({"id": "a", "filter": "vtkSbMeshClean", "inputs": ["x"]})"), "/tmp"); },
+              "reads 'x', which is no node");
+  expectError(ErrorCode::FileFormat, [] { pipelineFromString(graphText(R"({"id": "a", "file": "m.off"}, {"id": "a", "file": "n.off"})"), "/tmp"); },
+              "node 'a': the id is used twice");
+  expectError(ErrorCode::FileFormat, [] { pipelineFromString(graphText(R"({"id": "a", "file": "m.off", "filter": "vtkSbMeshClean"})"), "/tmp"); },
+              "either a \"file\" or a \"filter\"");
+  expectError(ErrorCode::FileFormat, [] { pipelineFromString(graphText(R"({"id": "a", "filter": "vtkSbMeshClean", "inputs": ["m:x"]})"), "/tmp"); },
+              "no port number");
+  expectError(ErrorCode::FileFormat, [] { pipelineFromString(R"({"format": "sketchbench-pipeline", "version": 9, "nodes": []})", "/tmp"); },
+              "newer SketchBench");
+  expectError(ErrorCode::FileFormat, [] { pipelineFromString("{\"nodes\": [", "/tmp", "p.json"); }, "p.json is not valid JSON");
+}
+
+TEST(PipelineRunner, RunsABranchedGraphAndChecksEverythingFirst) {
+  sb::test::TempDir dir;
+  const std::string cube = nearDuplicateCube(dir);
+  const std::string nodes = R"({"id": "m", "file": ")" + cube + R"("},
+    {"id": "keep", "filter": "vtkSbMeshClean", "inputs": ["m"], "properties": {"MergeTolerance": 0}},
+    {"id": "merge", "filter": "vtkSbMeshClean", "inputs": ["m"], "properties": {"MergeTolerance": 0.01}},
+    {"id": "again", "filter": "vtkSbMeshClean", "inputs": ["merge"]})";
+  PipelineRunner runner(pipelineFromString(graphText(nodes), dir.file("")));
+  int reports = 0;
+  runner.run([&](double, const std::string&) { return ++reports, true; });
+  EXPECT_EQ(reports, 5); // before each of the 4 nodes, and done
+  EXPECT_EQ(vtkPolyData::SafeDownCast(runner.output("keep"))->GetNumberOfPoints(), 9);
+  EXPECT_EQ(vtkPolyData::SafeDownCast(runner.output("merge"))->GetNumberOfPoints(), 8);
+  EXPECT_EQ(geometryHash(runner.output("again")), geometryHash(runner.output("merge")));
+  EXPECT_NE(geometryHash(runner.output("keep")), geometryHash(runner.output("merge")));
+  expectError(ErrorCode::InvalidArgument, [&] { runner.output("nope"); }, "no node 'nope' (nodes: m, keep, merge, again)");
+
+  // A cancel between nodes stops the run.
+  PipelineRunner second(pipelineFromString(graphText(nodes), dir.file("")));
+  int calls = 0;
+  expectError(ErrorCode::Cancelled, [&] { second.run([&](double, const std::string&) { return ++calls < 3; }); }, "cancelled");
+  EXPECT_EQ(calls, 3);
+
+  // Built and checked before anything runs, each error naming its node.
+  const auto build = [&](const std::string& extra) { PipelineRunner r(pipelineFromString(graphText(nodes + "," + extra), dir.file(""))); };
+  expectError(ErrorCode::InvalidArgument, [&] { build(R"({"id": "x", "filter": "vtkSbNope", "inputs": ["m"]})"); }, "node 'x': no filter 'vtkSbNope'");
+  expectError(ErrorCode::InvalidArgument, [&] { build(R"({"id": "x", "filter": "vtkSbMeshClean", "inputs": ["m"], "properties": {"MergeTolerance": -1}})"); },
+              "node 'x'");
+  expectError(ErrorCode::InvalidArgument, [&] { build(R"({"id": "x", "filter": "vtkSbLaplacianDeform", "inputs": ["m"]})"); },
+              "input port 1 (vtkPolyData) is not connected");
+  expectError(ErrorCode::InvalidArgument, [&] { build(R"({"id": "x", "filter": "vtkSbMeshClean", "inputs": ["keep:1"]})"); },
+              "'keep' has no output port 1");
+  expectError(ErrorCode::InvalidArgument, [&] { build(R"({"id": "x", "filter": "vtkSbMeshClean", "inputs": [["m", "keep"]]})"); },
+              "takes one connection, 2 are given");
+  expectError(ErrorCode::InvalidArgument, [&] { build(R"({"id": "x", "filter": "vtkSbContourCorrespondence", "inputs": ["m"]})"); },
+              "give the node a \"session\" file");
+  expectError(ErrorCode::FileNotFound, [&] { build(R"({"id": "x", "file": ")" + dir.file("absent.obj") + R"("})"); }, "node 'x'");
+}
+
+TEST(PipelineRunner, AProjectIsItsMeshThroughItsEnabledFilters) {
+  Project p;
+  expectError(ErrorCode::InvalidArgument, [&] { pipelineOfProject(p); }, "no mesh");
+  p.meshes.push_back({"man", "/data/man.off"});
+  p.filters.push_back({"vtkSbMeshClean", true, {{"MergeTolerance", "0.01"}}});
+  p.filters.push_back({"vtkSbMeshClean", false, {}});
+  p.filters.push_back({"vtkSbMeshClean", true, {}});
+  const PipelineGraph g = pipelineOfProject(p);
+  ASSERT_EQ(g.nodes.size(), 3u);
+  EXPECT_EQ(g.nodes[0].file, "/data/man.off");
+  EXPECT_EQ(g.nodes[1].id, "vtkSbMeshClean");
+  EXPECT_EQ(g.nodes[1].properties[0].second, "0.01");
+  EXPECT_EQ(g.nodes[2].id, "vtkSbMeshClean-2");
+  EXPECT_EQ(g.nodes[2].inputs[0][0].node, "vtkSbMeshClean");
+}

@@ -1,0 +1,193 @@
+#include "workbench/filters/pipeline_runner.h"
+
+#include <cstdint>
+#include <cstdio>
+
+#include <vtkAlgorithm.h>
+#include <vtkAlgorithmOutput.h>
+#include <vtkCellArray.h>
+#include <vtkDataArray.h>
+#include <vtkImageData.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkTrivialProducer.h>
+
+#include "algorithms/core/error.h"
+#include "algorithms/core/file_util.h"
+#include "algorithms/core/project.h"
+#include "algorithms/core/session.h"
+#include "algorithms/core/timer.h"
+#include "workbench/filters/data_io.h"
+#include "workbench/filters/filter_registry.h"
+#include "workbench/filters/pipeline_util.h"
+
+namespace sb {
+
+namespace {
+
+std::string dataTypeOfFile(const std::string& path) {
+  const std::string ext = fileExtension(path);
+  for (const char* e : {"vtp", "obj", "ply", "stl", "off"})
+    if (ext == e) return "vtkPolyData";
+  for (const char* e : {"vti", "png", "tif", "tiff", "pgm", "ppm", "jpg", "jpeg", "bmp", "gif"})
+    if (ext == e) return "vtkImageData";
+  throw Error(ErrorCode::FileFormat, path + ": neither poly data (vtp, obj, ply, stl, off) nor an image (vti, png, tif, pgm, jpg, gif)");
+}
+
+Error inNode(const std::string& id, const Error& e) { return Error(e.code(), "node '" + id + "': " + e.what()); }
+
+} // namespace
+
+PipelineRunner::PipelineRunner(PipelineGraph graph) : graph_(std::move(graph)) {
+  order_ = graph_.order();
+  for (int i : order_) {
+    const PipelineNode& n = graph_.nodes[static_cast<std::size_t>(i)];
+    try {
+      if (n.isSource()) {
+        vtkNew<vtkTrivialProducer> source;
+        source->SetOutput(readDataFile(n.file, dataTypeOfFile(n.file)));
+        algorithms_[n.id] = source.Get();
+        continue;
+      }
+      const FilterInfo& info = findFilter(n.filter);
+      const FilterDescription d = describeFilter(info);
+      vtkSmartPointer<vtkAlgorithm> f = info.create();
+      PropertyTable& table = propertiesOf(f).properties();
+      for (const auto& [k, v] : n.properties) table.setFromString(k, v);
+      if (n.inputs.size() > d.inputs.size())
+        throw Error(ErrorCode::InvalidArgument, n.filter + " has " + std::to_string(d.inputs.size()) + " input port(s), " +
+                                                    std::to_string(n.inputs.size()) + " are connected");
+      for (std::size_t p = 0; p < d.inputs.size(); ++p) {
+        const bool given = p < n.inputs.size() && !n.inputs[p].empty();
+        if (!given && !d.inputs[p].optional)
+          throw Error(ErrorCode::InvalidArgument, n.filter + ": input port " + std::to_string(p) + " (" + d.inputs[p].dataType + ") is not connected");
+        if (!given) continue;
+        if (n.inputs[p].size() > 1 && !d.inputs[p].repeatable)
+          throw Error(ErrorCode::InvalidArgument, n.filter + ": input port " + std::to_string(p) + " takes one connection, " +
+                                                      std::to_string(n.inputs[p].size()) + " are given");
+        for (const PipelineLink& l : n.inputs[p]) {
+          vtkAlgorithm* up = algorithms_.at(l.node); // order_ put it first
+          if (l.port < 0 || l.port >= up->GetNumberOfOutputPorts())
+            throw Error(ErrorCode::InvalidArgument, "'" + l.node + "' has no output port " + std::to_string(l.port));
+          if (d.inputs[p].repeatable) f->AddInputConnection(static_cast<int>(p), up->GetOutputPort(l.port));
+          else f->SetInputConnection(static_cast<int>(p), up->GetOutputPort(l.port));
+        }
+      }
+      auto* consumer = dynamic_cast<SessionConsumer*>(f.Get());
+      if (consumer && n.session.empty())
+        throw Error(ErrorCode::InvalidArgument, n.filter + " reads a template session: give the node a \"session\" file");
+      if (!consumer && !n.session.empty()) throw Error(ErrorCode::InvalidArgument, n.filter + " reads no session");
+      if (consumer) consumer->SetSession(loadSession(n.session));
+      algorithms_[n.id] = f;
+    } catch (const Error& e) {
+      throw inNode(n.id, e);
+    }
+  }
+}
+
+void PipelineRunner::run(const ProgressFn& progress) {
+  ms_.clear();
+  int done = 0;
+  for (int i : order_) {
+    const PipelineNode& n = graph_.nodes[static_cast<std::size_t>(i)];
+    reportProgress(progress, static_cast<double>(done) / order_.size(), n.isSource() ? "read " + n.id : "run " + n.id + " (" + n.filter + ")");
+    if (!n.isSource()) {
+      Timer t;
+      try {
+        updateOrThrow(algorithms_.at(n.id), n.filter);
+      } catch (const Error& e) {
+        throw inNode(n.id, e);
+      }
+      ms_[n.id] = t.milliseconds();
+    }
+    ++done;
+  }
+  reportProgress(progress, 1.0, "done");
+}
+
+vtkAlgorithm* PipelineRunner::algorithm(const std::string& id) const {
+  graph_.node(id); // names the known ids
+  return algorithms_.at(id);
+}
+
+int PipelineRunner::outputPorts(const std::string& id) const { return algorithm(id)->GetNumberOfOutputPorts(); }
+
+vtkDataObject* PipelineRunner::output(const std::string& id, int port) const {
+  vtkAlgorithm* a = algorithm(id);
+  if (port < 0 || port >= a->GetNumberOfOutputPorts()) throw Error(ErrorCode::InvalidArgument, "'" + id + "' has no output port " + std::to_string(port));
+  return a->GetOutputDataObject(port);
+}
+
+double PipelineRunner::milliseconds(const std::string& id) const {
+  const auto it = ms_.find(id);
+  return it == ms_.end() ? 0.0 : it->second;
+}
+
+PipelineGraph pipelineOfProject(const Project& project) {
+  if (project.meshes.empty()) throw Error(ErrorCode::InvalidArgument, "the project has no mesh, so its pipeline has no input");
+  PipelineGraph g;
+  PipelineNode mesh;
+  mesh.id = "mesh";
+  mesh.file = project.meshes.front().path;
+  g.nodes.push_back(mesh);
+  std::string upstream = mesh.id;
+  const auto taken = [&g](const std::string& id) {
+    for (const auto& e : g.nodes)
+      if (e.id == id) return true;
+    return false;
+  };
+  for (const ProjectFilter& pf : project.filters) {
+    if (!pf.enabled) continue;
+    PipelineNode n;
+    n.id = pf.type;
+    for (int k = 2; taken(n.id); ++k) n.id = pf.type + "-" + std::to_string(k);
+    n.filter = pf.type;
+    n.properties = pf.properties;
+    n.inputs = {{{upstream, 0}}};
+    g.nodes.push_back(n);
+    upstream = n.id;
+  }
+  return g;
+}
+
+std::string geometryHash(vtkDataObject* data) {
+  std::uint64_t h = 1469598103934665603ull;
+  const auto mix = [&h](const void* p, std::size_t n) {
+    const auto* b = static_cast<const unsigned char*>(p);
+    for (std::size_t i = 0; i < n; ++i) h = (h ^ b[i]) * 1099511628211ull;
+  };
+  if (auto* pd = vtkPolyData::SafeDownCast(data)) {
+    for (vtkIdType i = 0; i < pd->GetNumberOfPoints(); ++i) {
+      double p[3];
+      pd->GetPoint(i, p);
+      mix(p, sizeof(p));
+    }
+    for (vtkCellArray* cells : {pd->GetVerts(), pd->GetLines(), pd->GetPolys(), pd->GetStrips()}) {
+      if (!cells) continue;
+      const vtkIdType count = cells->GetNumberOfCells();
+      mix(&count, sizeof(count));
+      for (vtkIdType c = 0; c < count; ++c) {
+        vtkIdType npts = 0;
+        const vtkIdType* ids = nullptr;
+        cells->GetCellAtId(c, npts, ids);
+        mix(&npts, sizeof(npts));
+        mix(ids, sizeof(vtkIdType) * static_cast<std::size_t>(npts));
+      }
+    }
+  } else if (auto* im = vtkImageData::SafeDownCast(data)) {
+    int dims[3];
+    im->GetDimensions(dims);
+    mix(dims, sizeof(dims));
+    if (vtkDataArray* s = im->GetPointData()->GetScalars())
+      for (vtkIdType t = 0; t < s->GetNumberOfTuples(); ++t)
+        for (int c = 0; c < s->GetNumberOfComponents(); ++c) {
+          const double v = s->GetComponent(t, c);
+          mix(&v, sizeof(v));
+        }
+  }
+  char buf[17];
+  std::snprintf(buf, sizeof(buf), "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
+} // namespace sb

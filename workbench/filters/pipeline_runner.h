@@ -1,0 +1,60 @@
+#pragma once
+// Runs a pipeline graph (algorithms/core/pipeline_graph.h) as a VTK pipeline:
+// a vtkTrivialProducer per file node (data_io.h reads it), a registered filter
+// per filter node with its properties set through its property table and its
+// session given when it reads one, connected port to port. Everything is
+// built and checked in the constructor (unknown filters and properties,
+// values out of range, input counts, a link to an output port that does not
+// exist, unreadable files) before any filter runs; run() then updates the
+// nodes in order, each once (VTK keeps what is up to date). The headless
+// `sketchbench pipeline run` and the report use it.
+#include <map>
+#include <string>
+#include <vector>
+
+#include <vtkSmartPointer.h>
+
+#include "algorithms/core/pipeline_graph.h"
+#include "algorithms/core/progress.h"
+
+class vtkAlgorithm;
+class vtkDataObject;
+
+namespace sb {
+
+struct Project;
+
+class PipelineRunner {
+public:
+  explicit PipelineRunner(PipelineGraph graph);
+
+  // Updates every node in order; reports after each node (the fraction of
+  // the nodes done) and stops between nodes when `progress` asks to
+  // (ErrorCode::Cancelled). A filter's failure is its own sb::Error class,
+  // prefixed with the node's id.
+  void run(const ProgressFn& progress = {});
+
+  const PipelineGraph& graph() const { return graph_; }
+  vtkAlgorithm* algorithm(const std::string& id) const;
+  int outputPorts(const std::string& id) const;
+  vtkDataObject* output(const std::string& id, int port = 0) const;
+  double milliseconds(const std::string& id) const; // of the last run(); 0 for file nodes
+
+private:
+  PipelineGraph graph_;
+  std::vector<int> order_;
+  std::map<std::string, vtkSmartPointer<vtkAlgorithm>> algorithms_;
+  std::map<std::string, double> ms_;
+};
+
+// A project's pipeline as a graph: its first mesh (node "mesh") through its
+// enabled filters in order (nodes named by their type). Throws sb::Error
+// (InvalidArgument) for a project without a mesh.
+PipelineGraph pipelineOfProject(const Project& project);
+
+// A digest of a data object's points and cells (FNV-1a over coordinates and
+// connectivity) as 16 hex digits: two runs gave the same geometry when their
+// hashes agree.
+std::string geometryHash(vtkDataObject* data);
+
+} // namespace sb
