@@ -36,6 +36,7 @@ add_executable(sb_unit_tests
   filters/test_filter_registry.cpp
   filters/test_data_io.cpp
   filters/test_pipeline_graph.cpp
+  filters/test_model_filter.cpp
   filters/test_rendering.cpp
   filters/test_deformation_filters.cpp
   filters/test_hybrid_filters.cpp

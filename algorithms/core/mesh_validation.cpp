@@ -524,4 +524,23 @@ CleanResult cleanMesh(const TriMesh& mesh, const CleanParams& params) {
   return r;
 }
 
+const ParamSchema<CleanParams>& cleanSchema() {
+  using P = CleanParams;
+  static const ParamSchema<P> schema = [] {
+    ParamSchema<P> s("mesh clean", "docs/bad-input.md");
+    s.real("MergeTolerance", "Merge tolerance", +[](P& p) -> double& { return p.mergeTolerance; }, 0.0, 0.1,
+           "fraction of bbox diagonal", "vertices closer than this merge; 0 merges exact duplicates only")
+        .real("DegenerateAreaTolerance", "Degenerate area", +[](P& p) -> double& { return p.degenerateAreaTolerance; }, 0.0, 1e-2,
+              "fraction of diagonal^2", "triangles with a smaller area count as degenerate and are dropped")
+        .flag("RemoveNonManifoldFaces", "Remove non-manifold faces", +[](P& p) -> bool& { return p.removeNonManifoldFaces; },
+              "drop the third and later faces of an edge shared by more than two")
+        .flag("SplitNonManifoldVertices", "Split non-manifold vertices", +[](P& p) -> bool& { return p.splitNonManifoldVertices; },
+              "give each extra fan of faces around a vertex its own copy of the vertex")
+        .flag("RemoveUnreferencedVertices", "Remove unused vertices", +[](P& p) -> bool& { return p.removeUnreferencedVertices; },
+              "drop vertices that no face uses");
+    return s;
+  }();
+  return schema;
+}
+
 } // namespace sb

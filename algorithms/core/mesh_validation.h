@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 
+#include "algorithms/core/param_schema.h"
 #include "algorithms/core/tri_mesh.h"
 
 namespace sb {
@@ -54,6 +55,9 @@ struct CleanParams {
   bool splitNonManifoldVertices = true; // one vertex copy per extra fan (as CGAL's repair does)
   bool removeUnreferencedVertices = true;
 };
+
+// The parameters of mesh cleaning as the filter, the CLI and the docs publish them.
+const ParamSchema<CleanParams>& cleanSchema();
 
 struct CleanReport {
   int polygonsTriangulated = 0;  // faces with more than 3 corners that were split

@@ -9,6 +9,7 @@
 // this role there). No VTK, no Qt.
 #include <functional>
 #include <string>
+#include <type_traits>
 #include <variant>
 #include <vector>
 
@@ -21,6 +22,19 @@ const char* paramTypeName(ParamType type);
 
 using ParamValue = std::variant<bool, long long, double, std::string>;
 std::string toString(const ParamValue& value);
+
+// A C++ value as the ParamValue of its type (int -> long long), and back:
+// the VTK-style Set/Get of the filters go through these.
+inline ParamValue paramValueOf(bool v) { return ParamValue(v); }
+inline ParamValue paramValueOf(int v) { return ParamValue(static_cast<long long>(v)); }
+inline ParamValue paramValueOf(long long v) { return ParamValue(v); }
+inline ParamValue paramValueOf(double v) { return ParamValue(v); }
+inline ParamValue paramValueOf(const std::string& v) { return ParamValue(v); }
+inline ParamValue paramValueOf(const char* v) { return ParamValue(std::string(v)); }
+template <class T> T paramValueAs(const ParamValue& v) {
+  if constexpr (std::is_same_v<T, int>) return static_cast<int>(std::get<long long>(v));
+  else return std::get<T>(v);
+}
 
 struct ParamSpec {
   std::string name;  // identifier, e.g. "MergeTolerance"
@@ -80,6 +94,10 @@ public:
                [at](const P& p) { return ParamValue(at(const_cast<P&>(p))); },
                [at](P& p, const ParamValue& v) { at(p) = std::get<std::string>(v); });
   }
+
+  // A parameter reached through a getter and a setter, e.g. an enum member
+  // published as a choice or a flag. The spec's default is get(P{}).
+  ParamSchema& bound(ParamSpec spec, Get get, Set set) { return add(std::move(spec), std::move(get), std::move(set)); }
 
   const std::string& method() const { return method_; }
   const std::string& reference() const { return reference_; }

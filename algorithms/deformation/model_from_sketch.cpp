@@ -343,4 +343,55 @@ ModelFromSketchResult modelFromSketch(const TriMesh& mesh, const Rig* rig, const
   return r;
 }
 
+const ParamSchema<ModelFromSketchParams>& modelFromSketchSchema() {
+  using P = ModelFromSketchParams;
+  static const ParamSchema<P> schema = [] {
+    ParamSchema<P> s("model from sketch", "thesis 3.3 (online phase), ALGORITHMS.md chapter 3");
+    ParamSpec method;
+    method.name = "Method";
+    method.label = "Final deformation";
+    method.type = ParamType::Enum;
+    method.choices = {"mvc", "lme", "arap"};
+    method.max = 2;
+    method.doc = "the deformation onto the guided contours";
+    method.reference = "thesis 3.3.5";
+    s.bound(method, [](const P& p) { return ParamValue(std::string(deformationMethodName(p.deformation.method))); },
+            [](P& p, const ParamValue& v) { p.deformation.method = parseDeformationMethod(std::get<std::string>(v)); })
+        .flag("SkeletonStep", "Skeleton step", +[](P& p) -> bool& { return p.skeletonStep; },
+              "pose and thicken the rig's limbs to the sketch skeleton before the contours", "thesis 3.3.5.1")
+        .real("LimbMinTurnDeg", "Smallest limb turn", +[](P& p) -> double& { return p.pairing.minTurnDeg; }, 0, 90, "degrees",
+              "limb segments turning less are left as they are")
+        .real("LimbMaxCost", "Largest limb-pair cost", +[](P& p) -> double& { return p.pairing.maxCost; }, 0, 10, "",
+              "limb pairs costing more (end distance / height + direction term) are not made")
+        .flag("ThickenBones", "Thicken bones", +[](P& p) -> bool& { return p.thickenBones; },
+              "scale each bone about its axis by the sketch region's inscribed radius over the template's")
+        .real("MinThickening", "Thickening at least", +[](P& p) -> double& { return p.minThickening; }, 0.1, 1, "x",
+              "the smallest bone scale")
+        .real("MaxThickening", "Thickening at most", +[](P& p) -> double& { return p.maxThickening; }, 1, 10, "x",
+              "the largest bone scale")
+        .real("MinThickenedBoneShare", "Shortest thickened bone", +[](P& p) -> double& { return p.minThickenedBoneShare; }, 0, 1,
+              "share of the rig's image height", "shorter bones keep their size")
+        .integer("ThickeningReleaseRounds", "Thickening release rounds", +[](P& p) -> int& { return p.thickeningReleaseRounds; }, 0,
+                 20, "", "bones under skin the thickening turned over go halfway back, at most this often")
+        .integer("FoldReleaseRounds", "Fold release rounds", +[](P& p) -> int& { return p.foldReleaseRounds; }, 0, 20, "",
+                 "final deformations run again without the outline near turned-over faces; 0 = no release")
+        .real("FoldReleaseRadius", "Fold release radius", +[](P& p) -> double& { return p.foldReleaseRadius; }, 0, 1,
+              "fraction of bbox diagonal", "the outline this close to a turned-over face leaves the matching (grows each round)")
+        .integer("SketchCloseRadiusPx", "Sketch gap closing", +[](P& p) -> int& { return p.sketchSkeleton.closeRadiusPx; }, 0, 100,
+                 "px", "gaps between strokes up to about twice this are closed for the 2D skeleton")
+        .real("SilhouetteTolPx", "Silhouette tolerance", +[](P& p) -> double& { return p.matching.silhouetteTolPx; }, 0, 1000, "px",
+              "stroke points farther from the sketch region's border are interior lines")
+        .real("MatchMaxDistancePx", "Match distance at most", +[](P& p) -> double& { return p.matching.maxDistancePx; }, 0, 10000,
+              "px", "no outline match beyond this")
+        .real("MatchJumpPx", "Match jump", +[](P& p) -> double& { return p.matching.jumpPx; }, 0, 10000, "px",
+              "a match jumping this far along the outline cuts the stroke")
+        .real("MatchMaxMeanDistancePx", "Match mean distance at most", +[](P& p) -> double& { return p.matching.maxMeanDistancePx; },
+              0, 10000, "px", "matched pieces farther on average are dropped")
+        .real("CornerDeg", "Corner angle", +[](P& p) -> double& { return p.matching.cornerDeg; }, 0, 180, "degrees",
+              "outline corners sharper than this are anchor candidates", "thesis 3.3.4");
+    return s;
+  }();
+  return schema;
+}
+
 } // namespace sb

@@ -68,6 +68,11 @@ struct ModelFromSketchParams {
   double foldReleaseRadius = 0.02;
 };
 
+// The parameters of model from sketch as `sketchbench model` and
+// docs/methods/model-from-sketch.md publish them (the deformation's own are
+// its stages' schemas, over `deformation`: template_deformation.h).
+const ParamSchema<ModelFromSketchParams>& modelFromSketchSchema();
+
 struct ModelFromSketchResult {
   Session session;         // replayable (deformTemplate on the template with the same rig gives `mesh`)
   Camera viewCamera;       // the template view the placement started from

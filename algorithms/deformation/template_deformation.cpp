@@ -216,4 +216,117 @@ TemplateDeformationResult deformTemplate(const TriMesh& input, const Session& se
   return r;
 }
 
+// --- Parameter schemas --------------------------------------------------------
+
+namespace {
+using TP = TemplateDeformationParams;
+
+ParamSpec spec(const std::string& name, const std::string& label, ParamType type, const std::string& doc,
+               const std::string& reference, std::vector<std::string> choices = {}) {
+  ParamSpec s;
+  s.name = name;
+  s.label = label;
+  s.type = type;
+  s.doc = doc;
+  s.reference = reference;
+  s.max = type == ParamType::Enum ? double(choices.size()) - 1 : 1;
+  s.choices = std::move(choices);
+  return s;
+}
+} // namespace
+
+const ParamSchema<TP>& correspondenceSchema() {
+  static const ParamSchema<TP> schema = [] {
+    ParamSchema<TP> s("contour correspondence", "thesis 3.3.4, eq 3.7-3.8");
+    s.bound(spec("Method", "Method", ParamType::Enum,
+                 "anchor-based resampling (thesis 3.3.4) or the anchor-free HMM baseline (Kraevoy 2009)", "thesis 3.3.4",
+                 {"anchors", "kraevoy-hmm"}),
+            [](const TP& p) { return ParamValue(std::string(correspondenceMethodName(p.correspondenceMethod))); },
+            [](TP& p, const ParamValue& v) { p.correspondenceMethod = parseCorrespondenceMethod(std::get<std::string>(v)); })
+        .bound(spec("ContourOffsetTargets", "Offset targets", ParamType::Bool,
+                    "move each handle by (sketch - contour point) instead of snapping it onto the sketch", "ALGORITHMS.md item 10"),
+               [](const TP& p) { return ParamValue(p.targets == HandleTargets::ContourOffset); },
+               [](TP& p, const ParamValue& v) {
+                 p.targets = std::get<bool>(v) ? HandleTargets::ContourOffset : HandleTargets::SketchPoint;
+               })
+        .integer("EvenRulePasses", "Even-rule passes", +[](TP& p) -> int& { return p.correspondence.evenRulePasses; }, 0, 20, "",
+                 "applications of eq 3.8 after the point counts are equal", "thesis eq 3.8")
+        .integer("MaxAnchors", "Anchor pairs at most", +[](TP& p) -> int& { return p.correspondence.maxAnchors; }, 0, 1000, "",
+                 "a curve with more anchor pairs is refused (the thesis allows 10)", "thesis 3.3.4")
+        .real("OffsetSmoothingPx", "Offset smoothing", +[](TP& p) -> double& { return p.correspondence.offsetSmoothingPx; }, 0, 1000,
+              "px of sketch arc length", "Gaussian sigma of the handles' 2D offsets along the sketch; 0 = as drawn",
+              "ALGORITHMS.md item 10");
+    return s;
+  }();
+  return schema;
+}
+
+const ParamSchema<TP>& deformationRegionSchema() {
+  static const ParamSchema<TP> schema = [] {
+    ParamSchema<TP> s("deformation region", "ALGORITHMS.md item 11");
+    s.real("RoiRadius", "Region radius", +[](TP& p) -> double& { return p.roiRadius; }, 0.0, 10.0, "fraction of bbox diagonal",
+           "vertices within this geodesic distance of a handle move; 0 = whole components", "ALGORITHMS.md item 11")
+        .real("RoiFalloff", "Region falloff", +[](TP& p) -> double& { return p.roiFalloff; }, 0.0, 1000.0, "x handle move",
+              "each handle frees vertices within this multiple of its own move (between the minimum and the region radius); "
+              "0 = the region radius for every handle", "ALGORITHMS.md item 11")
+        .real("RoiMinRadius", "Region minimum radius", +[](TP& p) -> double& { return p.roiMinRadius; }, 0.0, 10.0,
+              "fraction of bbox diagonal", "the smallest region around a handle that barely moves", "ALGORITHMS.md item 11");
+    return s;
+  }();
+  return schema;
+}
+
+const ParamSchema<TP>& laplacianEditingSchema() {
+  static const ParamSchema<TP> schema = [] {
+    ParamSchema<TP> s("Laplacian mesh editing (LME)", "thesis 3.3.5.3, eq 3.12");
+    s.bound(spec("CotangentWeights", "Cotangent weights", ParamType::Bool,
+                 "cotangent (normalised, negative ones clamped) instead of uniform Laplacian weights", "thesis 3.3.5.3"),
+            [](const TP& p) { return ParamValue(p.lme.weights == LaplacianWeights::Cotangent); },
+            [](TP& p, const ParamValue& v) { p.lme.weights = std::get<bool>(v) ? LaplacianWeights::Cotangent : LaplacianWeights::Uniform; })
+        .real("HandleWeight", "Handle weight", +[](TP& p) -> double& { return p.lme.handleWeight; }, 1e-3, 1e6, "",
+              "w of eq 3.12 (soft handle constraints)", "thesis eq 3.12")
+        .integer("RotationIterations", "Rotation iterations", +[](TP& p) -> int& { return p.lme.rotationIterations; }, 0, 100, "",
+                 "0 = plain LME; > 0 = rotation-invariant variant (local rotations re-fitted)", "Sorkine et al. 2004");
+    return s;
+  }();
+  return schema;
+}
+
+const ParamSchema<TP>& meanValueSchema() {
+  static const ParamSchema<TP> schema = [] {
+    ParamSchema<TP> s("mean-value encoding (MVC)", "thesis 3.3.5.2, eq 3.9-3.11");
+    s.integer("Iterations", "Gauss-Newton iterations", +[](TP& p) -> int& { return p.mvc.iterations; }, 1, 100, "",
+              "steps with lagged frames (thesis: at most 5)", "thesis 3.3.5.2")
+        .flag("FixedHeight", "Fixed height", +[](TP& p) -> bool& { return p.mvc.fixedHeight; },
+              "the thesis's reading: one height h_i for every vertex (does not reproduce the rest mesh)", "thesis eq 3.10")
+        .real("FixedHeightValue", "Fixed height value", +[](TP& p) -> double& { return p.mvc.fixedHeightValue; }, 1e-6, 1e3,
+              "mesh units", "the height h_i when Fixed height is on (thesis: 0.01)", "thesis eq 3.10")
+        .real("Tolerance", "Step tolerance", +[](TP& p) -> double& { return p.mvc.tolerance; }, 0.0, 1.0, "fraction of bbox diagonal",
+              "stop when the largest step is below this");
+    return s;
+  }();
+  return schema;
+}
+
+const ParamSchema<TP>& arapSchema() {
+  static const ParamSchema<TP> schema = [] {
+    ParamSchema<TP> s("as-rigid-as-possible (ARAP)", "Sorkine & Alexa 2007 (CGAL Surface_mesh_deformation)");
+    s.integer("Iterations", "ARAP iterations", +[](TP& p) -> int& { return p.arap.iterations; }, 1, 100, "",
+              "local/global iterations per solve")
+        .real("Tolerance", "Energy tolerance", +[](TP& p) -> double& { return p.arap.tolerance; }, 0.0, 1.0, "",
+              "stop when the energy changes by less than this share");
+    return s;
+  }();
+  return schema;
+}
+
+const ParamSchema<TP>& deformationMethodSchema(DeformationMethod method) {
+  switch (method) {
+  case DeformationMethod::Mvc: return meanValueSchema();
+  case DeformationMethod::Lme: return laplacianEditingSchema();
+  case DeformationMethod::Arap: return arapSchema();
+  }
+  throw Error(ErrorCode::Internal, "deformation: unknown method");
+}
+
 } // namespace sb

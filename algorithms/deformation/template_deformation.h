@@ -5,6 +5,7 @@
 // (LME) or CGAL's ARAP, each timed by stage.
 #include <string>
 
+#include "algorithms/core/param_schema.h"
 #include "algorithms/core/session.h"
 #include "algorithms/core/tri_mesh.h"
 #include "algorithms/correspondence/contour_correspondence.h"
@@ -56,6 +57,19 @@ struct TemplateDeformationParams {
   // from the sketch skeleton instead of read from the session.
   bool automaticJoints = false;
 };
+
+// The parameters of the template pipeline's stages, declared once: each stage's
+// filter publishes its schema (vtkSbContourCorrespondence, vtkSbHandleDeform and
+// its three methods), `sketchbench deform` takes them as options and
+// `sketchbench filters --markdown` writes docs/methods/ tables from them. The
+// defaults are TemplateDeformationParams{}'s.
+const ParamSchema<TemplateDeformationParams>& correspondenceSchema(); // thesis 3.3.4
+const ParamSchema<TemplateDeformationParams>& deformationRegionSchema(); // the region of interest (ALGORITHMS.md item 11)
+const ParamSchema<TemplateDeformationParams>& laplacianEditingSchema(); // LME, thesis 3.3.5.3
+const ParamSchema<TemplateDeformationParams>& meanValueSchema();       // MVC, thesis 3.3.5.2
+const ParamSchema<TemplateDeformationParams>& arapSchema();            // ARAP, Sorkine & Alexa 2007
+// The schema of one method's solver: "lme", "mvc" or "arap".
+const ParamSchema<TemplateDeformationParams>& deformationMethodSchema(DeformationMethod method);
 
 struct TemplateDeformationResult {
   TriMesh mesh;

@@ -5,6 +5,8 @@
 #include <map>
 #include <optional>
 
+#include <vtkPolyData.h>
+
 #include "algorithms/deformation/template_deformation.h"
 #include "algorithms/skeleton/skin_weights.h"
 #include "datasets/dataset_paths.h"
@@ -17,6 +19,7 @@
 #include "workbench/filters/offscreen_renderer.h"
 #include "evaluation/report.h"
 #include "workbench/filters/mesh_io.h"
+#include "workbench/filters/template_pipeline.h"
 
 namespace sb {
 
@@ -123,14 +126,17 @@ SectionResult deformationSection(const ReportContext& ctx) {
     for (DeformationMethod m : methods) {
       reportProgress(ctx.progress, step++ / steps, std::string("deformation: ") + deformationMethodName(m) + " + " +
                                                        correspondenceMethodName(cm) + " on " + name);
-      TemplateDeformationParams params;
-      params.method = m;
-      params.correspondenceMethod = cm;
+      // The product's pipeline (the filters `sketchbench deform` and the workbench run), at its defaults.
+      TemplatePipelineOptions options;
+      options.method = deformationMethodName(m);
+      options.correspondence = correspondenceMethodName(cm);
+      options.rig = rig ? &*rig : nullptr;
+      options.what = name;
       std::vector<double> corr, skel, setup, solve;
-      TemplateDeformationResult last;
+      TemplatePipelineRun last;
       const TimingStats total = measure(
           [&] {
-            last = deformTemplate(mesh, session, params, rig ? &*rig : nullptr);
+            last = runTemplatePipeline(mesh, session, options);
             corr.push_back(last.correspondenceMs);
             skel.push_back(last.skeletonMs);
             setup.push_back(last.setupMs);
@@ -140,7 +146,7 @@ SectionResult deformationSection(const ReportContext& ctx) {
       // The warm-up run is in the stage vectors too: drop it.
       for (auto* v : {&corr, &skel, &setup, &solve}) v->erase(v->begin());
       // Quality against the template the final deformation started from (skinned when the skeleton step ran).
-      const TriMesh start = last.skeletonApplied ? skeletonDeform(mesh, *rig, session) : mesh;
+      const TriMesh& start = last.start;
       const DeformationQuality q = deformationQuality(start, last.mesh, session, last.handles.vertices);
       if (cm == CorrespondenceMethod::Anchors) {
         if (gallery.columns.empty()) gallery.columns.push_back({"template", start});
@@ -201,11 +207,13 @@ SectionResult deformationSection(const ReportContext& ctx) {
     GalleryEntry gallery{stem, session, {{"template", mesh}}};
     for (CorrespondenceMethod cm : {CorrespondenceMethod::Anchors, CorrespondenceMethod::KraevoyHmm})
       for (DeformationMethod m : methods) {
-        TemplateDeformationParams params;
-        params.method = m;
-        params.correspondenceMethod = cm;
-        const TemplateDeformationResult r = deformTemplate(mesh, session, params, rig ? &*rig : nullptr);
-        const TriMesh start = r.skeletonApplied ? skeletonDeform(mesh, *rig, session) : mesh;
+        TemplatePipelineOptions options;
+        options.method = deformationMethodName(m);
+        options.correspondence = correspondenceMethodName(cm);
+        options.rig = rig ? &*rig : nullptr;
+        options.what = stem;
+        const TemplatePipelineRun r = runTemplatePipeline(mesh, session, options);
+        const TriMesh& start = r.start;
         const DeformationQuality q = deformationQuality(start, r.mesh, session, r.handles.vertices);
         if (cm == CorrespondenceMethod::Anchors) gallery.columns.push_back({deformationMethodName(m), r.mesh});
         shipped.addRow({{"session", stem}, {"template", session.templateMesh}, {"method", std::string(deformationMethodName(m))},

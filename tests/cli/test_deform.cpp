@@ -44,3 +44,31 @@ TEST(Cli, AutomaticJointPairsOnACurveSkeleton) {
   EXPECT_NE(bad.status, 0);
   EXPECT_NE(bad.err.find("enclose no region"), std::string::npos) << bad.err;
 }
+
+TEST(Cli, DeformOptionsAreTheStagesSchemasAndReachTheFilters) {
+  SB_REQUIRE_CGAL();
+  sb::test::TempDir dir;
+  const CliRun help = sketchbench("deform --help", dir);
+  for (const char* o : {"--roi-radius", "--even-rule-passes", "--offset-smoothing-px", "--lme-handle-weight",
+                        "--lme-cotangent-weights", "--mvc-iterations", "--mvc-fixed-height", "--arap-iterations"})
+    EXPECT_NE(help.out.find(o), std::string::npos) << o << "\n" << help.out;
+  const std::string session = std::string(SB_SOURCE_DIR) + "/datasets/sessions/man_front_legs.json";
+  // A value outside the schema's range: exit 2 naming the parameter, nothing written.
+  const CliRun bad = sketchbench("deform --session " + session + " --lme-handle-weight 0 --out " + dir.file("x.obj"), dir);
+  EXPECT_EQ(bad.status, 2) << bad.err;
+  EXPECT_NE(bad.err.find("HandleWeight"), std::string::npos) << bad.err;
+  EXPECT_FALSE(fs::exists(dir.file("x.obj")));
+  // Without the falloff every handle frees the whole region radius: more vertices move. The run
+  // reports the parameters it used.
+  const CliRun byMove = sketchbench("deform --session " + session + " --method lme --out " + dir.file("n.obj"), dir);
+  const CliRun whole = sketchbench("deform --session " + session + " --method lme --roi-falloff 0 --out " + dir.file("w.obj"), dir);
+  ASSERT_EQ(byMove.status, 0) << byMove.err;
+  ASSERT_EQ(whole.status, 0) << whole.err;
+  const json n = json::parse(byMove.out), w = json::parse(whole.out);
+  EXPECT_EQ(n["parameters"]["RoiFalloff"], "6");
+  EXPECT_EQ(w["parameters"]["RoiFalloff"], "0");
+  EXPECT_EQ(w["parameters"]["RoiRadius"], "0.15");
+  EXPECT_EQ(w["parameters"]["CotangentWeights"], "true");
+  EXPECT_FALSE(w["parameters"].contains("Iterations")) << "MVC's parameters are not LME's";
+  EXPECT_GT(w["region_vertices"].get<int>(), n["region_vertices"].get<int>());
+}

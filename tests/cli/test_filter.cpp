@@ -8,8 +8,17 @@
 #include <vtkPolyData.h>
 #include <vtkImageData.h>
 
+#include <chrono>
+#include <csignal>
 #include <map>
 #include <sstream>
+#include <thread>
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/types.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include "tests/cli/cli_test_util.h"
 #include "workbench/filters/data_io.h"
@@ -289,4 +298,58 @@ TEST(CliPipeline, RunsAProjectsPipelineAndRefusesBrokenGraphsByName) {
   EXPECT_EQ(unknown.status, 2);
   EXPECT_NE(unknown.err.find("node 'x': no filter 'vtkSbNope'"), std::string::npos) << unknown.err;
   EXPECT_EQ(sketchbench("pipeline run " + dir.file("absent.json"), dir).status, 3);
+}
+
+namespace {
+// sketchbench started in the background (stdout and stderr to files), so a
+// test can signal it while it works.
+struct Background {
+  pid_t pid = -1;
+  std::string errFile;
+};
+
+Background startSketchbench(const std::vector<std::string>& args, const sb::test::TempDir& dir) {
+  Background b;
+  b.errFile = dir.file("bg-stderr.txt");
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, 1, dir.file("bg-stdout.txt").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(&fa, 2, b.errFile.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  std::vector<std::string> all = {SB_CLI};
+  all.insert(all.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (auto& a : all) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  if (posix_spawn(&b.pid, SB_CLI, &fa, nullptr, argv.data(), environ) != 0) b.pid = -1;
+  posix_spawn_file_actions_destroy(&fa);
+  return b;
+}
+} // namespace
+
+// Ctrl-C during a long filter: the filter stops (it listens through
+// filterProgress), the run exits with status 9 (cancelled) and writes no output.
+TEST(CliPipeline, AnInterruptCancelsALongFilterAndWritesNothing) {
+  sb::test::TempDir dir;
+  const std::string image = shadedSphere(dir);
+  const std::string graph = dir.write("g.json", R"({"format": "sketchbench-pipeline", "version": 1, "nodes": [
+    {"id": "img", "file": ")" + image + R"("},
+    {"id": "sfs", "filter": "vtkSbShapeFromShading", "inputs": ["img"], "properties": {"Iterations": 100000}}]})");
+  const std::string out = dir.file("out");
+  Background bg = startSketchbench({"pipeline", "run", graph, "--out", out, "--progress", "json"}, dir);
+  ASSERT_GT(bg.pid, 0);
+  // Wait until the filter reports from inside (at most 60 s: the build may be busy).
+  bool working = false;
+  for (int i = 0; i < 600 && !working; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    working = sb::readFile(bg.errFile).find("sfs: Yang-Han") != std::string::npos;
+  }
+  ASSERT_TRUE(working) << sb::readFile(bg.errFile);
+  ASSERT_EQ(kill(bg.pid, SIGINT), 0);
+  int st = 0;
+  ASSERT_EQ(waitpid(bg.pid, &st, 0), bg.pid);
+  ASSERT_TRUE(WIFEXITED(st)) << "the interrupt cancels, it does not kill";
+  EXPECT_EQ(WEXITSTATUS(st), 9);
+  const std::string err = sb::readFile(bg.errFile);
+  EXPECT_NE(err.find("cancelled by the user during 'sfs'"), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(out + "/sfs.vti")) << "a cancelled run writes no output";
 }

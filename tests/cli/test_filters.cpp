@@ -1,5 +1,7 @@
 // End-to-end tests of sketchbench filters (workbench/cli/commands/filters.cpp)
 // and of the command-line options generated from a method's schema.
+#include <map>
+
 #include "algorithms/sfs/shape_from_shading.h"
 #include "tests/cli/cli_test_util.h"
 #include "workbench/cli/commands/schema_options.h"
@@ -9,7 +11,7 @@ TEST(Cli, FiltersListsTheRegistryWithPortsAndParameters) {
   const CliRun r = sketchbench("filters --json", dir);
   ASSERT_EQ(r.status, 0) << r.err;
   const json j = json::parse(r.out);
-  ASSERT_EQ(j["filters"].size(), 20u);
+  ASSERT_EQ(j["filters"].size(), 21u);
   const json* sfs = nullptr;
   for (const auto& f : j["filters"])
     if (f["name"] == "vtkSbShapeFromShading") sfs = &f;
@@ -23,14 +25,6 @@ TEST(Cli, FiltersListsTheRegistryWithPortsAndParameters) {
   const CliRun md = sketchbench("filters vtkSbShapeFromShading --markdown", dir);
   ASSERT_EQ(md.status, 0) << md.err;
   EXPECT_NE(md.out.find("| TsaiShahIterations | 2 | 0 to 100000 |"), std::string::npos) << md.out;
-  // docs/methods/ holds exactly this table between its markers.
-  const std::string page = sb::readFile(std::string(SB_SOURCE_DIR) + "/docs/methods/shape-from-shading.md");
-  const std::string open = "<!-- filters:vtkSbShapeFromShading -->\n", close = "<!-- /filters -->";
-  const auto a = page.find(open), b = page.find(close);
-  ASSERT_NE(a, std::string::npos);
-  ASSERT_NE(b, std::string::npos);
-  EXPECT_EQ(page.substr(a + open.size(), b - a - open.size()), md.out)
-      << "docs/methods/shape-from-shading.md is out of date: paste `sketchbench filters vtkSbShapeFromShading --markdown`";
 
   const CliRun bad = sketchbench("filters vtkSbNope", dir);
   EXPECT_EQ(bad.status, 2);
@@ -48,4 +42,35 @@ TEST(Cli, SfsOptionsAreTheSchemasAndItsChecksNameTheParameter) {
   const CliRun r = sketchbench("sfs " + dir.write("x.png", "unused") + " --mu 20 --out " + dir.file("h.tiff"), dir);
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("property Mu: 20 is outside [1e-06, 10]"), std::string::npos) << r.err;
+}
+
+// docs/methods/ holds each filter's table exactly as `sketchbench filters NAME
+// --markdown` writes it, between <!-- filters:NAME --> and <!-- /filters -->;
+// the methods with a schema must have theirs.
+TEST(Cli, DocsMethodsParameterTablesAreTheGeneratedOnes) {
+  sb::test::TempDir dir;
+  const std::map<std::string, std::string> required = {
+      {"vtkSbShapeFromShading", "shape-from-shading.md"}, {"vtkSbMeshClean", "mesh-validation.md"},
+      {"vtkSbContourCorrespondence", "correspondence.md"}, {"vtkSbLaplacianDeform", "laplacian-editing.md"},
+      {"vtkSbMeanValueDeform", "mean-value-encoding.md"}, {"vtkSbArapDeform", "arap.md"},
+      {"vtkSbModelFromSketch", "model-from-sketch.md"}};
+  std::map<std::string, std::string> found; // filter -> page
+  const std::string close = "<!-- /filters -->";
+  for (const auto& e : fs::recursive_directory_iterator(std::string(SB_SOURCE_DIR) + "/docs/methods")) {
+    if (e.path().extension() != ".md") continue;
+    const std::string page = sb::readFile(e.path().string());
+    for (auto a = page.find("<!-- filters:"); a != std::string::npos; a = page.find("<!-- filters:", a + 1)) {
+      const auto nameEnd = page.find(" -->\n", a);
+      ASSERT_NE(nameEnd, std::string::npos) << e.path();
+      const std::string name = page.substr(a + 13, nameEnd - a - 13);
+      const auto b = page.find(close, nameEnd);
+      ASSERT_NE(b, std::string::npos) << e.path() << ": " << name << " has no " << close;
+      found[name] = e.path().filename().string();
+      const CliRun md = sketchbench("filters " + name + " --markdown", dir);
+      ASSERT_EQ(md.status, 0) << e.path() << ": " << md.err;
+      EXPECT_EQ(page.substr(nameEnd + 5, b - nameEnd - 5), md.out)
+          << e.path() << " is out of date: paste `sketchbench filters " << name << " --markdown` between its markers";
+    }
+  }
+  for (const auto& [filter, page] : required) EXPECT_EQ(found[filter], page) << filter << "'s table is not in docs/methods/" << page;
 }

@@ -2,11 +2,15 @@
 // there, constructible, a property provider whose properties start at their
 // declared defaults, with its ports read from the filter itself; a filter
 // whose method has a schema publishes exactly the schema.
+#include <map>
 #include <set>
 
 #include <gtest/gtest.h>
 #include <vtkAlgorithm.h>
 
+#include "algorithms/core/mesh_validation.h"
+#include "algorithms/deformation/model_from_sketch.h"
+#include "algorithms/deformation/template_deformation.h"
 #include "algorithms/sfs/shape_from_shading.h"
 #include "tests/test_util.h"
 #include "workbench/filters/filter_registry.h"
@@ -22,7 +26,7 @@ TEST(FilterRegistry, HoldsEveryFilterOnceWithACategoryAndADoc) {
     EXPECT_FALSE(f.doc.empty()) << f.name;
   }
   // The concrete filters of workbench/filters (vtkSbHandleDeform is the abstract base of the three deformations).
-  EXPECT_EQ(names.size(), 20u);
+  EXPECT_EQ(names.size(), 21u);
   for (const char* n : {"vtkSbMeshClean", "vtkSbShapeFromShading", "vtkSbLaplacianDeform", "vtkSbBoxInference", "vtkSbDetailTransfer"})
     EXPECT_TRUE(names.count(n)) << n;
 }
@@ -59,4 +63,51 @@ TEST(FilterRegistry, TheShapeFromShadingFilterPublishesItsSchema) {
 
 TEST(FilterRegistry, AnUnknownFilterIsRefusedNamingTheKnownOnes) {
   expectError(ErrorCode::InvalidArgument, [] { findFilter("vtkSbNope"); }, "no filter 'vtkSbNope' (filters: vtkSbMeshClean, ");
+}
+
+namespace {
+template <class P> void append(std::vector<PropertySpec>& to, const ParamSchema<P>& schema) {
+  for (const auto& s : schema.specs()) to.push_back(s);
+}
+} // namespace
+
+// One source per parameter: each filter whose method has a schema publishes
+// exactly its schemas' parameters (names, ranges, choices, docs), starting at
+// the defaults of the method's Params{} (for the template pipeline's stages,
+// TemplateDeformationParams{}: what `sketchbench deform` and the workbench run).
+TEST(FilterRegistry, EveryFilterWithASchemaPublishesItAtTheParamsDefaults) {
+  std::map<std::string, std::vector<PropertySpec>> expected;
+  append(expected["vtkSbShapeFromShading"], shapeFromShadingSchema());
+  append(expected["vtkSbMeshClean"], cleanSchema());
+  append(expected["vtkSbContourCorrespondence"], correspondenceSchema());
+  for (const char* f : {"vtkSbLaplacianDeform", "vtkSbMeanValueDeform", "vtkSbArapDeform"})
+    append(expected[f], deformationRegionSchema());
+  append(expected["vtkSbLaplacianDeform"], laplacianEditingSchema());
+  append(expected["vtkSbMeanValueDeform"], meanValueSchema());
+  append(expected["vtkSbArapDeform"], arapSchema());
+  append(expected["vtkSbModelFromSketch"], modelFromSketchSchema());
+  append(expected["vtkSbModelFromSketch"], deformationRegionSchema());
+  for (const auto& [name, specs] : expected) {
+    const FilterDescription d = describeFilter(findFilter(name));
+    ASSERT_EQ(d.properties.size(), specs.size()) << name;
+    vtkSmartPointer<vtkAlgorithm> f = findFilter(name).create();
+    PropertyTable& t = propertiesOf(f).properties();
+    for (std::size_t i = 0; i < specs.size(); ++i) {
+      const PropertySpec &got = d.properties[i], &want = specs[i];
+      EXPECT_EQ(got.name, want.name) << name;
+      EXPECT_EQ(got.label, want.label) << name << "." << want.name;
+      EXPECT_EQ(got.type, want.type) << name << "." << want.name;
+      EXPECT_EQ(got.min, want.min) << name << "." << want.name;
+      EXPECT_EQ(got.max, want.max) << name << "." << want.name;
+      EXPECT_EQ(got.choices, want.choices) << name << "." << want.name;
+      EXPECT_EQ(got.doc, want.doc) << name << "." << want.name;
+      EXPECT_EQ(toString(t.get(want.name)), toString(want.defaultValue)) << name << "." << want.name << " starts away from Params{}";
+    }
+  }
+  // The defaults are the Params structs' own, not retyped.
+  const TemplateDeformationParams p;
+  EXPECT_EQ(toString(laplacianEditingSchema().field("HandleWeight").spec.defaultValue), toString(ParamValue(p.lme.handleWeight)));
+  EXPECT_EQ(toString(laplacianEditingSchema().field("CotangentWeights").spec.defaultValue), "true");
+  EXPECT_EQ(toString(deformationRegionSchema().field("RoiRadius").spec.defaultValue), toString(ParamValue(p.roiRadius)));
+  EXPECT_EQ(toString(cleanSchema().field("MergeTolerance").spec.defaultValue), toString(ParamValue(CleanParams{}.mergeTolerance)));
 }

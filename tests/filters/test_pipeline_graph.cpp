@@ -1,6 +1,11 @@
 // Pipeline graphs (algorithms/core/pipeline_graph.h) and their runner
 // (workbench/filters/pipeline_runner.h) on small hand-made graphs.
+#include <cmath>
+
 #include <gtest/gtest.h>
+#include <opencv2/core.hpp>
+#include <vtkAlgorithm.h>
+#include <vtkImageData.h>
 #include <vtkPolyData.h>
 
 #include "algorithms/core/file_util.h"
@@ -8,6 +13,8 @@
 #include "algorithms/core/project.h"
 #include "tests/test_util.h"
 #include "workbench/filters/data_io.h"
+#include "workbench/filters/filter_registry.h"
+#include "workbench/filters/image_io.h"
 #include "workbench/filters/mesh_io.h"
 #include "workbench/filters/pipeline_runner.h"
 #include "workbench/filters/vtk_conversions.h"
@@ -139,4 +146,43 @@ TEST(PipelineRunner, AProjectIsItsMeshThroughItsEnabledFilters) {
   EXPECT_EQ(g.nodes[1].properties[0].second, "0.01");
   EXPECT_EQ(g.nodes[2].id, "vtkSbMeshClean-2");
   EXPECT_EQ(g.nodes[2].inputs[0][0].node, "vtkSbMeshClean");
+}
+
+// A long filter reports from inside (filterProgress) and stops within one of
+// its steps when the run is cancelled; the same runner then runs again.
+TEST(PipelineRunner, ACancelReachesInsideALongFilterAndTheRunnerRecovers) {
+  sb::test::TempDir dir;
+  cv::Mat shaded(48, 48, CV_8U, cv::Scalar(0));
+  for (int y = 0; y < 48; ++y)
+    for (int x = 0; x < 48; ++x) {
+      const double u = (x - 23.5) / 20, v = (y - 23.5) / 20, r2 = u * u + v * v;
+      if (r2 < 1) shaded.at<unsigned char>(y, x) = static_cast<unsigned char>(255 * std::sqrt(1 - r2)); // a sphere lit from the front
+    }
+  writeImage(dir.file("sphere.png"), shaded);
+  const std::string nodes = R"({"id": "img", "file": ")" + dir.file("sphere.png") + R"("},
+    {"id": "sfs", "filter": "vtkSbShapeFromShading", "inputs": ["img"], "properties": {"Iterations": 100000}})";
+  PipelineRunner runner(pipelineFromString(graphText(nodes), dir.file("")));
+  int inside = 0, afterCancel = 0;
+  double last = -1;
+  bool monotone = true, cancelled = false;
+  expectError(ErrorCode::Cancelled, [&] {
+    runner.run([&](double f, const std::string& m) {
+      if (cancelled) ++afterCancel;
+      monotone = monotone && f >= last;
+      last = f;
+      if (m.find("sfs: Yang-Han") != std::string::npos && ++inside == 3) cancelled = true;
+      return !cancelled;
+    });
+  }, "cancelled by the user during 'sfs'");
+  EXPECT_EQ(inside, 3) << "the filter stopped at the step that saw the cancel";
+  EXPECT_EQ(afterCancel, 0);
+  EXPECT_TRUE(monotone);
+  EXPECT_GE(last, 0.5); // the second of two nodes
+  EXPECT_LT(last, 0.51);
+
+  propertiesOf(runner.algorithm("sfs")).properties().set("Iterations", 4);
+  int steps = 0;
+  runner.run([&](double, const std::string& m) { return steps += m.find("Yang-Han") != std::string::npos, true; });
+  EXPECT_EQ(steps, 3); // the filter's steps before its last: its 1.0 is the node's end, which run() reports as the next step
+  EXPECT_EQ(vtkImageData::SafeDownCast(runner.output("sfs"))->GetNumberOfPoints(), 48 * 48);
 }

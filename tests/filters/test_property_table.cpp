@@ -7,6 +7,7 @@
 
 #include "algorithms/core/error.h"
 #include "workbench/filters/property_table.h"
+#include "workbench/filters/vtkSbLaplacianDeform.h"
 #include "workbench/filters/vtkSbMeshClean.h"
 #include "workbench/filters/vtk_conversions.h"
 #include "tests/test_util.h"
@@ -60,6 +61,28 @@ TEST(MeshCleanFilter, PropertiesDriveTheFilter) {
   EXPECT_DOUBLE_EQ(f->GetMergeTolerance(), 0.01);
   EXPECT_GT(f->GetMTime(), before) << "setting a property marks the filter modified";
   EXPECT_EQ(f->displayName(), "Mesh clean");
+  // The VTK-style setters go through the same checks: out of range is refused, nothing changes.
+  EXPECT_THROW(f->SetMergeTolerance(0.5), Error);
+  EXPECT_DOUBLE_EQ(f->GetMergeTolerance(), 0.01);
+  f->SetRemoveNonManifoldFaces(false);
+  EXPECT_EQ(toString(t.get("RemoveNonManifoldFaces")), "false");
+}
+
+TEST(HandleDeformFilter, SetParamsMarksItModifiedOnlyWhenItsOwnPartChanges) {
+  vtkNew<vtkSbLaplacianDeform> f;
+  TemplateDeformationParams p;
+  f->SetParams(p);
+  const vtkMTimeType t0 = f->GetMTime();
+  p.mvc.iterations = 2; // MVC's: not this filter's
+  p.correspondence.maxAnchors = 3;
+  f->SetParams(p);
+  EXPECT_EQ(f->GetMTime(), t0) << "a change outside LME's parameters costs no new factorisation";
+  p.lme.handleWeight = 20;
+  f->SetParams(p);
+  EXPECT_GT(f->GetMTime(), t0);
+  EXPECT_DOUBLE_EQ(f->GetHandleWeight(), 20);
+  EXPECT_THROW(f->SetRotationIterations(-1), Error);
+  EXPECT_EQ(f->GetRotationIterations(), 0);
 }
 
 TEST(MeshCleanFilter, RepairsAndReportsAsFieldData) {

@@ -11,6 +11,10 @@
 #include <QLabel>
 #include <QPixmap>
 #include <QDateTime>
+#include <QMenuBar>
+#include <QProgressBar>
+#include <QToolButton>
+#include <QTimer>
 #include <QDir>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -54,6 +58,7 @@
 #include <QSpinBox>
 #include "workbench/app/property_panel.h"
 #include "workbench/app/sketch_pane.h"
+#include "workbench/app/status_progress.h"
 #include "workbench/app/vtk_view_widget.h"
 #include "workbench/filters/vtk_camera.h"
 
@@ -184,7 +189,7 @@ private slots:
     QTreeWidgetItem* clean = tree->topLevelItem(0)->child(0);
     QVERIFY(clean);
     tree->setCurrentItem(clean);
-    QCOMPARE(w->propertyPanel()->editorCount(), 4);
+    QCOMPARE(w->propertyPanel()->editorCount(), int(sb::cleanSchema().fields().size()));
     auto* spin = w->propertyPanel()->findChild<QDoubleSpinBox*>("property_MergeTolerance");
     QVERIFY(spin);
     const int before = w->undoStack()->index();
@@ -220,6 +225,48 @@ private slots:
     // The hash tells meshes apart: undoing the edit shows another mesh.
     w->undoStack()->undo();
     QVERIFY(sb::geometryHash(w->document()->displayedMesh()) != shown);
+  }
+
+  // Long work shows its progress in the status bar after 0.3 s, with a Cancel
+  // button; the rest of the window is locked meanwhile, and Cancel stops the
+  // work, leaving what was there before (here: no relief) and the window usable.
+  void longWorkShowsProgressAndCancelLeavesTheDocument() {
+    QTemporaryDir dir;
+    cv::Mat z, m;
+    sb::sphereHeight(96, 40, z, m);
+    cv::Mat shaded = sb::renderShading(z, sb::Reflectance::fromLight(Eigen::Vector3d(0, 0, 1))), img8;
+    shaded.setTo(0, m == 0);
+    shaded.convertTo(img8, CV_8U, 255.0);
+    img8.setTo(1, (img8 == 0) & (m != 0));
+    QVERIFY(cv::imwrite(dir.filePath("photo.png").toStdString(), img8));
+    QVERIFY(w->openReliefPhoto(dir.filePath("photo.png")));
+    w->sfsProperties().set("Method", std::string("yang-han"));
+    w->sfsProperties().set("Iterations", sb::ParamValue(100000LL)); // minutes of work
+    QVERIFY(w->reliefMesh().empty());
+    StatusProgress* progress = w->statusProgress();
+    QVERIFY(progress && !progress->isVisible());
+    bool shownWhileRunning = false, lockedWhileRunning = false, insideScreen = false;
+    QTimer::singleShot(800, progress, [&] {
+      shownWhileRunning = progress->isVisible() && progress->bar()->value() > 0;
+      lockedWhileRunning = !w->menuBar()->isEnabled() && !w->centralWidget()->isEnabled() && progress->cancelButton()->isEnabled();
+      const QRect bar(progress->mapToGlobal(QPoint(0, 0)), progress->size());
+      insideScreen = w->screen()->geometry().contains(bar);
+      QScreen* screen = QGuiApplication::primaryScreen();
+      screen->grabWindow(0).save(QString(SB_BINARY_DIR) + "/gui-test-progress-screen.png"); // the whole screen, as a person sees it
+      QTest::mouseClick(progress->cancelButton(), Qt::LeftButton);
+    });
+    QVERIFY(!w->computeRelief()); // cancelled: reported, not a result
+    QVERIFY(shownWhileRunning);
+    QVERIFY(lockedWhileRunning);
+    QVERIFY(insideScreen);
+    QVERIFY(w->reliefMesh().empty()); // nothing half-made was kept
+    QVERIFY(!progress->isVisible());
+    QVERIFY(w->menuBar()->isEnabled() && w->centralWidget()->isEnabled());
+    QVERIFY(w->logText().contains("cancelled"));
+    // The window works on: a short run now succeeds.
+    w->sfsProperties().set("Iterations", sb::ParamValue(5LL));
+    QVERIFY(w->computeRelief());
+    QVERIFY(!w->reliefMesh().empty());
   }
 
   void saveLoadAndCorruptFilesLoseNothing() {

@@ -112,6 +112,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   split->setStretchFactor(0, 1);
   split->setStretchFactor(1, 1);
   setCentralWidget(split);
+  progress_ = new StatusProgress([this](bool busy) { lockForTask(busy); }, this);
+  statusBar()->addPermanentWidget(progress_);
 
   mapper_ = vtkSmartPointer<vtkPolyDataMapper>::New();
   mapper_->ScalarVisibilityOff();
@@ -574,10 +576,17 @@ void MainWindow::buildActions() {
 }
 
 void MainWindow::reportError(const QString& what, const std::exception& e) {
+  if (const auto* se = dynamic_cast<const sb::Error*>(&e); se && se->code() == sb::ErrorCode::Cancelled) {
+    log(tr("%1 cancelled: nothing was changed").arg(what)); // the user's choice, not a failure
+    statusBar()->showMessage(tr("%1 cancelled").arg(what), 4000);
+    return;
+  }
   const QString msg = tr("%1 failed: %2").arg(what, QString::fromUtf8(e.what()));
   log(msg, true);
   if (interactive_) QMessageBox::warning(this, tr("SketchBench"), msg);
 }
+
+QString MainWindow::logText() const { return log_->toPlainText(); }
 
 void MainWindow::log(const QString& text, bool error) {
   const QString line = QDateTime::currentDateTime().toString("HH:mm:ss ") + (error ? tr("error: ") : QString()) + text;
@@ -1254,6 +1263,13 @@ bool MainWindow::deformToSketch(const QString& method) {
   });
 }
 
+void MainWindow::lockForTask(bool busy) {
+  menuBar()->setEnabled(!busy);
+  if (centralWidget()) centralWidget()->setEnabled(!busy);
+  for (QDockWidget* d : findChildren<QDockWidget*>()) d->setEnabled(!busy);
+  for (QToolBar* t : findChildren<QToolBar*>()) t->setEnabled(!busy);
+}
+
 bool MainWindow::modelFromSketch(const QString& method) {
   return guarded(tr("Model from sketch (%1)").arg(method.toUpper()), [&] {
     if (!doc_->hasMesh()) throw sb::Error(sb::ErrorCode::InvalidMesh, "there is no template mesh");
@@ -1268,7 +1284,8 @@ bool MainWindow::modelFromSketch(const QString& method) {
     params.deformation.method = sb::parseDeformationMethod(method.toStdString());
     const bool ownRig = doc_->rig() && doc_->rig()->weights.rows() == mesh.vertexCount();
     const sb::Rig rig = ownRig ? *doc_->rig() : sb::cachedCurveSkeletonRig(mesh);
-    const sb::ModelFromSketchResult r = sb::modelFromSketch(mesh, &rig, view, sketch, params);
+    const StatusProgress::Task task = progress_->begin(tr("Model from sketch"));
+    const sb::ModelFromSketchResult r = sb::modelFromSketch(mesh, &rig, view, sketch, params, task.progress());
     const QString text = tr("Model from sketch (%1)").arg(method.toUpper());
     undo_->beginMacro(text);
     // The user's strokes stay as drawn; the silhouette pieces the curves use follow them.

@@ -21,6 +21,7 @@
 #include "algorithms/core/progress.h"
 #include "algorithms/core/tri_mesh.h"
 #include "algorithms/sfs/shape_from_shading.h"
+#include "workbench/app/status_progress.h"
 #include "workbench/filters/property_table.h"
 
 namespace sb {
@@ -32,7 +33,6 @@ class QTreeWidget;
 class QTreeWidgetItem;
 class QPlainTextEdit;
 class QTableWidget;
-class QProgressDialog;
 class QTabWidget;
 class QActionGroup;
 class QListWidget;
@@ -96,6 +96,7 @@ public:
   bool exportMesh(const QString& path);
 
   void log(const QString& text, bool error = false);
+  QString logText() const; // the log panel's text
 
   // Template modelling (thesis 3.3): the sketch camera is the 3D view's camera;
   // strokes drawn along the silhouette shown under the sketch deform the mesh.
@@ -217,6 +218,8 @@ public:
   bool computeRelief();
   const sb::TriMesh& reliefMesh() const { return relief_; }
   QLabel* reliefPreview() const { return reliefPreview_; }
+  StatusProgress* statusProgress() const { return progress_; }
+  sb::PropertyTable& sfsProperties() { return sfsTable_; }
   void setPaintMode(bool on);
 
   // Retrieval (thesis 3.3.2; main_window_retrieval.cpp): build (progress dialog when
@@ -394,8 +397,8 @@ private:
   void refreshDescriptorChoices();
   // Long work: a modal progress dialog with Cancel (none when not interactive,
   // e.g. under the GUI tests) and the ProgressFn that drives it.
-  std::unique_ptr<QProgressDialog> makeProgressDialog(const QString& label);
-  static sb::ProgressFn dialogProgress(QProgressDialog* dialog);
+  StatusProgress* progress_ = nullptr; // long work's progress and Cancel, in the status bar
+  void lockForTask(bool busy);           // everything but the status bar, while a task shows progress
   // A surface actor in the 3D view (its own mapper, the given colour), for overlays such as boxes and primitives.
   vtkSmartPointer<vtkActor> addSceneActor(double r, double g, double b);
   void refreshPrimitives();

@@ -17,7 +17,6 @@
 #include <QLabel>
 #include <QListWidget>
 #include <QMenuBar>
-#include <QProgressDialog>
 #include <QPushButton>
 #include <QSpinBox>
 #include <QTabWidget>
@@ -477,7 +476,8 @@ bool MainWindow::computeRelief() {
     cv::Mat image;
     photo_.convertTo(image, CV_64F, 1.0 / 255);
     const cv::Mat mask = photo_ > 0;
-    const sb::SfsResult r = sb::shapeFromShading(image, mask, sfsOptions_);
+    const StatusProgress::Task task = progress_->begin(tr("Computing the relief"));
+    const sb::SfsResult r = sb::shapeFromShading(image, mask, sfsOptions_, task.progress());
     relief_ = sb::reliefMesh(r.height, mask, reliefScale_->value());
     const cv::Mat g = sb::heightPreview(r.height, mask);
     const QImage img(g.data, g.cols, g.rows, static_cast<int>(g.step), QImage::Format_Grayscale8);
@@ -545,11 +545,11 @@ bool MainWindow::runSfsSweep(const QString& sweep) {
   return guarded(tr("SFS sweep"), [&] {
     const QStringList known = {"mu", "iterations", "omega", "light"};
     if (!known.contains(sweep)) throw sb::Error(sb::ErrorCode::InvalidArgument, "unknown sweep '" + sweep.toStdString() + "' (mu, iterations, omega, light)");
-    const std::unique_ptr<QProgressDialog> dialog = makeProgressDialog(tr("Running the SFS sweeps..."));
+    const StatusProgress::Task task = progress_->begin(tr("Running the SFS sweeps"));
     sb::ReportContext ctx;
     ctx.quick = true;
     ctx.command = "workbench: SFS parameter sweeps";
-    ctx.progress = dialogProgress(dialog.get());
+    ctx.progress = task.progress();
     const sb::SectionResult r = sb::sfsSection(ctx);
     const std::string file = "sfs_sweep_" + sweep.toStdString() + ".png", table = "sweep_" + sweep.toStdString();
     for (const auto& c : r.charts)

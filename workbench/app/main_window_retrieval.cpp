@@ -20,7 +20,6 @@
 #include <QListWidget>
 #include <QMenuBar>
 #include <QPixmap>
-#include <QProgressDialog>
 #include <QPushButton>
 #include <QThreadPool>
 #include <QVBoxLayout>
@@ -214,34 +213,16 @@ void MainWindow::refreshDescriptorChoices() {
   }
 }
 
-std::unique_ptr<QProgressDialog> MainWindow::makeProgressDialog(const QString& label) {
-  if (!interactive_) return nullptr;
-  auto dialog = std::make_unique<QProgressDialog>(label, tr("Cancel"), 0, 100, this);
-  dialog->setWindowModality(Qt::WindowModal);
-  dialog->setMinimumDuration(200);
-  return dialog;
-}
-
-sb::ProgressFn MainWindow::dialogProgress(QProgressDialog* dialog) {
-  return [dialog](double f, const std::string& msg) {
-    if (!dialog) return true;
-    dialog->setValue(static_cast<int>(100 * f));
-    dialog->setLabelText(QString::fromStdString(msg));
-    QCoreApplication::processEvents();
-    return !dialog->wasCanceled();
-  };
-}
-
 bool MainWindow::runDescriptorComparison(const QString& dataset, const QStringList& descriptors, bool quick) {
   return guarded(tr("Compare descriptors on %1").arg(dataset), [&] {
     if (descriptors.isEmpty()) throw sb::Error(sb::ErrorCode::InvalidArgument, "choose at least one descriptor to compare");
-    const std::unique_ptr<QProgressDialog> dialog = makeProgressDialog(tr("Comparing descriptors..."));
+    const StatusProgress::Task task = progress_->begin(tr("Comparing descriptors"));
     sb::ReportContext ctx;
     ctx.quick = quick;
     ctx.dataset = dataset.toStdString();
     for (const QString& d : descriptors) ctx.descriptors.push_back(d.toStdString());
     ctx.command = "workbench: descriptor precision-recall on " + ctx.dataset;
-    ctx.progress = dialogProgress(dialog.get());
+    ctx.progress = task.progress();
     sb::Timer t;
     const sb::SectionResult r = sb::retrievalSection(ctx);
     if (r.tables.empty() || r.charts.empty()) throw sb::Error(sb::ErrorCode::InvalidArgument, r.summary);
@@ -255,11 +236,11 @@ bool MainWindow::runDescriptorComparison(const QString& dataset, const QStringLi
 bool MainWindow::buildRetrievalIndex(const QString& dataset, const sb::IndexParams* params, int maxClasses) {
   return guarded(tr("Build retrieval index of %1").arg(dataset), [&] {
     const std::vector<sb::ModelSource> collection = sb::modelCollection(dataset.toStdString(), maxClasses);
-    const std::unique_ptr<QProgressDialog> dialog = makeProgressDialog(tr("Building the retrieval index..."));
+    const StatusProgress::Task task = progress_->begin(tr("Building the retrieval index"));
     sb::Timer t;
     auto idx = std::make_unique<sb::SketchIndex>(sb::buildIndex(
         collection, sb::fileMeshLoader(), params ? *params : sb::IndexParams{}, dataset.toStdString(), 0, 1,
-        dialogProgress(dialog.get())));
+        task.progress()));
     retrieval_->reset(std::move(idx), dataset);
     retrievalList_->clear();
     retrievalStatus_->setText(tr("index of %1: %2 models x %3 views (built in %4 s)")

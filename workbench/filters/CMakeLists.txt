@@ -11,6 +11,7 @@ sb_library(sb_vtk
     property_table.cpp
     filter_registry.cpp
     vtkSbMeshClean.cpp
+    vtkSbModelFromSketch.cpp
     vtkSbOccludingContours.cpp
     vtkSbBoxInference.cpp
     vtkSbCageDeform.cpp

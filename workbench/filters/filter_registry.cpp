@@ -21,6 +21,7 @@
 #include "workbench/filters/vtkSbMeshClean.h"
 #include "workbench/filters/vtkSbOccludingContours.h"
 #include "workbench/filters/vtkSbPrimitiveUnion.h"
+#include "workbench/filters/vtkSbModelFromSketch.h"
 #include "workbench/filters/vtkSbReliefMesh.h"
 #include "workbench/filters/vtkSbShapeFromShading.h"
 #include "workbench/filters/vtkSbSkeletonDeform.h"
@@ -46,9 +47,12 @@ const std::vector<FilterInfo>& filterRegistry() {
       entry<vtkSbContourCorrespondence>("vtkSbContourCorrespondence", kTemplate,
                                         "handles from a sketch stroke and its guided contour (thesis 3.3.4, eq 3.7/3.8)"),
       entry<vtkSbSkeletonDeform>("vtkSbSkeletonDeform", kTemplate, "the skeleton step: linear blend skinning to paired joints (thesis 3.3.5.1)"),
-      entry<vtkSbLaplacianDeform>("vtkSbLaplacianDeform", kTemplate, "Laplacian mesh editing to handle targets (thesis 3.3.5.2)"),
+      entry<vtkSbLaplacianDeform>("vtkSbLaplacianDeform", kTemplate, "Laplacian mesh editing to handle targets (thesis 3.3.5.3)"),
       entry<vtkSbMeanValueDeform>("vtkSbMeanValueDeform", kTemplate, "mean-value encoding deformation to handle targets (thesis 3.3.5.2)"),
       entry<vtkSbArapDeform>("vtkSbArapDeform", kTemplate, "as-rigid-as-possible deformation to handle targets (CGAL; the baseline)"),
+      entry<vtkSbModelFromSketch>("vtkSbModelFromSketch", kTemplate,
+                                  "a character from one full-body sketch: placement, skeleton step, automatic guided contours, "
+                                  "final deformation (thesis 3.3)"),
       entry<vtkSbGeneralizedCylinder>("vtkSbGeneralizedCylinder", kHybrid, "a generalized cylinder from a stroke (thesis 4.3.1, eq 4.2-4.3)"),
       entry<vtkSbEllipsoid>("vtkSbEllipsoid", kHybrid, "an ellipsoid primitive (thesis 4.3.1)"),
       entry<vtkSbBox>("vtkSbBox", kHybrid, "a box primitive (thesis 4.3.1)"),

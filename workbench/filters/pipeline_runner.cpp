@@ -5,9 +5,12 @@
 
 #include <vtkAlgorithm.h>
 #include <vtkAlgorithmOutput.h>
+#include <vtkCallbackCommand.h>
 #include <vtkCellArray.h>
+#include <vtkCommand.h>
 #include <vtkDataArray.h>
 #include <vtkImageData.h>
+#include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
 #include <vtkTrivialProducer.h>
@@ -85,20 +88,68 @@ PipelineRunner::PipelineRunner(PipelineGraph graph) : graph_(std::move(graph)) {
   }
 }
 
+namespace {
+// Forwards a running filter's ProgressEvent to the run's ProgressFn, as a
+// fraction of the whole graph; a "stop" aborts the filter. VTK calls this
+// from inside the filter, so nothing may throw through it.
+struct NodeProgress {
+  const ProgressFn* progress = nullptr;
+  vtkAlgorithm* filter = nullptr;
+  std::string id;
+  double start = 0, share = 0;
+  bool cancelled = false;
+
+  static void onProgress(vtkObject*, unsigned long, void* self, void* callData) {
+    auto* p = static_cast<NodeProgress*>(self);
+    const double f = callData ? *static_cast<double*>(callData) : 0.0;
+    // The executive's own 0 and 1 around RequestData are the node's start and
+    // end, which run() reports itself: only the filter's steps go on.
+    if (f <= 0.0 || f >= 1.0) return;
+    const char* text = p->filter->GetProgressText();
+    bool go = true;
+    try {
+      go = (*p->progress)(p->start + p->share * f, p->id + ": " + (text ? text : "running"));
+    } catch (...) {
+      go = false;
+    }
+    if (!go) {
+      p->cancelled = true;
+      p->filter->SetAbortExecute(1);
+    }
+  }
+};
+} // namespace
+
 void PipelineRunner::run(const ProgressFn& progress) {
   ms_.clear();
   int done = 0;
+  const double count = static_cast<double>(order_.size());
   for (int i : order_) {
     const PipelineNode& n = graph_.nodes[static_cast<std::size_t>(i)];
-    reportProgress(progress, static_cast<double>(done) / order_.size(), n.isSource() ? "read " + n.id : "run " + n.id + " (" + n.filter + ")");
+    reportProgress(progress, done / count, n.isSource() ? "read " + n.id : "run " + n.id + " (" + n.filter + ")");
     if (!n.isSource()) {
+      vtkAlgorithm* f = algorithms_.at(n.id);
+      NodeProgress watch{&progress, f, n.id, done / count, 1.0 / count};
+      vtkNew<vtkCallbackCommand> cb;
+      cb->SetClientData(&watch);
+      cb->SetCallback(&NodeProgress::onProgress);
+      f->SetProgressText(nullptr); // no message left from an earlier run
+      const unsigned long tag = progress ? f->AddObserver(vtkCommand::ProgressEvent, cb) : 0;
       Timer t;
       try {
-        updateOrThrow(algorithms_.at(n.id), n.filter);
+        updateOrThrow(f, n.filter);
       } catch (const Error& e) {
+        if (tag) f->RemoveObserver(tag);
+        f->SetAbortExecute(0);
+        if (watch.cancelled) throw Error(ErrorCode::Cancelled, "cancelled by the user during '" + n.id + "' (" + n.filter + ")");
         throw inNode(n.id, e);
       }
+      if (tag) f->RemoveObserver(tag);
       ms_[n.id] = t.milliseconds();
+      if (watch.cancelled) {
+        f->Modified(); // what it made was asked not to be: the next run makes it again
+        throw Error(ErrorCode::Cancelled, "cancelled by the user after '" + n.id + "' (" + n.filter + ")");
+      }
     }
     ++done;
   }

@@ -28,10 +28,12 @@ class PipelineRunner {
 public:
   explicit PipelineRunner(PipelineGraph graph);
 
-  // Updates every node in order; reports after each node (the fraction of
-  // the nodes done) and stops between nodes when `progress` asks to
-  // (ErrorCode::Cancelled). A filter's failure is its own sb::Error class,
-  // prefixed with the node's id.
+  // Updates every node in order. Reports before each node and, inside a
+  // filter that reports progress (filterProgress), each of its updates, as the
+  // fraction of the whole graph; when `progress` asks to stop, the running
+  // filter is aborted (SetAbortExecute) or, if it does not listen, the run
+  // stops after it: ErrorCode::Cancelled either way. A filter's failure is its
+  // own sb::Error class, prefixed with the node's id.
   void run(const ProgressFn& progress = {});
 
   const PipelineGraph& graph() const { return graph_; }

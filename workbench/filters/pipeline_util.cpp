@@ -42,6 +42,14 @@ void observeUpstream(vtkAlgorithm* a, vtkCallbackCommand* cb, std::vector<std::p
 }
 } // namespace
 
+ProgressFn filterProgress(vtkAlgorithm* filter) {
+  return [filter](double fraction, const std::string& message) {
+    filter->SetProgressText(message.c_str());
+    filter->UpdateProgress(fraction);
+    return filter->GetAbortExecute() == 0;
+  };
+}
+
 int failRequest(vtkAlgorithm* filter, const Error& error) {
   if (auto* p = dynamic_cast<PropertyProvider*>(filter)) p->setLastFailure(error.code());
   vtkErrorWithObjectMacro(filter, << error.what());

@@ -7,6 +7,8 @@
 
 #include <vtkSmartPointer.h>
 
+#include "algorithms/core/progress.h"
+
 class vtkAlgorithm;
 class vtkDataObject;
 class vtkSbHandleDeform;
@@ -26,6 +28,14 @@ void updateOrThrow(vtkAlgorithm* algorithm, const std::string& what);
 // class on the filter (PropertyProvider::lastFailure), reports the message
 // through vtkErrorMacro and returns 0, the failed request.
 int failRequest(vtkAlgorithm* filter, const Error& error);
+
+// The ProgressFn a filter hands its algorithm (VTK's progress and abort, the
+// way ParaView and 3D Slicer see them): each call sets the filter's progress
+// text and fraction (UpdateProgress fires vtkCommand::ProgressEvent, which the
+// pipeline runner, the CLI and the GUI observe) and returns false once an
+// observer called SetAbortExecute(1), so the algorithm stops with
+// ErrorCode::Cancelled and the request fails, its output left empty.
+ProgressFn filterProgress(vtkAlgorithm* filter);
 
 // Adds a named double array with these values to the data object's field
 // data (how the filters report their figures: timings, residuals, counts).

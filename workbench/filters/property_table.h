@@ -72,6 +72,14 @@ private:
   std::vector<Setter> setters_;
 };
 
+// VTK-style Set/Get of a parameter a filter publishes from its method's schema:
+// Set goes through the property table (checked against the schema's range: an
+// out-of-range value throws sb::Error and changes nothing; the filter is marked
+// modified), Get reads it back. The value lives in the filter's Params struct.
+#define sbPropertyMacro(name, type)                                                                               \
+  void Set##name(type value) { this->properties().set(#name, sb::paramValueOf(value)); }                         \
+  type Get##name() { return sb::paramValueAs<type>(this->properties().get(#name)); }
+
 // Implemented by every SketchBench filter (beside its VTK base class).
 class PropertyProvider {
 public:

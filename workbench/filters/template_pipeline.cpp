@@ -31,10 +31,12 @@ TemplatePipelineRun runTemplatePipeline(const TriMesh& mesh, const Session& sess
   vtkNew<vtkSbContourCorrespondence> corr;
   corr->SetInputConnection(skeleton->GetOutputPort());
   corr->SetSession(session);
+  corr->SetParams(options.params);
   corr->properties().set("Method", options.correspondence);
   vtkSmartPointer<vtkSbHandleDeform> deform = newHandleDeformFilter(options.method);
   deform->SetInputConnection(0, skeleton->GetOutputPort());
   deform->SetInputConnection(1, corr->GetOutputPort());
+  deform->SetParams(options.params);
   updateOrThrow(deform, options.what);
 
   TemplatePipelineRun r;

@@ -10,6 +10,7 @@
 
 #include "algorithms/core/session.h"
 #include "algorithms/correspondence/contour_correspondence.h"
+#include "algorithms/deformation/template_deformation.h"
 #include "algorithms/skeleton/skeleton.h"
 
 class vtkPolyData;
@@ -34,6 +35,10 @@ struct TemplatePipelineOptions {
   const Rig* rig = nullptr;                 // the template's rig; null: the curve-skeleton rig when needed
   bool automaticJoints = false;             // joint pairs proposed from the sketch skeleton
   std::string what = "template deformation"; // prefix of error messages
+  // The stages' parameters (their schemas: correspondenceSchema,
+  // deformationRegionSchema, the method's); the method and the correspondence
+  // method are the strings above.
+  TemplateDeformationParams params;
 };
 
 // Throws sb::Error, prefixed with options.what, when a stage fails.

@@ -7,16 +7,13 @@
 vtkStandardNewMacro(vtkSbArapDeform);
 
 vtkSbArapDeform::vtkSbArapDeform() {
-  this->Table.addInt("Iterations", "ARAP iterations", 1, 100, 5, "", "local/global iterations per solve",
-                     [this] { return static_cast<long long>(this->GetIterations()); },
-                     [this](long long v) { this->SetIterations(static_cast<int>(v)); });
+  this->Table.addSchema(sb::arapSchema(), &this->Params, [this] { this->Modified(); });
 }
 
 vtkSbArapDeform::~vtkSbArapDeform() = default;
 
 void vtkSbArapDeform::Setup(const sb::TriMesh& mesh, const std::vector<int>& handles, const std::vector<int>& roi) {
-  sb::ArapParams p;
-  p.iterations = this->Iterations;
+  sb::ArapParams p = this->Params.arap;
   p.regionOfInterest = roi;
   auto d = std::make_unique<sb::ArapDeformer>(mesh, handles, p);
   this->Deformer = std::move(d);

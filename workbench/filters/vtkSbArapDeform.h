@@ -14,8 +14,9 @@ public:
   static vtkSbArapDeform* New();
   vtkTypeMacro(vtkSbArapDeform, vtkSbHandleDeform);
 
-  vtkSetClampMacro(Iterations, int, 1, 100);
-  vtkGetMacro(Iterations, int);
+  // sb::arapSchema(): local/global iterations per solve, CGAL's energy tolerance.
+  sbPropertyMacro(Iterations, int);
+  sbPropertyMacro(Tolerance, double);
 
   std::string displayName() const override { return "As-rigid-as-possible (CGAL ARAP)"; }
 
@@ -24,8 +25,6 @@ protected:
   ~vtkSbArapDeform() override;
   void Setup(const sb::TriMesh& mesh, const std::vector<int>& handles, const std::vector<int>& roi) override;
   Eigen::MatrixX3d Solve(const Eigen::MatrixX3d& targets) override;
-
-  int Iterations = 5;
 
 private:
   std::unique_ptr<sb::ArapDeformer> Deformer;

@@ -20,17 +20,18 @@
 vtkStandardNewMacro(vtkSbContourCorrespondence);
 
 vtkSbContourCorrespondence::vtkSbContourCorrespondence() {
-  this->Table
-      .addInt("EvenRulePasses", "Even-rule passes", 0, 20, 1, "", "applications of eq 3.8 after the point counts are equal",
-              [this] { return static_cast<long long>(this->GetEvenRulePasses()); },
-              [this](long long v) { this->SetEvenRulePasses(static_cast<int>(v)); })
-      .addBool("ContourOffsetTargets", "Offset targets", true,
-               "move each handle by (sketch - contour point) instead of snapping it onto the sketch",
-               [this] { return this->GetContourOffsetTargets(); }, [this](bool v) { this->SetContourOffsetTargets(v); })
-      .addEnum("Method", "Method", {"anchors", "kraevoy-hmm"}, "anchors",
-               "anchor-based resampling (thesis 3.3.4) or the anchor-free HMM baseline (Kraevoy 2009)",
-               [this] { return std::string(this->GetUseHmmBaseline() ? "kraevoy-hmm" : "anchors"); },
-               [this](const std::string& v) { this->SetUseHmmBaseline(v == "kraevoy-hmm"); });
+  this->Table.addSchema(sb::correspondenceSchema(), &this->Params, [this] { this->Modified(); });
+}
+
+void vtkSbContourCorrespondence::SetParams(const sb::TemplateDeformationParams& params) {
+  std::vector<std::string> before;
+  for (const auto& s : this->Table.specs()) before.push_back(sb::toString(this->Table.get(s.name)));
+  this->Params = params;
+  for (std::size_t i = 0; i < before.size(); ++i)
+    if (sb::toString(this->Table.get(this->Table.specs()[i].name)) != before[i]) {
+      this->Modified();
+      break;
+    }
 }
 
 void vtkSbContourCorrespondence::SetSession(const sb::Session& session) {
@@ -54,13 +55,10 @@ int vtkSbContourCorrespondence::RequestData(vtkInformation*, vtkInformationVecto
   try {
     sb::Timer t;
     const sb::TriMesh mesh = sb::fromPolyData(input);
-    sb::CorrespondenceParams p;
-    p.evenRulePasses = this->EvenRulePasses;
-    const sb::Handles h = this->UseHmmBaseline
+    const sb::Handles h = this->GetUseHmmBaseline()
                               ? sb::sessionHandlesHmm(mesh, *this->Session)
-                              : sb::sessionHandles(mesh, *this->Session, p, nullptr,
-                                                   this->ContourOffsetTargets ? sb::HandleTargets::ContourOffset
-                                                                              : sb::HandleTargets::SketchPoint);
+                              : sb::sessionHandles(mesh, *this->Session, this->Params.correspondence, nullptr,
+                                                   this->Params.targets);
     const double ms = t.milliseconds();
     vtkNew<vtkPoints> pts;
     pts->SetDataTypeToDouble();

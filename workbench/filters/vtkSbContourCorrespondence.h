@@ -10,6 +10,7 @@
 #include <vtkPolyDataAlgorithm.h>
 
 #include "algorithms/core/session.h"
+#include "algorithms/deformation/template_deformation.h"
 #include "workbench/filters/property_table.h"
 
 class vtkSbContourCorrespondence : public vtkPolyDataAlgorithm, public sb::PropertyProvider, public sb::SessionConsumer {
@@ -21,15 +22,18 @@ public:
   void SetSession(const sb::Session& session) override;
   const sb::Session* GetSession() const { return this->Session.get(); }
 
-  // Applications of the even rule (eq 3.8) after equalising the counts.
-  vtkSetClampMacro(EvenRulePasses, int, 0, 20);
-  vtkGetMacro(EvenRulePasses, int);
-  // true: targets are the handle moved by (sketch - contour point); false: the sketch point itself.
-  vtkSetMacro(ContourOffsetTargets, bool);
-  vtkGetMacro(ContourOffsetTargets, bool);
-  // false: the thesis's anchor-based correspondence; true: the Kraevoy 2009 HMM baseline.
-  vtkSetMacro(UseHmmBaseline, bool);
-  vtkGetMacro(UseHmmBaseline, bool);
+  // sb::correspondenceSchema(): "Method" (anchors: the thesis's anchor-based
+  // correspondence; kraevoy-hmm: the Kraevoy 2009 HMM baseline), offset targets
+  // (the handle moved by sketch - contour point) or the sketch point itself,
+  // applications of the even rule (eq 3.8), the anchor limit, offset smoothing.
+  sbPropertyMacro(ContourOffsetTargets, bool);
+  sbPropertyMacro(EvenRulePasses, int);
+  sbPropertyMacro(MaxAnchors, int);
+  sbPropertyMacro(OffsetSmoothingPx, double);
+  void SetUseHmmBaseline(bool hmm) { this->properties().set("Method", std::string(hmm ? "kraevoy-hmm" : "anchors")); }
+  bool GetUseHmmBaseline() const { return this->Params.correspondenceMethod == sb::CorrespondenceMethod::KraevoyHmm; }
+  // Every parameter at once; only the correspondence's part is read.
+  void SetParams(const sb::TemplateDeformationParams& params);
 
   sb::PropertyTable& properties() override { return this->Table; }
   std::string displayName() const override { return "Contour correspondence"; }
@@ -39,9 +43,7 @@ protected:
   ~vtkSbContourCorrespondence() override = default;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  int EvenRulePasses = 1;
-  bool ContourOffsetTargets = true;
-  bool UseHmmBaseline = false;
+  sb::TemplateDeformationParams Params; // behind the property table (sb::correspondenceSchema())
 
 private:
   vtkSbContourCorrespondence(const vtkSbContourCorrespondence&) = delete;

@@ -12,26 +12,25 @@
 #include "algorithms/core/error.h"
 #include "algorithms/core/mesh_topology.h"
 #include "algorithms/core/timer.h"
-#include "algorithms/deformation/template_deformation.h"
 #include "workbench/filters/pipeline_util.h"
 #include "workbench/filters/vtk_conversions.h"
 
 vtkSbHandleDeform::vtkSbHandleDeform() {
   this->SetNumberOfInputPorts(2);
-  const sb::TemplateDeformationParams defaults; // one source for the region's defaults
-  this->RoiRadius = defaults.roiRadius;
-  this->RoiFalloff = defaults.roiFalloff;
-  this->RoiMinRadius = defaults.roiMinRadius;
-  this->Table.addDouble("RoiRadius", "Region radius", 0.0, 10.0, defaults.roiRadius, "fraction of bbox diagonal",
-                        "vertices within this geodesic distance of a handle move; 0 = whole components",
-                        [this] { return this->GetRoiRadius(); }, [this](double v) { this->SetRoiRadius(v); });
-  this->Table.addDouble("RoiFalloff", "Region falloff", 0.0, 1000.0, defaults.roiFalloff, "x handle move",
-                        "each handle frees vertices within this multiple of its own move (between the minimum and the "
-                        "region radius); 0 = the region radius for every handle",
-                        [this] { return this->GetRoiFalloff(); }, [this](double v) { this->SetRoiFalloff(v); });
-  this->Table.addDouble("RoiMinRadius", "Region minimum radius", 0.0, 10.0, defaults.roiMinRadius, "fraction of bbox diagonal",
-                        "the smallest region around a handle that barely moves",
-                        [this] { return this->GetRoiMinRadius(); }, [this](double v) { this->SetRoiMinRadius(v); });
+  this->Table.addSchema(sb::deformationRegionSchema(), &this->Params, [this] { this->Modified(); });
+}
+
+void vtkSbHandleDeform::SetParams(const sb::TemplateDeformationParams& params) {
+  // Only the published part is read, so only a change there marks the filter
+  // modified (and costs a new factorisation).
+  std::vector<std::string> before;
+  for (const auto& s : this->Table.specs()) before.push_back(sb::toString(this->Table.get(s.name)));
+  this->Params = params;
+  for (std::size_t i = 0; i < before.size(); ++i)
+    if (sb::toString(this->Table.get(this->Table.specs()[i].name)) != before[i]) {
+      this->Modified();
+      break;
+    }
 }
 
 void vtkSbHandleDeform::PrintSelf(ostream& os, vtkIndent indent) {
@@ -70,11 +69,11 @@ int vtkSbHandleDeform::RequestData(vtkInformation*, vtkInformationVector** in, v
         this->GetMTime() != this->SetupFilterTime) {
       sb::Timer t;
       std::vector<int> roi;
-      if (this->RoiRadius > 0) {
+      if (this->Params.roiRadius > 0) {
         sb::Handles h;
         h.vertices = handles;
         h.targets = targets;
-        roi = sb::deformationRegion(mesh, h, this->RoiRadius, this->RoiFalloff, this->RoiMinRadius);
+        roi = sb::deformationRegion(mesh, h, this->Params.roiRadius, this->Params.roiFalloff, this->Params.roiMinRadius);
       }
       this->RegionVertices = roi.empty() ? mesh.vertexCount() : static_cast<int>(roi.size());
       this->Setup(mesh, handles, roi);

@@ -13,6 +13,7 @@
 #include <vtkPolyDataAlgorithm.h>
 
 #include "algorithms/core/tri_mesh.h"
+#include "algorithms/deformation/template_deformation.h"
 #include "workbench/filters/property_table.h"
 
 class vtkSbHandleDeform : public vtkPolyDataAlgorithm, public sb::PropertyProvider {
@@ -20,16 +21,17 @@ public:
   vtkTypeMacro(vtkSbHandleDeform, vtkPolyDataAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  // Region of interest: geodesic radius around the handles as a fraction of the
-  // bounding-box diagonal (0 = the whole components holding handles).
-  vtkSetClampMacro(RoiRadius, double, 0.0, 10.0);
-  vtkGetMacro(RoiRadius, double);
-  // Each handle frees vertices within RoiFalloff x its own move (at least
-  // RoiMinRadius, at most RoiRadius; template_deformation.h). 0 = RoiRadius for all.
-  vtkSetClampMacro(RoiFalloff, double, 0.0, 1000.0);
-  vtkGetMacro(RoiFalloff, double);
-  vtkSetClampMacro(RoiMinRadius, double, 0.0, 10.0);
-  vtkGetMacro(RoiMinRadius, double);
+  // Region of interest (sb::deformationRegionSchema()): geodesic radius around
+  // the handles as a fraction of the bounding-box diagonal (0 = the whole
+  // components holding handles); each handle frees vertices within RoiFalloff x
+  // its own move (at least RoiMinRadius, at most RoiRadius). 0 = RoiRadius for all.
+  sbPropertyMacro(RoiRadius, double);
+  sbPropertyMacro(RoiFalloff, double);
+  sbPropertyMacro(RoiMinRadius, double);
+  // Every parameter at once (the template pipeline's, `sketchbench deform`'s);
+  // only this filter's part of it (its properties) is read.
+  void SetParams(const sb::TemplateDeformationParams& params);
+  const sb::TemplateDeformationParams& GetParams() const { return this->Params; }
 
   void SetHandleConnection(vtkAlgorithmOutput* handles) { this->SetInputConnection(1, handles); }
   sb::PropertyTable& properties() override { return this->Table; }
@@ -46,10 +48,9 @@ protected:
   virtual void Setup(const sb::TriMesh& mesh, const std::vector<int>& handles, const std::vector<int>& roi) = 0;
   virtual Eigen::MatrixX3d Solve(const Eigen::MatrixX3d& targets) = 0;
 
-  // Defaults: the template pipeline's (sb::TemplateDeformationParams), set in the constructor.
-  double RoiRadius = 0;
-  double RoiFalloff = 0;
-  double RoiMinRadius = 0;
+  // The values behind the property table: the region's (deformationRegionSchema)
+  // and the method's (added by each subclass), defaults TemplateDeformationParams{}.
+  sb::TemplateDeformationParams Params;
   sb::PropertyTable Table;
 
 private:

@@ -14,12 +14,10 @@ public:
   static vtkSbLaplacianDeform* New();
   vtkTypeMacro(vtkSbLaplacianDeform, vtkSbHandleDeform);
 
-  vtkSetMacro(CotangentWeights, bool); // false: uniform weights
-  vtkGetMacro(CotangentWeights, bool);
-  vtkSetClampMacro(HandleWeight, double, 1e-3, 1e6);
-  vtkGetMacro(HandleWeight, double);
-  vtkSetClampMacro(RotationIterations, int, 0, 100); // > 0: the rotation-invariant variant
-  vtkGetMacro(RotationIterations, int);
+  // sb::laplacianEditingSchema(): false = uniform weights; w of eq 3.12; > 0 = the rotation-invariant variant.
+  sbPropertyMacro(CotangentWeights, bool);
+  sbPropertyMacro(HandleWeight, double);
+  sbPropertyMacro(RotationIterations, int);
 
   std::string displayName() const override { return "Laplacian editing (LME)"; }
 
@@ -28,10 +26,6 @@ protected:
   ~vtkSbLaplacianDeform() override;
   void Setup(const sb::TriMesh& mesh, const std::vector<int>& handles, const std::vector<int>& roi) override;
   Eigen::MatrixX3d Solve(const Eigen::MatrixX3d& targets) override;
-
-  bool CotangentWeights = true; // set from sb::TemplateDeformationParams in the constructor
-  double HandleWeight = 10.0;
-  int RotationIterations = 0;
 
 private:
   std::unique_ptr<sb::LaplacianEditor> Editor;

@@ -7,21 +7,13 @@
 vtkStandardNewMacro(vtkSbMeanValueDeform);
 
 vtkSbMeanValueDeform::vtkSbMeanValueDeform() {
-  this->Table
-      .addInt("Iterations", "Gauss-Newton iterations", 1, 100, 5, "", "steps with lagged frames (thesis: at most 5)",
-              [this] { return static_cast<long long>(this->GetIterations()); },
-              [this](long long v) { this->SetIterations(static_cast<int>(v)); })
-      .addBool("FixedHeight", "Fixed height 0.01", false,
-               "the thesis's h_i = 0.01 for every vertex (does not reproduce the rest mesh)",
-               [this] { return this->GetFixedHeight(); }, [this](bool v) { this->SetFixedHeight(v); });
+  this->Table.addSchema(sb::meanValueSchema(), &this->Params, [this] { this->Modified(); });
 }
 
 vtkSbMeanValueDeform::~vtkSbMeanValueDeform() = default;
 
 void vtkSbMeanValueDeform::Setup(const sb::TriMesh& mesh, const std::vector<int>& handles, const std::vector<int>& roi) {
-  sb::MeanValueParams p;
-  p.iterations = this->Iterations;
-  p.fixedHeight = this->FixedHeight;
+  sb::MeanValueParams p = this->Params.mvc;
   p.regionOfInterest = roi;
   auto d = std::make_unique<sb::MeanValueDeformer>(mesh, handles, p);
   this->Deformer = std::move(d);

@@ -14,10 +14,11 @@ public:
   static vtkSbMeanValueDeform* New();
   vtkTypeMacro(vtkSbMeanValueDeform, vtkSbHandleDeform);
 
-  vtkSetClampMacro(Iterations, int, 1, 100);
-  vtkGetMacro(Iterations, int);
-  vtkSetMacro(FixedHeight, bool); // the thesis's h_i = 0.01 for every vertex
-  vtkGetMacro(FixedHeight, bool);
+  // sb::meanValueSchema(): Gauss-Newton steps; the thesis's fixed height h_i for every vertex.
+  sbPropertyMacro(Iterations, int);
+  sbPropertyMacro(FixedHeight, bool);
+  sbPropertyMacro(FixedHeightValue, double);
+  sbPropertyMacro(Tolerance, double);
 
   std::string displayName() const override { return "Mean-value encoding (MVC)"; }
 
@@ -26,9 +27,6 @@ protected:
   ~vtkSbMeanValueDeform() override;
   void Setup(const sb::TriMesh& mesh, const std::vector<int>& handles, const std::vector<int>& roi) override;
   Eigen::MatrixX3d Solve(const Eigen::MatrixX3d& targets) override;
-
-  int Iterations = 5;
-  bool FixedHeight = false;
 
 private:
   std::unique_ptr<sb::MeanValueDeformer> Deformer;

@@ -15,21 +15,7 @@
 vtkStandardNewMacro(vtkSbMeshClean);
 
 vtkSbMeshClean::vtkSbMeshClean() {
-  this->Table
-      .addDouble("MergeTolerance", "Merge tolerance", 0.0, 0.1, 0.0, "fraction of bbox diagonal",
-                 "vertices closer than this merge; 0 merges exact duplicates only",
-                 [this] { return this->GetMergeTolerance(); }, [this](double v) { this->SetMergeTolerance(v); })
-      .addBool("RemoveNonManifoldFaces", "Remove non-manifold faces", true,
-               "drop the third and later faces of an edge shared by more than two",
-               [this] { return this->GetRemoveNonManifoldFaces(); },
-               [this](bool v) { this->SetRemoveNonManifoldFaces(v); })
-      .addBool("SplitNonManifoldVertices", "Split non-manifold vertices", true,
-               "give each extra fan of faces around a vertex its own copy of the vertex",
-               [this] { return this->GetSplitNonManifoldVertices(); },
-               [this](bool v) { this->SetSplitNonManifoldVertices(v); })
-      .addBool("RemoveUnreferencedVertices", "Remove unused vertices", true, "drop vertices that no face uses",
-               [this] { return this->GetRemoveUnreferencedVertices(); },
-               [this](bool v) { this->SetRemoveUnreferencedVertices(v); });
+  this->Table.addSchema(sb::cleanSchema(), &this->Params, [this] { this->Modified(); });
 }
 
 void vtkSbMeshClean::PrintSelf(ostream& os, vtkIndent indent) {
@@ -57,12 +43,7 @@ int vtkSbMeshClean::RequestData(vtkInformation*, vtkInformationVector** inputVec
       throw sb::Error(sb::ErrorCode::InvalidMesh, "mesh clean: the input has " + std::to_string(input->GetNumberOfPoints()) +
                                                       " points but no faces (" + std::to_string(input->GetNumberOfLines()) +
                                                       " lines): it is not a surface mesh");
-    sb::CleanParams params;
-    params.mergeTolerance = this->MergeTolerance;
-    params.removeNonManifoldFaces = this->RemoveNonManifoldFaces;
-    params.splitNonManifoldVertices = this->SplitNonManifoldVertices;
-    params.removeUnreferencedVertices = this->RemoveUnreferencedVertices;
-    const sb::CleanResult result = sb::cleanMesh(sb::polygonSoupFromPolyData(input), params);
+    const sb::CleanResult result = sb::cleanMesh(sb::polygonSoupFromPolyData(input), this->Params);
     const sb::MeshReport after = sb::validateMesh(result.mesh);
     output->ShallowCopy(sb::toPolyData(result.mesh));
 

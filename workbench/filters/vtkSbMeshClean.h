@@ -6,6 +6,7 @@
 // did as field data ("clean.*" for the repairs, "validate.*" for the result).
 #include <vtkPolyDataAlgorithm.h>
 
+#include "algorithms/core/mesh_validation.h"
 #include "workbench/filters/property_table.h"
 
 class vtkSbMeshClean : public vtkPolyDataAlgorithm, public sb::PropertyProvider {
@@ -14,17 +15,15 @@ public:
   vtkTypeMacro(vtkSbMeshClean, vtkPolyDataAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  // Vertices closer than this fraction of the bounding-box diagonal merge (0 = exact duplicates only).
-  vtkSetClampMacro(MergeTolerance, double, 0.0, 0.1);
-  vtkGetMacro(MergeTolerance, double);
-  // Drop the third and later faces of an edge shared by more than two.
-  vtkSetMacro(RemoveNonManifoldFaces, bool);
-  vtkGetMacro(RemoveNonManifoldFaces, bool);
-  // Give every extra fan of a non-manifold vertex its own vertex.
-  vtkSetMacro(SplitNonManifoldVertices, bool);
-  vtkGetMacro(SplitNonManifoldVertices, bool);
-  vtkSetMacro(RemoveUnreferencedVertices, bool);
-  vtkGetMacro(RemoveUnreferencedVertices, bool);
+  // sb::cleanSchema(): vertices closer than this fraction of the bounding-box
+  // diagonal merge (0 = exact duplicates only); the third and later faces of an
+  // edge shared by more than two are dropped; every extra fan of a non-manifold
+  // vertex gets its own vertex; unused vertices go.
+  sbPropertyMacro(MergeTolerance, double);
+  sbPropertyMacro(DegenerateAreaTolerance, double);
+  sbPropertyMacro(RemoveNonManifoldFaces, bool);
+  sbPropertyMacro(SplitNonManifoldVertices, bool);
+  sbPropertyMacro(RemoveUnreferencedVertices, bool);
 
   // The last run's outcome, one sentence per change / defect (empty before a run).
   const std::vector<std::string>& GetChanges() const { return this->Changes; }
@@ -38,10 +37,7 @@ protected:
   ~vtkSbMeshClean() override = default;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  double MergeTolerance = 0.0;
-  bool RemoveNonManifoldFaces = true;
-  bool SplitNonManifoldVertices = true;
-  bool RemoveUnreferencedVertices = true;
+  sb::CleanParams Params; // behind the property table (sb::cleanSchema())
 
 private:
   vtkSbMeshClean(const vtkSbMeshClean&) = delete;

@@ -44,7 +44,7 @@ int vtkSbShapeFromShading::RequestData(vtkInformation*, vtkInformationVector** i
     cv::Mat image;
     raw.convertTo(image, CV_64F, raw.depth() == CV_8U ? 1.0 / 255.0 : 1.0);
     const cv::Mat mask = image > 0;
-    const sb::SfsResult r = sb::shapeFromShading(image, mask, this->Options);
+    const sb::SfsResult r = sb::shapeFromShading(image, mask, this->Options, sb::filterProgress(this));
     cv::Mat h32;
     r.height.convertTo(h32, CV_32F);
     vtkSmartPointer<vtkImageData> img = sb::toImageData(h32);

@@ -1,5 +1,6 @@
 #include "workbench/cli/commands/common.h"
 
+#include <csignal>
 #include <cstdio>
 #include <iostream>
 #include <unistd.h>
@@ -24,6 +25,26 @@ namespace sb::cli {
 
 ojson vec(const Eigen::Vector3d& v) { return ojson::array({v.x(), v.y(), v.z()}); }
 
+namespace {
+volatile std::sig_atomic_t interruptFlag = 0;
+extern "C" void onInterrupt(int) { interruptFlag = 1; }
+} // namespace
+
+void installInterruptHandler() {
+  struct sigaction sa {};
+  sa.sa_handler = onInterrupt;
+  sigemptyset(&sa.sa_mask);
+  sa.sa_flags = SA_RESETHAND; // the second signal takes the default action: the process ends
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+}
+
+bool interrupted() { return interruptFlag != 0; }
+
+sb::ProgressFn interruptOnly() {
+  return [](double, const std::string&) { return !interrupted(); };
+}
+
 sb::ProgressFn stderrProgress() {
   const bool tty = ::isatty(STDERR_FILENO);
   return [tty, last = std::string()](double f, const std::string& msg) mutable {
@@ -34,7 +55,7 @@ sb::ProgressFn stderrProgress() {
       std::fprintf(stderr, "[%3d%%] %s\n", static_cast<int>(100 * f), msg.c_str());
     }
     last = msg;
-    return true;
+    return !interrupted();
   };
 }
 
@@ -42,7 +63,7 @@ sb::ProgressFn jsonProgress() {
   return [](double f, const std::string& msg) {
     std::fprintf(stderr, "%s\n", ojson({{"progress", f}, {"message", msg}}).dump().c_str());
     std::fflush(stderr);
-    return true;
+    return !interrupted();
   };
 }
 

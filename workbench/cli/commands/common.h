@@ -27,6 +27,15 @@ using ojson = nlohmann::ordered_json;
 ojson vec(const Eigen::Vector3d& v);
 // JSON on stdout, or written atomically to `out`.
 void emit(const ojson& j, const std::string& out);
+// Ctrl-C (SIGINT) and SIGTERM cancel long work instead of killing the process:
+// the first one sets a flag that every ProgressFn below answers with "stop",
+// so the work ends with ErrorCode::Cancelled (exit status 9) and writes no
+// output; a second one ends the process at once. main() installs it.
+void installInterruptHandler();
+bool interrupted();
+// A ProgressFn that only answers the interrupt (for --progress none).
+sb::ProgressFn interruptOnly();
+
 // Progress on stderr: a bar on a terminal, a line per step otherwise.
 sb::ProgressFn stderrProgress();
 

@@ -1,7 +1,10 @@
 // sketchbench deform: a template deformed to a session's sketch by the
 // template pipeline the workbench runs (skeleton step -> correspondence ->
 // MVC, LME or ARAP), with its timings and quality figures.
+#include <memory>
 #include <optional>
+#include <set>
+#include <vector>
 
 #include "algorithms/core/error.h"
 #include "algorithms/core/session.h"
@@ -10,6 +13,7 @@
 #include "evaluation/deformation_gallery.h"
 #include "evaluation/deformation_metrics.h"
 #include "workbench/cli/commands/common.h"
+#include "workbench/cli/commands/schema_options.h"
 #include "workbench/cli/commands/subcommand.h"
 #include "workbench/filters/image_io.h"
 #include "workbench/filters/mesh_io.h"
@@ -37,6 +41,17 @@ public:
                      "session (the session's joint pairs) or auto (pairs proposed from the sketch's skeleton); templates "
                      "without a rig get a curve skeleton (CGAL mean-curvature flow)")
         ->check(CLI::IsMember({"session", "auto"}));
+    // The stages' parameters, generated from their schemas (template_deformation.h).
+    using TP = sb::TemplateDeformationParams;
+    stageOptions_.push_back(std::make_unique<SchemaOptions<TP>>(sub_, sb::correspondenceSchema(), "", std::set<std::string>{"Method"},
+                                                                "Correspondence (thesis 3.3.4)"));
+    stageOptions_.push_back(std::make_unique<SchemaOptions<TP>>(sub_, sb::deformationRegionSchema(), "", std::set<std::string>{},
+                                                                "Region of interest"));
+    stageOptions_.push_back(std::make_unique<SchemaOptions<TP>>(sub_, sb::laplacianEditingSchema(), "lme-", std::set<std::string>{},
+                                                                "LME (thesis 3.3.5.3)"));
+    stageOptions_.push_back(std::make_unique<SchemaOptions<TP>>(sub_, sb::meanValueSchema(), "mvc-", std::set<std::string>{},
+                                                                "MVC (thesis 3.3.5.2)"));
+    stageOptions_.push_back(std::make_unique<SchemaOptions<TP>>(sub_, sb::arapSchema(), "arap-", std::set<std::string>{}, "ARAP"));
   }
 
   int run(const RunContext&) override {
@@ -54,6 +69,7 @@ public:
     if (!rig && (!session.jointPairs.empty() || !session.boneScales.empty() || po.automaticJoints)) rig = sb::cachedCurveSkeletonRig(mesh);
     po.rig = rig ? &*rig : nullptr;
     po.what = session_;
+    for (const auto& o : stageOptions_) o->apply(po.params);
     const sb::TemplatePipelineRun r = sb::runTemplatePipeline(mesh, session, po);
     mesh = r.start; // the template the final deformation started from
     sb::writeMesh(r.mesh, out_);
@@ -77,12 +93,23 @@ public:
           {"flipped_faces", q.flippedFaces}, {"collapsed_share", q.collapsedShare}, {"min_angle_deg", q.minAngleDeg},
           {"max_edge_stretch", q.maxEdgeStretch}, {"max_edge_compression", q.maxEdgeCompression},
           {"far_vertices", q.farVertices}, {"far_moved", q.farMoved}, {"far_move_max", q.farMoveMax},
-          {"plausible", q.plausible}},
+          {"plausible", q.plausible}, {"parameters", parametersJson(po.params)}},
          metrics_);
     return 0;
   }
 
 private:
+  // The parameters the run used: the correspondence's, the region's and the method's.
+  ojson parametersJson(const sb::TemplateDeformationParams& p) const {
+    ojson out = ojson::object();
+    for (const auto* schema : {&sb::correspondenceSchema(), &sb::deformationRegionSchema(),
+                               &sb::deformationMethodSchema(sb::parseDeformationMethod(method_))})
+      for (const auto& f : schema->fields())
+        if (f.spec.name != "Method") out[f.spec.name] = sb::toString(f.get(p));
+    return out;
+  }
+
+  std::vector<std::unique_ptr<SchemaOptions<sb::TemplateDeformationParams>>> stageOptions_;
   std::string template_, session_, method_ = "lme", out_, metrics_, gallery_, correspondence_ = "anchors", joints_ = "session";
 };
 

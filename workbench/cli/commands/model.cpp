@@ -4,6 +4,8 @@
 #include <filesystem>
 #include <iostream>
 #include <optional>
+#include <set>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 #include <opencv2/imgproc.hpp>
@@ -24,6 +26,7 @@
 #include "evaluation/deformation_metrics.h"
 #include "evaluation/line_figures.h"
 #include "evaluation/modelling_metrics.h"
+#include "workbench/cli/commands/schema_options.h"
 #include "workbench/filters/image_io.h"
 #include "workbench/filters/mesh_io.h"
 #include "workbench/filters/offscreen_renderer.h"
@@ -39,6 +42,9 @@ struct ModelCommands::Options {
   CLI::App* set = nullptr;
   std::string setOut;
   bool setNoMakeHuman = false;
+  // The method's parameters and its final deformation's, generated from their schemas.
+  std::unique_ptr<SchemaOptions<ModelFromSketchParams>> params;
+  std::vector<std::unique_ptr<SchemaOptions<TemplateDeformationParams>>> deformation;
 };
 
 ModelCommands::ModelCommands(CLI::App& app) : o_(std::make_unique<Options>()) {
@@ -62,6 +68,18 @@ ModelCommands::ModelCommands(CLI::App& app) : o_(std::make_unique<Options>()) {
                       "their anchors tied to the outline (green)");
   o.model->add_flag("--no-skeleton", o.noSkeleton, "skip the skeleton step (placement, then contours and deformation)");
   o.model->add_flag("--no-thicken", o.noThicken, "the skeleton step poses the bones but does not thicken them");
+  o.params = std::make_unique<SchemaOptions<ModelFromSketchParams>>(
+      o.model, modelFromSketchSchema(), "", std::set<std::string>{"Method", "SkeletonStep", "ThickenBones"}, "Model from sketch");
+  using TP = TemplateDeformationParams;
+  o.deformation.push_back(std::make_unique<SchemaOptions<TP>>(o.model, correspondenceSchema(), "", std::set<std::string>{"Method", "MaxAnchors"},
+                                                              "Correspondence (thesis 3.3.4)"));
+  o.deformation.push_back(std::make_unique<SchemaOptions<TP>>(o.model, deformationRegionSchema(), "", std::set<std::string>{},
+                                                              "Region of interest"));
+  o.deformation.push_back(std::make_unique<SchemaOptions<TP>>(o.model, laplacianEditingSchema(), "lme-", std::set<std::string>{},
+                                                              "LME (thesis 3.3.5.3)"));
+  o.deformation.push_back(std::make_unique<SchemaOptions<TP>>(o.model, meanValueSchema(), "mvc-", std::set<std::string>{},
+                                                              "MVC (thesis 3.3.5.2)"));
+  o.deformation.push_back(std::make_unique<SchemaOptions<TP>>(o.model, arapSchema(), "arap-", std::set<std::string>{}, "ARAP"));
 }
 
 ModelCommands::~ModelCommands() = default;
@@ -130,6 +148,8 @@ bool ModelCommands::run(int& status) {
   params.deformation.method = parseDeformationMethod(o.method);
   params.skeletonStep = !o.noSkeleton;
   params.thickenBones = !o.noThicken;
+  o.params->apply(params);
+  for (const auto& d : o.deformation) d->apply(params.deformation);
   bool rigCached = false;
   const Rig useRig = rig ? *rig : cachedCurveSkeletonRig(mesh, params.curveSkeleton, &rigCached);
   const ModelFromSketchResult r = modelFromSketch(mesh, &useRig, view, sketch, params);

@@ -72,7 +72,7 @@ public:
     }
     sb::PipelineRunner runner(graph); // everything checked before anything runs
     if (!outDir_.empty()) std::filesystem::create_directories(outDir_);
-    const sb::ProgressFn progress = progress_ == "json" ? jsonProgress() : progress_ == "bar" ? stderrProgress() : sb::ProgressFn();
+    const sb::ProgressFn progress = progress_ == "json" ? jsonProgress() : progress_ == "bar" ? stderrProgress() : interruptOnly();
     runner.run(progress);
     ojson nodes = ojson::array();
     for (int i : graph.order()) {

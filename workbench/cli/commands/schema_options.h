@@ -6,6 +6,7 @@
 // schema's checks, so a bad value is an sb::Error naming the parameter.
 #include <cctype>
 #include <map>
+#include <set>
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -43,11 +44,18 @@ inline std::string optionHelp(const ParamSpec& s) {
 // The options of `schema` on `sub`; apply() sets the given ones on a Params.
 template <class P> class SchemaOptions {
 public:
-  SchemaOptions(CLI::App* sub, const ParamSchema<P>& schema) : schema_(schema) {
+  // `prefix` tells apart methods whose parameters share a name ("lme-" gives
+  // --lme-handle-weight); `skip` leaves out parameters the command already has
+  // an option for. `group` heads the options in --help.
+  SchemaOptions(CLI::App* sub, const ParamSchema<P>& schema, const std::string& prefix = {},
+                const std::set<std::string>& skip = {}, const std::string& group = "Options")
+      : schema_(schema) {
     for (const auto& f : schema.fields()) {
       const std::string name = f.spec.name;
+      if (skip.count(name)) continue;
       sub->add_option_function<std::string>(
-          "--" + optionName(name), [this, name](const std::string& v) { given_[name] = v; }, optionHelp(f.spec));
+             "--" + prefix + optionName(name), [this, name](const std::string& v) { given_[name] = v; }, optionHelp(f.spec))
+          ->group(group);
     }
   }
   // As if the user gave NAME=TEXT (shorthands such as --light X,Y,Z).
