@@ -122,6 +122,18 @@ std::vector<sb::Stroke> homerStrokes(const sb::LineDrawingParams& lines) {
   return strokes;
 }
 
+// A Lambertian sphere of `radius` px in a `size` px photo lit from `light`: the
+// object's pixels stay above 0, the photo's default mask.
+bool writeShadedSphere(const QString& path, int size, double radius, const Eigen::Vector3d& light) {
+  cv::Mat z, m, img8;
+  sb::sphereHeight(size, radius, z, m);
+  cv::Mat shaded = sb::renderShading(z, sb::Reflectance::fromLight(light));
+  shaded.setTo(0, m == 0);
+  shaded.convertTo(img8, CV_8U, 255.0);
+  img8.setTo(1, (img8 == 0) & (m != 0));
+  return cv::imwrite(path.toStdString(), img8);
+}
+
 } // namespace
 
 class WorkbenchTest : public QObject {
@@ -232,13 +244,7 @@ private slots:
   // work, leaving what was there before (here: no relief) and the window usable.
   void longWorkShowsProgressAndCancelLeavesTheDocument() {
     QTemporaryDir dir;
-    cv::Mat z, m;
-    sb::sphereHeight(96, 40, z, m);
-    cv::Mat shaded = sb::renderShading(z, sb::Reflectance::fromLight(Eigen::Vector3d(0, 0, 1))), img8;
-    shaded.setTo(0, m == 0);
-    shaded.convertTo(img8, CV_8U, 255.0);
-    img8.setTo(1, (img8 == 0) & (m != 0));
-    QVERIFY(cv::imwrite(dir.filePath("photo.png").toStdString(), img8));
+    QVERIFY(writeShadedSphere(dir.filePath("photo.png"), 96, 40, Eigen::Vector3d(0, 0, 1)));
     QVERIFY(w->openReliefPhoto(dir.filePath("photo.png")));
     w->sfsProperties().set("Method", std::string("yang-han"));
     w->sfsProperties().set("Iterations", sb::ParamValue(100000LL)); // minutes of work
@@ -881,13 +887,7 @@ private slots:
     QVERIFY(w->document()->sourceMesh().V == base.V);
 
     // Detail: a shaded sphere as the photo, its relief on the chest.
-    cv::Mat z, m;
-    sb::sphereHeight(48, 20, z, m);
-    cv::Mat shaded = sb::renderShading(z, sb::Reflectance::fromLight(Eigen::Vector3d(0.3, 0.2, 1))), img8;
-    shaded.setTo(0, m == 0);
-    shaded.convertTo(img8, CV_8U, 255.0);
-    img8.setTo(1, (img8 == 0) & (m != 0));
-    QVERIFY(cv::imwrite(dir.filePath("photo.png").toStdString(), img8));
+    QVERIFY(writeShadedSphere(dir.filePath("photo.png"), 48, 20, Eigen::Vector3d(0.3, 0.2, 1)));
     QVERIFY(!w->transferDetail()); // nothing painted, no relief: refused, nothing lost
     QVERIFY(w->openReliefPhoto(dir.filePath("photo.png")));
     // The SFS panel is generated from the method's schema: the photo's light, Tsai-Shah.

@@ -52,6 +52,18 @@ public:
     return *this;
   }
 
+  // Runs `assign` (which changes what the getters read, e.g. a whole Params
+  // struct) and says whether any published value changed: a filter then
+  // calls Modified() only for a change of its own part.
+  template <class Fn> bool changedBy(Fn&& assign) {
+    std::vector<std::string> before;
+    for (const auto& s : specs_) before.push_back(toString(get(s.name)));
+    assign();
+    for (std::size_t i = 0; i < specs_.size(); ++i)
+      if (toString(get(specs_[i].name)) != before[i]) return true;
+    return false;
+  }
+
   const std::vector<PropertySpec>& specs() const { return specs_; }
   bool has(const std::string& name) const;
   const PropertySpec& spec(const std::string& name) const; // throws sb::Error for unknown names

@@ -24,14 +24,7 @@ vtkSbContourCorrespondence::vtkSbContourCorrespondence() {
 }
 
 void vtkSbContourCorrespondence::SetParams(const sb::TemplateDeformationParams& params) {
-  std::vector<std::string> before;
-  for (const auto& s : this->Table.specs()) before.push_back(sb::toString(this->Table.get(s.name)));
-  this->Params = params;
-  for (std::size_t i = 0; i < before.size(); ++i)
-    if (sb::toString(this->Table.get(this->Table.specs()[i].name)) != before[i]) {
-      this->Modified();
-      break;
-    }
+  if (this->Table.changedBy([&] { this->Params = params; })) this->Modified();
 }
 
 void vtkSbContourCorrespondence::SetSession(const sb::Session& session) {

@@ -23,14 +23,7 @@ vtkSbHandleDeform::vtkSbHandleDeform() {
 void vtkSbHandleDeform::SetParams(const sb::TemplateDeformationParams& params) {
   // Only the published part is read, so only a change there marks the filter
   // modified (and costs a new factorisation).
-  std::vector<std::string> before;
-  for (const auto& s : this->Table.specs()) before.push_back(sb::toString(this->Table.get(s.name)));
-  this->Params = params;
-  for (std::size_t i = 0; i < before.size(); ++i)
-    if (sb::toString(this->Table.get(this->Table.specs()[i].name)) != before[i]) {
-      this->Modified();
-      break;
-    }
+  if (this->Table.changedBy([&] { this->Params = params; })) this->Modified();
 }
 
 void vtkSbHandleDeform::PrintSelf(ostream& os, vtkIndent indent) {
