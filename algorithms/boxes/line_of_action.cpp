@@ -210,4 +210,21 @@ std::vector<BoxSolution> poseBoxChain(const std::vector<BoxSolution>& boxes, con
   return out;
 }
 
+const ParamSchema<LineOfActionParams>& lineOfActionSchema() {
+  using P = LineOfActionParams;
+  static const ParamSchema<P> schema = [] {
+    ParamSchema<P> s("line of action", "thesis 5.3.1, eq 5.4-5.5; Guay et al. 2013");
+    s.real("LambdaP", "Position weight", +[](P& p) -> double& { return p.lambdaP; }, 0, 100, "per px^2",
+           "lambda^P of eq 5.4: how close the joints stay to their stroke points", "thesis eq 5.4")
+        .real("LambdaT", "Tangent weight", +[](P& p) -> double& { return p.lambdaT; }, 0, 100, "x mean bone length^2",
+              "lambda^T of eq 5.4 (rigidity of the boxes)", "thesis eq 5.4")
+        .integer("MaxIterations", "Alternations", +[](P& p) -> int& { return p.maxIterations; }, 1, 200, "",
+                 "pose / correspondence alternations", "thesis eq 5.4 / 5.5")
+        .real("TolerancePx", "Stop tolerance", +[](P& p) -> double& { return p.tolerancePx; }, 0, 1000, "px",
+              "stop when no stroke parameter moves more than this (arc length)");
+    return s;
+  }();
+  return schema;
+}
+
 } // namespace sb

@@ -15,6 +15,7 @@
 
 #include <Eigen/Core>
 
+#include "algorithms/core/param_schema.h"
 #include "algorithms/boxes/box_inference.h"
 #include "algorithms/core/polyline.h"
 
@@ -35,6 +36,8 @@ struct LineOfActionParams {
   int maxIterations = 20; // alternations of pose and correspondence
   double tolerancePx = 0.25; // stop when no stroke parameter moves more than this (arc length, px)
 };
+
+const ParamSchema<LineOfActionParams>& lineOfActionSchema();
 
 struct LineOfActionResult {
   BoneChain2D chain;

@@ -42,4 +42,17 @@ std::vector<Polyline2> projectCurves(const std::vector<Polyline3>& curves, const
   return out;
 }
 
+const ParamSchema<OccludingContourParams>& occludingContourSchema() {
+  using P = OccludingContourParams;
+  static const ParamSchema<P> schema = [] {
+    ParamSchema<P> s("occluding contours", "thesis 3.3.3, eq 3.6");
+    s.real("BandThreshold", "Band |n.v|", +[](P& p) -> double& { return p.bandThreshold; }, 0, 1, "",
+           "vertices with |n.v| below this form the guide band", "thesis eq 3.6")
+        .integer("MinPoints", "Shortest chain", +[](P& p) -> int& { return p.minPoints; }, 2, 1000000, "points",
+                 "contour chains with fewer points are dropped");
+    return s;
+  }();
+  return schema;
+}
+
 } // namespace sb

@@ -11,6 +11,7 @@
 #include "algorithms/core/camera.h"
 #include "algorithms/core/polyline.h"
 #include "algorithms/contours/zero_set.h"
+#include "algorithms/core/param_schema.h"
 #include "algorithms/core/tri_mesh.h"
 
 namespace sb {
@@ -19,6 +20,8 @@ struct OccludingContourParams {
   double bandThreshold = 0.3; // eq 3.6: vertices with |n.v| <= this form the band
   int minPoints = 2;          // drop chains shorter than this many points
 };
+
+const ParamSchema<OccludingContourParams>& occludingContourSchema();
 
 struct OccludingContours {
   std::vector<Polyline3> curves;                 // ordered chains (closed when they loop)

@@ -48,4 +48,21 @@ SuggestiveContours suggestiveContours(const TriMesh& mesh, const Camera& camera,
   return suggestiveContours(mesh, camera, principalCurvatures(mesh), p);
 }
 
+const ParamSchema<SuggestiveContourParams>& suggestiveContourSchema() {
+  using P = SuggestiveContourParams;
+  static const ParamSchema<P> schema = [] {
+    ParamSchema<P> s("suggestive contours", "DeCarlo et al. 2003, 2004");
+    s.real("Threshold", "Derivative threshold", +[](P& p) -> double& { return p.threshold; }, 0, 10, "1/feature size^2",
+           "keep points where D_w kr exceeds this (the fading threshold)", "DeCarlo et al. 2004")
+        .real("FeatureSize", "Feature size", +[](P& p) -> double& { return p.featureSizeFraction; }, 1e-4, 1,
+              "fraction of bbox diagonal", "the size of the features the threshold is relative to")
+        .real("MinNdotV", "Smallest n.v", +[](P& p) -> double& { return p.minNdotV; }, 0, 1, "",
+              "faces this close to the occluding contour are skipped")
+        .integer("MinPoints", "Shortest chain", +[](P& p) -> int& { return p.minPoints; }, 2, 1000000, "points",
+                 "chains with fewer points are dropped");
+    return s;
+  }();
+  return schema;
+}
+
 } // namespace sb

@@ -13,6 +13,7 @@
 // n.v > minNdotV (near the occluding contour w is ill-defined).
 #include <vector>
 
+#include "algorithms/core/param_schema.h"
 #include "algorithms/contours/curvature.h"
 #include "algorithms/contours/zero_set.h"
 #include "algorithms/core/camera.h"
@@ -25,6 +26,8 @@ struct SuggestiveContourParams {
   double minNdotV = 0.05;          // skip faces this close to the occluding contour
   int minPoints = 3;
 };
+
+const ParamSchema<SuggestiveContourParams>& suggestiveContourSchema();
 
 struct SuggestiveContours {
   std::vector<Polyline3> curves;

@@ -153,4 +153,16 @@ Camera cameraFromJson(const nlohmann::json& j) {
   return c;
 }
 
+const ParamSchema<ViewSpec>& viewSpecSchema() {
+  static const ParamSchema<ViewSpec> schema = [] {
+    ParamSchema<ViewSpec> s("view", "");
+    s.real("Azimuth", "Azimuth", +[](ViewSpec& v) -> double& { return v.azimuthDeg; }, -360, 360, "deg",
+           "view azimuth about the up axis (0 looks along -Z), when no camera is set")
+        .real("Elevation", "Elevation", +[](ViewSpec& v) -> double& { return v.elevationDeg; }, -90, 90, "deg",
+              "view elevation, when no camera is set");
+    return s;
+  }();
+  return schema;
+}
+
 } // namespace sb

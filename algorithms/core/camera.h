@@ -9,6 +9,8 @@
 #include <Eigen/Core>
 #include <nlohmann/json_fwd.hpp>
 
+#include "algorithms/core/param_schema.h"
+
 namespace sb {
 
 struct TriMesh;
@@ -34,6 +36,9 @@ struct ViewSpec {
   double azimuthDeg = 0;
   double elevationDeg = 0;
 };
+
+// A view as the filters that make their own camera publish it (Azimuth, Elevation).
+const ParamSchema<ViewSpec>& viewSpecSchema();
 
 // Parses "AZ,EL" (degrees, elevation in [-90, 90]); throws sb::Error with the offending text.
 ViewSpec parseViewSpec(const std::string& text);

@@ -209,4 +209,25 @@ DetailResult transferDetail(const TriMesh& target, const TriMesh& relief, const 
   return out;
 }
 
+const ParamSchema<DetailParams>& detailTransferSchema() {
+  using P = DetailParams;
+  static const ParamSchema<P> schema = [] {
+    ParamSchema<P> s("detail transfer", "thesis 4.3.2.2; Schmidt et al. 2006 (discrete exponential map)");
+    s.integer("Seed", "Seed vertex", +[](P& p) -> int& { return p.seed; }, 0, 2147483647, "", "target vertex at the relief's centre")
+        .real("Radius", "Radius", +[](P& p) -> double& { return p.radius; }, 1e-9, 1e9, "target units",
+              "geodesic radius of the region the relief covers")
+        .real("Scale", "Height scale", +[](P& p) -> double& { return p.scale; }, -1e6, 1e6, "", "1: the relief's own proportions")
+        .real("Rotation", "Rotation", +[](P& p) -> double& { return p.rotationDeg; }, -360, 360, "deg", "turn of the relief about the seed normal")
+        .flag("Tile", "Tile", +[](P& p) -> bool& { return p.tile; }, "repeat the relief instead of one copy over the disk", "thesis Fig. 49")
+        .real("TileSize", "Tile size", +[](P& p) -> double& { return p.tileSize; }, 0, 1e9, "target units",
+              "relief width per tile when tiling; 0: the radius")
+        .real("Feather", "Feather", +[](P& p) -> double& { return p.feather; }, 0, 1, "share of the radius",
+              "the rim over which the displacement fades out")
+        .real("EdgeLength", "Refinement edge", +[](P& p) -> double& { return p.edgeLength; }, -1, 1e9, "target units",
+              "refinement target; 0: one relief sample spacing; negative: no refinement");
+    return s;
+  }();
+  return schema;
+}
+
 } // namespace sb

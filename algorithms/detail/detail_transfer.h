@@ -10,6 +10,7 @@
 
 #include <Eigen/Core>
 
+#include "algorithms/core/param_schema.h"
 #include "algorithms/core/tri_mesh.h"
 
 namespace sb {
@@ -46,7 +47,7 @@ private:
 
 struct DetailParams {
   int seed = 0;              // target vertex at the centre of the relief
-  double radius = 0;         // geodesic (Dijkstra) radius of the region, target units; > 0
+  double radius = 1;         // geodesic (Dijkstra) radius of the region, target units; > 0
   std::vector<char> painted; // optional per-vertex painted region (the map stays inside it)
   double scale = 1.0;        // height multiplier (1: the relief's own proportions)
   Eigen::Vector3d tangent = Eigen::Vector3d::Zero(); // direction of the relief's x axis at the seed; zero: towards the seed's first neighbour
@@ -57,6 +58,10 @@ struct DetailParams {
   double edgeLength = 0;     // refinement target; 0: one relief sample spacing on the target; < 0: no refinement
   int maxVertices = 4000000;
 };
+
+// The published parameters (seed, radius, scale, rotation, tiling, feather,
+// refinement): vtkSbDetailTransfer's properties, `sketchbench detail`'s options.
+const ParamSchema<DetailParams>& detailTransferSchema();
 
 struct DetailResult {
   TriMesh mesh;

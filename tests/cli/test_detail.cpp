@@ -24,4 +24,14 @@ TEST(Cli, DetailTransfersAReliefOntoAMesh) {
   EXPECT_NE(bad.status, 0);
   EXPECT_NE(bad.err.find("out of range"), std::string::npos) << bad.err;
   EXPECT_FALSE(fs::exists(dir.file("no.obj")));
+  // The options are the method's schema: a radius out of its range and a missing seed are refused by name.
+  const std::string base = "detail --target " + dir.file("target.obj") + " --relief " + dir.file("relief.obj") + " --out " + dir.file("no.obj");
+  const CliRun zero = sketchbench(base + " --seed 300 --radius 0", dir);
+  EXPECT_EQ(zero.status, 2);
+  EXPECT_NE(zero.err.find("property Radius: 0 is outside"), std::string::npos) << zero.err;
+  const CliRun noSeed = sketchbench(base + " --radius 0.6", dir);
+  EXPECT_EQ(noSeed.status, 2);
+  EXPECT_NE(noSeed.err.find("give --seed"), std::string::npos) << noSeed.err;
+  const CliRun tiled = sketchbench(base + " --seed 300 --radius 0.6 --tile true --tile-size 0.3", dir);
+  EXPECT_EQ(tiled.status, 0) << tiled.err;
 }

@@ -53,7 +53,9 @@ TEST(Cli, DocsMethodsParameterTablesAreTheGeneratedOnes) {
       {"vtkSbShapeFromShading", "shape-from-shading.md"}, {"vtkSbMeshClean", "mesh-validation.md"},
       {"vtkSbContourCorrespondence", "correspondence.md"}, {"vtkSbLaplacianDeform", "laplacian-editing.md"},
       {"vtkSbMeanValueDeform", "mean-value-encoding.md"}, {"vtkSbArapDeform", "arap.md"},
-      {"vtkSbModelFromSketch", "model-from-sketch.md"}};
+      {"vtkSbModelFromSketch", "model-from-sketch.md"}, {"vtkSbOccludingContours", "occluding-contours.md"},
+      {"vtkSbSuggestiveContours", "occluding-contours.md"}, {"vtkSbDetailTransfer", "detail-transfer.md"},
+      {"vtkSbLineOfAction", "line-of-action.md"}};
   std::map<std::string, std::string> found; // filter -> page
   const std::string close = "<!-- /filters -->";
   for (const auto& e : fs::recursive_directory_iterator(std::string(SB_SOURCE_DIR) + "/docs/methods")) {

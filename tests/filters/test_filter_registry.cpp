@@ -8,7 +8,12 @@
 #include <gtest/gtest.h>
 #include <vtkAlgorithm.h>
 
+#include "algorithms/boxes/line_of_action.h"
+#include "algorithms/contours/occluding_contours.h"
+#include "algorithms/contours/suggestive_contours.h"
+#include "algorithms/core/camera.h"
 #include "algorithms/core/mesh_validation.h"
+#include "algorithms/detail/detail_transfer.h"
 #include "algorithms/deformation/model_from_sketch.h"
 #include "algorithms/deformation/template_deformation.h"
 #include "algorithms/sfs/shape_from_shading.h"
@@ -87,6 +92,11 @@ TEST(FilterRegistry, EveryFilterWithASchemaPublishesItAtTheParamsDefaults) {
   append(expected["vtkSbArapDeform"], arapSchema());
   append(expected["vtkSbModelFromSketch"], modelFromSketchSchema());
   append(expected["vtkSbModelFromSketch"], deformationRegionSchema());
+  for (const char* f : {"vtkSbOccludingContours", "vtkSbSuggestiveContours"}) append(expected[f], viewSpecSchema());
+  append(expected["vtkSbOccludingContours"], occludingContourSchema());
+  append(expected["vtkSbSuggestiveContours"], suggestiveContourSchema());
+  append(expected["vtkSbDetailTransfer"], detailTransferSchema());
+  append(expected["vtkSbLineOfAction"], lineOfActionSchema());
   for (const auto& [name, specs] : expected) {
     const FilterDescription d = describeFilter(findFilter(name));
     ASSERT_EQ(d.properties.size(), specs.size()) << name;

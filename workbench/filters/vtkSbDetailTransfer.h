@@ -6,6 +6,7 @@
 // "added_vertices", "displaced", "max_displacement", "ms".
 #include <vtkPolyDataAlgorithm.h>
 
+#include "algorithms/detail/detail_transfer.h"
 #include "workbench/filters/property_table.h"
 
 class vtkSbDetailTransfer : public vtkPolyDataAlgorithm, public sb::PropertyProvider {
@@ -24,8 +25,6 @@ protected:
 private:
   vtkSbDetailTransfer(const vtkSbDetailTransfer&) = delete;
   void operator=(const vtkSbDetailTransfer&) = delete;
-  int Seed = 0;
-  double Radius = 1, Scale = 1, Rotation = 0, TileSize = 0, Feather = 0.1, EdgeLength = 0;
-  bool Tile = false;
+  sb::DetailParams Params; // behind the property table (sb::detailTransferSchema())
   sb::PropertyTable Table;
 };

@@ -16,24 +16,12 @@ vtkStandardNewMacro(vtkSbLineOfAction);
 
 vtkSbLineOfAction::vtkSbLineOfAction() {
   this->SetNumberOfInputPorts(2);
-  this->Table
-      .addDouble("LambdaT", "Tangent weight", 0.0, 100.0, 0.1, "x mean bone length^2", "lambda^T of eq 5.4 (rigidity of the boxes)",
-                 [this] { return this->LambdaT; },
-                 [this](double v) {
-                   this->LambdaT = v;
-                   this->Modified();
-                 })
-      .addInt("MaxIterations", "Alternations", 1, 200, 20, "", "pose / correspondence alternations (eq 5.4 / 5.5)",
-              [this] { return static_cast<long long>(this->MaxIterations); },
-              [this](long long v) {
-                this->MaxIterations = static_cast<int>(v);
-                this->Modified();
-              });
+  this->Table.addSchema(sb::lineOfActionSchema(), &this->Params, [this] { this->Modified(); });
 }
 
 void vtkSbLineOfAction::PrintSelf(ostream& os, vtkIndent indent) {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "LambdaT: " << this->LambdaT << "\n" << indent << "MaxIterations: " << this->MaxIterations << "\n";
+  for (const auto& s : this->Table.specs()) os << indent << s.name << ": " << sb::toString(this->Table.get(s.name)) << "\n";
 }
 
 int vtkSbLineOfAction::RequestData(vtkInformation*, vtkInformationVector** in, vtkInformationVector* out) {
@@ -64,9 +52,7 @@ int vtkSbLineOfAction::RequestData(vtkInformation*, vtkInformationVector** in, v
       s.depth = F.z();
       boxes.push_back(s);
     }
-    sb::LineOfActionParams params;
-    params.lambdaT = this->LambdaT;
-    params.maxIterations = this->MaxIterations;
+    const sb::LineOfActionParams& params = this->Params;
     sb::LineOfActionResult r;
     const std::vector<sb::BoxSolution> posed = sb::poseBoxChain(boxes, strokes.back(), params, &r);
     sb::TriMesh result;

@@ -7,6 +7,7 @@
 // Output: the posed boxes, same layout. Field data: "fit_err_px", "iterations".
 #include <vtkPolyDataAlgorithm.h>
 
+#include "algorithms/boxes/line_of_action.h"
 #include "workbench/filters/property_table.h"
 
 class vtkSbLineOfAction : public vtkPolyDataAlgorithm, public sb::PropertyProvider {
@@ -25,7 +26,6 @@ protected:
 private:
   vtkSbLineOfAction(const vtkSbLineOfAction&) = delete;
   void operator=(const vtkSbLineOfAction&) = delete;
-  double LambdaT = 0.1;
-  int MaxIterations = 20;
+  sb::LineOfActionParams Params; // behind the property table (sb::lineOfActionSchema())
   sb::PropertyTable Table;
 };

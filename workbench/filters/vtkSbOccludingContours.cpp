@@ -19,13 +19,8 @@ vtkStandardNewMacro(vtkSbOccludingContours);
 
 vtkSbOccludingContours::vtkSbOccludingContours() {
   this->SetNumberOfOutputPorts(2);
-  this->Table
-      .addDouble("Azimuth", "Azimuth", -360, 360, 0, "deg", "view azimuth about +Y (0 looks along -Z), when no camera is set",
-                 [this] { return this->GetAzimuth(); }, [this](double v) { this->SetAzimuth(v); })
-      .addDouble("Elevation", "Elevation", -90, 90, 0, "deg", "view elevation, when no camera is set",
-                 [this] { return this->GetElevation(); }, [this](double v) { this->SetElevation(v); })
-      .addDouble("BandThreshold", "Band |n.v|", 0, 1, 0.3, "", "eq 3.6: vertices with |n.v| below this form the guide band",
-                 [this] { return this->GetBandThreshold(); }, [this](double v) { this->SetBandThreshold(v); });
+  const auto modified = [this] { this->Modified(); };
+  this->Table.addSchema(sb::viewSpecSchema(), &this->View, modified).addSchema(sb::occludingContourSchema(), &this->Params, modified);
 }
 
 void vtkSbOccludingContours::SetCamera(const sb::Camera& camera) {
@@ -50,10 +45,8 @@ int vtkSbOccludingContours::RequestData(vtkInformation*, vtkInformationVector** 
   vtkPolyData* band = vtkPolyData::GetData(out, 1);
   try {
     const sb::TriMesh mesh = sb::fromPolyData(input);
-    const sb::Camera cam = this->Camera ? *this->Camera : sb::cameraForView({this->Azimuth, this->Elevation}, mesh, 1024);
-    sb::OccludingContourParams p;
-    p.bandThreshold = this->BandThreshold;
-    const sb::OccludingContours oc = sb::occludingContours(mesh, cam, p);
+    const sb::Camera cam = this->Camera ? *this->Camera : sb::cameraForView(this->View, mesh, 1024);
+    const sb::OccludingContours oc = sb::occludingContours(mesh, cam, this->Params);
     lines->ShallowCopy(sb::polylinesToPolyData(oc.curves));
     band->ShallowCopy(input);
     vtkNew<vtkDoubleArray> ndotv;

@@ -7,6 +7,7 @@
 
 #include <vtkPolyDataAlgorithm.h>
 
+#include "algorithms/contours/occluding_contours.h"
 #include "algorithms/core/camera.h"
 #include "workbench/filters/property_table.h"
 
@@ -19,12 +20,10 @@ public:
   // The view: an explicit camera, or the view spec (azimuth, elevation) around the mesh.
   void SetCamera(const sb::Camera& camera);
   void ClearCamera();
-  vtkSetClampMacro(Azimuth, double, -360.0, 360.0);
-  vtkGetMacro(Azimuth, double);
-  vtkSetClampMacro(Elevation, double, -90.0, 90.0);
-  vtkGetMacro(Elevation, double);
-  vtkSetClampMacro(BandThreshold, double, 0.0, 1.0);
-  vtkGetMacro(BandThreshold, double);
+  // sb::viewSpecSchema() and sb::occludingContourSchema().
+  sbPropertyMacro(Azimuth, double);
+  sbPropertyMacro(Elevation, double);
+  sbPropertyMacro(BandThreshold, double);
 
   sb::PropertyTable& properties() override { return this->Table; }
   std::string displayName() const override { return "Occluding contours"; }
@@ -34,7 +33,8 @@ protected:
   ~vtkSbOccludingContours() override = default;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  double Azimuth = 0, Elevation = 0, BandThreshold = 0.3;
+  sb::ViewSpec View;
+  sb::OccludingContourParams Params;
 
 private:
   vtkSbOccludingContours(const vtkSbOccludingContours&) = delete;

@@ -17,17 +17,8 @@
 vtkStandardNewMacro(vtkSbSuggestiveContours);
 
 vtkSbSuggestiveContours::vtkSbSuggestiveContours() {
-  this->Table
-      .addDouble("Azimuth", "Azimuth", -360, 360, 0, "deg", "view azimuth when no camera is set",
-                 [this] { return this->GetAzimuth(); }, [this](double v) { this->SetAzimuth(v); })
-      .addDouble("Elevation", "Elevation", -90, 90, 0, "deg", "view elevation when no camera is set",
-                 [this] { return this->GetElevation(); }, [this](double v) { this->SetElevation(v); })
-      .addDouble("Threshold", "Derivative threshold", 0, 10, 0.05, "1/feature size^2",
-                 "keep points where D_w kr exceeds this (DeCarlo 2004's fading threshold)",
-                 [this] { return this->GetThreshold(); }, [this](double v) { this->SetThreshold(v); })
-      .addDouble("FeatureSize", "Feature size", 1e-4, 1, 0.1, "fraction of bbox diagonal",
-                 "the size of the features the threshold is relative to",
-                 [this] { return this->GetFeatureSize(); }, [this](double v) { this->SetFeatureSize(v); });
+  const auto modified = [this] { this->Modified(); };
+  this->Table.addSchema(sb::viewSpecSchema(), &this->View, modified).addSchema(sb::suggestiveContourSchema(), &this->Params, modified);
 }
 
 vtkSbSuggestiveContours::~vtkSbSuggestiveContours() = default;
@@ -51,11 +42,8 @@ int vtkSbSuggestiveContours::RequestData(vtkInformation*, vtkInformationVector**
       this->Cached = std::make_unique<sb::Curvatures>(sb::principalCurvatures(mesh));
       this->CachedTime = input->GetMTime();
     }
-    const sb::Camera cam = this->Camera ? *this->Camera : sb::cameraForView({this->Azimuth, this->Elevation}, mesh, 1024);
-    sb::SuggestiveContourParams p;
-    p.threshold = this->Threshold;
-    p.featureSizeFraction = this->FeatureSize;
-    const sb::SuggestiveContours sc = sb::suggestiveContours(mesh, cam, *this->Cached, p);
+    const sb::Camera cam = this->Camera ? *this->Camera : sb::cameraForView(this->View, mesh, 1024);
+    const sb::SuggestiveContours sc = sb::suggestiveContours(mesh, cam, *this->Cached, this->Params);
     output->ShallowCopy(sb::polylinesToPolyData(sc.curves));
     vtkNew<vtkIntArray> n;
     n->SetName("curves");

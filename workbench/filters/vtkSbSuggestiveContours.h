@@ -7,12 +7,9 @@
 
 #include <vtkPolyDataAlgorithm.h>
 
+#include "algorithms/contours/suggestive_contours.h"
 #include "algorithms/core/camera.h"
 #include "workbench/filters/property_table.h"
-
-namespace sb {
-struct Curvatures;
-}
 
 class vtkSbSuggestiveContours : public vtkPolyDataAlgorithm, public sb::PropertyProvider {
 public:
@@ -21,14 +18,11 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   void SetCamera(const sb::Camera& camera);
-  vtkSetClampMacro(Azimuth, double, -360.0, 360.0);
-  vtkGetMacro(Azimuth, double);
-  vtkSetClampMacro(Elevation, double, -90.0, 90.0);
-  vtkGetMacro(Elevation, double);
-  vtkSetClampMacro(Threshold, double, 0.0, 10.0);
-  vtkGetMacro(Threshold, double);
-  vtkSetClampMacro(FeatureSize, double, 1e-4, 1.0); // fraction of the bounding-box diagonal
-  vtkGetMacro(FeatureSize, double);
+  // sb::viewSpecSchema() and sb::suggestiveContourSchema() (FeatureSize: fraction of the bounding-box diagonal).
+  sbPropertyMacro(Azimuth, double);
+  sbPropertyMacro(Elevation, double);
+  sbPropertyMacro(Threshold, double);
+  sbPropertyMacro(FeatureSize, double);
 
   sb::PropertyTable& properties() override { return this->Table; }
   std::string displayName() const override { return "Suggestive contours"; }
@@ -38,7 +32,8 @@ protected:
   ~vtkSbSuggestiveContours() override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  double Azimuth = 0, Elevation = 0, Threshold = 0.05, FeatureSize = 0.1;
+  sb::ViewSpec View;
+  sb::SuggestiveContourParams Params;
 
 private:
   vtkSbSuggestiveContours(const vtkSbSuggestiveContours&) = delete;

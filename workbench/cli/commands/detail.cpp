@@ -1,6 +1,10 @@
 // sketchbench detail: a relief laid onto a target region through the discrete exponential map (thesis 4.3.2.2).
+#include <memory>
+#include <set>
+
 #include "algorithms/detail/detail_transfer.h"
 #include "workbench/cli/commands/common.h"
+#include "workbench/cli/commands/schema_options.h"
 #include "workbench/cli/commands/subcommand.h"
 #include "workbench/filters/mesh_io.h"
 
@@ -14,23 +18,22 @@ public:
             "detail", "detail transfer (thesis 4.3.2.2): a relief laid onto a target region through the discrete exponential map")) {
     sub_->add_option("--target", target_, "the target mesh (or cgal:NAME)")->required();
     sub_->add_option("--relief", relief_, "the relief mesh facing +z (sketchbench sfs --mesh)")->required();
-    sub_->add_option("--seed", params_.seed, "target vertex at the relief's centre")->required()->check(CLI::NonNegativeNumber);
-    sub_->add_option("--radius", params_.radius, "geodesic radius of the region (target units)")->required()->check(CLI::PositiveNumber);
     sub_->add_option("--out", out_, "the detailed mesh (obj, ply, stl, off, vtp)")->required();
-    sub_->add_option("--scale", params_.scale, "height multiplier (1: the relief's own proportions)");
-    sub_->add_option("--rotation", params_.rotationDeg, "turn of the relief about the seed normal, degrees");
     sub_->add_option("--tangent", tangent_, "direction X,Y,Z of the relief's x axis at the seed")->delimiter(',')->expected(3);
-    sub_->add_flag("--tile", params_.tile, "repeat the relief (Fig. 49) instead of one copy over the disk");
-    sub_->add_option("--tile-size", params_.tileSize, "target units per relief tile (default: the radius)")->check(CLI::NonNegativeNumber);
-    sub_->add_option("--feather", params_.feather, "share of the radius over which the detail fades at the rim")->check(CLI::Range(0.0, 1.0));
-    sub_->add_option("--edge-length", params_.edgeLength, "refinement target (0: one relief sample; negative: no refinement)");
+    // --seed, --radius, --scale, --rotation, --tile, --tile-size, --feather, --edge-length: from the method's schema.
+    params_ = std::make_unique<SchemaOptions<sb::DetailParams>>(sub_, sb::detailTransferSchema(), "", std::set<std::string>{},
+                                                                "Detail transfer (thesis 4.3.2.2)");
   }
 
   int run(const RunContext&) override {
     const sb::TriMesh target = sb::readMesh(meshPath(target_));
     const sb::TriMesh relief = sb::readMesh(relief_);
-    if (!tangent_.empty()) params_.tangent = Eigen::Vector3d(tangent_[0], tangent_[1], tangent_[2]);
-    const sb::DetailResult r = sb::transferDetail(target, relief, params_);
+    if (!params_->given("Seed") || !params_->given("Radius"))
+      throw sb::Error(sb::ErrorCode::InvalidArgument, "detail: give --seed (the target vertex) and --radius (the region's size)");
+    sb::DetailParams params;
+    params_->apply(params);
+    if (!tangent_.empty()) params.tangent = Eigen::Vector3d(tangent_[0], tangent_[1], tangent_[2]);
+    const sb::DetailResult r = sb::transferDetail(target, relief, params);
     sb::writeMesh(r.mesh, out_);
     emit({{"out", out_}, {"vertices", r.mesh.vertexCount()}, {"triangles", r.mesh.faceCount()}, {"added_vertices", r.addedVertices},
           {"refine_passes", r.refinePasses}, {"displaced", r.displaced}, {"max_displacement", r.maxDisplacement},
@@ -41,7 +44,7 @@ public:
 
 private:
   std::string target_, relief_, out_;
-  sb::DetailParams params_;
+  std::unique_ptr<SchemaOptions<sb::DetailParams>> params_;
   std::vector<double> tangent_;
 };
 
