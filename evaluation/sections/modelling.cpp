@@ -8,6 +8,9 @@
 #include <map>
 #include <optional>
 
+#include <vtkNew.h>
+#include <vtkPolyData.h>
+
 #include "algorithms/core/error.h"
 #include "algorithms/core/file_util.h"
 #include "algorithms/core/timer.h"
@@ -22,6 +25,9 @@
 #include "evaluation/deformation_metrics.h"
 #include "evaluation/modelling_metrics.h"
 #include "evaluation/report.h"
+#include "workbench/filters/pipeline_util.h"
+#include "workbench/filters/vtkSbModelFromSketch.h"
+#include "workbench/filters/vtk_conversions.h"
 #include "workbench/filters/offscreen_renderer.h"
 
 namespace sb {
@@ -125,9 +131,17 @@ SectionResult modellingSection(const ReportContext& ctx) {
       std::map<std::string, Cell> row{{"sketch", e.recipe.name}, {"template", e.recipe.templateSpec}, {"method", std::string(m)},
                                       {"triangles", static_cast<long long>(mt.mesh.faceCount())}};
       try {
-        ModelFromSketchParams p;
-        p.deformation.method = parseDeformationMethod(m);
-        const ModelFromSketchResult r = modelFromSketch(mt.mesh, &mt.rig, mt.view, sketch, p);
+        // The product's node (vtkSbModelFromSketch, as in a pipeline) at its defaults, on the template's rig.
+        vtkNew<vtkSbModelFromSketch> node;
+        node->SetInputData(toPolyData(mt.mesh));
+        node->SetRig(mt.rig);
+        Session input;
+        input.camera = mt.view;
+        input.sketch = sketch;
+        node->SetSession(input);
+        node->properties().set("Method", std::string(m));
+        updateOrThrow(node, std::string("model from sketch (") + m + ")");
+        const ModelFromSketchResult& r = *node->GetResult();
         const Camera& cam = r.session.camera;
         DeformationQuality dq, total;
         meshDamage(r.skinned, r.mesh, r.handles.vertices, {}, dq);   // the final deformation's own damage
