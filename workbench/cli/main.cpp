@@ -11,7 +11,6 @@
 
 #include "algorithms/core/error.h"
 #include "workbench/cli/commands/command.h"
-#include "workbench/cli/commands/common.h"
 #include "workbench/cli/exit_status.h"
 
 namespace {
@@ -40,7 +39,6 @@ int main(int argc, char** argv) {
   // VTK's own messages go to stderr as lines, never to a popup window.
   vtkOutputWindow::GetInstance()->SetDisplayModeToAlwaysStdErr();
 
-  sb::cli::installInterruptHandler(); // Ctrl-C cancels long work (exit 9) instead of killing it mid-write
   const sb::cli::RunContext ctx{argc, argv, commandLine(argc, argv)};
   try {
     for (const auto& c : commands)

@@ -28,24 +28,31 @@ ojson vec(const Eigen::Vector3d& v) { return ojson::array({v.x(), v.y(), v.z()})
 namespace {
 volatile std::sig_atomic_t interruptFlag = 0;
 extern "C" void onInterrupt(int) { interruptFlag = 1; }
-} // namespace
 
+// Armed once, by the first ProgressFn that answers it.
 void installInterruptHandler() {
-  struct sigaction sa {};
-  sa.sa_handler = onInterrupt;
-  sigemptyset(&sa.sa_mask);
-  sa.sa_flags = SA_RESETHAND; // the second signal takes the default action: the process ends
-  sigaction(SIGINT, &sa, nullptr);
-  sigaction(SIGTERM, &sa, nullptr);
+  static const bool armed = [] {
+    struct sigaction sa {};
+    sa.sa_handler = onInterrupt;
+    sigemptyset(&sa.sa_mask);
+    sa.sa_flags = SA_RESETHAND; // the second signal takes the default action: the process ends
+    sigaction(SIGINT, &sa, nullptr);
+    sigaction(SIGTERM, &sa, nullptr);
+    return true;
+  }();
+  (void)armed;
 }
+} // namespace
 
 bool interrupted() { return interruptFlag != 0; }
 
 sb::ProgressFn interruptOnly() {
+  installInterruptHandler();
   return [](double, const std::string&) { return !interrupted(); };
 }
 
 sb::ProgressFn stderrProgress() {
+  installInterruptHandler();
   const bool tty = ::isatty(STDERR_FILENO);
   return [tty, last = std::string()](double f, const std::string& msg) mutable {
     if (tty) {
@@ -60,6 +67,7 @@ sb::ProgressFn stderrProgress() {
 }
 
 sb::ProgressFn jsonProgress() {
+  installInterruptHandler();
   return [](double f, const std::string& msg) {
     std::fprintf(stderr, "%s\n", ojson({{"progress", f}, {"message", msg}}).dump().c_str());
     std::fflush(stderr);

@@ -28,10 +28,11 @@ ojson vec(const Eigen::Vector3d& v);
 // JSON on stdout, or written atomically to `out`.
 void emit(const ojson& j, const std::string& out);
 // Ctrl-C (SIGINT) and SIGTERM cancel long work instead of killing the process:
-// the first one sets a flag that every ProgressFn below answers with "stop",
-// so the work ends with ErrorCode::Cancelled (exit status 9) and writes no
-// output; a second one ends the process at once. main() installs it.
-void installInterruptHandler();
+// the first one sets a flag that the ProgressFns below answer with "stop", so
+// the work ends with ErrorCode::Cancelled (exit status 9) and writes no
+// output; a second one ends the process at once. Making one of these
+// ProgressFns arms the handler, so a command without progress keeps the
+// default: Ctrl-C ends it.
 bool interrupted();
 // A ProgressFn that only answers the interrupt (for --progress none).
 sb::ProgressFn interruptOnly();
