@@ -1,5 +1,6 @@
 #include "workbench/filters/data_io.h"
 
+#include <algorithm>
 #include <regex>
 
 #include <vtkCallbackCommand.h>
@@ -22,6 +23,12 @@
 namespace sb {
 
 namespace {
+
+std::string joined(const std::vector<std::string>& items) {
+  std::string s;
+  for (const auto& i : items) s += (s.empty() ? "" : ", ") + i;
+  return s;
+}
 
 [[noreturn]] void formatError(const std::string& path, const std::string& what) { throw Error(ErrorCode::FileFormat, path + ": " + what); }
 
@@ -136,9 +143,32 @@ void writeImageDataFile(vtkImageData* image, const std::string& path) {
   const cv::Mat m = toMat(image);
   if (ext == "png" && m.depth() == CV_32F)
     throw Error(ErrorCode::InvalidArgument, "cannot write " + path + ": the image is floating point (a height map); write .vti or .tif");
-  if (ext != "png" && ext != "tif" && ext != "tiff")
-    throw Error(ErrorCode::FileFormat, "cannot write image data as '." + ext + "' (writable: vti, png, tif)");
+  const auto ok = writableExtensions("vtkImageData");
+  if (std::find(ok.begin(), ok.end(), ext) == ok.end())
+    throw Error(ErrorCode::FileFormat, "cannot write image data as '." + ext + "' (writable: " + joined(ok) + ")");
   writeImage(path, m);
+}
+
+std::vector<std::string> readableExtensions(const std::string& dataType) {
+  if (dataType == "vtkPolyData") return readableMeshExtensions();
+  if (dataType == "vtkImageData") return {"vti", "png", "tif", "tiff", "pgm", "ppm", "jpg", "jpeg", "bmp", "gif"};
+  return {};
+}
+
+std::vector<std::string> writableExtensions(const std::string& dataType) {
+  if (dataType == "vtkPolyData") return writableMeshExtensions();
+  if (dataType == "vtkImageData") return {"vti", "png", "tif", "tiff"};
+  return {};
+}
+
+std::string dataTypeOfFile(const std::string& path) {
+  const std::string ext = fileExtension(path);
+  for (const char* type : {"vtkPolyData", "vtkImageData"}) {
+    const auto exts = readableExtensions(type);
+    if (std::find(exts.begin(), exts.end(), ext) != exts.end()) return type;
+  }
+  throw Error(ErrorCode::FileFormat, path + ": neither poly data (" + joined(readableExtensions("vtkPolyData")) + ") nor an image (" +
+                                         joined(readableExtensions("vtkImageData")) + ")");
 }
 
 vtkSmartPointer<vtkDataObject> readDataFile(const std::string& path, const std::string& dataType) {

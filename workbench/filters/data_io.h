@@ -13,6 +13,7 @@
 // allocates them (vtp_check.h); any problem is an sb::Error naming the file.
 // Writes are atomic.
 #include <string>
+#include <vector>
 
 #include <vtkSmartPointer.h>
 
@@ -29,6 +30,13 @@ vtkSmartPointer<vtkPolyData> readPolyDataFile(const std::string& path);
 void writePolyDataFile(vtkPolyData* data, const std::string& path);
 vtkSmartPointer<vtkImageData> readImageDataFile(const std::string& path);
 void writeImageDataFile(vtkImageData* image, const std::string& path);
+
+// The extensions each port data type is read from and written to, and the
+// data type a file holds by its extension (throws sb::Error, FileFormat,
+// naming both lists for an extension of neither).
+std::vector<std::string> readableExtensions(const std::string& dataType);
+std::vector<std::string> writableExtensions(const std::string& dataType); // empty for another type
+std::string dataTypeOfFile(const std::string& path);
 
 // By the data type of a port ("vtkPolyData", "vtkImageData"); throws sb::Error
 // (InvalidArgument) for another type.

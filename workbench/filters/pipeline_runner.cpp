@@ -28,15 +28,6 @@ namespace sb {
 
 namespace {
 
-std::string dataTypeOfFile(const std::string& path) {
-  const std::string ext = fileExtension(path);
-  for (const char* e : {"vtp", "obj", "ply", "stl", "off"})
-    if (ext == e) return "vtkPolyData";
-  for (const char* e : {"vti", "png", "tif", "tiff", "pgm", "ppm", "jpg", "jpeg", "bmp", "gif"})
-    if (ext == e) return "vtkImageData";
-  throw Error(ErrorCode::FileFormat, path + ": neither poly data (vtp, obj, ply, stl, off) nor an image (vti, png, tif, pgm, jpg, gif)");
-}
-
 Error inNode(const std::string& id, const Error& e) { return Error(e.code(), "node '" + id + "': " + e.what()); }
 
 } // namespace

@@ -19,7 +19,6 @@
 #include "workbench/cli/commands/subcommand.h"
 #include "workbench/filters/data_io.h"
 #include "workbench/filters/filter_registry.h"
-#include "workbench/filters/mesh_io.h"
 #include "workbench/filters/pipeline_util.h"
 
 namespace sb::cli {
@@ -57,9 +56,7 @@ std::vector<std::vector<std::string>> assignInputs(const sb::FilterDescription& 
 // The extensions a port's data can be written as (data_io.h), checked before the run.
 void checkOutputFile(const std::string& dataType, const std::string& file) {
   const std::string ext = sb::fileExtension(file);
-  std::vector<std::string> ok;
-  if (dataType == "vtkPolyData") ok = sb::writableMeshExtensions();
-  else if (dataType == "vtkImageData") ok = {"vti", "png", "tif", "tiff"};
+  const std::vector<std::string> ok = sb::writableExtensions(dataType);
   if (std::find(ok.begin(), ok.end(), ext) != ok.end()) return;
   std::string list;
   for (const auto& e : ok) list += (list.empty() ? "" : ", ") + e;
