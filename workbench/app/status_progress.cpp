@@ -57,19 +57,19 @@ void StatusProgress::cancel() {
 }
 
 bool StatusProgress::update(double fraction, const std::string& message) {
+  bool first = false;
   if (!shown_ && started_.elapsed() >= showAfterMs) {
-    shown_ = true;
+    shown_ = first = true;
     cancel_->setEnabled(true);
     if (lock_) lock_(true);
     show();
   }
-  if (shown_) {
+  // The widgets follow at most every 40 ms: a filter may report every few microseconds.
+  if (shown_ && (first || lastEvents_.elapsed() >= 40)) {
+    lastEvents_.restart();
     bar_->setValue(static_cast<int>(1000 * std::clamp(fraction, 0.0, 1.0)));
     if (!cancelled_) label_->setText(message.empty() ? title_ : title_ + ": " + QString::fromStdString(message));
-    if (lastEvents_.elapsed() >= 40) {
-      lastEvents_.restart();
-      QCoreApplication::processEvents(); // paints, and delivers a click on Cancel
-    }
+    QCoreApplication::processEvents(); // paints, and delivers a click on Cancel
   }
   return !cancelled_;
 }
