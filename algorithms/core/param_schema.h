@@ -95,9 +95,21 @@ public:
                [at](P& p, const ParamValue& v) { at(p) = std::get<std::string>(v); });
   }
 
-  // A parameter reached through a getter and a setter, e.g. an enum member
-  // published as a choice or a flag. The spec's default is get(P{}).
-  ParamSchema& bound(ParamSpec spec, Get get, Set set) { return add(std::move(spec), std::move(get), std::move(set)); }
+  // A member that is not a bool or a string, published as a flag or a choice
+  // through a getter and a setter (an enum as its names: "anchors", "kraevoy-hmm").
+  ParamSchema& flagOf(const std::string& name, const std::string& label, std::function<bool(const P&)> get,
+                      std::function<void(P&, bool)> set, const std::string& doc, const std::string& reference = {}) {
+    return add({name, label, ParamType::Bool, 0, 1, {}, {}, {}, doc, reference},
+               [get](const P& p) { return ParamValue(get(p)); }, [set](P& p, const ParamValue& v) { set(p, std::get<bool>(v)); });
+  }
+  ParamSchema& choiceOf(const std::string& name, const std::string& label, std::vector<std::string> choices,
+                        std::function<std::string(const P&)> get, std::function<void(P&, const std::string&)> set,
+                        const std::string& doc, const std::string& reference = {}) {
+    const double last = double(choices.size()) - 1;
+    return add({name, label, ParamType::Enum, 0, last, {}, std::move(choices), {}, doc, reference},
+               [get](const P& p) { return ParamValue(get(p)); },
+               [set](P& p, const ParamValue& v) { set(p, std::get<std::string>(v)); });
+  }
 
   const std::string& method() const { return method_; }
   const std::string& reference() const { return reference_; }

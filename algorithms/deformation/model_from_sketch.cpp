@@ -347,16 +347,10 @@ const ParamSchema<ModelFromSketchParams>& modelFromSketchSchema() {
   using P = ModelFromSketchParams;
   static const ParamSchema<P> schema = [] {
     ParamSchema<P> s("model from sketch", "thesis 3.3 (online phase), ALGORITHMS.md chapter 3");
-    ParamSpec method;
-    method.name = "Method";
-    method.label = "Final deformation";
-    method.type = ParamType::Enum;
-    method.choices = {"mvc", "lme", "arap"};
-    method.max = 2;
-    method.doc = "the deformation onto the guided contours";
-    method.reference = "thesis 3.3.5";
-    s.bound(method, [](const P& p) { return ParamValue(std::string(deformationMethodName(p.deformation.method))); },
-            [](P& p, const ParamValue& v) { p.deformation.method = parseDeformationMethod(std::get<std::string>(v)); })
+    s.choiceOf("Method", "Final deformation", {"mvc", "lme", "arap"},
+               [](const P& p) { return std::string(deformationMethodName(p.deformation.method)); },
+               [](P& p, const std::string& v) { p.deformation.method = parseDeformationMethod(v); },
+               "the deformation onto the guided contours", "thesis 3.3.5")
         .flag("SkeletonStep", "Skeleton step", +[](P& p) -> bool& { return p.skeletonStep; },
               "pose and thicken the rig's limbs to the sketch skeleton before the contours", "thesis 3.3.5.1")
         .real("LimbMinTurnDeg", "Smallest limb turn", +[](P& p) -> double& { return p.pairing.minTurnDeg; }, 0, 90, "degrees",

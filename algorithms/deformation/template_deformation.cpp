@@ -218,37 +218,18 @@ TemplateDeformationResult deformTemplate(const TriMesh& input, const Session& se
 
 // --- Parameter schemas --------------------------------------------------------
 
-namespace {
 using TP = TemplateDeformationParams;
-
-ParamSpec spec(const std::string& name, const std::string& label, ParamType type, const std::string& doc,
-               const std::string& reference, std::vector<std::string> choices = {}) {
-  ParamSpec s;
-  s.name = name;
-  s.label = label;
-  s.type = type;
-  s.doc = doc;
-  s.reference = reference;
-  s.max = type == ParamType::Enum ? double(choices.size()) - 1 : 1;
-  s.choices = std::move(choices);
-  return s;
-}
-} // namespace
 
 const ParamSchema<TP>& correspondenceSchema() {
   static const ParamSchema<TP> schema = [] {
     ParamSchema<TP> s("contour correspondence", "thesis 3.3.4, eq 3.7-3.8");
-    s.bound(spec("Method", "Method", ParamType::Enum,
-                 "anchor-based resampling (thesis 3.3.4) or the anchor-free HMM baseline (Kraevoy 2009)", "thesis 3.3.4",
-                 {"anchors", "kraevoy-hmm"}),
-            [](const TP& p) { return ParamValue(std::string(correspondenceMethodName(p.correspondenceMethod))); },
-            [](TP& p, const ParamValue& v) { p.correspondenceMethod = parseCorrespondenceMethod(std::get<std::string>(v)); })
-        .bound(spec("ContourOffsetTargets", "Offset targets", ParamType::Bool,
-                    "move each handle by (sketch - contour point) instead of snapping it onto the sketch", "ALGORITHMS.md item 10"),
-               [](const TP& p) { return ParamValue(p.targets == HandleTargets::ContourOffset); },
-               [](TP& p, const ParamValue& v) {
-                 p.targets = std::get<bool>(v) ? HandleTargets::ContourOffset : HandleTargets::SketchPoint;
-               })
+    s.choiceOf("Method", "Method", {"anchors", "kraevoy-hmm"},
+               [](const TP& p) { return std::string(correspondenceMethodName(p.correspondenceMethod)); },
+               [](TP& p, const std::string& v) { p.correspondenceMethod = parseCorrespondenceMethod(v); },
+               "anchor-based resampling (thesis 3.3.4) or the anchor-free HMM baseline (Kraevoy 2009)", "thesis 3.3.4")
+        .flagOf("ContourOffsetTargets", "Offset targets", [](const TP& p) { return p.targets == HandleTargets::ContourOffset; },
+                [](TP& p, bool v) { p.targets = v ? HandleTargets::ContourOffset : HandleTargets::SketchPoint; },
+                "move each handle by (sketch - contour point) instead of snapping it onto the sketch", "ALGORITHMS.md item 10")
         .integer("EvenRulePasses", "Even-rule passes", +[](TP& p) -> int& { return p.correspondence.evenRulePasses; }, 0, 20, "",
                  "applications of eq 3.8 after the point counts are equal", "thesis eq 3.8")
         .integer("MaxAnchors", "Anchor pairs at most", +[](TP& p) -> int& { return p.correspondence.maxAnchors; }, 0, 1000, "",
@@ -279,10 +260,9 @@ const ParamSchema<TP>& deformationRegionSchema() {
 const ParamSchema<TP>& laplacianEditingSchema() {
   static const ParamSchema<TP> schema = [] {
     ParamSchema<TP> s("Laplacian mesh editing (LME)", "thesis 3.3.5.3, eq 3.12");
-    s.bound(spec("CotangentWeights", "Cotangent weights", ParamType::Bool,
-                 "cotangent (normalised, negative ones clamped) instead of uniform Laplacian weights", "thesis 3.3.5.3"),
-            [](const TP& p) { return ParamValue(p.lme.weights == LaplacianWeights::Cotangent); },
-            [](TP& p, const ParamValue& v) { p.lme.weights = std::get<bool>(v) ? LaplacianWeights::Cotangent : LaplacianWeights::Uniform; })
+    s.flagOf("CotangentWeights", "Cotangent weights", [](const TP& p) { return p.lme.weights == LaplacianWeights::Cotangent; },
+             [](TP& p, bool v) { p.lme.weights = v ? LaplacianWeights::Cotangent : LaplacianWeights::Uniform; },
+             "cotangent (normalised, negative ones clamped) instead of uniform Laplacian weights", "thesis 3.3.5.3")
         .real("HandleWeight", "Handle weight", +[](TP& p) -> double& { return p.lme.handleWeight; }, 1e-3, 1e6, "",
               "w of eq 3.12 (soft handle constraints)", "thesis eq 3.12")
         .integer("RotationIterations", "Rotation iterations", +[](TP& p) -> int& { return p.lme.rotationIterations; }, 0, 100, "",

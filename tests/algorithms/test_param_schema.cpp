@@ -114,3 +114,27 @@ TEST(ShapeFromShadingSchema, TheOptionsRunTheChosenMethod) {
   o.method = "horn";
   expectError(ErrorCode::InvalidArgument, [&] { shapeFromShading(img, m, o); }, "unknown method 'horn'");
 }
+
+// An enum member published as a choice and as a flag, through getter and setter.
+TEST(ParamSchema, EnumMembersArePublishedByTheirNames) {
+  enum class Shade { Flat, Smooth };
+  struct Look {
+    Shade shade = Shade::Smooth;
+    Shade edges = Shade::Flat;
+  };
+  ParamSchema<Look> s("look", "none");
+  s.choiceOf("Shade", "Shade", {"flat", "smooth"}, [](const Look& l) { return std::string(l.shade == Shade::Flat ? "flat" : "smooth"); },
+             [](Look& l, const std::string& v) { l.shade = v == "flat" ? Shade::Flat : Shade::Smooth; }, "shading")
+      .flagOf("SmoothEdges", "Smooth edges", [](const Look& l) { return l.edges == Shade::Smooth; },
+              [](Look& l, bool v) { l.edges = v ? Shade::Smooth : Shade::Flat; }, "edges");
+  EXPECT_EQ(toString(s.field("Shade").spec.defaultValue), "smooth");
+  EXPECT_EQ(s.field("Shade").spec.max, 1);
+  EXPECT_EQ(toString(s.field("SmoothEdges").spec.defaultValue), "false");
+  Look l;
+  s.setFromString(l, "Shade", "flat");
+  s.setFromString(l, "SmoothEdges", "true");
+  EXPECT_EQ(l.shade, Shade::Flat);
+  EXPECT_EQ(l.edges, Shade::Smooth);
+  expectError(ErrorCode::InvalidArgument, [&] { s.setFromString(l, "Shade", "glossy"); }, "Shade");
+  EXPECT_EQ(l.shade, Shade::Flat);
+}
