@@ -27,11 +27,24 @@ std::string stored(const std::string& path, const std::string& dir) {
   return ec || rel.empty() ? fs::absolute(path).lexically_normal().string() : rel.string();
 }
 
-std::string linkText(const PipelineLink& l) { return l.port == 0 ? l.node : l.node + ":" + std::to_string(l.port); }
-
 PipelineLink parseLink(const json& j, const std::string& where) {
   if (!j.is_string()) throw Error(ErrorCode::FileFormat, where + ": an input must be \"NODE\" or \"NODE:PORT\"");
-  const std::string s = j.get<std::string>();
+  return parseLinkText(j.get<std::string>(), where);
+}
+
+std::string valueText(const json& v, const std::string& where) {
+  if (v.is_string()) return v.get<std::string>();
+  if (v.is_boolean()) return v.get<bool>() ? "true" : "false";
+  if (v.is_number_integer()) return std::to_string(v.get<long long>());
+  if (v.is_number()) return v.dump();
+  throw Error(ErrorCode::FileFormat, where + ": a property value must be a string, a number or a boolean");
+}
+
+} // namespace
+
+std::string linkText(const PipelineLink& l) { return l.port == 0 ? l.node : l.node + ":" + std::to_string(l.port); }
+
+PipelineLink parseLinkText(const std::string& s, const std::string& where) {
   PipelineLink l;
   const auto colon = s.rfind(':');
   l.node = s.substr(0, colon);
@@ -44,16 +57,6 @@ PipelineLink parseLink(const json& j, const std::string& where) {
   if (l.node.empty()) throw Error(ErrorCode::FileFormat, where + ": an input names no node");
   return l;
 }
-
-std::string valueText(const json& v, const std::string& where) {
-  if (v.is_string()) return v.get<std::string>();
-  if (v.is_boolean()) return v.get<bool>() ? "true" : "false";
-  if (v.is_number_integer()) return std::to_string(v.get<long long>());
-  if (v.is_number()) return v.dump();
-  throw Error(ErrorCode::FileFormat, where + ": a property value must be a string, a number or a boolean");
-}
-
-} // namespace
 
 const PipelineNode& PipelineGraph::node(const std::string& id) const {
   for (const auto& n : nodes)

@@ -26,7 +26,13 @@ namespace sb {
 struct PipelineLink {
   std::string node;
   int port = 0;
+  bool operator==(const PipelineLink& o) const { return node == o.node && port == o.port; }
 };
+
+// "NODE" for port 0, else "NODE:PORT" (the form of "inputs" entries).
+std::string linkText(const PipelineLink& link);
+// The reverse; throws sb::Error (FileFormat) naming `where` for a bad port or an empty node.
+PipelineLink parseLinkText(const std::string& text, const std::string& where);
 
 struct PipelineNode {
   std::string id;

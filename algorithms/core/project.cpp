@@ -95,9 +95,21 @@ std::string projectToString(const Project& project, const std::string& projectDi
   for (const auto& f : project.filters) {
     json props = json::object();
     for (const auto& [k, v] : f.properties) props[k] = v;
-    filters.push_back({{"type", f.type}, {"enabled", f.enabled}, {"properties", props}});
+    json inputs = json::array();
+    for (const auto& port : f.inputs) {
+      if (port.size() == 1) {
+        inputs.push_back(linkText(port[0]));
+        continue;
+      }
+      json many = json::array();
+      for (const auto& l : port) many.push_back(linkText(l));
+      inputs.push_back(many);
+    }
+    filters.push_back({{"id", f.id}, {"type", f.type}, {"enabled", f.enabled}, {"visible", f.visible},
+                       {"inputs", inputs}, {"properties", props}});
   }
   j["filters"] = filters;
+  if (!project.result.empty()) j["result"] = project.result;
   if (!project.autosaveOf.empty()) j["autosave_of"] = fs::absolute(project.autosaveOf).lexically_normal().string();
   if (project.camera) j["camera"] = toJson(*project.camera);
   if (!project.guidedCurves.empty()) j["guided_curves"] = curvesToJson(project.guidedCurves);
@@ -167,12 +179,60 @@ Project projectFromJsonUnchecked(const json& j, const std::string& projectDir) {
       ProjectFilter pf;
       pf.type = f.at("type").get<std::string>();
       pf.enabled = f.value("enabled", true);
+      pf.visible = f.value("visible", true);
       const json props = f.value("properties", json::object());
       for (const auto& [k, v] : props.items()) {
         if (!v.is_string()) throw Error(ErrorCode::FileFormat, "filter " + pf.type + ": property " + k + " must be text");
         pf.properties.emplace_back(k, v.get<std::string>());
       }
+      if (f.contains("id")) {
+        if (!f["id"].is_string()) throw Error(ErrorCode::FileFormat, "filter " + pf.type + ": id must be text");
+        pf.id = f["id"].get<std::string>();
+        const std::string where = "filter '" + pf.id + "'";
+        if (pf.id.empty() || pf.id == "mesh" || pf.id.find_first_of(":/\\ ") != std::string::npos)
+          throw Error(ErrorCode::FileFormat, where + ": an id is not empty, not \"mesh\" and holds no ':', '/', '\\' or spaces");
+        for (const json& port : f.value("inputs", json::array())) {
+          std::vector<PipelineLink> links;
+          if (port.is_array()) {
+            for (const json& l : port) {
+              if (!l.is_string()) throw Error(ErrorCode::FileFormat, where + ": an input must be \"NODE\" or \"NODE:PORT\"");
+              links.push_back(parseLinkText(l.get<std::string>(), where));
+            }
+          } else if (port.is_string()) {
+            links.push_back(parseLinkText(port.get<std::string>(), where));
+          } else {
+            throw Error(ErrorCode::FileFormat, where + ": an input must be \"NODE\" or \"NODE:PORT\"");
+          }
+          pf.inputs.push_back(links);
+        }
+      } else {
+        // Written before the graph: the chain, named by type as pipelineOfProject names it.
+        pf.id = pf.type;
+        for (int k = 2;; ++k) {
+          bool taken = false;
+          for (const auto& e : p.filters) taken = taken || e.id == pf.id;
+          if (!taken) break;
+          pf.id = pf.type + "-" + std::to_string(k);
+        }
+        pf.inputs = {{{p.filters.empty() ? std::string("mesh") : p.filters.back().id, 0}}};
+      }
+      for (const auto& e : p.filters)
+        if (e.id == pf.id) throw Error(ErrorCode::FileFormat, "filter id '" + pf.id + "' is used twice");
       p.filters.push_back(pf);
+    }
+    // Every link names the mesh or a filter of the project.
+    for (const auto& pf : p.filters)
+      for (const auto& port : pf.inputs)
+        for (const auto& l : port) {
+          bool known = l.node == "mesh";
+          for (const auto& e : p.filters) known = known || e.id == l.node;
+          if (!known) throw Error(ErrorCode::FileFormat, "filter '" + pf.id + "' reads '" + l.node + "', which is neither \"mesh\" nor a filter of the project");
+        }
+    p.result = j.value("result", std::string());
+    if (!p.result.empty()) {
+      bool known = false;
+      for (const auto& e : p.filters) known = known || e.id == p.result;
+      if (!known) throw Error(ErrorCode::FileFormat, "result '" + p.result + "' is not a filter of the project");
     }
     if (j.contains("sketch")) p.sketch = sketchFromJson(j["sketch"]);
     p.sketch.referenceImage = resolve(p.sketch.referenceImage, projectDir, version, "reference image path");

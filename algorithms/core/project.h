@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "algorithms/core/camera.h"
+#include "algorithms/core/pipeline_graph.h"
 #include "algorithms/core/session.h"
 #include "algorithms/core/sketch.h"
 #include "algorithms/core/tri_mesh.h"
@@ -18,10 +19,19 @@ struct ProjectMesh {
   std::string path; // absolute in memory
 };
 
-// A filter of the mesh pipeline with its property values as text (PropertyTable::setFromString).
+// A filter node of the project's pipeline graph, with its property values as
+// text (PropertyTable::setFromString). Its inputs name "mesh" (the project's
+// first mesh) or another filter's id, one entry per input port (pipeline_graph.h's
+// "NODE" / "NODE:PORT" links); a filter without inputs is a source (e.g. a box).
+// Files written before the graph had neither id nor inputs: such a filter reads
+// the filter before it in the list (the first one reads "mesh") and is named by
+// its type, as pipelineOfProject names it.
 struct ProjectFilter {
+  std::string id;   // unique in the project; may not be "mesh"
   std::string type; // e.g. "vtkSbMeshClean"
-  bool enabled = true;
+  bool enabled = true; // false: bypassed (its input 0 goes on in its place)
+  bool visible = true; // shown in the 3D view
+  std::vector<std::vector<PipelineLink>> inputs;
   std::vector<std::pair<std::string, std::string>> properties;
 };
 
@@ -54,6 +64,9 @@ struct ProjectPrimitive {
 struct Project {
   std::string title = "Untitled";
   std::vector<ProjectFilter> filters;
+  // The filter whose output the modelling workflows take as "the mesh" (and
+  // File > Export writes); "" = the last enabled filter reading the mesh.
+  std::string result;
   std::vector<ProjectMesh> meshes;
   Sketch sketch;                // its referenceImage is absolute in memory too
   std::optional<Camera> camera; // the 3D view's camera when saved

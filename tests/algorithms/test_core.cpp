@@ -184,7 +184,19 @@ TEST(Project, SaveLoadRoundTripWithRelativePaths) {
   p.meshes.push_back({"cube", dir.file("meshes/cube.obj")});
   p.sketch = sampleSketch();
   p.sketch.referenceImage = dir.file("ref.png");
-  p.filters.push_back({"vtkSbMeshClean", false, {{"MergeTolerance", "0.01"}}});
+  ProjectFilter clean;
+  clean.id = "clean";
+  clean.type = "vtkSbMeshClean";
+  clean.enabled = false;
+  clean.inputs = {{{"mesh", 0}}};
+  clean.properties = {{"MergeTolerance", "0.01"}};
+  ProjectFilter union_;
+  union_.id = "union";
+  union_.type = "vtkSbPrimitiveUnion";
+  union_.visible = false;
+  union_.inputs = {{{"clean", 0}, {"mesh", 0}}};
+  p.filters = {clean, union_};
+  p.result = "union";
   saveProject(p, dir.file("p.sbproj"));
   const std::string text = readFile(dir.file("p.sbproj"));
   EXPECT_NE(text.find("\"meshes/cube.obj\""), std::string::npos) << "paths are stored relative";
@@ -193,10 +205,41 @@ TEST(Project, SaveLoadRoundTripWithRelativePaths) {
   ASSERT_EQ(back.meshes.size(), 1u);
   EXPECT_EQ(std::filesystem::path(back.meshes[0].path), std::filesystem::path(dir.file("meshes/cube.obj")));
   EXPECT_EQ(std::filesystem::path(back.sketch.referenceImage), std::filesystem::path(dir.file("ref.png")));
-  ASSERT_EQ(back.filters.size(), 1u);
+  ASSERT_EQ(back.filters.size(), 2u);
+  EXPECT_EQ(back.filters[0].id, "clean");
   EXPECT_FALSE(back.filters[0].enabled);
+  EXPECT_TRUE(back.filters[0].visible);
   EXPECT_EQ(back.filters[0].properties[0].second, "0.01");
+  ASSERT_EQ(back.filters[1].inputs.size(), 1u); // one repeatable port with two links
+  EXPECT_EQ(back.filters[1].inputs[0], (std::vector<PipelineLink>{{"clean", 0}, {"mesh", 0}}));
+  EXPECT_FALSE(back.filters[1].visible);
+  EXPECT_EQ(back.result, "union");
   EXPECT_EQ(back.sketch.strokes.size(), 1u);
+}
+
+// Project files written before the pipeline graph list their filters as a
+// chain without ids or inputs: each reads the one before it, the first the
+// mesh, named by type as `pipeline run` names them. Links to nothing, ids used
+// twice and a result that is not a filter are refused by name.
+TEST(Project, FiltersWithoutIdsAreTheOldChainAndBrokenLinksAreRefused) {
+  test::TempDir dir;
+  const std::string head = R"({"format": "sketchbench-project", "version": 2, "meshes": [{"name": "m", "path": "m.off"}], )";
+  atomicWriteFile(dir.file("old.sbproj"), head + R"("filters": [{"type": "vtkSbMeshClean"}, {"type": "vtkSbMeshClean"}]})");
+  const Project old = loadProject(dir.file("old.sbproj"));
+  ASSERT_EQ(old.filters.size(), 2u);
+  EXPECT_EQ(old.filters[0].id, "vtkSbMeshClean");
+  EXPECT_EQ(old.filters[0].inputs, (std::vector<std::vector<PipelineLink>>{{{"mesh", 0}}}));
+  EXPECT_EQ(old.filters[1].id, "vtkSbMeshClean-2");
+  EXPECT_EQ(old.filters[1].inputs, (std::vector<std::vector<PipelineLink>>{{{"vtkSbMeshClean", 0}}}));
+  const auto refused = [&](const std::string& filters, const std::string& needle) {
+    atomicWriteFile(dir.file("bad.sbproj"), head + filters + "}");
+    test::expectError(ErrorCode::FileFormat, [&] { loadProject(dir.file("bad.sbproj")); }, needle);
+  };
+  refused(R"("filters": [{"id": "a", "type": "vtkSbMeshClean", "inputs": ["b"]}])", "reads 'b', which is neither");
+  refused(R"("filters": [{"id": "a", "type": "vtkSbMeshClean"}, {"id": "a", "type": "vtkSbMeshClean"}])", "'a' is used twice");
+  refused(R"("filters": [{"id": "mesh", "type": "vtkSbMeshClean"}])", "not \"mesh\"");
+  refused(R"("filters": [{"id": "a", "type": "vtkSbMeshClean", "inputs": ["mesh:x"]}])", "no port number");
+  refused(R"("filters": [], "result": "z")", "result 'z' is not a filter");
 }
 
 // Security: a relative path in a project file may not leave the

@@ -280,7 +280,12 @@ TEST(CliPipeline, RunsAProjectsPipelineAndRefusesBrokenGraphsByName) {
   sb::test::TempDir dir;
   sb::Project p;
   p.meshes.push_back({"man", cgal("man.off")});
-  p.filters.push_back({"vtkSbMeshClean", true, {{"MergeTolerance", "0.01"}}});
+  sb::ProjectFilter clean;
+  clean.id = "clean";
+  clean.type = "vtkSbMeshClean";
+  clean.inputs = {{{"mesh", 0}}};
+  clean.properties = {{"MergeTolerance", "0.01"}};
+  p.filters.push_back(clean);
   sb::saveProject(p, dir.file("p.sbproj"));
   const CliRun r = sketchbench("pipeline run " + dir.file("p.sbproj"), dir);
   ASSERT_EQ(r.status, 0) << r.err;
@@ -298,6 +303,48 @@ TEST(CliPipeline, RunsAProjectsPipelineAndRefusesBrokenGraphsByName) {
   EXPECT_EQ(unknown.status, 2);
   EXPECT_NE(unknown.err.find("node 'x': no filter 'vtkSbNope'"), std::string::npos) << unknown.err;
   EXPECT_EQ(sketchbench("pipeline run " + dir.file("absent.json"), dir).status, 3);
+}
+
+// A project's pipeline is a graph, as the workbench's pipeline browser builds
+// it: branches from one stage, a source filter, a repeatable input, and a
+// bypassed stage that passes its input on. `pipeline run` runs every node.
+TEST(CliPipeline, RunsAProjectsGraphWithBranchesSourcesAndABypass) {
+  SB_REQUIRE_CGAL();
+  sb::test::TempDir dir;
+  sb::Project p;
+  p.meshes.push_back({"man", cgal("man.off")});
+  const auto node = [](std::string id, std::string type, std::vector<std::vector<sb::PipelineLink>> inputs) {
+    sb::ProjectFilter f;
+    f.id = std::move(id);
+    f.type = std::move(type);
+    f.inputs = std::move(inputs);
+    return f;
+  };
+  p.filters = {node("clean", "vtkSbMeshClean", {{{"mesh", 0}}}),
+               node("off", "vtkSbMeshClean", {{{"clean", 0}}}),
+               node("lines", "vtkSbOccludingContours", {{{"off", 0}}}),
+               node("box", "vtkSbBox", {}),
+               node("ball", "vtkSbEllipsoid", {}),
+               node("both", "vtkSbPrimitiveUnion", {{{"box", 0}, {"ball", 0}}})};
+  p.filters[4].properties = {{"CentreX", "0.8"}, {"A", "0.5"}, {"B", "0.5"}, {"C", "0.5"}};
+  p.filters[1].enabled = false;
+  p.filters[1].properties = {{"MergeTolerance", "0.05"}};
+  sb::saveProject(p, dir.file("g.sbproj"));
+  const CliRun r = sketchbench("pipeline run " + dir.file("g.sbproj") + " --out " + dir.file("out"), dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = json::parse(r.out);
+  std::map<std::string, json> byId;
+  for (const json& n : j["nodes"]) byId[n["id"].get<std::string>()] = n;
+  ASSERT_EQ(byId.size(), 5u) << r.out; // the bypassed "off" does not run
+  EXPECT_FALSE(byId.count("off"));
+  EXPECT_EQ(byId["clean"]["outputs"][0]["points"].get<int>(), 17495);
+  EXPECT_GT(byId["lines"]["outputs"][0]["points"].get<int>(), 0);
+  const int box = byId["box"]["outputs"][0]["polygons"].get<int>();
+  EXPECT_GT(box, 0);
+  // The union of the box and the ball it overlaps holds more faces than the box alone.
+  EXPECT_GT(byId["both"]["outputs"][0]["polygons"].get<int>(), box);
+  EXPECT_NE(byId["both"]["outputs"][0]["hash"], byId["ball"]["outputs"][0]["hash"]);
+  EXPECT_TRUE(std::filesystem::exists(dir.file("out/both.vtp"))) << r.out;
 }
 
 namespace {

@@ -132,20 +132,41 @@ TEST(PipelineRunner, RunsABranchedGraphAndChecksEverythingFirst) {
   expectError(ErrorCode::FileNotFound, [&] { build(R"({"id": "x", "file": ")" + dir.file("absent.obj") + R"("})"); }, "node 'x'");
 }
 
+// A project's graph: its filters under their ids, a disabled filter bypassed
+// (what reads it reads its input 0), branches kept, and the mesh node only
+// where a filter reads it.
 TEST(PipelineRunner, AProjectIsItsMeshThroughItsEnabledFilters) {
+  const auto filter = [](std::string id, std::string input, bool enabled = true) {
+    ProjectFilter f;
+    f.id = std::move(id);
+    f.type = "vtkSbMeshClean";
+    f.enabled = enabled;
+    if (!input.empty()) f.inputs = {{{input, 0}}};
+    return f;
+  };
   Project p;
+  p.filters = {filter("a", "mesh")};
   expectError(ErrorCode::InvalidArgument, [&] { pipelineOfProject(p); }, "no mesh");
   p.meshes.push_back({"man", "/data/man.off"});
-  p.filters.push_back({"vtkSbMeshClean", true, {{"MergeTolerance", "0.01"}}});
-  p.filters.push_back({"vtkSbMeshClean", false, {}});
-  p.filters.push_back({"vtkSbMeshClean", true, {}});
+  p.filters = {filter("a", "mesh"), filter("b", "a", false), filter("c", "b"), filter("d", "a")};
+  p.filters[0].properties = {{"MergeTolerance", "0.01"}};
   const PipelineGraph g = pipelineOfProject(p);
-  ASSERT_EQ(g.nodes.size(), 3u);
+  ASSERT_EQ(g.nodes.size(), 4u);
   EXPECT_EQ(g.nodes[0].file, "/data/man.off");
-  EXPECT_EQ(g.nodes[1].id, "vtkSbMeshClean");
+  EXPECT_EQ(g.nodes[1].id, "a");
   EXPECT_EQ(g.nodes[1].properties[0].second, "0.01");
-  EXPECT_EQ(g.nodes[2].id, "vtkSbMeshClean-2");
-  EXPECT_EQ(g.nodes[2].inputs[0][0].node, "vtkSbMeshClean");
+  EXPECT_EQ(g.nodes[2].id, "c");
+  EXPECT_EQ(g.nodes[2].inputs[0][0].node, "a"); // through the disabled b
+  EXPECT_EQ(g.nodes[3].inputs[0][0].node, "a"); // a branch
+  // A source filter alone needs no mesh.
+  Project sources;
+  ProjectFilter box;
+  box.id = "box";
+  box.type = "vtkSbBox";
+  sources.filters = {box};
+  const PipelineGraph s = pipelineOfProject(sources);
+  ASSERT_EQ(s.nodes.size(), 1u);
+  EXPECT_EQ(s.nodes[0].filter, "vtkSbBox");
 }
 
 // A long filter reports from inside (filterProgress) and stops within one of

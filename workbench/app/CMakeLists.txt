@@ -8,6 +8,7 @@ sb_library(sb_app
     commands.cpp
     sketch_pane.cpp
     property_panel.cpp
+    pipeline_controller.cpp
     status_progress.cpp
     workspaces.cpp
     main_window.cpp

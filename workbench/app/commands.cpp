@@ -104,4 +104,54 @@ SetStageEnabledCommand::SetStageEnabledCommand(Document* doc, int stage, bool en
 void SetStageEnabledCommand::redo() { doc_->setStageEnabled(stage_, enabled_); }
 void SetStageEnabledCommand::undo() { doc_->setStageEnabled(stage_, !enabled_); }
 
+AddStageCommand::AddStageCommand(Document* doc, PipelineStage stage, bool makeResult)
+    : QUndoCommand(QObject::tr("Add %1").arg(QString::fromStdString(stage.provider->displayName()))), doc_(doc),
+      stage_(std::move(stage)), makeResult_(makeResult), resultBefore_(doc->resultStageId()) {}
+void AddStageCommand::redo() {
+  doc_->insertStage(static_cast<int>(doc_->pipeline().size()), stage_);
+  // As in ParaView, a new filter's output is shown in place of its mesh
+  // inputs; the modelling mesh stays shown.
+  hidden_.clear();
+  if (stage_.visible && !stage_.outPorts.empty() && stage_.outPorts[0].dataType == "vtkPolyData" && stage_.bypassable())
+    for (const auto& port : stage_.inputs)
+      for (const auto& l : port)
+        if (const int i = doc_->stageIndex(l.node);
+            i >= 0 && i != doc_->resultStage() && doc_->pipeline()[static_cast<std::size_t>(i)].visible) {
+          hidden_.push_back({i, true});
+          doc_->setStageVisible(i, false);
+        }
+  if (makeResult_) doc_->setResultStage(stage_.id);
+}
+void AddStageCommand::undo() {
+  if (makeResult_) doc_->setResultStage(resultBefore_);
+  for (const auto& [i, visible] : hidden_) doc_->setStageVisible(i, visible);
+  stage_ = doc_->removeStage(static_cast<int>(doc_->pipeline().size()) - 1);
+}
+
+RemoveStageCommand::RemoveStageCommand(Document* doc, int stage)
+    : QUndoCommand(QObject::tr("Remove %1").arg(QString::fromStdString(doc->pipeline().at(static_cast<std::size_t>(stage)).provider->displayName()))),
+      doc_(doc), index_(stage), resultBefore_(doc->resultStageId()) {}
+void RemoveStageCommand::redo() { stage_ = doc_->removeStage(index_); }
+void RemoveStageCommand::undo() {
+  doc_->insertStage(index_, stage_);
+  if (resultBefore_ == stage_.id) doc_->setResultStage(resultBefore_);
+}
+
+SetStageInputsCommand::SetStageInputsCommand(Document* doc, int stage, std::vector<std::vector<sb::PipelineLink>> inputs)
+    : QUndoCommand(QObject::tr("Change the inputs of %1").arg(QString::fromStdString(doc->pipeline().at(static_cast<std::size_t>(stage)).provider->displayName()))),
+      doc_(doc), stage_(stage), before_(doc->pipeline().at(static_cast<std::size_t>(stage)).inputs), after_(std::move(inputs)) {}
+void SetStageInputsCommand::redo() { doc_->setStageInputs(stage_, after_); }
+void SetStageInputsCommand::undo() { doc_->setStageInputs(stage_, before_); }
+
+SetStageVisibleCommand::SetStageVisibleCommand(Document* doc, int stage, bool visible)
+    : QUndoCommand(visible ? QObject::tr("Show filter output") : QObject::tr("Hide filter output")), doc_(doc), stage_(stage),
+      visible_(visible) {}
+void SetStageVisibleCommand::redo() { doc_->setStageVisible(stage_, visible_); }
+void SetStageVisibleCommand::undo() { doc_->setStageVisible(stage_, !visible_); }
+
+SetResultStageCommand::SetResultStageCommand(Document* doc, std::string id)
+    : QUndoCommand(QObject::tr("Model with this output")), doc_(doc), before_(doc->resultStageId()), after_(std::move(id)) {}
+void SetResultStageCommand::redo() { doc_->setResultStage(after_); }
+void SetResultStageCommand::undo() { doc_->setResultStage(before_); }
+
 } // namespace sb::app

@@ -11,6 +11,7 @@
 #include "algorithms/core/sketch.h"
 #include "algorithms/core/tri_mesh.h"
 #include "algorithms/skeleton/skeleton.h"
+#include "workbench/app/document.h"
 #include "workbench/filters/property_table.h"
 
 namespace sb::app {
@@ -154,6 +155,71 @@ private:
   Document* doc_;
   int stage_;
   bool enabled_;
+};
+
+// The pipeline graph's edits (the pipeline browser and the Filters menu).
+// Each keeps the stage object itself, so undoing a removal brings back its
+// properties; redo and undo of a checked edit cannot be refused.
+class AddStageCommand : public QUndoCommand {
+public:
+  AddStageCommand(Document* doc, PipelineStage stage, bool makeResult);
+  void redo() override;
+  void undo() override;
+
+private:
+  Document* doc_;
+  PipelineStage stage_;
+  bool makeResult_;
+  std::string resultBefore_;
+  std::vector<std::pair<int, bool>> hidden_; // the inputs it hid when it was shown
+};
+
+class RemoveStageCommand : public QUndoCommand {
+public:
+  RemoveStageCommand(Document* doc, int stage);
+  void redo() override;
+  void undo() override;
+
+private:
+  Document* doc_;
+  int index_;
+  PipelineStage stage_;
+  std::string resultBefore_;
+};
+
+class SetStageInputsCommand : public QUndoCommand {
+public:
+  SetStageInputsCommand(Document* doc, int stage, std::vector<std::vector<sb::PipelineLink>> inputs);
+  void redo() override;
+  void undo() override;
+
+private:
+  Document* doc_;
+  int stage_;
+  std::vector<std::vector<sb::PipelineLink>> before_, after_;
+};
+
+class SetStageVisibleCommand : public QUndoCommand {
+public:
+  SetStageVisibleCommand(Document* doc, int stage, bool visible);
+  void redo() override;
+  void undo() override;
+
+private:
+  Document* doc_;
+  int stage_;
+  bool visible_;
+};
+
+class SetResultStageCommand : public QUndoCommand {
+public:
+  SetResultStageCommand(Document* doc, std::string id);
+  void redo() override;
+  void undo() override;
+
+private:
+  Document* doc_;
+  std::string before_, after_;
 };
 
 } // namespace sb::app

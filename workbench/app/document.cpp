@@ -2,14 +2,17 @@
 
 #include <QFileInfo>
 
+#include <functional>
+
 #include <opencv2/imgproc.hpp>
+#include <vtkAlgorithmOutput.h>
 #include <vtkPolyData.h>
 #include <vtkTrivialProducer.h>
 
 #include "algorithms/core/error.h"
 #include "workbench/filters/image_io.h"
 #include "workbench/filters/mesh_io.h"
-#include "workbench/filters/vtkSbMeshClean.h"
+#include "workbench/filters/pipeline_util.h"
 #include "workbench/filters/vtk_conversions.h"
 
 namespace sb::app {
@@ -22,43 +25,243 @@ QImage toQImage(const cv::Mat& bgr) {
 }
 } // namespace
 
+bool PipelineStage::bypassable() const {
+  return !inPorts.empty() && !outPorts.empty() && inPorts[0].dataType == outPorts[0].dataType && !inPorts[0].repeatable;
+}
+
 Document::Document(QObject* parent) : QObject(parent) {
   source_ = vtkSmartPointer<vtkTrivialProducer>::New();
   source_->SetOutput(vtkSmartPointer<vtkPolyData>::New());
-  auto clean = vtkSmartPointer<vtkSbMeshClean>::New();
-  stages_.push_back({clean, clean.Get(), "vtkSbMeshClean", true});
+  PipelineStage clean = makeStage("vtkSbMeshClean");
+  clean.inputs = {{{"mesh", 0}}};
+  resultId_ = clean.id;
+  stages_.push_back(clean);
   rebuildPipeline();
 }
 
 Document::~Document() = default;
 
-void Document::rebuildPipeline() {
-  vtkAlgorithm* upstream = source_;
-  for (auto& s : stages_) {
-    if (!s.enabled) continue;
-    s.algorithm->SetInputConnection(upstream->GetOutputPort());
-    upstream = s.algorithm;
+int Document::stageIndex(const std::string& id) const {
+  for (std::size_t i = 0; i < stages_.size(); ++i)
+    if (stages_[i].id == id) return static_cast<int>(i);
+  return -1;
+}
+
+PipelineStage Document::makeStage(const std::string& type) const {
+  const sb::FilterInfo& info = sb::findFilter(type);
+  const sb::FilterDescription d = sb::describeFilter(info);
+  PipelineStage st;
+  st.type = type;
+  st.algorithm = info.create();
+  if (dynamic_cast<sb::SessionConsumer*>(st.algorithm.Get()))
+    throw sb::Error(sb::ErrorCode::InvalidArgument,
+                    d.displayName + " reads a template session: the Template workspace runs it (Deform to sketch, Model from sketch)");
+  st.provider = &sb::propertiesOf(st.algorithm);
+  st.inPorts = d.inputs;
+  st.outPorts = d.outputs;
+  st.id = type;
+  for (int k = 2; stageIndex(st.id) >= 0; ++k) st.id = type + "-" + std::to_string(k);
+  return st;
+}
+
+std::string Document::inputProblem(const PipelineStage& st, const std::vector<std::vector<sb::PipelineLink>>& inputs) const {
+  return inputProblemIn(stages_, st, inputs);
+}
+
+namespace {
+int indexIn(const std::vector<PipelineStage>& stages, const std::string& id) {
+  for (std::size_t i = 0; i < stages.size(); ++i)
+    if (stages[i].id == id) return static_cast<int>(i);
+  return -1;
+}
+} // namespace
+
+std::string Document::inputProblemIn(const std::vector<PipelineStage>& stages, const PipelineStage& st,
+                                     const std::vector<std::vector<sb::PipelineLink>>& inputs) {
+  const auto stageIndex = [&stages](const std::string& id) { return indexIn(stages, id); };
+  const std::string name = st.provider ? st.provider->displayName() : st.type;
+  if (inputs.size() > st.inPorts.size())
+    return name + " has " + std::to_string(st.inPorts.size()) + " input port(s), " + std::to_string(inputs.size()) + " are connected";
+  for (std::size_t p = 0; p < st.inPorts.size(); ++p) {
+    const sb::FilterPort& port = st.inPorts[p];
+    const std::vector<sb::PipelineLink> none;
+    const auto& links = p < inputs.size() ? inputs[p] : none;
+    if (links.empty() && !port.optional) return name + ": input " + std::to_string(p + 1) + " (" + port.dataType + ") is not connected";
+    if (links.size() > 1 && !port.repeatable) return name + ": input " + std::to_string(p + 1) + " takes one connection";
+    for (const sb::PipelineLink& l : links) {
+      std::string type;
+      if (l.node == "mesh") {
+        type = l.port == 0 ? "vtkPolyData" : "";
+      } else {
+        const int up = stageIndex(l.node);
+        if (up < 0) return name + ": no stage '" + l.node + "' to read";
+        if (l.node == st.id) return name + " cannot read itself";
+        const auto& outs = stages[static_cast<std::size_t>(up)].outPorts;
+        if (l.port < 0 || l.port >= static_cast<int>(outs.size())) return "'" + l.node + "' has no output " + std::to_string(l.port);
+        type = outs[static_cast<std::size_t>(l.port)].dataType;
+      }
+      if (type != port.dataType)
+        return name + ": input " + std::to_string(p + 1) + " reads " + port.dataType + ", '" + sb::linkText(l) + "' gives " +
+               (type.empty() ? std::string("nothing") : type);
+    }
   }
+  // No cycle: nothing upstream of the new inputs is the stage itself.
+  std::vector<std::string> todo;
+  for (const auto& port : inputs)
+    for (const auto& l : port) todo.push_back(l.node);
+  for (std::size_t guard = 0; !todo.empty() && guard < 100000; ++guard) {
+    const std::string id = todo.back();
+    todo.pop_back();
+    if (id == st.id) return name + ": this connection would make a cycle";
+    const int up = stageIndex(id);
+    if (up < 0) continue;
+    for (const auto& port : stages[static_cast<std::size_t>(up)].inputs)
+      for (const auto& l : port) todo.push_back(l.node);
+  }
+  return {};
+}
+
+void Document::insertStage(int index, PipelineStage stage) {
+  if (stageIndex(stage.id) >= 0 || stage.id == "mesh" || stage.id.empty())
+    throw sb::Error(sb::ErrorCode::InvalidArgument, "a stage '" + stage.id + "' exists already");
+  if (const std::string why = inputProblem(stage, stage.inputs); !why.empty()) throw sb::Error(sb::ErrorCode::InvalidArgument, why);
+  index = std::clamp(index, 0, static_cast<int>(stages_.size()));
+  stages_.insert(stages_.begin() + index, std::move(stage));
+  rebuildPipeline();
+  emit pipelineStructureChanged();
+  emit meshChanged(false);
+}
+
+PipelineStage Document::removeStage(int index) {
+  const PipelineStage& st = stages_.at(static_cast<std::size_t>(index));
+  for (const auto& other : stages_)
+    for (const auto& port : other.inputs)
+      for (const auto& l : port)
+        if (l.node == st.id)
+          throw sb::Error(sb::ErrorCode::InvalidArgument, st.provider->displayName() + " feeds " + other.provider->displayName() +
+                                                              " ('" + other.id + "'): remove that first");
+  PipelineStage removed = st;
+  stages_.erase(stages_.begin() + index);
+  if (resultId_ == removed.id) resultId_.clear();
+  removed.algorithm->RemoveAllInputConnections(0);
+  for (int p = 1; p < removed.algorithm->GetNumberOfInputPorts(); ++p) removed.algorithm->RemoveAllInputConnections(p);
+  rebuildPipeline();
+  emit pipelineStructureChanged();
+  emit meshChanged(false);
+  return removed;
+}
+
+void Document::setStageInputs(int index, std::vector<std::vector<sb::PipelineLink>> inputs) {
+  PipelineStage& st = stages_.at(static_cast<std::size_t>(index));
+  if (const std::string why = inputProblem(st, inputs); !why.empty()) throw sb::Error(sb::ErrorCode::InvalidArgument, why);
+  st.inputs = std::move(inputs);
+  rebuildPipeline();
+  emit pipelineStructureChanged();
+  emit meshChanged(false);
+}
+
+void Document::setStageEnabled(int stage, bool enabled) {
+  PipelineStage& st = stages_.at(static_cast<std::size_t>(stage));
+  if (!enabled && !st.bypassable())
+    throw sb::Error(sb::ErrorCode::InvalidArgument,
+                    st.provider->displayName() + " cannot be bypassed: its output is not of its input's type");
+  st.enabled = enabled;
+  rebuildPipeline();
+  emit meshChanged(false);
+}
+
+void Document::setStageVisible(int stage, bool visible) {
+  stages_.at(static_cast<std::size_t>(stage)).visible = visible;
+  emit pipelineStructureChanged();
+  emit meshChanged(false);
+}
+
+std::vector<std::pair<sb::PipelineLink, std::string>> Document::outputsOfType(const std::string& type) const {
+  std::vector<std::pair<sb::PipelineLink, std::string>> out;
+  if (type == "vtkPolyData") out.push_back({{"mesh", 0}, (meshName_.isEmpty() ? tr("(no mesh)") : meshName_).toStdString()});
+  for (const auto& st : stages_)
+    for (std::size_t p = 0; p < st.outPorts.size(); ++p)
+      if (st.outPorts[p].dataType == type)
+        out.push_back({{st.id, static_cast<int>(p)},
+                       st.provider->displayName() + " [" + st.id + "]" + (st.outPorts.size() > 1 ? " output " + std::to_string(p + 1) : "")});
+  return out;
+}
+
+vtkAlgorithmOutput* Document::portOf(const sb::PipelineLink& link) const {
+  sb::PipelineLink l = link;
+  for (std::size_t hops = 0; hops <= stages_.size(); ++hops) {
+    if (l.node == "mesh") return source_->GetOutputPort();
+    const int i = stageIndex(l.node);
+    if (i < 0) return nullptr;
+    const PipelineStage& st = stages_[static_cast<std::size_t>(i)];
+    if (st.enabled) return st.algorithm->GetOutputPort(l.port);
+    if (st.inputs.empty() || st.inputs[0].empty()) return nullptr;
+    l = st.inputs[0][0]; // bypassed: its input goes on
+  }
+  return nullptr;
+}
+
+void Document::rebuildPipeline() {
+  for (auto& st : stages_)
+    for (int p = 0; p < st.algorithm->GetNumberOfInputPorts(); ++p) {
+      st.algorithm->RemoveAllInputConnections(p);
+      if (p >= static_cast<int>(st.inputs.size())) continue;
+      for (const auto& l : st.inputs[static_cast<std::size_t>(p)])
+        if (vtkAlgorithmOutput* out = portOf(l)) st.algorithm->AddInputConnection(p, out);
+    }
+}
+
+std::string Document::defaultResult() const {
+  // The last enabled stage that turns the mesh into a mesh (the old chain's end).
+  const std::function<bool(const std::string&, int)> readsMesh = [&](const std::string& id, int depth) {
+    if (id == "mesh") return true;
+    const int i = stageIndex(id);
+    if (i < 0 || depth > static_cast<int>(stages_.size())) return false;
+    const auto& ins = stages_[static_cast<std::size_t>(i)].inputs;
+    return !ins.empty() && !ins[0].empty() && readsMesh(ins[0][0].node, depth + 1);
+  };
+  for (auto it = stages_.rbegin(); it != stages_.rend(); ++it)
+    if (it->enabled && it->bypassable() && it->outPorts[0].dataType == "vtkPolyData" && readsMesh(it->id, 0)) return it->id;
+  return {};
+}
+
+int Document::resultStage() const { return stageIndex(resultId_); }
+
+void Document::setResultStage(const std::string& id) {
+  if (!id.empty()) {
+    const int i = stageIndex(id);
+    if (i < 0) throw sb::Error(sb::ErrorCode::InvalidArgument, "no stage '" + id + "'");
+    const PipelineStage& st = stages_[static_cast<std::size_t>(i)];
+    if (st.outPorts.empty() || st.outPorts[0].dataType != "vtkPolyData")
+      throw sb::Error(sb::ErrorCode::InvalidArgument, st.provider->displayName() + " gives no mesh to model with");
+  }
+  resultId_ = id;
+  emit pipelineStructureChanged();
+  emit meshChanged(false);
+}
+
+vtkDataObject* Document::stageOutput(int stage, int port) {
+  PipelineStage& st = stages_.at(static_cast<std::size_t>(stage));
+  vtkAlgorithmOutput* out = portOf({st.id, port});
+  if (!out) return nullptr;
+  vtkAlgorithm* producer = out->GetProducer();
+  producer->Update(out->GetIndex());
+  return producer->GetOutputDataObject(out->GetIndex());
 }
 
 vtkPolyData* Document::displayedMesh() {
-  vtkAlgorithm* last = source_;
-  for (auto& s : stages_)
-    if (s.enabled) last = s.algorithm;
-  last->Update();
-  return vtkPolyData::SafeDownCast(last->GetOutputDataObject(0));
+  const int r = resultStage();
+  if (r < 0) {
+    source_->Update();
+    return vtkPolyData::SafeDownCast(source_->GetOutputDataObject(0));
+  }
+  return vtkPolyData::SafeDownCast(stageOutput(r));
 }
 
 sb::TriMesh Document::displayedTriMesh() {
   vtkPolyData* pd = displayedMesh();
   if (!pd || pd->GetNumberOfPoints() == 0) return {};
   return sb::fromPolyData(pd);
-}
-
-void Document::setStageEnabled(int stage, bool enabled) {
-  stages_.at(static_cast<std::size_t>(stage)).enabled = enabled;
-  rebuildPipeline();
-  emit meshChanged(false);
 }
 
 void Document::pipelineChanged() { emit meshChanged(false); }
@@ -128,14 +331,26 @@ void Document::setReferenceImage(const QString& path) {
   emit referenceImageChanged();
 }
 
-void Document::applyProjectFilters(const sb::Project& p) {
-  for (const auto& pf : p.filters)
-    for (auto& stage : stages_)
-      if (stage.type == pf.type) {
-        stage.enabled = pf.enabled;
-        for (const auto& [k, v] : pf.properties) stage.provider->properties().setFromString(k, v);
-      }
-  rebuildPipeline();
+std::vector<PipelineStage> Document::stagesOfProject(const sb::Project& p) const {
+  // Built on a scratch document state: every filter constructed and set, every link checked.
+  std::vector<PipelineStage> built;
+  try {
+    for (const sb::ProjectFilter& pf : p.filters) {
+      PipelineStage st = makeStage(pf.type);
+      st.id = pf.id;
+      st.enabled = pf.enabled;
+      st.visible = pf.visible;
+      st.inputs = pf.inputs;
+      for (const auto& [k, v] : pf.properties) st.provider->properties().setFromString(k, v);
+      if (!st.enabled && !st.bypassable()) throw sb::Error(sb::ErrorCode::FileFormat, pf.type + " cannot be disabled");
+      built.push_back(st);
+    }
+    for (const auto& st : built)
+      if (const std::string why = inputProblemIn(built, st, st.inputs); !why.empty()) throw sb::Error(sb::ErrorCode::FileFormat, why);
+  } catch (const sb::Error& e) {
+    throw sb::Error(sb::ErrorCode::FileFormat, std::string("pipeline: ") + e.what());
+  }
+  return built;
 }
 
 sb::Project Document::snapshotProject() const {
@@ -146,12 +361,16 @@ sb::Project Document::snapshotProject() const {
   p.filters.clear();
   for (const auto& s : stages_) {
     sb::ProjectFilter f;
+    f.id = s.id;
     f.type = s.type;
     f.enabled = s.enabled;
+    f.visible = s.visible;
+    f.inputs = s.inputs;
     for (const auto& spec : s.provider->properties().specs())
       f.properties.emplace_back(spec.name, sb::toString(s.provider->properties().get(spec.name)));
     p.filters.push_back(f);
   }
+  p.result = resultId_;
   p.guidedCurves = guidedCurves_;
   p.jointPairs = jointPairs_;
   p.boxes = sb::partsToProject(boxes_);
@@ -171,11 +390,11 @@ void Document::loadProject(const QString& path) {
   QImage reference;
   if (!p.sketch.referenceImage.empty())
     reference = toQImage(sb::readImage(p.sketch.referenceImage, sb::ImageReadMode::Color8));
-  // Check the filter settings on a scratch filter before touching ours.
-  for (const auto& pf : p.filters) {
-    if (pf.type != "vtkSbMeshClean") throw sb::Error(sb::ErrorCode::FileFormat, path.toStdString() + ": unknown filter " + pf.type);
-    auto scratch = vtkSmartPointer<vtkSbMeshClean>::New();
-    for (const auto& [k, v] : pf.properties) scratch->properties().setFromString(k, v);
+  std::vector<PipelineStage> stages;
+  try {
+    stages = stagesOfProject(p);
+  } catch (const sb::Error& e) {
+    throw sb::Error(e.code(), path.toStdString() + ": " + e.what());
   }
   project_ = p;
   guidedCurves_ = p.guidedCurves;
@@ -186,7 +405,10 @@ void Document::loadProject(const QString& path) {
   emit guidedCurvesChanged();
   projectPath_ = path;
   reference_ = reference;
-  applyProjectFilters(p);
+  stages_ = std::move(stages);
+  resultId_ = p.result.empty() ? defaultResult() : p.result;
+  rebuildPipeline();
+  emit pipelineStructureChanged();
   setMesh(mesh, meshName, meshPath);
   emit sketchChanged();
   emit referenceImageChanged();
@@ -208,11 +430,13 @@ void Document::newProject() {
   emit guidedCurvesChanged();
   projectPath_.clear();
   reference_ = QImage();
-  for (auto& s : stages_) {
-    s.enabled = true;
-    s.provider->properties().resetToDefaults();
-  }
+  stages_.clear();
+  PipelineStage clean = makeStage("vtkSbMeshClean");
+  clean.inputs = {{{"mesh", 0}}};
+  resultId_ = clean.id;
+  stages_.push_back(clean);
   rebuildPipeline();
+  emit pipelineStructureChanged();
   setMesh({}, {}, {});
   emit sketchChanged();
   emit referenceImageChanged();

@@ -10,13 +10,17 @@
 #include <vtkSmartPointer.h>
 
 #include "algorithms/boxes/box_parts.h"
+#include "algorithms/core/pipeline_graph.h"
 #include "algorithms/core/project.h"
 #include "algorithms/core/session.h"
 #include "algorithms/core/tri_mesh.h"
 #include "algorithms/skeleton/skeleton.h"
+#include "workbench/filters/filter_registry.h"
 
 class vtkPolyData;
 class vtkAlgorithm;
+class vtkAlgorithmOutput;
+class vtkDataObject;
 class vtkTrivialProducer;
 class vtkSbMeshClean;
 
@@ -26,12 +30,19 @@ class PropertyProvider;
 
 namespace sb::app {
 
-// One filter stage of the mesh pipeline, as the pipeline browser lists it.
+// One filter node of the pipeline graph, as the pipeline browser lists it.
+// Its inputs name "mesh" (the loaded mesh) or another stage's id, one entry
+// per input port (a repeatable port takes several links).
 struct PipelineStage {
+  std::string id;   // unique; stored in project files
+  std::string type; // registered class name, e.g. "vtkSbMeshClean"
   vtkSmartPointer<vtkAlgorithm> algorithm;
   sb::PropertyProvider* provider = nullptr;
-  std::string type; // class name, stored in project files
-  bool enabled = true;
+  std::vector<sb::FilterPort> inPorts, outPorts; // from the filter registry
+  std::vector<std::vector<sb::PipelineLink>> inputs;
+  bool enabled = true; // false: bypassed (only for filters whose output is their input's type)
+  bool visible = true; // shown in the 3D view
+  bool bypassable() const;
 };
 
 class Document : public QObject {
@@ -92,9 +103,30 @@ public:
   vtkPolyData* displayedMesh();
   sb::TriMesh displayedTriMesh();
 
-  // --- pipeline
+  // --- pipeline graph (every change throws sb::Error and changes nothing when it is refused)
   std::vector<PipelineStage>& pipeline() { return stages_; }
+  const std::vector<PipelineStage>& pipeline() const { return stages_; }
+  int stageIndex(const std::string& id) const; // -1: none
+  // A new stage of a registered filter with a free id (its inputs still empty).
+  // Filters that read a template session are refused: the Template workspace runs them.
+  PipelineStage makeStage(const std::string& type) const;
+  // Why `inputs` cannot feed `stage` ("" = they can): port counts and data
+  // types, links to nodes that exist, and no cycle.
+  std::string inputProblem(const PipelineStage& stage, const std::vector<std::vector<sb::PipelineLink>>& inputs) const;
+  void insertStage(int index, PipelineStage stage);
+  PipelineStage removeStage(int index); // refused while another stage reads it
+  void setStageInputs(int stage, std::vector<std::vector<sb::PipelineLink>> inputs);
   void setStageEnabled(int stage, bool enabled);
+  void setStageVisible(int stage, bool visible);
+  // The outputs a port of `type` can read: the mesh and every stage's output
+  // port of that type (link, "Name" or "Name:port").
+  std::vector<std::pair<sb::PipelineLink, std::string>> outputsOfType(const std::string& type) const;
+  // The stage whose output the modelling workflows and File > Export take as
+  // "the mesh" (-1: the loaded mesh itself).
+  int resultStage() const;
+  void setResultStage(const std::string& id); // "" = the loaded mesh
+  const std::string& resultStageId() const { return resultId_; }
+  vtkDataObject* stageOutput(int stage, int port = 0); // updated; null when it has none
   void pipelineChanged(); // after a property change: re-run and notify
 
 signals:
@@ -106,10 +138,15 @@ signals:
   void meshChanged(bool resetCamera);
   void projectLoaded();
   void message(const QString& text);
+  void pipelineStructureChanged(); // stages added, removed, reconnected, shown or hidden
 
 private:
   void rebuildPipeline();
-  void applyProjectFilters(const sb::Project& project);
+  vtkAlgorithmOutput* portOf(const sb::PipelineLink& link) const; // through bypassed stages
+  std::vector<PipelineStage> stagesOfProject(const sb::Project& project) const; // checked, for loadProject
+  static std::string inputProblemIn(const std::vector<PipelineStage>& stages, const PipelineStage& stage,
+                                    const std::vector<std::vector<sb::PipelineLink>>& inputs);
+  std::string defaultResult() const; // the last enabled mesh stage reading the mesh
 
   sb::Project project_;
   std::vector<sb::SessionCurve> guidedCurves_;
@@ -122,6 +159,7 @@ private:
   QString meshName_, meshPath_;
   vtkSmartPointer<vtkTrivialProducer> source_;
   std::vector<PipelineStage> stages_;
+  std::string resultId_;
 };
 
 } // namespace sb::app

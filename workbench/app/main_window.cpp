@@ -77,6 +77,7 @@
 #include "workbench/app/chart_view.h"
 #include "workbench/app/commands.h"
 #include "workbench/app/document.h"
+#include "workbench/app/pipeline_controller.h"
 #include "workbench/app/property_panel.h"
 #include "workbench/app/sketch_pane.h"
 #include "workbench/app/vtk_view_widget.h"
@@ -159,12 +160,12 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     refreshGuides();
   });
   connect(doc_, &Document::projectLoaded, this, [this] {
-    refreshPipelineBrowser();
+    pipeline_->refresh();
     refreshTitle();
   });
   connect(undo_, &QUndoStack::indexChanged, this, [this] {
     properties_->refresh();
-    refreshPipelineBrowser();
+    pipeline_->refresh();
     refreshTitle();
   });
   connect(undo_, &QUndoStack::cleanChanged, this, [this] { refreshTitle(); });
@@ -187,7 +188,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   });
   autosave_.start();
 
-  refreshPipelineBrowser();
+  pipeline_->refresh();
   refreshTitle();
   // 1500x950, or most of a larger screen; fitToScreen shrinks it onto a smaller one.
   QSize size(1500, 950);
@@ -223,17 +224,13 @@ void MainWindow::buildDocks() {
   // The left column runs the full height; the evaluation and log panels sit under the views.
   setCorner(Qt::BottomLeftCorner, Qt::LeftDockWidgetArea);
   setCorner(Qt::TopLeftCorner, Qt::LeftDockWidgetArea);
-  pipeline_ = new QTreeWidget;
-  pipeline_->setObjectName("pipelineBrowser");
-  pipeline_->setHeaderLabels({tr("Pipeline"), tr("Output")});
-  pipeline_->header()->setSectionResizeMode(QHeaderView::ResizeToContents);
-  pipelineDock_ = new QDockWidget(tr("Pipeline browser"), this);
-  pipelineDock_->setObjectName("pipelineDock");
-  pipelineDock_->setWidget(pipeline_);
-  addDockWidget(Qt::LeftDockWidgetArea, pipelineDock_);
-
   properties_ = new PropertyPanel;
   properties_->setObjectName("propertyPanel");
+  pipeline_ = new PipelineController(this, doc_, undo_, properties_, view_->renderer(),
+                                     [this](const QString& what, const std::function<void()>& fn) { return guarded(what, fn); });
+  pipelineDock_ = pipeline_->dock();
+  addDockWidget(Qt::LeftDockWidgetArea, pipelineDock_);
+
   propertiesDock_ = new QDockWidget(tr("Properties"), this);
   propertiesDock_->setObjectName("propertiesDock");
   propertiesDock_->setWidget(scrollable(properties_));
@@ -290,28 +287,6 @@ void MainWindow::buildDocks() {
   logDock_->setWidget(log_);
   addDockWidget(Qt::BottomDockWidgetArea, logDock_);
   // Where each dock goes is the workspace's layout (buildWorkspaces).
-
-  connect(pipeline_, &QTreeWidget::currentItemChanged, this, [this](QTreeWidgetItem* item) {
-    selectedStage_ = item ? item->data(0, Qt::UserRole).toInt() : -1;
-    if (selectedStage_ >= 0) {
-      auto& st = doc_->pipeline().at(static_cast<std::size_t>(selectedStage_));
-      properties_->setTable(&st.provider->properties(), QString::fromStdString(st.provider->displayName()));
-    } else {
-      properties_->setTable(nullptr, {});
-    }
-  });
-  connect(pipeline_, &QTreeWidget::itemChanged, this, [this](QTreeWidgetItem* item, int column) {
-    const int stage = item->data(0, Qt::UserRole).toInt();
-    if (column != 0 || stage < 0) return;
-    const bool on = item->checkState(0) == Qt::Checked;
-    if (on != doc_->pipeline().at(static_cast<std::size_t>(stage)).enabled)
-      undo_->push(new SetStageEnabledCommand(doc_, stage, on));
-  });
-  connect(properties_, &PropertyPanel::edited, this, [this](const std::string& name, const sb::PropertyValue& v) {
-    if (selectedStage_ < 0) return;
-    guarded(tr("Set %1").arg(QString::fromStdString(name)),
-            [&] { undo_->push(new SetPropertyCommand(doc_, selectedStage_, name, v)); });
-  });
 }
 
 void MainWindow::buildTemplateDock() {
@@ -506,6 +481,7 @@ void MainWindow::buildActions() {
     actor_->GetProperty()->SetEdgeColor(0.3, 0.3, 0.35);
     view_->update();
   });
+  menuBar()->addMenu(pipeline_->menu());
   QMenu* tpl = templateMenu_ = menuBar()->addMenu(tr("&Template"));
   tpl->addAction(tr("Sketch in this view"), this, [this] { useViewAsSketchCamera(); });
   QMenu* modelMenu = tpl->addMenu(tr("Model from sketch"));
@@ -702,7 +678,8 @@ void MainWindow::refreshMeshView(bool resetCamera) {
   vtkPolyData* pd = doc_->displayedMesh();
   const bool has = pd && pd->GetNumberOfPoints() > 0;
   mapper_->SetInputData(has ? pd : nullptr);
-  actor_->SetVisibility(has);
+  const int result = doc_->resultStage(); // the modelling mesh, unless its stage is hidden
+  actor_->SetVisibility(has && (result < 0 || doc_->pipeline()[static_cast<std::size_t>(result)].visible));
   if (has && resetCamera) {
     vtkCamera* cam = view_->renderer()->GetActiveCamera();
     if (doc_->viewCamera()) {
@@ -720,36 +697,19 @@ void MainWindow::refreshMeshView(bool resetCamera) {
   }
   view_->renderer()->ResetCameraClippingRange();
   view_->update();
-  refreshPipelineBrowser();
+  pipeline_->refresh();
+  // Named by what is modelled: the mesh, and the stage it comes out of when that is not the default chain.
+  QString shown = doc_->meshName();
+  if (result >= 0 && doc_->resultStageId() != "vtkSbMeshClean")
+    shown += QString::fromUtf8(" \u2192 ") + QString::fromStdString(doc_->pipeline()[static_cast<std::size_t>(result)].provider->displayName());
   statusBar()->showMessage(has ? tr("%1: %2 vertices, %3 triangles")
-                                     .arg(doc_->meshName())
+                                     .arg(shown)
                                      .arg(pd->GetNumberOfPoints())
                                      .arg(pd->GetNumberOfPolys())
                                : tr("no mesh"));
 }
 
-void MainWindow::refreshPipelineBrowser() {
-  QSignalBlocker block(pipeline_);
-  const int keep = selectedStage_;
-  pipeline_->clear();
-  auto* source = new QTreeWidgetItem(pipeline_, {doc_->hasMesh() ? doc_->meshName() : tr("(no mesh)"),
-                                                 tr("%1 triangles").arg(doc_->sourceMesh().faceCount())});
-  source->setData(0, Qt::UserRole, -1);
-  source->setToolTip(0, doc_->meshPath());
-  QTreeWidgetItem* parent = source;
-  for (std::size_t i = 0; i < doc_->pipeline().size(); ++i) {
-    auto& st = doc_->pipeline()[i];
-    auto* item = new QTreeWidgetItem(parent, {QString::fromStdString(st.provider->displayName()), QString()});
-    item->setData(0, Qt::UserRole, static_cast<int>(i));
-    item->setFlags(item->flags() | Qt::ItemIsUserCheckable);
-    item->setCheckState(0, st.enabled ? Qt::Checked : Qt::Unchecked);
-    if (auto* pd = vtkPolyData::SafeDownCast(st.algorithm->GetOutputDataObject(0)); pd && st.enabled)
-      item->setText(1, tr("%1 triangles").arg(pd->GetNumberOfPolys()));
-    if (static_cast<int>(i) == keep) pipeline_->setCurrentItem(item);
-    parent = item;
-  }
-  pipeline_->expandAll();
-}
+QTreeWidget* MainWindow::pipelineBrowser() const { return pipeline_->browser(); }
 
 void MainWindow::refreshEvaluation() {
   if (!doc_->hasMesh()) {

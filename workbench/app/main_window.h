@@ -63,6 +63,7 @@ class Document;
 class SketchPane;
 class VtkViewWidget;
 class PropertyPanel;
+class PipelineController;
 class ChartView;
 class Workspaces;
 enum class Workspace;
@@ -272,7 +273,8 @@ public:
   SketchPane* sketchPane() const { return sketch_; }
   VtkViewWidget* modelView() const { return view_; }
   PropertyPanel* propertyPanel() const { return properties_; }
-  QTreeWidget* pipelineBrowser() const { return pipeline_; }
+  QTreeWidget* pipelineBrowser() const;
+  PipelineController* pipelineController() const { return pipeline_; }
   ChartView* qualityChart() const { return qualityChart_; }
   QString autosavePath() const;
   bool writeAutosave(); // public for tests: what the timer does
@@ -302,7 +304,6 @@ private:
   QAction* boxFinish_ = nullptr;
   bool shownOnce_ = false;
   void refreshMeshView(bool resetCamera);
-  void refreshPipelineBrowser();
   void refreshEvaluation();
   void refreshSketchChart();
   void refreshTitle();
@@ -317,7 +318,7 @@ private:
   SketchPane* sketch_;
   VtkViewWidget* view_;
   PropertyPanel* properties_;
-  QTreeWidget* pipeline_;
+  PipelineController* pipeline_ = nullptr; // the pipeline browser and the Filters menu
   QPlainTextEdit* log_;
   QTabWidget* evaluation_;
   ChartView* qualityChart_;
@@ -332,7 +333,6 @@ private:
   QLabel* compareGallery_ = nullptr;
   QTimer autosave_;
   bool interactive_ = true;
-  int selectedStage_ = -1;
   void setUpHandleEditor(const sb::TriMesh& rest, vtkPolyData* handles);
   void moveHandle(int handle, const Eigen::Vector3d& target); // solve only, shows the result
   vtkSmartPointer<vtkSbHandleDeform> handleEditor_;

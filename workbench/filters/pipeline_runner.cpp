@@ -2,6 +2,8 @@
 
 #include <cstdint>
 #include <cstdio>
+#include <functional>
+#include <map>
 
 #include <vtkAlgorithm.h>
 #include <vtkAlgorithmOutput.h>
@@ -166,28 +168,43 @@ double PipelineRunner::milliseconds(const std::string& id) const {
 }
 
 PipelineGraph pipelineOfProject(const Project& project) {
-  if (project.meshes.empty()) throw Error(ErrorCode::InvalidArgument, "the project has no mesh, so its pipeline has no input");
-  PipelineGraph g;
-  PipelineNode mesh;
-  mesh.id = "mesh";
-  mesh.file = project.meshes.front().path;
-  g.nodes.push_back(mesh);
-  std::string upstream = mesh.id;
-  const auto taken = [&g](const std::string& id) {
-    for (const auto& e : g.nodes)
-      if (e.id == id) return true;
-    return false;
+  // A disabled filter is bypassed: whatever reads it reads its input 0 instead.
+  std::map<std::string, const ProjectFilter*> byId;
+  for (const ProjectFilter& pf : project.filters) byId[pf.id] = &pf;
+  const std::function<PipelineLink(PipelineLink)> through = [&](PipelineLink l) {
+    for (int hops = 0; l.node != "mesh"; ++hops) {
+      const ProjectFilter* f = byId.at(l.node);
+      if (f->enabled) break;
+      if (f->inputs.empty() || f->inputs[0].empty() || hops > static_cast<int>(byId.size()))
+        throw Error(ErrorCode::InvalidArgument, "filter '" + f->id + "' is disabled and has no input to pass on");
+      l = f->inputs[0][0];
+    }
+    return l;
   };
+  PipelineGraph g;
+  bool readsMesh = false;
   for (const ProjectFilter& pf : project.filters) {
     if (!pf.enabled) continue;
     PipelineNode n;
-    n.id = pf.type;
-    for (int k = 2; taken(n.id); ++k) n.id = pf.type + "-" + std::to_string(k);
+    n.id = pf.id;
     n.filter = pf.type;
     n.properties = pf.properties;
-    n.inputs = {{{upstream, 0}}};
+    for (const auto& port : pf.inputs) {
+      std::vector<PipelineLink> links;
+      for (const PipelineLink& l : port) {
+        links.push_back(through(l));
+        readsMesh = readsMesh || links.back().node == "mesh";
+      }
+      n.inputs.push_back(links);
+    }
     g.nodes.push_back(n);
-    upstream = n.id;
+  }
+  if (readsMesh || g.nodes.empty()) {
+    if (project.meshes.empty()) throw Error(ErrorCode::InvalidArgument, "the project has no mesh, so its pipeline has no input");
+    PipelineNode mesh;
+    mesh.id = "mesh";
+    mesh.file = project.meshes.front().path;
+    g.nodes.insert(g.nodes.begin(), mesh);
   }
   return g;
 }

@@ -49,9 +49,10 @@ private:
   std::map<std::string, double> ms_;
 };
 
-// A project's pipeline as a graph: its first mesh (node "mesh") through its
-// enabled filters in order (nodes named by their type). Throws sb::Error
-// (InvalidArgument) for a project without a mesh.
+// A project's pipeline as a graph: its first mesh (node "mesh") and its
+// enabled filters under their ids, a disabled filter bypassed (what reads it
+// reads its input 0). Throws sb::Error (InvalidArgument) when a filter reads
+// the mesh and the project has none.
 PipelineGraph pipelineOfProject(const Project& project);
 
 // A digest of a data object's points and cells (FNV-1a over coordinates and
