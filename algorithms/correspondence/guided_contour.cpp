@@ -129,4 +129,28 @@ Polyline3 guidedContourFromDrawing(const TriMesh& mesh, const Camera& camera, co
   return out;
 }
 
+Session sessionForTemplate(const TriMesh& mesh, const Sketch& sketch, const std::vector<SessionCurve>& drawn,
+                           const std::vector<JointPair>& jointPairs, std::vector<int>* skipped, const GuidedContourParams& params) {
+  if (!sketch.camera) throw Error(ErrorCode::InvalidSketch, "no sketch camera: sketch in a view of the template first (Template > Sketch in this view)");
+  Session session;
+  session.camera = *sketch.camera;
+  session.sketch = sketch;
+  session.jointPairs = jointPairs;
+  for (int i = 0; i < static_cast<int>(sketch.strokes.size()); ++i) {
+    const auto own = std::find_if(drawn.begin(), drawn.end(), [i](const SessionCurve& c) { return c.sketchStroke == i; });
+    if (own != drawn.end()) {
+      session.curves.push_back(*own);
+      continue;
+    }
+    try {
+      session.curves.push_back(guidedContourForStroke(mesh, session.camera, sketch, i, params));
+    } catch (const Error&) {
+      if (skipped) skipped->push_back(i);
+    }
+  }
+  if (session.curves.empty())
+    throw Error(ErrorCode::InvalidSketch, "no stroke lies along the template's silhouette in the sketch camera");
+  return session;
+}
+
 } // namespace sb

@@ -19,6 +19,16 @@ struct GuidedContourParams {
 SessionCurve guidedContourForStroke(const TriMesh& mesh, const Camera& camera, const Sketch& sketch, int strokeIndex,
                                     const GuidedContourParams& params = {});
 
+// The template session a sketch makes on a template mesh (thesis 3.3.3): the
+// sketch and its camera, the joint pairs, and for each stroke the guided
+// contour drawn for it (`drawn`, by sketchStroke) or else the one found
+// along the template's silhouette (guidedContourForStroke). Strokes that lie
+// along no silhouette are left out and listed in `skipped` (0-based). Throws
+// sb::Error (InvalidSketch) without a sketch camera or when no stroke is used.
+Session sessionForTemplate(const TriMesh& mesh, const Sketch& sketch, const std::vector<SessionCurve>& drawn,
+                           const std::vector<JointPair>& jointPairs, std::vector<int>* skipped = nullptr,
+                           const GuidedContourParams& params = {});
+
 struct DrawnContourParams {
   double spacingPx = 3.0;        // sample spacing of the fitted curve, px of the camera
   double pointsPerControl = 4.0; // picked points per B-spline control point (at least 4 controls, at most 64)

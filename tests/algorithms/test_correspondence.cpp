@@ -132,6 +132,41 @@ TEST(GuidedContour, AStrokeAlongTheSilhouetteFindsThatStretch) {
   EXPECT_THROW(guidedContourForStroke(s, cam, far, 3), Error);
 }
 
+// The session a sketch makes on a template: a drawn guided contour is kept
+// for its stroke, a stroke along the silhouette gets the found one, a stroke
+// far from it is left out and listed; no camera or no usable stroke is a
+// sketch error.
+TEST(GuidedContour, ASessionForATemplateKeepsDrawnContoursAndSkipsStrokesOffTheSilhouette) {
+  const TriMesh s = test::uvSphere(1, 15, 48);
+  Sketch sk;
+  Stroke along, far;
+  const double r = 500 / 1.05 + 8;
+  for (int k = 0; k <= 30; ++k) {
+    const double a = M_PI * k / 60.0;
+    along.points.push_back({{500 + r * std::cos(a), 500 - r * std::sin(a)}, 0.01 * k, 1.0});
+  }
+  far.points = {{{10, 10}, 0, 1}, {{20, 12}, 0.1, 1}};
+  sk.strokes = {far, along, along};
+  test::expectError(ErrorCode::InvalidSketch, [&] { sessionForTemplate(s, sk, {}, {}); }, "no sketch camera");
+  sk.camera = cameraForView({0, 0}, Eigen::Vector3d::Zero(), 1.0, 1000);
+  SessionCurve drawn;
+  drawn.sketchStroke = 2;
+  drawn.guidedContour.points = {Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0, 1, 0)};
+  const std::vector<JointPair> pairs = {{"upperarm_l:tail", "hand_l"}};
+  std::vector<int> skipped;
+  const Session session = sessionForTemplate(s, sk, {drawn}, pairs, &skipped);
+  EXPECT_EQ(skipped, std::vector<int>{0});
+  ASSERT_EQ(session.curves.size(), 2u);
+  EXPECT_EQ(session.curves[0].sketchStroke, 1);
+  EXPECT_GE(session.curves[0].guidedContour.size(), 10u); // found on the silhouette
+  EXPECT_EQ(session.curves[1].sketchStroke, 2);
+  EXPECT_EQ(session.curves[1].guidedContour.size(), 2u); // the drawn one, as drawn
+  EXPECT_EQ(session.jointPairs.size(), 1u);
+  EXPECT_EQ((session.camera.position - sk.camera->position).norm(), 0.0);
+  sk.strokes = {far};
+  test::expectError(ErrorCode::InvalidSketch, [&] { sessionForTemplate(s, sk, {}, {}); }, "no stroke lies along");
+}
+
 TEST(HmmCorrespondence, FollowsTheSilhouetteOfASphere) {
   // A sketch on the silhouette circle of a sphere: every chosen vertex lies in
   // the contour band and projects close to its sketch point.

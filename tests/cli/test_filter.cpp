@@ -20,6 +20,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "algorithms/core/project.h"
+#include "algorithms/core/session.h"
 #include "tests/cli/cli_test_util.h"
 #include "workbench/filters/data_io.h"
 #include "workbench/filters/vtk_conversions.h"
@@ -345,6 +347,49 @@ TEST(CliPipeline, RunsAProjectsGraphWithBranchesSourcesAndABypass) {
   EXPECT_GT(byId["both"]["outputs"][0]["polygons"].get<int>(), box);
   EXPECT_NE(byId["both"]["outputs"][0]["hash"], byId["ball"]["outputs"][0]["hash"]);
   EXPECT_TRUE(std::filesystem::exists(dir.file("out/both.vtp"))) << r.out;
+}
+
+// A project's session nodes read the project's own session (its sketch,
+// camera and guided contours): the same handles and LME as a pipeline file
+// naming the session file; without a sketch camera the node is refused as a
+// sketch error naming it.
+TEST(CliPipeline, SessionNodesOfAProjectReadTheProjectsSession) {
+  SB_REQUIRE_CGAL();
+  sb::test::TempDir dir;
+  const std::string sessionFile = std::string(SB_SOURCE_DIR) + "/datasets/sessions/man_front_legs.json";
+  const sb::Session session = sb::loadSession(sessionFile);
+  sb::Project p;
+  p.meshes.push_back({"man", cgal("man.off")});
+  p.sketch = session.sketch;
+  p.sketch.camera = session.camera;
+  p.guidedCurves = session.curves;
+  sb::ProjectFilter corr, lme;
+  corr.id = "handles";
+  corr.type = "vtkSbContourCorrespondence";
+  corr.inputs = {{{"mesh", 0}}};
+  lme.id = "lme";
+  lme.type = "vtkSbLaplacianDeform";
+  lme.inputs = {{{"mesh", 0}}, {{"handles", 0}}};
+  p.filters = {corr, lme};
+  sb::saveProject(p, dir.file("t.sbproj"));
+  const CliRun fromProject = sketchbench("pipeline run " + dir.file("t.sbproj"), dir);
+  ASSERT_EQ(fromProject.status, 0) << fromProject.err;
+  const std::string graph = R"({"format": "sketchbench-pipeline", "version": 1, "nodes": [{"id": "mesh", "file": ")" + cgal("man.off") +
+                            R"("}, {"id": "handles", "filter": "vtkSbContourCorrespondence", "inputs": ["mesh"], "session": ")" + sessionFile +
+                            R"("}, {"id": "lme", "filter": "vtkSbLaplacianDeform", "inputs": ["mesh", "handles"]}]})";
+  const CliRun fromFile = sketchbench("pipeline run " + dir.write("g.json", graph), dir);
+  ASSERT_EQ(fromFile.status, 0) << fromFile.err;
+  const json a = json::parse(fromProject.out), b = json::parse(fromFile.out);
+  ASSERT_EQ(a["nodes"].size(), 2u);
+  EXPECT_GT(a["nodes"][0]["outputs"][0]["points"].get<int>(), 0); // handles
+  EXPECT_EQ(a["nodes"][0]["outputs"][0]["hash"], b["nodes"][0]["outputs"][0]["hash"]);
+  EXPECT_EQ(a["nodes"][1]["outputs"][0]["hash"], b["nodes"][1]["outputs"][0]["hash"]);
+
+  p.sketch.camera.reset();
+  sb::saveProject(p, dir.file("nocam.sbproj"));
+  const CliRun refused = sketchbench("pipeline run " + dir.file("nocam.sbproj"), dir);
+  EXPECT_EQ(refused.status, 6) << refused.err;
+  EXPECT_NE(refused.err.find("node 'handles': no sketch camera"), std::string::npos) << refused.err;
 }
 
 namespace {

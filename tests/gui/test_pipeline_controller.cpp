@@ -26,6 +26,7 @@
 #include "algorithms/core/file_util.h"
 #include "algorithms/core/project.h"
 #include "datasets/dataset_paths.h"
+#include "datasets/template_meshes.h"
 #include "workbench/app/commands.h"
 #include "workbench/app/document.h"
 #include "workbench/app/gui_main.h"
@@ -34,6 +35,9 @@
 #include "workbench/app/property_panel.h"
 #include "workbench/app/sketch_pane.h"
 #include "workbench/filters/pipeline_runner.h"
+#include "workbench/filters/template_pipeline.h"
+#include "workbench/filters/vtk_conversions.h"
+#include "algorithms/core/session.h"
 
 using namespace sb::app;
 
@@ -91,8 +95,8 @@ private slots:
   }
 
   // Filters > Add filter: the search narrows the list to what matches; a
-  // filter that reads a session is listed but unavailable, with the reason;
-  // Enter adds the match below the selected stage, and undo takes it away.
+  // filter whose input no stage gives is listed but unavailable, with the
+  // reason; Enter adds the match below the selected stage, and undo takes it away.
   void searchAddsTheFilterBelowTheSelectionAndUndoRemovesIt() {
     pc->browser()->setCurrentItem(pc->browser()->topLevelItem(0)->child(0)); // the mesh clean
     QDialog* d = pc->makeAddFilterDialog();
@@ -102,11 +106,11 @@ private slots:
     QTest::keyClicks(search, "occluding");
     QCOMPARE(offered(d, false), QStringList{"vtkSbOccludingContours"});
     search->clear();
-    QTest::keyClicks(search, "correspondence");
-    QCOMPARE(offered(d, false), QStringList{"vtkSbContourCorrespondence"});
-    QVERIFY(offered(d, true).isEmpty()); // it reads a template session
-    QVERIFY(pc->unavailableReason("vtkSbContourCorrespondence").find("session") != std::string::npos);
-    QVERIFY(pc->unavailableReason("vtkSbShapeFromShading").find("vtkImageData") != std::string::npos);
+    QTest::keyClicks(search, "shading");
+    QCOMPARE(offered(d, false), QStringList{"vtkSbShapeFromShading"});
+    QVERIFY(offered(d, true).isEmpty()); // it reads an image, and no stage gives one
+    QVERIFY(pc->unavailableReason("vtkSbShapeFromShading").find("needs a vtkImageData input") != std::string::npos);
+    QVERIFY(pc->unavailableReason("vtkSbContourCorrespondence").empty());
     search->clear();
     QTest::keyClicks(search, "zzzz");
     QVERIFY(offered(d, false).isEmpty());
@@ -290,6 +294,59 @@ private slots:
     broken([](nlohmann::json& j) { j["filters"][0]["inputs"] = {"vtkSbMeshClean-2"}; }, "cycle");
     broken([](nlohmann::json& j) { j["filters"][0]["inputs"] = {"mesh:1"}; }, "gives nothing");
     broken([](nlohmann::json& j) { j["filters"][0]["properties"]["MergeTolerance"] = "7"; }, "MergeTolerance");
+  }
+
+  // The template workflow as nodes (thesis 3.3.4-3.3.5): correspondence and
+  // LME read the document's session (its sketch, camera and guided contour)
+  // and give what `runTemplatePipeline` (sketchbench deform) gives for that
+  // session; a change of the sketch makes the session again, and a sketch
+  // with no stroke along the silhouette says so in the browser. The saved
+  // project runs headless to the same mesh.
+  void sessionNodesDeformAsTheTemplatePipelineDoes() {
+    std::string file;
+    for (const std::string& f : sb::shippedSessionFiles())
+      if (f.find("man_front_legs.json") != std::string::npos) file = f;
+    QVERIFY(!file.empty());
+    const sb::Session session = sb::loadSession(file);
+    sb::Sketch sketch = session.sketch;
+    sketch.camera = session.camera;
+    doc->setSketch(sketch);
+    doc->setGuidedCurves(session.curves);
+    QVERIFY(pc->addFilter("vtkSbContourCorrespondence", {{{"vtkSbMeshClean", 0}}}));
+    QVERIFY(pc->addFilter("vtkSbLaplacianDeform", {{{"vtkSbMeshClean", 0}}, {{"vtkSbContourCorrespondence", 0}}}));
+    const int lme = doc->stageIndex("vtkSbLaplacianDeform");
+    auto* out = vtkPolyData::SafeDownCast(doc->stageOutput(lme));
+    QVERIFY(out && out->GetNumberOfPoints() == doc->sourceMesh().vertexCount());
+    QVERIFY2(doc->pipeline()[static_cast<std::size_t>(lme)].problem.empty(), doc->pipeline()[static_cast<std::size_t>(lme)].problem.c_str());
+    const sb::TriMesh shown = sb::fromPolyData(out);
+    const sb::TemplatePipelineRun cli = sb::runTemplatePipeline(doc->displayedTriMesh(), session);
+    QCOMPARE(shown.vertexCount(), cli.mesh.vertexCount());
+    QVERIFY2((shown.V - cli.mesh.V).cwiseAbs().maxCoeff() < 1e-9, "the graph's LME and the template pipeline's differ");
+    QVERIFY((shown.V - doc->sourceMesh().V).norm() > 1e-3); // it moved the legs
+    // The deformed man beside the modelling mesh; the handles it reads were hidden when it was added.
+    QCOMPARE(pc->stageActorCount(), 1);
+    QVERIFY(!doc->pipeline()[static_cast<std::size_t>(doc->stageIndex("vtkSbContourCorrespondence"))].visible);
+
+    // Headless, from the saved project: the same mesh.
+    QTemporaryDir dir;
+    const QString path = dir.filePath("template.sbproj");
+    QVERIFY(w->saveProjectAs(path));
+    const sb::Project project = sb::loadProject(path.toStdString());
+    sb::PipelineRunner runner(sb::pipelineOfProject(project), &project);
+    runner.run();
+    QCOMPARE(sb::geometryHash(runner.output("vtkSbLaplacianDeform")), sb::geometryHash(out));
+
+    // No stroke left: the session cannot be made, and the browser says why.
+    sb::Sketch empty = sketch;
+    empty.strokes.clear();
+    doc->setSketch(empty);
+    doc->setGuidedCurves({});
+    QTreeWidgetItem* item = itemOfStage(pc->browser(), doc->stageIndex("vtkSbContourCorrespondence"));
+    QVERIFY2(item->text(2).contains("not run: no stroke lies along"), qPrintable(item->text(2)));
+    // The sketch back: deformed again.
+    doc->setSketch(sketch);
+    doc->setGuidedCurves(session.curves);
+    QCOMPARE(sb::geometryHash(doc->stageOutput(lme)), sb::geometryHash(runner.output("vtkSbLaplacianDeform")));
   }
 
   void cleanup() {

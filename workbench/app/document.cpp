@@ -12,6 +12,7 @@
 #include "algorithms/core/error.h"
 #include "workbench/filters/image_io.h"
 #include "workbench/filters/mesh_io.h"
+#include "workbench/filters/pipeline_runner.h"
 #include "workbench/filters/pipeline_util.h"
 #include "workbench/filters/vtk_conversions.h"
 
@@ -53,9 +54,9 @@ PipelineStage Document::makeStage(const std::string& type) const {
   PipelineStage st;
   st.type = type;
   st.algorithm = info.create();
-  if (dynamic_cast<sb::SessionConsumer*>(st.algorithm.Get()))
-    throw sb::Error(sb::ErrorCode::InvalidArgument,
-                    d.displayName + " reads a template session: the Template workspace runs it (Deform to sketch, Model from sketch)");
+  st.readsSession = dynamic_cast<sb::SessionConsumer*>(st.algorithm.Get()) != nullptr;
+  if (st.readsSession && (d.inputs.empty() || d.inputs[0].dataType != "vtkPolyData"))
+    throw sb::Error(sb::ErrorCode::InvalidArgument, d.displayName + " reads a session but no mesh to make it on");
   st.provider = &sb::propertiesOf(st.algorithm);
   st.inPorts = d.inputs;
   st.outPorts = d.outputs;
@@ -201,7 +202,46 @@ vtkAlgorithmOutput* Document::portOf(const sb::PipelineLink& link) const {
   return nullptr;
 }
 
+void Document::sessionInputsChanged() {
+  ++sessionGeneration_;
+  // What reads the session shows something else now.
+  if (readsSession()) emit meshChanged(false);
+}
+
+bool Document::readsSession() const {
+  return std::any_of(stages_.begin(), stages_.end(), [](const PipelineStage& st) { return st.readsSession && st.enabled; });
+}
+
+void Document::prepareSessions() {
+  if (preparedGeneration_ == sessionGeneration_) return;
+  preparedGeneration_ = sessionGeneration_;
+  // Upstream first: a session stage's input may itself come through one.
+  std::vector<int> done(stages_.size(), 0);
+  const std::function<void(int, int)> visit = [&](int i, int depth) {
+    if (done[static_cast<std::size_t>(i)] || depth > static_cast<int>(stages_.size())) return;
+    done[static_cast<std::size_t>(i)] = 1;
+    PipelineStage& st = stages_[static_cast<std::size_t>(i)];
+    for (const auto& port : st.inputs)
+      for (const auto& l : port)
+        if (const int up = stageIndex(l.node); up >= 0) visit(up, depth + 1);
+    if (!st.readsSession) return;
+    st.problem.clear();
+    try {
+      sb::Project p;
+      p.sketch = project_.sketch;
+      p.guidedCurves = guidedCurves_;
+      p.jointPairs = jointPairs_;
+      sb::setProjectSession(st.algorithm, p);
+    } catch (const std::exception& e) {
+      st.problem = e.what();
+      dynamic_cast<sb::SessionConsumer*>(st.algorithm.Get())->SetSession(sb::Session{}); // not the last one's
+    }
+  };
+  for (std::size_t i = 0; i < stages_.size(); ++i) visit(static_cast<int>(i), 0);
+}
+
 void Document::rebuildPipeline() {
+  ++sessionGeneration_; // the meshes the sessions are made on may differ now
   for (auto& st : stages_)
     for (int p = 0; p < st.algorithm->GetNumberOfInputPorts(); ++p) {
       st.algorithm->RemoveAllInputConnections(p);
@@ -241,6 +281,7 @@ void Document::setResultStage(const std::string& id) {
 }
 
 vtkDataObject* Document::stageOutput(int stage, int port) {
+  prepareSessions();
   PipelineStage& st = stages_.at(static_cast<std::size_t>(stage));
   vtkAlgorithmOutput* out = portOf({st.id, port});
   if (!out) return nullptr;
@@ -264,7 +305,10 @@ sb::TriMesh Document::displayedTriMesh() {
   return sb::fromPolyData(pd);
 }
 
-void Document::pipelineChanged() { emit meshChanged(false); }
+void Document::pipelineChanged() {
+  ++sessionGeneration_; // a property upstream may change the mesh a session is made on
+  emit meshChanged(false);
+}
 
 sb::TriMesh Document::readMesh(const QString& path) { return sb::readMesh(path.toStdString()); }
 
@@ -281,6 +325,7 @@ void Document::setMesh(const sb::TriMesh& mesh, const QString& name, const QStri
 
 void Document::addStroke(const sb::Stroke& stroke) {
   project_.sketch.strokes.push_back(stroke);
+  sessionInputsChanged();
   emit sketchChanged();
 }
 
@@ -288,6 +333,7 @@ void Document::insertStroke(int index, const sb::Stroke& stroke) {
   auto& s = project_.sketch.strokes;
   index = std::clamp(index, 0, static_cast<int>(s.size()));
   s.insert(s.begin() + index, stroke);
+  sessionInputsChanged();
   emit sketchChanged();
 }
 
@@ -297,12 +343,14 @@ sb::Stroke Document::removeStroke(int index) {
     throw sb::Error(sb::ErrorCode::InvalidArgument, "no stroke " + std::to_string(index));
   sb::Stroke removed = s[static_cast<std::size_t>(index)];
   s.erase(s.begin() + index);
+  sessionInputsChanged();
   emit sketchChanged();
   return removed;
 }
 
 void Document::setSketch(const sb::Sketch& sketch) {
   project_.sketch = sketch;
+  sessionInputsChanged();
   emit sketchChanged();
 }
 
@@ -318,6 +366,7 @@ void Document::setBoxes(std::vector<sb::BoxPart> boxes) {
 
 void Document::setGuidedCurves(std::vector<sb::SessionCurve> curves) {
   guidedCurves_ = std::move(curves);
+  sessionInputsChanged();
   emit guidedCurvesChanged();
 }
 

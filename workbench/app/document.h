@@ -42,6 +42,8 @@ struct PipelineStage {
   std::vector<std::vector<sb::PipelineLink>> inputs;
   bool enabled = true; // false: bypassed (only for filters whose output is their input's type)
   bool visible = true; // shown in the 3D view
+  bool readsSession = false; // a SessionConsumer: given the document's template session
+  std::string problem; // why it gives nothing now ("" = it runs), e.g. a session that cannot be made
   bool bypassable() const;
 };
 
@@ -97,7 +99,10 @@ public:
   void setPrimitives(std::vector<sb::ProjectPrimitive> primitives);
   // The joint pairs of the skeleton step ("BONE:tail" <-> a name of sketch().joints).
   const std::vector<sb::JointPair>& jointPairs() const { return jointPairs_; }
-  void setJointPairs(std::vector<sb::JointPair> pairs) { jointPairs_ = std::move(pairs); }
+  void setJointPairs(std::vector<sb::JointPair> pairs) {
+    jointPairs_ = std::move(pairs);
+    sessionInputsChanged();
+  }
   static sb::TriMesh readMesh(const QString& path); // validating reader
   // The pipeline's output (what the 3D view shows and "export" writes).
   vtkPolyData* displayedMesh();
@@ -108,7 +113,10 @@ public:
   const std::vector<PipelineStage>& pipeline() const { return stages_; }
   int stageIndex(const std::string& id) const; // -1: none
   // A new stage of a registered filter with a free id (its inputs still empty).
-  // Filters that read a template session are refused: the Template workspace runs them.
+  // A filter that reads a template session (correspondence, skeleton step,
+  // model from sketch) gets the document's: the sketch and its camera, the
+  // guided contours (drawn, or found along the silhouette of the mesh the
+  // stage reads) and the joint pairs, made again whenever they change.
   PipelineStage makeStage(const std::string& type) const;
   // Why `inputs` cannot feed `stage` ("" = they can): port counts and data
   // types, links to nodes that exist, and no cycle.
@@ -147,6 +155,10 @@ private:
   static std::string inputProblemIn(const std::vector<PipelineStage>& stages, const PipelineStage& stage,
                                     const std::vector<std::vector<sb::PipelineLink>>& inputs);
   std::string defaultResult() const; // the last enabled mesh stage reading the mesh
+  void sessionInputsChanged(); // the sketch, guided contours, joint pairs or mesh: sessions are made again
+  void prepareSessions();      // gives each session stage its session (when stale), upstream first
+  bool readsSession() const;   // some stage reads the document's session
+  unsigned sessionGeneration_ = 1, preparedGeneration_ = 0;
 
   sb::Project project_;
   std::vector<sb::SessionCurve> guidedCurves_;

@@ -804,29 +804,11 @@ bool MainWindow::useViewAsSketchCamera() {
 }
 
 sb::Session MainWindow::sessionFromSketch(const sb::TriMesh& mesh) {
-  const sb::Sketch& sk = doc_->sketch();
-  if (!sk.camera) throw sb::Error(sb::ErrorCode::InvalidSketch, "no sketch camera: use Template > Sketch in this view first");
-  sb::Session session;
-  session.camera = *sk.camera;
-  session.sketch = sk;
-  QStringList skipped;
-  for (int i = 0; i < static_cast<int>(sk.strokes.size()); ++i) {
-    const auto drawn = std::find_if(doc_->guidedCurves().begin(), doc_->guidedCurves().end(),
-                                    [i](const sb::SessionCurve& c) { return c.sketchStroke == i; });
-    if (drawn != doc_->guidedCurves().end()) {
-      session.curves.push_back(*drawn);
-      continue;
-    }
-    try {
-      session.curves.push_back(sb::guidedContourForStroke(mesh, session.camera, sk, i));
-    } catch (const sb::Error& e) {
-      skipped << QString::number(i + 1);
-    }
-  }
-  if (!skipped.isEmpty()) log(tr("strokes %1 are not near the silhouette and were not used").arg(skipped.join(", ")));
-  if (session.curves.empty())
-    throw sb::Error(sb::ErrorCode::InvalidSketch, "no stroke lies along the template's silhouette in the sketch camera");
-  session.jointPairs = doc_->jointPairs();
+  std::vector<int> skipped;
+  sb::Session session = sb::sessionForTemplate(mesh, doc_->sketch(), doc_->guidedCurves(), doc_->jointPairs(), &skipped);
+  QStringList numbers;
+  for (int i : skipped) numbers << QString::number(i + 1);
+  if (!numbers.isEmpty()) log(tr("strokes %1 are not near the silhouette and were not used").arg(numbers.join(", ")));
   return session;
 }
 

@@ -466,7 +466,8 @@ void PipelineController::refreshBrowser() {
     item->setCheckState(kShownColumn, st.visible ? Qt::Checked : Qt::Unchecked);
     if (st.enabled) {
       vtkDataObject* out = doc_->stageOutput(static_cast<int>(i));
-      item->setText(kOutputColumn, outputText(out));
+      item->setText(kOutputColumn, st.problem.empty() ? outputText(out) : tr("not run: %1").arg(q(st.problem)));
+      if (!st.problem.empty()) item->setToolTip(kOutputColumn, q(st.problem));
     } else {
       item->setText(kOutputColumn, tr("bypassed"));
     }

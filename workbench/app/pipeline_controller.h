@@ -48,8 +48,7 @@ public:
   QTreeWidget* browser() const { return browser_; }
   int selectedStage() const { return selected_; } // -1: the mesh or nothing
 
-  // Why `type` cannot be added now ("" = it can): a filter that reads a
-  // session, or an input no stage of the graph gives.
+  // Why `type` cannot be added now ("" = it can): an input no stage of the graph gives.
   std::string unavailableReason(const std::string& type) const;
   // The inputs a new `type` stage gets without asking: each port reads the
   // selected stage's (or the modelling mesh's) output of its type, else the

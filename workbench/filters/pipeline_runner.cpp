@@ -1,6 +1,7 @@
 #include "workbench/filters/pipeline_runner.h"
 
 #include <cstdint>
+#include <algorithm>
 #include <cstdio>
 #include <functional>
 #include <map>
@@ -25,6 +26,8 @@
 #include "workbench/filters/data_io.h"
 #include "workbench/filters/filter_registry.h"
 #include "workbench/filters/pipeline_util.h"
+#include "workbench/filters/vtk_conversions.h"
+#include "algorithms/correspondence/guided_contour.h"
 
 namespace sb {
 
@@ -34,7 +37,7 @@ Error inNode(const std::string& id, const Error& e) { return Error(e.code(), "no
 
 } // namespace
 
-PipelineRunner::PipelineRunner(PipelineGraph graph) : graph_(std::move(graph)) {
+PipelineRunner::PipelineRunner(PipelineGraph graph, const Project* project) : graph_(std::move(graph)), project_(project) {
   order_ = graph_.order();
   for (int i : order_) {
     const PipelineNode& n = graph_.nodes[static_cast<std::size_t>(i)];
@@ -70,10 +73,15 @@ PipelineRunner::PipelineRunner(PipelineGraph graph) : graph_(std::move(graph)) {
         }
       }
       auto* consumer = dynamic_cast<SessionConsumer*>(f.Get());
-      if (consumer && n.session.empty())
+      if (consumer && n.session.empty() && !project_)
         throw Error(ErrorCode::InvalidArgument, n.filter + " reads a template session: give the node a \"session\" file");
       if (!consumer && !n.session.empty()) throw Error(ErrorCode::InvalidArgument, n.filter + " reads no session");
-      if (consumer) consumer->SetSession(loadSession(n.session));
+      if (consumer && !n.session.empty()) consumer->SetSession(loadSession(n.session));
+      if (consumer && n.session.empty()) {
+        if (d.inputs.empty() || d.inputs[0].dataType != "vtkPolyData")
+          throw Error(ErrorCode::InvalidArgument, n.filter + " reads the project's session but has no mesh input to find its contours on");
+        projectSession_.push_back(n.id);
+      }
       algorithms_[n.id] = f;
     } catch (const Error& e) {
       throw inNode(n.id, e);
@@ -127,6 +135,13 @@ void PipelineRunner::run(const ProgressFn& progress) {
       cb->SetClientData(&watch);
       cb->SetCallback(&NodeProgress::onProgress);
       f->SetProgressText(nullptr); // no message left from an earlier run
+      if (std::find(projectSession_.begin(), projectSession_.end(), n.id) != projectSession_.end()) {
+        try {
+          setProjectSession(f, *project_);
+        } catch (const Error& e) {
+          throw inNode(n.id, e);
+        }
+      }
       const unsigned long tag = progress ? f->AddObserver(vtkCommand::ProgressEvent, cb) : 0;
       Timer t;
       try {
@@ -165,6 +180,18 @@ vtkDataObject* PipelineRunner::output(const std::string& id, int port) const {
 double PipelineRunner::milliseconds(const std::string& id) const {
   const auto it = ms_.find(id);
   return it == ms_.end() ? 0.0 : it->second;
+}
+
+void setProjectSession(vtkAlgorithm* filter, const Project& project) {
+  auto* consumer = dynamic_cast<SessionConsumer*>(filter);
+  if (!consumer) throw Error(ErrorCode::InvalidArgument, std::string(filter->GetClassName()) + " reads no session");
+  vtkAlgorithmOutput* in = filter->GetNumberOfInputConnections(0) > 0 ? filter->GetInputConnection(0, 0) : nullptr;
+  if (!in) throw Error(ErrorCode::InvalidArgument, std::string(filter->GetClassName()) + ": its mesh input is not connected");
+  vtkAlgorithm* producer = in->GetProducer();
+  updateOrThrow(producer, producer->GetClassName());
+  auto* pd = vtkPolyData::SafeDownCast(producer->GetOutputDataObject(in->GetIndex()));
+  if (!pd || pd->GetNumberOfPoints() == 0) throw Error(ErrorCode::InvalidMesh, "the template mesh is empty");
+  consumer->SetSession(sessionForTemplate(fromPolyData(pd), project.sketch, project.guidedCurves, project.jointPairs));
 }
 
 PipelineGraph pipelineOfProject(const Project& project) {

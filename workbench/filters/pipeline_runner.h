@@ -26,7 +26,11 @@ struct Project;
 
 class PipelineRunner {
 public:
-  explicit PipelineRunner(PipelineGraph graph);
+  // With a project, a filter that reads a template session and names no
+  // session file reads the project's: its sketch and camera, guided contours
+  // (those not drawn found along the template's silhouette in the node's
+  // input mesh, as the workbench does) and joint pairs, made when it runs.
+  explicit PipelineRunner(PipelineGraph graph, const Project* project = nullptr);
 
   // Updates every node in order. Reports before each node and, inside a
   // filter that reports progress (filterProgress), each of its updates, as the
@@ -47,6 +51,8 @@ private:
   std::vector<int> order_;
   std::map<std::string, vtkSmartPointer<vtkAlgorithm>> algorithms_;
   std::map<std::string, double> ms_;
+  const Project* project_ = nullptr;
+  std::vector<std::string> projectSession_; // the nodes that read the project's session
 };
 
 // A project's pipeline as a graph: its first mesh (node "mesh") and its
@@ -54,6 +60,11 @@ private:
 // reads its input 0). Throws sb::Error (InvalidArgument) when a filter reads
 // the mesh and the project has none.
 PipelineGraph pipelineOfProject(const Project& project);
+
+// Gives `filter` (a SessionConsumer) the project's template session made on
+// the mesh its input 0 gives now (sessionForTemplate). Throws sb::Error: no
+// sketch camera, no stroke along the silhouette, an empty mesh.
+void setProjectSession(vtkAlgorithm* filter, const Project& project);
 
 // A digest of a data object's points and cells (FNV-1a over coordinates and
 // connectivity) as 16 hex digits: two runs gave the same geometry when their

@@ -4,6 +4,7 @@
 // filter node's every output written to --out.
 #include <filesystem>
 #include <iostream>
+#include <optional>
 
 #include <vtkAlgorithm.h>
 #include <vtkDataObject.h>
@@ -21,8 +22,12 @@
 namespace sb::cli {
 namespace {
 
-sb::PipelineGraph loadGraph(const std::string& file) {
-  if (sb::fileExtension(file) == "sbproj") return sb::pipelineOfProject(sb::loadProject(file));
+// A pipeline file, or a project's graph (`project` then holds the project, whose session its session filters read).
+sb::PipelineGraph loadGraph(const std::string& file, std::optional<sb::Project>& project) {
+  if (sb::fileExtension(file) == "sbproj") {
+    project = sb::loadProject(file);
+    return sb::pipelineOfProject(*project);
+  }
   return sb::loadPipeline(file);
 }
 
@@ -65,12 +70,13 @@ public:
   bool parsed() const override { return sub_->parsed(); }
 
   int run(const RunContext&) override {
-    const sb::PipelineGraph graph = loadGraph(file_);
+    std::optional<sb::Project> project;
+    const sb::PipelineGraph graph = loadGraph(file_, project);
     if (show_->parsed()) {
       emit({{"pipeline", file_}, {"nodes", graphJson(graph)}}, "");
       return 0;
     }
-    sb::PipelineRunner runner(graph); // everything checked before anything runs
+    sb::PipelineRunner runner(graph, project ? &*project : nullptr); // everything checked before anything runs
     if (!outDir_.empty()) std::filesystem::create_directories(outDir_);
     const sb::ProgressFn progress = progress_ == "json" ? jsonProgress() : progress_ == "bar" ? stderrProgress() : interruptOnly();
     runner.run(progress);
