@@ -204,4 +204,19 @@ TriMesh boxMesh(const BoxSolution& box) {
   return m;
 }
 
+
+const ParamSchema<BoxInferenceParams>& boxInferenceSchema() {
+  using P = BoxInferenceParams;
+  static const ParamSchema<P> schema = [] {
+    ParamSchema<P> s("box inference", "thesis 5.3.1, eq 5.1-5.3");
+    s.flag("Fit", "Least-squares fit", +[](P& p) -> bool& { return p.fit; },
+           "fit the cuboid to all visible corners (sketched, noisy corners); off: the closed form alone")
+        .choiceOf("Solution", "Solution", {"answer", "alternative"},
+                  [](const P& p) { return std::string(p.useAlternative ? "alternative" : "answer"); },
+                  [](P& p, const std::string& v) { p.useAlternative = v == "alternative"; },
+                  "the proper-rotation answer, or its Necker reversal (labels mirrored G<->E, C<->A)");
+    return s;
+  }();
+  return schema;
+}
 } // namespace sb

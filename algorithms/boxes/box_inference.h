@@ -23,6 +23,7 @@
 
 #include <Eigen/Core>
 
+#include "algorithms/core/param_schema.h"
 #include "algorithms/core/tri_mesh.h"
 
 namespace sb {
@@ -38,6 +39,13 @@ struct BoxSolution {
   double depth = 0; // z of F in the view frame (px); a box sketched in a view starts at 0
   double residualPx = 0; // RMS distance of the box's projected corners to the given ones
 };
+
+// Box inference as vtkSbBoxInference publishes it.
+struct BoxInferenceParams {
+  bool fit = true;             // least squares over all visible corners (sketched, noisy corners); false: the closed form alone
+  bool useAlternative = false; // the Necker reversal instead of the answer
+};
+const ParamSchema<BoxInferenceParams>& boxInferenceSchema();
 
 struct BoxInference {
   BoxStatus status = BoxStatus::Ok;

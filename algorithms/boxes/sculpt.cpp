@@ -176,4 +176,17 @@ TriMesh stretchMesh(const TriMesh& mesh, const Eigen::Vector3d& faceNormal, doub
   return out;
 }
 
+
+const ParamSchema<SculptParams>& sculptSchema() {
+  using P = SculptParams;
+  static const ParamSchema<P> schema = [] {
+    ParamSchema<P> s("sketch sculpting", "thesis 5.3.2.2");
+    s.choice("Operation", "Operation", +[](P& p) -> std::string& { return p.operation; },
+             {"cut", "break", "join", "stretch", "bend", "extrude"}, "the sculpting operation (thesis 5.3.2.2)")
+        .real("Factor", "Stretch factor", +[](P& p) -> double& { return p.factor; }, 0.05, 20.0, "",
+              "stretch (> 1) or contract (< 1) along the stroke's direction");
+    return s;
+  }();
+  return schema;
+}
 } // namespace sb

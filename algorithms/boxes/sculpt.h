@@ -8,10 +8,18 @@
 
 #include <Eigen/Core>
 
+#include "algorithms/core/param_schema.h"
 #include "algorithms/core/polyline.h"
 #include "algorithms/core/tri_mesh.h"
 
 namespace sb {
+
+// A sculpting operation as vtkSbBoxSculpt publishes it (thesis 5.3.2.2).
+struct SculptParams {
+  std::string operation = "cut"; // cut | break | join | stretch | bend | extrude
+  double factor = 1.25;          // stretch (> 1) or contract (< 1) along the stroke's direction
+};
+const ParamSchema<SculptParams>& sculptSchema();
 
 struct CutPlane {
   Eigen::Vector3d point = Eigen::Vector3d::Zero();

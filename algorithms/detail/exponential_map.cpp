@@ -116,4 +116,18 @@ ExponentialMap discreteExponentialMap(const TriMesh& mesh, int seed, const ExpMa
   return m;
 }
 
+
+const ParamSchema<ExpMapOptions>& exponentialMapSchema() {
+  using P = ExpMapOptions;
+  static const ParamSchema<P> schema = [] {
+    ParamSchema<P> s("discrete exponential map", "Schmidt et al. 2006; thesis 4.3.2.2");
+    s.integer("Seed", "Seed vertex", +[](P& p) -> int& { return p.seed; }, 0, 2147483647, "", "the map's origin")
+        .real("Radius", "Radius", +[](P& p) -> double& { return p.map.radius; }, 0, 1e9, "mesh units",
+              "Dijkstra radius of the map; 0 = the seed's whole component")
+        .real("RescaleTolerance", "Rescale tolerance", +[](P& p) -> double& { return p.map.rescaleTolerance; }, 0, 100, "",
+              "| |u|^2 / d^2 - 1 | above which u is rescaled to the Dijkstra distance d");
+    return s;
+  }();
+  return schema;
+}
 } // namespace sb

@@ -17,6 +17,7 @@
 
 #include <Eigen/Core>
 
+#include "algorithms/core/param_schema.h"
 #include "algorithms/core/tri_mesh.h"
 
 namespace sb {
@@ -26,6 +27,13 @@ struct ExpMapParams {
   double rescaleTolerance = 0.75;                  // | |u|^2 / d^2 - 1 | above which u is rescaled to d
   Eigen::Vector3d seedTangent = Eigen::Vector3d::Zero(); // direction of the u axis; zero: towards the seed's first neighbour
 };
+
+// A map as vtkSbExponentialMap publishes it: its seed vertex and parameters.
+struct ExpMapOptions {
+  int seed = 0;
+  ExpMapParams map;
+};
+const ParamSchema<ExpMapOptions>& exponentialMapSchema();
 
 struct ExponentialMap {
   int seed = -1;

@@ -261,4 +261,55 @@ BaseMeshResult unionMeshes(const std::vector<TriMesh>& meshes, const std::vector
   return out;
 }
 
+
+const ParamSchema<CylinderStrokeParams>& cylinderStrokeSchema() {
+  using P = CylinderStrokeParams;
+  static const ParamSchema<P> schema = [] {
+    ParamSchema<P> s("generalized cylinder from a stroke", "thesis 4.3.1.1, eq 4.1-4.3");
+    s.real("Radius", "Radius", +[](P& p) -> double& { return p.radius; }, 0.01, 1e5, "px", "the circular section's radius")
+        .integer("ControlPoints", "Spine control points", +[](P& p) -> int& { return p.controlPoints; }, 4, 64, "",
+                 "control points of the spine's least-squares B-spline")
+        .integer("Subdivisions", "Subdivision level", +[](P& p) -> int& { return p.cylinder.subdivisions; }, 0, 5, "",
+                 "rings along the spine: (controls - 1) x 2^level + 1", "thesis Fig. 52")
+        .integer("SectionPoints", "Section points", +[](P& p) -> int& { return p.cylinder.sectionPoints; }, 3, 256, "",
+                 "vertices per cross-section")
+        .integer("CapRings", "Cap rings", +[](P& p) -> int& { return p.cylinder.capRings; }, 2, 64, "",
+                 "rings of each end cap (x 2^min(level, 2) / 2)")
+        .flag("Caps", "End caps", +[](P& p) -> bool& { return p.cylinder.caps; }, "closed, tangent-continuous shrinking end caps");
+    return s;
+  }();
+  return schema;
+}
+
+const ParamSchema<EllipsoidParams>& ellipsoidSchema() {
+  using P = EllipsoidParams;
+  static const ParamSchema<P> schema = [] {
+    ParamSchema<P> s("ellipsoid", "thesis 4.3.1.2, eq 4.4");
+    s.real("A", "Semi-axis a (x)", +[](P& p) -> double& { return p.semiAxes.x(); }, 1e-6, 1e6, "", "semi-axis along x", "eq 4.4")
+        .real("B", "Semi-axis b (y)", +[](P& p) -> double& { return p.semiAxes.y(); }, 1e-6, 1e6, "", "semi-axis along y", "eq 4.4")
+        .real("C", "Semi-axis c (z)", +[](P& p) -> double& { return p.semiAxes.z(); }, 1e-6, 1e6, "", "semi-axis along z", "eq 4.4")
+        .real("CentreX", "Centre x", +[](P& p) -> double& { return p.centre.x(); }, -1e6, 1e6, "", "centre, x")
+        .real("CentreY", "Centre y", +[](P& p) -> double& { return p.centre.y(); }, -1e6, 1e6, "", "centre, y")
+        .real("CentreZ", "Centre z", +[](P& p) -> double& { return p.centre.z(); }, -1e6, 1e6, "", "centre, z")
+        .integer("Rings", "Rings", +[](P& p) -> int& { return p.rings; }, 2, 1024, "", "latitude rings of the UV sphere")
+        .integer("Segments", "Segments", +[](P& p) -> int& { return p.segments; }, 3, 2048, "", "meridians of the UV sphere");
+    return s;
+  }();
+  return schema;
+}
+
+const ParamSchema<BoxPrimitiveParams>& boxPrimitiveSchema() {
+  using P = BoxPrimitiveParams;
+  static const ParamSchema<P> schema = [] {
+    ParamSchema<P> s("box", "thesis 4.3.1.2");
+    s.real("LengthX", "Edge length x", +[](P& p) -> double& { return p.lengths.x(); }, 1e-6, 1e6, "", "edge length along x")
+        .real("LengthY", "Edge length y", +[](P& p) -> double& { return p.lengths.y(); }, 1e-6, 1e6, "", "edge length along y")
+        .real("LengthZ", "Edge length z", +[](P& p) -> double& { return p.lengths.z(); }, 1e-6, 1e6, "", "edge length along z")
+        .real("CentreX", "Centre x", +[](P& p) -> double& { return p.centre.x(); }, -1e6, 1e6, "", "centre, x")
+        .real("CentreY", "Centre y", +[](P& p) -> double& { return p.centre.y(); }, -1e6, 1e6, "", "centre, y")
+        .real("CentreZ", "Centre z", +[](P& p) -> double& { return p.centre.z(); }, -1e6, 1e6, "", "centre, z");
+    return s;
+  }();
+  return schema;
+}
 } // namespace sb

@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 
 #include "algorithms/core/bspline.h"
+#include "algorithms/core/param_schema.h"
 #include "algorithms/core/polyline.h"
 #include "algorithms/core/project.h"
 #include "algorithms/core/tri_mesh.h"
@@ -59,6 +60,28 @@ GeneralizedCylinder generalizedCylinder(const std::vector<Eigen::Vector3d>& cont
 // circular section of `radius` throughout.
 GeneralizedCylinder cylinderFromStroke(const Polyline2& strokePx, double radius, int controlPoints = 4,
                                        const GeneralizedCylinderParams& params = {});
+
+// A cylinder drawn as one stroke (vtkSbGeneralizedCylinder): the section's
+// radius, the spine's control points and the mesh's resolution.
+struct CylinderStrokeParams {
+  double radius = 10;     // px of the view
+  int controlPoints = 4;  // of the spine's least-squares cubic B-spline
+  GeneralizedCylinderParams cylinder;
+};
+const ParamSchema<CylinderStrokeParams>& cylinderStrokeSchema();
+
+// The ellipsoid and box primitives as filters publish them (thesis 4.3.1.2).
+struct EllipsoidParams {
+  Eigen::Vector3d semiAxes = Eigen::Vector3d::Ones();
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  int rings = 16, segments = 32;
+};
+const ParamSchema<EllipsoidParams>& ellipsoidSchema();
+struct BoxPrimitiveParams {
+  Eigen::Vector3d lengths = Eigen::Vector3d::Ones();
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+};
+const ParamSchema<BoxPrimitiveParams>& boxPrimitiveSchema();
 
 // The ellipsoid x^2/a^2 + y^2/b^2 + z^2/c^2 = 1 (eq 4.4) centred at the origin,
 // a UV sphere with `rings` latitude rings (>= 2) and `segments` meridians (>= 3).

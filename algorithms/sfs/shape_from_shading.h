@@ -144,6 +144,13 @@ namespace sb {
 // does), two triangles per 2 x 2 block of mask pixels, facing +z. An open
 // surface (a relief to transfer, not a solid). Throws sb::Error for an empty mask.
 TriMesh reliefMesh(const cv::Mat& height, const cv::Mat& mask, double heightScale = 1.0);
+// The relief mesh as vtkSbReliefMesh publishes it: the height scale and a
+// quadric-decimation target.
+struct ReliefMeshParams {
+  double heightScale = 1;
+  int targetTriangles = 0; // 0: the full grid
+};
+const ParamSchema<ReliefMeshParams>& reliefMeshSchema();
 
 // A height map as an 8-bit picture: the mask's range stretched to 1..255, 0 outside.
 cv::Mat heightPreview(const cv::Mat& height, const cv::Mat& mask);

@@ -109,4 +109,17 @@ Session withAutomaticJointPairs(const Session& session, const std::vector<Bone>&
   return out;
 }
 
+
+const ParamSchema<SkeletonStepParams>& skeletonStepSchema() {
+  using P = SkeletonStepParams;
+  static const ParamSchema<P> schema = [] {
+    ParamSchema<P> s("skeleton step", "thesis 3.3.5.1");
+    s.choiceOf("Joints", "Joint pairs", {"session", "auto"},
+               [](const P& p) { return std::string(p.automaticJoints ? "auto" : "session"); },
+               [](P& p, const std::string& v) { p.automaticJoints = v == "auto"; },
+               "the session's joint pairs, or pairs proposed from the sketch's skeleton (thesis 3.3.5.1)");
+    return s;
+  }();
+  return schema;
+}
 } // namespace sb

@@ -13,11 +13,18 @@
 #include <Eigen/Core>
 
 #include "algorithms/core/camera.h"
+#include "algorithms/core/param_schema.h"
 #include "algorithms/core/session.h"
 #include "algorithms/skeleton/skeleton.h"
 #include "algorithms/skeleton/sketch_skeleton.h"
 
 namespace sb {
+
+// The skeleton step as vtkSbSkeletonDeform publishes it (thesis 3.3.5.1).
+struct SkeletonStepParams {
+  bool automaticJoints = false; // joint pairs proposed from the sketch's skeleton instead of the session's
+};
+const ParamSchema<SkeletonStepParams>& skeletonStepSchema();
 
 struct TemplateJoint {
   std::string key;        // "BONE:tail", or "BONE:head" for a root's head

@@ -55,7 +55,10 @@ TEST(Cli, DocsMethodsParameterTablesAreTheGeneratedOnes) {
       {"vtkSbMeanValueDeform", "mean-value-encoding.md"}, {"vtkSbArapDeform", "arap.md"},
       {"vtkSbModelFromSketch", "model-from-sketch.md"}, {"vtkSbOccludingContours", "occluding-contours.md"},
       {"vtkSbSuggestiveContours", "occluding-contours.md"}, {"vtkSbDetailTransfer", "detail-transfer.md"},
-      {"vtkSbLineOfAction", "line-of-action.md"}};
+      {"vtkSbLineOfAction", "line-of-action.md"}, {"vtkSbGeneralizedCylinder", "primitives.md"},
+      {"vtkSbEllipsoid", "primitives.md"}, {"vtkSbBox", "primitives.md"}, {"vtkSbExponentialMap", "detail-transfer.md"},
+      {"vtkSbReliefMesh", "shape-from-shading.md"}, {"vtkSbBoxInference", "box-inference.md"},
+      {"vtkSbBoxSculpt", "sculpting.md"}, {"vtkSbSkeletonDeform", "skeleton.md"}};
   std::map<std::string, std::string> found; // filter -> page
   const std::string close = "<!-- /filters -->";
   for (const auto& e : fs::recursive_directory_iterator(std::string(SB_SOURCE_DIR) + "/docs/methods")) {

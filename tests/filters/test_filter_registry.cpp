@@ -8,12 +8,17 @@
 #include <gtest/gtest.h>
 #include <vtkAlgorithm.h>
 
+#include "algorithms/boxes/box_inference.h"
 #include "algorithms/boxes/line_of_action.h"
+#include "algorithms/boxes/sculpt.h"
 #include "algorithms/contours/occluding_contours.h"
 #include "algorithms/contours/suggestive_contours.h"
 #include "algorithms/core/camera.h"
 #include "algorithms/core/mesh_validation.h"
 #include "algorithms/detail/detail_transfer.h"
+#include "algorithms/detail/exponential_map.h"
+#include "algorithms/primitives/primitives.h"
+#include "algorithms/skeleton/joint_pairing.h"
 #include "algorithms/deformation/model_from_sketch.h"
 #include "algorithms/deformation/template_deformation.h"
 #include "algorithms/sfs/shape_from_shading.h"
@@ -97,6 +102,19 @@ TEST(FilterRegistry, EveryFilterWithASchemaPublishesItAtTheParamsDefaults) {
   append(expected["vtkSbSuggestiveContours"], suggestiveContourSchema());
   append(expected["vtkSbDetailTransfer"], detailTransferSchema());
   append(expected["vtkSbLineOfAction"], lineOfActionSchema());
+  append(expected["vtkSbGeneralizedCylinder"], cylinderStrokeSchema());
+  append(expected["vtkSbEllipsoid"], ellipsoidSchema());
+  append(expected["vtkSbBox"], boxPrimitiveSchema());
+  append(expected["vtkSbExponentialMap"], exponentialMapSchema());
+  append(expected["vtkSbReliefMesh"], reliefMeshSchema());
+  append(expected["vtkSbBoxInference"], boxInferenceSchema());
+  append(expected["vtkSbBoxSculpt"], sculptSchema());
+  append(expected["vtkSbSkeletonDeform"], skeletonStepSchema());
+  // Every filter with parameters publishes a schema: none declares its table by hand.
+  for (const FilterInfo& info : filterRegistry())
+    if (!describeFilter(info).properties.empty()) {
+      EXPECT_TRUE(expected.count(info.name)) << info.name << " has no schema";
+    }
   for (const auto& [name, specs] : expected) {
     const FilterDescription d = describeFilter(findFilter(name));
     ASSERT_EQ(d.properties.size(), specs.size()) << name;

@@ -14,25 +14,18 @@ vtkStandardNewMacro(vtkSbBox);
 
 vtkSbBox::vtkSbBox() {
   this->SetNumberOfInputPorts(0);
-  const char* axes[3] = {"X", "Y", "Z"};
-  for (int k = 0; k < 3; ++k) {
-    this->Table.addDouble(std::string("Length") + axes[k], std::string("Edge length ") + axes[k], 1e-6, 1e6, 1, "", "",
-                          [this, k] { return this->Lengths[k]; }, [this, k](double v) { this->Lengths[k] = v, this->Modified(); });
-    this->Table.addDouble(std::string("Centre") + axes[k], std::string("Centre ") + axes[k], -1e6, 1e6, 0, "", "",
-                          [this, k] { return this->Centre[k]; }, [this, k](double v) { this->Centre[k] = v, this->Modified(); });
-  }
+  this->Table.addSchema(sb::boxPrimitiveSchema(), &this->Params, [this] { this->Modified(); });
 }
 
 void vtkSbBox::PrintSelf(ostream& os, vtkIndent indent) {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Lengths: " << this->Lengths[0] << " " << this->Lengths[1] << " " << this->Lengths[2] << "\n";
+  for (const auto& s : this->Table.specs()) os << indent << s.name << ": " << sb::toString(this->Table.get(s.name)) << "\n";
 }
 
 int vtkSbBox::RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector* out) {
   vtkPolyData* output = vtkPolyData::GetData(out);
   try {
-    output->ShallowCopy(sb::toPolyData(sb::boxPrimitive(Eigen::Vector3d(this->Centre[0], this->Centre[1], this->Centre[2]),
-                                                        Eigen::Vector3d(this->Lengths[0], this->Lengths[1], this->Lengths[2]))));
+    output->ShallowCopy(sb::toPolyData(sb::boxPrimitive(this->Params.centre, this->Params.lengths)));
   } catch (const sb::Error& e) {
     return sb::failRequest(this, e);
   }

@@ -4,6 +4,7 @@
 // lengths centred at Centre.
 #include <vtkPolyDataAlgorithm.h>
 
+#include "algorithms/primitives/primitives.h"
 #include "workbench/filters/property_table.h"
 
 class vtkSbBox : public vtkPolyDataAlgorithm, public sb::PropertyProvider {
@@ -22,6 +23,6 @@ protected:
 private:
   vtkSbBox(const vtkSbBox&) = delete;
   void operator=(const vtkSbBox&) = delete;
-  double Lengths[3] = {1, 1, 1}, Centre[3] = {0, 0, 0};
+  sb::BoxPrimitiveParams Params; // behind the property table (sb::boxPrimitiveSchema())
   sb::PropertyTable Table;
 };

@@ -17,19 +17,12 @@
 vtkStandardNewMacro(vtkSbBoxInference);
 
 vtkSbBoxInference::vtkSbBoxInference() {
-  this->Table
-      .addBool("Fit", "Least-squares fit", true,
-               "fit the cuboid to all visible corners (sketched, noisy corners); off: the closed form alone",
-               [this] { return this->GetFit(); }, [this](bool v) { this->SetFit(v); })
-      .addEnum("Solution", "Solution", {"answer", "alternative"}, "answer",
-               "the proper-rotation answer, or its Necker reversal (labels mirrored G<->E, C<->A)",
-               [this] { return std::string(this->GetUseAlternative() ? "alternative" : "answer"); },
-               [this](const std::string& v) { this->SetUseAlternative(v == "alternative"); });
+  this->Table.addSchema(sb::boxInferenceSchema(), &this->Params, [this] { this->Modified(); });
 }
 
 void vtkSbBoxInference::PrintSelf(ostream& os, vtkIndent indent) {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Fit: " << this->Fit << "\n" << indent << "UseAlternative: " << this->UseAlternative << "\n";
+  for (const auto& s : this->Table.specs()) os << indent << s.name << ": " << sb::toString(this->Table.get(s.name)) << "\n";
 }
 
 int vtkSbBoxInference::RequestData(vtkInformation*, vtkInformationVector** in, vtkInformationVector* out) {
@@ -47,8 +40,8 @@ int vtkSbBoxInference::RequestData(vtkInformation*, vtkInformationVector** in, v
       corners[c] = Eigen::Vector2d(p[0], p[1]);
     }
     const sb::BoxInference b = sb::inferBox(corners);
-    sb::BoxSolution s = this->UseAlternative ? b.alternative : b.answer;
-    if (this->Fit && corners.size() >= 6 && !this->UseAlternative) s = sb::fitBoxFromCorners(corners);
+    sb::BoxSolution s = this->Params.useAlternative ? b.alternative : b.answer;
+    if (this->Params.fit && corners.size() >= 6 && !this->Params.useAlternative) s = sb::fitBoxFromCorners(corners);
     output->ShallowCopy(sb::toPolyData(sb::boxMesh(s)));
     const auto add = [&](const char* name, std::initializer_list<double> values) { sb::addFieldValues(output, name, values); };
     const Eigen::Matrix3d& R = s.rotation;

@@ -10,6 +10,7 @@
 // answer or its Necker alternative).
 #include <vtkPolyDataAlgorithm.h>
 
+#include "algorithms/boxes/box_inference.h"
 #include "workbench/filters/property_table.h"
 
 class vtkSbBoxInference : public vtkPolyDataAlgorithm, public sb::PropertyProvider {
@@ -18,10 +19,11 @@ public:
   vtkTypeMacro(vtkSbBoxInference, vtkPolyDataAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  vtkSetMacro(Fit, bool);
-  vtkGetMacro(Fit, bool);
-  vtkSetMacro(UseAlternative, bool);
-  vtkGetMacro(UseAlternative, bool);
+  // sb::boxInferenceSchema(): "Fit" and "Solution" (answer | alternative).
+  void SetFit(bool fit) { this->Table.set("Fit", fit); }
+  bool GetFit() const { return this->Params.fit; }
+  void SetUseAlternative(bool alternative) { this->Table.set("Solution", std::string(alternative ? "alternative" : "answer")); }
+  bool GetUseAlternative() const { return this->Params.useAlternative; }
 
   sb::PropertyTable& properties() override { return this->Table; }
   std::string displayName() const override { return "Box inference"; }
@@ -31,8 +33,7 @@ protected:
   ~vtkSbBoxInference() override = default;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  bool Fit = true;
-  bool UseAlternative = false;
+  sb::BoxInferenceParams Params; // behind the property table
 
 private:
   vtkSbBoxInference(const vtkSbBoxInference&) = delete;

@@ -19,24 +19,12 @@ vtkStandardNewMacro(vtkSbBoxSculpt);
 
 vtkSbBoxSculpt::vtkSbBoxSculpt() {
   this->SetNumberOfInputPorts(3);
-  this->Table
-      .addEnum("Operation", "Operation", {"cut", "break", "join", "stretch", "bend", "extrude"}, "cut",
-               "the sculpting operation (thesis 5.3.2.2)", [this] { return this->Operation; },
-               [this](const std::string& v) {
-                 this->Operation = v;
-                 this->Modified();
-               })
-      .addDouble("Factor", "Stretch factor", 0.05, 20.0, 1.25, "", "stretch (> 1) or contract (< 1) along the stroke's direction",
-                 [this] { return this->Factor; },
-                 [this](double v) {
-                   this->Factor = v;
-                   this->Modified();
-                 });
+  this->Table.addSchema(sb::sculptSchema(), &this->Params, [this] { this->Modified(); });
 }
 
 void vtkSbBoxSculpt::PrintSelf(ostream& os, vtkIndent indent) {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Operation: " << this->Operation << "\n" << indent << "Factor: " << this->Factor << "\n";
+  for (const auto& s : this->Table.specs()) os << indent << s.name << ": " << sb::toString(this->Table.get(s.name)) << "\n";
 }
 
 int vtkSbBoxSculpt::FillInputPortInformation(int port, vtkInformation* info) {
@@ -52,7 +40,7 @@ int vtkSbBoxSculpt::RequestData(vtkInformation*, vtkInformationVector** in, vtkI
     if (!input) throw sb::Error(sb::ErrorCode::InvalidArgument, "box sculpt needs a mesh on input 0");
     const sb::TriMesh mesh = sb::fromPolyData(input);
     const std::vector<sb::Polyline2> strokes = sb::polylines2FromPolyData(vtkPolyData::GetData(in[1]));
-    const std::string& op = this->Operation;
+    const std::string& op = this->Params.operation;
     if (op != "join" && strokes.empty()) throw sb::Error(sb::ErrorCode::InvalidSketch, "box sculpt (" + op + "): no stroke on input 1");
     sb::Timer t;
     sb::TriMesh result;
@@ -65,7 +53,7 @@ int vtkSbBoxSculpt::RequestData(vtkInformation*, vtkInformationVector** in, vtkI
       const sb::Polyline2& s = strokes.back();
       if (s.points.size() < 2) throw sb::Error(sb::ErrorCode::InvalidSketch, "box sculpt (stretch): the stroke needs two points");
       const Eigen::Vector2d d = s.points.back() - s.points.front();
-      result = sb::stretchMesh(mesh, Eigen::Vector3d(d.x(), -d.y(), 0.0), this->Factor);
+      result = sb::stretchMesh(mesh, Eigen::Vector3d(d.x(), -d.y(), 0.0), this->Params.factor);
     } else if (op == "bend") {
       result = sb::bendMesh(mesh, strokes.back()).mesh;
     } else if (op == "extrude") {

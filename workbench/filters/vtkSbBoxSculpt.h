@@ -12,6 +12,8 @@
 
 #include <vtkPolyDataAlgorithm.h>
 
+#include "algorithms/boxes/sculpt.h"
+
 #include "workbench/filters/property_table.h"
 
 class vtkSbBoxSculpt : public vtkPolyDataAlgorithm, public sb::PropertyProvider {
@@ -31,7 +33,6 @@ protected:
 private:
   vtkSbBoxSculpt(const vtkSbBoxSculpt&) = delete;
   void operator=(const vtkSbBoxSculpt&) = delete;
-  std::string Operation = "cut";
-  double Factor = 1.25;
+  sb::SculptParams Params; // behind the property table (sb::sculptSchema())
   sb::PropertyTable Table;
 };

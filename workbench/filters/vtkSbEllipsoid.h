@@ -4,6 +4,7 @@
 // semi-axes centred at Centre. Field data: "ms".
 #include <vtkPolyDataAlgorithm.h>
 
+#include "algorithms/primitives/primitives.h"
 #include "workbench/filters/property_table.h"
 
 class vtkSbEllipsoid : public vtkPolyDataAlgorithm, public sb::PropertyProvider {
@@ -14,6 +15,10 @@ public:
 
   sb::PropertyTable& properties() override { return this->Table; }
   std::string displayName() const override { return "Ellipsoid"; }
+  // sb::ellipsoidSchema(): semi-axes, centre and the UV sphere's resolution.
+  sbPropertyMacro(A, double);
+  sbPropertyMacro(B, double);
+  sbPropertyMacro(C, double);
 
 protected:
   vtkSbEllipsoid();
@@ -22,7 +27,6 @@ protected:
 private:
   vtkSbEllipsoid(const vtkSbEllipsoid&) = delete;
   void operator=(const vtkSbEllipsoid&) = delete;
-  double A = 1, B = 1, C = 1, Centre[3] = {0, 0, 0};
-  int Rings = 16, Segments = 32;
+  sb::EllipsoidParams Params; // behind the property table (sb::ellipsoidSchema())
   sb::PropertyTable Table;
 };

@@ -19,16 +19,12 @@
 vtkStandardNewMacro(vtkSbExponentialMap);
 
 vtkSbExponentialMap::vtkSbExponentialMap() {
-  this->Table
-      .addInt("Seed", "Seed vertex", 0, 1LL << 40, 0, "", "the map's origin", [this] { return static_cast<long long>(this->Seed); },
-              [this](long long v) { this->Seed = static_cast<int>(v), this->Modified(); })
-      .addDouble("Radius", "Radius", 1e-9, 1e9, 1, "", "Dijkstra radius (mesh units)", [this] { return this->Radius; },
-                 [this](double v) { this->Radius = v, this->Modified(); });
+  this->Table.addSchema(sb::exponentialMapSchema(), &this->Params, [this] { this->Modified(); });
 }
 
 void vtkSbExponentialMap::PrintSelf(ostream& os, vtkIndent indent) {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Seed: " << this->Seed << " Radius: " << this->Radius << "\n";
+  for (const auto& s : this->Table.specs()) os << indent << s.name << ": " << sb::toString(this->Table.get(s.name)) << "\n";
 }
 
 int vtkSbExponentialMap::RequestData(vtkInformation*, vtkInformationVector** in, vtkInformationVector* out) {
@@ -37,9 +33,7 @@ int vtkSbExponentialMap::RequestData(vtkInformation*, vtkInformationVector** in,
     vtkPolyData* input = vtkPolyData::GetData(in[0]);
     const sb::TriMesh mesh = sb::fromPolyData(input);
     sb::Timer t;
-    sb::ExpMapParams p;
-    p.radius = this->Radius;
-    const sb::ExponentialMap m = sb::discreteExponentialMap(mesh, this->Seed, p);
+    const sb::ExponentialMap m = sb::discreteExponentialMap(mesh, this->Params.seed, this->Params.map);
     const double ms = t.milliseconds();
     output->ShallowCopy(sb::toPolyData(mesh));
     vtkNew<vtkDoubleArray> u, v, d;

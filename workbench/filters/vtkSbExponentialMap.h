@@ -6,6 +6,7 @@
 // coordinates. Field data: "rescaled", "mapped", "ms".
 #include <vtkPolyDataAlgorithm.h>
 
+#include "algorithms/detail/exponential_map.h"
 #include "workbench/filters/property_table.h"
 
 class vtkSbExponentialMap : public vtkPolyDataAlgorithm, public sb::PropertyProvider {
@@ -24,7 +25,6 @@ protected:
 private:
   vtkSbExponentialMap(const vtkSbExponentialMap&) = delete;
   void operator=(const vtkSbExponentialMap&) = delete;
-  int Seed = 0;
-  double Radius = 1;
+  sb::ExpMapOptions Params; // behind the property table (sb::exponentialMapSchema())
   sb::PropertyTable Table;
 };

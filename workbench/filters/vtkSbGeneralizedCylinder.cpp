@@ -1,7 +1,5 @@
 #include "workbench/filters/vtkSbGeneralizedCylinder.h"
 
-#include <type_traits>
-
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
 #include <vtkObjectFactory.h>
@@ -16,26 +14,12 @@
 vtkStandardNewMacro(vtkSbGeneralizedCylinder);
 
 vtkSbGeneralizedCylinder::vtkSbGeneralizedCylinder() {
-  const auto setter = [this](auto* field) {
-    return [this, field](auto v) {
-      *field = static_cast<std::remove_pointer_t<decltype(field)>>(v);
-      this->Modified();
-    };
-  };
-  this->Table
-      .addDouble("Radius", "Radius", 0.01, 1e5, 10, "px", "the circular section's radius",
-                 [this] { return this->Radius; }, setter(&this->Radius))
-      .addInt("ControlPoints", "Spine control points", 4, 64, 4, "", "control points of the spine's least-squares B-spline",
-              [this] { return static_cast<long long>(this->ControlPoints); }, setter(&this->ControlPoints))
-      .addInt("Subdivisions", "Subdivision level", 0, 5, 3, "", "rings along the spine: (controls - 1) x 2^level + 1 (Fig. 52)",
-              [this] { return static_cast<long long>(this->Subdivisions); }, setter(&this->Subdivisions))
-      .addInt("SectionPoints", "Section points", 3, 256, 16, "", "vertices per cross-section",
-              [this] { return static_cast<long long>(this->SectionPoints); }, setter(&this->SectionPoints));
+  this->Table.addSchema(sb::cylinderStrokeSchema(), &this->Params, [this] { this->Modified(); });
 }
 
 void vtkSbGeneralizedCylinder::PrintSelf(ostream& os, vtkIndent indent) {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Radius: " << this->Radius << "\n" << indent << "Subdivisions: " << this->Subdivisions << "\n";
+  for (const auto& s : this->Table.specs()) os << indent << s.name << ": " << sb::toString(this->Table.get(s.name)) << "\n";
 }
 
 int vtkSbGeneralizedCylinder::RequestData(vtkInformation*, vtkInformationVector** in, vtkInformationVector* out) {
@@ -43,11 +27,9 @@ int vtkSbGeneralizedCylinder::RequestData(vtkInformation*, vtkInformationVector*
   try {
     const std::vector<sb::Polyline2> strokes = sb::polylines2FromPolyData(vtkPolyData::GetData(in[0]));
     if (strokes.empty()) throw sb::Error(sb::ErrorCode::InvalidSketch, "generalized cylinder: no stroke on the input");
-    sb::GeneralizedCylinderParams p;
-    p.subdivisions = this->Subdivisions;
-    p.sectionPoints = this->SectionPoints;
     sb::Timer t;
-    const sb::GeneralizedCylinder c = sb::cylinderFromStroke(strokes.back(), this->Radius, this->ControlPoints, p);
+    const sb::GeneralizedCylinder c =
+        sb::cylinderFromStroke(strokes.back(), this->Params.radius, this->Params.controlPoints, this->Params.cylinder);
     output->ShallowCopy(sb::toPolyData(c.mesh));
     sb::addFieldValues(output, "rings", {static_cast<double>(c.spine.size())});
     sb::addFieldValues(output, "ms", {t.milliseconds()});

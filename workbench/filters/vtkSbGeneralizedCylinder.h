@@ -5,6 +5,7 @@
 // closed cylinder mesh (spine at depth 0). Field data: "rings", "ms".
 #include <vtkPolyDataAlgorithm.h>
 
+#include "algorithms/primitives/primitives.h"
 #include "workbench/filters/property_table.h"
 
 class vtkSbGeneralizedCylinder : public vtkPolyDataAlgorithm, public sb::PropertyProvider {
@@ -23,7 +24,6 @@ protected:
 private:
   vtkSbGeneralizedCylinder(const vtkSbGeneralizedCylinder&) = delete;
   void operator=(const vtkSbGeneralizedCylinder&) = delete;
-  double Radius = 10;
-  int ControlPoints = 4, Subdivisions = 3, SectionPoints = 16;
+  sb::CylinderStrokeParams Params; // behind the property table (sb::cylinderStrokeSchema())
   sb::PropertyTable Table;
 };

@@ -17,15 +17,12 @@
 vtkStandardNewMacro(vtkSbReliefMesh);
 
 vtkSbReliefMesh::vtkSbReliefMesh() {
-  this->Table.addDouble("HeightScale", "Height scale", 1e-6, 1e6, 1, "", "multiplies the heights",
-                        [this] { return this->HeightScale; }, [this](double v) { this->HeightScale = v, this->Modified(); });
-  this->Table.addInt("TargetTriangles", "Target triangles", 0, 1LL << 40, 0, "", "quadric decimation target (0: the full grid)",
-                     [this] { return this->TargetTriangles; }, [this](long long v) { this->TargetTriangles = v, this->Modified(); });
+  this->Table.addSchema(sb::reliefMeshSchema(), &this->Params, [this] { this->Modified(); });
 }
 
 void vtkSbReliefMesh::PrintSelf(ostream& os, vtkIndent indent) {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "HeightScale: " << this->HeightScale << "\n";
+  for (const auto& s : this->Table.specs()) os << indent << s.name << ": " << sb::toString(this->Table.get(s.name)) << "\n";
 }
 
 int vtkSbReliefMesh::FillInputPortInformation(int, vtkInformation* info) {
@@ -50,12 +47,12 @@ int vtkSbReliefMesh::RequestData(vtkInformation*, vtkInformationVector** in, vtk
       cv::Mat mm = sb::toMat(mi);
       mask = mm > 0;
     }
-    vtkSmartPointer<vtkPolyData> grid = sb::toPolyData(sb::reliefMesh(height, mask, this->HeightScale));
+    vtkSmartPointer<vtkPolyData> grid = sb::toPolyData(sb::reliefMesh(height, mask, this->Params.heightScale));
     const vtkIdType faces = grid->GetNumberOfPolys();
-    if (this->TargetTriangles > 0 && this->TargetTriangles < faces) {
+    if (this->Params.targetTriangles > 0 && this->Params.targetTriangles < faces) {
       vtkNew<vtkQuadricDecimation> dec;
       dec->SetInputData(grid);
-      dec->SetTargetReduction(1.0 - static_cast<double>(this->TargetTriangles) / static_cast<double>(faces));
+      dec->SetTargetReduction(1.0 - static_cast<double>(this->Params.targetTriangles) / static_cast<double>(faces));
       dec->Update();
       grid = dec->GetOutput();
     }

@@ -6,6 +6,7 @@
 // TargetTriangles by vtkQuadricDecimation when that is set (0: the full grid).
 #include <vtkPolyDataAlgorithm.h>
 
+#include "algorithms/sfs/shape_from_shading.h"
 #include "workbench/filters/property_table.h"
 
 class vtkSbReliefMesh : public vtkPolyDataAlgorithm, public sb::PropertyProvider {
@@ -24,7 +25,6 @@ protected:
 private:
   vtkSbReliefMesh(const vtkSbReliefMesh&) = delete;
   void operator=(const vtkSbReliefMesh&) = delete;
-  double HeightScale = 1;
-  long long TargetTriangles = 0;
+  sb::ReliefMeshParams Params; // behind the property table (sb::reliefMeshSchema())
   sb::PropertyTable Table;
 };

@@ -18,10 +18,7 @@
 vtkStandardNewMacro(vtkSbSkeletonDeform);
 
 vtkSbSkeletonDeform::vtkSbSkeletonDeform() {
-  this->Table.addEnum("Joints", "Joint pairs", {"session", "auto"}, "session",
-                      "the session's joint pairs, or pairs proposed from the sketch's skeleton (thesis 3.3.5.1)",
-                      [this] { return std::string(this->GetAutomaticJoints() ? "auto" : "session"); },
-                      [this](const std::string& v) { this->SetAutomaticJoints(v == "auto"); });
+  this->Table.addSchema(sb::skeletonStepSchema(), &this->Params, [this] { this->Modified(); });
 }
 
 void vtkSbSkeletonDeform::SetRig(const sb::Rig& rig) {
@@ -46,7 +43,7 @@ int vtkSbSkeletonDeform::RequestData(vtkInformation*, vtkInformationVector** in,
   try {
     sb::Timer t;
     this->UsedPairs.clear();
-    const bool apply = this->Session && (!this->Session->jointPairs.empty() || !this->Session->boneScales.empty() || this->AutomaticJoints);
+    const bool apply = this->Session && (!this->Session->jointPairs.empty() || !this->Session->boneScales.empty() || this->Params.automaticJoints);
     if (apply) {
       const sb::TriMesh mesh = sb::fromPolyData(input);
       if (!this->Rig && (!this->BuiltRig || this->BuiltRigTime < input->GetMTime())) {
@@ -54,7 +51,7 @@ int vtkSbSkeletonDeform::RequestData(vtkInformation*, vtkInformationVector** in,
         this->BuiltRigTime = input->GetMTime();
       }
       sb::Session session = *this->Session;
-      if (this->AutomaticJoints) session = sb::withAutomaticJointPairs(session, this->GetUsedRig()->bones);
+      if (this->Params.automaticJoints) session = sb::withAutomaticJointPairs(session, this->GetUsedRig()->bones);
       this->UsedPairs = session.jointPairs;
       output->ShallowCopy(sb::toPolyData(sb::skeletonDeform(mesh, *this->GetUsedRig(), session)));
     } else {

@@ -15,6 +15,7 @@
 
 #include "algorithms/core/session.h"
 #include "algorithms/skeleton/skeleton.h"
+#include "algorithms/skeleton/joint_pairing.h"
 #include "workbench/filters/property_table.h"
 
 class vtkSbSkeletonDeform : public vtkPolyDataAlgorithm, public sb::PropertyProvider, public sb::SessionConsumer {
@@ -26,8 +27,9 @@ public:
   void SetRig(const sb::Rig& rig);
   void SetSession(const sb::Session& session) override;
 
-  vtkSetMacro(AutomaticJoints, bool);
-  vtkGetMacro(AutomaticJoints, bool);
+  // sb::skeletonStepSchema(): "Joints" (session | auto).
+  void SetAutomaticJoints(bool automatic) { this->Table.set("Joints", std::string(automatic ? "auto" : "session")); }
+  bool GetAutomaticJoints() const { return this->Params.automaticJoints; }
   // After an update: the rig and the joint pairs the step used (null before).
   const sb::Rig* GetUsedRig() const { return this->Rig ? this->Rig.get() : this->BuiltRig.get(); }
   const std::vector<sb::JointPair>& GetUsedJointPairs() const { return this->UsedPairs; }
@@ -48,6 +50,6 @@ private:
   std::unique_ptr<sb::Rig> BuiltRig; // the curve-skeleton rig of the input at BuiltRigTime
   vtkMTimeType BuiltRigTime = 0;
   std::vector<sb::JointPair> UsedPairs;
-  bool AutomaticJoints = false;
+  sb::SkeletonStepParams Params; // behind the property table
   sb::PropertyTable Table;
 };

@@ -50,6 +50,13 @@ ojson filterJson(const sb::FilterDescription& d) {
           {"inputs", in}, {"outputs", out}, {"properties", props}};
 }
 
+// A table cell: a '|' in the text (e.g. |u|^2) would end the cell.
+std::string cell(const std::string& text) {
+  std::string out;
+  for (char c : text) out += c == '|' ? std::string("\\|") : std::string(1, c);
+  return out;
+}
+
 std::string markdown(const sb::FilterDescription& d) {
   std::string doc = d.info->doc;
   if (!doc.empty()) doc[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(doc[0])));
@@ -58,8 +65,8 @@ std::string markdown(const sb::FilterDescription& d) {
   if (d.properties.empty()) return s + "No parameters.\n";
   s += "| Property | Default | Range | Unit | What it does | Reference |\n|---|---|---|---|---|---|\n";
   for (const auto& p : d.properties)
-    s += "| " + p.name + " | " + toString(p.defaultValue) + " | " + rangeText(p) + " | " + p.unit + " | " + p.doc + " | " +
-         p.reference + " |\n";
+    s += "| " + p.name + " | " + cell(toString(p.defaultValue)) + " | " + cell(rangeText(p)) + " | " + cell(p.unit) + " | " +
+         cell(p.doc) + " | " + cell(p.reference) + " |\n";
   return s;
 }
 
