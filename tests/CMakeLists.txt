@@ -90,23 +90,26 @@ foreach(line ${SB_GUI_SLOTS})
     ENVIRONMENT "${SB_TEST_ENV}_gui_${slot};${SB_TEST_CACHE}" TIMEOUT 300 RESOURCE_LOCK gui_display)
 endforeach()
 
-# The pipeline browser and Filters menu (workbench/app/pipeline_controller.h),
-# one ctest entry per test function like the workbench tests.
-add_executable(sb_pipeline_gui_tests gui/test_pipeline_controller.cpp)
-target_link_libraries(sb_pipeline_gui_tests PRIVATE sb_app Qt6::Test)
-target_compile_definitions(sb_pipeline_gui_tests PRIVATE SB_BINARY_DIR="${CMAKE_BINARY_DIR}")
-sb_warnings(sb_pipeline_gui_tests)
-vtk_module_autoinit(TARGETS sb_pipeline_gui_tests MODULES ${SB_VTK_AUTOINIT_MODULES})
-file(STRINGS gui/test_pipeline_controller.cpp SB_PIPELINE_GUI_SLOTS REGEX "^  void [A-Za-z0-9_]+\\(\\) {")
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gui/test_pipeline_controller.cpp)
-foreach(line ${SB_PIPELINE_GUI_SLOTS})
-  string(REGEX REPLACE "^  void ([A-Za-z0-9_]+)\\(\\) {.*" "\\1" slot "${line}")
-  if(slot MATCHES "^(init|cleanup|initTestCase|cleanupTestCase)$")
-    continue()
-  endif()
-  add_test(NAME gui.pipeline.${slot} COMMAND sb_pipeline_gui_tests ${slot})
-  set_tests_properties(gui.pipeline.${slot} PROPERTIES
-    ENVIRONMENT "${SB_TEST_ENV}_pipeline_${slot};${SB_TEST_CACHE}" TIMEOUT 300 RESOURCE_LOCK gui_display)
+# The controllers' GUI tests (workbench/app/*_controller.h), one ctest
+# entry per test function like the workbench tests.
+foreach(suite pipeline retrieval)
+  set(exe sb_${suite}_gui_tests)
+  add_executable(${exe} gui/test_${suite}_controller.cpp)
+  target_link_libraries(${exe} PRIVATE sb_app Qt6::Test)
+  target_compile_definitions(${exe} PRIVATE SB_BINARY_DIR="${CMAKE_BINARY_DIR}")
+  sb_warnings(${exe})
+  vtk_module_autoinit(TARGETS ${exe} MODULES ${SB_VTK_AUTOINIT_MODULES})
+  file(STRINGS gui/test_${suite}_controller.cpp slots REGEX "^  void [A-Za-z0-9_]+\\(\\) {")
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gui/test_${suite}_controller.cpp)
+  foreach(line ${slots})
+    string(REGEX REPLACE "^  void ([A-Za-z0-9_]+)\\(\\) {.*" "\\1" slot "${line}")
+    if(slot MATCHES "^(init|cleanup|initTestCase|cleanupTestCase)$")
+      continue()
+    endif()
+    add_test(NAME gui.${suite}.${slot} COMMAND ${exe} ${slot})
+    set_tests_properties(gui.${suite}.${slot} PROPERTIES
+      ENVIRONMENT "${SB_TEST_ENV}_${suite}_${slot};${SB_TEST_CACHE}" TIMEOUT 300 RESOURCE_LOCK gui_display)
+  endforeach()
 endforeach()
 
 # The workspaces at screen level, each size on its own Xvfb screen (xvfb-run

@@ -14,7 +14,7 @@ sb_library(sb_app
     main_window.cpp
     main_window_boxes.cpp
     main_window_hybrid.cpp
-    main_window_retrieval.cpp
+    retrieval_controller.cpp
     gui_main.cpp
   PUBLIC
     sb_evaluation

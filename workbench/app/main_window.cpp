@@ -78,6 +78,7 @@
 #include "workbench/app/commands.h"
 #include "workbench/app/document.h"
 #include "workbench/app/pipeline_controller.h"
+#include "workbench/app/retrieval_controller.h"
 #include "workbench/app/property_panel.h"
 #include "workbench/app/sketch_pane.h"
 #include "workbench/app/vtk_view_widget.h"
@@ -211,7 +212,7 @@ vtkSmartPointer<vtkActor> MainWindow::addSceneActor(double r, double g, double b
 }
 
 MainWindow::~MainWindow() {
-  stopLiveRetrieval(); // no live query may call back into a window being destroyed
+  retrieval_->stopLiveRetrieval(); // no live query may call back into a window being destroyed
   // Children die in creation order; the undo stack's clear() signals must not
   // reach panels whose document is already gone.
   QObject::disconnect(undo_, nullptr, this, nullptr);
@@ -301,7 +302,7 @@ void MainWindow::buildTemplateDock() {
 
 void MainWindow::buildWorkspaces() {
   Workspaces::Docks docks;
-  docks.tools = {templateDock_, hybridDock_, boxesDock_, retrievalDock_};
+  docks.tools = {templateDock_, hybridDock_, boxesDock_, retrieval_->dock()};
   docks.pipeline = pipelineDock_;
   docks.properties = propertiesDock_;
   docks.history = historyDock_;
@@ -324,7 +325,7 @@ void MainWindow::buildWorkspaces() {
     endInteractionModes();
     // The evaluation panel that belongs to the workspace comes to the front.
     if (ws == Workspace::Hybrid) showEvaluationPanel(sweepChart_);
-    else if (ws == Workspace::Retrieval) showEvaluationPanel(prChart_);
+    else if (ws == Workspace::Retrieval) showEvaluationPanel(retrieval_->descriptorChart());
     else showEvaluationPanel(qualityChart_); // Template and Boxes: the mesh's quality
     log(tr("%1 workspace").arg(workspaceName(ws)));
   });
@@ -537,7 +538,19 @@ void MainWindow::buildActions() {
 
   buildBoxMenu();
   buildHybridMenu();
-  buildRetrievalDock();
+  RetrievalController::Host host;
+  host.window = this;
+  host.doc = doc_;
+  host.undo = undo_;
+  host.progress = progress_;
+  host.evaluation = evaluation_;
+  host.guarded = [this](const QString& what, const std::function<void()>& fn) { return guarded(what, fn); };
+  host.log = [this](const QString& text) { log(text); };
+  host.showRetrieval = [this] { setWorkspace(Workspace::Retrieval); };
+  host.showEvaluationPanel = [this](QWidget* inside) { showEvaluationPanel(inside); };
+  retrieval_ = new RetrievalController(std::move(host));
+  addDockWidget(Qt::LeftDockWidgetArea, retrieval_->dock());
+  menuBar()->addMenu(retrieval_->menu());
   // One interaction mode at a time (or none).
   auto* modes = new QActionGroup(this);
   modes->setExclusionPolicy(QActionGroup::ExclusionPolicy::ExclusiveOptional);

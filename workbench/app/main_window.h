@@ -64,6 +64,7 @@ class SketchPane;
 class VtkViewWidget;
 class PropertyPanel;
 class PipelineController;
+class RetrievalController;
 class ChartView;
 class Workspaces;
 enum class Workspace;
@@ -223,30 +224,8 @@ public:
   sb::PropertyTable& sfsProperties() { return sfsTable_; }
   void setPaintMode(bool on);
 
-  // Retrieval (thesis 3.3.2; main_window_retrieval.cpp): build (progress dialog when
-  // interactive) or open an index, rank its models for the current sketch, load
-  // the one at `rank` (0-based) with its best view's camera (undoable).
-  bool buildRetrievalIndex(const QString& dataset, const sb::IndexParams* params = nullptr, int maxClasses = 0);
-  bool openRetrievalIndex(const QString& path);
-  bool saveRetrievalIndex(const QString& path);
-  bool retrieveFromSketch(int topK = 8);
-  bool loadRetrievedTemplate(int rank);
-  int retrievalResultCount() const;
-  QString retrievalResultName(int rank) const;
-  // Live retrieval: with the dock's "Live" box checked (the
-  // default), each change of the sketch queues a query off the GUI thread; a
-  // newer stroke supersedes an older query (its result is dropped). The top
-  // five replace the list when the newest query is done.
-  void setLiveRetrieval(bool on);
-  bool liveRetrievalPending() const;   // a live query is queued or running
-  double lastRetrievalMs() const;      // descriptor + ranking of the last shown result
-  // The descriptor precision-recall panel (Evaluation tab; report section
-  // "retrieval"): the chosen descriptors on the chosen data set (a spec such as
-  // "cgal", "psb", "mpeg7" or "kimia99:DIR"), with a progress dialog; fills the
-  // PR chart and the summary table.
-  bool runDescriptorComparison(const QString& dataset, const QStringList& descriptors, bool quick);
-  ChartView* descriptorChart() const { return prChart_; }
-  QTableWidget* descriptorTable() const { return prTable_; }
+  // The Retrieval workspace's controller (retrieval_controller.h): index, live retrieval, precision-recall panel.
+  RetrievalController* retrievalController() const { return retrieval_; }
   bool paintDetailAt(const Eigen::Vector3d& world);
   void clearPaint();
   int paintedVertexCount() const;
@@ -297,7 +276,7 @@ private:
   void showEvaluationPanel(QWidget* inside); // brings the evaluation tab holding this widget to the front
   Workspaces* workspaces_ = nullptr;
   QDockWidget* templateDock_ = nullptr;
-  QDockWidget *boxesDock_ = nullptr, *hybridDock_ = nullptr, *retrievalDock_ = nullptr;
+  QDockWidget *boxesDock_ = nullptr, *hybridDock_ = nullptr;
   QDockWidget *pipelineDock_ = nullptr, *propertiesDock_ = nullptr, *historyDock_ = nullptr, *evaluationDock_ = nullptr,
               *logDock_ = nullptr;
   QMenu *templateMenu_ = nullptr, *viewMenu_ = nullptr;
@@ -381,20 +360,7 @@ private:
   void applyModeTool();
   // Hybrid modeller state (main_window_hybrid.cpp).
   void buildHybridMenu();
-  void buildRetrievalDock();
-  struct RetrievalState;
-  std::shared_ptr<RetrievalState> retrieval_;
-  QListWidget* retrievalList_ = nullptr;
-  QLabel* retrievalStatus_ = nullptr;
-  QCheckBox* retrievalLive_ = nullptr;
-  void scheduleLiveRetrieval();
-  void stopLiveRetrieval();
-  void showRetrievalHits(const std::vector<sb::RetrievalHit>& hits, double ms, const QString& how);
-  ChartView* prChart_ = nullptr;
-  QTableWidget* prTable_ = nullptr;
-  QComboBox* prDataset_ = nullptr;
-  QListWidget* prDescriptors_ = nullptr;
-  void refreshDescriptorChoices();
+  RetrievalController* retrieval_ = nullptr;
   // Long work: a modal progress dialog with Cancel (none when not interactive,
   // e.g. under the GUI tests) and the ProgressFn that drives it.
   StatusProgress* progress_ = nullptr; // long work's progress and Cancel, in the status bar

@@ -1,9 +1,5 @@
-// The workbench's retrieval panel (thesis 3.3.2): build or open a
-// sketch-retrieval index, rank its models for the sketch in the sketch pane
-// (thumbnails of their best views with scores), and load the chosen template
-// with the camera of its best view, as the template workflow continues from
-// there. Like the other docks it only assembles the pipeline
-// (algorithms/retrieval, datasets/model_collection.h).
+#include "workbench/app/retrieval_controller.h"
+
 #include <QCheckBox>
 #include <QComboBox>
 #include <QCoreApplication>
@@ -18,7 +14,9 @@
 #include <QInputDialog>
 #include <QLabel>
 #include <QListWidget>
-#include <QMenuBar>
+#include <QMainWindow>
+#include <QMenu>
+#include <QUndoStack>
 #include <QPixmap>
 #include <QPushButton>
 #include <QThreadPool>
@@ -37,13 +35,12 @@
 #include "workbench/app/chart_view.h"
 #include "workbench/app/commands.h"
 #include "workbench/app/document.h"
-#include "workbench/app/main_window.h"
-#include "workbench/app/workspaces.h"
+#include "workbench/app/status_progress.h"
 #include "workbench/filters/mesh_io.h"
 
 namespace sb::app {
 
-struct MainWindow::RetrievalState {
+struct RetrievalController::State {
   std::shared_ptr<const sb::SketchIndex> index; // shared with a running live query
   std::vector<sb::RetrievalHit> hits;
   QString source; // index file or data set spec
@@ -91,8 +88,9 @@ std::vector<sb::RetrievalHit> rankSketch(const sb::SketchIndex& idx, const sb::S
 }
 } // namespace
 
-void MainWindow::buildRetrievalDock() {
-  retrieval_ = std::make_shared<RetrievalState>();
+RetrievalController::RetrievalController(Host host) : QObject(host.window), host_(std::move(host)) {
+  state_ = std::make_shared<State>();
+  doc_ = host_.doc;
   auto* panel = new QWidget;
   auto* layout = new QVBoxLayout(panel);
   retrievalStatus_ = new QLabel(tr("no index: Retrieval > Build index of the CGAL set, or open one"));
@@ -108,7 +106,7 @@ void MainWindow::buildRetrievalDock() {
   retrievalLive_->setChecked(true);
   retrievalLive_->setToolTip(tr("Retrieve the top five after each stroke, without blocking the pen"));
   buttons->addWidget(retrievalLive_);
-  retrieval_->pool.setMaxThreadCount(1);
+  state_->pool.setMaxThreadCount(1);
   layout->addLayout(buttons);
   retrievalList_ = new QListWidget;
   retrievalList_->setObjectName("retrievalList");
@@ -117,26 +115,25 @@ void MainWindow::buildRetrievalDock() {
   retrievalList_->setResizeMode(QListView::Adjust);
   retrievalList_->setToolTip(tr("Models ranked by their best view; double-click to load the template with that view's camera"));
   layout->addWidget(retrievalList_);
-  retrievalDock_ = new QDockWidget(tr("Retrieval"), this);
+  retrievalDock_ = new QDockWidget(tr("Retrieval"), host_.window);
   retrievalDock_->setObjectName("retrievalDock");
   retrievalDock_->setWidget(panel);
-  addDockWidget(Qt::LeftDockWidgetArea, retrievalDock_);
   connect(retrieveButton, &QPushButton::clicked, this, [this] { retrieveFromSketch(); });
   connect(doc_, &Document::sketchChanged, this, [this] { scheduleLiveRetrieval(); });
   connect(retrievalList_, &QListWidget::itemDoubleClicked, this, [this](QListWidgetItem* item) { loadRetrievedTemplate(retrievalList_->row(item)); });
 
-  QMenu* menu = menuBar()->addMenu(tr("&Retrieval"));
+  QMenu* menu = menu_ = new QMenu(tr("&Retrieval"), host_.window);
   menu->addAction(tr("Build index of the CGAL set"), this, [this] { buildRetrievalIndex("cgal"); });
   menu->addAction(tr("Build index of a PSB folder..."), this, [this] {
-    const QString dir = QFileDialog::getExistingDirectory(this, tr("PSB-style folder (Class/m<id>.obj and a .cla file)"));
+    const QString dir = QFileDialog::getExistingDirectory(host_.window, tr("PSB-style folder (Class/m<id>.obj and a .cla file)"));
     if (!dir.isEmpty()) buildRetrievalIndex("psb:" + dir);
   });
   menu->addAction(tr("Open index..."), this, [this] {
-    const QString p = QFileDialog::getOpenFileName(this, tr("Open index"), {}, tr("SketchBench indexes (*.sbidx);;All files (*)"));
+    const QString p = QFileDialog::getOpenFileName(host_.window, tr("Open index"), {}, tr("SketchBench indexes (*.sbidx);;All files (*)"));
     if (!p.isEmpty()) openRetrievalIndex(p);
   });
   menu->addAction(tr("Save index..."), this, [this] {
-    const QString p = QFileDialog::getSaveFileName(this, tr("Save index"), {}, tr("SketchBench indexes (*.sbidx)"));
+    const QString p = QFileDialog::getSaveFileName(host_.window, tr("Save index"), {}, tr("SketchBench indexes (*.sbidx)"));
     if (!p.isEmpty()) saveRetrievalIndex(p);
   });
   menu->addAction(tr("Retrieve from sketch"), this, [this] { retrieveFromSketch(); });
@@ -179,13 +176,13 @@ void MainWindow::buildRetrievalDock() {
   prTable_->setObjectName("prTable");
   prTable_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
   pl->addWidget(prTable_, 2);
-  evaluation_->addTab(pr, tr("Descriptor precision-recall"));
+  host_.evaluation->addTab(pr, tr("Descriptor precision-recall"));
   refreshDescriptorChoices();
   connect(prDataset_, &QComboBox::currentTextChanged, this, [this] { refreshDescriptorChoices(); });
   connect(browse, &QPushButton::clicked, this, [this] {
-    const QString dir = QFileDialog::getExistingDirectory(this, tr("Data set folder (MPEG-7, Kimia-99, Tari-1000, PSB or MakeHuman)"));
+    const QString dir = QFileDialog::getExistingDirectory(host_.window, tr("Data set folder (MPEG-7, Kimia-99, Tari-1000, PSB or MakeHuman)"));
     if (dir.isEmpty()) return;
-    const QString kind = QInputDialog::getItem(this, tr("Data set kind"), tr("The folder holds:"), {"mpeg7", "kimia99", "tari", "psb", "makehuman"}, 0, false);
+    const QString kind = QInputDialog::getItem(host_.window, tr("Data set kind"), tr("The folder holds:"), {"mpeg7", "kimia99", "tari", "psb", "makehuman"}, 0, false);
     if (!kind.isEmpty()) prDataset_->setCurrentText(kind + ":" + dir);
   });
   connect(runPr, &QPushButton::clicked, this, [this, quick] {
@@ -198,7 +195,7 @@ void MainWindow::buildRetrievalDock() {
 
 // The descriptors that apply to the chosen data set's kind (silhouettes or
 // meshes); the slow ones start unchecked.
-void MainWindow::refreshDescriptorChoices() {
+void RetrievalController::refreshDescriptorChoices() {
   const QString spec = prDataset_->currentText();
   const QString kind = spec.section(':', 0, 0);
   const bool meshes = kind == "cgal" || kind == "psb" || kind == "makehuman";
@@ -213,10 +210,10 @@ void MainWindow::refreshDescriptorChoices() {
   }
 }
 
-bool MainWindow::runDescriptorComparison(const QString& dataset, const QStringList& descriptors, bool quick) {
-  return guarded(tr("Compare descriptors on %1").arg(dataset), [&] {
+bool RetrievalController::runDescriptorComparison(const QString& dataset, const QStringList& descriptors, bool quick) {
+  return host_.guarded(tr("Compare descriptors on %1").arg(dataset), [&] {
     if (descriptors.isEmpty()) throw sb::Error(sb::ErrorCode::InvalidArgument, "choose at least one descriptor to compare");
-    const StatusProgress::Task task = progress_->begin(tr("Comparing descriptors"));
+    const StatusProgress::Task task = host_.progress->begin(tr("Comparing descriptors"));
     sb::ReportContext ctx;
     ctx.quick = quick;
     ctx.dataset = dataset.toStdString();
@@ -228,96 +225,96 @@ bool MainWindow::runDescriptorComparison(const QString& dataset, const QStringLi
     if (r.tables.empty() || r.charts.empty()) throw sb::Error(sb::ErrorCode::InvalidArgument, r.summary);
     prChart_->setChart(r.charts.front().spec);
     fillResultsTable(prTable_, r.tables.front());
-    showEvaluationPanel(prChart_);
-    log(tr("%1 descriptors compared on %2 in %3 s").arg(descriptors.size()).arg(dataset).arg(t.milliseconds() / 1000.0, 0, 'f', 1));
+    host_.showEvaluationPanel(prChart_);
+    host_.log(tr("%1 descriptors compared on %2 in %3 s").arg(descriptors.size()).arg(dataset).arg(t.milliseconds() / 1000.0, 0, 'f', 1));
   });
 }
 
-bool MainWindow::buildRetrievalIndex(const QString& dataset, const sb::IndexParams* params, int maxClasses) {
-  return guarded(tr("Build retrieval index of %1").arg(dataset), [&] {
+bool RetrievalController::buildRetrievalIndex(const QString& dataset, const sb::IndexParams* params, int maxClasses) {
+  return host_.guarded(tr("Build retrieval index of %1").arg(dataset), [&] {
     const std::vector<sb::ModelSource> collection = sb::modelCollection(dataset.toStdString(), maxClasses);
-    const StatusProgress::Task task = progress_->begin(tr("Building the retrieval index"));
+    const StatusProgress::Task task = host_.progress->begin(tr("Building the retrieval index"));
     sb::Timer t;
     auto idx = std::make_unique<sb::SketchIndex>(sb::buildIndex(
         collection, sb::fileMeshLoader(), params ? *params : sb::IndexParams{}, dataset.toStdString(), 0, 1,
         task.progress()));
-    retrieval_->reset(std::move(idx), dataset);
+    state_->reset(std::move(idx), dataset);
     retrievalList_->clear();
     retrievalStatus_->setText(tr("index of %1: %2 models x %3 views (built in %4 s)")
                                   .arg(dataset)
-                                  .arg(retrieval_->index->models.size())
-                                  .arg(retrieval_->index->viewCount())
+                                  .arg(state_->index->models.size())
+                                  .arg(state_->index->viewCount())
                                   .arg(t.milliseconds() / 1000.0, 0, 'f', 1));
-    log(retrievalStatus_->text());
+    host_.log(retrievalStatus_->text());
   });
 }
 
-bool MainWindow::openRetrievalIndex(const QString& path) {
-  return guarded(tr("Open index %1").arg(path), [&] {
+bool RetrievalController::openRetrievalIndex(const QString& path) {
+  return host_.guarded(tr("Open index %1").arg(path), [&] {
     auto idx = std::make_unique<sb::SketchIndex>(sb::loadIndex(path.toStdString()));
-    retrieval_->reset(std::move(idx), path);
+    state_->reset(std::move(idx), path);
     retrievalList_->clear();
-    retrievalStatus_->setText(tr("index %1: %2 models x %3 views").arg(QFileInfo(path).fileName()).arg(retrieval_->index->models.size()).arg(retrieval_->index->viewCount()));
-    log(retrievalStatus_->text());
+    retrievalStatus_->setText(tr("index %1: %2 models x %3 views").arg(QFileInfo(path).fileName()).arg(state_->index->models.size()).arg(state_->index->viewCount()));
+    host_.log(retrievalStatus_->text());
   });
 }
 
-bool MainWindow::saveRetrievalIndex(const QString& path) {
-  return guarded(tr("Save index %1").arg(path), [&] {
-    if (!retrieval_->index) throw sb::Error(sb::ErrorCode::InvalidArgument, "there is no index to save: build or open one first");
-    sb::saveIndex(*retrieval_->index, path.toStdString());
-    log(tr("saved index %1").arg(path));
+bool RetrievalController::saveRetrievalIndex(const QString& path) {
+  return host_.guarded(tr("Save index %1").arg(path), [&] {
+    if (!state_->index) throw sb::Error(sb::ErrorCode::InvalidArgument, "there is no index to save: build or open one first");
+    sb::saveIndex(*state_->index, path.toStdString());
+    host_.log(tr("saved index %1").arg(path));
   });
 }
 
-bool MainWindow::retrieveFromSketch(int topK) {
-  return guarded(tr("Retrieve from sketch"), [&] {
-    if (!retrieval_->index) throw sb::Error(sb::ErrorCode::InvalidArgument, "there is no retrieval index: Retrieval > Build index of the CGAL set, or open one");
-    ++retrieval_->generation; // a live query still running is superseded
+bool RetrievalController::retrieveFromSketch(int topK) {
+  return host_.guarded(tr("Retrieve from sketch"), [&] {
+    if (!state_->index) throw sb::Error(sb::ErrorCode::InvalidArgument, "there is no retrieval index: Retrieval > Build index of the CGAL set, or open one");
+    ++state_->generation; // a live query still running is superseded
     sb::Timer t;
-    const std::vector<sb::RetrievalHit> hits = rankSketch(*retrieval_->index, doc_->sketch(), topK);
+    const std::vector<sb::RetrievalHit> hits = rankSketch(*state_->index, doc_->sketch(), topK);
     const double ms = t.milliseconds();
     for (const sb::RetrievalHit& h : hits)
-      if (!retrieval_->thumbs.count({h.model, h.view})) retrieval_->thumbs[{h.model, h.view}] = hitThumbnail(*retrieval_->index, h);
+      if (!state_->thumbs.count({h.model, h.view})) state_->thumbs[{h.model, h.view}] = hitThumbnail(*state_->index, h);
     // Show the ranking: in the Retrieval workspace unless the user keeps the Retrieval dock in this one.
-    if (!retrievalDock_->isVisibleTo(this)) setWorkspace(Workspace::Retrieval);
+    if (!retrievalDock_->isVisibleTo(host_.window)) host_.showRetrieval();
     retrievalDock_->raise();
     showRetrievalHits(hits, ms, tr("retrieved"));
   });
 }
 
-void MainWindow::showRetrievalHits(const std::vector<sb::RetrievalHit>& hits, double ms, const QString& how) {
-  const sb::SketchIndex& idx = *retrieval_->index;
-  retrieval_->hits = hits;
-  retrieval_->lastMs = ms;
+void RetrievalController::showRetrievalHits(const std::vector<sb::RetrievalHit>& hits, double ms, const QString& how) {
+  const sb::SketchIndex& idx = *state_->index;
+  state_->hits = hits;
+  state_->lastMs = ms;
   retrievalList_->clear();
   for (const sb::RetrievalHit& h : hits) {
     const sb::IndexModel& m = idx.models[static_cast<std::size_t>(h.model)];
-    const auto thumb = retrieval_->thumbs.find({h.model, h.view});
-    auto* item = new QListWidgetItem(QIcon(drawingPixmap(thumb == retrieval_->thumbs.end() ? cv::Mat() : thumb->second)),
+    const auto thumb = state_->thumbs.find({h.model, h.view});
+    auto* item = new QListWidgetItem(QIcon(drawingPixmap(thumb == state_->thumbs.end() ? cv::Mat() : thumb->second)),
                                      QString("%1\n%2  %3").arg(QString::fromStdString(m.source.name), QString::fromStdString(m.source.className)).arg(h.score, 0, 'f', 3));
     retrievalList_->addItem(item);
   }
   const QString best = hits.empty() ? QString("-") : QString::fromStdString(idx.models[static_cast<std::size_t>(hits[0].model)].source.name);
   retrievalStatus_->setText(tr("%1 (%2 models x %3 views): %4 in %5 ms (descriptor + ranking); best: %6")
-                                .arg(retrieval_->source)
+                                .arg(state_->source)
                                 .arg(idx.models.size())
                                 .arg(idx.viewCount())
                                 .arg(how)
                                 .arg(ms, 0, 'f', 1)
                                 .arg(best));
-  log(tr("%1 %2 models in %3 ms; best: %4 (score %5)").arg(how).arg(hits.size()).arg(ms, 0, 'f', 1).arg(best).arg(hits.empty() ? 0.0 : hits[0].score, 0, 'f', 3));
+  host_.log(tr("%1 %2 models in %3 ms; best: %4 (score %5)").arg(how).arg(hits.size()).arg(ms, 0, 'f', 1).arg(best).arg(hits.empty() ? 0.0 : hits[0].score, 0, 'f', 3));
 }
 
-void MainWindow::scheduleLiveRetrieval() {
-  if (!retrievalLive_ || !retrievalLive_->isChecked() || !retrieval_->index) return;
+void RetrievalController::scheduleLiveRetrieval() {
+  if (!retrievalLive_ || !retrievalLive_->isChecked() || !state_->index) return;
   if (doc_->sketch().strokes.empty()) return;
-  const unsigned gen = ++retrieval_->generation;
-  std::shared_ptr<RetrievalState> state = retrieval_; // the worker keeps the state (and the index) alive
-  std::shared_ptr<const sb::SketchIndex> idx = retrieval_->index;
+  const unsigned gen = ++state_->generation;
+  std::shared_ptr<State> state = state_; // the worker keeps the state (and the index) alive
+  std::shared_ptr<const sb::SketchIndex> idx = state_->index;
   const sb::Sketch sketch = doc_->sketch();
   std::set<std::pair<int, int>> cached;
-  for (const auto& [key, img] : retrieval_->thumbs) cached.insert(key);
+  for (const auto& [key, img] : state_->thumbs) cached.insert(key);
   ++state->pending;
   state->pool.start([this, state, idx, sketch, gen, cached] {
     struct Done {
@@ -350,41 +347,43 @@ void MainWindow::scheduleLiveRetrieval() {
   });
 }
 
-void MainWindow::stopLiveRetrieval() {
-  if (!retrieval_) return;
-  ++retrieval_->generation;
-  retrieval_->pool.clear();
-  retrieval_->pool.waitForDone();
+RetrievalController::~RetrievalController() { stopLiveRetrieval(); }
+
+void RetrievalController::stopLiveRetrieval() {
+  if (!state_) return;
+  ++state_->generation;
+  state_->pool.clear();
+  state_->pool.waitForDone();
 }
 
-void MainWindow::setLiveRetrieval(bool on) {
+void RetrievalController::setLiveRetrieval(bool on) {
   if (retrievalLive_) retrievalLive_->setChecked(on);
 }
-bool MainWindow::liveRetrievalPending() const { return retrieval_ && retrieval_->pending > 0; }
-double MainWindow::lastRetrievalMs() const { return retrieval_ ? retrieval_->lastMs : 0.0; }
+bool RetrievalController::liveRetrievalPending() const { return state_ && state_->pending > 0; }
+double RetrievalController::lastRetrievalMs() const { return state_ ? state_->lastMs : 0.0; }
 
-bool MainWindow::loadRetrievedTemplate(int rank) {
-  return guarded(tr("Load retrieved template"), [&] {
-    if (rank < 0 || rank >= static_cast<int>(retrieval_->hits.size()))
+bool RetrievalController::loadRetrievedTemplate(int rank) {
+  return host_.guarded(tr("Load retrieved template"), [&] {
+    if (rank < 0 || rank >= static_cast<int>(state_->hits.size()))
       throw sb::Error(sb::ErrorCode::InvalidArgument, "no retrieved model at rank " + std::to_string(rank + 1) + ": retrieve from the sketch first");
-    const sb::SketchIndex& idx = *retrieval_->index;
-    const sb::RetrievalHit h = retrieval_->hits[static_cast<std::size_t>(rank)];
+    const sb::SketchIndex& idx = *state_->index;
+    const sb::RetrievalHit h = state_->hits[static_cast<std::size_t>(rank)];
     const sb::IndexModel& m = idx.models[static_cast<std::size_t>(h.model)];
     sb::TriMesh mesh = Document::readMesh(QString::fromStdString(m.source.file));
     sb::Camera cam = sb::viewCamera(idx, h.model, h.view);
     cam.width = doc_->sketch().canvasWidth, cam.height = doc_->sketch().canvasHeight;
     doc_->setViewCamera(cam); // the retrieved view fixes the template workflow's camera (thesis 3.3.2.2)
-    undo_->push(new ReplaceMeshCommand(doc_, std::move(mesh), QString::fromStdString(m.source.name), QString::fromStdString(m.source.file), true,
+    host_.undo->push(new ReplaceMeshCommand(doc_, std::move(mesh), QString::fromStdString(m.source.name), QString::fromStdString(m.source.file), true,
                                        tr("Load retrieved template %1").arg(QString::fromStdString(m.source.name)), std::shared_ptr<const sb::Rig>()));
-    log(tr("loaded template %1 (%2) from view %3").arg(QString::fromStdString(m.source.name), QString::fromStdString(m.source.className)).arg(h.view));
+    host_.log(tr("loaded template %1 (%2) from view %3").arg(QString::fromStdString(m.source.name), QString::fromStdString(m.source.className)).arg(h.view));
   });
 }
 
-int MainWindow::retrievalResultCount() const { return retrieval_ ? static_cast<int>(retrieval_->hits.size()) : 0; }
+int RetrievalController::retrievalResultCount() const { return state_ ? static_cast<int>(state_->hits.size()) : 0; }
 
-QString MainWindow::retrievalResultName(int rank) const {
-  if (!retrieval_ || !retrieval_->index || rank < 0 || rank >= static_cast<int>(retrieval_->hits.size())) return {};
-  return QString::fromStdString(retrieval_->index->models[static_cast<std::size_t>(retrieval_->hits[static_cast<std::size_t>(rank)].model)].source.name);
+QString RetrievalController::retrievalResultName(int rank) const {
+  if (!state_ || !state_->index || rank < 0 || rank >= static_cast<int>(state_->hits.size())) return {};
+  return QString::fromStdString(state_->index->models[static_cast<std::size_t>(state_->hits[static_cast<std::size_t>(rank)].model)].source.name);
 }
 
 } // namespace sb::app

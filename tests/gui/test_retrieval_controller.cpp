@@ -1,0 +1,196 @@
+// The Retrieval workspace's controller (RetrievalController) under Xvfb:
+// an index of two CGAL classes, a sketch of Homer's view retrieves Homer
+// first and loads him with that view's camera (undoable), live retrieval
+// while drawing (off the GUI thread, the newest sketch's top five), and the
+// descriptor precision-recall panel.
+#include <cmath>
+
+#include <QApplication>
+#include <QCheckBox>
+#include <QComboBox>
+#include <QLabel>
+#include <QListWidget>
+#include <QScreen>
+#include <QTableWidget>
+#include <QUndoStack>
+#include <QtTest>
+
+#include "algorithms/retrieval/line_drawing.h"
+#include "algorithms/retrieval/sketch_index.h"
+#include "datasets/dataset_paths.h"
+#include "tests/gui/gui_test_util.h"
+#include "workbench/app/chart_view.h"
+#include "workbench/app/commands.h"
+#include "workbench/app/document.h"
+#include "workbench/app/gui_main.h"
+#include "workbench/app/main_window.h"
+#include "workbench/app/retrieval_controller.h"
+#include "workbench/filters/mesh_io.h"
+
+using namespace sb::app;
+using sb::test::grayVariance;
+
+namespace {
+
+// A small index: 4 azimuths at one elevation, 128 px views, a 40-word vocabulary.
+sb::IndexParams smallIndexParams() {
+  sb::IndexParams p;
+  p.views.elevationsDeg = {15};
+  p.views.azimuths = 4;
+  p.views.size = p.galif.size = 128;
+  p.vocabulary = 40;
+  p.trainingModels = 4;
+  p.lines.suggestive = false;
+  return p;
+}
+
+// Homer's visible lines from azimuth 90, elevation 15 as the strokes a person draws on the canvas.
+std::vector<sb::Stroke> homerStrokes(const sb::LineDrawingParams& lines) {
+  const sb::TriMesh homer = sb::readMesh(sb::cgalMesh("homer.off"));
+  const sb::Camera cam = sb::cameraForView({90, 15}, homer, 600);
+  std::vector<sb::Stroke> strokes;
+  for (const auto& line : sb::visibleLines(homer, cam, nullptr, lines)) {
+    sb::Stroke st;
+    for (const auto& q : line.points) st.points.push_back({q + Eigen::Vector2d(100, 50), 0, 1});
+    if (line.closed && !line.points.empty()) st.points.push_back(st.points.front());
+    strokes.push_back(st);
+  }
+  return strokes;
+}
+
+} // namespace
+
+class RetrievalControllerTest : public QObject {
+  Q_OBJECT
+  MainWindow* w = nullptr;
+  RetrievalController* rc = nullptr;
+
+private slots:
+  void init() {
+    if (!QFile::exists(QString::fromStdString(sb::cgalDataDir() + "/man.off")))
+      QSKIP("CGAL demo meshes absent: run ./run setup");
+    w = new MainWindow;
+    w->setInteractive(false);
+    w->show();
+    QVERIFY(QTest::qWaitForWindowExposed(w));
+    QVERIFY(w->openProject(QString::fromStdString(sb::defaultProjectPath())));
+    rc = w->retrievalController();
+    QVERIFY(rc);
+  }
+
+  // Retrieval panel: index two CGAL classes, sketch Homer's view
+  // (its visible lines as strokes), retrieve, load the best template with its
+  // view's camera, then undo back to the start.
+  void retrievalPanelRetrievesAndLoadsTheSketchedTemplate() {
+    const sb::IndexParams p = smallIndexParams();
+    QVERIFY(!rc->retrieveFromSketch()); // no index yet: refused, nothing changes
+    QVERIFY(rc->buildRetrievalIndex("cgal", &p, 2));
+    Document* doc = w->document();
+    const int undoAtStart = w->undoStack()->index();
+    const std::optional<sb::Camera> cameraAtStart = doc->viewCamera();
+    const int facesAtStart = doc->sourceMesh().faceCount();
+    // The user's sketch: Homer from azimuth 90, elevation 15, drawn on the canvas.
+    const sb::TriMesh homer = sb::readMesh(sb::cgalMesh("homer.off"));
+    sb::Sketch sketch = doc->sketch();
+    sketch.strokes = homerStrokes(p.lines);
+    w->undoStack()->push(new SetSketchCommand(doc, sketch, "retrieval sketch"));
+    QVERIFY(rc->retrieveFromSketch(3));
+    QCOMPARE(rc->retrievalResultCount(), 3);
+    QCOMPARE(rc->retrievalResultName(0), QString("homer"));
+    auto* list = w->findChild<QListWidget*>("retrievalList");
+    QVERIFY(list);
+    QCOMPARE(list->count(), 3);
+    QVERIFY(!list->item(0)->icon().isNull());
+    QVERIFY(!rc->loadRetrievedTemplate(5)); // out of range: refused
+    QVERIFY(rc->loadRetrievedTemplate(0));
+    QCOMPARE(doc->sourceMesh().faceCount(), homer.faceCount());
+    QVERIFY(doc->viewCamera());
+    const Eigen::Vector3d dir = doc->viewCamera()->viewDirection();
+    QVERIFY2(std::abs(dir.x() + std::cos(15 * M_PI / 180)) < 1e-6, "the camera is the retrieved view's (azimuth 90, elevation 15)");
+    QTest::qWait(100);
+    QVERIFY(w->grab().toImage().save(QString(SB_BINARY_DIR) + "/gui-test-retrieval.png"));
+    while (w->undoStack()->index() > undoAtStart) w->undoStack()->undo();
+    if (cameraAtStart) doc->setViewCamera(*cameraAtStart);
+    QCOMPARE(doc->sourceMesh().faceCount(), facesAtStart);
+    QVERIFY(doc->sketch().strokes.size() != sketch.strokes.size());
+  }
+
+  // Live retrieval: with the dock's Live box checked, each stroke
+  // queues a query off the GUI thread; strokes that come faster than queries
+  // supersede them, and only the newest sketch's top five are shown, with the
+  // time of descriptor + ranking in the dock.
+  void retrievalPanelRetrievesLiveWhileDrawing() {
+    const sb::IndexParams p = smallIndexParams();
+    QVERIFY(rc->buildRetrievalIndex("cgal", &p, 2));
+    auto* live = w->findChild<QCheckBox*>("retrievalLive");
+    QVERIFY(live);
+    QVERIFY(live->isChecked()); // on by default
+    Document* doc = w->document();
+    const int undoAtStart = w->undoStack()->index();
+    const std::vector<sb::Stroke> strokes = homerStrokes(p.lines);
+    QVERIFY(!strokes.empty());
+    // Stroke by stroke, as fast as the pen goes: each is one undoable step.
+    sb::Sketch sketch = doc->sketch();
+    sketch.strokes.clear();
+    for (const sb::Stroke& st : strokes) {
+      sketch.strokes.push_back(st);
+      w->undoStack()->push(new SetSketchCommand(doc, sketch, "stroke"));
+    }
+    QVERIFY(QTest::qWaitFor([&] { return !rc->liveRetrievalPending(); }, 60000));
+    QCOMPARE(rc->retrievalResultCount(), 5);
+    QCOMPARE(rc->retrievalResultName(0), QString("homer")); // the whole sketch's ranking, not a partial one's
+    QVERIFY(rc->lastRetrievalMs() > 0);
+    auto* status = w->findChild<QLabel*>("retrievalStatus");
+    QVERIFY(status && status->text().contains("live") && status->text().contains("ms"));
+    QCOMPARE(w->findChild<QListWidget*>("retrievalList")->count(), 5);
+    QTest::qWait(100);
+    QVERIFY(w->screen()->grabWindow(0).save(QString(SB_BINARY_DIR) + "/gui-test-live-retrieval-screen.png"));
+    // Off: a stroke changes nothing in the list.
+    rc->setLiveRetrieval(false);
+    w->undoStack()->undo();
+    QVERIFY(!rc->liveRetrievalPending());
+    QCOMPARE(rc->retrievalResultName(0), QString("homer"));
+    while (w->undoStack()->index() > undoAtStart) w->undoStack()->undo();
+    rc->setLiveRetrieval(true);
+  }
+
+  // The descriptor precision-recall panel on the embedded CGAL set: the chosen
+  // descriptors (the dataset combo's choices follow the data set's kind), one
+  // PR curve per descriptor, one summary row each; refusals change nothing.
+  void descriptorPanelComparesChosenDescriptors() {
+    auto* combo = w->findChild<QComboBox*>("prDataset");
+    auto* choices = w->findChild<QListWidget*>("prDescriptors");
+    QVERIFY(combo && choices);
+    combo->setCurrentText("mpeg7");
+    QCOMPARE(choices->item(0)->text(), QString("fd")); // silhouette descriptors for a silhouette set
+    combo->setCurrentText("cgal");
+    QCOMPARE(choices->item(0)->text(), QString("d2"));
+    QVERIFY(!rc->runDescriptorComparison("cgal", {}, true));          // nothing chosen: refused
+    QVERIFY(!rc->runDescriptorComparison("cgal", {"zernike"}, true)); // a silhouette descriptor on meshes: refused
+    QVERIFY(rc->runDescriptorComparison("cgal", {"d2", "spectrum", "esf"}, true));
+    QCOMPARE(rc->descriptorChart()->plotCount(), 3);
+    QTableWidget* table = rc->descriptorTable();
+    QCOMPARE(table->rowCount(), 3);
+    QCOMPARE(table->item(0, 1)->text(), QString("d2"));
+    QCOMPARE(table->item(2, 1)->text(), QString("esf"));
+    QTest::qWait(100);
+    QVERIFY(w->grab().toImage().save(QString(SB_BINARY_DIR) + "/gui-test-descriptor-pr.png"));
+    const QImage panel = rc->descriptorChart()->parentWidget()->grab().toImage();
+    QVERIFY(grayVariance(panel) > 10.0); // curves and table drawn, not a blank panel
+    QVERIFY(panel.save(QString(SB_BINARY_DIR) + "/gui-test-descriptor-pr-panel.png"));
+  }
+
+  void cleanup() {
+    delete w;
+    w = nullptr;
+  }
+};
+
+int main(int argc, char** argv) {
+  setDefaultSurfaceFormat();
+  QApplication app(argc, argv);
+  RetrievalControllerTest t;
+  return QTest::qExec(&t, argc, argv);
+}
+
+#include "test_retrieval_controller.moc"
