@@ -7,6 +7,7 @@
 #include <vtkAlgorithm.h>
 #include <vtkImageData.h>
 #include <vtkPolyData.h>
+#include <vtkTrivialProducer.h>
 
 #include "algorithms/core/file_util.h"
 #include "algorithms/core/pipeline_graph.h"
@@ -17,6 +18,7 @@
 #include "workbench/filters/image_io.h"
 #include "workbench/filters/mesh_io.h"
 #include "workbench/filters/pipeline_runner.h"
+#include "workbench/filters/pipeline_util.h"
 #include "workbench/filters/vtk_conversions.h"
 
 using namespace sb;
@@ -206,4 +208,41 @@ TEST(PipelineRunner, ACancelReachesInsideALongFilterAndTheRunnerRecovers) {
   runner.run([&](double, const std::string& m) { return steps += m.find("Yang-Han") != std::string::npos, true; });
   EXPECT_EQ(steps, 3); // the filter's steps before its last: its 1.0 is the node's end, which run() reports as the next step
   EXPECT_EQ(vtkImageData::SafeDownCast(runner.output("sfs"))->GetNumberOfPoints(), 48 * 48);
+}
+
+// One filter updated with a ProgressFn (how the workbench runs a node): the
+// filter's own steps reach it with their text, a "stop" aborts the filter
+// within a step and is a Cancelled error, and the filter runs again after.
+TEST(UpdateWithProgress, ForwardsAFiltersStepsAndCancelsInsideIt) {
+  cv::Mat shaded(32, 32, CV_8U, cv::Scalar(0));
+  for (int y = 0; y < 32; ++y)
+    for (int x = 0; x < 32; ++x) {
+      const double u = (x - 15.5) / 14, v = (y - 15.5) / 14, r2 = u * u + v * v;
+      if (r2 < 1) shaded.at<unsigned char>(y, x) = static_cast<unsigned char>(255 * std::sqrt(1 - r2));
+    }
+  sb::test::TempDir dir;
+  writeImage(dir.file("s.png"), shaded);
+  vtkSmartPointer<vtkAlgorithm> sfs = findFilter("vtkSbShapeFromShading").create();
+  vtkNew<vtkTrivialProducer> image;
+  image->SetOutput(readDataFile(dir.file("s.png"), "vtkImageData"));
+  sfs->SetInputConnection(image->GetOutputPort());
+  propertiesOf(sfs).properties().set("Iterations", 100000LL);
+  int calls = 0, afterStop = 0;
+  bool stopped = false, named = true;
+  expectError(ErrorCode::Cancelled, [&] {
+    updateWithProgress(sfs, [&](double f, const std::string& m) {
+      if (stopped) ++afterStop;
+      named = named && m.find("Yang-Han") != std::string::npos && f > 0 && f < 1;
+      stopped = ++calls == 5;
+      return !stopped;
+    }, "sfs");
+  }, "cancelled by the user");
+  EXPECT_EQ(calls, 5);
+  EXPECT_EQ(afterStop, 0); // it stopped within the step that saw the stop
+  EXPECT_TRUE(named);
+  propertiesOf(sfs).properties().set("Iterations", 3LL);
+  int steps = 0;
+  updateWithProgress(sfs, [&](double, const std::string&) { return ++steps, true; }, "sfs");
+  EXPECT_EQ(steps, 2); // the steps before its last (1.0 is the update's end)
+  EXPECT_EQ(vtkImageData::SafeDownCast(sfs->GetOutputDataObject(0))->GetNumberOfPoints(), 32 * 32);
 }

@@ -64,6 +64,7 @@
 #include <QLabel>
 #include "workbench/filters/pipeline_util.h"
 #include "workbench/filters/template_pipeline.h"
+#include "workbench/filters/vtkSbModelFromSketch.h"
 #include "workbench/filters/vtkSbHandleDeform.h"
 #include <QApplication>
 #include <Eigen/Geometry>
@@ -1240,7 +1241,17 @@ bool MainWindow::modelFromSketch(const QString& method) {
     const bool ownRig = doc_->rig() && doc_->rig()->weights.rows() == mesh.vertexCount();
     const sb::Rig rig = ownRig ? *doc_->rig() : sb::cachedCurveSkeletonRig(mesh);
     const StatusProgress::Task task = progress_->begin(tr("Model from sketch"));
-    const sb::ModelFromSketchResult r = sb::modelFromSketch(mesh, &rig, view, sketch, params, task.progress());
+    // The online phase as the pipeline's node, as `sketchbench model` and the benchmark run it.
+    vtkNew<vtkSbModelFromSketch> node;
+    node->SetInputData(sb::toPolyData(mesh));
+    node->SetRig(rig);
+    sb::Session asked;
+    asked.camera = view;
+    asked.sketch = sketch;
+    node->SetSession(asked);
+    node->SetParams(params);
+    sb::updateWithProgress(node, task.progress(), "model from sketch");
+    const sb::ModelFromSketchResult& r = *node->GetResult();
     const QString text = tr("Model from sketch (%1)").arg(method.toUpper());
     undo_->beginMacro(text);
     // The user's strokes stay as drawn; the silhouette pieces the curves use follow them.

@@ -50,6 +50,46 @@ ProgressFn filterProgress(vtkAlgorithm* filter) {
   };
 }
 
+void updateWithProgress(vtkAlgorithm* algorithm, const ProgressFn& progress, const std::string& what) {
+  if (!progress) return updateOrThrow(algorithm, what);
+  struct Watch {
+    vtkAlgorithm* filter;
+    const ProgressFn* progress;
+    bool cancelled = false;
+    static void onProgress(vtkObject*, unsigned long, void* self, void* callData) {
+      auto* w = static_cast<Watch*>(self);
+      const double f = callData ? *static_cast<double*>(callData) : 0.0;
+      if (f <= 0.0 || f >= 1.0) return; // the executive's own start and end
+      const char* text = w->filter->GetProgressText();
+      bool go = true;
+      try { // VTK calls this from inside the filter: nothing may throw through it
+        go = (*w->progress)(f, text ? text : "running");
+      } catch (...) {
+        go = false;
+      }
+      if (!go) {
+        w->cancelled = true;
+        w->filter->SetAbortExecute(1);
+      }
+    }
+  } watch{algorithm, &progress};
+  vtkNew<vtkCallbackCommand> cb;
+  cb->SetClientData(&watch);
+  cb->SetCallback(&Watch::onProgress);
+  const unsigned long tag = algorithm->AddObserver(vtkCommand::ProgressEvent, cb);
+  try {
+    updateOrThrow(algorithm, what);
+  } catch (const Error&) {
+    algorithm->RemoveObserver(tag);
+    algorithm->SetAbortExecute(0);
+    if (watch.cancelled) throw Error(ErrorCode::Cancelled, what + ": cancelled by the user");
+    throw;
+  }
+  algorithm->RemoveObserver(tag);
+  algorithm->SetAbortExecute(0);
+  if (watch.cancelled) throw Error(ErrorCode::Cancelled, what + ": cancelled by the user");
+}
+
 int failRequest(vtkAlgorithm* filter, const Error& error) {
   if (auto* p = dynamic_cast<PropertyProvider*>(filter)) p->setLastFailure(error.code());
   vtkErrorWithObjectMacro(filter, << error.what());

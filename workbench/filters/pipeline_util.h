@@ -37,6 +37,12 @@ int failRequest(vtkAlgorithm* filter, const Error& error);
 // ErrorCode::Cancelled and the request fails, its output left empty.
 ProgressFn filterProgress(vtkAlgorithm* filter);
 
+// updateOrThrow with `progress` told of the filter's own steps (its
+// ProgressEvents with their text, fractions strictly between 0 and 1); when
+// `progress` asks to stop, the filter is aborted (SetAbortExecute) and this
+// throws ErrorCode::Cancelled, even from a filter that finished regardless.
+void updateWithProgress(vtkAlgorithm* algorithm, const ProgressFn& progress, const std::string& what);
+
 // Adds a named double array with these values to the data object's field
 // data (how the filters report their figures: timings, residuals, counts).
 void addFieldValues(vtkDataObject* data, const char* name, std::initializer_list<double> values);
