@@ -8,6 +8,7 @@
 #include <vector>
 
 #include <CLI/CLI.hpp>
+#include <vtkNew.h>
 #include <opencv2/imgproc.hpp>
 #include <nlohmann/json.hpp>
 
@@ -26,10 +27,14 @@
 #include "evaluation/deformation_metrics.h"
 #include "evaluation/line_figures.h"
 #include "evaluation/modelling_metrics.h"
+#include "workbench/cli/commands/common.h"
 #include "workbench/cli/commands/schema_options.h"
 #include "workbench/filters/image_io.h"
 #include "workbench/filters/mesh_io.h"
 #include "workbench/filters/offscreen_renderer.h"
+#include "workbench/filters/pipeline_util.h"
+#include "workbench/filters/vtkSbModelFromSketch.h"
+#include "workbench/filters/vtk_conversions.h"
 
 namespace sb::cli {
 
@@ -152,7 +157,17 @@ bool ModelCommands::run(int& status) {
   for (const auto& d : o.deformation) d->apply(params.deformation);
   bool rigCached = false;
   const Rig useRig = rig ? *rig : cachedCurveSkeletonRig(mesh, params.curveSkeleton, &rigCached);
-  const ModelFromSketchResult r = modelFromSketch(mesh, &useRig, view, sketch, params);
+  // The pipeline's node, as the workbench, `pipeline run` and the benchmark run it; Ctrl-C cancels inside it.
+  vtkNew<vtkSbModelFromSketch> node;
+  node->SetInputData(toPolyData(mesh));
+  node->SetRig(useRig);
+  Session asked;
+  asked.camera = view;
+  asked.sketch = sketch;
+  node->SetSession(asked);
+  node->SetParams(params);
+  updateWithProgress(node, interruptOnly(), "model from sketch");
+  const ModelFromSketchResult& r = *node->GetResult();
   writeMesh(r.mesh, o.out);
   if (!o.stagesOut.empty()) {
     std::filesystem::create_directories(o.stagesOut);
