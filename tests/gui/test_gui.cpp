@@ -61,6 +61,7 @@
 #include "workbench/app/status_progress.h"
 #include "workbench/app/vtk_view_widget.h"
 #include "workbench/filters/vtk_camera.h"
+#include "tests/gui/workbench_fixture.h"
 
 using namespace sb::app;
 
@@ -120,13 +121,7 @@ private slots:
   // A fresh window on the default project for every test: no test sees
   // another's state, and each runs alone as its own ctest entry.
   void init() {
-    if (!QFile::exists(QString::fromStdString(sb::cgalDataDir() + "/man.off")))
-      QSKIP("CGAL demo meshes absent: run ./run setup");
-    w = new MainWindow;
-    w->setInteractive(false);
-    w->show();
-    QVERIFY(QTest::qWaitForWindowExposed(w));
-    QVERIFY(w->openProject(QString::fromStdString(sb::defaultProjectPath())));
+    SB_INIT_DEFAULT_WORKBENCH(w);
     initialStrokes = static_cast<int>(w->document()->sketch().strokes.size());
     QCOMPARE(initialStrokes, 2); // the sample sketch: head and body outline
     QVERIFY(w->document()->hasMesh());

@@ -38,6 +38,7 @@
 #include "workbench/filters/template_pipeline.h"
 #include "workbench/filters/vtk_conversions.h"
 #include "algorithms/core/session.h"
+#include "tests/gui/workbench_fixture.h"
 
 using namespace sb::app;
 
@@ -81,13 +82,7 @@ class PipelineControllerTest : public QObject {
 
 private slots:
   void init() {
-    if (!QFile::exists(QString::fromStdString(sb::cgalDataDir() + "/man.off")))
-      QSKIP("CGAL demo meshes absent: run ./run setup");
-    w = new MainWindow;
-    w->setInteractive(false);
-    w->show();
-    QVERIFY(QTest::qWaitForWindowExposed(w));
-    QVERIFY(w->openProject(QString::fromStdString(sb::defaultProjectPath())));
+    SB_INIT_DEFAULT_WORKBENCH(w);
     pc = w->pipelineController();
     doc = w->document();
     QCOMPARE(int(doc->pipeline().size()), 1); // the default project: man.off through a mesh clean
@@ -355,11 +350,6 @@ private slots:
   }
 };
 
-int main(int argc, char** argv) {
-  setDefaultSurfaceFormat();
-  QApplication app(argc, argv);
-  PipelineControllerTest t;
-  return QTest::qExec(&t, argc, argv);
-}
+SB_GUI_TEST_MAIN(PipelineControllerTest)
 
 #include "test_pipeline_controller.moc"

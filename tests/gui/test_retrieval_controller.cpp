@@ -26,6 +26,7 @@
 #include "workbench/app/main_window.h"
 #include "workbench/app/retrieval_controller.h"
 #include "workbench/filters/mesh_io.h"
+#include "tests/gui/workbench_fixture.h"
 
 using namespace sb::app;
 using sb::test::grayVariance;
@@ -67,13 +68,7 @@ class RetrievalControllerTest : public QObject {
 
 private slots:
   void init() {
-    if (!QFile::exists(QString::fromStdString(sb::cgalDataDir() + "/man.off")))
-      QSKIP("CGAL demo meshes absent: run ./run setup");
-    w = new MainWindow;
-    w->setInteractive(false);
-    w->show();
-    QVERIFY(QTest::qWaitForWindowExposed(w));
-    QVERIFY(w->openProject(QString::fromStdString(sb::defaultProjectPath())));
+    SB_INIT_DEFAULT_WORKBENCH(w);
     rc = w->retrievalController();
     QVERIFY(rc);
   }
@@ -186,11 +181,6 @@ private slots:
   }
 };
 
-int main(int argc, char** argv) {
-  setDefaultSurfaceFormat();
-  QApplication app(argc, argv);
-  RetrievalControllerTest t;
-  return QTest::qExec(&t, argc, argv);
-}
+SB_GUI_TEST_MAIN(RetrievalControllerTest)
 
 #include "test_retrieval_controller.moc"

@@ -21,6 +21,7 @@
 #include "workbench/app/sketch_pane.h"
 #include "workbench/app/vtk_view_widget.h"
 #include "workbench/app/workspaces.h"
+#include "tests/gui/workbench_fixture.h"
 
 using namespace sb::app;
 
@@ -57,13 +58,7 @@ class WorkspaceTest : public QObject {
 
 private slots:
   void init() {
-    if (!QFile::exists(QString::fromStdString(sb::cgalDataDir() + "/man.off")))
-      QSKIP("CGAL demo meshes absent: run ./run setup");
-    w = new MainWindow;
-    w->setInteractive(false);
-    w->show();
-    QVERIFY(QTest::qWaitForWindowExposed(w));
-    QVERIFY(w->openProject(QString::fromStdString(sb::defaultProjectPath())));
+    SB_INIT_DEFAULT_WORKBENCH(w);
     settle();
   }
 
@@ -201,11 +196,6 @@ private slots:
   }
 };
 
-int main(int argc, char** argv) {
-  setDefaultSurfaceFormat();
-  QApplication app(argc, argv);
-  WorkspaceTest t;
-  return QTest::qExec(&t, argc, argv);
-}
+SB_GUI_TEST_MAIN(WorkspaceTest)
 
 #include "test_workspaces.moc"
