@@ -406,7 +406,8 @@ const ParamSchema<ReliefMeshParams>& reliefMeshSchema() {
   using P = ReliefMeshParams;
   static const ParamSchema<P> schema = [] {
     ParamSchema<P> s("relief mesh", "thesis 4.3.2.1");
-    s.real("HeightScale", "Height scale", +[](P& p) -> double& { return p.heightScale; }, 1e-6, 1e6, "", "multiplies the heights")
+    s.real("HeightScale", "Height scale", +[](P& p) -> double& { return p.heightScale; }, -1e6, 1e6, "",
+           "multiplies the heights; a negative scale engraves the relief, 0 flattens it")
         .integer("TargetTriangles", "Target triangles", +[](P& p) -> int& { return p.targetTriangles; }, 0, 2147483647, "",
                  "quadric decimation target (0: the full grid)");
     return s;

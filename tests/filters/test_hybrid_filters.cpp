@@ -118,6 +118,15 @@ TEST(HybridFilters, ShapeFromShadingAndReliefMeshMatchTheAlgorithms) {
     updateOrThrow(relief, "relief");
     EXPECT_EQ(relief->GetOutput()->GetNumberOfPoints(), cv::countNonZero(img8));
     const vtkIdType full = relief->GetOutput()->GetNumberOfPolys();
+    // A negative height scale engraves: every point's height is the raised one's, negated.
+    const TriMesh raised = fromPolyData(relief->GetOutput());
+    relief->properties().set("HeightScale", -1.0);
+    updateOrThrow(relief, "relief");
+    const TriMesh engraved = fromPolyData(relief->GetOutput());
+    ASSERT_EQ(engraved.vertexCount(), raised.vertexCount());
+    EXPECT_LT((engraved.V.col(2) + raised.V.col(2)).cwiseAbs().maxCoeff(), 1e-12);
+    EXPECT_GT(raised.V.col(2).cwiseAbs().maxCoeff(), 0.0);
+    relief->properties().set("HeightScale", 1.0);
     relief->properties().set("TargetTriangles", 200LL);
     updateOrThrow(relief, "relief");
     EXPECT_LE(relief->GetOutput()->GetNumberOfPolys(), 220);

@@ -128,7 +128,10 @@ void MainWindow::buildHybridMenu() {
   });
   falloffRadius_ = spin(0.01, 1e4, 30, 1, 2, "falloffRadius");
   form->addRow(tr("Vertex edit falloff radius"), falloffRadius_);
-  reliefScale_ = spin(-100, 100, 1.0, 0.1, 2, "reliefScale");
+  // The relief's height scale: range, default and doc from the relief mesh's schema (as vtkSbReliefMesh's).
+  const sb::ParamSpec& heightScale = sb::reliefMeshSchema().field("HeightScale").spec;
+  reliefScale_ = spin(heightScale.min, heightScale.max, std::get<double>(heightScale.defaultValue), 0.1, 2, "reliefScale");
+  reliefScale_->setToolTip(QString::fromStdString(heightScale.doc));
   form->addRow(tr("Relief height scale"), reliefScale_);
   paintRadius_ = spin(0.01, 1e4, 40, 1, 2, "paintRadius");
   form->addRow(tr("Paint brush radius"), paintRadius_);
