@@ -133,15 +133,19 @@ void Document::insertStage(int index, PipelineStage stage) {
   emit meshChanged(false);
 }
 
-PipelineStage Document::removeStage(int index) {
+std::string Document::removalProblem(int index) const {
   const PipelineStage& st = stages_.at(static_cast<std::size_t>(index));
   for (const auto& other : stages_)
     for (const auto& port : other.inputs)
       for (const auto& l : port)
         if (l.node == st.id)
-          throw sb::Error(sb::ErrorCode::InvalidArgument, st.provider->displayName() + " feeds " + other.provider->displayName() +
-                                                              " ('" + other.id + "'): remove that first");
-  PipelineStage removed = st;
+          return st.provider->displayName() + " feeds " + other.provider->displayName() + " ('" + other.id + "'): remove that first";
+  return {};
+}
+
+PipelineStage Document::removeStage(int index) {
+  if (const std::string why = removalProblem(index); !why.empty()) throw sb::Error(sb::ErrorCode::InvalidArgument, why);
+  PipelineStage removed = stages_.at(static_cast<std::size_t>(index));
   stages_.erase(stages_.begin() + index);
   if (resultId_ == removed.id) resultId_.clear();
   removed.algorithm->RemoveAllInputConnections(0);

@@ -123,6 +123,7 @@ public:
   std::string inputProblem(const PipelineStage& stage, const std::vector<std::vector<sb::PipelineLink>>& inputs) const;
   void insertStage(int index, PipelineStage stage);
   PipelineStage removeStage(int index); // refused while another stage reads it
+  std::string removalProblem(int index) const; // why removeStage would refuse ("" = it would not)
   void setStageInputs(int stage, std::vector<std::vector<sb::PipelineLink>> inputs);
   void setStageEnabled(int stage, bool enabled);
   void setStageVisible(int stage, bool visible);

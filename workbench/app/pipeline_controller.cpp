@@ -260,13 +260,7 @@ void PipelineController::removeSelected() {
   const int stage = selected_;
   guarded_(tr("Remove filter"), [&] {
     // Checked before the command, so a refused removal leaves no undo step.
-    const PipelineStage& st = doc_->pipeline()[static_cast<std::size_t>(stage)];
-    for (const auto& other : doc_->pipeline())
-      for (const auto& port : other.inputs)
-        for (const auto& l : port)
-          if (l.node == st.id)
-            throw sb::Error(sb::ErrorCode::InvalidArgument, st.provider->displayName() + " feeds " + other.provider->displayName() +
-                                                                 " ('" + other.id + "'): remove that first");
+    if (const std::string why = doc_->removalProblem(stage); !why.empty()) throw sb::Error(sb::ErrorCode::InvalidArgument, why);
     undo_->push(new RemoveStageCommand(doc_, stage));
   });
 }
