@@ -33,6 +33,7 @@ sb_library(sb_algorithms
     deformation/arap.cpp
     deformation/template_deformation.cpp
     deformation/model_from_sketch.cpp
+    deformation/silhouette_warp.cpp
     correspondence/outline_matching.cpp
     core/session.cpp
     boxes/box_inference.cpp

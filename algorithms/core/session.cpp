@@ -70,6 +70,14 @@ json toJson(const Session& s) {
             {"joint_pairs", jointPairsToJson(s.jointPairs)}};
   if (!s.templateMesh.empty()) j["template"] = s.templateMesh;
   if (!s.boneScales.empty()) j["bone_scales"] = s.boneScales;
+  if (!s.warp.pairs.empty()) {
+    json pairs = json::array();
+    for (const WarpPair& p : s.warp.pairs) pairs.push_back({p.from.x(), p.from.y(), p.to.x(), p.to.y()});
+    j["silhouette_warp"] = {{"grid_px", s.warp.field.gridPx},
+                            {"pair_weight", s.warp.field.pairWeight},
+                            {"depth_exponent", s.warp.field.depthExponent},
+                            {"pairs", pairs}};
+  }
   return j;
 }
 
@@ -96,6 +104,27 @@ Session sessionFromJson(const json& j) {
         const double f = v.get<double>();
         if (!(f > 0.05 && f < 20)) throw Error(ErrorCode::FileFormat, "bone_scales: bone " + name + " has factor " + v.dump() + " (expected 0.05 to 20)");
         s.boneScales[name] = f;
+      }
+    }
+    if (j.contains("silhouette_warp")) {
+      const json& w = j.at("silhouette_warp");
+      if (!w.is_object()) throw Error(ErrorCode::FileFormat, "silhouette_warp must be an object with grid_px, depth_exponent and pairs");
+      s.warp.field.gridPx = w.value("grid_px", s.warp.field.gridPx);
+      s.warp.field.pairWeight = w.value("pair_weight", s.warp.field.pairWeight);
+      s.warp.field.depthExponent = w.value("depth_exponent", s.warp.field.depthExponent);
+      if (s.warp.field.gridPx < 1 || s.warp.field.gridPx > 64)
+        throw Error(ErrorCode::FileFormat, "silhouette_warp.grid_px is " + std::to_string(s.warp.field.gridPx) + " (expected 1 to 64)");
+      if (!(s.warp.field.pairWeight > 0 && s.warp.field.pairWeight < 1e6))
+        throw Error(ErrorCode::FileFormat, "silhouette_warp.pair_weight must be above 0 and below 1e6");
+      if (!(s.warp.field.depthExponent >= 0 && s.warp.field.depthExponent <= 4))
+        throw Error(ErrorCode::FileFormat, "silhouette_warp.depth_exponent must be 0 to 4");
+      const json& pairs = w.at("pairs");
+      if (!pairs.is_array()) throw Error(ErrorCode::FileFormat, "silhouette_warp.pairs must be an array of [from x, from y, to x, to y]");
+      for (const json& p : pairs) {
+        if (!p.is_array() || p.size() != 4) throw Error(ErrorCode::FileFormat, "silhouette_warp.pairs: " + p.dump() + " is not [from x, from y, to x, to y]");
+        WarpPair wp{{p[0].get<double>(), p[1].get<double>()}, {p[2].get<double>(), p[3].get<double>()}};
+        if (!wp.from.allFinite() || !wp.to.allFinite()) throw Error(ErrorCode::FileFormat, "silhouette_warp.pairs: a pair is not finite");
+        s.warp.pairs.push_back(wp);
       }
     }
     return s;

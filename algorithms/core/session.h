@@ -27,6 +27,21 @@ struct JointPair {
   std::string sketchJoint;   // a joint name of sketch.joints
 };
 
+// The silhouette warp of model from sketch (algorithms/deformation/silhouette_warp.h):
+// pixel pairs in the session's camera, outline sample -> the sketch's border.
+struct WarpPair {
+  Eigen::Vector2d from = Eigen::Vector2d::Zero(), to = Eigen::Vector2d::Zero();
+};
+struct WarpField {
+  int gridPx = 4;             // cell size of the displacement field
+  double pairWeight = 10.0;   // the pairs' weight against the membrane's (per neighbouring cell)
+  double depthExponent = 1.0; // depth scaled by the field's area ratio to this power (0: depth kept)
+};
+struct SessionWarp {
+  std::vector<WarpPair> pairs; // empty: no warp
+  WarpField field;
+};
+
 struct Session {
   std::string templateMesh; // path or "cgal:NAME" (optional; the CLI's --template wins)
   Camera camera;
@@ -36,6 +51,8 @@ struct Session {
   // The skeleton step's thickening of each bone about its axis (factor of
   // the cross-section; model_from_sketch.h measures them on the sketch).
   std::map<std::string, double> boneScales;
+  // Applied after the skeleton step, before the curves (replays model from sketch).
+  SessionWarp warp;
 };
 
 constexpr int kSessionFormatVersion = 1;

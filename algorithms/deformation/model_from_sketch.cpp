@@ -254,19 +254,43 @@ ModelFromSketchResult modelFromSketch(const TriMesh& mesh, const Rig* rig, const
     r.skeletonMs = t.milliseconds();
   }
 
+  // The silhouette warp: the skinned body onto the sketch's border.
+  // A face counts as turned over by the warp or the final deformation when it
+  // is turned over against the mesh they start from, or when it still faced
+  // the template's way there and no longer does.
+  const Eigen::MatrixX3d templateNormals = faceNormals(mesh);
+  r.warped = r.skinned;
+  if (params.silhouetteWarp) {
+    reportProgress(progress, 0.45, "the silhouette warp");
+    t.restart();
+    try {
+      SilhouetteWarpResult w = silhouetteWarpToRegion(r.skinned, session.camera, r.region, params.warp, &templateNormals);
+      session.warp.field = params.warp.field;
+      session.warp.pairs = std::move(w.pairs);
+      r.warped = std::move(w.mesh);
+      r.warpReleasedPairs = w.releasedPairs;
+      if (w.flippedFaces > 0)
+        r.messages.push_back("the silhouette warp turned " + std::to_string(w.flippedFaces) + " faces over after " +
+                             std::to_string(w.rounds) + " fold release round(s)");
+    } catch (const Error& e) {
+      stageError("silhouette warp", e);
+    }
+    r.warpMs = t.milliseconds();
+  }
+
   // Automatic guided contours on the aligned template, then the final
   // deformation, replayed from the session exactly as `sketchbench deform`
   // does; again with the outline near any fold left out (fold release).
   std::vector<OutlineLoop> outline;
   try {
-    outline = projectedOutline(r.skinned, session.camera, params.outline);
+    outline = projectedOutline(r.warped, session.camera, params.outline);
   } catch (const Error& e) {
     stageError("guided contours", e);
   }
   TemplateDeformationParams dp = params.deformation;
   dp.automaticJoints = false;
-  const Eigen::MatrixX3d restNormals = faceNormals(r.skinned);
-  const double diagonal = (r.skinned.V.colwise().maxCoeff() - r.skinned.V.colwise().minCoeff()).norm();
+  const Eigen::MatrixX3d restNormals = faceNormals(r.warped);
+  const double diagonal = (r.warped.V.colwise().maxCoeff() - r.warped.V.colwise().minCoeff()).norm();
   const Sketch sketchPlaced = session.sketch;
   TemplateDeformationResult d;
   for (int round = 0;; ++round) {
@@ -288,9 +312,10 @@ ModelFromSketchResult modelFromSketch(const TriMesh& mesh, const Rig* rig, const
     curvesOnly.curves = matching.curves;
     curvesOnly.jointPairs.clear();
     curvesOnly.boneScales.clear();
+    curvesOnly.warp = {};
     TemplateDeformationResult attempt;
     try {
-      attempt = deformTemplate(r.skinned, curvesOnly, dp);
+      attempt = deformTemplate(r.warped, curvesOnly, dp);
     } catch (const Error& e) {
       if (round == 0) stageError(std::string("final deformation (") + deformationMethodName(dp.method) + ")", e);
       break;
@@ -309,8 +334,9 @@ ModelFromSketchResult modelFromSketch(const TriMesh& mesh, const Rig* rig, const
     const Eigen::MatrixX3d n = faceNormals(d.mesh);
     std::vector<Eigen::Vector3d> folds;
     for (Eigen::Index f = 0; f < n.rows(); ++f)
-      if (restNormals.row(f).dot(n.row(f)) < 0)
-        folds.push_back((r.skinned.V.row(r.skinned.F(f, 0)) + r.skinned.V.row(r.skinned.F(f, 1)) + r.skinned.V.row(r.skinned.F(f, 2))).transpose() / 3.0);
+      if (restNormals.row(f).dot(n.row(f)) < 0 ||
+          (templateNormals.row(f).dot(restNormals.row(f)) >= 0 && templateNormals.row(f).dot(n.row(f)) < 0))
+        folds.push_back((r.warped.V.row(r.warped.F(f, 0)) + r.warped.V.row(r.warped.F(f, 1)) + r.warped.V.row(r.warped.F(f, 2))).transpose() / 3.0);
     if (folds.empty() || round >= params.foldReleaseRounds) break;
     const double radius = params.foldReleaseRadius * (round + 1) * diagonal;
     int released = 0;
@@ -329,7 +355,7 @@ ModelFromSketchResult modelFromSketch(const TriMesh& mesh, const Rig* rig, const
     if (released == 0) break; // the folds lie away from every guided contour
     r.releasedSamples += released;
   }
-  r.messages = r.matching.messages;
+  r.messages.insert(r.messages.end(), r.matching.messages.begin(), r.matching.messages.end());
   if (r.releasedSamples > 0)
     r.messages.push_back("the outline near " + std::string(r.foldRounds == 1 ? "a fold" : "folds") + " of the final deformation (" +
                          std::to_string(r.releasedSamples) + " outline samples) was left unmatched, the deformation run " +
@@ -371,6 +397,27 @@ const ParamSchema<ModelFromSketchParams>& modelFromSketchSchema() {
                  "final deformations run again without the outline near turned-over faces; 0 = no release")
         .real("FoldReleaseRadius", "Fold release radius", +[](P& p) -> double& { return p.foldReleaseRadius; }, 0, 1,
               "fraction of bbox diagonal", "the outline this close to a turned-over face leaves the matching (grows each round)")
+        .flag("SilhouetteWarp", "Silhouette warp", +[](P& p) -> bool& { return p.silhouetteWarp; },
+              "move the skinned body, with its depth, so that its outline lands on the sketch's border before the contours",
+              "beyond the thesis")
+        .real("WarpSampleStepPx", "Warp outline step", +[](P& p) -> double& { return p.warp.sampleStepPx; }, 1, 100, "px",
+              "spacing of the outline samples paired with the sketch's border")
+        .real("WarpMaxDistanceShare", "Warp reach", +[](P& p) -> double& { return p.warp.maxDistanceShare; }, 0, 1,
+              "share of the sketch's height", "borders farther from the outline along its normal are not paired")
+        .real("WarpMinNormalCos", "Warp border agreement", +[](P& p) -> double& { return p.warp.minNormalCos; }, -1, 1, "cos",
+              "the sketch's border must face the outline's way")
+        .integer("WarpGridPx", "Warp grid cell", +[](P& p) -> int& { return p.warp.field.gridPx; }, 1, 64, "px",
+                 "cell size of the displacement field")
+        .real("WarpPairWeight", "Warp pair weight", +[](P& p) -> double& { return p.warp.field.pairWeight; }, 1e-3, 1e5, "",
+              "the pairs' weight against the field's smoothness")
+        .real("WarpDepthExponent", "Depth follows width", +[](P& p) -> double& { return p.warp.field.depthExponent; }, 0, 4, "",
+              "depth scaled by the field's area ratio to this power; 0 keeps the depth")
+        .integer("WarpFoldReleaseRounds", "Warp fold release rounds", +[](P& p) -> int& { return p.warp.foldReleaseRounds; }, 0, 20, "",
+                 "warps solved again without the pairs near faces they turned over; 0 = no release")
+        .real("WarpFoldReleasePx", "Warp fold release radius", +[](P& p) -> double& { return p.warp.foldReleasePx; }, 0, 1000, "px",
+              "pairs this close to a turned-over face are dropped (grows each round)")
+        .real("WarpMaxStretch", "Warp stretch at most", +[](P& p) -> double& { return p.warp.maxStretch; }, 0, 100, "x half width",
+              "a pair moves the outline by at most this times the part's half width there")
         .integer("SketchCloseRadiusPx", "Sketch gap closing", +[](P& p) -> int& { return p.sketchSkeleton.closeRadiusPx; }, 0, 100,
                  "px", "gaps between strokes up to about twice this are closed for the 2D skeleton")
         .real("SilhouetteTolPx", "Silhouette tolerance", +[](P& p) -> double& { return p.matching.silhouetteTolPx; }, 0, 1000, "px",

@@ -11,10 +11,14 @@
 //      by limb (limb_pairing.h) with the template's rig (its own, or the curve skeleton), the rig aligned in
 //      the view plane and the mesh skinned: the pose (arms raised, legs apart)
 //      and the limbs' lengths follow the sketch.
-//   3. Automatic guided contours (outline_matching.h): each silhouette piece
+//   3. Silhouette warp (silhouette_warp.h, beyond the thesis): the skinned
+//      body moved, with its depth, so that its outline lands on the sketch's
+//      border where that lies within reach; the final deformation is left the
+//      last few pixels.
+//   4. Automatic guided contours (outline_matching.h): each silhouette piece
 //      of a stroke matched to the stretch of the skinned template's outline it
 //      redraws, anchors at its ends and corners; interior strokes ignored.
-//   4. The final deformation (MVC, LME or ARAP, template_deformation.h) for
+//   5. The final deformation (MVC, LME or ARAP, template_deformation.h) for
 //      the remaining differences.
 //
 // Everything is kept as a Session (camera, the silhouette pieces as strokes,
@@ -28,6 +32,7 @@
 #include "algorithms/core/progress.h"
 #include "algorithms/core/session.h"
 #include "algorithms/correspondence/outline_matching.h"
+#include "algorithms/deformation/silhouette_warp.h"
 #include "algorithms/deformation/template_deformation.h"
 #include "algorithms/skeleton/limb_pairing.h"
 #include "algorithms/skeleton/skin_weights.h"
@@ -57,6 +62,8 @@ struct ModelFromSketchParams {
   double minThickenedBoneShare = 0.05; // shorter bones (share of the posed rig's image height) keep their size
   int thickeningReleaseRounds = 4;      // bones under skin the thickening turned over go halfway back, at most this often
   // (each scale is then averaged twice with its parent's and children's, so neighbours blend without a fold)
+  bool silhouetteWarp = true; // false: straight from the skeleton step to the contours
+  SilhouetteWarpParams warp;
   OutlineParams outline;
   OutlineMatchParams matching;
   // Fold release: where the final deformation turns faces over (thin
@@ -77,6 +84,7 @@ struct ModelFromSketchResult {
   Session session;         // replayable (deformTemplate on the template with the same rig gives `mesh`)
   Camera viewCamera;       // the template view the placement started from
   TriMesh skinned;         // after the skeleton step (the template itself when it did not apply)
+  TriMesh warped;          // after the silhouette warp (`skinned` when it did not apply)
   TriMesh mesh;            // the model
   Handles handles;
   Rig rig;                 // the rig the skeleton step used (the template's or the curve skeleton)
@@ -86,10 +94,11 @@ struct ModelFromSketchResult {
   cv::Mat region;          // the sketch's enclosed region (canvas)
   std::vector<std::string> messages; // what was ignored or could not be used
   int thickeningReleases = 0;        // times the thickening release re-skinned the mesh
+  int warpReleasedPairs = 0;         // silhouette-warp pairs dropped near folds
   int foldRounds = 0;                // final deformations run again by the fold release
   int releasedSamples = 0;           // outline samples the fold release took out of the matching
   // Stage times, ms.
-  double regionMs = 0, placementMs = 0, rigMs = 0, skeletonMs = 0, contoursMs = 0, correspondenceMs = 0, setupMs = 0, solveMs = 0,
+  double regionMs = 0, placementMs = 0, rigMs = 0, skeletonMs = 0, warpMs = 0, contoursMs = 0, correspondenceMs = 0, setupMs = 0, solveMs = 0,
          totalMs = 0;
   int regionVertices = 0;
 };

@@ -1,5 +1,7 @@
 #include "algorithms/deformation/template_deformation.h"
 
+#include "algorithms/deformation/silhouette_warp.h"
+
 #include <algorithm>
 #include <map>
 
@@ -157,9 +159,14 @@ TemplateDeformationResult deformTemplate(const TriMesh& input, const Session& se
   Rig built;
   if (prepareSkeletonStep(input, rig, params.automaticJoints, paired, built)) {
     skinned = skeletonDeform(input, rig ? *rig : built, paired);
-    r.skeletonMs = t.milliseconds();
     r.skeletonApplied = true;
   }
+  // Model from sketch's silhouette warp, replayed from the session's pairs.
+  if (!session.warp.pairs.empty()) {
+    skinned = silhouetteWarp(r.skeletonApplied ? skinned : input, session.camera, session.warp.pairs, session.warp.field);
+    r.skeletonApplied = true;
+  }
+  if (r.skeletonApplied) r.skeletonMs = t.milliseconds();
   const TriMesh& mesh = r.skeletonApplied ? skinned : input;
   t.restart();
   r.handles = params.correspondenceMethod == CorrespondenceMethod::Anchors

@@ -82,13 +82,15 @@ SectionResult modellingSection(const ReportContext& ctx) {
   t.addColumn("joint_pairs");
   t.addColumn("iou_placed", "ratio");
   t.addColumn("iou_skeleton", "ratio");
+  t.addColumn("iou_warp", "ratio");
   t.addColumn("iou_final", "ratio");
   t.addColumn("fit_mean_px", "px@1024");
   t.addColumn("fit_p95_px", "px@1024");
   t.addColumn("truth_distance", "% of diag");
   t.addColumn("flipped_faces");  // against the template
-  t.addColumn("flipped_final");  // by the final deformation alone
+  t.addColumn("flipped_final");  // by the final deformation alone (against the silhouette warp's mesh)
   t.addColumn("skeleton_ms", "ms");
+  t.addColumn("warp_ms", "ms");
   t.addColumn("contours_ms", "ms");
   t.addColumn("deformation_ms", "ms");
   t.addColumn("total_ms", "ms");
@@ -103,7 +105,7 @@ SectionResult modellingSection(const ReportContext& ctx) {
   };
   std::vector<Shown> gallery;
   const char* methods[] = {"mvc", "lme", "arap"};
-  std::map<std::string, std::vector<std::vector<double>>> stages; // method -> [skeleton, contours, correspondence+setup, solve]
+  std::map<std::string, std::vector<std::vector<double>>> stages; // method -> [region+placement, skeleton, warp, contours, correspondence+setup, solve]
   const double steps = static_cast<double>(set.size());
   for (std::size_t i = 0; i < set.size(); ++i) {
     const SketchSetEntry& e = set[i];
@@ -144,7 +146,7 @@ SectionResult modellingSection(const ReportContext& ctx) {
         const ModelFromSketchResult& r = *node->GetResult();
         const Camera& cam = r.session.camera;
         DeformationQuality dq, total;
-        meshDamage(r.skinned, r.mesh, r.handles.vertices, {}, dq);   // the final deformation's own damage
+        meshDamage(r.warped, r.mesh, r.handles.vertices, {}, dq);    // the final deformation's own damage
         meshDamage(mt.mesh, r.mesh, r.handles.vertices, {}, total);  // the model against the template: the skeleton step's too
         const FitSummary fit = summarizeFit(strokeToSilhouettePx(r.mesh, cam, sketch, &r.region));
         const double iou = sketchIoU(r.region, projectionMask(r.mesh, cam));
@@ -153,6 +155,7 @@ SectionResult modellingSection(const ReportContext& ctx) {
         row["joint_pairs"] = static_cast<long long>(r.session.jointPairs.size());
         row["iou_placed"] = sketchIoU(r.region, projectionMask(mt.mesh, cam));
         row["iou_skeleton"] = sketchIoU(r.region, projectionMask(r.skinned, cam));
+        row["iou_warp"] = sketchIoU(r.region, projectionMask(r.warped, cam));
         row["iou_final"] = iou;
         row["fit_mean_px"] = fit.meanPx;
         row["fit_p95_px"] = fit.p95Px;
@@ -160,14 +163,16 @@ SectionResult modellingSection(const ReportContext& ctx) {
         row["flipped_faces"] = static_cast<long long>(total.flippedFaces);
         row["flipped_final"] = static_cast<long long>(dq.flippedFaces);
         row["skeleton_ms"] = r.skeletonMs;
+        row["warp_ms"] = r.warpMs;
         row["contours_ms"] = r.contoursMs;
         row["deformation_ms"] = r.correspondenceMs + r.setupMs + r.solveMs;
         row["total_ms"] = r.totalMs;
         row["success"] = std::string(success ? "yes" : "no");
-        stages[m].push_back({r.regionMs + r.placementMs, r.skeletonMs, r.contoursMs, r.correspondenceMs + r.setupMs, r.solveMs});
+        stages[m].push_back({r.regionMs + r.placementMs, r.skeletonMs, r.warpMs, r.contoursMs, r.correspondenceMs + r.setupMs, r.solveMs});
         if (columns.empty()) {
           columns.push_back({"template", mt.mesh});
           columns.push_back({"skeleton step", r.skinned});
+          columns.push_back({"silhouette warp", r.warped});
           shownSession = r.session;
         }
         columns.push_back({m, r.mesh});
@@ -224,12 +229,12 @@ SectionResult modellingSection(const ReportContext& ctx) {
   chart.stacked = true;
   chart.title = "Modelling from a sketch: median stage times, stacked (retrieval and the template's rig excluded)";
   chart.yLabel = "ms";
-  const char* stageNames[5] = {"region + placement", "skeleton step", "guided contours", "correspondence + set-up", "solve"};
+  const char* stageNames[6] = {"region + placement", "skeleton step", "silhouette warp", "guided contours", "correspondence + set-up", "solve"};
   std::vector<const char*> shown;
   for (const char* m : methods)
     if (!stages[m].empty()) shown.push_back(m);
   for (const char* m : shown) chart.categories.push_back(m);
-  for (int k = 0; k < 5 && !shown.empty(); ++k) {
+  for (int k = 0; k < 6 && !shown.empty(); ++k) {
     ChartSeries cs{stageNames[k], {}, {}, {}};
     for (std::size_t i = 0; i < shown.size(); ++i) {
       std::vector<double> v;
@@ -252,7 +257,7 @@ SectionResult modellingSection(const ReportContext& ctx) {
     OffscreenRenderer renderer;
     for (const Shown& g : gallery)
       out.images.push_back({deformationGallery(g.columns, g.session, ctx.quick ? 200 : 240, renderer), "modelling_gallery_" + g.name + ".png",
-                            g.name + ": the template with the sketch's silhouette pieces (red), after the skeleton step, then MVC, LME "
+                            g.name + ": the template with the sketch's silhouette pieces (red), after the skeleton step and the silhouette warp, then MVC, LME "
                                      "and ARAP; rows: the fitted view, close up, from the side."});
   }
   out.tables.push_back(std::move(s));

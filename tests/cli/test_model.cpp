@@ -16,7 +16,11 @@ TEST(Cli, ModelFromTheSampleSketchFollowsItAndReplaysAsASession) {
   // (The man's curve skeleton differs from one fresh build of the rig cache to the next: CGAL's flow is not
   // deterministic, rig_cache.h. Seen over rebuilt rigs: IoU 0.44 placed, 0.55-0.64 after the skeleton step.)
   EXPECT_GT(m["iou_skeleton"].get<double>(), m["iou_placed"].get<double>() + 0.05) << r.out;
-  EXPECT_GT(m["iou_final"].get<double>(), 0.5) << r.out;
+  // The silhouette warp widens the trunk and hips onto the drawn outline, with
+  // their depth (seen: IoU 0.63 -> 0.84 on the cached rig).
+  EXPECT_GT(m["warp_pairs"].get<int>(), 100) << r.out;
+  EXPECT_GT(m["iou_warp"].get<double>(), m["iou_skeleton"].get<double>() + 0.1) << r.out;
+  EXPECT_GT(m["iou_final"].get<double>(), 0.7) << r.out;
   EXPECT_LT(m["fit_mean_px"].get<double>(), m["fit_placed_mean_px"].get<double>()) << r.out;
   EXPECT_GE(m["iou_final"].get<double>(), m["iou_skeleton"].get<double>() - 0.03) << r.out;
   EXPECT_GE(m["curves"].get<int>(), 1);

@@ -1265,7 +1265,7 @@ bool MainWindow::modelFromSketch(const QString& method) {
     undo_->push(new ReplaceMeshCommand(doc_, r.mesh, doc_->meshName(), doc_->meshPath(), false, text));
     undo_->endMacro();
     sb::DeformationQuality damage;
-    sb::meshDamage(r.skinned, r.mesh, r.handles.vertices, {}, damage);
+    sb::meshDamage(r.warped, r.mesh, r.handles.vertices, {}, damage);
     lastModelRun_.iou = sb::sketchIoU(r.region, sb::projectionMask(r.mesh, r.session.camera));
     lastModelRun_.fitMeanPx = sb::summarizeFit(sb::strokeToSilhouettePx(r.mesh, r.session.camera, sketch, &r.region)).meanPx;
     lastModelRun_.totalMs = r.totalMs;
@@ -1274,7 +1274,7 @@ bool MainWindow::modelFromSketch(const QString& method) {
     lastModelRun_.flippedFaces = damage.flippedFaces;
     for (const auto& m : r.messages) log(QString::fromStdString(m));
     log(tr("%1: %2 joint pairs, %3 guided contours, silhouette overlap %4, fit %5 px (mean), %6 flipped faces, %7 ms "
-           "(rig %8, skeleton step %9, contours %10, deformation %11)")
+           "(rig %8, skeleton step %9, silhouette warp %10, contours %11, deformation %12)")
             .arg(text)
             .arg(lastModelRun_.jointPairs)
             .arg(lastModelRun_.curves)
@@ -1284,6 +1284,7 @@ bool MainWindow::modelFromSketch(const QString& method) {
             .arg(r.totalMs, 0, 'f', 0)
             .arg(r.rigMs, 0, 'f', 0)
             .arg(r.skeletonMs, 0, 'f', 0)
+            .arg(r.warpMs, 0, 'f', 0)
             .arg(r.contoursMs, 0, 'f', 0)
             .arg(r.correspondenceMs + r.setupMs + r.solveMs, 0, 'f', 0));
   });

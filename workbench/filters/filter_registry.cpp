@@ -51,7 +51,7 @@ const std::vector<FilterInfo>& filterRegistry() {
       entry<vtkSbMeanValueDeform>("vtkSbMeanValueDeform", kTemplate, "mean-value encoding deformation to handle targets (thesis 3.3.5.2)"),
       entry<vtkSbArapDeform>("vtkSbArapDeform", kTemplate, "as-rigid-as-possible deformation to handle targets (CGAL; the baseline)"),
       entry<vtkSbModelFromSketch>("vtkSbModelFromSketch", kTemplate,
-                                  "a character from one full-body sketch: placement, skeleton step, automatic guided contours, "
+                                  "a character from one full-body sketch: placement, skeleton step, silhouette warp, automatic guided contours, "
                                   "final deformation (thesis 3.3)"),
       entry<vtkSbGeneralizedCylinder>("vtkSbGeneralizedCylinder", kHybrid, "a generalized cylinder from a stroke (thesis 4.3.1, eq 4.2-4.3)"),
       entry<vtkSbEllipsoid>("vtkSbEllipsoid", kHybrid, "an ellipsoid primitive (thesis 4.3.1)"),

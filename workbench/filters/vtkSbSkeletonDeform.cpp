@@ -9,6 +9,7 @@
 
 #include "algorithms/core/error.h"
 #include "algorithms/core/timer.h"
+#include "algorithms/deformation/silhouette_warp.h"
 #include "algorithms/deformation/template_deformation.h"
 #include "algorithms/skeleton/joint_pairing.h"
 #include "algorithms/skeleton/skin_weights.h"
@@ -53,7 +54,13 @@ int vtkSbSkeletonDeform::RequestData(vtkInformation*, vtkInformationVector** in,
       sb::Session session = *this->Session;
       if (this->Params.automaticJoints) session = sb::withAutomaticJointPairs(session, this->GetUsedRig()->bones);
       this->UsedPairs = session.jointPairs;
-      output->ShallowCopy(sb::toPolyData(sb::skeletonDeform(mesh, *this->GetUsedRig(), session)));
+      sb::TriMesh skinned = sb::skeletonDeform(mesh, *this->GetUsedRig(), session);
+      // Model from sketch's silhouette warp, replayed from the session's pairs (silhouette_warp.h).
+      if (!session.warp.pairs.empty()) skinned = sb::silhouetteWarp(skinned, session.camera, session.warp.pairs, session.warp.field);
+      output->ShallowCopy(sb::toPolyData(skinned));
+    } else if (this->Session && !this->Session->warp.pairs.empty()) {
+      output->ShallowCopy(sb::toPolyData(
+          sb::silhouetteWarp(sb::fromPolyData(input), this->Session->camera, this->Session->warp.pairs, this->Session->warp.field)));
     } else {
       output->ShallowCopy(input);
     }

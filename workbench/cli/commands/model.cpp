@@ -56,7 +56,7 @@ ModelCommands::ModelCommands(CLI::App& app) : o_(std::make_unique<Options>()) {
   registerSketchSet(app);
   Options& o = *o_;
   o.model = app.add_subcommand("model", "model a character from one full-body sketch (thesis 3.2, Fig. 16): retrieval or a given template, "
-                                        "placement, skeleton step, automatic guided contours, final deformation");
+                                        "placement, skeleton step, silhouette warp, automatic guided contours, final deformation");
   o.model->add_option("--sketch", o.sketch, "sketch JSON, session JSON or project file (its strokes)")->required();
   auto* idx = o.model->add_option("--index", o.index, "an index of templates (sketchbench index build): the best model and view are used");
   o.model->add_option("--template", o.templ, "mesh file, cgal:NAME or makehuman:VARIANT[@TRIANGLES] (with its rig)")->excludes(idx);
@@ -64,7 +64,7 @@ ModelCommands::ModelCommands(CLI::App& app) : o_(std::make_unique<Options>()) {
   o.model->add_option("--method", o.method, "final deformation: mvc, lme or arap")->check(CLI::IsMember({"mvc", "lme", "arap"}));
   o.model->add_option("--out", o.out, "the model (obj, ply, stl, off, vtp, gltf)")->required();
   o.model->add_option("--stages-out", o.stagesOut,
-                      "a folder for the template as placed and the mesh after the skeleton step (template.obj, skeleton_step.obj), vertex for vertex like the model");
+                      "a folder for the template as placed, the mesh after the skeleton step and after the silhouette warp (template.obj, skeleton_step.obj, silhouette_warp.obj), vertex for vertex like the model");
   o.model->add_option("--session-out", o.sessionOut, "the session it built (sketchbench deform replays it; the workbench opens it)");
   o.model->add_option("--metrics", o.metrics, "stage times and fit figures as JSON (default: stdout)");
   o.model->add_option("--gallery", o.gallery, "PNG: sketch over the placed template, after the skeleton step and the model, front and side (needs X)");
@@ -173,6 +173,7 @@ bool ModelCommands::run(int& status) {
     std::filesystem::create_directories(o.stagesOut);
     writeMesh(mesh, (std::filesystem::path(o.stagesOut) / "template.obj").string());
     writeMesh(r.skinned, (std::filesystem::path(o.stagesOut) / "skeleton_step.obj").string());
+    writeMesh(r.warped, (std::filesystem::path(o.stagesOut) / "silhouette_warp.obj").string());
   }
   Session session = r.session;
   session.templateMesh = tplSpec;
@@ -182,18 +183,19 @@ bool ModelCommands::run(int& status) {
   const Camera& cam = session.camera;
   const double iouPlaced = sketchIoU(r.region, projectionMask(mesh, cam));
   const double iouSkinned = sketchIoU(r.region, projectionMask(r.skinned, cam));
+  const double iouWarped = sketchIoU(r.region, projectionMask(r.warped, cam));
   const double iouModel = sketchIoU(r.region, projectionMask(r.mesh, cam));
   const FitSummary fitPlaced = summarizeFit(strokeToSilhouettePx(mesh, cam, sketch, &r.region));
   const FitSummary fit = summarizeFit(strokeToSilhouettePx(r.mesh, cam, sketch, &r.region));
   DeformationQuality dq, total;
-  meshDamage(r.skinned, r.mesh, r.handles.vertices, {}, dq);
+  meshDamage(r.warped, r.mesh, r.handles.vertices, {}, dq);
   meshDamage(mesh, r.mesh, r.handles.vertices, {}, total);
-  const DeformationQuality contour = deformationQuality(r.skinned, r.mesh, session, r.handles.vertices);
+  const DeformationQuality contour = deformationQuality(r.warped, r.mesh, session, r.handles.vertices);
   if (!o.matchingPng.empty()) writeImage(o.matchingPng, sb::modelMatchingFigure(r));
   if (!o.gallery.empty()) {
     requireDisplay("sketchbench model --gallery");
     OffscreenRenderer renderer;
-    writeImage(o.gallery, deformationGallery({{"template", mesh}, {"skeleton step", r.skinned}, {o.method, r.mesh}}, session, 360, renderer));
+    writeImage(o.gallery, deformationGallery({{"template", mesh}, {"skeleton step", r.skinned}, {"silhouette warp", r.warped}, {o.method, r.mesh}}, session, 360, renderer));
   }
   ojson pairs = ojson::array();
   for (const auto& jp : session.jointPairs) pairs.push_back({jp.templateJoint, jp.sketchJoint});
@@ -215,11 +217,12 @@ bool ModelCommands::run(int& status) {
                    {"interior_strokes", r.matching.interiorStrokes.size()}, {"messages", messages},
                    {"skeleton", r.skeletonApplied ? "applied" : "not applied"}, {"rig", rig ? "template" : (rigCached ? "curve skeleton (cached)" : "curve skeleton (built and cached)")},
                    {"joint_pairs", pairs}, {"limbs", limbs}, {"bone_scales", scales}, {"handles", r.handles.vertices.size()}, {"region_vertices", r.regionVertices},
-                   {"iou_placed", iouPlaced}, {"iou_skeleton", iouSkinned}, {"iou_final", iouModel},
+                   {"iou_placed", iouPlaced}, {"iou_skeleton", iouSkinned}, {"iou_warp", iouWarped}, {"iou_final", iouModel},
+                   {"warp_pairs", session.warp.pairs.size()},
                    {"fit_placed_mean_px", fitPlaced.meanPx}, {"fit_mean_px", fit.meanPx}, {"fit_p95_px", fit.p95Px}, {"fit_max_px", fit.maxPx},
                    {"contour_fit_mean_px", contour.fitMeanPx}, {"flipped_faces", total.flippedFaces}, {"flipped_final", dq.flippedFaces}, {"collapsed_share", dq.collapsedShare},
                    {"success", success},
-                   {"ms", {{"region", r.regionMs}, {"placement", r.placementMs}, {"rig", r.rigMs}, {"skeleton", r.skeletonMs},
+                   {"ms", {{"region", r.regionMs}, {"placement", r.placementMs}, {"rig", r.rigMs}, {"skeleton", r.skeletonMs}, {"warp", r.warpMs},
                            {"contours", r.contoursMs}, {"correspondence", r.correspondenceMs}, {"setup", r.setupMs},
                            {"solve", r.solveMs}, {"total", r.totalMs}}}};
   const std::string text = j.dump(2) + "\n";
