@@ -130,181 +130,199 @@ std::vector<WarpPair> silhouetteWarpPairs(const TriMesh& mesh, const Camera& cam
   return pairs;
 }
 
-TriMesh silhouetteWarp(const TriMesh& mesh, const Camera& camera, const std::vector<WarpPair>& pairs, const WarpField& field) {
-  if (pairs.empty() || mesh.empty()) return mesh;
-  if (field.gridPx < 1) throw Error(ErrorCode::InvalidArgument, "silhouette warp: the grid's cell must be at least 1 px");
-  const int g = field.gridPx;
-  const int gw = (camera.width + g - 1) / g, gh = (camera.height + g - 1) / g;
-  auto cellOf = [&](const Eigen::Vector2d& p, int& i, int& j) {
+namespace {
+
+// What the warp needs of a mesh and its camera whatever the pairs: the grid
+// cells the body covers, each vertex's pixel, depth and mid-depth, and the
+// cells' Laplacian. The fold release solves several pair sets on one.
+struct WarpGrid {
+  int g = 4, gw = 0, gh = 0;
+  std::vector<int> index;            // cell (j * gw + i) -> unknown, -1 off the body
+  std::vector<Eigen::Vector2i> cells; // unknown -> cell
+  std::vector<Eigen::Vector2d> pixel; // per vertex
+  std::vector<double> vdepth, mid;    // per vertex: depth, the body's mid-depth at its pixel (NaN: none)
+  Eigen::SparseMatrix<double> bending; // L^T L
+
+  int size() const { return static_cast<int>(cells.size()); }
+  bool cellOf(const Eigen::Vector2d& p, int& i, int& j) const {
     i = static_cast<int>(std::floor(p.x() / g));
     j = static_cast<int>(std::floor(p.y() / g));
     return i >= 0 && j >= 0 && i < gw && j < gh;
-  };
-
-  // The cells the body covers (its rasterised projection and its vertices'
-  // pixels), with the nearest and farthest vertex depth in each.
-  const cv::Mat depth = depthBuffer(mesh, camera);
-  std::vector<int> index(static_cast<std::size_t>(gw) * gh, -1);
-  std::vector<Eigen::Vector2i> cells;
-  auto activate = [&](int i, int j) {
-    int& k = index[static_cast<std::size_t>(j) * gw + i];
-    if (k < 0) {
-      k = static_cast<int>(cells.size());
-      cells.emplace_back(i, j);
-    }
-    return k;
-  };
-  for (int y = 0; y < depth.rows; ++y)
-    for (int x = 0; x < depth.cols; ++x)
-      if (depth.at<float>(y, x) < std::numeric_limits<float>::infinity()) activate(x / g, y / g);
-  const Eigen::Index nv = mesh.vertexCount();
-  std::vector<Eigen::Vector2d> pixel(static_cast<std::size_t>(nv));
-  std::vector<double> vdepth(static_cast<std::size_t>(nv));
-  for (Eigen::Index v = 0; v < nv; ++v) {
-    pixel[static_cast<std::size_t>(v)] = camera.project(mesh.V.row(v).transpose(), &vdepth[static_cast<std::size_t>(v)]);
-    int i, j;
-    if (cellOf(pixel[static_cast<std::size_t>(v)], i, j)) activate(i, j);
   }
-  const int n = static_cast<int>(cells.size());
-  if (n == 0) return mesh;
-  auto neighbour = [&](int k, int di, int dj) {
+  int neighbour(int k, int di, int dj) const {
     const int i = cells[static_cast<std::size_t>(k)].x() + di, j = cells[static_cast<std::size_t>(k)].y() + dj;
     return i >= 0 && j >= 0 && i < gw && j < gh ? index[static_cast<std::size_t>(j) * gw + i] : -1;
-  };
+  }
 
-  // Bending energy |L d|^2 over the cells (L: the graph Laplacian of
-  // neighbouring body cells; linear fields cost nothing inside, so a part
-  // widened on both sides stretches about evenly and no kink forms at a pair;
-  // the one-sided rows at the border charge them a little, and keep thin
-  // parts, a few cells wide, in one piece) + the pairs at
-  // their cells + a tiny pull to rest (parts without a pair stay; the system
-  // stays definite).
-  std::vector<Eigen::Triplet<double>> triplets;
-  for (int k = 0; k < n; ++k) {
-    int degree = 0;
-    for (const auto& [di, dj] : {std::pair{1, 0}, std::pair{-1, 0}, std::pair{0, 1}, std::pair{0, -1}}) {
-      const int m = neighbour(k, di, dj);
-      if (m < 0) continue;
-      triplets.emplace_back(k, m, -1.0);
-      ++degree;
+  WarpGrid(const TriMesh& mesh, const Camera& camera, int gridPx) : g(gridPx) {
+    gw = (camera.width + g - 1) / g, gh = (camera.height + g - 1) / g;
+    // The cells the body covers: its rasterised projection and its vertices' pixels.
+    const cv::Mat depth = depthBuffer(mesh, camera);
+    index.assign(static_cast<std::size_t>(gw) * gh, -1);
+    auto activate = [&](int i, int j) {
+      int& k = index[static_cast<std::size_t>(j) * gw + i];
+      if (k < 0) {
+        k = static_cast<int>(cells.size());
+        cells.emplace_back(i, j);
+      }
+    };
+    for (int y = 0; y < depth.rows; ++y)
+      for (int x = 0; x < depth.cols; ++x)
+        if (depth.at<float>(y, x) < std::numeric_limits<float>::infinity()) activate(x / g, y / g);
+    const Eigen::Index nv = mesh.vertexCount();
+    pixel.resize(static_cast<std::size_t>(nv));
+    vdepth.resize(static_cast<std::size_t>(nv));
+    for (Eigen::Index v = 0; v < nv; ++v) {
+      pixel[static_cast<std::size_t>(v)] = camera.project(mesh.V.row(v).transpose(), &vdepth[static_cast<std::size_t>(v)]);
+      int i, j;
+      if (cellOf(pixel[static_cast<std::size_t>(v)], i, j)) activate(i, j);
     }
-    triplets.emplace_back(k, k, static_cast<double>(degree));
+    const int n = size();
+    // Bending energy |L d|^2 over the cells (L: the graph Laplacian of
+    // neighbouring body cells; linear fields cost nothing inside, so a part
+    // widened on both sides stretches about evenly and no kink forms at a pair;
+    // the one-sided rows at the border charge them a little, and keep thin
+    // parts, a few cells wide, in one piece).
+    std::vector<Eigen::Triplet<double>> triplets;
+    for (int k = 0; k < n; ++k) {
+      int degree = 0;
+      for (const auto& [di, dj] : {std::pair{1, 0}, std::pair{-1, 0}, std::pair{0, 1}, std::pair{0, -1}}) {
+        const int m = neighbour(k, di, dj);
+        if (m < 0) continue;
+        triplets.emplace_back(k, m, -1.0);
+        ++degree;
+      }
+      triplets.emplace_back(k, k, static_cast<double>(degree));
+    }
+    Eigen::SparseMatrix<double> L(n, n);
+    L.setFromTriplets(triplets.begin(), triplets.end());
+    bending = Eigen::SparseMatrix<double>(L.transpose() * L);
+    // The body's mid-depth per pixel: halfway between its front (the depth
+    // buffer) and its back (the depth buffer of the mesh mirrored through the
+    // focal plane; exact for orthographic cameras, which model from sketch
+    // uses), blurred inside the projection so parts blend without a step.
+    const Eigen::Vector3d f = camera.viewDirection();
+    double focalDepth = 0;
+    camera.project(camera.focalPoint, &focalDepth);
+    TriMesh mirrored = mesh;
+    for (Eigen::Index v = 0; v < nv; ++v) {
+      const Eigen::Vector3d q = mesh.V.row(v).transpose();
+      mirrored.V.row(v) = (q - 2.0 * (q - camera.focalPoint).dot(f) * f).transpose();
+    }
+    const cv::Mat backMirrored = depthBuffer(mirrored, camera);
+    const cv::Mat body = depth < std::numeric_limits<float>::infinity();
+    cv::Mat weight, midSum(depth.size(), CV_32F, cv::Scalar(0));
+    body.convertTo(weight, CV_32F, 1.0 / 255.0);
+    for (int y = 0; y < depth.rows; ++y)
+      for (int x = 0; x < depth.cols; ++x)
+        if (body.at<uchar>(y, x))
+          midSum.at<float>(y, x) = 0.5f * (depth.at<float>(y, x) + static_cast<float>(2.0 * focalDepth) - backMirrored.at<float>(y, x));
+    const double sigma = std::max(2.0, 1.5 * g);
+    cv::GaussianBlur(midSum, midSum, cv::Size(0, 0), sigma);
+    cv::GaussianBlur(weight, weight, cv::Size(0, 0), sigma);
+    mid.assign(static_cast<std::size_t>(nv), std::numeric_limits<double>::quiet_NaN());
+    for (Eigen::Index v = 0; v < nv; ++v) {
+      const Eigen::Vector2d& p = pixel[static_cast<std::size_t>(v)];
+      const int x = std::clamp(static_cast<int>(std::floor(p.x())), 0, depth.cols - 1), y = std::clamp(static_cast<int>(std::floor(p.y())), 0, depth.rows - 1);
+      const float w = weight.at<float>(y, x);
+      if (w > 1e-4f) mid[static_cast<std::size_t>(v)] = midSum.at<float>(y, x) / w;
+    }
   }
-  Eigen::SparseMatrix<double> L(n, n);
-  L.setFromTriplets(triplets.begin(), triplets.end());
-  Eigen::MatrixX2d rhs = Eigen::MatrixX2d::Zero(n, 2);
-  Eigen::VectorXd diagonal = Eigen::VectorXd::Constant(n, 1e-6);
-  for (const WarpPair& p : pairs) {
-    int i, j;
-    if (!cellOf(p.from, i, j)) continue;
-    const int k = index[static_cast<std::size_t>(j) * gw + i];
-    if (k < 0) continue;
-    diagonal[k] += field.pairWeight;
-    rhs.row(k) += field.pairWeight * (p.to - p.from).transpose();
-  }
-  Eigen::SparseMatrix<double> A = Eigen::SparseMatrix<double>(L.transpose() * L);
-  for (int k = 0; k < n; ++k) A.coeffRef(k, k) += diagonal[k];
-  A.makeCompressed();
-  SparseSpdSolver solver;
-  solver.compute(A);
-  if (solver.info() != Eigen::Success) throw Error(ErrorCode::NumericalFailure, "silhouette warp: the field's system could not be factored");
-  const Eigen::MatrixX2d d = solver.solve(rhs);
-  if (solver.info() != Eigen::Success || !d.allFinite())
-    throw Error(ErrorCode::NumericalFailure, "silhouette warp: the field's system could not be solved");
 
-  // The field's area ratio per cell (central differences where both
-  // neighbours are body, one-sided at the border), averaged over neighbours.
-  std::vector<double> area(static_cast<std::size_t>(n), 1.0);
-  for (int k = 0; k < n; ++k) {
-    Eigen::Matrix2d J = Eigen::Matrix2d::Identity();
-    for (int axis = 0; axis < 2; ++axis) {
-      const int a = neighbour(k, axis == 0 ? 1 : 0, axis == 0 ? 0 : 1), b = neighbour(k, axis == 0 ? -1 : 0, axis == 0 ? 0 : -1);
-      Eigen::Vector2d diff = Eigen::Vector2d::Zero();
-      if (a >= 0 && b >= 0) diff = 0.5 * (d.row(a) - d.row(b)).transpose();
-      else if (a >= 0) diff = (d.row(a) - d.row(k)).transpose();
-      else if (b >= 0) diff = (d.row(k) - d.row(b)).transpose();
-      J.col(axis) += diff / g;
+  // The bending energy + the pairs at their cells (soft) + a tiny pull to
+  // rest (parts without a pair stay; the system stays definite); then every
+  // vertex moved by the field at its pixel and scaled in depth.
+  TriMesh apply(const TriMesh& mesh, const Camera& camera, const std::vector<WarpPair>& pairs, const WarpField& field) const {
+    const int n = size();
+    if (n == 0) return mesh;
+    Eigen::MatrixX2d rhs = Eigen::MatrixX2d::Zero(n, 2);
+    Eigen::VectorXd diagonal = Eigen::VectorXd::Constant(n, 1e-6);
+    for (const WarpPair& p : pairs) {
+      int i, j;
+      if (!cellOf(p.from, i, j)) continue;
+      const int k = index[static_cast<std::size_t>(j) * gw + i];
+      if (k < 0) continue;
+      diagonal[k] += field.pairWeight;
+      rhs.row(k) += field.pairWeight * (p.to - p.from).transpose();
     }
-    area[static_cast<std::size_t>(k)] = std::clamp(J(0, 0) * J(1, 1) - J(0, 1) * J(1, 0), 0.5, 2.0);
-  }
-  // The body's mid-depth per pixel: halfway between its front (the depth
-  // buffer) and its back (the depth buffer of the mesh mirrored through the
-  // focal plane; exact for orthographic cameras, which model from sketch
-  // uses), blurred inside the projection so parts blend without a step.
-  const Eigen::Vector3d f = camera.viewDirection();
-  double focalDepth = 0;
-  camera.project(camera.focalPoint, &focalDepth);
-  TriMesh mirrored = mesh;
-  for (Eigen::Index v = 0; v < nv; ++v) {
-    const Eigen::Vector3d q = mesh.V.row(v).transpose();
-    mirrored.V.row(v) = (q - 2.0 * (q - camera.focalPoint).dot(f) * f).transpose();
-  }
-  const cv::Mat backMirrored = depthBuffer(mirrored, camera);
-  cv::Mat body = depth < std::numeric_limits<float>::infinity();
-  cv::Mat weight, midSum(depth.size(), CV_32F, cv::Scalar(0));
-  body.convertTo(weight, CV_32F, 1.0 / 255.0);
-  for (int y = 0; y < depth.rows; ++y)
-    for (int x = 0; x < depth.cols; ++x)
-      if (body.at<uchar>(y, x))
-        midSum.at<float>(y, x) = 0.5f * (depth.at<float>(y, x) + static_cast<float>(2.0 * focalDepth) - backMirrored.at<float>(y, x));
-  const double sigma = std::max(2.0, 1.5 * g);
-  cv::GaussianBlur(midSum, midSum, cv::Size(0, 0), sigma);
-  cv::GaussianBlur(weight, weight, cv::Size(0, 0), sigma);
-  std::vector<double> mid(static_cast<std::size_t>(nv), std::numeric_limits<double>::quiet_NaN());
-  for (Eigen::Index v = 0; v < nv; ++v) {
-    const Eigen::Vector2d& p = pixel[static_cast<std::size_t>(v)];
-    const int x = std::clamp(static_cast<int>(std::floor(p.x())), 0, depth.cols - 1), y = std::clamp(static_cast<int>(std::floor(p.y())), 0, depth.rows - 1);
-    const float w = weight.at<float>(y, x);
-    if (w > 1e-4f) mid[static_cast<std::size_t>(v)] = midSum.at<float>(y, x) / w;
-  }
-  const std::pair<int, int> around[4] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
-  auto smooth = [&](std::vector<double>& f, int passes) {
-    for (int pass = 0; pass < passes; ++pass) {
-      std::vector<double> next = f;
+    Eigen::SparseMatrix<double> A = bending;
+    for (int k = 0; k < n; ++k) A.coeffRef(k, k) += diagonal[k];
+    A.makeCompressed();
+    SparseSpdSolver solver;
+    solver.compute(A);
+    if (solver.info() != Eigen::Success) throw Error(ErrorCode::NumericalFailure, "silhouette warp: the field's system could not be factored");
+    const Eigen::MatrixX2d d = solver.solve(rhs);
+    if (solver.info() != Eigen::Success || !d.allFinite())
+      throw Error(ErrorCode::NumericalFailure, "silhouette warp: the field's system could not be solved");
+
+    // The field's area ratio per cell (central differences where both
+    // neighbours are body, one-sided at the border), averaged over neighbours.
+    std::vector<double> area(static_cast<std::size_t>(n), 1.0);
+    for (int k = 0; k < n; ++k) {
+      Eigen::Matrix2d J = Eigen::Matrix2d::Identity();
+      for (int axis = 0; axis < 2; ++axis) {
+        const int a = neighbour(k, axis == 0 ? 1 : 0, axis == 0 ? 0 : 1), b = neighbour(k, axis == 0 ? -1 : 0, axis == 0 ? 0 : -1);
+        Eigen::Vector2d diff = Eigen::Vector2d::Zero();
+        if (a >= 0 && b >= 0) diff = 0.5 * (d.row(a) - d.row(b)).transpose();
+        else if (a >= 0) diff = (d.row(a) - d.row(k)).transpose();
+        else if (b >= 0) diff = (d.row(k) - d.row(b)).transpose();
+        J.col(axis) += diff / g;
+      }
+      area[static_cast<std::size_t>(k)] = std::clamp(J(0, 0) * J(1, 1) - J(0, 1) * J(1, 0), 0.5, 2.0);
+    }
+    const std::pair<int, int> around[4] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
+    for (int pass = 0; pass < 3; ++pass) {
+      std::vector<double> next = area;
       for (int k = 0; k < n; ++k) {
-        if (std::isnan(f[static_cast<std::size_t>(k)])) continue;
-        double s = f[static_cast<std::size_t>(k)];
+        double s = area[static_cast<std::size_t>(k)];
         int c = 1;
         for (const auto& [di, dj] : around) {
           const int m = neighbour(k, di, dj);
-          if (m >= 0 && !std::isnan(f[static_cast<std::size_t>(m)])) s += f[static_cast<std::size_t>(m)], ++c;
+          if (m >= 0) s += area[static_cast<std::size_t>(m)], ++c;
         }
         next[static_cast<std::size_t>(k)] = s / c;
       }
-      f.swap(next);
+      area.swap(next);
     }
-  };
-  smooth(area, 3);
 
-  // Each vertex: the field bilinear between the centres of the body's cells around it.
-  TriMesh out = mesh;
-  for (Eigen::Index v = 0; v < nv; ++v) {
-    const Eigen::Vector2d& p = pixel[static_cast<std::size_t>(v)];
-    const double fx = p.x() / g - 0.5, fy = p.y() / g - 0.5;
-    const int i0 = static_cast<int>(std::floor(fx)), j0 = static_cast<int>(std::floor(fy));
-    const double ax = fx - i0, ay = fy - j0;
-    Eigen::Vector2d shift = Eigen::Vector2d::Zero();
-    double ratio = 0, wsum = 0;
-    for (int dj = 0; dj < 2; ++dj)
-      for (int di = 0; di < 2; ++di) {
-        const int i = i0 + di, j = j0 + dj;
-        if (i < 0 || j < 0 || i >= gw || j >= gh) continue;
-        const int k = index[static_cast<std::size_t>(j) * gw + i];
-        if (k < 0) continue;
-        const double w = (di ? ax : 1 - ax) * (dj ? ay : 1 - ay) + 1e-9;
-        shift += w * d.row(k).transpose();
-        ratio += w * area[static_cast<std::size_t>(k)];
-        wsum += w;
-      }
-    if (wsum <= 0) continue; // no body cell around: off the image
-    shift /= wsum, ratio /= wsum;
-    const double z = vdepth[static_cast<std::size_t>(v)];
-    const double centre = std::isnan(mid[static_cast<std::size_t>(v)]) ? z : mid[static_cast<std::size_t>(v)];
-    const double zNew = centre + std::pow(ratio, field.depthExponent) * (z - centre);
-    out.V.row(v) = camera.unproject(p + shift, zNew).transpose();
+    // Each vertex: the field bilinear between the centres of the body's cells around it.
+    TriMesh out = mesh;
+    for (Eigen::Index v = 0; v < mesh.vertexCount(); ++v) {
+      const Eigen::Vector2d& p = pixel[static_cast<std::size_t>(v)];
+      const double fx = p.x() / g - 0.5, fy = p.y() / g - 0.5;
+      const int i0 = static_cast<int>(std::floor(fx)), j0 = static_cast<int>(std::floor(fy));
+      const double ax = fx - i0, ay = fy - j0;
+      Eigen::Vector2d shift = Eigen::Vector2d::Zero();
+      double ratio = 0, wsum = 0;
+      for (int dj = 0; dj < 2; ++dj)
+        for (int di = 0; di < 2; ++di) {
+          const int i = i0 + di, j = j0 + dj;
+          if (i < 0 || j < 0 || i >= gw || j >= gh) continue;
+          const int k = index[static_cast<std::size_t>(j) * gw + i];
+          if (k < 0) continue;
+          const double w = (di ? ax : 1 - ax) * (dj ? ay : 1 - ay) + 1e-9;
+          shift += w * d.row(k).transpose();
+          ratio += w * area[static_cast<std::size_t>(k)];
+          wsum += w;
+        }
+      if (wsum <= 0) continue; // no body cell around: off the image
+      shift /= wsum, ratio /= wsum;
+      const double z = vdepth[static_cast<std::size_t>(v)];
+      const double centre = std::isnan(mid[static_cast<std::size_t>(v)]) ? z : mid[static_cast<std::size_t>(v)];
+      const double zNew = centre + std::pow(ratio, field.depthExponent) * (z - centre);
+      out.V.row(v) = camera.unproject(p + shift, zNew).transpose();
+    }
+    out.N.resize(0, 3);
+    return out;
   }
-  out.N.resize(0, 3);
-  return out;
+};
+
+} // namespace
+
+TriMesh silhouetteWarp(const TriMesh& mesh, const Camera& camera, const std::vector<WarpPair>& pairs, const WarpField& field) {
+  if (pairs.empty() || mesh.empty()) return mesh;
+  if (field.gridPx < 1) throw Error(ErrorCode::InvalidArgument, "silhouette warp: the grid's cell must be at least 1 px");
+  return WarpGrid(mesh, camera, field.gridPx).apply(mesh, camera, pairs, field);
 }
 
 SilhouetteWarpResult silhouetteWarpToRegion(const TriMesh& mesh, const Camera& camera, const cv::Mat& region,
@@ -313,9 +331,15 @@ SilhouetteWarpResult silhouetteWarpToRegion(const TriMesh& mesh, const Camera& c
     throw Error(ErrorCode::InvalidArgument, "silhouette warp: the reference normals do not match the mesh's faces");
   SilhouetteWarpResult r;
   r.pairs = silhouetteWarpPairs(mesh, camera, region, params);
+  if (r.pairs.empty()) {
+    r.mesh = mesh;
+    return r;
+  }
+  if (params.field.gridPx < 1) throw Error(ErrorCode::InvalidArgument, "silhouette warp: the grid's cell must be at least 1 px");
+  const WarpGrid grid(mesh, camera, params.field.gridPx); // once: the rounds differ only in their pairs
   const Eigen::MatrixX3d rest = faceNormals(mesh);
   for (int round = 0;; ++round) {
-    r.mesh = silhouetteWarp(mesh, camera, r.pairs, params.field);
+    r.mesh = grid.apply(mesh, camera, r.pairs, params.field);
     const Eigen::MatrixX3d now = faceNormals(r.mesh);
     std::vector<Eigen::Vector2d> folds; // where the turned-over faces lay in the image
     for (Eigen::Index f = 0; f < now.rows(); ++f)

@@ -1115,9 +1115,11 @@ private slots:
     const int undoBefore = w->undoStack()->count();
     QVERIFY(w->modelFromSketch("arap"));
     const auto& run = w->lastModelRun();
-    QVERIFY2(run.iou > 0.5, qPrintable(QString("silhouette overlap %1").arg(run.iou))); // 0.44 before the skeleton step
-    // Every silhouette stroke point counts, the far arms of the chunky sample too (see docs/methods/model-from-sketch.md).
-    QVERIFY2(run.fitMeanPx < 40, qPrintable(QString("fit %1 px").arg(run.fitMeanPx)));
+    // 0.44 before the skeleton step, 0.63 after it, 0.83 after the silhouette warp, 0.86 final (cached rig).
+    QVERIFY2(run.iou > 0.75, qPrintable(QString("silhouette overlap %1").arg(run.iou)));
+    // Every silhouette stroke point counts, the big head of the chunky sample too (see docs/methods/model-from-sketch.md):
+    // 9.9 px, 18 px without the warp.
+    QVERIFY2(run.fitMeanPx < 15, qPrintable(QString("fit %1 px").arg(run.fitMeanPx)));
     QVERIFY(run.curves >= 1);
     QVERIFY(run.jointPairs >= 4);
     const sb::TriMesh after = w->document()->displayedTriMesh();
