@@ -114,8 +114,9 @@ Session sessionFromJson(const json& j) {
       s.warp.field.depthExponent = w.value("depth_exponent", s.warp.field.depthExponent);
       if (s.warp.field.gridPx < 1 || s.warp.field.gridPx > 64)
         throw Error(ErrorCode::FileFormat, "silhouette_warp.grid_px is " + std::to_string(s.warp.field.gridPx) + " (expected 1 to 64)");
-      if (!(s.warp.field.pairWeight > 0 && s.warp.field.pairWeight < 1e6))
-        throw Error(ErrorCode::FileFormat, "silhouette_warp.pair_weight must be above 0 and below 1e6");
+      // The ranges of WarpGridPx, WarpPairWeight and WarpDepthExponent in modelFromSketchSchema.
+      if (!(s.warp.field.pairWeight >= 1e-3 && s.warp.field.pairWeight <= 1e5))
+        throw Error(ErrorCode::FileFormat, "silhouette_warp.pair_weight must be 0.001 to 100000");
       if (!(s.warp.field.depthExponent >= 0 && s.warp.field.depthExponent <= 4))
         throw Error(ErrorCode::FileFormat, "silhouette_warp.depth_exponent must be 0 to 4");
       const json& pairs = w.at("pairs");

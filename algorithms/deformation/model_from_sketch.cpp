@@ -220,10 +220,8 @@ ModelFromSketchResult modelFromSketch(const TriMesh& mesh, const Rig* rig, const
         rest = faceNormals(skeletonDeform(mesh, r.rig, posedOnly));
       }
       for (int round = 0; round < params.thickeningReleaseRounds && !session.boneScales.empty(); ++round) {
-        const Eigen::MatrixX3d now = faceNormals(r.skinned);
         std::set<int> hit;
-        for (Eigen::Index f = 0; f < now.rows(); ++f) {
-          if (rest.row(f).dot(now.row(f)) >= 0) continue;
+        for (int f : turnedOverFaces(rest, faceNormals(r.skinned))) {
           for (int c = 0; c < 3; ++c)
             for (SkinWeights::InnerIterator it(r.rig.weights, mesh.F(f, c)); it; ++it)
               if (it.value() > 0.1) hit.insert(static_cast<int>(it.col()));
@@ -331,12 +329,9 @@ ModelFromSketchResult modelFromSketch(const TriMesh& mesh, const Rig* rig, const
     d = std::move(attempt);
     r.foldRounds = round;
     // Faces the deformation turned over, and the outline samples near them.
-    const Eigen::MatrixX3d n = faceNormals(d.mesh);
     std::vector<Eigen::Vector3d> folds;
-    for (Eigen::Index f = 0; f < n.rows(); ++f)
-      if (restNormals.row(f).dot(n.row(f)) < 0 ||
-          (templateNormals.row(f).dot(restNormals.row(f)) >= 0 && templateNormals.row(f).dot(n.row(f)) < 0))
-        folds.push_back((r.warped.V.row(r.warped.F(f, 0)) + r.warped.V.row(r.warped.F(f, 1)) + r.warped.V.row(r.warped.F(f, 2))).transpose() / 3.0);
+    for (int f : turnedOverFaces(restNormals, faceNormals(d.mesh), &templateNormals))
+      folds.push_back((r.warped.V.row(r.warped.F(f, 0)) + r.warped.V.row(r.warped.F(f, 1)) + r.warped.V.row(r.warped.F(f, 2))).transpose() / 3.0);
     if (folds.empty() || round >= params.foldReleaseRounds) break;
     const double radius = params.foldReleaseRadius * (round + 1) * diagonal;
     int released = 0;

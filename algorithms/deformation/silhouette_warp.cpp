@@ -41,9 +41,10 @@ bool inside(const cv::Mat& m, const Eigen::Vector2d& p, int& x, int& y) {
 
 } // namespace
 
-std::vector<WarpPair> silhouetteWarpPairs(const TriMesh& mesh, const Camera& camera, const cv::Mat& region,
-                                          const SilhouetteWarpParams& params) {
-  const cv::Mat depth = depthBuffer(mesh, camera);
+namespace {
+
+// silhouetteWarpPairs on the mesh's depth buffer (the warp's grid reads the same one).
+std::vector<WarpPair> pairsOnDepth(const cv::Mat& depth, const cv::Mat& region, const SilhouetteWarpParams& params) {
   if (region.size() != depth.size())
     throw Error(ErrorCode::InvalidArgument, "silhouette warp: the sketch region is " + std::to_string(region.cols) + " x " +
                                                 std::to_string(region.rows) + " px, the camera's image " +
@@ -130,6 +131,13 @@ std::vector<WarpPair> silhouetteWarpPairs(const TriMesh& mesh, const Camera& cam
   return pairs;
 }
 
+} // namespace
+
+std::vector<WarpPair> silhouetteWarpPairs(const TriMesh& mesh, const Camera& camera, const cv::Mat& region,
+                                          const SilhouetteWarpParams& params) {
+  return pairsOnDepth(depthBuffer(mesh, camera), region, params);
+}
+
 namespace {
 
 // What the warp needs of a mesh and its camera whatever the pairs: the grid
@@ -154,10 +162,10 @@ struct WarpGrid {
     return i >= 0 && j >= 0 && i < gw && j < gh ? index[static_cast<std::size_t>(j) * gw + i] : -1;
   }
 
-  WarpGrid(const TriMesh& mesh, const Camera& camera, int gridPx) : g(gridPx) {
+  // `depth`: the mesh's depth buffer in `camera`.
+  WarpGrid(const TriMesh& mesh, const Camera& camera, int gridPx, const cv::Mat& depth) : g(gridPx) {
     gw = (camera.width + g - 1) / g, gh = (camera.height + g - 1) / g;
     // The cells the body covers: its rasterised projection and its vertices' pixels.
-    const cv::Mat depth = depthBuffer(mesh, camera);
     index.assign(static_cast<std::size_t>(gw) * gh, -1);
     auto activate = [&](int i, int j) {
       int& k = index[static_cast<std::size_t>(j) * gw + i];
@@ -322,7 +330,18 @@ struct WarpGrid {
 TriMesh silhouetteWarp(const TriMesh& mesh, const Camera& camera, const std::vector<WarpPair>& pairs, const WarpField& field) {
   if (pairs.empty() || mesh.empty()) return mesh;
   if (field.gridPx < 1) throw Error(ErrorCode::InvalidArgument, "silhouette warp: the grid's cell must be at least 1 px");
-  return WarpGrid(mesh, camera, field.gridPx).apply(mesh, camera, pairs, field);
+  return WarpGrid(mesh, camera, field.gridPx, depthBuffer(mesh, camera)).apply(mesh, camera, pairs, field);
+}
+
+std::vector<int> turnedOverFaces(const Eigen::MatrixX3d& before, const Eigen::MatrixX3d& after, const Eigen::MatrixX3d* reference) {
+  if (after.rows() != before.rows() || (reference && reference->rows() != before.rows()))
+    throw Error(ErrorCode::InvalidArgument, "turned-over faces: the normals are of meshes with different faces");
+  std::vector<int> out;
+  for (Eigen::Index f = 0; f < before.rows(); ++f)
+    if (before.row(f).dot(after.row(f)) < 0 ||
+        (reference && reference->row(f).dot(before.row(f)) >= 0 && reference->row(f).dot(after.row(f)) < 0))
+      out.push_back(static_cast<int>(f));
+  return out;
 }
 
 SilhouetteWarpResult silhouetteWarpToRegion(const TriMesh& mesh, const Camera& camera, const cv::Mat& region,
@@ -330,22 +349,20 @@ SilhouetteWarpResult silhouetteWarpToRegion(const TriMesh& mesh, const Camera& c
   if (reference && reference->rows() != mesh.faceCount())
     throw Error(ErrorCode::InvalidArgument, "silhouette warp: the reference normals do not match the mesh's faces");
   SilhouetteWarpResult r;
-  r.pairs = silhouetteWarpPairs(mesh, camera, region, params);
+  const cv::Mat depth = depthBuffer(mesh, camera);
+  r.pairs = pairsOnDepth(depth, region, params);
   if (r.pairs.empty()) {
     r.mesh = mesh;
     return r;
   }
   if (params.field.gridPx < 1) throw Error(ErrorCode::InvalidArgument, "silhouette warp: the grid's cell must be at least 1 px");
-  const WarpGrid grid(mesh, camera, params.field.gridPx); // once: the rounds differ only in their pairs
+  const WarpGrid grid(mesh, camera, params.field.gridPx, depth); // once: the rounds differ only in their pairs
   const Eigen::MatrixX3d rest = faceNormals(mesh);
   for (int round = 0;; ++round) {
     r.mesh = grid.apply(mesh, camera, r.pairs, params.field);
-    const Eigen::MatrixX3d now = faceNormals(r.mesh);
     std::vector<Eigen::Vector2d> folds; // where the turned-over faces lay in the image
-    for (Eigen::Index f = 0; f < now.rows(); ++f)
-      if (rest.row(f).dot(now.row(f)) < 0 ||
-          (reference && reference->row(f).dot(rest.row(f)) >= 0 && reference->row(f).dot(now.row(f)) < 0))
-        folds.push_back(camera.project((mesh.V.row(mesh.F(f, 0)) + mesh.V.row(mesh.F(f, 1)) + mesh.V.row(mesh.F(f, 2))).transpose() / 3.0));
+    for (int f : turnedOverFaces(rest, faceNormals(r.mesh), reference))
+      folds.push_back(camera.project((mesh.V.row(mesh.F(f, 0)) + mesh.V.row(mesh.F(f, 1)) + mesh.V.row(mesh.F(f, 2))).transpose() / 3.0));
     r.flippedFaces = static_cast<int>(folds.size());
     if (folds.empty() || round >= params.foldReleaseRounds) break;
     const double radius = params.foldReleasePx * (round + 1);

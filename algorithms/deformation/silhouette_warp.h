@@ -71,6 +71,15 @@ std::vector<WarpPair> silhouetteWarpPairs(const TriMesh& mesh, const Camera& cam
 // no pairs: the mesh unchanged. Vertices and faces keep their order.
 TriMesh silhouetteWarp(const TriMesh& mesh, const Camera& camera, const std::vector<WarpPair>& pairs, const WarpField& field = {});
 
+// The faces turned over from `before` to `after` (face normals as
+// faceNormals gives them): against `before`, or, with `reference` (the
+// normals of the mesh `before` was made from, e.g. the template before its
+// skeleton step), faces that faced the reference's way in `before` and no
+// longer do. The warp's and the final deformation's fold releases count folds
+// with it.
+std::vector<int> turnedOverFaces(const Eigen::MatrixX3d& before, const Eigen::MatrixX3d& after,
+                                 const Eigen::MatrixX3d* reference = nullptr);
+
 // Steps 1-3 with the fold release: the pairs, then the warp solved again
 // without the pairs near the faces it turned over. With `reference` (the
 // face normals of the mesh `mesh` was made from, e.g. the template before

@@ -1,7 +1,7 @@
 // The silhouette warp of model from sketch (algorithms/deformation/silhouette_warp.h)
 // on spheres whose answers are known: a sphere drawn wider becomes as wide
 // and as deep, a sphere drawn as it is stays, a part is never paired across
-// another part, and sessions keep the pairs.
+// another part, sessions keep the pairs and deformTemplate replays them.
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -9,6 +9,8 @@
 
 #include "algorithms/core/session.h"
 #include "algorithms/deformation/silhouette_warp.h"
+#include "algorithms/deformation/template_deformation.h"
+#include "datasets/synthetic_session.h"
 #include "tests/test_util.h"
 
 using namespace sb;
@@ -133,4 +135,37 @@ TEST(SilhouetteWarp, BadSizesAreRefusedAndSessionsKeepThePairs) {
   j = toJson(s);
   j["silhouette_warp"]["pairs"][0] = {1, 2, 3};
   test::expectError(ErrorCode::FileFormat, [&] { sessionFromJson(j); }, "silhouette_warp.pairs");
+}
+
+TEST(SilhouetteWarp, DeformTemplateReplaysASessionsWarpBeforeItsCurves) {
+  // A synthetic session on the sphere (a stroke redrawing a stretch of its
+  // outline) with two warp pairs pushing its sides out by 20 px: replayed
+  // from the template, it is the warp followed by the curves alone.
+  const TriMesh sphere = test::uvSphere(1.0, 31, 96);
+  Session plain = syntheticSession(sphere, {});
+  const Camera& cam = plain.camera;
+  const Eigen::Vector2d c = cam.project(Eigen::Vector3d::Zero());
+  const double radius = (cam.project(Eigen::Vector3d(1, 0, 0)) - c).norm(); // seen along -Z: +X is image right
+  ASSERT_GT(radius, 50.0);
+  Session warped = plain;
+  warped.warp.pairs = {{c + Eigen::Vector2d(radius - 1, 0), c + Eigen::Vector2d(radius + 19, 0)},
+                       {c - Eigen::Vector2d(radius - 1, 0), c - Eigen::Vector2d(radius + 19, 0)}};
+  const TemplateDeformationResult replay = deformTemplate(sphere, warped, {});
+  EXPECT_TRUE(replay.skeletonApplied);
+  const TriMesh first = silhouetteWarp(sphere, cam, warped.warp.pairs, warped.warp.field);
+  const TemplateDeformationResult twoSteps = deformTemplate(first, plain, {});
+  ASSERT_EQ(replay.mesh.vertexCount(), twoSteps.mesh.vertexCount());
+  EXPECT_LT((replay.mesh.V - twoSteps.mesh.V).cwiseAbs().maxCoeff(), 1e-9);
+  // The warp is not a no-op: without it the model differs.
+  EXPECT_GT((deformTemplate(sphere, plain, {}).mesh.V - replay.mesh.V).rowwise().norm().maxCoeff(), 0.02);
+}
+
+TEST(SilhouetteWarp, TurnedOverFacesCountAgainstTheStartAndTheReference) {
+  Eigen::MatrixX3d reference(3, 3), before(3, 3), after(3, 3);
+  reference << 0, 0, 1, 0, 0, 1, 0, 0, 1;
+  before << 0, 0, 1, 0, 0.9, 0.1, 0, 0, -1;   // face 2 already turned against the reference
+  after << 0, 0, -1, 0, 0.9, -0.1, 0, 0, -1;  // face 0 turned against before; face 1 against the reference only
+  EXPECT_EQ(turnedOverFaces(before, after), std::vector<int>({0}));
+  EXPECT_EQ(turnedOverFaces(before, after, &reference), std::vector<int>({0, 1}));
+  test::expectError(ErrorCode::InvalidArgument, [&] { turnedOverFaces(before, Eigen::MatrixX3d(2, 3)); }, "different faces");
 }

@@ -44,30 +44,32 @@ int vtkSbSkeletonDeform::RequestData(vtkInformation*, vtkInformationVector** in,
   try {
     sb::Timer t;
     this->UsedPairs.clear();
-    const bool apply = this->Session && (!this->Session->jointPairs.empty() || !this->Session->boneScales.empty() || this->Params.automaticJoints);
+    // The skeleton step: skinning for joint pairs and bone scales, then model
+    // from sketch's silhouette warp when the session keeps its pairs.
+    const bool skin = this->Session && (!this->Session->jointPairs.empty() || !this->Session->boneScales.empty() || this->Params.automaticJoints);
+    const bool warp = this->Session && !this->Session->warp.pairs.empty();
+    const bool apply = skin || warp;
     if (apply) {
-      const sb::TriMesh mesh = sb::fromPolyData(input);
-      if (!this->Rig && (!this->BuiltRig || this->BuiltRigTime < input->GetMTime())) {
-        this->BuiltRig = std::make_unique<sb::Rig>(sb::curveSkeletonRig(mesh));
-        this->BuiltRigTime = input->GetMTime();
+      sb::TriMesh mesh = sb::fromPolyData(input);
+      if (skin) {
+        if (!this->Rig && (!this->BuiltRig || this->BuiltRigTime < input->GetMTime())) {
+          this->BuiltRig = std::make_unique<sb::Rig>(sb::curveSkeletonRig(mesh));
+          this->BuiltRigTime = input->GetMTime();
+        }
+        sb::Session session = *this->Session;
+        if (this->Params.automaticJoints) session = sb::withAutomaticJointPairs(session, this->GetUsedRig()->bones);
+        this->UsedPairs = session.jointPairs;
+        mesh = sb::skeletonDeform(mesh, *this->GetUsedRig(), session);
       }
-      sb::Session session = *this->Session;
-      if (this->Params.automaticJoints) session = sb::withAutomaticJointPairs(session, this->GetUsedRig()->bones);
-      this->UsedPairs = session.jointPairs;
-      sb::TriMesh skinned = sb::skeletonDeform(mesh, *this->GetUsedRig(), session);
-      // Model from sketch's silhouette warp, replayed from the session's pairs (silhouette_warp.h).
-      if (!session.warp.pairs.empty()) skinned = sb::silhouetteWarp(skinned, session.camera, session.warp.pairs, session.warp.field);
-      output->ShallowCopy(sb::toPolyData(skinned));
-    } else if (this->Session && !this->Session->warp.pairs.empty()) {
-      output->ShallowCopy(sb::toPolyData(
-          sb::silhouetteWarp(sb::fromPolyData(input), this->Session->camera, this->Session->warp.pairs, this->Session->warp.field)));
+      if (warp) mesh = sb::silhouetteWarp(mesh, this->Session->camera, this->Session->warp.pairs, this->Session->warp.field);
+      output->ShallowCopy(sb::toPolyData(mesh));
     } else {
       output->ShallowCopy(input);
     }
     const auto add = [&](const char* name, double v) { sb::addFieldValues(output, name, {v}); };
     add("skeleton_ms", t.milliseconds());
     add("skeleton_applied", apply ? 1 : 0);
-    add("rig_bones", apply ? static_cast<double>(this->GetUsedRig()->bones.size()) : 0.0);
+    add("rig_bones", skin ? static_cast<double>(this->GetUsedRig()->bones.size()) : 0.0);
     add("joint_pairs", static_cast<double>(this->UsedPairs.size()));
   } catch (const sb::Error& e) {
     return sb::failRequest(this, e);
