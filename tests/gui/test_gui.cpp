@@ -1130,6 +1130,8 @@ private slots:
     QCOMPARE(w->undoStack()->count(), undoBefore + 1);
     QTest::qWait(200);
     QVERIFY(w->grab().toImage().save(QString(SB_BINARY_DIR) + "/gui-test-model-from-sketch.png"));
+    // The whole screen, as a person sees it (the user guide's picture).
+    QVERIFY(w->screen()->grabWindow(0).save(QString(SB_BINARY_DIR) + "/gui-test-model-from-sketch-screen.png"));
     // One undo restores the template, the sketch and its (empty) curves and joint pairs.
     w->undoStack()->undo();
     QVERIFY((w->document()->displayedTriMesh().V - before.V).norm() < 1e-9);
