@@ -40,6 +40,17 @@ find_package(CGAL 5.5 REQUIRED)
 include(CGAL_Eigen3_support) # CGAL::Eigen3_support (defines CGAL_EIGEN3_ENABLED)
 find_package(Ceres 2.1 REQUIRED)
 
+# --- Python (the sketchbench package, workbench/python) ---------------------
+# Before VTK: VTK::Python's link interface names Python3::Module, which must
+# exist in the scope VTK's targets are imported into. Debian's interpreter,
+# not one first on PATH (pyenv, venvs): python3-vtk9 is built for it.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python3 3.9 COMPONENTS Interpreter Development.Module)
+set(PYBIND11_FINDPYTHON ON)
+find_package(pybind11 2.6 CONFIG QUIET)
+
 # --- VTK: MPI first (trap 2), explicit module targets only (trap 1) -----------
 find_package(MPI REQUIRED COMPONENTS C)
 find_package(VTK 9.1 REQUIRED COMPONENTS

@@ -165,3 +165,20 @@ if(NOT SB_FUZZ AND NOT SB_SANITIZE AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang"
   set_tests_properties(sanitize.core PROPERTIES ENVIRONMENT
     "ASAN_OPTIONS=detect_leaks=1:detect_stack_use_after_return=1;UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1;${SB_TEST_ENV}")
 endif()
+
+# Python (docs/python.md): each tests/python/test_NAME.py is one ctest,
+# python.NAME, run by Debian's python3 with pytest against the package
+# assembled in build/python (workbench/python). No bytecode is written into
+# the source tree.
+if(TARGET _sketchbench)
+  file(GLOB SB_PYTHON_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+  foreach(test_file ${SB_PYTHON_TESTS})
+    get_filename_component(test_name ${test_file} NAME_WE)
+    string(REGEX REPLACE "^test_" "" test_name ${test_name})
+    add_test(NAME python.${test_name}
+             COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${test_file}
+             WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+    set_tests_properties(python.${test_name} PROPERTIES ENVIRONMENT
+      "PYTHONPATH=${SB_PYTHON_DIR};PYTHONDONTWRITEBYTECODE=1;SB_SOURCE_DIR=${PROJECT_SOURCE_DIR};SB_CLI=$<TARGET_FILE:sketchbench>;${SB_TEST_ENV};${SB_TEST_CACHE}")
+  endforeach()
+endif()

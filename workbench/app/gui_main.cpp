@@ -98,11 +98,13 @@ int runGui(const GuiOptions& options, int argc, char** argv) {
     std::printf("sketchbench: recovered the autosave %s (of %s); save it to keep it\n", qPrintable(autosave),
                 origin.isEmpty() ? "an untitled project" : qPrintable(origin));
     std::fflush(stdout);
-  } else if (!window.openProject(toOpen) && !options.project.empty()) {
-    std::fprintf(stderr, "sketchbench: error: cannot open project %s (see the log panel)\n", options.project.c_str());
   }
-
   int exitCode = 0;
+  if (!recovered && !window.openProject(toOpen) && !options.project.empty()) {
+    std::fprintf(stderr, "sketchbench: error: cannot open project %s (see the log panel)\n", options.project.c_str());
+    // A scripted run (a screenshot, a timed quit) says so in its exit status: 3 file not found, 4 malformed.
+    if (!options.screenshot.empty() || options.quitAfterMs >= 0) exitCode = QFileInfo::exists(toOpen) ? 4 : 3;
+  }
   if (!options.screenshot.empty()) {
     const int delay = options.quitAfterMs >= 0 ? options.quitAfterMs : 1500;
     QTimer::singleShot(delay, &window, [&] {

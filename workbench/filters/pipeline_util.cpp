@@ -102,8 +102,11 @@ struct FirstFailure {
   ErrorCode code = ErrorCode::NumericalFailure;
 };
 
-ErrorCode failureClass(vtkObject* caller) {
+ErrorCode failureClass(vtkObject* caller, const std::string& message) {
   if (auto* p = dynamic_cast<PropertyProvider*>(caller)) return p->lastFailure();
+  // The executive's "Input port 1 of algorithm vtkSbLaplacianDeform(0x...) has 0 connections but is not optional.":
+  // a pipeline wired without a required input is the caller's mistake, not a numerical one.
+  if (message.find("connections but is not optional") != std::string::npos) return ErrorCode::InvalidArgument;
   const std::string cls = caller ? caller->GetClassName() : "";
   return cls.find("Reader") != std::string::npos ? ErrorCode::FileFormat : ErrorCode::NumericalFailure;
 }
@@ -122,7 +125,7 @@ void updateOrThrow(vtkAlgorithm* algorithm, const std::string& what) {
       if (colon != std::string::npos) text = text.substr(colon + 3);
       while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
       f->message = text;
-      f->code = failureClass(caller);
+      f->code = failureClass(caller, text);
     }
   });
   std::vector<std::pair<vtkObject*, unsigned long>> tags;
