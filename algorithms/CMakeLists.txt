@@ -46,6 +46,7 @@ sb_library(sb_algorithms
     boxes/sculpt_shape.cpp
     boxes/box_parts.cpp
     sfs/shape_from_shading.cpp
+    sfs/height_from_shading.cpp
     primitives/primitives.cpp
     primitives/primitive_editing.cpp
     detail/exponential_map.cpp

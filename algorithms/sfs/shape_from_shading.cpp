@@ -275,8 +275,10 @@ const ParamSchema<ShapeFromShadingOptions>& shapeFromShadingSchema() {
   using O = ShapeFromShadingOptions;
   static const ParamSchema<O> schema = [] {
     ParamSchema<O> s("shape from shading", "thesis 4.3.2.1; Yang & Han 2007; Tsai & Shah 1994");
-    s.choice("Method", "Method", +[](O& o) -> std::string& { return o.method; }, {"yang-han", "tsai-shah"},
-             "Yang-Han descent on the hybrid reflectance, or the Tsai-Shah linear baseline", "thesis 4.3.2.1")
+    s.choice("Method", "Method", +[](O& o) -> std::string& { return o.method; }, {"yang-han", "tsai-shah", "height-lm"},
+             "Yang-Han descent on the hybrid reflectance, the Tsai-Shah linear baseline, or height-lm (Levenberg-Marquardt on the "
+             "heights, coarse to fine: a method that reconstructs)",
+             "thesis 4.3.2.1; Szeliski 1991")
         .real("Mu", "Step mu", +[](O& o) -> double& { return o.yangHan.mu; }, 1e-6, 10, "",
               "Yang-Han gradient step (0.5 distorts the relief, Fig. 56)", "thesis 4.4, Fig. 56")
         .integer("Iterations", "Iterations (Yang-Han)", +[](O& o) -> int& { return o.yangHan.iterations; }, 0, 100000, "",
@@ -287,6 +289,19 @@ const ParamSchema<ShapeFromShadingOptions>& shapeFromShadingSchema() {
               "the measurement noise of Tsai-Shah's Kalman form", "Tsai & Shah 1994")
         .real("InitialVariance", "Initial variance S0 (Tsai-Shah)", +[](O& o) -> double& { return o.tsaiShah.S0; }, 1e-12, 1e12,
               "", "the initial state variance of Tsai-Shah's Kalman form", "Tsai & Shah 1994")
+        .real("Smoothness", "Smoothness lambda (height-lm)", +[](O& o) -> double& { return o.heightLm.smoothness; }, 0, 10, "",
+              "weight of the squared Laplacian of the heights per pixel (tuned on the vase at 128 px)", "Szeliski 1991")
+        .integer("CoarseIterations", "Coarsest-level steps (height-lm)", +[](O& o) -> int& { return o.heightLm.iterations; }, 0, 10000,
+                 "", "Levenberg-Marquardt steps at the pyramid's coarsest level", "Szeliski 1991")
+        .integer("RefineIterations", "Steps per finer level (height-lm)", +[](O& o) -> int& { return o.heightLm.refineIterations; }, 0,
+                 10000, "", "Levenberg-Marquardt steps at each finer level", "Szeliski 1991")
+        .integer("CoarsestSize", "Coarsest side (height-lm)", +[](O& o) -> int& { return o.heightLm.coarsest; }, 4, 100000, "px",
+                 "the pyramid halves the image while its smaller side stays at least this", "Szeliski 1991")
+        .integer("DirectLimit", "Direct-solve limit (height-lm)", +[](O& o) -> int& { return o.heightLm.directLimit; }, 0, 100000000,
+                 "unknowns", "levels with up to this many inside pixels are solved by sparse Cholesky, larger ones by CG",
+                 "algorithms/sfs/height_from_shading.h")
+        .integer("CgIterations", "CG iterations (height-lm)", +[](O& o) -> int& { return o.heightLm.cgIterations; }, 1, 100000, "",
+                 "conjugate-gradient iterations per step on the larger levels", "algorithms/sfs/height_from_shading.h")
         .real("Omega", "Specular share w", +[](O& o) -> double& { return o.omega; }, 0, 1, "",
               "share of the specular term in the hybrid reflectance", "thesis eq 4.6")
         .real("Exponent", "Specular exponent K", +[](O& o) -> double& { return o.exponent; }, 1, 1000, "",
@@ -305,8 +320,32 @@ const ParamSchema<ShapeFromShadingOptions>& shapeFromShadingSchema() {
 SfsResult shapeFromShading(const cv::Mat& image, const cv::Mat& mask, const ShapeFromShadingOptions& o, const ProgressFn& progress) {
   if (o.method == "tsai-shah") return tsaiShah(image, mask, o.reflectance(), o.tsaiShah, progress);
   if (o.method == "yang-han") return yangHan(image, mask, o.reflectance(), o.yangHan, progress);
-  throw Error(ErrorCode::InvalidArgument, "shape from shading: unknown method '" + o.method + "' (yang-han or tsai-shah)");
+  if (o.method == "height-lm") return heightFromShading(image, mask, o.reflectance(), o.heightLm, progress);
+  throw Error(ErrorCode::InvalidArgument, "shape from shading: unknown method '" + o.method + "' (yang-han, tsai-shah or height-lm)");
 }
+
+namespace {
+// The mean angle between the normals of a z (a = scale; the offset does not change them) and of the truth,
+// over the pixels whose four neighbours are inside too.
+double meanNormalError(const cv::Mat& height, const cv::Mat& truth, const cv::Mat& mask, double a) {
+  double sum = 0;
+  int count = 0;
+  for (int i = 1; i + 1 < mask.rows; ++i)
+    for (int j = 1; j + 1 < mask.cols; ++j) {
+      if (!mask.at<uchar>(i, j) || !mask.at<uchar>(i - 1, j) || !mask.at<uchar>(i + 1, j) || !mask.at<uchar>(i, j - 1) ||
+          !mask.at<uchar>(i, j + 1))
+        continue;
+      const double p = -a * (height.at<double>(i, j + 1) - height.at<double>(i, j - 1)) / 2;
+      const double q = -a * (height.at<double>(i + 1, j) - height.at<double>(i - 1, j)) / 2;
+      const double pg = -(truth.at<double>(i, j + 1) - truth.at<double>(i, j - 1)) / 2;
+      const double qg = -(truth.at<double>(i + 1, j) - truth.at<double>(i - 1, j)) / 2;
+      const double c = (p * pg + q * qg + 1) / (std::sqrt(1 + p * p + q * q) * std::sqrt(1 + pg * pg + qg * qg));
+      sum += std::acos(std::clamp(c, -1.0, 1.0)) * 180.0 / M_PI;
+      ++count;
+    }
+  return count ? sum / count : 0.0;
+}
+} // namespace
 
 SfsErrors sfsErrors(const cv::Mat& height, const cv::Mat& truth, const cv::Mat& mask) {
   if (height.size() != truth.size() || height.size() != mask.size() || height.type() != CV_64F || truth.type() != CV_64F ||
@@ -323,8 +362,10 @@ SfsErrors sfsErrors(const cv::Mat& height, const cv::Mat& truth, const cv::Mat& 
     }
   if (e.pixels == 0) throw Error(ErrorCode::InvalidArgument, "SFS errors: the mask is empty");
   const double n = e.pixels, var = szz / n - (sz / n) * (sz / n);
-  e.scale = var > 1e-18 ? (szg / n - (sz / n) * (sg / n)) / var : 0.0;
+  e.freeScale = var > 1e-18 ? (szg / n - (sz / n) * (sg / n)) / var : 0.0;
+  e.scale = std::max(0.0, e.freeScale); // the quadratic's minimum over a >= 0
   e.offset = sg / n - e.scale * sz / n;
+  e.normalDegFree = meanNormalError(height, truth, mask, e.freeScale);
   const auto aligned = [&](int i, int j) { return e.scale * height.at<double>(i, j) + e.offset; };
   double s1 = 0, s2 = 0;
   for (int i = 0; i < mask.rows; ++i)

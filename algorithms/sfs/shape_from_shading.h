@@ -14,6 +14,7 @@
 #include "algorithms/core/param_schema.h"
 #include "algorithms/core/progress.h"
 #include "algorithms/core/tri_mesh.h"
+#include "algorithms/sfs/height_from_shading.h"
 
 namespace sb {
 
@@ -108,9 +109,10 @@ SfsResult tsaiShah(const cv::Mat& image, const cv::Mat& mask, const Reflectance&
 // the light and the reflectance. Its schema is the one source of these
 // parameters for the filter, the command line and the workbench.
 struct ShapeFromShadingOptions {
-  std::string method = "yang-han"; // or "tsai-shah"
+  std::string method = "yang-han"; // "tsai-shah", or "height-lm" (height_from_shading.h: a method that reconstructs)
   SfsParams yangHan;
   TsaiShahParams tsaiShah;
+  HeightFromShadingParams heightLm;
   double omega = 0;     // specular share w of the hybrid reflectance (eq 4.6)
   double exponent = 20; // specular exponent K (eq 4.6)
   Eigen::Vector3d light{0, 0, 1}; // x along columns, y down the rows, z towards the viewer (> 0)
@@ -124,11 +126,18 @@ const ParamSchema<ShapeFromShadingOptions>& shapeFromShadingSchema();
 SfsResult shapeFromShading(const cv::Mat& image, const cv::Mat& mask, const ShapeFromShadingOptions& options,
                            const ProgressFn& progress = {});
 
+// The alignment's scale is constrained to a >= 0, so the measure never flips a
+// method's answer: a bowl recovered for a dome is aligned as flat (a = 0) and
+// scores as badly as it is. The unconstrained least-squares scale and the
+// normal error it would give stand beside (freeScale < 0: the answer was
+// upside down).
 struct SfsErrors {
-  double depthMean = 0, depthStd = 0; // |a z + b - z_gt| after the least-squares scale a and offset b, px
+  double depthMean = 0, depthStd = 0; // |a z + b - z_gt| after the least-squares scale a >= 0 and offset b, px
   double gradMean = 0;                // |(p, q) - (p, q)_gt| (central differences of the aligned z)
   double normalDegMean = 0;           // angle between the normals
-  double scale = 0, offset = 0;
+  double scale = 0, offset = 0;       // a >= 0 and b
+  double freeScale = 0;               // the least-squares scale without the constraint (its sign says whether the answer is flipped)
+  double normalDegFree = 0;           // the normal error after that free alignment (the measure before the constraint)
   int pixels = 0;
 };
 

@@ -15,6 +15,7 @@
 #include "algorithms/detail/detail_transfer.h"
 #include "algorithms/detail/exponential_map.h"
 #include "algorithms/primitives/primitives.h"
+#include "algorithms/sfs/height_from_shading.h"
 #include "algorithms/sfs/shape_from_shading.h"
 #include "datasets/dataset_paths.h"
 #include "evaluation/benchmark.h"
@@ -41,14 +42,24 @@ struct Outcome {
   SfsErrors errors;
 };
 
-Outcome solve(const Surface& s, const Reflectance& R, const Run& run) {
+// `noise`: Gaussian noise of this standard deviation (a fraction of the intensity range) added to the image, seeded.
+Outcome solve(const Surface& s, const Reflectance& R, const Run& run, double noise = 0) {
   cv::Mat image = renderShading(s.z, R);
+  if (noise > 0) {
+    cv::Mat n(image.size(), CV_64F);
+    cv::RNG rng(7);
+    rng.fill(n, cv::RNG::NORMAL, 0.0, noise);
+    image += n;
+    image = cv::max(cv::min(image, 1.0), 0.0); // a sensor clips
+  }
   image.setTo(0, s.mask == 0);
   Outcome o;
   if (run.method == "tsai-shah") {
     TsaiShahParams p;
     p.iterations = run.iterations;
     o.result = tsaiShah(image, s.mask, R, p);
+  } else if (run.method == "height-lm") {
+    o.result = heightFromShading(image, s.mask, R); // its defaults: tuned on the vase at 128 px
   } else {
     SfsParams p;
     p.mu = run.mu;
@@ -123,8 +134,9 @@ SectionResult sfsSection(const ReportContext& ctx) {
   methods.source = source;
   methods.addColumn("surface").addColumn("method").addColumn("iterations").addColumn("mu").addColumn("omega")
       .addColumn("depth_err_mean", "px").addColumn("depth_err_std", "px").addColumn("grad_err").addColumn("normal_err_deg", "deg")
-      .addColumn("ms", "ms");
-  const std::vector<Run> runs = {{"yang-han", 10, 0.02}, {"yang-han", 10, 0.5}, {"yang-han", 200, 0.02}, {"tsai-shah", 2, 0}};
+      .addColumn("free_scale").addColumn("normal_err_free_deg", "deg").addColumn("ms", "ms");
+  const std::vector<Run> runs = {{"yang-han", 10, 0.02}, {"yang-han", 10, 0.5}, {"yang-han", 200, 0.02}, {"tsai-shah", 2, 0},
+                                 {"height-lm", 0, 0}};
   const int cell = 128;
   std::vector<cv::Mat> gridRows;
   int step = 0;
@@ -135,16 +147,20 @@ SectionResult sfsSection(const ReportContext& ctx) {
       const Outcome o = solve(s, R, run);
       methods.addRow({{"surface", s.name},
                       {"method", run.method},
-                      {"iterations", static_cast<long long>(run.iterations)},
-                      {"mu", run.method == "tsai-shah" ? Cell(std::string("-")) : Cell(run.mu)},
+                      {"iterations", run.method == "height-lm" ? Cell(std::string("pyramid")) : Cell(static_cast<long long>(run.iterations))},
+                      {"mu", run.method != "yang-han" ? Cell(std::string("-")) : Cell(run.mu)},
                       {"omega", 0.0},
                       {"depth_err_mean", o.errors.depthMean},
                       {"depth_err_std", o.errors.depthStd},
                       {"grad_err", o.errors.gradMean},
                       {"normal_err_deg", o.errors.normalDegMean},
+                      {"free_scale", o.errors.freeScale},
+                      {"normal_err_free_deg", o.errors.normalDegFree},
                       {"ms", o.result.ms}});
       char label[96];
-      if (run.method == "tsai-shah")
+      if (run.method == "height-lm")
+        std::snprintf(label, sizeof label, "Szeliski 1991, LM");
+      else if (run.method == "tsai-shah")
         std::snprintf(label, sizeof label, "%d iterations", run.iterations);
       else
         std::snprintf(label, sizeof label, "mu %g, %d it", run.mu, run.iterations);
@@ -197,18 +213,36 @@ SectionResult sfsSection(const ReportContext& ctx) {
   }
   reportProgress(ctx.progress, 0.6, "sfs: light sweep");
   ResultsTable sLi = sweepTable("sweep_light", "Sweep of the light's slant on the sphere (tilt 45 deg: down-right)", "slant_deg", "deg", source);
-  ChartSeries liYh = series("yang-han mu 0.02, 10 it"), liTs = series("tsai-shah, 2 it");
+  ChartSeries liYh = series("yang-han mu 0.02, 10 it"), liTs = series("tsai-shah, 2 it"), liLm = series("height-lm");
+  const std::vector<Run> allMethods = {Run{"yang-han", 10, 0.02}, Run{"tsai-shah", 2, 0}, Run{"height-lm", 0, 0}};
+  const auto seriesOf = [&](const Run& run, ChartSeries& yh, ChartSeries& ts, ChartSeries& lm) -> ChartSeries& {
+    return run.method == "tsai-shah" ? ts : run.method == "height-lm" ? lm : yh;
+  };
   for (double slant : {0.0, 10.0, 20.0, 30.0, 45.0, 60.0}) {
     const double t = std::tan(slant * M_PI / 180);
     const Reflectance Rl = Reflectance::fromLight(Eigen::Vector3d(t * std::sqrt(0.5), t * std::sqrt(0.5), 1.0));
-    for (const Run& run : {Run{"yang-han", 10, 0.02}, Run{"tsai-shah", 2, 0}}) {
+    for (const Run& run : allMethods) {
       const Outcome o = solve(sphere, Rl, run);
       addSweepRow(sLi, sphere, run, "slant_deg", slant, o);
-      ChartSeries& c = run.method == "tsai-shah" ? liTs : liYh;
+      ChartSeries& c = seriesOf(run, liYh, liTs, liLm);
       c.x.push_back(slant);
       c.y.push_back(o.errors.normalDegMean);
     }
   }
+  // Image noise: Gaussian, 0-5 % of the intensity range, on the sphere and the vase, light (0.3, 0.2, 1).
+  ResultsTable sNo = sweepTable("sweep_noise", "Sweep of the image noise (Gaussian, seeded; sigma as % of the intensity range)",
+                                "noise_percent", "%", source);
+  ChartSeries noYh = series("yang-han mu 0.02, 10 it"), noTs = series("tsai-shah, 2 it"), noLm = series("height-lm");
+  for (double noise : {0.0, 1.0, 2.0, 5.0})
+    for (const Surface* surface : {&surfaces[0], &surfaces[1]})
+      for (const Run& run : allMethods) {
+        const Outcome o = solve(*surface, R, run, noise / 100);
+        addSweepRow(sNo, *surface, run, "noise_percent", noise, o);
+        if (surface != &surfaces[1]) continue; // the chart: the vase
+        ChartSeries& c = seriesOf(run, noYh, noTs, noLm);
+        c.x.push_back(noise);
+        c.y.push_back(o.errors.normalDegMean);
+      }
 
   // Speed (medians): the figures the issue sets.
   reportProgress(ctx.progress, 0.7, "sfs: speed");
@@ -228,6 +262,9 @@ SectionResult sfsSection(const ReportContext& ctx) {
     const TimingStats ts = measure([&] { (void)tsaiShah(img, m, R); }, repeats);
     speed.addRow({{"operation", std::string("Tsai-Shah, 2 iterations")}, {"size", std::string("512 x 512")}, {"ms_median", ts.medianMs},
                   {"ms_min", ts.minMs}, {"goal_ms", 20.0}});
+    const TimingStats lm = measure([&] { (void)heightFromShading(img, m, R); }, ctx.quick ? 1 : 3); // over a second a run
+    speed.addRow({{"operation", std::string("height-lm (Szeliski 1991, LM coarse to fine)")}, {"size", std::string("512 x 512")},
+                  {"ms_median", lm.medianMs}, {"ms_min", lm.minMs}, {"goal_ms", 200.0}});
   }
   {
     std::vector<Eigen::Vector3d> controls;
@@ -269,13 +306,18 @@ SectionResult sfsSection(const ReportContext& ctx) {
   r.summary = "Ground truth per EVALUATION.md: the sphere z = sqrt(r^2 - x^2 - y^2) (r = 0.45 of the grid), the vase z = sqrt(f(y)^2 - x^2) "
               "and a height map of CGAL's head.off seen from +z, each shaded with the solvers' own convention (p = -dz/dx, "
               "q = -dz/dy, light (p0, q0, 1) = (0.3, 0.2, 1) normalised, Lambertian unless w > 0) and solved from a flat start inside "
-              "its mask. Errors after the least-squares scale and offset of z: depth |z - z_gt| in pixels, gradient |(p, q) - (p, q)_gt|, "
-              "normal angle. Energy ratio: image residual after / before. Yang-Han with the thesis's mu = 0.02 and 10 iterations is a "
+              "its mask. Errors after the least-squares scale a >= 0 and offset of z (a method's answer is never flipped; free_scale and "
+              "normal_err_free_deg give the unconstrained alignment, free_scale < 0 meaning the answer came out upside down): depth "
+              "|z - z_gt| in pixels, gradient |(p, q) - (p, q)_gt|, normal angle. Energy ratio: image residual after / before. "
+              "height-lm (Szeliski 1991's height formulation by Levenberg-Marquardt, coarse to fine, z = 0 outside the mask, from "
+              "the inflation of the mask's distance transform) reconstructs; its smoothness was tuned on the vase at 128 px, so the "
+              "sphere and head rows are out of its tuning set (its start is exact for a disk's hemisphere: the sphere row measures "
+              "whether it keeps the answer). Yang-Han with the thesis's mu = 0.02 and 10 iterations is a "
               "detail generator (it moves the surface by about mu per step, so the relief stays shallow); mu = 0.5 over-steps and "
               "leaves the odd-even pattern of central differences (Fig. 56); long runs fit the image but not the shape. Tsai-Shah "
               "(Kalman form, 2 iterations) takes one linearised step per pixel; its aligned scale can be negative (a local ramp rather "
               "than the dome) and it cannot start under frontal light (slant 0 in the light sweep)." + headNote;
-  r.tables = {methods, sMu, sIt, sOm, sLi, speed};
+  r.tables = {methods, sMu, sIt, sOm, sLi, sNo, speed};
   const auto chart = [](std::string title, std::string x, std::string y, std::vector<ChartSeries> series) {
     ChartSpec spec;
     spec.title = std::move(title);
@@ -288,11 +330,13 @@ SectionResult sfsSection(const ReportContext& ctx) {
                               "normal error (deg); energy after / before (%)", {muNormal, muEnergy});
   const ChartSpec cIt = chart("Normal error on the sphere against iterations", "iterations", "normal error (deg)", {itYh, itTs});
   const ChartSpec cOm = chart("Normal error on the sphere against the specular share w", "w", "normal error (deg)", {omYh, omTs});
-  const ChartSpec cLi = chart("Normal error on the sphere against the light's slant", "slant (deg)", "normal error (deg)", {liYh, liTs});
-  r.charts = {{cMu, "sfs_sweep_mu.png"}, {cIt, "sfs_sweep_iterations.png"}, {cOm, "sfs_sweep_omega.png"}, {cLi, "sfs_sweep_light.png"}};
+  const ChartSpec cLi = chart("Normal error on the sphere against the light's slant", "slant (deg)", "normal error (deg)", {liYh, liTs, liLm});
+  const ChartSpec cNo = chart("Normal error on the vase against image noise", "noise (% of the range)", "normal error (deg)", {noYh, noTs, noLm});
+  r.charts = {{cMu, "sfs_sweep_mu.png"}, {cIt, "sfs_sweep_iterations.png"}, {cOm, "sfs_sweep_omega.png"}, {cLi, "sfs_sweep_light.png"},
+              {cNo, "sfs_sweep_noise.png"}};
   r.images.push_back({grid, "sfs_previews.png",
                       "Relief previews (each height map stretched to its own range): ground truth, Yang-Han mu = 0.02 (the thesis's "
-                      "choice) and mu = 0.5 (Fig. 56: distorted) at 10 iterations, 200 iterations of mu = 0.02, Tsai-Shah at 2."});
+                      "choice) and mu = 0.5 (Fig. 56: distorted) at 10 iterations, 200 iterations of mu = 0.02, Tsai-Shah at 2, height-lm."});
   return r;
 }
 

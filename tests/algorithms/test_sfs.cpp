@@ -75,6 +75,78 @@ TEST(Sfs, ErrorsVanishForTheTruthUpToScaleAndOffset) {
   EXPECT_GT(flat.normalDegMean, 20.0); // a flat answer is far from a sphere
 }
 
+// The alignment never flips an answer: the sphere upside down (a bowl) is
+// aligned with a = 0, so it scores as a flat answer does; the free scale (-1)
+// and the error it would give (0) stand beside.
+TEST(Sfs, ErrorsDoNotFlipABowlIntoADome) {
+  cv::Mat z, m;
+  sphereHeight(48, 20, z, m);
+  const cv::Mat bowl = -z;
+  const SfsErrors e = sfsErrors(bowl, z, m);
+  const SfsErrors flat = sfsErrors(cv::Mat(48, 48, CV_64F, cv::Scalar(0)), z, m);
+  EXPECT_EQ(e.scale, 0.0);
+  EXPECT_NEAR(e.freeScale, -1.0, 1e-9);
+  EXPECT_NEAR(e.normalDegFree, 0.0, 1e-5);
+  EXPECT_NEAR(e.normalDegMean, flat.normalDegMean, 1e-9);
+}
+
+// height-lm (Szeliski 1991's height formulation by Levenberg-Marquardt,
+// coarse to fine) reconstructs under the report's light (0.3, 0.2, 1): the
+// 64 px sphere within 5 degrees (measured 2.7) and an elliptic dome, whose
+// outline is not a disk so the convex start is not the answer, within 8
+// (measured 3.2; Yang-Han 41, Tsai-Shah 42); both the right way up.
+TEST(Sfs, HeightLmReconstructsDomesTheRightWayUp) {
+  const Reflectance R = Reflectance::fromLight(Eigen::Vector3d(0.3, 0.2, 1.0));
+  cv::Mat z, m;
+  sphereHeight(64, 28.8, z, m);
+  cv::Mat image = renderShading(z, R);
+  image.setTo(0, m == 0);
+  const SfsResult r = heightFromShading(image, m, R);
+  const SfsErrors e = sfsErrors(r.height, z, m);
+  EXPECT_LT(e.normalDegMean, 5.0);
+  EXPECT_GT(e.freeScale, 0.5);
+  EXPECT_LT(r.energy.back(), r.energy.front());
+  // z = 20 sqrt(1 - (x/28)^2 - (y/16)^2): a shallower dome over an ellipse.
+  cv::Mat ez(64, 64, CV_64F, cv::Scalar(0)), em(64, 64, CV_8U, cv::Scalar(0));
+  for (int i = 0; i < 64; ++i)
+    for (int j = 0; j < 64; ++j) {
+      const double x = (j - 31.5) / 28, y = (i - 31.5) / 16, d = 1 - x * x - y * y;
+      if (d > 0) ez.at<double>(i, j) = 20 * std::sqrt(d), em.at<uchar>(i, j) = 255;
+    }
+  cv::Mat eimg = renderShading(ez, R);
+  eimg.setTo(0, em == 0);
+  const SfsErrors ee = sfsErrors(heightFromShading(eimg, em, R).height, ez, em);
+  EXPECT_LT(ee.normalDegMean, 8.0);
+  EXPECT_GT(ee.freeScale, 0.5);
+  // The flat answer and Yang-Han's for comparison: far worse.
+  EXPECT_GT(sfsErrors(yangHan(eimg, em, R).height, ez, em).normalDegMean, 2 * ee.normalDegMean);
+}
+
+TEST(Sfs, HeightLmRefusesBadInputAndCancels) {
+  const Reflectance R = Reflectance::fromLight(Eigen::Vector3d(0.3, 0.2, 1.0));
+  cv::Mat z, m;
+  sphereHeight(64, 28.8, z, m);
+  const cv::Mat image = renderShading(z, R);
+  EXPECT_THROW(heightFromShading(image, cv::Mat(64, 64, CV_8U, cv::Scalar(0)), R), Error); // empty mask
+  EXPECT_THROW(heightFromShading(image, cv::Mat(32, 32, CV_8U, cv::Scalar(255)), R), Error); // sizes differ
+  HeightFromShadingParams bad;
+  bad.smoothness = -1;
+  EXPECT_THROW(heightFromShading(image, m, R, bad), Error);
+  int calls = 0;
+  try {
+    heightFromShading(image, m, R, {}, [&](double, const std::string&) { return ++calls < 3; });
+    ADD_FAILURE() << "not cancelled";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::Cancelled);
+  }
+  EXPECT_EQ(calls, 3);
+  // Through the method list: the schema offers it and the dispatcher runs it.
+  ShapeFromShadingOptions o;
+  shapeFromShadingSchema().set(o, "Method", ParamValue(std::string("height-lm")));
+  o.light = Eigen::Vector3d(0.3, 0.2, 1.0);
+  EXPECT_LT(sfsErrors(shapeFromShading(image, m, o).height, z, m).normalDegMean, 5.0);
+}
+
 // Yang-Han from a flat start with the thesis's mu = 0.02 and 10 iterations is
 // a detail generator (EVALUATION.md): its energy goes down at every step, and
 // a longer run fits the image (bound: a fifth of the flat start's energy after
@@ -159,7 +231,11 @@ TEST(Sfs, TsaiShahOnTheSphere) {
   EXPECT_LT(r.energy.back(), 0.85 * r.energy.front());
   const SfsErrors e = sfsErrors(r.height, z, m);
   const SfsErrors flat = sfsErrors(cv::Mat(64, 64, CV_64F, cv::Scalar(0)), z, m);
-  EXPECT_LT(e.normalDegMean, 25.0);
+  // Its answer is upside down (a local ramp, not the dome): aligned without flipping it scores as flat;
+  // only a free (negative) scale brings it to 18 degrees.
+  EXPECT_LT(e.freeScale, 0.0);
+  EXPECT_LT(e.normalDegFree, 25.0);
+  EXPECT_NEAR(e.normalDegMean, flat.normalDegMean, 1e-9);
   EXPECT_GT(flat.normalDegMean, 40.0);
   const Reflectance frontal(0, 0);
   const SfsResult still = tsaiShah(renderShading(z, frontal), m, frontal);

@@ -1,4 +1,6 @@
 // End-to-end tests of sketchbench bench (workbench/cli/commands/bench.cpp): real processes, real files.
+#include <set>
+
 #include "tests/cli/cli_test_util.h"
 
 TEST(Cli, BenchIoOnAResearchDatasetOrAClearError) {
@@ -43,7 +45,7 @@ TEST(Cli, BenchSfsWritesTheMethodAndSweepTables) {
   for (const char* name : {"methods", "sweep_mu", "sweep_iterations", "sweep_omega", "sweep_light", "speed"})
     ASSERT_TRUE(tables.contains(name)) << name;
   for (const char* col : {"surface", "method", "iterations", "mu", "omega", "depth_err_mean", "depth_err_std", "grad_err",
-                          "normal_err_deg", "ms"})
+                          "normal_err_deg", "free_scale", "normal_err_free_deg", "ms"})
     EXPECT_TRUE(tables["methods"]["columns"].contains(col)) << col;
   EXPECT_GE(tables["methods"]["rows"].size(), 8u); // sphere and vase (and the head where CGAL's meshes are), 4 runs each
   // Larger steps lower the image energy more (the energy ratio falls along the mu sweep).
@@ -55,7 +57,27 @@ TEST(Cli, BenchSfsWritesTheMethodAndSweepTables) {
     if (row["method"] == "tsai-shah" && row["slant_deg"].get<double>() == 0.0) {
       EXPECT_NEAR(row["energy_ratio"].get<double>(), 1.0, 1e-12);
     }
-  EXPECT_EQ(tables["speed"]["rows"].size(), 5u);
+  EXPECT_EQ(tables["speed"]["rows"].size(), 6u);
+  // height-lm reconstructs, the right way up (quick: 64 px; measured 2.5 degrees on the sphere), in every sweep of the light and noise.
+  int lmRows = 0;
+  for (const auto& row : tables["methods"]["rows"])
+    if (row["method"] == "height-lm") {
+      ++lmRows;
+      EXPECT_GT(row["free_scale"].get<double>(), 0.0) << row["surface"];
+      if (row["surface"] == "sphere") {
+        EXPECT_LT(row["normal_err_deg"].get<double>(), 6.0);
+      }
+    }
+  EXPECT_GE(lmRows, 2);
+  // The alignment never flips an answer: Tsai-Shah's free scale is negative, and then its error is the free one's or worse.
+  for (const auto& row : tables["methods"]["rows"])
+    if (row["method"] == "tsai-shah" && row["free_scale"].get<double>() < 0) {
+      EXPECT_GE(row["normal_err_deg"].get<double>(), row["normal_err_free_deg"].get<double>());
+    }
+  ASSERT_TRUE(tables.contains("sweep_noise"));
+  std::set<std::string> noiseMethods;
+  for (const auto& row : tables["sweep_noise"]["rows"]) noiseMethods.insert(row["method"].get<std::string>());
+  EXPECT_EQ(noiseMethods, (std::set<std::string>{"yang-han", "tsai-shah", "height-lm"}));
 }
 
 // bench retrieval on the first 10 MPEG-7 classes: the summary table's columns,

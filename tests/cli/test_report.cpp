@@ -19,7 +19,7 @@ TEST(Cli, QuickReportWritesHtmlJsonAndCharts) {
   EXPECT_EQ(j["sections"]["mesh_io"]["charts"].size(), 2u);
   // The hybrid modeller's section: its tables, 4 sweep charts and the preview grid.
   EXPECT_TRUE(j["sections"]["sfs"]["tables"].contains("sweep_light"));
-  EXPECT_EQ(j["sections"]["sfs"]["charts"].size(), 5u);
+  EXPECT_EQ(j["sections"]["sfs"]["charts"].size(), 6u);
   EXPECT_TRUE(fs::exists(dir.file("rep/sfs_previews.png")));
   // Sketch retrieval: the CGAL set's sketch-query table (the research sets join in full runs).
   EXPECT_EQ(j["sections"]["sketch_retrieval"]["tables"]["sketch_queries_cgal"]["rows"].size(), 24u);

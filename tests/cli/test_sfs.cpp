@@ -29,6 +29,16 @@ TEST(Cli, SfsTurnsAShadedImageIntoAHeightMapPreviewAndRelief) {
   EXPECT_EQ(jt["iterations"].get<int>(), 2); // the method's own default
   EXPECT_LT(jt["energy_last"].get<double>(), jt["energy_first"].get<double>());
   EXPECT_EQ(sb::readImage(dir.file("t.tiff")).rows, 48);
+  // The reconstructing method: the height map it writes is the sphere (within the unit test's 5 degrees, from 8-bit input).
+  const CliRun lm = sketchbench("sfs " + dir.file("sphere.png") + " --method height-lm --smoothness 0.0003 --light 0.3,0.2,1 --out " +
+                                    dir.file("lm.tiff"), dir);
+  ASSERT_EQ(lm.status, 0) << lm.err;
+  EXPECT_EQ(json::parse(lm.out)["method"], "height-lm");
+  cv::Mat lmHeight;
+  sb::readImage(dir.file("lm.tiff")).convertTo(lmHeight, CV_64F);
+  const sb::SfsErrors le = sb::sfsErrors(lmHeight, z, m);
+  EXPECT_LT(le.normalDegMean, 6.0);
+  EXPECT_GT(le.freeScale, 0.5);
   const CliRun dec = sketchbench("sfs " + dir.file("sphere.png") + " --light 0.3,0.2,1 --out " + dir.file("d.tiff") + " --mesh " +
                                      dir.file("small.obj") + " --mesh-triangles 400", dir);
   ASSERT_EQ(dec.status, 0) << dec.err;

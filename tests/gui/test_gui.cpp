@@ -870,6 +870,20 @@ private slots:
     sfs->findChild<QDoubleSpinBox*>("property_LightY")->setValue(0.2);
     QVERIFY(sfs->grab().toImage().save(QString(SB_BINARY_DIR) + "/gui-test-sfs-panel.png"));
     w->findChild<QDoubleSpinBox*>("reliefScale")->setValue(3.0);
+    // The reconstructing method is in the method list: its relief of the shaded sphere is a dome (centre above the rim).
+    sfs->findChild<QComboBox*>("property_Method")->setCurrentText("height-lm");
+    QVERIFY(w->computeRelief());
+    {
+      const sb::TriMesh& dome = w->reliefMesh();
+      QVERIFY(!dome.empty());
+      Eigen::Index top = 0;
+      dome.V.col(2).maxCoeff(&top);
+      const Eigen::RowVector3d lo = dome.V.colwise().minCoeff(), hi = dome.V.colwise().maxCoeff();
+      const double offCentre = (dome.V.row(top).head<2>() - 0.5 * (lo + hi).head<2>()).norm(), width = hi.x() - lo.x();
+      QVERIFY2(offCentre < 0.2 * width, qPrintable(QString("the highest point is %1 of the width off centre").arg(offCentre / width)));
+      QVERIFY(hi.z() - lo.z() > 0.2 * width); // a dome, not a flat relief
+    }
+    sfs->findChild<QComboBox*>("property_Method")->setCurrentText("tsai-shah");
     QVERIFY(w->computeRelief());
     QVERIFY(!w->reliefMesh().empty());
     QVERIFY(!w->reliefPreview()->pixmap().isNull());
@@ -888,6 +902,8 @@ private slots:
     // The sweep panel.
     QVERIFY(w->runSfsSweep("mu"));
     QVERIFY(w->sweepChart()->plotCount() >= 1);
+    QVERIFY(w->runSfsSweep("noise")); // every method, height-lm included
+    QCOMPARE(w->sweepChart()->plotCount(), 3);
     QVERIFY(!w->runSfsSweep("nonsense"));
 
     while (w->undoStack()->index() > start) w->undoStack()->undo();

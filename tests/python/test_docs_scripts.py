@@ -70,3 +70,14 @@ def test_pipeline_project_saves_a_project_the_workbench_opens(tmp_path, cli):
     (tmp_path / "bad.sbproj").write_text('{"format": "sketchbench-project", "version": 2, "filters": [{"id": "x", "type": "vtkSbNope"}]}')
     r = run([cli, "gui", "--project", str(tmp_path / "bad.sbproj"), "--screenshot", str(tmp_path / "bad.png"), "--no-recover"])
     assert r.returncode == 4 and "cannot open project" in r.stderr
+
+
+def test_sfs_head_views_renders_the_truth_and_the_reconstruction(tmp_path, cli):
+    import matplotlib.image
+    if not has_display():
+        pytest.skip("no X display: the script renders through `sketchbench render`")
+    png = str(tmp_path / "head.png")
+    out = script("sfs_head_views.py", png)
+    m = re.search(r"height-lm on head.off at 128 px: ([\d.]+) degrees, scale ([\d.]+)", out)
+    assert m and float(m.group(1)) < 15 and float(m.group(2)) > 0.5, out
+    assert matplotlib.image.imread(png)[..., :3].std() > 0.05

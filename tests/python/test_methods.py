@@ -194,6 +194,13 @@ def test_shape_from_shading_of_a_sphere_and_its_error_measure():
     r = sb.shape_from_shading(image, mask, method="tsai-shah", tsai_shah_iterations=2)
     assert r.height.shape == (64, 64) and np.isfinite(r.height).all()
     assert (r.height[mask == 0] == 0).all() and len(r.energy) >= 2
+    # The reconstructing method recovers the dome the right way up (oblique light: it is well posed).
+    oblique = sb.render_shading(height, light=(0.3, 0.2, 1.0))
+    lm = sb.shape_from_shading(oblique, mask, method="height-lm", light_x=0.3, light_y=0.2, light_z=1.0)
+    e = sb.sfs_errors(lm.height, height, mask)
+    assert e.normal_deg_mean < 5 and e.free_scale > 0.5
+    bowl = sb.sfs_errors(-height, height, mask)  # an upside-down answer is never flipped by the alignment
+    assert bowl.scale == 0 and bowl.free_scale < 0 and bowl.normal_deg_free < 1e-6
     with pytest.raises(sb.InvalidArgumentError, match="Method.*yang-han"):
         sb.shape_from_shading(image, mask, method="horn")
     with pytest.raises(sb.CancelledError):

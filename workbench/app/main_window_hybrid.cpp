@@ -258,7 +258,7 @@ void MainWindow::buildHybridMenu() {
   auto* sl = new QVBoxLayout(sweep);
   auto* row = new QHBoxLayout;
   sweepChoice_ = new QComboBox;
-  sweepChoice_->addItems({"mu", "iterations", "omega", "light"});
+  sweepChoice_->addItems({"mu", "iterations", "omega", "light", "noise"});
   sweepChoice_->setObjectName("sweepChoice");
   auto* run = new QPushButton(tr("Run sweep"));
   run->setObjectName("runSweep");
@@ -546,8 +546,9 @@ bool MainWindow::transferDetail() {
 
 bool MainWindow::runSfsSweep(const QString& sweep) {
   return guarded(tr("SFS sweep"), [&] {
-    const QStringList known = {"mu", "iterations", "omega", "light"};
-    if (!known.contains(sweep)) throw sb::Error(sb::ErrorCode::InvalidArgument, "unknown sweep '" + sweep.toStdString() + "' (mu, iterations, omega, light)");
+    const QStringList known = {"mu", "iterations", "omega", "light", "noise"};
+    if (!known.contains(sweep))
+      throw sb::Error(sb::ErrorCode::InvalidArgument, "unknown sweep '" + sweep.toStdString() + "' (mu, iterations, omega, light, noise)");
     const StatusProgress::Task task = progress_->begin(tr("Running the SFS sweeps"));
     sb::ReportContext ctx;
     ctx.quick = true;

@@ -114,11 +114,14 @@ void bindModelling(py::module_& m) {
         d["normal_deg_mean"] = e.normalDegMean;
         d["scale"] = e.scale;
         d["offset"] = e.offset;
+        d["free_scale"] = e.freeScale;
+        d["normal_deg_free"] = e.normalDegFree;
         d["pixels"] = e.pixels;
         return nameSpace(d);
       },
       py::arg("height"), py::arg("truth"), py::arg("mask"),
-      "Errors of a height map against a ground truth after the least-squares scale and offset (the report's sfs measures).");
+      "Errors of a height map against a ground truth after the least-squares scale (constrained >= 0: an answer is never "
+      "flipped) and offset, the report's sfs measures; free_scale and normal_deg_free: the unconstrained alignment.");
   m.def(
       "relief_mesh",
       [](const py::array& height, const py::array& mask, double heightScale) {

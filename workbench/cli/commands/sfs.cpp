@@ -64,8 +64,10 @@ public:
     cv::Mat h32;
     r.height.convertTo(h32, CV_32F);
     sb::writeImage(out_, h32);
-    ojson out = {{"method", o.method}, {"iterations", tsai ? o.tsaiShah.iterations : o.yangHan.iterations},
-                 {"mu", tsai ? ojson() : ojson(o.yangHan.mu)}, {"omega", o.omega}, {"light", {o.light.x(), o.light.y(), o.light.z()}},
+    const bool lm = o.method == "height-lm";
+    ojson out = {{"method", o.method},
+                 {"iterations", tsai ? o.tsaiShah.iterations : lm ? o.heightLm.iterations : o.yangHan.iterations},
+                 {"mu", tsai || lm ? ojson() : ojson(o.yangHan.mu)}, {"omega", o.omega}, {"light", {o.light.x(), o.light.y(), o.light.z()}},
                  {"pixels", cv::countNonZero(mask)}, {"energy_first", r.energy.front()},
                  {"energy_last", r.energy.back()}, {"ms", r.ms}, {"out", out_}};
     if (!preview_.empty()) {
