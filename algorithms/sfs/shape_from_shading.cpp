@@ -325,10 +325,14 @@ SfsResult shapeFromShading(const cv::Mat& image, const cv::Mat& mask, const Shap
 }
 
 namespace {
-// The mean angle between the normals of a z (a = scale; the offset does not change them) and of the truth,
-// over the pixels whose four neighbours are inside too.
-double meanNormalError(const cv::Mat& height, const cv::Mat& truth, const cv::Mat& mask, double a) {
-  double sum = 0;
+// The gradient and normal errors of a z scaled by a (the offset changes neither) against the truth, over
+// the pixels whose four neighbours are inside too (central differences): mean |(p, q) - (p, q)_gt| and
+// the mean angle between the normals, in degrees.
+struct SlopeErrors {
+  double gradMean = 0, normalDegMean = 0;
+};
+SlopeErrors slopeErrors(const cv::Mat& height, const cv::Mat& truth, const cv::Mat& mask, double a) {
+  double gsum = 0, asum = 0;
   int count = 0;
   for (int i = 1; i + 1 < mask.rows; ++i)
     for (int j = 1; j + 1 < mask.cols; ++j) {
@@ -339,11 +343,14 @@ double meanNormalError(const cv::Mat& height, const cv::Mat& truth, const cv::Ma
       const double q = -a * (height.at<double>(i + 1, j) - height.at<double>(i - 1, j)) / 2;
       const double pg = -(truth.at<double>(i, j + 1) - truth.at<double>(i, j - 1)) / 2;
       const double qg = -(truth.at<double>(i + 1, j) - truth.at<double>(i - 1, j)) / 2;
+      gsum += std::hypot(p - pg, q - qg);
       const double c = (p * pg + q * qg + 1) / (std::sqrt(1 + p * p + q * q) * std::sqrt(1 + pg * pg + qg * qg));
-      sum += std::acos(std::clamp(c, -1.0, 1.0)) * 180.0 / M_PI;
+      asum += std::acos(std::clamp(c, -1.0, 1.0)) * 180.0 / M_PI;
       ++count;
     }
-  return count ? sum / count : 0.0;
+  SlopeErrors e;
+  if (count > 0) e = {gsum / count, asum / count};
+  return e;
 }
 } // namespace
 
@@ -365,36 +372,19 @@ SfsErrors sfsErrors(const cv::Mat& height, const cv::Mat& truth, const cv::Mat& 
   e.freeScale = var > 1e-18 ? (szg / n - (sz / n) * (sg / n)) / var : 0.0;
   e.scale = std::max(0.0, e.freeScale); // the quadratic's minimum over a >= 0
   e.offset = sg / n - e.scale * sz / n;
-  e.normalDegFree = meanNormalError(height, truth, mask, e.freeScale);
-  const auto aligned = [&](int i, int j) { return e.scale * height.at<double>(i, j) + e.offset; };
+  e.normalDegFree = slopeErrors(height, truth, mask, e.freeScale).normalDegMean;
   double s1 = 0, s2 = 0;
   for (int i = 0; i < mask.rows; ++i)
     for (int j = 0; j < mask.cols; ++j) {
       if (!mask.at<uchar>(i, j)) continue;
-      const double d = std::abs(aligned(i, j) - truth.at<double>(i, j));
+      const double d = std::abs(e.scale * height.at<double>(i, j) + e.offset - truth.at<double>(i, j));
       s1 += d, s2 += d * d;
     }
   e.depthMean = s1 / n;
   e.depthStd = std::sqrt(std::max(0.0, s2 / n - e.depthMean * e.depthMean));
-  double gsum = 0, asum = 0;
-  int inner = 0;
-  for (int i = 1; i + 1 < mask.rows; ++i)
-    for (int j = 1; j + 1 < mask.cols; ++j) {
-      if (!mask.at<uchar>(i, j) || !mask.at<uchar>(i - 1, j) || !mask.at<uchar>(i + 1, j) || !mask.at<uchar>(i, j - 1) ||
-          !mask.at<uchar>(i, j + 1))
-        continue;
-      const double p = -(aligned(i, j + 1) - aligned(i, j - 1)) / 2, q = -(aligned(i + 1, j) - aligned(i - 1, j)) / 2;
-      const double pg = -(truth.at<double>(i, j + 1) - truth.at<double>(i, j - 1)) / 2;
-      const double qg = -(truth.at<double>(i + 1, j) - truth.at<double>(i - 1, j)) / 2;
-      gsum += std::hypot(p - pg, q - qg);
-      const double c = (p * pg + q * qg + 1) / (std::sqrt(1 + p * p + q * q) * std::sqrt(1 + pg * pg + qg * qg));
-      asum += std::acos(std::clamp(c, -1.0, 1.0)) * 180.0 / M_PI;
-      ++inner;
-    }
-  if (inner > 0) {
-    e.gradMean = gsum / inner;
-    e.normalDegMean = asum / inner;
-  }
+  const SlopeErrors slope = slopeErrors(height, truth, mask, e.scale);
+  e.gradMean = slope.gradMean;
+  e.normalDegMean = slope.normalDegMean;
   return e;
 }
 

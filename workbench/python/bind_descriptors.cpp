@@ -2,6 +2,7 @@
 // 3.3.2, GALIF) for Python. Silhouettes are 2D arrays (nonzero = inside),
 // drawings 2D uint8 arrays (dark lines on white), meshes (V, F).
 #include <filesystem>
+#include <tuple>
 
 #include "algorithms/core/sketch.h"
 #include "algorithms/descriptors/css.h"
@@ -193,30 +194,22 @@ void bindDescriptors(py::module_& m) {
         return sb::shapeSpectrumDescriptor(mesh);
       },
       py::arg("V"), py::arg("F"), "MPEG-7 3D shape spectrum (the histogram of the shape index).");
-  m.def(
-      "esf_descriptor",
-      [](const Vertices& V, const Faces& F, int points, std::uint64_t seed) {
-        sb::PclGlobalParams p;
-        p.points = points;
-        p.seed = seed;
-        const sb::TriMesh mesh = meshFromArrays(V, F);
-        py::gil_scoped_release release;
-        return sb::esfDescriptor(mesh, p);
-      },
-      py::arg("V"), py::arg("F"), py::arg("points") = sb::PclGlobalParams{}.points, py::arg("seed") = sb::PclGlobalParams{}.seed,
-      "Ensemble of shape functions (Wohlkinger & Vincze 2011, PCL).");
-  m.def(
-      "vfh_descriptor",
-      [](const Vertices& V, const Faces& F, int points, std::uint64_t seed) {
-        sb::PclGlobalParams p;
-        p.points = points;
-        p.seed = seed;
-        const sb::TriMesh mesh = meshFromArrays(V, F);
-        py::gil_scoped_release release;
-        return sb::vfhDescriptor(mesh, p);
-      },
-      py::arg("V"), py::arg("F"), py::arg("points") = sb::PclGlobalParams{}.points, py::arg("seed") = sb::PclGlobalParams{}.seed,
-      "Viewpoint feature histogram (Rusu et al. 2010, PCL).");
+  // The two PCL global descriptors share their parameters (points sampled, seed).
+  using PclDescriptor = Eigen::VectorXd (*)(const sb::TriMesh&, const sb::PclGlobalParams&);
+  for (const auto& [name, fn, doc] : {std::tuple<const char*, PclDescriptor, const char*>{"esf_descriptor", &sb::esfDescriptor,
+                                                                                        "Ensemble of shape functions (Wohlkinger & Vincze 2011, PCL)."},
+                                      {"vfh_descriptor", &sb::vfhDescriptor, "Viewpoint feature histogram (Rusu et al. 2010, PCL)."}})
+    m.def(
+        name,
+        [fn = fn](const Vertices& V, const Faces& F, int points, std::uint64_t seed) {
+          sb::PclGlobalParams p;
+          p.points = points;
+          p.seed = seed;
+          const sb::TriMesh mesh = meshFromArrays(V, F);
+          py::gil_scoped_release release;
+          return fn(mesh, p);
+        },
+        py::arg("V"), py::arg("F"), py::arg("points") = sb::PclGlobalParams{}.points, py::arg("seed") = sb::PclGlobalParams{}.seed, doc);
   const sb::LfdParams lfd;
   py::class_<sb::LightField>(m, "LightField", "Light field descriptor (Chen et al. 2003): Zernike + Fourier descriptors of silhouettes.")
       .def_property_readonly("view_count", [](const sb::LightField& l) { return l.views.size(); });

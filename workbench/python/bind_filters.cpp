@@ -73,6 +73,21 @@ py::list portList(const std::vector<sb::FilterPort>& ports) {
 // The pipeline graph's JSON (pipeline_graph.h), as a string, with paths against `dir`.
 sb::PipelineGraph graphArg(const std::string& text, const std::string& dir) { return sb::pipelineFromString(text, dir, "pipeline"); }
 
+// What a run gives Python: outputs (node -> its VTK data objects, per port) and ms (node -> milliseconds).
+py::object runResult(const sb::PipelineRunner& runner) {
+  py::dict outputs, ms;
+  for (const auto& n : runner.graph().nodes) {
+    py::list ports;
+    for (int p = 0; p < runner.outputPorts(n.id); ++p) ports.append(vtkObject(runner.output(n.id, p)));
+    outputs[py::str(n.id)] = ports;
+    ms[py::str(n.id)] = runner.milliseconds(n.id);
+  }
+  py::dict d;
+  d["outputs"] = outputs;
+  d["ms"] = ms;
+  return nameSpace(d);
+}
+
 } // namespace
 
 void bindFilters(py::module_& m) {
@@ -194,17 +209,7 @@ void bindFilters(py::module_& m) {
           runner->run(prog.fn());
           return 0;
         });
-        py::dict outputs, ms;
-        for (const auto& n : runner->graph().nodes) {
-          py::list ports;
-          for (int p = 0; p < runner->outputPorts(n.id); ++p) ports.append(vtkObject(runner->output(n.id, p)));
-          outputs[py::str(n.id)] = ports;
-          ms[py::str(n.id)] = runner->milliseconds(n.id);
-        }
-        py::dict d;
-        d["outputs"] = outputs;
-        d["ms"] = ms;
-        return nameSpace(d);
+        return runResult(*runner);
       },
       py::arg("text"), py::arg("dir"), py::arg("progress") = py::none(),
       "Runs a pipeline (its JSON, paths against dir) as `sketchbench pipeline run` does: outputs (node -> list of VTK "
@@ -291,17 +296,7 @@ void bindFilters(py::module_& m) {
           runner->run(prog.fn());
           return 0;
         });
-        py::dict outputs, ms;
-        for (const auto& n : runner->graph().nodes) {
-          py::list ports;
-          for (int p = 0; p < runner->outputPorts(n.id); ++p) ports.append(vtkObject(runner->output(n.id, p)));
-          outputs[py::str(n.id)] = ports;
-          ms[py::str(n.id)] = runner->milliseconds(n.id);
-        }
-        py::dict d;
-        d["outputs"] = outputs;
-        d["ms"] = ms;
-        return nameSpace(d);
+        return runResult(*runner);
       },
       py::arg("path"), py::arg("progress") = py::none(),
       "Runs a project's pipeline as the workbench does (the project's sketch as the session of filters that read one).");
