@@ -226,3 +226,18 @@ def test_a_straight_chain_lies_on_a_straight_line_of_action():
     r = sb.fit_line_of_action([90.0, 120.0], [100.0, 100.0, 100.0], [0.0, 0.3, -0.2], stroke)
     assert r.fit_error_px < 1.0 and r.iterations >= 1
     assert r.joints.shape == (4, 2)
+
+
+def test_deformer_and_correspondence_parameters_are_the_template_pipelines_schema():
+    V, F, boundary = grid(7)
+    with pytest.raises(sb.InvalidArgumentError, match="handle_weight"):
+        sb.LaplacianEditor(V, F, boundary, handle_weight=0.0)  # below the schema's 0.001
+    with pytest.raises(sb.InvalidArgumentError, match="no parameter 'weights'.*cotangent_weights"):
+        sb.LaplacianEditor(V, F, boundary, weights="uniform")
+    uniform = sb.LaplacianEditor(V, F, boundary, cotangent_weights=False)
+    assert np.abs(uniform.solve(V[boundary]) - V).max() < 1e-9
+    with pytest.raises(sb.InvalidArgumentError, match="iterations"):
+        sb.MeanValueDeformer(V, F, boundary, iterations=0)  # at least 1
+    assert "even_rule_passes" in sb.correspond_curves.__doc__ and "cotangent_weights" in sb.LaplacianEditor.__doc__
+    with pytest.raises(sb.InvalidArgumentError, match="max_anchors"):
+        sb.correspond_curves(np.zeros((3, 2)), np.zeros((3, 3)), max_anchors=-1)

@@ -188,42 +188,46 @@ void bindGeometry(py::module_& m) {
       .def_readonly("anchor_points", &sb::CurveCorrespondence::anchorPoints)
       .def_readonly("inserted_sketch", &sb::CurveCorrespondence::insertedSketch)
       .def_readonly("inserted_contour", &sb::CurveCorrespondence::insertedContour);
-  const sb::CorrespondenceParams cd;
+  // The correspondence's parameters are the template pipeline's (correspondenceSchema, its "Method" choice aside).
+  const auto correspondenceParams = [](const py::kwargs& kwargs, const char* what) {
+    sb::TemplateDeformationParams p;
+    for (const auto& item : kwargs)
+      if (py::str(item.first).cast<std::string>() == "method") invalid(std::string(what) + ": the correspondence method is deform_template's");
+    applyKwargs(kwargs, {&sb::correspondenceSchema()}, p, what);
+    return p;
+  };
   m.def(
       "correspond_curves",
-      [](const Array& sketch, const Array& contour, const std::vector<std::pair<int, int>>& anchors, int evenRulePasses, int maxAnchors,
-         double offsetSmoothingPx) {
+      [correspondenceParams](const Array& sketch, const Array& contour, const std::vector<std::pair<int, int>>& anchors,
+                             const py::kwargs& kwargs) {
+        const sb::TemplateDeformationParams p = correspondenceParams(kwargs, "correspond_curves");
         const sb::Polyline2 s = polyline2FromArray(sketch, "sketch");
         const Eigen::MatrixX3d cpts = pointsFromArray(contour, "contour");
         sb::Polyline3 c;
         for (int i = 0; i < cpts.rows(); ++i) c.points.emplace_back(cpts.row(i).transpose());
         std::vector<sb::AnchorPair> a;
         for (const auto& [si, ci] : anchors) a.push_back({si, ci});
-        sb::CorrespondenceParams p;
-        p.evenRulePasses = evenRulePasses;
-        p.maxAnchors = maxAnchors;
-        p.offsetSmoothingPx = offsetSmoothingPx;
-        return sb::correspondCurves(s, c, a, p);
+        return sb::correspondCurves(s, c, a, p.correspondence);
       },
       py::arg("sketch"), py::arg("contour"), py::arg("anchors") = std::vector<std::pair<int, int>>{},
-      py::arg("even_rule_passes") = cd.evenRulePasses, py::arg("max_anchors") = cd.maxAnchors,
-      py::arg("offset_smoothing_px") = cd.offsetSmoothingPx,
-      "Point-to-point correspondence of a sketched curve (k, 2 pixels) and a guided contour (m, 3) by the thesis's "
-      "subdivision rules (eq 3.7 odd rule, eq 3.8 even rule) between anchor pairs (sketch index, contour index).");
+      ("Point-to-point correspondence of a sketched curve (k, 2 pixels) and a guided contour (m, 3) by the thesis's "
+       "subdivision rules (eq 3.7 odd rule, eq 3.8 even rule) between anchor pairs (sketch index, contour index).\n" +
+       schemaDoc<sb::TemplateDeformationParams>({&sb::correspondenceSchema()}))
+          .c_str());
   m.def(
       "handles_from_correspondence",
-      [](const Vertices& V, const Faces& F, const sb::CurveCorrespondence& corr, const py::object& camera, const std::string& targets,
-         double offsetSmoothingPx) {
-        sb::HandleTargets t;
-        if (targets == "contour-offset") t = sb::HandleTargets::ContourOffset;
-        else if (targets == "sketch-point") t = sb::HandleTargets::SketchPoint;
-        else invalid("targets must be 'contour-offset' or 'sketch-point', got '" + targets + "'");
-        sb::Handles h = sb::handlesFromCorrespondence(meshFromArrays(V, F), corr, cameraArg(camera), t, offsetSmoothingPx);
+      [correspondenceParams](const Vertices& V, const Faces& F, const sb::CurveCorrespondence& corr, const py::object& camera,
+                             const py::kwargs& kwargs) {
+        const sb::TemplateDeformationParams p = correspondenceParams(kwargs, "handles_from_correspondence");
+        sb::Handles h = sb::handlesFromCorrespondence(meshFromArrays(V, F), corr, cameraArg(camera), p.targets,
+                                                      p.correspondence.offsetSmoothingPx);
         return py::make_tuple(py::cast(h.vertices), py::cast(std::move(h.targets)));
       },
-      py::arg("V"), py::arg("F"), py::arg("correspondence"), py::arg("camera"), py::arg("targets") = "contour-offset",
-      py::arg("offset_smoothing_px") = 0.0,
-      "Handle vertices (KD-tree nearest to the contour points) and their targets (h, 3): (vertices, targets).");
+      py::arg("V"), py::arg("F"), py::arg("correspondence"), py::arg("camera"),
+      ("Handle vertices (KD-tree nearest to the contour points) and their targets (h, 3): (vertices, targets), as the "
+       "template pipeline makes them.\n" +
+       schemaDoc<sb::TemplateDeformationParams>({&sb::correspondenceSchema()}))
+          .c_str());
 
   // ---- sessions --------------------------------------------------------------
   py::class_<sb::Session>(m, "Session", "A template-modelling session: sketch, camera, guided contours, anchors, joint pairs.")
@@ -238,18 +242,21 @@ void bindGeometry(py::module_& m) {
       .def_property_readonly("joint_pair_count", [](const sb::Session& s) { return s.jointPairs.size(); });
 
   // ---- deformations: factor once, solve many -------------------------------
-  const sb::LaplacianEditParams ld = sb::cotangentLaplacian();
+  // Each deformer takes its method's parameters by keyword from the template pipeline's schema (the same
+  // defaults as `sketchbench deform`: LME with cotangent weights), and an optional region of interest.
+  const auto methodParams = [](const sb::ParamSchema<sb::TemplateDeformationParams>& schema, const py::kwargs& kwargs, const char* what) {
+    sb::TemplateDeformationParams p;
+    applyKwargs(kwargs, {&schema}, p, what);
+    return p;
+  };
   py::class_<Lme>(m, "LaplacianEditor",
-                  "Laplacian mesh editing (thesis 3.3.5.3, eq 3.12): factors once for the handles, then solve(targets) "
-                  "for each set of targets.")
-      .def(py::init([](const Vertices& V, const Faces& F, const IntArray& handles, const std::string& weights, double handleWeight,
-                       int rotationIterations, const py::object& region) {
-             sb::LaplacianEditParams p;
-             if (weights == "cotangent") p.weights = sb::LaplacianWeights::Cotangent;
-             else if (weights == "uniform") p.weights = sb::LaplacianWeights::Uniform;
-             else invalid("weights must be 'cotangent' or 'uniform', got '" + weights + "'");
-             p.handleWeight = handleWeight;
-             p.rotationIterations = rotationIterations;
+                  ("Laplacian mesh editing (thesis 3.3.5.3, eq 3.12): factors once for the handles, then solve(targets) "
+                   "for each set of targets. LaplacianEditor(V, F, handles, region=None, **parameters).\n" +
+                   schemaDoc<sb::TemplateDeformationParams>({&sb::laplacianEditingSchema()}))
+                      .c_str())
+      .def(py::init([methodParams](const Vertices& V, const Faces& F, const IntArray& handles, const py::object& region,
+                                   const py::kwargs& kwargs) {
+             sb::LaplacianEditParams p = methodParams(sb::laplacianEditingSchema(), kwargs, "LaplacianEditor").lme;
              p.regionOfInterest = regionArg(region);
              const sb::TriMesh mesh = meshFromArrays(V, F);
              std::vector<int> h = indicesFromArray(handles, "handles");
@@ -259,10 +266,7 @@ void bindGeometry(py::module_& m) {
              l.editor = std::make_unique<sb::LaplacianEditor>(mesh, std::move(h), p);
              return l;
            }),
-           py::arg("V"), py::arg("F"), py::arg("handles"),
-           py::arg("weights") = ld.weights == sb::LaplacianWeights::Cotangent ? "cotangent" : "uniform",
-           py::arg("handle_weight") = ld.handleWeight, py::arg("rotation_iterations") = ld.rotationIterations,
-           py::arg("region") = py::none())
+           py::arg("V"), py::arg("F"), py::arg("handles"), py::arg("region") = py::none())
       .def(
           "solve",
           [](const Lme& l, const Array& targets) {
@@ -275,16 +279,14 @@ void bindGeometry(py::module_& m) {
       .def_property_readonly("setup_ms", [](const Lme& l) { return l.editor->setupMilliseconds(); })
       .def_property_readonly("handles", [](const Lme& l) { return l.editor->handles(); });
 
-  const sb::MeanValueParams md;
   py::class_<Mvc>(m, "MeanValueDeformer",
-                  "Mean-value encoding with Gauss-Newton (thesis 3.3.5.2, eq 3.10-3.11): encodes once, then solve(targets).")
-      .def(py::init([](const Vertices& V, const Faces& F, const IntArray& handles, int iterations, bool fixedHeight, double fixedHeightValue,
-                       double tolerance, const py::object& region) {
-             sb::MeanValueParams p;
-             p.iterations = iterations;
-             p.fixedHeight = fixedHeight;
-             p.fixedHeightValue = fixedHeightValue;
-             p.tolerance = tolerance;
+                  ("Mean-value encoding with Gauss-Newton (thesis 3.3.5.2, eq 3.10-3.11): encodes once, then solve(targets). "
+                   "MeanValueDeformer(V, F, handles, region=None, **parameters).\n" +
+                   schemaDoc<sb::TemplateDeformationParams>({&sb::meanValueSchema()}))
+                      .c_str())
+      .def(py::init([methodParams](const Vertices& V, const Faces& F, const IntArray& handles, const py::object& region,
+                                   const py::kwargs& kwargs) {
+             sb::MeanValueParams p = methodParams(sb::meanValueSchema(), kwargs, "MeanValueDeformer").mvc;
              p.regionOfInterest = regionArg(region);
              const sb::TriMesh mesh = meshFromArrays(V, F);
              std::vector<int> h = indicesFromArray(handles, "handles");
@@ -295,8 +297,7 @@ void bindGeometry(py::module_& m) {
              d.deformer = std::make_unique<sb::MeanValueDeformer>(mesh, std::move(h), p);
              return d;
            }),
-           py::arg("V"), py::arg("F"), py::arg("handles"), py::arg("iterations") = md.iterations, py::arg("fixed_height") = md.fixedHeight,
-           py::arg("fixed_height_value") = md.fixedHeightValue, py::arg("tolerance") = md.tolerance, py::arg("region") = py::none())
+           py::arg("V"), py::arg("F"), py::arg("handles"), py::arg("region") = py::none())
       .def(
           "solve",
           [](const Mvc& d, const Array& targets, const py::object& initial) {
@@ -321,12 +322,14 @@ void bindGeometry(py::module_& m) {
       .def_property_readonly("setup_ms", [](const Mvc& d) { return d.deformer->setupMilliseconds(); })
       .def_property_readonly("heights", [](const Mvc& d) { return d.deformer->heights(); });
 
-  const sb::ArapParams ad;
-  py::class_<Arap>(m, "ArapDeformer", "As-rigid-as-possible (Sorkine & Alexa 2007, CGAL): factors once, then solve(targets).")
-      .def(py::init([](const Vertices& V, const Faces& F, const IntArray& handles, int iterations, double tolerance, const py::object& region) {
-             sb::ArapParams p;
-             p.iterations = iterations;
-             p.tolerance = tolerance;
+  py::class_<Arap>(m, "ArapDeformer",
+                   ("As-rigid-as-possible (Sorkine & Alexa 2007, CGAL): factors once, then solve(targets). "
+                    "ArapDeformer(V, F, handles, region=None, **parameters).\n" +
+                    schemaDoc<sb::TemplateDeformationParams>({&sb::arapSchema()}))
+                       .c_str())
+      .def(py::init([methodParams](const Vertices& V, const Faces& F, const IntArray& handles, const py::object& region,
+                                   const py::kwargs& kwargs) {
+             sb::ArapParams p = methodParams(sb::arapSchema(), kwargs, "ArapDeformer").arap;
              p.regionOfInterest = regionArg(region);
              const sb::TriMesh mesh = meshFromArrays(V, F);
              std::vector<int> h = indicesFromArray(handles, "handles");
@@ -336,8 +339,7 @@ void bindGeometry(py::module_& m) {
              d.deformer = std::make_unique<sb::ArapDeformer>(mesh, std::move(h), p);
              return d;
            }),
-           py::arg("V"), py::arg("F"), py::arg("handles"), py::arg("iterations") = ad.iterations, py::arg("tolerance") = ad.tolerance,
-           py::arg("region") = py::none())
+           py::arg("V"), py::arg("F"), py::arg("handles"), py::arg("region") = py::none())
       .def(
           "solve",
           [](Arap& d, const Array& targets) {
