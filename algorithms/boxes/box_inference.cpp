@@ -204,6 +204,12 @@ TriMesh boxMesh(const BoxSolution& box) {
   return m;
 }
 
+BoxSolution inferBoxSolution(const std::map<char, Eigen::Vector2d>& cornersPx, const BoxInferenceParams& params, BoxStatus* status) {
+  const BoxInference b = inferBox(cornersPx);
+  if (status) *status = b.status;
+  if (params.fit && cornersPx.size() >= 6 && !params.useAlternative) return fitBoxFromCorners(cornersPx);
+  return params.useAlternative ? b.alternative : b.answer;
+}
 
 const ParamSchema<BoxInferenceParams>& boxInferenceSchema() {
   using P = BoxInferenceParams;

@@ -98,4 +98,11 @@ TriMesh boxMesh(const BoxSolution& box);
 // Throws sb::Error with the closed form's reason when no root gives a box.
 BoxSolution fitBoxFromCorners(const std::map<char, Eigen::Vector2d>& cornersPx);
 
+// The box of these corners under boxInferenceSchema()'s parameters, as the
+// Sketch-to-Box filter and the Python binding infer it: the closed form's
+// answer or its Necker alternative; with Fit, six or more corners and the
+// answer, fitBoxFromCorners. `status` gets the closed form's status.
+BoxSolution inferBoxSolution(const std::map<char, Eigen::Vector2d>& cornersPx, const BoxInferenceParams& params,
+                             BoxStatus* status = nullptr);
+
 } // namespace sb

@@ -216,7 +216,7 @@ def test_a_box_is_recovered_from_its_projected_corners():
     corners = sb.project_box(lengths, R, np.array([200.0, 300.0]))
     visible = {k: corners[k] for k in "FGEBHCA"}
     box = sb.infer_box(visible, fit=False)
-    assert np.allclose(box.lengths, lengths, rtol=1e-6) or np.allclose(sb.infer_box(visible, use_alternative=True, fit=False).lengths, lengths, rtol=1e-6)
+    assert np.allclose(box.lengths, lengths, rtol=1e-6) or np.allclose(sb.infer_box(visible, solution="alternative", fit=False).lengths, lengths, rtol=1e-6)
     with pytest.raises(sb.InvalidArgumentError, match="letters A-H"):
         sb.infer_box({"Z": (0, 0)})
 
@@ -241,3 +241,15 @@ def test_deformer_and_correspondence_parameters_are_the_template_pipelines_schem
     assert "even_rule_passes" in sb.correspond_curves.__doc__ and "cotangent_weights" in sb.LaplacianEditor.__doc__
     with pytest.raises(sb.InvalidArgumentError, match="max_anchors"):
         sb.correspond_curves(np.zeros((3, 2)), np.zeros((3, 3)), max_anchors=-1)
+
+
+def test_box_inference_follows_the_filters_rule_on_noisy_corners():
+    R = np.eye(3)
+    corners = sb.project_box(np.array([60.0, 40.0, 30.0]), R, np.array([100.0, 200.0]))
+    rng = np.random.default_rng(3)
+    noisy = {k: np.asarray(corners[k]) + rng.normal(0, 1.0, 2) for k in "FGEBHCA"}
+    closed = sb.infer_box(noisy, fit=False)
+    fitted = sb.infer_box(noisy)  # Fit on, seven corners: the least-squares fit from every root
+    assert fitted.residual_px <= closed.residual_px + 1e-9
+    with pytest.raises(sb.InvalidArgumentError, match="solution"):
+        sb.infer_box(noisy, solution="mirror")

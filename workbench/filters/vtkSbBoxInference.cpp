@@ -39,13 +39,12 @@ int vtkSbBoxInference::RequestData(vtkInformation*, vtkInformationVector** in, v
       if (corners.count(c)) throw sb::Error(sb::ErrorCode::InvalidSketch, std::string("box corner ") + c + " is given twice");
       corners[c] = Eigen::Vector2d(p[0], p[1]);
     }
-    const sb::BoxInference b = sb::inferBox(corners);
-    sb::BoxSolution s = this->Params.useAlternative ? b.alternative : b.answer;
-    if (this->Params.fit && corners.size() >= 6 && !this->Params.useAlternative) s = sb::fitBoxFromCorners(corners);
+    sb::BoxStatus status = sb::BoxStatus::Ok;
+    const sb::BoxSolution s = sb::inferBoxSolution(corners, this->Params, &status);
     output->ShallowCopy(sb::toPolyData(sb::boxMesh(s)));
     const auto add = [&](const char* name, std::initializer_list<double> values) { sb::addFieldValues(output, name, values); };
     const Eigen::Matrix3d& R = s.rotation;
-    add("status", {b.status == sb::BoxStatus::Ok ? 0.0 : 1.0});
+    add("status", {status == sb::BoxStatus::Ok ? 0.0 : 1.0});
     add("residual_px", {s.residualPx});
     add("lengths", {s.lengths.x(), s.lengths.y(), s.lengths.z()});
     add("rotation", {R(0, 0), R(0, 1), R(0, 2), R(1, 0), R(1, 1), R(1, 2), R(2, 0), R(2, 1), R(2, 2)});

@@ -137,15 +137,11 @@ void bindModelling(py::module_& m) {
       [](const py::dict& corners, const py::kwargs& kwargs) {
         sb::BoxInferenceParams p;
         applyKwargs(kwargs, {&sb::boxInferenceSchema()}, p, "infer_box");
-        const auto c = cornersArg(corners);
-        const sb::BoxInference r = sb::inferBox(c);
-        if (r.status != sb::BoxStatus::Ok)
+        sb::BoxStatus status = sb::BoxStatus::Ok;
+        const sb::BoxSolution s = sb::inferBoxSolution(cornersArg(corners), p, &status); // as vtkSbBoxInference
+        if (status != sb::BoxStatus::Ok)
           throw sb::Error(sb::ErrorCode::InvalidSketch, "the corners do not determine a box (give F, G, E, B and at least one more)");
-        sb::BoxSolution s = p.useAlternative ? r.alternative : r.answer;
-        if (p.fit) s = sb::fitBox(c, s);
-        py::dict d = solutionDict(s);
-        d["root"] = std::string(1, r.root);
-        return nameSpace(d);
+        return nameSpace(solutionDict(s));
       },
       py::arg("corners"),
       ("A 3D box from its sketched corners {'F': (x, y), 'G': ..., ...} in view pixels (thesis 5.3.1, Fig. 66): "
