@@ -42,6 +42,13 @@ struct TemplatePipelineOptions {
 };
 
 // Throws sb::Error, prefixed with options.what, when a stage fails.
+// Whether the skeleton step skins the template for this session (its joint pairs, bone scales, or pairs
+// proposed automatically): then the template needs a rig (vtkSbSkeletonDeform builds the curve-skeleton
+// one when it is given none; the CLI and Python take it from the rig cache).
+inline bool skeletonStepSkins(const Session& session, bool automaticJoints) {
+  return !session.jointPairs.empty() || !session.boneScales.empty() || automaticJoints;
+}
+
 TemplatePipelineRun runTemplatePipeline(const TriMesh& mesh, const Session& session,
                                         const TemplatePipelineOptions& options = {});
 

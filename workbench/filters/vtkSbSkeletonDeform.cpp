@@ -14,6 +14,7 @@
 #include "algorithms/skeleton/joint_pairing.h"
 #include "algorithms/skeleton/skin_weights.h"
 #include "workbench/filters/pipeline_util.h"
+#include "workbench/filters/template_pipeline.h"
 #include "workbench/filters/vtk_conversions.h"
 
 vtkStandardNewMacro(vtkSbSkeletonDeform);
@@ -46,7 +47,7 @@ int vtkSbSkeletonDeform::RequestData(vtkInformation*, vtkInformationVector** in,
     this->UsedPairs.clear();
     // The skeleton step: skinning for joint pairs and bone scales, then model
     // from sketch's silhouette warp when the session keeps its pairs.
-    const bool skin = this->Session && (!this->Session->jointPairs.empty() || !this->Session->boneScales.empty() || this->Params.automaticJoints);
+    const bool skin = this->Session && sb::skeletonStepSkins(*this->Session, this->Params.automaticJoints);
     const bool warp = this->Session && !this->Session->warp.pairs.empty();
     const bool apply = skin || warp;
     if (apply) {

@@ -441,8 +441,7 @@ void bindGeometry(py::module_& m) {
         sb::DeformationQuality q;
         {
           py::gil_scoped_release release;
-          if (!rig && (!session.jointPairs.empty() || !session.boneScales.empty() || automaticJoints))
-            rig = sb::cachedCurveSkeletonRig(mesh);
+          if (!rig && sb::skeletonStepSkins(session, automaticJoints)) rig = sb::cachedCurveSkeletonRig(mesh);
           po.rig = rig ? &*rig : nullptr;
           r = sb::runTemplatePipeline(mesh, session, po);
           q = sb::deformationQuality(r.start, r.mesh, session, r.handles.vertices);

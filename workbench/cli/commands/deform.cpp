@@ -66,7 +66,7 @@ public:
     po.automaticJoints = joints_ == "auto";
     // A template without a rig: its curve skeleton from the rig cache, so a session made on it replays (rig_cache.h).
     const bool ownRig = rig.has_value();
-    if (!rig && (!session.jointPairs.empty() || !session.boneScales.empty() || po.automaticJoints)) rig = sb::cachedCurveSkeletonRig(mesh);
+    if (!rig && sb::skeletonStepSkins(session, po.automaticJoints)) rig = sb::cachedCurveSkeletonRig(mesh);
     po.rig = rig ? &*rig : nullptr;
     po.what = session_;
     for (const auto& o : stageOptions_) o->apply(po.params);
