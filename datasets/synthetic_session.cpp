@@ -13,6 +13,8 @@ namespace sb {
 Session syntheticSession(const TriMesh& mesh, const SyntheticSessionParams& p) {
   if (!(p.fraction > 0 && p.fraction <= 1) || !(p.spacingPx > 0) || p.imageSize < 16)
     throw Error(ErrorCode::InvalidArgument, "synthetic session: fraction must be in (0, 1], spacing > 0, size >= 16");
+  if (!(p.stretch > 0.1 && p.stretch < 10))
+    throw Error(ErrorCode::InvalidArgument, "synthetic session: the stretch must lie between 0.1 and 10");
   Session s;
   s.camera = cameraForView(p.view, mesh, p.imageSize);
   s.sketch.canvasWidth = s.sketch.canvasHeight = p.imageSize;
@@ -167,9 +169,15 @@ Session syntheticSession(const TriMesh& mesh, const SyntheticSessionParams& p) {
     Eigen::Vector2d normal(-tangent.y(), tangent.x());
     if (normal.dot(outwardAt(a / L)) < 0) normal = -normal;
     const double u = a / L;
-    const bool end = k == 0 || k == samples - 1;
-    const Eigen::Vector2d pos = pt + p.amplitudePx * std::sin(M_PI * u) * normal +
-                                (end ? Eigen::Vector2d::Zero() : Eigen::Vector2d(jitter(rng), jitter(rng)));
+    Eigen::Vector2d drawn = pt;
+    switch (p.edit) {
+    case SketchEdit::Bump: drawn += p.amplitudePx * std::sin(M_PI * u) * normal; break;
+    case SketchEdit::Crossing: drawn += p.amplitudePx * std::sin(2 * M_PI * u) * normal; break;
+    case SketchEdit::Stretch: drawn = q.front() + p.stretch * (pt - q.front()); break;
+    }
+    // The stretched stroke's far end moved too: it gets the hand's jitter like every inner point.
+    const bool still = k == 0 || (k == samples - 1 && p.edit != SketchEdit::Stretch);
+    const Eigen::Vector2d pos = drawn + (still ? Eigen::Vector2d::Zero() : Eigen::Vector2d(jitter(rng), jitter(rng)));
     stroke.points.push_back({pos, a / 900.0, 0.8});
   }
   s.sketch.strokes.push_back(stroke);

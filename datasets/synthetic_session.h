@@ -14,10 +14,19 @@
 
 namespace sb {
 
+// How the sketch redraws the chosen stretch of outline.
+enum class SketchEdit {
+  Bump,     // pushed outwards by amplitudePx * sin(pi u), zero at both ends (a fuller silhouette)
+  Crossing, // amplitudePx * sin(2 pi u): out along the first half, in along the second (crosses the outline)
+  Stretch   // scaled by `stretch` about the stretch's first point in the image (a limb drawn longer)
+};
+
 struct SyntheticSessionParams {
   ViewSpec view{0, 0};
   int imageSize = 1024;           // the session camera's image, px
-  double amplitudePx = 12.0;      // largest sideways push of the sketch, px
+  SketchEdit edit = SketchEdit::Bump;
+  double amplitudePx = 12.0;      // largest sideways push of the sketch, px (Bump, Crossing)
+  double stretch = 1.2;           // Stretch: the stroke's length over the outline's
   double fraction = 0.35;         // share of the chosen outline run used as guided contour
   double centre = 0.5;            // where along that run the used stretch is centred (0..1)
   // When set (image fractions, x right, y down, 0..1), the outline run passing

@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 
 #include "algorithms/contours/occluding_contours.h"
+#include "algorithms/contours/silhouette.h"
 #include "algorithms/core/error.h"
 #include "algorithms/core/mesh_topology.h"
 #include "evaluation/mesh_quality.h"
@@ -35,15 +36,26 @@ Eigen::VectorXd laplacianMagnitudes(const Eigen::MatrixX3d& V, const std::vector
 std::vector<double> contourFitErrorsPx(const TriMesh& mesh, const Session& session) {
   const Camera& cam = session.camera;
   const double scale = 1024.0 / std::max(cam.width, cam.height);
-  const auto curves = projectCurves(occludingContours(mesh, cam).curves, cam);
+  const OccludingContours oc = occludingContours(mesh, cam);
+  const auto curves = projectCurves(oc.curves, cam);
+  // Only what the session's view shows: the depth-tested runs of every chain,
+  // the interior ones included (an arm in front of the body), not the folds
+  // behind the face that a person never sees nor draws.
+  SilhouetteParams sp;
+  sp.outlineOnly = false;
+  std::vector<std::vector<Eigen::Vector2d>> visible;
+  for (const SilhouetteRun& run : silhouetteRuns(mesh, oc, cam, sp)) {
+    std::vector<Eigen::Vector2d> pts;
+    for (int i : run.points) pts.push_back(curves[static_cast<std::size_t>(run.chain)].points[static_cast<std::size_t>(i)]);
+    visible.push_back(std::move(pts));
+  }
   std::vector<double> out;
   for (const auto& c : session.curves)
-    for (const auto& sp : session.sketch.strokes.at(static_cast<std::size_t>(c.sketchStroke)).points) {
+    for (const auto& sp2 : session.sketch.strokes.at(static_cast<std::size_t>(c.sketchStroke)).points) {
       double best = HUGE_VAL;
-      for (const auto& pl : curves) {
-        const std::size_t n = pl.points.size();
-        for (std::size_t k = 0; k + 1 < n + (pl.closed ? 1 : 0); ++k)
-          best = std::min(best, segmentDistance(sp.position, pl.points[k], pl.points[(k + 1) % n]));
+      for (const auto& pts : visible) {
+        if (pts.size() == 1) best = std::min(best, (sp2.position - pts[0]).norm());
+        for (std::size_t k = 0; k + 1 < pts.size(); ++k) best = std::min(best, segmentDistance(sp2.position, pts[k], pts[k + 1]));
       }
       out.push_back(best * scale);
     }

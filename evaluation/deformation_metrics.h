@@ -24,7 +24,7 @@ struct DeformationQualityParams {
 };
 
 struct DeformationQuality {
-  double fitMeanPx = 0, fitMaxPx = 0; // sketch points -> nearest projected contour segment
+  double fitMeanPx = 0, fitMaxPx = 0; // sketch points -> nearest visible contour segment (contourFitErrorsPx)
   double detailChange = 0;  // mean | |delta'_i| - |delta_i| | / mean |delta_i| over non-handle vertices (uniform Laplacian)
   double regionDetailChange = 0; // the same over the non-handle vertices within farRadius of a handle (the moved region)
   int flippedFaces = 0;     // faces whose normal turned by more than 90 degrees relative to the template
@@ -56,7 +56,10 @@ DeformationQuality deformationQuality(const TriMesh& rest, const TriMesh& deform
 void meshDamage(const TriMesh& rest, const TriMesh& deformed, const std::vector<int>& handles,
                 const DeformationQualityParams& params, DeformationQuality& out);
 
-// Distance of each sketch point of the session's curves to the contour of `mesh`.
+// Distance of each sketch point of the session's curves to the visible
+// occluding contours of `mesh` in the session's view (silhouetteRuns, depth
+// tested, interior runs included): hidden chains do not count. +inf where the
+// view shows no contour at all.
 std::vector<double> contourFitErrorsPx(const TriMesh& mesh, const Session& session);
 
 } // namespace sb

@@ -51,7 +51,8 @@ add_executable(sb_unit_tests
   evaluation/test_line_figures.cpp
   reliability/test_bad_input.cpp
   datasets/test_makehuman.cpp
-  datasets/test_muscles.cpp)
+  datasets/test_muscles.cpp
+  datasets/test_synthetic_session.cpp)
 target_link_libraries(sb_unit_tests PRIVATE sb_evaluation GIF::GIF GTest::gtest_main)
 target_compile_definitions(sb_unit_tests PRIVATE SB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 sb_warnings(sb_unit_tests)

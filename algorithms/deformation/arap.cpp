@@ -2,6 +2,8 @@
 // 2 GB to compile: PLATFORM.md, Machine limits).
 #include "algorithms/deformation/arap.h"
 
+#include <algorithm>
+
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Surface_mesh_deformation.h>
@@ -32,6 +34,7 @@ struct ArapDeformer::Impl {
   ArapParams params;
   std::unique_ptr<Deform> deform;
   double setupMs = 0;
+  int unknowns = 0;
 };
 
 ArapDeformer::ArapDeformer(const TriMesh& m, std::vector<int> handles, const ArapParams& params)
@@ -62,6 +65,10 @@ ArapDeformer::ArapDeformer(const TriMesh& m, std::vector<int> handles, const Ara
     }
   }
   for (int h : d.handles) d.deform->insert_control_vertex(d.vertices[h]);
+  d.unknowns = static_cast<int>(d.deform->roi_vertices().size());
+  std::vector<int> controls = d.handles;
+  std::sort(controls.begin(), controls.end());
+  d.unknowns -= static_cast<int>(std::unique(controls.begin(), controls.end()) - controls.begin());
   if (!d.deform->preprocess())
     throw Error(ErrorCode::NumericalFailure, "ARAP: CGAL's LDLT factorisation of the deformation system failed");
   d.setupMs = timer.milliseconds();
@@ -71,6 +78,7 @@ ArapDeformer::~ArapDeformer() = default;
 ArapDeformer::ArapDeformer(ArapDeformer&&) noexcept = default;
 ArapDeformer& ArapDeformer::operator=(ArapDeformer&&) noexcept = default;
 double ArapDeformer::setupMilliseconds() const { return impl_->setupMs; }
+int ArapDeformer::unknowns() const { return impl_->unknowns; }
 
 Eigen::MatrixX3d ArapDeformer::solve(const Eigen::MatrixX3d& targets) {
   Impl& d = *impl_;

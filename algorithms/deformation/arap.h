@@ -29,6 +29,7 @@ public:
   ArapDeformer& operator=(ArapDeformer&&) noexcept;
   Eigen::MatrixX3d solve(const Eigen::MatrixX3d& targets);
   double setupMilliseconds() const;
+  int unknowns() const; // region vertices that are not handles (what the solve moves)
 
 private:
   struct Impl;

@@ -28,6 +28,7 @@ struct MeanValueDeformer::Impl {
   std::vector<int> equationVertex;          // vertex of each equation row
   SparseSpdSolver solver;
   mutable int iterationsRun = 0;
+  mutable double lastStepShare = 0, lastEnergy = 0;
   double setupMs = 0;
 
   // Per-vertex frames of V: normal, tangent towards the first ring neighbour, binormal.
@@ -220,6 +221,9 @@ MeanValueDeformer::MeanValueDeformer(MeanValueDeformer&&) noexcept = default;
 MeanValueDeformer& MeanValueDeformer::operator=(MeanValueDeformer&&) noexcept = default;
 
 int MeanValueDeformer::iterationsRun() const { return impl_->iterationsRun; }
+double MeanValueDeformer::lastStepShare() const { return impl_->lastStepShare; }
+double MeanValueDeformer::lastEnergy() const { return impl_->lastEnergy; }
+int MeanValueDeformer::unknowns() const { return static_cast<int>(impl_->unknownVertex.size()); }
 double MeanValueDeformer::setupMilliseconds() const { return impl_->setupMs; }
 const Eigen::VectorXd& MeanValueDeformer::heights() const { return impl_->heights; }
 
@@ -250,6 +254,7 @@ Eigen::MatrixX3d MeanValueDeformer::solve(const Eigen::MatrixX3d& targets, const
   Eigen::MatrixX3d V = initial ? *initial : d.rest.V;
   for (std::size_t h = 0; h < d.handles.size(); ++h) V.row(d.handles[h]) = targets.row(static_cast<Eigen::Index>(h));
   d.iterationsRun = 0;
+  d.lastStepShare = d.lastEnergy = 0;
   if (d.unknownVertex.empty()) return V;
   const double diag = boundingBox(d.rest).diagonal();
   // G(V) = 1/2 sum |v_i - F_i(V)|^2 over the equation vertices (eq 3.10-3.11), frames of V itself.
@@ -300,9 +305,14 @@ Eigen::MatrixX3d MeanValueDeformer::solve(const Eigen::MatrixX3d& targets, const
       }
     }
     ++d.iterationsRun;
-    const double moved = accepted ? scale * 2 * step.rowwise().norm().maxCoeff() : 0.0;
+    const double proposed = step.rowwise().norm().maxCoeff();
+    const double moved = accepted ? scale * 2 * proposed : 0.0;
+    // The residual: the lagged step this iteration proposed, taken or not (a
+    // step refused by the line search leaves the run short of its fixed point).
+    d.lastStepShare = diag > 0 ? proposed / diag : 0.0;
     if (!accepted || moved <= d.params.tolerance * diag) break;
   }
+  d.lastEnergy = g;
   return V;
 }
 

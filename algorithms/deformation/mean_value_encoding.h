@@ -45,6 +45,15 @@ public:
   Eigen::MatrixX3d solve(const Eigen::MatrixX3d& targets, const Eigen::MatrixX3d* initial = nullptr) const;
 
   int iterationsRun() const; // of the last solve
+  // The residual of the last solve: the largest vertex move of the lagged step
+  // its last iteration proposed (before the line search), as a fraction of the
+  // bounding-box diagonal; below `tolerance` when the run converged, above it
+  // when it stopped at `iterations` or where no step lowered G (0 before any
+  // solve or when nothing may move).
+  double lastStepShare() const;
+  // G(V) of eq 3.10-3.11 at the last solve's result (0 before any solve).
+  double lastEnergy() const;
+  int unknowns() const; // vertices the solve moves (the region's non-handle vertices)
   double setupMilliseconds() const;
   // The per-vertex heights h_i of the encoding.
   const Eigen::VectorXd& heights() const;

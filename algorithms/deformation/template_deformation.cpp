@@ -39,21 +39,53 @@ const char* correspondenceMethodName(CorrespondenceMethod m) {
   return m == CorrespondenceMethod::Anchors ? "anchors" : "kraevoy-hmm";
 }
 
-Handles sessionHandlesHmm(const TriMesh& mesh, const Session& session) {
-  std::vector<int> vertices;
-  std::vector<Eigen::Vector3d> targets;
-  int merged = 0;
-  for (const auto& c : session.curves) {
-    const Handles h = hmmCorrespondence(mesh, session.camera,
-                                        strokePolyline(session.sketch.strokes.at(static_cast<std::size_t>(c.sketchStroke))));
-    merged += h.mergedPoints;
-    for (std::size_t i = 0; i < h.vertices.size(); ++i) {
-      vertices.push_back(h.vertices[i]);
-      targets.push_back(h.targets.row(static_cast<Eigen::Index>(i)).transpose());
+Handles sessionHandlesHmm(const TriMesh& mesh, const Session& session, const TemplateDeformationParams& params, HmmLoopStats* stats) {
+  if (params.hmmIterations < 1) throw Error(ErrorCode::InvalidArgument, "the HMM correspondence needs at least one matching");
+  // Kraevoy et al. 2009 alternate matching and deformation: each matching
+  // sees the template as the previous deformation left it, closer to the
+  // drawing, until the matched vertices stop changing.
+  TriMesh current = mesh;
+  Handles all;
+  std::vector<int> previous; // the last matching's vertex per sketch point, all curves in order
+  int iterations = 0;
+  bool converged = false;
+  while (true) {
+    std::vector<int> vertices, path;
+    std::vector<Eigen::Vector3d> targets;
+    int merged = 0;
+    for (const auto& c : session.curves) {
+      HmmMatch match;
+      const Handles h = hmmCorrespondence(current, session.camera,
+                                          strokePolyline(session.sketch.strokes.at(static_cast<std::size_t>(c.sketchStroke))),
+                                          params.hmm, &match);
+      path.insert(path.end(), match.path.begin(), match.path.end());
+      merged += h.mergedPoints;
+      for (std::size_t i = 0; i < h.vertices.size(); ++i) {
+        vertices.push_back(h.vertices[i]);
+        targets.push_back(h.targets.row(static_cast<Eigen::Index>(i)).transpose());
+      }
     }
+    all = mergeHandleTargets(vertices, targets);
+    all.mergedPoints += merged;
+    ++iterations;
+    if (previous.size() == path.size()) {
+      std::size_t changed = 0;
+      for (std::size_t i = 0; i < path.size(); ++i) changed += path[i] != previous[i] ? 1 : 0;
+      converged = static_cast<double>(changed) <= params.hmmConvergedShare * static_cast<double>(path.size());
+    }
+    if (converged || iterations >= params.hmmIterations) break;
+    previous = path;
+    // The deformation step: LME (the pipeline's settings) on the region of these handles.
+    LaplacianEditParams lp = params.lme;
+    lp.regionOfInterest =
+        params.roiRadius > 0 ? deformationRegion(mesh, all, params.roiRadius, params.roiFalloff, params.roiMinRadius) : std::vector<int>{};
+    current.V = LaplacianEditor(mesh, all.vertices, lp).solve(all.targets);
+    current.N.resize(0, 3);
   }
-  Handles all = mergeHandleTargets(vertices, targets);
-  all.mergedPoints += merged;
+  if (stats) {
+    stats->iterations = iterations;
+    stats->converged = converged;
+  }
   return all;
 }
 
@@ -171,7 +203,7 @@ TemplateDeformationResult deformTemplate(const TriMesh& input, const Session& se
   t.restart();
   r.handles = params.correspondenceMethod == CorrespondenceMethod::Anchors
                   ? sessionHandles(mesh, session, params.correspondence, nullptr, params.targets)
-                  : sessionHandlesHmm(mesh, session);
+                  : sessionHandlesHmm(mesh, session, params);
   r.correspondenceMs = t.milliseconds();
   if (r.handles.vertices.empty()) throw Error(ErrorCode::InvalidSketch, "the correspondence produced no handles");
   // The skeleton step (3.3.5.1) needs a template skeleton and joint pairs;
@@ -243,7 +275,14 @@ const ParamSchema<TP>& correspondenceSchema() {
                  "a curve with more anchor pairs is refused (the thesis allows 10)", "thesis 3.3.4")
         .real("OffsetSmoothingPx", "Offset smoothing", +[](TP& p) -> double& { return p.correspondence.offsetSmoothingPx; }, 0, 1000,
               "px of sketch arc length", "Gaussian sigma of the handles' 2D offsets along the sketch; 0 = as drawn",
-              "ALGORITHMS.md item 10");
+              "ALGORITHMS.md item 10")
+        .integer("HmmIterations", "HMM match-and-deform rounds", +[](TP& p) -> int& { return p.hmmIterations; }, 1, 50, "",
+                 "kraevoy-hmm: matchings at most, each after an LME step towards the previous one's targets", "Kraevoy et al. 2009")
+        .real("HmmConvergedShare", "HMM converged share", +[](TP& p) -> double& { return p.hmmConvergedShare; }, 0, 1,
+              "share of sketch points", "kraevoy-hmm: the rounds stop when at most this share of the sketch points changed vertex",
+              "Kraevoy et al. 2009")
+        .real("HmmBandThreshold", "HMM band", +[](TP& p) -> double& { return p.hmm.bandThreshold; }, 0.01, 1, "|n.v|",
+              "kraevoy-hmm: the states are the vertices with |n.v| below this", "thesis eq 3.6");
     return s;
   }();
   return schema;

@@ -50,6 +50,9 @@ struct TemplateDeformationParams {
   double roiMinRadius = 0.02;
   HandleTargets targets = HandleTargets::ContourOffset;
   CorrespondenceParams correspondence;
+  HmmCorrespondenceParams hmm;  // the kraevoy-hmm baseline's matching
+  int hmmIterations = 5;        // ... and its match-and-deform rounds (Kraevoy et al. 2009) at most,
+  double hmmConvergedShare = 0.05; // until at most this share of the sketch points changed vertex
   LaplacianEditParams lme = cotangentLaplacian(); // uniform weights shear irregular meshes (toe slivers flip)
   MeanValueParams mvc;
   ArapParams arap;
@@ -87,8 +90,18 @@ struct TemplateDeformationResult {
 Handles sessionHandles(const TriMesh& mesh, const Session& session, const CorrespondenceParams& params,
                        std::vector<CurveCorrespondence>* curves = nullptr,
                        HandleTargets targets = HandleTargets::ContourOffset);
-// The baseline: every stroke of a curve matched by the HMM (guided contours and anchors unused).
-Handles sessionHandlesHmm(const TriMesh& mesh, const Session& session);
+// The baseline as Kraevoy et al. 2009 publish it: every stroke of a curve
+// matched by the HMM (guided contours and anchors unused), alternated with an
+// LME deformation towards the matched targets (params.lme and the region) for
+// at most params.hmmIterations matchings, until at most params.hmmConvergedShare
+// of the sketch points changed vertex from one matching to the next.
+// The handles are the last matching's, on the template's own vertices.
+struct HmmLoopStats {
+  int iterations = 0;     // matchings run
+  bool converged = false; // the last matching changed at most hmmConvergedShare of the sketch points' vertices
+};
+Handles sessionHandlesHmm(const TriMesh& mesh, const Session& session, const TemplateDeformationParams& params,
+                          HmmLoopStats* stats = nullptr);
 
 // The region of interest of TemplateDeformationParams (roiRadius, roiFalloff,
 // roiMinRadius) for these handles: sorted vertex indices.

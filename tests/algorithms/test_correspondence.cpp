@@ -189,6 +189,59 @@ TEST(HmmCorrespondence, FollowsTheSilhouetteOfASphere) {
   EXPECT_THROW(hmmCorrespondence(s, cam, Polyline2{}), Error);
 }
 
+// Kraevoy et al. 2009 as published (issue 20): the states are the whole
+// contour band, for every sketch point. A stroke drawn inside the sphere's
+// disk has front-facing vertices right under it and the band 0.4 r away; a
+// matching that took its candidates from the nearest vertices in the image
+// would pick the former. The band is computed here independently (|n.v|).
+TEST(HmmCorrespondence, StatesAreTheWholeBandAndNothingOutsideIt) {
+  const TriMesh s = test::uvSphere(1, 21, 48);
+  const Camera cam = cameraForView({0, 0}, Eigen::Vector3d::Zero(), 1.0, 1000);
+  const Eigen::Vector3d view = (cam.focalPoint - cam.position).normalized();
+  const Eigen::MatrixX3d n = vertexNormals(s);
+  std::vector<char> inBand(static_cast<std::size_t>(s.vertexCount()), 0);
+  int bandSize = 0;
+  for (int v = 0; v < s.vertexCount(); ++v)
+    if (std::abs(n.row(v).dot(view)) < HmmCorrespondenceParams{}.bandThreshold) inBand[static_cast<std::size_t>(v)] = 1, ++bandSize;
+  const double r = 500 / 1.05;
+  Polyline2 inside;
+  for (int k = 0; k <= 30; ++k) {
+    const double a = M_PI * k / 60.0;
+    inside.points.emplace_back(500 + 0.6 * r * std::cos(a), 500 - 0.6 * r * std::sin(a));
+  }
+  HmmMatch match;
+  const Handles h = hmmCorrespondence(s, cam, inside, {}, &match);
+  EXPECT_EQ(static_cast<int>(match.band.size()), bandSize);
+  for (int v : match.band) EXPECT_TRUE(inBand[static_cast<std::size_t>(v)]) << "state " << v << " is not a band vertex";
+  ASSERT_EQ(match.path.size(), inside.points.size());
+  for (int v : match.path) EXPECT_TRUE(inBand[static_cast<std::size_t>(v)]) << "vertex " << v << " was matched from outside the band";
+  for (int v : h.vertices) EXPECT_TRUE(inBand[static_cast<std::size_t>(v)]);
+}
+
+// The transition is a distance along the mesh: consecutive states lie within
+// the transition radius of each other on the surface, so a stroke along the
+// big sphere's rim, past the small sphere that overlaps it in the image, is
+// matched on the big sphere alone.
+TEST(HmmCorrespondence, NeverJumpsBetweenPartsThatOnlyOverlapInTheImage) {
+  const TriMesh m = test::sphereBeforeSphere();
+  const Camera cam = test::sphereBeforeSphereCamera();
+  const int bigVertices = test::uvSphere(1.0, 31, 96).vertexCount();
+  Polyline2 rim;
+  for (int k = 0; k <= 60; ++k) {
+    const double a = -0.8 + 1.6 * k / 60.0;
+    rim.points.push_back(cam.project(Eigen::Vector3d(std::cos(a), std::sin(a), 0)));
+  }
+  HmmMatch match;
+  hmmCorrespondence(m, cam, rim, {}, &match);
+  ASSERT_EQ(match.path.size(), rim.points.size());
+  for (std::size_t i = 0; i < match.path.size(); ++i) {
+    EXPECT_LT(match.path[i], bigVertices) << "point " << i << " jumped onto the small sphere";
+    if (i > 0) {
+      EXPECT_LE((m.V.row(match.path[i]) - m.V.row(match.path[i - 1])).norm(), match.transitionRadius + 1e-12) << i;
+    }
+  }
+}
+
 #include "algorithms/core/bspline.h"
 #include "algorithms/correspondence/guided_contour.h"
 

@@ -11,6 +11,7 @@
 #include "algorithms/deformation/linear_blend_skinning.h"
 #include "algorithms/deformation/mean_value_encoding.h"
 #include "algorithms/deformation/template_deformation.h"
+#include "datasets/synthetic_session.h"
 #include "tests/test_util.h"
 
 using namespace sb;
@@ -171,6 +172,40 @@ TEST(MeanValueEncoding, TranslationAndRotationAreReproduced) {
   EXPECT_EQ(mvc.iterationsRun(), 1); // converged at once
 }
 
+// The figures the deformation bench prints (issue 20): the unknowns are the
+// non-handle vertices, and the residual (the last proposed step) falls below
+// the tolerance exactly when the run stops before its iteration limit.
+TEST(MeanValueEncoding, ReportsItsUnknownsAndTheResidualItStoppedAt) {
+  const TriMesh s = test::uvSphere(1, 9, 12);
+  const Eigen::RowVector3d t(1, 2, 3);
+  const Eigen::MatrixX3d shifted = s.V.rowwise() + t;
+  MeanValueParams p;
+  p.iterations = 100;
+  p.tolerance = 1e-4;
+  MeanValueDeformer converged(s, kCap, p);
+  EXPECT_EQ(converged.unknowns(), s.vertexCount() - static_cast<int>(kCap.size()));
+  EXPECT_EQ(converged.lastStepShare(), 0.0); // no solve yet
+  const Eigen::MatrixX3d out = converged.solve(rows(shifted, kCap));
+  EXPECT_LT(converged.iterationsRun(), 100);
+  EXPECT_LE(converged.lastStepShare(), 1e-4);
+  EXPECT_GT(converged.lastStepShare(), 0.0);
+  EXPECT_NEAR(converged.lastEnergy(), 0.5 * (out - converged.reconstruct(out)).squaredNorm(), 1e-12);
+  // Stopped after one step: far from the fixed point, and it says so.
+  p.iterations = 1;
+  MeanValueDeformer once(s, kCap, p);
+  once.solve(rows(shifted, kCap));
+  EXPECT_EQ(once.iterationsRun(), 1);
+  EXPECT_GT(once.lastStepShare(), 1e-3);
+  // A region of interest: only its non-handle vertices are unknowns.
+  MeanValueParams roi;
+  roi.regionOfInterest = {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19};
+  std::vector<int> handles = {0};
+  EXPECT_EQ(MeanValueDeformer(s, handles, roi).unknowns(), 19);
+  ArapParams arap;
+  arap.regionOfInterest = roi.regionOfInterest;
+  EXPECT_EQ(ArapDeformer(s, handles, arap).unknowns(), 19);
+}
+
 TEST(MeanValueEncoding, GaussNewtonReducesTheEnergyAndFixedHeightIsAnOption) {
   const TriMesh s = test::uvSphere(1, 9, 12);
   MeanValueParams p;
@@ -288,4 +323,30 @@ TEST(TemplateDeformation, RegionRadiusFollowsEachHandlesMove) {
   const std::vector<int> flat = deformationRegion(g, h, 0.15, 0.0, 0.02);
   EXPECT_TRUE(std::binary_search(flat.begin(), flat.end(), 4));  // (4, 0): 4 < 4.24 from the still handle
   (void)diag;
+}
+
+// The baseline's match-and-deform loop (Kraevoy et al. 2009): a stroke drawn
+// 30 px outside the sphere's rim is matched, the sphere deformed towards it
+// and matched again, until at most 5 % of the sketch points change vertex;
+// one round is one matching, as the anchored correspondence.
+TEST(KraevoyLoop, AlternatesMatchingAndDeformingUntilTheMatchSettles) {
+  const TriMesh s = test::uvSphere(1.0, 31, 96);
+  SyntheticSessionParams sp;
+  sp.amplitudePx = 30;
+  const Session session = syntheticSession(s, sp);
+  TemplateDeformationParams p;
+  HmmLoopStats loop;
+  const Handles h = sessionHandlesHmm(s, session, p, &loop);
+  EXPECT_GE(loop.iterations, 2);
+  EXPECT_LE(loop.iterations, p.hmmIterations);
+  if (loop.iterations < p.hmmIterations) {
+    EXPECT_TRUE(loop.converged); // stopped early only because the match settled
+  }
+  EXPECT_FALSE(h.vertices.empty());
+  p.hmmIterations = 1;
+  sessionHandlesHmm(s, session, p, &loop);
+  EXPECT_EQ(loop.iterations, 1);
+  EXPECT_FALSE(loop.converged);
+  p.hmmIterations = 0;
+  test::expectError(ErrorCode::InvalidArgument, [&] { sessionHandlesHmm(s, session, p); }, "at least one");
 }

@@ -1,4 +1,6 @@
 // End-to-end tests of sketchbench report (workbench/cli/commands/report.cpp): real processes, real files.
+#include <set>
+
 #include "tests/cli/cli_test_util.h"
 
 TEST(Cli, QuickReportWritesHtmlJsonAndCharts) {
@@ -33,6 +35,42 @@ TEST(Cli, QuickReportWritesHtmlJsonAndCharts) {
     }
   }
   EXPECT_TRUE(fs::exists(dir.file("rep/modelling_stages.png")));
+  // Deformation (issue 20): every session kind and the full-mesh rows, the region's size and the unknowns,
+  // MVC to its tolerance beside the thesis's 5 iterations, correspondence = contour extraction + matching.
+  const json& dt = j["sections"]["deformation"]["tables"]["timings"]["rows"];
+  ASSERT_FALSE(dt.empty());
+  std::set<std::string> kinds, methods;
+  int fullRows = 0;
+  for (const auto& row : dt) {
+    kinds.insert(row["session"].get<std::string>());
+    methods.insert(row["method"].get<std::string>());
+    const long long region = row["region_vertices"].get<long long>(), unknowns = row["unknowns"].get<long long>();
+    EXPECT_GT(unknowns, 0) << row;
+    EXPECT_LE(unknowns, region) << row;
+    EXPECT_NEAR(row["correspondence_ms"].get<double>(), row["contour_ms"].get<double>() + row["matching_ms"].get<double>(), 1e-6);
+    if (row["region"] == "full") {
+      ++fullRows;
+      EXPECT_EQ(row["correspondence"], "anchors");
+    }
+    if (row["method"] == "mvc") {
+      // Converged below the tolerance, or at the limit, or stopped where no step lowered the energy (then it says how far off).
+      EXPECT_GE(row["iterations"].get<long long>(), 1) << row;
+      EXPECT_GT(row["last_step"].get<double>(), 0.0) << row;
+    }
+    if (row["method"] == "mvc-5") {
+      EXPECT_LE(row["iterations"].get<long long>(), 5) << row;
+    }
+    if (row["method"] == "lme") {
+      EXPECT_EQ(row["iterations"], "direct") << row;
+    }
+  }
+  EXPECT_EQ(kinds, (std::set<std::string>{"bump-12px", "push-40px", "crossing-12px", "stretch-20pct"}));
+  EXPECT_EQ(methods, (std::set<std::string>{"mvc", "mvc-5", "lme", "arap"}));
+  EXPECT_GT(fullRows, 0);
+  // The success rate per kind: every kind (and the shipped sessions) with every method.
+  std::set<std::string> rated;
+  for (const auto& row : j["sections"]["deformation"]["tables"]["plausible"]["rows"]) rated.insert(row["session"].get<std::string>());
+  EXPECT_TRUE(rated.count("stretch-20pct") && rated.count("shipped")) << j["sections"]["deformation"]["tables"]["plausible"];
   // Reliability: no SIGKILL during a save tore the project.
   const json& k = j["sections"]["reliability"]["tables"]["kill_during_save"]["rows"][0];
   EXPECT_EQ(k["failures"].get<long long>(), 0);

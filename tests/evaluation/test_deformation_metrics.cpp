@@ -156,3 +156,35 @@ TEST(HandleShift, RefusesMismatchedTargetsAndUnknownVertices) {
     EXPECT_NE(std::string(e.what()).find("vertex 7"), std::string::npos) << e.what();
   }
 }
+
+// The fit error reads only what the session's view shows (issue 20): a stroke
+// redrawing the big sphere's rim where the small sphere in front hides it is
+// 0.19-0.3 units (60-95 px at 1024) from every visible contour, though the
+// hidden rim itself lies under it; the same stroke on a visible stretch fits.
+TEST(DeformationFit, CountsOnlyTheVisibleContours) {
+  const TriMesh m = sb::test::sphereBeforeSphere();
+  Session s;
+  s.camera = sb::test::sphereBeforeSphereCamera();
+  auto arcStroke = [&](double from, double to) {
+    Stroke st;
+    for (int k = 0; k <= 40; ++k) {
+      const double a = from + (to - from) * k / 40.0;
+      st.points.push_back({s.camera.project(Eigen::Vector3d(std::cos(a), std::sin(a), 0)), 0.0, 1.0});
+    }
+    return st;
+  };
+  s.sketch.strokes = {arcStroke(-0.2, 0.2), arcStroke(2.0, 2.5)};
+  SessionCurve hidden, shown;
+  hidden.sketchStroke = 0;
+  shown.sketchStroke = 1;
+  s.curves = {hidden};
+  const std::vector<double> behind = contourFitErrorsPx(m, s);
+  ASSERT_EQ(behind.size(), 41u);
+  const double pxPerUnit = 1024.0 / (2 * 1.6);
+  for (double d : behind) {
+    EXPECT_GT(d, 0.17 * pxPerUnit);
+    EXPECT_LT(d, 0.31 * pxPerUnit);
+  }
+  s.curves = {shown};
+  for (double d : contourFitErrorsPx(m, s)) EXPECT_LT(d, 1.5);
+}

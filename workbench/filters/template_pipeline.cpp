@@ -49,9 +49,13 @@ TemplatePipelineRun runTemplatePipeline(const TriMesh& mesh, const Session& sess
   r.rigBones = static_cast<int>(field(start, "rig_bones"));
   r.jointPairs = skeleton->GetUsedJointPairs();
   r.correspondenceMs = field(handles, "correspondence_ms");
+  r.matchIterations = static_cast<int>(field(handles, "match_iterations"));
   r.setupMs = field(result, "setup_ms");
   r.solveMs = field(result, "solve_ms");
   r.regionVertices = static_cast<int>(field(result, "region_vertices"));
+  r.unknowns = static_cast<int>(field(result, "unknowns"));
+  r.iterations = static_cast<int>(field(result, "iterations"));
+  r.lastStep = field(result, "last_step");
   r.handles.mergedPoints = static_cast<int>(field(handles, "merged_points"));
   vtkDataArray* ids = handles->GetPointData()->GetArray("vertex_id");
   r.handles.targets.resize(handles->GetNumberOfPoints(), 3);

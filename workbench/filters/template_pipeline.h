@@ -25,6 +25,10 @@ struct TemplatePipelineRun {
   bool skeletonApplied = false;
   double skeletonMs = 0, correspondenceMs = 0, setupMs = 0, solveMs = 0, totalMs = 0;
   int regionVertices = 0;
+  int matchIterations = 0; // matchings the correspondence ran (kraevoy-hmm: its match-and-deform rounds; anchors: 1)
+  int unknowns = 0;        // vertices the final deformation solved for
+  int iterations = -1;     // its iterations (MVC's Gauss-Newton steps, ARAP's limit); -1: a direct solve
+  double lastStep = -1;    // MVC: the last step's largest move, fraction of the bbox diagonal; -1: not iterative
   int rigBones = 0;                    // bones of the rig the skeleton step used (0 when not applied)
   std::vector<JointPair> jointPairs;   // the joint pairs it used (the session's, or the automatic ones)
 };

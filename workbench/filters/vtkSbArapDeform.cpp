@@ -20,3 +20,10 @@ void vtkSbArapDeform::Setup(const sb::TriMesh& mesh, const std::vector<int>& han
 }
 
 Eigen::MatrixX3d vtkSbArapDeform::Solve(const Eigen::MatrixX3d& targets) { return this->Deformer->solve(targets); }
+
+vtkSbArapDeform::SolveStats vtkSbArapDeform::Stats() const {
+  SolveStats s;
+  if (this->Deformer) s.unknowns = this->Deformer->unknowns();
+  s.iterations = this->Params.arap.iterations; // CGAL stops early at its tolerance without saying when
+  return s;
+}

@@ -25,6 +25,7 @@ protected:
   ~vtkSbArapDeform() override;
   void Setup(const sb::TriMesh& mesh, const std::vector<int>& handles, const std::vector<int>& roi) override;
   Eigen::MatrixX3d Solve(const Eigen::MatrixX3d& targets) override;
+  SolveStats Stats() const override;
 
 private:
   std::unique_ptr<sb::ArapDeformer> Deformer;

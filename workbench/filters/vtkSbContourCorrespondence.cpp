@@ -48,10 +48,12 @@ int vtkSbContourCorrespondence::RequestData(vtkInformation*, vtkInformationVecto
   try {
     sb::Timer t;
     const sb::TriMesh mesh = sb::fromPolyData(input);
+    sb::HmmLoopStats loop;
     const sb::Handles h = this->GetUseHmmBaseline()
-                              ? sb::sessionHandlesHmm(mesh, *this->Session)
+                              ? sb::sessionHandlesHmm(mesh, *this->Session, this->Params, &loop)
                               : sb::sessionHandles(mesh, *this->Session, this->Params.correspondence, nullptr,
                                                    this->Params.targets);
+    if (!this->GetUseHmmBaseline()) loop.iterations = 1; // one matching, no deformation in between
     const double ms = t.milliseconds();
     vtkNew<vtkPoints> pts;
     pts->SetDataTypeToDouble();
@@ -72,6 +74,10 @@ int vtkSbContourCorrespondence::RequestData(vtkInformation*, vtkInformationVecto
     merged->SetName("merged_points");
     merged->InsertNextValue(h.mergedPoints);
     output->GetFieldData()->AddArray(merged);
+    vtkNew<vtkIntArray> rounds;
+    rounds->SetName("match_iterations");
+    rounds->InsertNextValue(loop.iterations);
+    output->GetFieldData()->AddArray(rounds);
   } catch (const sb::Error& e) {
     return sb::failRequest(this, e);
   }

@@ -3,7 +3,8 @@
 // on a template mesh (thesis 3.3.4; algorithms/correspondence). Input: the
 // template (vtkPolyData). Output: one point per handle, placed at its target,
 // with point data "vertex_id" (the template vertex it moves) and field data
-// "correspondence_ms", "merged_points". Feed it to port 1 of a
+// "correspondence_ms", "merged_points", "match_iterations" (the kraevoy-hmm
+// baseline's match-and-deform rounds; 1 for anchors). Feed it to port 1 of a
 // vtkSbHandleDeform subclass.
 #include <memory>
 

@@ -87,6 +87,10 @@ int vtkSbHandleDeform::RequestData(vtkInformation*, vtkInformationVector** in, v
     add("setup_ms", setupMs);
     add("solve_ms", solveMs);
     add("region_vertices", this->RegionVertices);
+    const SolveStats stats = this->Stats();
+    add("unknowns", stats.unknowns);
+    add("iterations", stats.iterations);
+    add("last_step", stats.lastStep);
     add("refactored", refactored ? 1 : 0);
   } catch (const sb::Error& e) {
     return sb::failRequest(this, e);

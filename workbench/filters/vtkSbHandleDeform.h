@@ -6,7 +6,10 @@
 // The solver is set up (factorised) once and re-used while the mesh, the
 // handle vertices and the filter's parameters stay the same: moving only the
 // targets (an interactive drag) costs one solve. Field data of the output:
-// "setup_ms", "solve_ms", "region_vertices", "refactored" (1 when set up anew).
+// "setup_ms", "solve_ms", "region_vertices", "unknowns" (the vertices the
+// solve moves), "iterations" and "last_step" (the iterative methods' steps
+// run and the last step's largest move as a fraction of the bounding-box
+// diagonal; -1 for a direct solve), "refactored" (1 when set up anew).
 #include <vector>
 
 #include <Eigen/Core>
@@ -47,6 +50,13 @@ protected:
   // Implemented by each method: factor for (mesh, handles, roi), then solve.
   virtual void Setup(const sb::TriMesh& mesh, const std::vector<int>& handles, const std::vector<int>& roi) = 0;
   virtual Eigen::MatrixX3d Solve(const Eigen::MatrixX3d& targets) = 0;
+  // What the last Setup and Solve did (the output's "unknowns", "iterations", "last_step").
+  struct SolveStats {
+    int unknowns = 0;
+    int iterations = -1;   // -1: a direct solve
+    double lastStep = -1;  // fraction of the bbox diagonal; -1: not iterative
+  };
+  virtual SolveStats Stats() const = 0;
 
   // The values behind the property table: the region's (deformationRegionSchema)
   // and the method's (added by each subclass), defaults TemplateDeformationParams{}.

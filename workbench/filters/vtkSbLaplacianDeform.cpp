@@ -22,3 +22,10 @@ void vtkSbLaplacianDeform::Setup(const sb::TriMesh& mesh, const std::vector<int>
 }
 
 Eigen::MatrixX3d vtkSbLaplacianDeform::Solve(const Eigen::MatrixX3d& targets) { return this->Editor->solve(targets); }
+
+vtkSbLaplacianDeform::SolveStats vtkSbLaplacianDeform::Stats() const {
+  SolveStats s;
+  if (this->Editor) s.unknowns = this->Editor->regionSize(); // soft handles: every region vertex is solved for
+  if (this->Editor && this->Params.lme.rotationIterations > 0) s.iterations = this->Params.lme.rotationIterations;
+  return s;
+}

@@ -26,6 +26,7 @@ protected:
   ~vtkSbLaplacianDeform() override;
   void Setup(const sb::TriMesh& mesh, const std::vector<int>& handles, const std::vector<int>& roi) override;
   Eigen::MatrixX3d Solve(const Eigen::MatrixX3d& targets) override;
+  SolveStats Stats() const override;
 
 private:
   std::unique_ptr<sb::LaplacianEditor> Editor;

@@ -20,3 +20,12 @@ void vtkSbMeanValueDeform::Setup(const sb::TriMesh& mesh, const std::vector<int>
 }
 
 Eigen::MatrixX3d vtkSbMeanValueDeform::Solve(const Eigen::MatrixX3d& targets) { return this->Deformer->solve(targets); }
+
+vtkSbMeanValueDeform::SolveStats vtkSbMeanValueDeform::Stats() const {
+  SolveStats s;
+  if (!this->Deformer) return s;
+  s.unknowns = this->Deformer->unknowns();
+  s.iterations = this->Deformer->iterationsRun();
+  s.lastStep = this->Deformer->lastStepShare();
+  return s;
+}

@@ -19,7 +19,11 @@ public:
     auto* syn = sub_->add_subcommand("synth", "make a synthetic session from a template's own occluding contour");
     syn->add_option("--template", template_, "mesh file, cgal:NAME or makehuman:VARIANT[@TRIANGLES]")->required();
     syn->add_option("--view", view_, "AZIMUTH,ELEVATION of the session camera");
-    syn->add_option("--amplitude", params_.amplitudePx, "largest sideways push of the sketch, px");
+    syn->add_option("--edit", edit_, "how the sketch redraws the outline: bump (pushed out, zero at both ends), crossing (out, then in: "
+                                    "it crosses the outline) or stretch (scaled about its first point: a limb drawn longer)")
+        ->check(CLI::IsMember({"bump", "crossing", "stretch"}));
+    syn->add_option("--amplitude", params_.amplitudePx, "largest sideways push of the sketch, px (bump, crossing)");
+    syn->add_option("--stretch", params_.stretch, "stretch: the stroke's length over the outline's")->check(CLI::Range(0.2, 5.0));
     syn->add_option("--fraction", params_.fraction, "share of the longest contour used")->check(CLI::Range(0.05, 1.0));
     syn->add_option("--centre", params_.centre, "where along the contour (0..1)")->check(CLI::Range(0.0, 1.0));
     syn->add_option("--seed", params_.seed, "seed of the hand jitter");
@@ -33,6 +37,7 @@ public:
   int run(const RunContext&) override {
     const sb::TriMesh mesh = loadTemplate(template_, nullptr);
     params_.view = sb::parseViewSpec(view_);
+    params_.edit = edit_ == "crossing" ? sb::SketchEdit::Crossing : edit_ == "stretch" ? sb::SketchEdit::Stretch : sb::SketchEdit::Bump;
     if (!near_.empty()) {
       double x = 0, y = 0;
       char comma = 0;
@@ -52,7 +57,7 @@ public:
   }
 
 private:
-  std::string template_, view_ = "0,0", out_, near_;
+  std::string template_, view_ = "0,0", out_, near_, edit_ = "bump";
   sb::SyntheticSessionParams params_;
 };
 
