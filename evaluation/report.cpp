@@ -104,6 +104,7 @@ ReportOutcome writeReport(const ReportOptions& options, const ProgressFn& progre
   ctx.dataset = options.dataset;
   ctx.descriptors = options.descriptors;
   ctx.split = options.split;
+  ctx.galifSweep = options.galifSweep;
   ctx.cache = options.cache;
   ctx.progress = progress;
 

@@ -24,6 +24,7 @@ struct ReportContext {
   std::vector<std::string> descriptors; // retrieval: descriptor names (default: every one built)
   bool cache = true;       // retrieval: reuse cached distance matrices (distance_cache.h)
   std::string split;       // retrieval on a silhouette set: "tuning" or "test" half of the classes (shapeSetHalf), "" all
+  bool galifSweep = false; // retrieval with galif on a mesh collection: the galif_sweep table (vocabulary, bandwidths)
   ProgressFn progress;
 };
 
@@ -64,6 +65,7 @@ struct ReportOptions {
   std::vector<std::string> descriptors; // passed to the retrieval section
   bool cache = true;                    // retrieval: reuse cached distance matrices
   std::string split;                    // retrieval: a half of a silhouette set's classes (ReportContext::split)
+  bool galifSweep = false;              // retrieval: ReportContext::galifSweep
 };
 
 struct ReportOutcome {

@@ -514,6 +514,87 @@ ResultsTable sketchQueryTable(const std::string& spec, const MeshSet& set, const
   return t;
 }
 
+// The GALIF parameter sweep (ALGORITHMS.md chapter 3 item 4; issue 20): the
+// vocabulary and the Gabor bandwidths around the defaults, each an index of
+// the whole collection queried by sketch-like outline drawings. The queries
+// of the tuning half's models (meshSetHalf's rule: the 1st, 3rd, ... model of
+// each class) choose; the test half's report.
+ResultsTable galifSweepTable(const std::string& spec, const MeshSet& set, const std::vector<TriMesh>& models, bool quick,
+                             const ProgressFn& progress) {
+  ResultsTable t;
+  t.name = "galif_sweep";
+  t.title = "GALIF parameters on sketch-like outline queries of " + set.name + ": chosen on the tuning half's queries, reported on the test half's";
+  t.source = "sketchbench bench retrieval --dataset " + spec + " --descriptor galif --galif-sweep" + (quick ? " --quick" : "");
+  t.addColumn("dataset").addColumn("vocabulary").addColumn("sigma_x", "px").addColumn("sigma_y", "px").addColumn("setting")
+      .addColumn("tuning_queries").addColumn("tuning_p_at_1").addColumn("tuning_dcg").addColumn("test_queries").addColumn("test_p_at_1")
+      .addColumn("test_dcg").addColumn("all_p_at_1").addColumn("build_s", "s");
+  const std::vector<ModelSource> sources = modelCollection(spec, quick ? 4 : 0);
+  if (sources.size() != models.size()) throw Error(ErrorCode::InvalidArgument, "GALIF sweep: the collection changed while it was read");
+  IndexParams base = sketchIndexVariants(quick).front().params;
+  // Eitz et al. 2012: 2500 words (on 1815 models); their bandwidths are not
+  // ours to copy (our filters are in pixels): ours 4 px, and half and twice it.
+  const int words = base.vocabulary;
+  const std::vector<int> vocabularies = quick ? std::vector<int>{words / 2, words, 2 * words} : std::vector<int>{500, 1000, 2500};
+  struct Setting {
+    int vocabulary;
+    double sx, sy;
+  };
+  std::vector<Setting> settings;
+  for (int v : vocabularies) settings.push_back({v, base.galif.sigmaX, base.galif.sigmaY});
+  for (double f : {0.5, 2.0}) settings.push_back({words, base.galif.sigmaX * f, base.galif.sigmaY * f});
+  settings.push_back({words, base.galif.sigmaX, base.galif.sigmaY * 2});
+  const std::vector<int> tuning = halfMembers(set.classes, "tuning", true);
+  std::vector<char> inTuning(set.classes.size(), 0);
+  for (int m : tuning) inTuning[static_cast<std::size_t>(m)] = 1;
+  int best = -1;
+  double bestScore = -1;
+  std::vector<std::map<std::string, Cell>> rows;
+  for (std::size_t k = 0; k < settings.size(); ++k) {
+    const Setting& st = settings[k];
+    reportProgress(progress, static_cast<double>(k) / settings.size(),
+                   "GALIF sweep: " + std::to_string(st.vocabulary) + " words, sigma " + shown(st.sx) + " x " + shown(st.sy));
+    IndexParams ip = base;
+    ip.vocabulary = st.vocabulary;
+    ip.galif.sigmaX = st.sx;
+    ip.galif.sigmaY = st.sy;
+    Timer tb;
+    const SketchIndex idx = buildIndex(sources, [&](const ModelSource& src) { return models[static_cast<std::size_t>(&src - sources.data())]; },
+                                       ip, set.name);
+    const double buildS = tb.milliseconds() / 1000.0;
+    SketchQueryOptions o;
+    o.style.interior = false;
+    o.perModel = quick ? 1 : 3;
+    const std::vector<SketchQueryRecord> rec = runSketchQueries(idx, models, o);
+    std::vector<SketchQueryRecord> tun, tst;
+    for (const auto& r : rec) (inTuning[static_cast<std::size_t>(r.model)] ? tun : tst).push_back(r);
+    const SketchQuerySummary a = summarizeSketchQueries(tun), b = summarizeSketchQueries(tst), all = summarizeSketchQueries(rec);
+    if (a.dcg > bestScore) bestScore = a.dcg, best = static_cast<int>(k);
+    const bool isDefault = st.vocabulary == words && st.sx == base.galif.sigmaX && st.sy == base.galif.sigmaY;
+    const bool eitz = st.vocabulary == 2500 && st.sx == base.galif.sigmaX && st.sy == base.galif.sigmaY;
+    rows.push_back({{"dataset", set.name + (quick ? " (first 4 classes)" : "")},
+                    {"vocabulary", static_cast<long long>(st.vocabulary)},
+                    {"sigma_x", st.sx},
+                    {"sigma_y", st.sy},
+                    {"setting", std::string(isDefault ? "default" : eitz ? "Eitz 2012's vocabulary" : "")},
+                    {"tuning_queries", static_cast<long long>(a.queries)},
+                    {"tuning_p_at_1", a.p1},
+                    {"tuning_dcg", a.dcg},
+                    {"test_queries", static_cast<long long>(b.queries)},
+                    {"test_p_at_1", b.p1},
+                    {"test_dcg", b.dcg},
+                    {"all_p_at_1", all.p1},
+                    {"build_s", buildS}});
+  }
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    if (static_cast<int>(k) == best) {
+      const std::string was = cellToString(rows[k]["setting"]);
+      rows[k]["setting"] = std::string(was.empty() ? "best on tuning" : was + "; best on tuning");
+    }
+    t.addRow(rows[k]);
+  }
+  return t;
+}
+
 } // namespace
 
 // The re-ranking's defaults in words, from DiffusionParams.
@@ -542,6 +623,10 @@ SectionResult retrievalSection(const ReportContext& ctx) {
   const bool halved = !ctx.split.empty() && ctx.split != "all";
   if (meshes && halved && (ctx.descriptors.empty() || std::find(ctx.descriptors.begin(), ctx.descriptors.end(), "galif") != ctx.descriptors.end()))
     throw Error(ErrorCode::InvalidArgument, "--split " + ctx.split + " on " + kind + ": name the descriptors, and not galif (its sketch-query table reads the whole collection)");
+  if (ctx.galifSweep && (!meshes || halved || (!ctx.descriptors.empty() &&
+                                                std::find(ctx.descriptors.begin(), ctx.descriptors.end(), "galif") == ctx.descriptors.end())))
+    throw Error(ErrorCode::InvalidArgument, "--galif-sweep sweeps the sketch index: it needs galif on a whole mesh collection (psb, cgal, "
+                                            "makehuman; no --split: the sweep reports both halves itself), not " + kind);
   ShapeSet set;
   if (meshes) { // a PSB-style mesh collection: the 3D descriptors
     const MeshSet m = meshSetHalf(loadMeshSet(spec, ctx.quick ? 4 : 0, ctx.progress), ctx.split);
@@ -803,6 +888,7 @@ SectionResult retrievalSection(const ReportContext& ctx) {
     ResultsTable q = sketchQueryTable(spec, m, models, ctx.quick, ctx.progress);
     q.name = "sketch_queries";
     out.tables.push_back(q);
+    if (ctx.galifSweep) out.tables.push_back(galifSweepTable(spec, m, models, ctx.quick, ctx.progress));
   }
   if (!halves.rows.empty()) out.tables.push_back(halves);
   if (!kimia.rows.empty()) out.tables.push_back(kimia);

@@ -269,10 +269,14 @@ TEST(Cli, BenchRetrievalScoresDescriptorsOnMpeg7) {
   EXPECT_NE(bad.err.find("does not apply"), std::string::npos) << bad.err;
 }
 
-TEST(Cli, BenchRetrievalMeasuresSketchLikeQueries) {
+// With --galif-sweep (issue 20 item 3) the same run sweeps the vocabulary and
+// the bandwidths around the defaults, each on the tuning half's and the test
+// half's sketch-like queries; the default and the tuning half's best are
+// marked; a sweep without galif is refused by name before anything runs.
+TEST(Cli, BenchRetrievalMeasuresSketchLikeQueriesAndSweepsGalif) {
   SB_REQUIRE_CGAL();
   sb::test::TempDir dir;
-  const CliRun r = sketchbench("bench retrieval --quick --no-cache --dataset cgal --descriptor galif", dir);
+  const CliRun r = sketchbench("bench retrieval --quick --no-cache --dataset cgal --descriptor galif --galif-sweep", dir);
   ASSERT_EQ(r.status, 0) << r.err;
   const json t = json::parse(r.out)["tables"]["sketch_queries"];
   for (const char* col : {"index", "sketch", "layout_weight", "aspect_weight", "queries", "p_at_1", "p_at_5", "nn", "ft", "dcg", "goal_p_at_1",
@@ -294,6 +298,28 @@ TEST(Cli, BenchRetrievalMeasuresSketchLikeQueries) {
   }
   ASSERT_GE(plain, 0.0);
   EXPECT_GT(laid, plain + 0.1);
+  const json sw = json::parse(r.out)["tables"]["galif_sweep"];
+  ASSERT_EQ(sw["rows"].size(), 6u); // 3 vocabularies, 3 bandwidth settings
+  int defaults = 0, best = 0;
+  std::set<long long> words;
+  for (const auto& row : sw["rows"]) {
+    words.insert(row["vocabulary"].get<long long>());
+    const std::string setting = row["setting"].get<std::string>();
+    defaults += setting.find("default") != std::string::npos;
+    best += setting.find("best on tuning") != std::string::npos;
+    EXPECT_GT(row["tuning_queries"].get<long long>(), 0) << row;
+    EXPECT_GT(row["test_queries"].get<long long>(), 0) << row;
+    for (const char* m : {"tuning_p_at_1", "test_p_at_1", "tuning_dcg", "test_dcg"}) {
+      EXPECT_GE(row[m].get<double>(), 0.0);
+      EXPECT_LE(row[m].get<double>(), 1.0);
+    }
+  }
+  EXPECT_EQ(defaults, 1);
+  EXPECT_EQ(best, 1);
+  EXPECT_EQ(words.size(), 3u);
+  const CliRun refused = sketchbench("bench retrieval --quick --dataset cgal --descriptor d2 --galif-sweep", dir);
+  EXPECT_EQ(refused.status, 2) << refused.err;
+  EXPECT_NE(refused.err.find("--galif-sweep"), std::string::npos) << refused.err;
 }
 
 // The default project's sample sketch (a standing figure, front view) against

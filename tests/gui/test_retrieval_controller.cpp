@@ -1,8 +1,10 @@
 // The Retrieval workspace's controller (RetrievalController) under Xvfb:
-// an index of two CGAL classes, a sketch of Homer's view retrieves Homer
+// an index of two CGAL classes, a hand-drawn-like sketch of Homer from a
+// camera between the indexed views retrieves Homer
 // first and loads him with that view's camera (undoable), live retrieval
 // while drawing (off the GUI thread, the newest sketch's top five), and the
 // descriptor precision-recall panel.
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -19,6 +21,7 @@
 #include "algorithms/retrieval/line_drawing.h"
 #include "algorithms/retrieval/sketch_index.h"
 #include "datasets/dataset_paths.h"
+#include "evaluation/sketch_queries.h"
 #include "tests/gui/gui_test_util.h"
 #include "workbench/app/chart_view.h"
 #include "workbench/app/commands.h"
@@ -26,6 +29,7 @@
 #include "workbench/app/gui_main.h"
 #include "workbench/app/main_window.h"
 #include "workbench/app/retrieval_controller.h"
+#include "workbench/app/workspaces.h"
 #include "workbench/filters/mesh_io.h"
 #include "tests/gui/workbench_fixture.h"
 
@@ -46,15 +50,24 @@ sb::IndexParams smallIndexParams() {
   return p;
 }
 
-// Homer's visible lines from azimuth 90, elevation 15 as the strokes a person draws on the canvas.
+// Homer drawn as a person would (issue 20: never an indexed view): seen from
+// azimuth 60, elevation 5, between the small index's views (azimuths 0, 90,
+// ..., elevation 15), his visible lines wobbled, broken and over-stroked
+// (sketchify with the sketch-query benchmark's noise, seeded), as the strokes
+// of the canvas.
 std::vector<sb::Stroke> homerStrokes(const sb::LineDrawingParams& lines) {
   const sb::TriMesh homer = sb::readMesh(sb::cgalMesh("homer.off"));
-  const sb::Camera cam = sb::cameraForView({90, 15}, homer, 600);
-  std::vector<sb::Stroke> strokes;
+  const sb::Camera cam = sb::cameraForView({60, 5}, homer, 600);
+  std::vector<sb::Polyline2> drawn;
   for (const auto& line : sb::visibleLines(homer, cam, nullptr, lines)) {
+    sb::Polyline2 pl = line;
+    if (pl.closed && !pl.points.empty()) pl.points.push_back(pl.points.front()), pl.closed = false;
+    drawn.push_back(pl);
+  }
+  std::vector<sb::Stroke> strokes;
+  for (const auto& line : sb::sketchify(drawn, sb::SketchQueryStyle::defaultNoise(), 7)) {
     sb::Stroke st;
     for (const auto& q : line.points) st.points.push_back({q + Eigen::Vector2d(100, 50), 0, 1});
-    if (line.closed && !line.points.empty()) st.points.push_back(st.points.front());
     strokes.push_back(st);
   }
   return strokes;
@@ -85,7 +98,7 @@ private slots:
     const int undoAtStart = w->undoStack()->index();
     const std::optional<sb::Camera> cameraAtStart = doc->viewCamera();
     const int facesAtStart = doc->sourceMesh().faceCount();
-    // The user's sketch: Homer from azimuth 90, elevation 15, drawn on the canvas.
+    // The user's sketch: Homer from azimuth 60, elevation 5, drawn by hand on the canvas.
     const sb::TriMesh homer = sb::readMesh(sb::cgalMesh("homer.off"));
     sb::Sketch sketch = doc->sketch();
     sketch.strokes = homerStrokes(p.lines);
@@ -101,8 +114,9 @@ private slots:
     QVERIFY(rc->loadRetrievedTemplate(0));
     QCOMPARE(doc->sourceMesh().faceCount(), homer.faceCount());
     QVERIFY(doc->viewCamera());
+    // The camera is the retrieved view's: one of the index's, at elevation 15 (not the sketch's 5).
     const Eigen::Vector3d dir = doc->viewCamera()->viewDirection();
-    QVERIFY2(std::abs(dir.x() + std::cos(15 * M_PI / 180)) < 1e-6, "the camera is the retrieved view's (azimuth 90, elevation 15)");
+    QVERIFY2(std::abs(std::asin(std::clamp(-dir.y(), -1.0, 1.0)) - 15 * M_PI / 180) < 1e-6, "the camera is one of the indexed views");
     QTest::qWait(100);
     QVERIFY(w->grab().toImage().save(QString(SB_BINARY_DIR) + "/gui-test-retrieval.png"));
     while (w->undoStack()->index() > undoAtStart) w->undoStack()->undo();
@@ -125,6 +139,7 @@ private slots:
     const int undoAtStart = w->undoStack()->index();
     const std::vector<sb::Stroke> strokes = homerStrokes(p.lines);
     QVERIFY(!strokes.empty());
+    w->setWorkspace(Workspace::Retrieval); // the dock's top five in view while drawing (the user guide's picture)
     // Stroke by stroke, as fast as the pen goes: each is one undoable step.
     sb::Sketch sketch = doc->sketch();
     sketch.strokes.clear();

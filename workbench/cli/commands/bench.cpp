@@ -63,6 +63,9 @@ public:
                         "set's 1st, 3rd, 5th, ... classes in its class order; a mesh collection's 1st, 3rd, ... model of each class) "
                         "or test (the 2nd, 4th, ...); default all")
         ->check(CLI::IsMember({"all", "tuning", "test"}));
+    ret.sub->add_flag("--galif-sweep", galifSweep_,
+                      "with galif on a mesh collection: the galif_sweep table (vocabulary 500/1000/2500, the Gabor bandwidths at half "
+                      "and twice the default), chosen on the tuning half's sketch-like queries and reported on the test half's");
     ret.sub->add_flag("--no-cache", noCache_, "recompute distance matrices instead of reusing cached ones (datasets/cache/retrieval)");
   }
 
@@ -92,7 +95,7 @@ private:
       o.quick = s.quick;
       o.only = {s.id};
       o.dataset = s.dataset;
-      if (retrieval) o.descriptors = descriptors_, o.split = split_;
+      if (retrieval) o.descriptors = descriptors_, o.split = split_, o.galifSweep = galifSweep_;
       o.cache = !noCache_;
       o.command = ctx.commandLine;
       const sb::ReportOutcome r = sb::writeReport(o, stderrProgress());
@@ -103,7 +106,7 @@ private:
     sb::ReportContext rc;
     rc.quick = s.quick;
     rc.dataset = s.dataset;
-    if (retrieval) rc.descriptors = descriptors_, rc.split = split_;
+    if (retrieval) rc.descriptors = descriptors_, rc.split = split_, rc.galifSweep = galifSweep_;
     rc.cache = !noCache_;
     rc.command = ctx.commandLine;
     rc.progress = stderrProgress();
@@ -115,6 +118,7 @@ private:
   std::vector<std::string> descriptors_;
   std::string split_;
   bool noCache_ = false;
+  bool galifSweep_ = false;
 };
 
 } // namespace
