@@ -2,6 +2,7 @@
 sb_library(sb_evaluation
   SOURCES
     results_table.cpp
+    reference_results.cpp
     benchmark.cpp
     charts.cpp
     mesh_quality.cpp

@@ -1,5 +1,6 @@
 #include "evaluation/report.h"
 
+#include <algorithm>
 #include <chrono>
 #include <ctime>
 #include <filesystem>
@@ -9,6 +10,7 @@
 
 #include "algorithms/core/error.h"
 #include "algorithms/core/file_util.h"
+#include "evaluation/reference_results.h"
 #include "workbench/filters/image_io.h"
 #include "workbench/filters/offscreen_renderer.h"
 
@@ -113,7 +115,12 @@ ReportOutcome writeReport(const ReportOptions& options, const ProgressFn& progre
   results["meta"] = {{"generator", "sketchbench report"},
                      {"date", nowIso()},
                      {"quick", options.quick},
-                     {"command", options.command}};
+                     {"command", options.command},
+                     {"commit", sourceCommit()},
+                     {"machine", machineSummary()}};
+  // The committed reference results (reports/reference), shown beside this run's.
+  std::vector<std::string> referenceProblems;
+  const std::vector<ReferenceRun> references = loadReferenceRuns(referenceDir(), &referenceProblems);
   results["sections"] = nlohmann::ordered_json::object();
   std::ostringstream md, html;
   md << "# SketchBench benchmark report\n\nGenerated " << nowIso() << " by `" << options.command << "`"
@@ -121,6 +128,10 @@ ReportOutcome writeReport(const ReportOptions& options, const ProgressFn& progre
   html << "<!doctype html><html><head><meta charset=utf-8><title>SketchBench report</title><style>" << kCss
        << "</style></head><body><h1>SketchBench benchmark report</h1><p>Generated " << nowIso() << " by <code>"
        << htmlEscape(options.command) << "</code>" << (options.quick ? " (quick mode)" : "") << ".</p>";
+  for (const std::string& p : referenceProblems) {
+    md << "\n**Reference file skipped:** " << p << "\n";
+    html << "<p class=err>Reference file skipped: " << htmlEscape(p) << "</p>";
+  }
 
   const auto& sections = reportSections();
   std::vector<const ReportSection*> chosen;
@@ -137,6 +148,11 @@ ReportOutcome writeReport(const ReportOptions& options, const ProgressFn& progre
     md << "\n## " << sec.title << "\n\n";
     html << "<h2 id=\"" << sec.id << "\">" << htmlEscape(sec.title) << "</h2>";
     nlohmann::ordered_json jsec = {{"title", sec.title}};
+    const bool referenced = std::any_of(references.begin(), references.end(), [&](const ReferenceRun& r) {
+      const auto* t = r.section(sec.id);
+      return t && !t->empty();
+    });
+    const std::string thisRun = referenced ? " (this run)" : "";
     jsec["tables"] = nlohmann::ordered_json::object();
     jsec["charts"] = nlohmann::ordered_json::array();
     try {
@@ -150,8 +166,8 @@ ReportOutcome writeReport(const ReportOptions& options, const ProgressFn& progre
         atomicWriteFile((fs::path(options.outDir) / csv).string(), t.toCsv());
         outcome.files.push_back(csv);
         jsec["tables"][t.name] = nlohmann::ordered_json::parse(t.toJsonText());
-        md << "### " << t.title << "\n\n" << markdownTable(t) << "\nSource: `" << t.source << "` ([CSV](" << csv << "))\n\n";
-        html << "<h3>" << htmlEscape(t.title) << "</h3>" << htmlTable(t) << "<p><small>Source: <code>" << htmlEscape(t.source)
+        md << "### " << t.title << thisRun << "\n\n" << markdownTable(t) << "\nSource: `" << t.source << "` ([CSV](" << csv << "))\n\n";
+        html << "<h3>" << htmlEscape(t.title + thisRun) << "</h3>" << htmlTable(t) << "<p><small>Source: <code>" << htmlEscape(t.source)
              << "</code> · <a href=\"" << csv << "\">CSV</a></small></p>";
       }
       for (const auto& c : r.charts) {
@@ -176,6 +192,24 @@ ReportOutcome writeReport(const ReportOptions& options, const ProgressFn& progre
       md << "**Section failed:** " << e.what() << "\n\n";
       html << "<p class=err>Section failed: " << htmlEscape(e.what()) << "</p>";
     }
+    // The committed reference runs of this section, labelled, after this run's.
+    nlohmann::ordered_json jref = nlohmann::ordered_json::array();
+    for (const ReferenceRun& ref : references) {
+      const std::vector<ResultsTable>* tables = ref.section(sec.id);
+      if (!tables || tables->empty()) continue;
+      md << "### Reference results, not this run\n\nFrom the " << referenceLabel(ref) << ".\n\n";
+      html << "<h3>Reference results, not this run</h3><p><small>From the " << htmlEscape(referenceLabel(ref)) << ".</small></p>";
+      nlohmann::ordered_json jr = {{"file", ref.file}, {"date", ref.date}, {"commit", ref.commit}, {"machine", ref.machine},
+                                   {"command", ref.command}, {"quick", ref.quick}};
+      jr["tables"] = nlohmann::ordered_json::object();
+      for (const ResultsTable& t : *tables) {
+        md << "#### " << t.title << " (reference)\n\n" << markdownTable(t) << "\n";
+        html << "<h4>" << htmlEscape(t.title) << " (reference)</h4>" << htmlTable(t);
+        jr["tables"][t.name] = nlohmann::ordered_json::parse(t.toJsonText());
+      }
+      jref.push_back(jr);
+    }
+    if (!jref.empty()) jsec["reference"] = jref;
     results["sections"][sec.id] = jsec;
   }
   html << "</body></html>\n";

@@ -16,6 +16,12 @@
 
 namespace sb {
 
+// The source tree's commit (git rev-parse --short HEAD; "unknown" outside a
+// checkout) and the machine in one line (CPU, cores, memory): the provenance
+// every results.json records in its "meta".
+std::string sourceCommit();
+std::string machineSummary();
+
 struct ReportContext {
   std::string outDir;
   bool quick = false;      // fewer meshes and repeats: CI-sized

@@ -96,4 +96,41 @@ std::string ResultsTable::toJsonText() const {
   return j.dump();
 }
 
+ResultsTable ResultsTable::fromJsonText(const std::string& name, const std::string& text) {
+  const auto bad = [&](const std::string& why) { return Error(ErrorCode::FileFormat, "results table '" + name + "': " + why); };
+  nlohmann::ordered_json j;
+  try {
+    j = nlohmann::ordered_json::parse(text);
+  } catch (const nlohmann::json::exception& e) {
+    throw bad(std::string("not JSON (") + e.what() + ")");
+  }
+  if (!j.is_object() || !j.contains("columns") || !j["columns"].is_object() || !j.contains("rows") || !j["rows"].is_array())
+    throw bad("needs an object with \"columns\" (name: unit) and \"rows\"");
+  ResultsTable t;
+  t.name = name;
+  t.title = j.value("title", std::string());
+  t.source = j.value("source", std::string());
+  for (const auto& [col, unit] : j["columns"].items()) {
+    if (!unit.is_string()) throw bad("the unit of column '" + col + "' is not a string");
+    t.addColumn(col, unit.get<std::string>());
+  }
+  for (const auto& r : j["rows"]) {
+    if (!r.is_object()) throw bad("a row is not an object");
+    std::vector<Cell> row(t.columns.size());
+    for (const auto& [col, v] : r.items()) {
+      std::size_t i = t.columns.size();
+      for (std::size_t c = 0; c < t.columns.size(); ++c)
+        if (t.columns[c].name == col) i = c;
+      if (i == t.columns.size()) throw bad("a row names the undeclared column '" + col + "'");
+      if (v.is_number_integer()) row[i] = v.get<long long>();
+      else if (v.is_number()) row[i] = v.get<double>();
+      else if (v.is_string()) row[i] = v.get<std::string>();
+      else if (v.is_boolean()) row[i] = std::string(v.get<bool>() ? "yes" : "no");
+      else if (!v.is_null()) throw bad("cell '" + col + "' is neither a number nor a string");
+    }
+    t.rows.push_back(std::move(row));
+  }
+  return t;
+}
+
 } // namespace sb

@@ -35,6 +35,9 @@ struct ResultsTable {
   std::string toCsv() const;
   // {"title", "columns": {name: unit} (in column order), "rows": [{...}], "source"}
   std::string toJsonText() const;
+  // The inverse of toJsonText (named `name`); throws sb::Error (FileFormat)
+  // naming what is missing or of the wrong type.
+  static ResultsTable fromJsonText(const std::string& name, const std::string& text);
 };
 
 std::string cellToString(const Cell& cell);

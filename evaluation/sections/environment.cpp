@@ -37,8 +37,10 @@ std::string procField(const char* file, const std::string& key) {
   return "unknown";
 }
 
+} // namespace
+
 // The commit the binary's source tree is at (a fixed command, no user input).
-std::string gitCommit() {
+std::string sourceCommit() {
   const std::string cmd = std::string("git -C '") + SB_SOURCE_DIR + "' rev-parse --short HEAD 2>/dev/null";
   std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(cmd.c_str(), "r"), pclose);
   if (!pipe) return "unknown";
@@ -49,7 +51,10 @@ std::string gitCommit() {
   return s.empty() ? "unknown" : s;
 }
 
-} // namespace
+std::string machineSummary() {
+  return procField("/proc/cpuinfo", "model name") + ", " + std::to_string(std::thread::hardware_concurrency()) + " cores, " +
+         procField("/proc/meminfo", "MemTotal") + " memory";
+}
 
 SectionResult environmentSection(const ReportContext&) {
   ResultsTable t;
@@ -73,7 +78,7 @@ SectionResult environmentSection(const ReportContext&) {
   row("CGAL", SB_CGAL_VERSION);
   row("Ceres", SB_CERES_VERSION);
   row("FLANN", SB_FLANN_VERSION);
-  row("git commit", gitCommit());
+  row("git commit", sourceCommit());
   {
     const std::time_t now = std::time(nullptr);
     char buf[64];

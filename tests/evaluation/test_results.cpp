@@ -1,4 +1,5 @@
 // Results tables, the benchmark harness, mesh quality and chart rendering.
+#include <cstdlib>
 #include <filesystem>
 
 #include <gtest/gtest.h>
@@ -9,6 +10,7 @@
 #include "evaluation/benchmark.h"
 #include "evaluation/charts.h"
 #include "evaluation/mesh_quality.h"
+#include "evaluation/reference_results.h"
 #include "evaluation/report.h"
 #include "evaluation/results_table.h"
 #include "workbench/filters/image_io.h"
@@ -164,6 +166,87 @@ TEST(Report, EnvironmentSectionWritesAllFiles) {
   const auto j = nlohmann::json::parse(readFile(dir.file("r/results.json")));
   EXPECT_TRUE(j["sections"]["environment"]["tables"]["machine"]["rows"].size() >= 10);
   EXPECT_EQ(j["sections"]["environment"]["tables"]["machine"]["columns"]["value"], "");
+  // Its provenance (issue 20 item 6), and no reference beside it when the folder holds none for the section.
+  EXPECT_FALSE(j["meta"]["commit"].get<std::string>().empty());
+  EXPECT_NE(j["meta"]["machine"].get<std::string>().find("cores"), std::string::npos);
   o.only = {"nope"};
   EXPECT_THROW(writeReport(o), Error);
+}
+
+// A committed reference run is shown beside this run's tables, labelled, and
+// kept apart in results.json ("reference", with its date, commit and machine).
+TEST(Report, ShowsTheReferenceRunBesideThisRun) {
+  SB_REQUIRE_DISPLAY();
+  test::TempDir dir;
+  std::filesystem::create_directories(dir.file("ref"));
+  atomicWriteFile(dir.file("ref/environment.json"),
+                  R"({"meta": {"date": "2026-12-01 10:00 UTC", "commit": "f00ba12", "machine": "the reference box", "command": "sketchbench report --out r"},
+                      "sections": {"environment": {"tables": {"machine": {"title": "Machine and libraries", "columns": {"item": "", "value": ""},
+                                                                          "rows": [{"item": "cpu", "value": "a reference cpu"}], "source": "s"}}}}})");
+  setenv("SKETCHBENCH_REFERENCE_DIR", dir.file("ref").c_str(), 1);
+  ReportOptions o;
+  o.outDir = dir.file("r");
+  o.only = {"environment"};
+  o.command = "test";
+  const ReportOutcome out = writeReport(o);
+  unsetenv("SKETCHBENCH_REFERENCE_DIR");
+  EXPECT_TRUE(out.failedSections.empty());
+  const auto j = nlohmann::json::parse(readFile(dir.file("r/results.json")));
+  const auto& ref = j["sections"]["environment"]["reference"];
+  ASSERT_EQ(ref.size(), 1u);
+  EXPECT_EQ(ref[0]["commit"], "f00ba12");
+  EXPECT_EQ(ref[0]["tables"]["machine"]["rows"][0]["value"], "a reference cpu");
+  EXPECT_NE(j["sections"]["environment"]["tables"]["machine"]["rows"][0]["value"], "a reference cpu"); // this run's own
+  const std::string md = readFile(dir.file("r/report.md"));
+  EXPECT_NE(md.find("Machine and libraries (this run)"), std::string::npos);
+  EXPECT_NE(md.find("Reference results, not this run"), std::string::npos);
+  EXPECT_NE(md.find("commit f00ba12, the reference box"), std::string::npos);
+}
+
+// A table read back from its JSON is the table (issue 20 item 6: committed
+// reference results are read this way); what is not a table is named.
+TEST(ResultsTable, ReadsBackItsJson) {
+  ResultsTable t;
+  t.name = "timings";
+  t.title = "Times";
+  t.source = "sketchbench bench x";
+  t.addColumn("mesh").addColumn("ms", "ms").addColumn("n");
+  t.addRow({{"mesh", std::string("man")}, {"ms", 1.5}, {"n", 3LL}});
+  t.addRow({{"mesh", std::string("homer")}});
+  const ResultsTable back = ResultsTable::fromJsonText("timings", t.toJsonText());
+  EXPECT_EQ(back.title, "Times");
+  EXPECT_EQ(back.source, "sketchbench bench x");
+  ASSERT_EQ(back.columns.size(), 3u);
+  EXPECT_EQ(back.columns[1].unit, "ms");
+  EXPECT_EQ(back.toJsonText(), t.toJsonText());
+  EXPECT_EQ(std::get<long long>(back.at(0, "n")), 3);
+  EXPECT_TRUE(std::holds_alternative<std::monostate>(back.at(1, "ms")));
+  test::expectError(ErrorCode::FileFormat, [] { ResultsTable::fromJsonText("t", "[1, 2"); }, "not JSON");
+  test::expectError(ErrorCode::FileFormat, [] { ResultsTable::fromJsonText("t", "{\"rows\": []}"); }, "columns");
+  test::expectError(ErrorCode::FileFormat, [] { ResultsTable::fromJsonText("t", "{\"columns\": {\"a\": \"\"}, \"rows\": [{\"b\": 1}]}"); },
+                    "undeclared column 'b'");
+}
+
+// The reference folder: every results.json in it, with its provenance; a file
+// that is not one is skipped and named; an absent folder has none.
+TEST(ReferenceResults, LoadsEveryRunWithItsProvenanceAndNamesBadFiles) {
+  test::TempDir dir;
+  const std::string good = R"({"meta": {"date": "2026-12-18 19:00 UTC", "commit": "abc1234", "machine": "2 cores", "command": "sketchbench bench deformation --out x", "quick": false},
+    "sections": {"deformation": {"title": "Deformation", "tables": {"timings": {"title": "T", "columns": {"ms": "ms"}, "rows": [{"ms": 2.5}], "source": "s"}}},
+                 "boxes": {"title": "Boxes", "error": "failed"}}})";
+  atomicWriteFile(dir.file("deformation.json"), good);
+  atomicWriteFile(dir.file("broken.json"), "{\"meta\": {}}");
+  atomicWriteFile(dir.file("notes.txt"), "not read");
+  std::vector<std::string> problems;
+  const std::vector<ReferenceRun> runs = loadReferenceRuns(dir.path(), &problems);
+  ASSERT_EQ(runs.size(), 1u);
+  EXPECT_EQ(runs[0].file, "deformation.json");
+  EXPECT_EQ(runs[0].commit, "abc1234");
+  ASSERT_TRUE(runs[0].section("deformation"));
+  EXPECT_EQ(runs[0].section("deformation")->at(0).number(0, "ms"), 2.5);
+  EXPECT_EQ(runs[0].section("boxes"), nullptr); // a failed section has no tables
+  EXPECT_NE(referenceLabel(runs[0]).find("commit abc1234"), std::string::npos);
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_NE(problems[0].find("broken.json"), std::string::npos);
+  EXPECT_TRUE(loadReferenceRuns(dir.file("absent")).empty());
 }
