@@ -74,6 +74,15 @@ std::vector<ReferenceRun> loadReferenceRuns(const fs::path& dir, std::vector<std
   return out;
 }
 
+std::vector<ResultsTable> referenceTablesToShow(const std::vector<ResultsTable>& thisRun, const std::vector<ResultsTable>& reference) {
+  std::vector<ResultsTable> out;
+  for (const ResultsTable& rt : reference)
+    if (std::none_of(thisRun.begin(), thisRun.end(),
+                     [&](const ResultsTable& t) { return t.name == rt.name && t.toJsonText() == rt.toJsonText(); }))
+      out.push_back(rt);
+  return out;
+}
+
 std::string referenceLabel(const ReferenceRun& run) {
   return "committed reference run (reports/reference/" + run.file + "): " + run.date + ", commit " + run.commit + ", " +
          run.machine + (run.quick ? ", quick mode" : "") + "; `" + run.command + "`";

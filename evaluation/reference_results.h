@@ -31,6 +31,11 @@ std::vector<ReferenceRun> loadReferenceRuns(const std::filesystem::path& dir, st
 // tree's reports/reference.
 std::filesystem::path referenceDir();
 
+// The tables of a reference section worth showing beside this run's: those
+// that are not the same table as this run's of their name (a table of
+// published constants is the same in both and not printed twice).
+std::vector<ResultsTable> referenceTablesToShow(const std::vector<ResultsTable>& thisRun, const std::vector<ResultsTable>& reference);
+
 // One line naming a reference run for people: "committed reference run
 // (reports/reference/FILE): DATE, commit C, MACHINE; `COMMAND`".
 std::string referenceLabel(const ReferenceRun& run);

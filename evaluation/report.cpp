@@ -148,11 +148,18 @@ ReportOutcome writeReport(const ReportOptions& options, const ProgressFn& progre
     md << "\n## " << sec.title << "\n\n";
     html << "<h2 id=\"" << sec.id << "\">" << htmlEscape(sec.title) << "</h2>";
     nlohmann::ordered_json jsec = {{"title", sec.title}};
-    const bool referenced = std::any_of(references.begin(), references.end(), [&](const ReferenceRun& r) {
-      const auto* t = r.section(sec.id);
-      return t && !t->empty();
-    });
-    const std::string thisRun = referenced ? " (this run)" : "";
+    // A reference table that repeats this run's (published constants) is not
+    // printed again; a table with a differing reference is titled "(this run)".
+    const auto hasDifferingReference = [&](const ResultsTable& t) {
+      return std::any_of(references.begin(), references.end(), [&](const ReferenceRun& r) {
+        const auto* tables = r.section(sec.id);
+        if (!tables) return false;
+        for (const ResultsTable& rt : referenceTablesToShow({t}, *tables))
+          if (rt.name == t.name) return true;
+        return false;
+      });
+    };
+    std::vector<ResultsTable> shownTables; // this run's, for the comparison below
     jsec["tables"] = nlohmann::ordered_json::object();
     jsec["charts"] = nlohmann::ordered_json::array();
     try {
@@ -166,6 +173,8 @@ ReportOutcome writeReport(const ReportOptions& options, const ProgressFn& progre
         atomicWriteFile((fs::path(options.outDir) / csv).string(), t.toCsv());
         outcome.files.push_back(csv);
         jsec["tables"][t.name] = nlohmann::ordered_json::parse(t.toJsonText());
+        const std::string thisRun = hasDifferingReference(t) ? " (this run)" : "";
+        shownTables.push_back(t);
         md << "### " << t.title << thisRun << "\n\n" << markdownTable(t) << "\nSource: `" << t.source << "` ([CSV](" << csv << "))\n\n";
         html << "<h3>" << htmlEscape(t.title + thisRun) << "</h3>" << htmlTable(t) << "<p><small>Source: <code>" << htmlEscape(t.source)
              << "</code> · <a href=\"" << csv << "\">CSV</a></small></p>";
@@ -195,8 +204,11 @@ ReportOutcome writeReport(const ReportOptions& options, const ProgressFn& progre
     // The committed reference runs of this section, labelled, after this run's.
     nlohmann::ordered_json jref = nlohmann::ordered_json::array();
     for (const ReferenceRun& ref : references) {
-      const std::vector<ResultsTable>* tables = ref.section(sec.id);
-      if (!tables || tables->empty()) continue;
+      const std::vector<ResultsTable>* all = ref.section(sec.id);
+      if (!all) continue;
+      const std::vector<ResultsTable> differing = referenceTablesToShow(shownTables, *all);
+      const std::vector<ResultsTable>* tables = &differing;
+      if (tables->empty()) continue;
       md << "### Reference results, not this run\n\nFrom the " << referenceLabel(ref) << ".\n\n";
       html << "<h3>Reference results, not this run</h3><p><small>From the " << htmlEscape(referenceLabel(ref)) << ".</small></p>";
       nlohmann::ordered_json jr = {{"file", ref.file}, {"date", ref.date}, {"commit", ref.commit}, {"machine", ref.machine},

@@ -249,4 +249,12 @@ TEST(ReferenceResults, LoadsEveryRunWithItsProvenanceAndNamesBadFiles) {
   ASSERT_EQ(problems.size(), 1u);
   EXPECT_NE(problems[0].find("broken.json"), std::string::npos);
   EXPECT_TRUE(loadReferenceRuns(dir.file("absent")).empty());
+  // Beside this run: a reference table equal to this run's of its name (published constants) is not shown again.
+  ResultsTable constants = runs[0].section("deformation")->at(0), changed = constants, other = constants;
+  std::get<double>(changed.rows[0][0]) = 3.0;
+  other.name = "other";
+  const auto shown = referenceTablesToShow({constants}, {constants, other});
+  ASSERT_EQ(shown.size(), 1u);
+  EXPECT_EQ(shown[0].name, "other");
+  EXPECT_EQ(referenceTablesToShow({changed}, {constants}).size(), 1u);
 }
