@@ -5,7 +5,6 @@
 #include <filesystem>
 #include <map>
 #include <optional>
-#include <sstream>
 
 #include <vtkPolyData.h>
 
@@ -113,13 +112,8 @@ std::vector<SessionKind> sessionKinds() {
   return kinds;
 }
 
-std::string fixedDigits(double v, int digits) {
-  std::ostringstream os;
-  os.setf(std::ios::fixed);
-  os.precision(digits);
-  os << v;
-  return os.str();
-}
+// A number as the tables print it (cellToString: 0.15, 0.0001).
+std::string shown(double v) { return cellToString(Cell(v)); }
 } // namespace
 
 SectionResult deformationSection(const ReportContext& ctx) {
@@ -132,7 +126,8 @@ SectionResult deformationSection(const ReportContext& ctx) {
   const double mvcTolerance = 1e-4;
   const int mvcMaxIterations = 100;
   const std::vector<BenchMethod> methods = {{"mvc", DeformationMethod::Mvc, mvcMaxIterations, mvcTolerance},
-                                            {"mvc-5", DeformationMethod::Mvc, 5, 0.0},
+                                            {"mvc-" + std::to_string(MeanValueParams{}.iterations), DeformationMethod::Mvc,
+                                             MeanValueParams{}.iterations, MeanValueParams{}.tolerance},
                                             {"lme", DeformationMethod::Lme},
                                             {"arap", DeformationMethod::Arap}};
   const std::vector<SessionKind> kinds = sessionKinds();
@@ -194,7 +189,7 @@ SectionResult deformationSection(const ReportContext& ctx) {
     std::map<std::string, GalleryEntry> kindGalleries;
     for (const RunSpec& spec : specs) {
     const Session& session = sessions.at(spec.kind->name);
-    const std::string region = spec.full ? "full" : "geodesic " + fixedDigits(defaultRadius, 2);
+    const std::string region = spec.full ? "full" : "geodesic " + shown(defaultRadius);
     const bool gallery = size == sizes.front() && spec.correspondence == CorrespondenceMethod::Anchors && !spec.full;
     GalleryEntry& g = kindGalleries[spec.kind->name];
     if (gallery) g = GalleryEntry{name + "_" + spec.kind->name, session, {}};
@@ -351,7 +346,7 @@ SectionResult deformationSection(const ReportContext& ctx) {
     const std::pair<std::string, std::string> key{cellToString(t.at(r, "session")), cellToString(t.at(r, "region"))};
     if (std::find(groups.begin(), groups.end(), key) == groups.end()) groups.push_back(key);
   }
-  if (!shipped.rows.empty()) groups.push_back({"shipped", "geodesic " + fixedDigits(defaultRadius, 2)});
+  if (!shipped.rows.empty()) groups.push_back({"shipped", "geodesic " + shown(defaultRadius)});
   for (const auto& [kind, region] : groups)
     for (const BenchMethod& bm : methods)
       for (CorrespondenceMethod cm : {CorrespondenceMethod::Anchors, CorrespondenceMethod::KraevoyHmm}) {
@@ -402,10 +397,10 @@ SectionResult deformationSection(const ReportContext& ctx) {
                 "weights carried along). On the rigged MakeHuman template the skeleton step runs first (one joint pair: "
                 "the left forearm's end moved 20 px down in the sketch; skeleton_ms is that step); the CGAL man has no "
                 "joint pairs (skeleton_ms 0). Region: the default geodesic region of interest (vertices within " +
-                fixedDigits(defaultRadius, 2) + " of the diagonal of a handle, shrunk for handles that barely move) or "
+                shown(defaultRadius) + " of the diagonal of a handle, shrunk for handles that barely move) or "
                 "the full mesh (bump sessions, anchors; `sketchbench deform --roi-radius 0`); region_vertices and unknowns "
                 "(the vertices the solve moves) say how big the system was. MVC runs to a step tolerance of " +
-                fixedDigits(mvcTolerance * 1e4, 0) + "e-4 of the diagonal (at most " + std::to_string(mvcMaxIterations) +
+                shown(mvcTolerance) + " of the diagonal (at most " + std::to_string(mvcMaxIterations) +
                 " iterations; iterations and last_step are what it took), mvc-5 the thesis's fixed 5 lagged iterations "
                 "(the product's default). correspondence_ms is the whole of thesis Table 4's column: contour_ms (the "
                 "occluding contours of the skinned template and their visible runs in the view, from which a guided "
@@ -414,7 +409,7 @@ SectionResult deformationSection(const ReportContext& ctx) {
                 "the published 600 s is their whole method). Fit error: sketch points to the deformed model's visible "
                 "occluding contours (depth-tested in the session's view), px of a 1024 px view; region_detail_change: "
                 "the Laplacian detail change over the moved region only (vertices within " +
-                fixedDigits(DeformationQualityParams{}.farRadius, 2) + " of the diagonal of a handle).";
+                shown(DeformationQualityParams{}.farRadius) + " of the diagonal of a handle).";
   out.tables.push_back(plausible);
   out.tables.push_back(t);
   out.tables.push_back(shipped);

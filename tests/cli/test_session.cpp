@@ -20,3 +20,23 @@ TEST(Cli, SessionSynthThenDeformAndBadSessions) {
   EXPECT_NE(bad.err.find("b.json"), std::string::npos) << bad.err;
   EXPECT_NE(sketchbench("deform --session " + dir.file("s.json") + " --method xyz --out " + dir.file("x.obj"), dir).status, 0);
 }
+
+// The session kinds of the deformation bench (issue 20): --edit crossing and
+// stretch give sessions that deform; a stretch outside the generator's range
+// is refused by name.
+TEST(Cli, SessionSynthDrawsEachKindOfEdit) {
+  SB_REQUIRE_CGAL();
+  sb::test::TempDir dir;
+  for (const char* edit : {"crossing", "stretch --stretch 1.2", "bump --amplitude 40"}) {
+    const std::string out = dir.file(std::string("s-") + std::string(edit).substr(0, 4) + ".json");
+    const CliRun s = sketchbench("session synth --template cgal:man.off --view 0,-90 --edit " + std::string(edit) + " --out " + out, dir);
+    ASSERT_EQ(s.status, 0) << edit << ": " << s.err;
+    const CliRun d = sketchbench("deform --session " + out + " --method arap --out " + dir.file("d.ply") + " --metrics " + dir.file("m.json"), dir);
+    ASSERT_EQ(d.status, 0) << edit << ": " << d.err;
+    EXPECT_LT(json::parse(sb::readFile(dir.file("m.json")))["fit_mean_px"].get<double>(), 2.0) << edit;
+  }
+  const CliRun bad = sketchbench("session synth --template cgal:man.off --edit stretch --stretch 20 --out " + dir.file("x.json"), dir);
+  EXPECT_EQ(bad.status, 2) << bad.err;
+  EXPECT_NE(bad.err.find("stretch must lie between"), std::string::npos) << bad.err;
+  EXPECT_NE(sketchbench("session synth --template cgal:man.off --edit twist --out " + dir.file("y.json"), dir).status, 0);
+}

@@ -23,7 +23,7 @@ public:
                                     "it crosses the outline) or stretch (scaled about its first point: a limb drawn longer)")
         ->check(CLI::IsMember({"bump", "crossing", "stretch"}));
     syn->add_option("--amplitude", params_.amplitudePx, "largest sideways push of the sketch, px (bump, crossing)");
-    syn->add_option("--stretch", params_.stretch, "stretch: the stroke's length over the outline's")->check(CLI::Range(0.2, 5.0));
+    syn->add_option("--stretch", params_.stretch, "stretch: the stroke's length over the outline's (0.1 to 10)");
     syn->add_option("--fraction", params_.fraction, "share of the longest contour used")->check(CLI::Range(0.05, 1.0));
     syn->add_option("--centre", params_.centre, "where along the contour (0..1)")->check(CLI::Range(0.0, 1.0));
     syn->add_option("--seed", params_.seed, "seed of the hand jitter");
