@@ -38,6 +38,7 @@ sb_library(sb_algorithms
     core/session.cpp
     boxes/box_inference.cpp
     boxes/box_fit.cpp
+    boxes/box_strokes.cpp
     boxes/box_io.cpp
     deformation/cage_deformation.cpp
     boxes/line_of_action.cpp

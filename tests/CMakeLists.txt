@@ -18,6 +18,7 @@ add_executable(sb_unit_tests
   algorithms/test_silhouette_warp.cpp
   algorithms/test_skin_weights.cpp
   algorithms/test_boxes.cpp
+  algorithms/test_box_strokes.cpp
   algorithms/test_cage.cpp
   algorithms/test_line_of_action.cpp
   algorithms/test_sculpt.cpp

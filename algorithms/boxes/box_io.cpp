@@ -55,4 +55,22 @@ nlohmann::json toJson(const BoxInference& b) {
   return j;
 }
 
+nlohmann::json toJson(const BoxFromStrokes& b) {
+  nlohmann::json j = toJson(b.box);
+  nlohmann::json corners = nlohmann::json::object();
+  for (const auto& [c, p] : b.corners) corners[std::string(1, c)] = {p.x(), p.y()};
+  nlohmann::json edges = nlohmann::json::array();
+  for (const auto& e : b.edges)
+    edges.push_back({{"corners", std::string{e.from, e.to}}, {"from", {e.a.x(), e.a.y()}}, {"to", {e.b.x(), e.b.y()}}, {"points", e.points}});
+  j["corners"] = corners;
+  j["edges"] = edges;
+  j["hidden"] = b.hidden ? std::string(1, b.hidden) : std::string();
+  j["necker_ambiguous"] = b.neckerAmbiguous;
+  j["line_residual_px"] = b.lineResidualPx;
+  j["messages"] = b.messages;
+  j["alternative"] = toJson(b.alternative);
+  j["alternative"]["labels"] = "mirrored: the Necker reversal";
+  return j;
+}
+
 } // namespace sb

@@ -9,6 +9,7 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include "algorithms/boxes/box_inference.h"
+#include "algorithms/boxes/box_strokes.h"
 
 namespace sb {
 
@@ -20,5 +21,8 @@ std::map<char, Eigen::Vector2d> loadBoxCorners(const std::string& path); // erro
 nlohmann::json toJson(const BoxSolution& s);
 // status, lengths, rotation, axis, angle_deg, residual, root, alternative.
 nlohmann::json toJson(const BoxInference& b);
+// A box read from strokes: the fitted box, its corners and edges, the hidden
+// corner, whether the Necker reversal stays open, the messages.
+nlohmann::json toJson(const BoxFromStrokes& b);
 
 } // namespace sb

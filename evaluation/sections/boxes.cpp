@@ -9,9 +9,11 @@
 #include <Eigen/Geometry>
 
 #include "algorithms/boxes/box_inference.h"
+#include "algorithms/boxes/box_strokes.h"
 #include "algorithms/boxes/line_of_action.h"
 #include "algorithms/boxes/sculpt.h"
 #include "algorithms/core/mesh_validation.h"
+#include "datasets/box_drawings.h"
 #include "datasets/muscles.h"
 #include "datasets/template_meshes.h"
 #include "algorithms/core/error.h"
@@ -26,6 +28,15 @@ struct RandomBox {
   Eigen::Matrix3d R;
   Eigen::Vector3d L;
   std::map<char, Eigen::Vector2d> visible; // the farthest corner hidden
+  BoxSolution solution() const {
+    BoxSolution s;
+    s.rotation = R;
+    s.lengths = L;
+    const Eigen::Vector3d c = R * (0.5 * L);
+    s.originPx = Eigen::Vector2d(256 - c.x(), 256 + c.y());
+    return s;
+  }
+  bool drawable() const { return boxIsDrawable(solution()); }
 };
 
 std::vector<RandomBox> randomBoxes(int count, std::uint64_t seed) {
@@ -75,8 +86,11 @@ SectionResult boxesSection(const ReportContext& ctx) {
             std::to_string(kNoiseSeed) + " corner noise; edges 20-120 px; 512 px view)";
   t.source = ctx.command.empty() ? "sketchbench bench boxes" : ctx.command;
   t.addColumn("noise_px", "px").addColumn("boxes").addColumn("success_rate").addColumn("rot_err_deg_median", "deg")
-      .addColumn("rot_err_deg_p95", "deg").addColumn("len_err_pct_median", "%").addColumn("us_per_box", "us").addColumn("method");
+      .addColumn("rot_err_deg_p95", "deg").addColumn("len_err_pct_median", "%").addColumn("us_per_box", "us").addColumn("method")
+      .addColumn("drawable_success_rate").addColumn("limit_success_rate");
   const std::vector<RandomBox> boxes = randomBoxes(count, kBoxSeed);
+  std::vector<char> drawable;
+  for (const auto& b : boxes) drawable.push_back(b.drawable());
   std::mt19937_64 rng(kNoiseSeed);
   std::normal_distribution<double> gauss;
   ChartSpec chart;
@@ -96,7 +110,7 @@ SectionResult boxesSection(const ReportContext& ctx) {
     }
     for (const std::string method : {"closed-form", "least-squares"}) {
       std::vector<double> rot, len;
-      int ok = 0;
+      int ok = 0, okDrawable = 0, okLimit = 0;
       std::vector<BoxSolution> sol(boxes.size());
       std::vector<char> inferred(boxes.size(), 0);
       Timer timer;
@@ -115,21 +129,88 @@ SectionResult boxesSection(const ReportContext& ctx) {
         rot.push_back(e);
         len.push_back(100.0 * ((sol[i].lengths - boxes[i].L).cwiseAbs().cwiseQuotient(boxes[i].L)).mean());
         ok += e < successDeg;
+        okDrawable += drawable[i] && e < successDeg;
       }
-      t.addRow({{"noise_px", noise},
-                {"boxes", static_cast<long long>(boxes.size())},
-                {"success_rate", static_cast<double>(ok) / boxes.size()},
-                {"rot_err_deg_median", percentile(rot, 0.5)},
-                {"rot_err_deg_p95", percentile(rot, 0.95)},
-                {"len_err_pct_median", percentile(len, 0.5)},
-                {"us_per_box", us},
-                {"method", method}});
+      // The noise's own limit: the fit started at the true box (the least-squares estimate nearest the truth).
+      if (method == "least-squares")
+        for (std::size_t i = 0; i < boxes.size(); ++i) try {
+            okLimit += rotationErrorDeg(fitBox(noisy[i], boxes[i].solution()).rotation, boxes[i].R) < successDeg;
+          } catch (const Error&) {
+          }
+      const auto drawableCount = static_cast<double>(std::count(drawable.begin(), drawable.end(), 1));
+      std::map<std::string, Cell> row = {{"noise_px", noise},
+                                         {"boxes", static_cast<long long>(boxes.size())},
+                                         {"success_rate", static_cast<double>(ok) / boxes.size()},
+                                         {"rot_err_deg_median", percentile(rot, 0.5)},
+                                         {"rot_err_deg_p95", percentile(rot, 0.95)},
+                                         {"len_err_pct_median", percentile(len, 0.5)},
+                                         {"us_per_box", us},
+                                         {"method", method},
+                                         {"drawable_success_rate", okDrawable / std::max(1.0, drawableCount)}};
+      if (method == "least-squares") row["limit_success_rate"] = static_cast<double>(okLimit) / boxes.size();
+      t.addRow(row);
       ChartSeries& s = method == "closed-form" ? closedSeries : fitSeries;
       s.x.push_back(noise);
       s.y.push_back(percentile(rot, 0.5));
     }
   }
   chart.series = {closedSeries, fitSeries};
+
+  // Boxes drawn as strokes (Fig. 67): the drawable boxes among the same random
+  // boxes, each drawn by the seeded generator, against their corners with noise.
+  ResultsTable st;
+  st.name = "strokes";
+  constexpr std::uint64_t kDrawSeed = 7;
+  const double strokeDeg = 5.0, strokeLength = 0.05;
+  std::vector<std::size_t> legible;
+  for (std::size_t i = 0; i < boxes.size(); ++i)
+    if (drawable[i]) legible.push_back(i);
+  st.title = "Boxes drawn as strokes: " + std::to_string(legible.size()) + " drawable boxes of the " + std::to_string(boxes.size()) +
+             " (seed " + std::to_string(kDrawSeed) + " drawings; success: rotation within 5 degrees and every edge length within 5%)";
+  st.source = t.source;
+  st.addColumn("input").addColumn("noise_px", "px").addColumn("boxes").addColumn("success_rate").addColumn("refused")
+      .addColumn("rot_err_deg_median", "deg").addColumn("rot_err_deg_p95", "deg").addColumn("len_err_pct_median", "%")
+      .addColumn("len_err_pct_p95", "%").addColumn("ms_per_box", "ms");
+  {
+    std::mt19937_64 drawRng(kDrawSeed);
+    std::normal_distribution<double> cornerNoise;
+    const auto addRows = [&](const std::string& input, double noise, const std::function<BoxSolution(const RandomBox&)>& infer) {
+      std::vector<double> rot, len;
+      int ok = 0, refused = 0;
+      double ms = 0;
+      for (std::size_t i : legible) {
+        Timer tm;
+        try {
+          const BoxSolution got = infer(boxes[i]);
+          ms += tm.milliseconds();
+          const BoxComparison c = compareBoxes(boxes[i].R, boxes[i].L, got);
+          rot.push_back(c.rotationDeg);
+          len.push_back(100.0 * c.maxLengthError);
+          ok += c.rotationDeg < strokeDeg && c.maxLengthError < strokeLength;
+        } catch (const Error&) {
+          ms += tm.milliseconds();
+          ++refused;
+        }
+      }
+      const double n = std::max<double>(1, static_cast<double>(legible.size()));
+      st.addRow({{"input", input}, {"noise_px", noise}, {"boxes", static_cast<long long>(legible.size())}, {"success_rate", ok / n},
+                 {"refused", static_cast<long long>(refused)}, {"rot_err_deg_median", percentile(rot, 0.5)},
+                 {"rot_err_deg_p95", percentile(rot, 0.95)}, {"len_err_pct_median", percentile(len, 0.5)},
+                 {"len_err_pct_p95", percentile(len, 0.95)}, {"ms_per_box", ms / n}});
+    };
+    for (double wobble : {0.0, 1.0, 2.0}) {
+      reportProgress(ctx.progress, 0.6, "boxes: drawn as strokes, wobble " + std::to_string(wobble) + " px");
+      BoxDrawingStyle style;
+      style.wobblePx = wobble;
+      addRows("strokes (wobble)", wobble, [&](const RandomBox& b) { return boxFromStrokes(drawBoxStrokes(b.solution(), style, drawRng)).box; });
+    }
+    for (double noise : {1.0, 2.0})
+      addRows("7 corners, least squares (noise)", noise, [&](const RandomBox& b) {
+        auto c = b.visible;
+        for (auto& [label, p] : c) p += noise * Eigen::Vector2d(cornerNoise(drawRng), cornerNoise(drawRng));
+        return fitBoxFromCorners(c);
+      });
+  }
 
   // Axis-angle: LM on the nine matrix equations vs the closed-form log map.
   ResultsTable aa;
@@ -272,7 +353,16 @@ SectionResult boxesSection(const ReportContext& ctx) {
                 "each corner coordinate. 'closed-form' roots the closed form of thesis 5.3.1 at a visible corner with its "
                 "three neighbours (4 corners used); 'least-squares' fits an orthographic cuboid to all 7 corners with Ceres, "
                 "started from the closed form rooted at each of the 4 possible corners, keeping the smallest residual. Success: the box is inferred (not refused as degenerate or not a box) with a "
-                "rotation error under 10 degrees. Times include the closed-form start for the fit. Line of action: a chain "
+                "rotation error under 10 degrees. Times include the closed-form start for the fit. drawable_success_rate: the same over the "
+                "drawable boxes (every visible edge at least 20 px in the image, the three edge directions pairwise at least 20 degrees "
+                "apart; about half of uniform random rotations are not: an edge points almost at the viewer or a face is seen almost "
+                "edge-on). limit_success_rate: the fit started at the true box, i.e. the least-squares estimate nearest the truth: what "
+                "the noise itself allows, whatever the start. Strokes: each drawable box drawn by the seeded generator "
+                "(datasets/box_drawings.h): its nine visible edges, 2-4 px of overshoot at a stroke's end (a quarter of the ends stop up "
+                "to 3 px short instead), smooth wobble of the given largest size plus 0.3 px jitter, a third of the edges drawn twice, "
+                "the outline in one or two strokes turning at the corners in 30% of the drawings, strokes in random order and direction; "
+                "read by boxFromStrokes (edges, corners, labels, then the cuboid fitted to every stroke point). The corner rows put the "
+                "same boxes' 7 corners through the least-squares fit at the given noise, under the same 5-degree / 5% criterion. Line of action: a chain "
                 "of 2-6 boxes (bones 30-80 px, relative turns up to 0.6 rad) starts straight and is posed along a stroke drawn "
                 "through the target pose's joints (eq 5.4 with lambdaT = 0.1, alternating with eq 5.5); fit error: joints to "
                 "their stroke points; joint error: to the target's joints (the tangent term keeps a few px there, by design). "
@@ -281,6 +371,7 @@ SectionResult boxesSection(const ReportContext& ctx) {
                 "copy moved 60 px along the axis, stretch by 1.3 along it, bend along a stroke with one 27-degree corner, and "
                 "extrude the planar cap of the piece x < 250 (cut by the plane x = 250) by 36 px; volume ratio: result / input (join: the union).";
   out.tables.push_back(t);
+  out.tables.push_back(st);
   out.tables.push_back(aa);
   out.tables.push_back(loa);
   out.tables.push_back(sc);

@@ -32,6 +32,19 @@ TEST(Cli, BenchBoxesReportsAccuracyAgainstNoise) {
   }
   // More noise, larger error (closed form).
   EXPECT_GT(t[8]["rot_err_deg_median"].get<double>(), t[2]["rot_err_deg_median"].get<double>());
+  // The fit is at the noise's limit (started at the true box it does no better by more than a few boxes),
+  // and drawable boxes fare better than all of them.
+  for (const auto& row : t)
+    if (row["method"] == "least-squares" && row["noise_px"].get<double>() > 0) {
+      EXPECT_LE(row["limit_success_rate"].get<double>() - row["success_rate"].get<double>(), 0.03) << row.dump();
+      EXPECT_GE(row["drawable_success_rate"].get<double>(), row["success_rate"].get<double>()) << row.dump();
+    }
+  // Boxes drawn as strokes: three wobble levels and two corner-noise rows on the same drawable boxes.
+  const json st = json::parse(r.out)["tables"]["strokes"]["rows"];
+  ASSERT_EQ(st.size(), 5u);
+  EXPECT_GE(st[0]["success_rate"].get<double>(), 0.9); // no wobble: only the drawable limit's few boxes fail
+  EXPECT_GT(st[0]["success_rate"].get<double>(), st[2]["success_rate"].get<double>()); // more wobble, fewer boxes
+  EXPECT_GT(st[1]["success_rate"].get<double>(), st[3]["success_rate"].get<double>()); // 1 px strokes beat 1 px corners
 }
 
 // bench sfs: the tables the report needs, with the columns EVALUATION.md names;

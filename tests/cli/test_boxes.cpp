@@ -1,5 +1,61 @@
 // End-to-end tests of sketchbench boxes (workbench/cli/commands/boxes.cpp): real processes, real files.
+#include <random>
+
+#include <nlohmann/json.hpp>
+
+#include "algorithms/boxes/box_strokes.h"
+#include "algorithms/core/sketch.h"
+#include "datasets/box_drawings.h"
 #include "tests/cli/cli_test_util.h"
+
+namespace {
+// Polylines as a sketch file, the workbench's own format.
+std::string sketchText(const std::vector<sb::Polyline2>& lines) {
+  sb::Sketch sk;
+  for (const auto& l : lines) {
+    sb::Stroke s;
+    for (std::size_t k = 0; k < l.points.size(); ++k) s.points.push_back({l.points[k], 0.01 * static_cast<double>(k), 1.0});
+    sk.strokes.push_back(s);
+  }
+  return sb::sketchToString(sk);
+}
+} // namespace
+
+TEST(Cli, BoxesInferReadsABoxDrawnAsStrokes) {
+  sb::test::TempDir dir;
+  sb::BoxSolution truth;
+  truth.rotation = (Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitX()) * Eigen::AngleAxisd(0.8, Eigen::Vector3d::UnitY())).toRotationMatrix();
+  truth.lengths = Eigen::Vector3d(120, 80, 100);
+  truth.originPx = Eigen::Vector2d(400, 500);
+  std::mt19937_64 rng(5);
+  sb::BoxDrawingStyle style;
+  style.wobblePx = 1.5;
+  const CliRun r = sketchbench("boxes infer --strokes " + dir.write("box.json", sketchText(sb::drawBoxStrokes(truth, style, rng))), dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = json::parse(r.out);
+  EXPECT_EQ(j["edges"].size(), 9u);
+  EXPECT_EQ(j["corners"].size(), 7u);
+  EXPECT_EQ(j["hidden"], "D");
+  EXPECT_FALSE(j["necker_ambiguous"].get<bool>());
+  EXPECT_LT(j["line_residual_px"].get<double>(), 1.5);
+  sb::BoxSolution got;
+  for (int row = 0; row < 3; ++row)
+    for (int col = 0; col < 3; ++col) got.rotation(row, col) = j["rotation"][row][col].get<double>();
+  for (int i = 0; i < 3; ++i) got.lengths(i) = j["lengths"][i].get<double>();
+  const sb::BoxComparison c = sb::compareBoxes(truth.rotation, truth.lengths, got);
+  EXPECT_LT(c.rotationDeg, 5.0);
+  EXPECT_LT(c.maxLengthError, 0.05);
+  // A schema option reaches the reader: corners joined only 1 px apart leave the edges unjoined.
+  const CliRun tight = sketchbench("boxes infer --join-px 1 --strokes " + dir.file("box.json"), dir);
+  EXPECT_NE(tight.status, 0);
+  // Not a box: a rectangle (two directions), and two boxes at once.
+  const CliRun rect = sketchbench("boxes infer --strokes " +
+                                      dir.write("rect.json", R"({"points": [[100, 100], [300, 100], [300, 200], [100, 200], [100, 100]]})"), dir);
+  EXPECT_NE(rect.status, 0);
+  EXPECT_NE(rect.err.find("only two directions"), std::string::npos) << rect.err;
+  const CliRun none = sketchbench("boxes infer --corners " + dir.file("box.json") + " --strokes " + dir.file("box.json"), dir);
+  EXPECT_NE(none.status, 0); // one or the other
+}
 
 TEST(Cli, BoxesInferGivesTheBoxItsAlternativeAndClearRefusals) {
   sb::test::TempDir dir;

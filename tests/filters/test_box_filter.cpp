@@ -67,6 +67,55 @@ TEST(BoxInferenceFilter, BadCornersFailTheUpdateWithTheReason) {
   }
 }
 
+#include <vtkCellArray.h>
+
+#include "algorithms/boxes/box_strokes.h"
+
+TEST(BoxInferenceFilter, StrokesInGiveTheBoxTheyDraw) {
+  // The nine visible edges of a box as polylines (lines of the input), 3 px past their corners.
+  BoxSolution truth;
+  truth.rotation = (Eigen::AngleAxisd(0.45, Eigen::Vector3d::UnitX()) * Eigen::AngleAxisd(0.6, Eigen::Vector3d::UnitY())).toRotationMatrix();
+  truth.lengths = Eigen::Vector3d(90, 60, 70);
+  truth.originPx = Eigen::Vector2d(200, 300);
+  const auto c = projectBox(truth.originPx, truth.rotation, truth.lengths);
+  char far = 'F';
+  for (const auto& [label, p] : c)
+    if ((truth.rotation * truth.lengths.cwiseProduct(boxCornerOffset(label).cast<double>())).z() <
+        (truth.rotation * truth.lengths.cwiseProduct(boxCornerOffset(far).cast<double>())).z())
+      far = label;
+  vtkNew<vtkPoints> pts;
+  pts->SetDataTypeToDouble();
+  vtkNew<vtkCellArray> lines;
+  for (const auto& [a, b] : boxEdgeLabels()) {
+    if (a == far || b == far) continue;
+    const Eigen::Vector2d d = (c.at(b) - c.at(a)).normalized();
+    const Eigen::Vector2d p0 = c.at(a) - 3.0 * d, p1 = c.at(b) + 3.0 * d;
+    lines->InsertNextCell(11);
+    for (int k = 0; k <= 10; ++k) {
+      const Eigen::Vector2d p = p0 + (p1 - p0) * (k / 10.0);
+      lines->InsertCellPoint(pts->InsertNextPoint(p.x(), p.y(), 0.0));
+    }
+  }
+  vtkNew<vtkPolyData> in;
+  in->SetPoints(pts);
+  in->SetLines(lines);
+  vtkNew<vtkSbBoxInference> f;
+  f->SetInputData(in);
+  updateOrThrow(f, "box inference from strokes");
+  EXPECT_TRUE(validateMesh(fromPolyData(f->GetOutput())).closed());
+  vtkFieldData* fd = f->GetOutput()->GetFieldData();
+  EXPECT_EQ(fd->GetArray("edges")->GetTuple1(0), 9.0);
+  EXPECT_EQ(fd->GetArray("necker_ambiguous")->GetTuple1(0), 0.0);
+  BoxSolution got;
+  for (int i = 0; i < 3; ++i) got.lengths(i) = fd->GetArray("lengths")->GetComponent(0, i);
+  for (int r = 0; r < 3; ++r)
+    for (int col = 0; col < 3; ++col) got.rotation(r, col) = fd->GetArray("rotation")->GetComponent(0, 3 * r + col);
+  EXPECT_LT(compareBoxes(truth.rotation, truth.lengths, got).rotationDeg, 0.05);
+  // The schema's stroke parameters are the filter's properties: corners joined only 1 px apart leave no box.
+  f->properties().set("JoinPx", 1.0);
+  EXPECT_THROW(updateOrThrow(f, "box inference from strokes"), Error);
+}
+
 #include "workbench/filters/vtkSbCageDeform.h"
 #include "tests/test_util.h"
 

@@ -9,6 +9,7 @@
 #include <vtkAlgorithm.h>
 
 #include "algorithms/boxes/box_inference.h"
+#include "algorithms/boxes/box_strokes.h"
 #include "algorithms/boxes/line_of_action.h"
 #include "algorithms/boxes/sculpt.h"
 #include "algorithms/contours/occluding_contours.h"
@@ -108,6 +109,7 @@ TEST(FilterRegistry, EveryFilterWithASchemaPublishesItAtTheParamsDefaults) {
   append(expected["vtkSbExponentialMap"], exponentialMapSchema());
   append(expected["vtkSbReliefMesh"], reliefMeshSchema());
   append(expected["vtkSbBoxInference"], boxInferenceSchema());
+  append(expected["vtkSbBoxInference"], boxStrokeSchema());
   append(expected["vtkSbBoxSculpt"], sculptSchema());
   append(expected["vtkSbSkeletonDeform"], skeletonStepSchema());
   // Every filter with parameters publishes a schema: none declares its table by hand.

@@ -57,7 +57,10 @@
 #include <QPushButton>
 #include <QLabel>
 #include <QSpinBox>
+#include "algorithms/boxes/box_strokes.h"
+#include "datasets/box_drawings.h"
 #include "workbench/app/property_panel.h"
+#include "workbench/app/workspaces.h"
 #include "workbench/app/sketch_pane.h"
 #include "workbench/app/status_progress.h"
 #include "workbench/app/vtk_view_widget.h"
@@ -605,6 +608,60 @@ private slots:
     QVERIFY((w->document()->boxes().front().box.lengths - L).cwiseAbs().maxCoeff() < 0.06 * L.maxCoeff());
     w->undoStack()->push(new SetBoxesCommand(w->document(), {}, "clear"));
     QVERIFY(w->document()->boxes().empty());
+  }
+
+  void boxesAreReadFromDrawnStrokesAndUndoable() {
+    // A box drawn as a person draws it (Fig. 67): its visible edges as wobbly,
+    // overshooting mouse strokes in the sketch pane, then Finish box.
+    w->setWorkspace(Workspace::Boxes);
+    SketchPane* pane = w->sketchPane();
+    const int start = w->undoStack()->index();
+    const int sketchStrokes = int(w->document()->sketch().strokes.size());
+    w->setBoxStrokeMode(true);
+    QCOMPARE(pane->tool(), SketchPane::Tool::Draw);
+    sb::BoxSolution truth;
+    truth.rotation = (Eigen::AngleAxisd(0.5, Eigen::Vector3d::UnitX()) * Eigen::AngleAxisd(-0.7, Eigen::Vector3d::UnitY())).toRotationMatrix();
+    truth.lengths = Eigen::Vector3d(220, 160, 180);
+    truth.originPx = Eigen::Vector2d(520, 640);
+    std::mt19937_64 rng(3);
+    sb::BoxDrawingStyle style;
+    style.wobblePx = 1.5;
+    const std::vector<sb::Polyline2> strokes = sb::drawBoxStrokes(truth, style, rng);
+    for (const auto& st : strokes) {
+      QTest::mousePress(pane, Qt::LeftButton, Qt::NoModifier, pane->toWidget(st.points.front()).toPoint());
+      for (std::size_t k = 1; k < st.points.size(); k += 2) QTest::mouseMove(pane, pane->toWidget(st.points[k]).toPoint(), 2);
+      QTest::mouseRelease(pane, Qt::LeftButton, Qt::NoModifier, pane->toWidget(st.points.back()).toPoint());
+    }
+    QCOMPARE(w->pendingBoxStrokes(), int(strokes.size()));
+    QCOMPARE(int(w->document()->sketch().strokes.size()), sketchStrokes); // box strokes are not the sketch's
+    QCOMPARE(int(pane->overlay().size()), int(strokes.size()));
+    QTest::qWait(100);
+    QVERIFY(w->screen()->grabWindow(0).save(QString(SB_BINARY_DIR) + "/gui-test-box-strokes-drawn-screen.png"));
+    QVERIFY(w->finishBox());
+    QCOMPARE(int(w->document()->boxes().size()), 1);
+    QCOMPARE(w->pendingBoxStrokes(), 0);
+    QCOMPARE(int(pane->overlay().size()), 12); // the inferred box's edges replace the strokes
+    const sb::BoxSolution got = sb::boxToView(w->document()->boxes().front().box, w->boxView());
+    const sb::BoxComparison c = sb::compareBoxes(truth.rotation, truth.lengths, got);
+    // Mouse events land on whole widget pixels (a canvas pixel is about one): a little more than the drawing's own error.
+    QVERIFY2(c.rotationDeg < 5 && c.maxLengthError < 0.06, qPrintable(QString("rotation %1 deg, lengths %2").arg(c.rotationDeg).arg(c.maxLengthError)));
+    QTest::qWait(200);
+    QVERIFY(grayVariance(w->modelView()->grabFramebuffer()) > 50.0); // the box in the 3D view
+    QVERIFY(w->screen()->grabWindow(0).save(QString(SB_BINARY_DIR) + "/gui-test-box-strokes-screen.png"));
+    // A rectangle is not a box: refused with the reason, its strokes kept to be completed, nothing added.
+    for (const auto& [a, b] : std::vector<std::pair<QPointF, QPointF>>{{{100, 100}, {300, 100}}, {{300, 100}, {300, 200}},
+                                                                       {{300, 200}, {100, 200}}, {{100, 200}, {100, 100}}})
+      drag(pane, pane->toWidget(Eigen::Vector2d(a.x(), a.y())), pane->toWidget(Eigen::Vector2d(b.x(), b.y())));
+    QCOMPARE(w->pendingBoxStrokes(), 4);
+    QVERIFY(!w->finishBox());
+    QCOMPARE(w->pendingBoxStrokes(), 4);
+    QCOMPARE(int(w->document()->boxes().size()), 1);
+    w->setBoxStrokeMode(false);
+    QCOMPARE(w->pendingBoxStrokes(), 0);
+    // One undo removes the drawn box.
+    w->undoStack()->undo();
+    QVERIFY(w->document()->boxes().empty());
+    QCOMPARE(w->undoStack()->index(), start);
   }
 
   void boxyCharacterIsConnectedRefinedSculptedAndUndoable() {

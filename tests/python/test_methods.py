@@ -255,6 +255,24 @@ def test_a_box_is_recovered_from_its_projected_corners():
         sb.infer_box({"Z": (0, 0)})
 
 
+def test_a_box_drawn_as_its_nine_visible_edges_is_read_back():
+    R = np.array([[0.8, 0.0, 0.6], [0.2, 0.94, -0.27], [-0.56, 0.34, 0.75]])
+    R, _ = np.linalg.qr(R)
+    R = R * np.sign(np.linalg.det(R))
+    lengths = np.array([90.0, 60.0, 70.0])
+    c = sb.project_box(lengths, R, np.array([250.0, 300.0]))
+    depth = {k: (R @ (lengths * np.array(o))) [2] for k, o in
+             {"F": (0, 0, 0), "G": (1, 0, 0), "E": (0, 1, 0), "B": (0, 0, 1), "H": (1, 1, 0), "C": (1, 0, 1), "A": (0, 1, 1), "D": (1, 1, 1)}.items()}
+    hidden = min(depth, key=depth.get)
+    edges = ["FG", "FE", "FB", "GH", "GC", "EH", "EA", "BC", "BA", "HD", "CD", "AD"]
+    strokes = [np.linspace(np.asarray(c[a]), np.asarray(c[b]), 40) for a, b in edges if hidden not in (a, b)]
+    box = sb.box_from_strokes(strokes)
+    assert box.edges == 9 and box.hidden == "D" and not box.necker_ambiguous
+    assert sorted(np.round(box.lengths, 3)) == pytest.approx(sorted(lengths), rel=1e-3)
+    with pytest.raises(sb.InvalidSketchError, match="only two directions"):
+        sb.box_from_strokes([np.array([[0.0, 0.0], [100.0, 0.0], [100.0, 50.0], [0.0, 50.0], [0.0, 0.0]])])
+
+
 def test_a_straight_chain_lies_on_a_straight_line_of_action():
     stroke = np.array([[100.0 + 3 * i, 100.0 + 4 * i] for i in range(61)])  # 300 px long, direction (0.6, 0.8)
     r = sb.fit_line_of_action([90.0, 120.0], [100.0, 100.0, 100.0], [0.0, 0.3, -0.2], stroke)

@@ -366,7 +366,7 @@ void MainWindow::enableLayoutPersistence(const QString& settingsFile) {
 }
 
 void MainWindow::endInteractionModes() {
-  for (QAction* a : {guidedMode_, anchorMode_, jointMode_, boxMode_, vertexEditMode_, paintMode_})
+  for (QAction* a : {guidedMode_, anchorMode_, jointMode_, boxMode_, boxStrokeMode_, vertexEditMode_, paintMode_})
     if (a && a->isChecked()) a->setChecked(false);
   if (!primitiveTool_.isEmpty()) setPrimitiveTool(QString());
   if (sculptTool_) setSculptTool(std::nullopt);
@@ -555,7 +555,7 @@ void MainWindow::buildActions() {
   // One interaction mode at a time (or none).
   auto* modes = new QActionGroup(this);
   modes->setExclusionPolicy(QActionGroup::ExclusionPolicy::ExclusiveOptional);
-  for (QAction* a : {guidedMode_, anchorMode_, jointMode_, boxMode_}) modes->addAction(a);
+  for (QAction* a : {guidedMode_, anchorMode_, jointMode_, boxMode_, boxStrokeMode_}) modes->addAction(a);
 
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   help->addAction(tr("About SketchBench"), this, [this] {

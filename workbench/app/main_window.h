@@ -164,6 +164,13 @@ public:
   // Boxes > Align selected boxes to the last stroke: the spline alignment of 5.3.1.7 in the current sketch view.
   bool alignSelectedToLastStroke();
   int pendingBoxCorners() const { return static_cast<int>(boxCorners_.size()); }
+  // Boxes > Draw box as strokes (Fig. 67): strokes in the sketch pane are a
+  // box's edges, in any number and order; Finish box (Return) reads the box
+  // from them (box_strokes.h), undoably. A drawing that is not one box is
+  // refused with the reason and its strokes stay, to be completed.
+  void setBoxStrokeMode(bool on);
+  bool addBoxStroke(const sb::Polyline2& strokePx);
+  int pendingBoxStrokes() const { return static_cast<int>(boxStrokes_.size()); }
   // The orthographic view the sketch pane shows the boxes in (Boxes > Sketch view).
   void setBoxView(sb::BoxView view);
   sb::BoxView boxView() const { return boxView_; }
@@ -341,6 +348,9 @@ private:
   vtkSmartPointer<vtkActor> jointActor_;
   QAction* boxMode_ = nullptr;
   std::map<char, Eigen::Vector2d> boxCorners_; // the box being clicked
+  QAction* boxStrokeMode_ = nullptr;
+  std::vector<sb::Polyline2> boxStrokes_;      // the box being drawn as strokes
+  bool finishBoxFromStrokes();
   vtkSmartPointer<vtkActor> boxActor_, selectedBoxActor_;
   void boxModeToggled(bool on);
   void refreshBoxes();

@@ -25,6 +25,7 @@
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
 
+#include "algorithms/boxes/box_strokes.h"
 #include "algorithms/core/error.h"
 #include "algorithms/core/timer.h"
 #include "datasets/dataset_paths.h"
@@ -101,6 +102,19 @@ void MainWindow::buildBoxMenu() {
   boxMode_->setCheckable(true);
   boxMode_->setToolTip(tr("Click the corners F, G, E, B, H, C, A of a box in the sketch pane (thesis Fig. 69)"));
   connect(boxMode_, &QAction::toggled, this, [this](bool on) { boxModeToggled(on); });
+  boxStrokeMode_ = boxes->addAction(tr("Draw box as strokes"));
+  boxStrokeMode_->setObjectName("boxStrokeMode");
+  boxStrokeMode_->setCheckable(true);
+  boxStrokeMode_->setToolTip(tr("Draw a box's edges as strokes in the sketch pane, in any order, then Finish box (Return) (thesis Fig. 67)"));
+  connect(boxStrokeMode_, &QAction::toggled, this, [this](bool on) {
+    boxStrokes_.clear();
+    refreshBoxOverlay();
+    if (!on) return;
+    if (!primitiveTool_.isEmpty()) setPrimitiveTool(QString());
+    setSculptTool(std::nullopt);
+    sketch_->setTool(SketchPane::Tool::Draw);
+    log(tr("box: draw its edges as strokes (the nine you see, in any order; over-sketching is fine), then Boxes > Finish box (Return)"));
+  });
   QAction* finish = boxes->addAction(tr("Finish box"), this, [this] { finishBox(); });
   finish->setShortcut(Qt::Key_Return);
   finish->setShortcutContext(Qt::WidgetWithChildrenShortcut); // Return in the sketch pane, not in the property editors
@@ -174,6 +188,47 @@ void MainWindow::buildBoxMenu() {
 
 void MainWindow::setBoxMode(bool on) { boxMode_->setChecked(on); }
 
+void MainWindow::setBoxStrokeMode(bool on) { boxStrokeMode_->setChecked(on); }
+
+bool MainWindow::addBoxStroke(const sb::Polyline2& strokePx) {
+  if (strokePx.points.size() < 2) return false;
+  boxStrokes_.push_back(strokePx);
+  refreshBoxOverlay();
+  log(boxStrokes_.size() == 1 ? tr("box: 1 stroke; Boxes > Finish box (Return) reads the box once its edges are drawn")
+                              : tr("box: %1 strokes").arg(boxStrokes_.size()));
+  return true;
+}
+
+bool MainWindow::finishBoxFromStrokes() {
+  return guarded(tr("Infer box from strokes"), [&] {
+    if (boxStrokes_.empty()) throw sb::Error(sb::ErrorCode::InvalidSketch, "draw the box's edges as strokes first");
+    sb::Timer t;
+    const sb::BoxFromStrokes r = sb::boxFromStrokes(boxStrokes_); // refused: the strokes stay, to be completed
+    const sb::BoxSolution& s = r.box;
+    std::vector<sb::BoxPart> all = doc_->boxes();
+    sb::BoxPart part;
+    part.box = sb::boxToWorld(s, boxView_);
+    all.push_back(part);
+    const int parent = sb::connectPart(all, static_cast<int>(all.size()) - 1, boxView_);
+    boxStrokes_.clear();
+    undo_->push(new SetBoxesCommand(doc_, all, tr("Add box (drawn)")));
+    QString notes;
+    for (const auto& m : r.messages) notes += "; " + QString::fromStdString(m);
+    log(tr("box %1 from %2 edges: %3 x %4 x %5 px, turned %6 deg, strokes %7 px off its edges%8%9%10 (%11 ms)")
+            .arg(all.size())
+            .arg(r.edges.size())
+            .arg(s.lengths.x(), 0, 'f', 1)
+            .arg(s.lengths.y(), 0, 'f', 1)
+            .arg(s.lengths.z(), 0, 'f', 1)
+            .arg(s.angleDeg, 0, 'f', 1)
+            .arg(r.lineResidualPx, 0, 'f', 2)
+            .arg(r.neckerAmbiguous ? tr(", all twelve edges drawn: read with its near corner lower on screen (Necker)") : QString())
+            .arg(parent >= 0 ? tr(", joined to box %1").arg(parent + 1) : QString())
+            .arg(notes)
+            .arg(t.milliseconds(), 0, 'f', 1));
+  });
+}
+
 void MainWindow::setBoxView(sb::BoxView view) {
   boxView_ = view;
   for (QAction* a : viewActions_->actions()) a->setChecked(a->data().toInt() == static_cast<int>(view));
@@ -226,6 +281,7 @@ bool MainWindow::addBoxCorner(const Eigen::Vector2d& clicked) {
 }
 
 bool MainWindow::finishBox() {
+  if (boxStrokeMode_->isChecked()) return finishBoxFromStrokes();
   const std::map<char, Eigen::Vector2d> corners = boxCorners_;
   boxCorners_.clear();
   refreshBoxOverlay();
@@ -420,7 +476,7 @@ void MainWindow::setSculptTool(std::optional<sb::SculptOp> op, bool twoStrokes) 
   pendingCutStroke_.reset();
   if (op && !primitiveTool_.isEmpty()) setPrimitiveTool(QString());
   if (op) {
-    for (QAction* a : {guidedMode_, anchorMode_, jointMode_, boxMode_})
+    for (QAction* a : {guidedMode_, anchorMode_, jointMode_, boxMode_, boxStrokeMode_})
       if (a->isChecked()) a->setChecked(false);
     sketch_->setTool(SketchPane::Tool::Draw);
     log(tr("sculpt tool: %1%2; strokes in the sketch pane now sculpt the selected box (or the one under the stroke)")
@@ -432,6 +488,10 @@ void MainWindow::setSculptTool(std::optional<sb::SculptOp> op, bool twoStrokes) 
 }
 
 void MainWindow::strokeFinished(const sb::Stroke& stroke) {
+  if (boxStrokeMode_->isChecked()) {
+    addBoxStroke(sb::strokePolyline(stroke));
+    return;
+  }
   if (!primitiveTool_.isEmpty()) {
     addPrimitiveFromStroke(primitiveTool_, sb::strokePolyline(stroke));
     return;
@@ -498,6 +558,7 @@ void MainWindow::refreshBoxOverlay() {
       lines.push_back(e);
     }
   }
+  for (const auto& s : boxStrokes_) lines.push_back(s); // the box being drawn
   appendPrimitiveOverlay(lines);
   sketch_->setOverlay(lines);
 }

@@ -303,6 +303,7 @@ void MainWindow::setPrimitiveTool(const QString& type) {
   for (QAction* a : primitiveActions_->actions()) a->setChecked(a->data().toString() == type);
   if (!type.isEmpty()) {
     if (boxMode_ && boxMode_->isChecked()) boxMode_->setChecked(false);
+    if (boxStrokeMode_ && boxStrokeMode_->isChecked()) boxStrokeMode_->setChecked(false);
     setSculptTool(std::nullopt);
     sketch_->setTool(SketchPane::Tool::Draw);
     log(tr("%1 tool: draw a stroke in the sketch pane").arg(type));

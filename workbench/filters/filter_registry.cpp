@@ -61,7 +61,7 @@ const std::vector<FilterInfo>& filterRegistry() {
       entry<vtkSbReliefMesh>("vtkSbReliefMesh", kHybrid, "a relief mesh from a height map (thesis 4.3.2.1)"),
       entry<vtkSbExponentialMap>("vtkSbExponentialMap", kHybrid, "discrete exponential map coordinates about a seed (thesis 4.3.2.2)"),
       entry<vtkSbDetailTransfer>("vtkSbDetailTransfer", kHybrid, "a relief laid onto a target region (thesis 4.3.2.2)"),
-      entry<vtkSbBoxInference>("vtkSbBoxInference", kBoxes, "the 3D box of a sketched 2D box (thesis 5.3.1)"),
+      entry<vtkSbBoxInference>("vtkSbBoxInference", kBoxes, "the 3D box of a sketched 2D box, from its corners or its drawn edges (thesis 5.3.1, Fig. 67)"),
       entry<vtkSbLineOfAction>("vtkSbLineOfAction", kBoxes, "boxes posed along a line of action (thesis 5.3.1.8)"),
       entry<vtkSbCageDeform>("vtkSbCageDeform", kBoxes, "a mesh deformed by its cage with 3D mean value coordinates (Ju et al. 2005)"),
       entry<vtkSbBoxSculpt>("vtkSbBoxSculpt", kBoxes, "sketch sculpting of a closed mesh: cut, break, stretch, bend, extrude (thesis 5.3.2.2)"),

@@ -1,5 +1,6 @@
 #include "workbench/filters/vtkSbBoxInference.h"
 
+#include <vtkCellArray.h>
 #include <vtkDataArray.h>
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
@@ -18,6 +19,7 @@ vtkStandardNewMacro(vtkSbBoxInference);
 
 vtkSbBoxInference::vtkSbBoxInference() {
   this->Table.addSchema(sb::boxInferenceSchema(), &this->Params, [this] { this->Modified(); });
+  this->Table.addSchema(sb::boxStrokeSchema(), &this->StrokeParams, [this] { this->Modified(); });
 }
 
 void vtkSbBoxInference::PrintSelf(ostream& os, vtkIndent indent) {
@@ -30,7 +32,9 @@ int vtkSbBoxInference::RequestData(vtkInformation*, vtkInformationVector** in, v
   vtkPolyData* output = vtkPolyData::GetData(out);
   try {
     vtkDataArray* labels = input->GetPointData()->GetArray("corner");
-    if (!labels) throw sb::Error(sb::ErrorCode::InvalidArgument, "box inference: the input has no \"corner\" point array");
+    if (!labels && input->GetNumberOfLines() > 0) return this->InferFromStrokes(input, output);
+    if (!labels)
+      throw sb::Error(sb::ErrorCode::InvalidArgument, "box inference: the input has neither a \"corner\" point array nor strokes (lines)");
     std::map<char, Eigen::Vector2d> corners;
     for (vtkIdType i = 0; i < input->GetNumberOfPoints(); ++i) {
       double p[3];
@@ -48,6 +52,39 @@ int vtkSbBoxInference::RequestData(vtkInformation*, vtkInformationVector** in, v
     add("residual_px", {s.residualPx});
     add("lengths", {s.lengths.x(), s.lengths.y(), s.lengths.z()});
     add("rotation", {R(0, 0), R(0, 1), R(0, 2), R(1, 0), R(1, 1), R(1, 2), R(2, 0), R(2, 1), R(2, 2)});
+  } catch (const sb::Error& e) {
+    return sb::failRequest(this, e);
+  }
+  return 1;
+}
+
+int vtkSbBoxInference::InferFromStrokes(vtkPolyData* input, vtkPolyData* output) {
+  try {
+    std::vector<sb::Polyline2> strokes;
+    vtkCellArray* lines = input->GetLines();
+    lines->InitTraversal();
+    vtkIdType n = 0;
+    const vtkIdType* ids = nullptr;
+    while (lines->GetNextCell(n, ids)) {
+      sb::Polyline2 s;
+      for (vtkIdType k = 0; k < n; ++k) {
+        double p[3];
+        input->GetPoint(ids[k], p);
+        s.points.emplace_back(p[0], p[1]);
+      }
+      strokes.push_back(s);
+    }
+    const sb::BoxFromStrokes b = sb::boxFromStrokes(strokes, this->StrokeParams);
+    const sb::BoxSolution& s = this->Params.useAlternative ? b.alternative : b.box;
+    output->ShallowCopy(sb::toPolyData(sb::boxMesh(s)));
+    const Eigen::Matrix3d& R = s.rotation;
+    const auto add = [&](const char* name, std::initializer_list<double> values) { sb::addFieldValues(output, name, values); };
+    add("status", {0.0});
+    add("residual_px", {b.lineResidualPx});
+    add("lengths", {s.lengths.x(), s.lengths.y(), s.lengths.z()});
+    add("rotation", {R(0, 0), R(0, 1), R(0, 2), R(1, 0), R(1, 1), R(1, 2), R(2, 0), R(2, 1), R(2, 2)});
+    add("edges", {static_cast<double>(b.edges.size())});
+    add("necker_ambiguous", {b.neckerAmbiguous ? 1.0 : 0.0});
   } catch (const sb::Error& e) {
     return sb::failRequest(this, e);
   }

@@ -8,9 +8,17 @@
 // "lengths" (3) and "rotation" (9, row-major). Properties: "Fit" (least
 // squares over all corners, for sketched corners) and "Solution" (the
 // answer or its Necker alternative).
+// Or the box drawn as strokes (box_strokes.h): an input without a "corner"
+// array whose lines (polylines, view pixels) are the strokes; the
+// properties of sb::boxStrokeSchema() apply, "Solution" picks the reading
+// or its Necker reversal, and the field data adds "edges" and
+// "necker_ambiguous" (1 when all twelve edges were drawn).
 #include <vtkPolyDataAlgorithm.h>
 
+class vtkPolyData;
+
 #include "algorithms/boxes/box_inference.h"
+#include "algorithms/boxes/box_strokes.h"
 #include "workbench/filters/property_table.h"
 
 class vtkSbBoxInference : public vtkPolyDataAlgorithm, public sb::PropertyProvider {
@@ -32,8 +40,10 @@ protected:
   vtkSbBoxInference();
   ~vtkSbBoxInference() override = default;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int InferFromStrokes(vtkPolyData* input, vtkPolyData* output);
 
-  sb::BoxInferenceParams Params; // behind the property table
+  sb::BoxInferenceParams Params;        // behind the property table
+  sb::BoxStrokeParams StrokeParams;     // for strokes
 
 private:
   vtkSbBoxInference(const vtkSbBoxInference&) = delete;

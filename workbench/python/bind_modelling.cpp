@@ -1,6 +1,7 @@
 // Shape from shading (thesis 4.3.2.1), box inference and the line of action
 // (thesis ch. 5) for Python.
 #include "algorithms/boxes/box_inference.h"
+#include "algorithms/boxes/box_strokes.h"
 #include "algorithms/boxes/line_of_action.h"
 #include "algorithms/sfs/shape_from_shading.h"
 #include "workbench/python/bind_common.h"
@@ -147,6 +148,32 @@ void bindModelling(py::module_& m) {
       ("A 3D box from its sketched corners {'F': (x, y), 'G': ..., ...} in view pixels (thesis 5.3.1, Fig. 66): "
        "lengths, rotation (columns: the edge directions), axis, angle_deg, origin_px, depth, residual_px.\n" +
        schemaDoc<sb::BoxInferenceParams>({&sb::boxInferenceSchema()}))
+          .c_str());
+  m.def(
+      "box_from_strokes",
+      [](const std::vector<Array>& strokes, const py::kwargs& kwargs) {
+        sb::BoxStrokeParams p;
+        applyKwargs(kwargs, {&sb::boxStrokeSchema()}, p, "box_from_strokes");
+        std::vector<sb::Polyline2> lines;
+        for (std::size_t i = 0; i < strokes.size(); ++i) lines.push_back(polyline2FromArray(strokes[i], "stroke " + std::to_string(i)));
+        const sb::BoxFromStrokes r = sb::boxFromStrokes(lines, p);
+        py::dict d = solutionDict(r.box);
+        py::dict corners;
+        for (const auto& [label, q] : r.corners) corners[py::str(std::string(1, label))] = py::cast(Eigen::Vector2d(q));
+        d["corners"] = corners;
+        d["edges"] = r.edges.size();
+        d["hidden"] = r.hidden ? std::string(1, r.hidden) : std::string();
+        d["necker_ambiguous"] = r.neckerAmbiguous;
+        d["line_residual_px"] = r.lineResidualPx;
+        d["messages"] = r.messages;
+        d["alternative"] = nameSpace(solutionDict(r.alternative));
+        return nameSpace(d);
+      },
+      py::arg("strokes"),
+      ("A 3D box from its edges drawn as strokes (a list of (n, 2) arrays, view pixels; thesis Fig. 67): the box as "
+       "infer_box gives it, plus corners (by label), edges, hidden, necker_ambiguous, line_residual_px, messages and the "
+       "Necker alternative.\n" +
+       schemaDoc<sb::BoxStrokeParams>({&sb::boxStrokeSchema()}))
           .c_str());
   m.def(
       "project_box",

@@ -8,6 +8,7 @@
 #include "algorithms/boxes/box_inference.h"
 #include "algorithms/boxes/box_io.h"
 #include "algorithms/boxes/box_parts.h"
+#include "algorithms/boxes/box_strokes.h"
 #include "algorithms/boxes/line_of_action.h"
 #include "algorithms/boxes/sculpt.h"
 #include "algorithms/core/error.h"
@@ -16,6 +17,7 @@
 #include "datasets/makehuman.h"
 #include "datasets/muscles.h"
 #include "workbench/cli/commands/common.h"
+#include "workbench/cli/commands/schema_options.h"
 #include "workbench/cli/commands/subcommand.h"
 #include "workbench/filters/mesh_io.h"
 
@@ -28,7 +30,13 @@ class BoxesCommand final : public Subcommand {
 public:
   explicit BoxesCommand(CLI::App& app) : Subcommand(app.add_subcommand("boxes", "Sketch-to-Box (thesis chapter 5)")) {
     cBoxInfer = sub_->add_subcommand("infer", "the 3D box of a sketched 2D box (orthographic, thesis 5.3.1)");
-    cBoxInfer->add_option("--corners", boxCorners, "{\"corners\": {\"A\": [x, y], ...}} in view pixels (Fig. 69 labels)")->required();
+    auto* cornersOpt = cBoxInfer->add_option("--corners", boxCorners, "{\"corners\": {\"A\": [x, y], ...}} in view pixels (Fig. 69 labels)");
+    auto* strokesOpt = cBoxInfer->add_option("--strokes", boxStrokes,
+                                             "or the box drawn as its edges: a sketch JSON (all its strokes) or {\"points\": [[x, y], ...]}, view pixels");
+    cornersOpt->excludes(strokesOpt);
+    strokesOpt->excludes(cornersOpt);
+    strokeOptions_ = std::make_unique<SchemaOptions<sb::BoxStrokeParams>>(cBoxInfer, sb::boxStrokeSchema(), "", std::set<std::string>{},
+                                                                          "Strokes");
     cBoxInfer->add_flag("--fit", boxFit, "also fit a cuboid to all corners by least squares (noisy sketches)");
     cBoxInfer->add_option("--out", boxOut, "write the JSON here instead of stdout");
     cBoxPose = sub_->add_subcommand("pose", "pose a project's boxes along a line of action (thesis 5.3.1.8): the chain of connected boxes between the stroke's ends (all, in order, when none is connected)");
@@ -78,7 +86,20 @@ public:
   }
 
   int run(const RunContext&) override {
+      if (*cBoxInfer && !boxStrokes.empty()) {
+        const std::vector<sb::Polyline2> strokes = readStrokesFile(boxStrokes);
+        sb::Timer t;
+        sb::BoxStrokeParams params;
+        strokeOptions_->apply(params);
+        const sb::BoxFromStrokes b = sb::boxFromStrokes(strokes, params);
+        nlohmann::json j = sb::toJson(b);
+        j["us"] = t.milliseconds() * 1e3;
+        j["strokes"] = strokes.size();
+        emit(ojson::parse(j.dump()), boxOut);
+        return 0;
+      }
       if (*cBoxInfer) {
+        if (boxCorners.empty()) throw sb::Error(sb::ErrorCode::InvalidArgument, "boxes infer needs --corners or --strokes");
         const auto corners = sb::loadBoxCorners(boxCorners);
         sb::Timer t;
         const sb::BoxInference b = sb::inferBox(corners);
@@ -268,7 +289,8 @@ public:
 private:
   CLI::App *cBoxInfer = nullptr, *cBoxPose = nullptr, *cBoxMuscle = nullptr, *cBoxSculpt = nullptr, *cBoxConnect = nullptr,
            *cBoxAlign = nullptr;
-  std::string boxCorners, boxOut;
+  std::string boxCorners, boxStrokes, boxOut;
+  std::unique_ptr<SchemaOptions<sb::BoxStrokeParams>> strokeOptions_;
   bool boxFit = false;
   std::string posePro, poseStroke, poseOut;
   std::string poseView = "front";
