@@ -1,8 +1,11 @@
 #include "datasets/muscles.h"
 
+#include "datasets/dataset_paths.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <filesystem>
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
@@ -291,6 +294,23 @@ TriMesh fitMuscleIntoBox(const MuscleEntry& e, const BoxSolution& box) {
   out.V = def.deform(moved);
   out.N.resize(0, 3);
   return out;
+}
+
+const std::vector<MuscleEntry>& defaultMuscleDatabase() {
+  static const std::vector<MuscleEntry> db = [] {
+    const auto root = datasetsRoot();
+    const std::string mh = root ? *root + "/makehuman-hm08" : "";
+    std::error_code ec;
+    if (!mh.empty() && std::filesystem::exists(mh + "/base/hm08/base.obj", ec)) {
+      try {
+        return muscleDatabase(loadMakeHuman(mh));
+      } catch (const Error&) {
+        // unreadable MakeHuman data: the procedural database below
+      }
+    }
+    return muscleDatabase();
+  }();
+  return db;
 }
 
 } // namespace sb

@@ -55,6 +55,11 @@ struct MakeHumanData;
 // few vertices (the data is not hm08's).
 std::vector<MuscleEntry> muscleDatabase(const MakeHumanData& data);
 
+// The database the workbench and the scenarios use, built once: fitted to the
+// MakeHuman body regions when the data sets hold MakeHuman hm08 (about 0.2 s),
+// else (or when that data cannot be read) the procedural bellies.
+const std::vector<MuscleEntry>& defaultMuscleDatabase();
+
 // The oriented bounding box of a mesh (vtkOBBTree::ComputeOBB), axes sorted by length.
 OrientedBox orientedBox(const TriMesh& mesh);
 

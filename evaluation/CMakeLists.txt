@@ -18,6 +18,7 @@ sb_library(sb_evaluation
     deformation_metrics.cpp
     deformation_gallery.cpp
     line_figures.cpp
+    scenario.cpp
     crash_safety.cpp
     retrieval_metrics.cpp
     distance_cache.cpp

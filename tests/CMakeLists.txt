@@ -47,6 +47,7 @@ add_executable(sb_unit_tests
   evaluation/test_crash_safety.cpp
   evaluation/test_retrieval_metrics.cpp
   evaluation/test_sketch_queries.cpp
+  evaluation/test_scenario.cpp
   evaluation/test_deformation_metrics.cpp
   evaluation/test_modelling_metrics.cpp
   evaluation/test_line_figures.cpp

@@ -38,6 +38,66 @@ std::vector<cv::Point2f> hullPx(const BoxPart& part, BoxView view) {
   return hull;
 }
 
+// The centre of face f of a box (f / 2: the axis, f % 2: its far side), same frame as the box.
+Eigen::Vector3d faceCentre(const BoxSolution& b, int f) {
+  Eigen::Vector3d share = Eigen::Vector3d::Constant(0.5);
+  share(f / 2) = f % 2 ? 1.0 : 0.0;
+  return boxOrigin3(b) + b.rotation * b.lengths.cwiseProduct(share);
+}
+
+// Where two parts' outlines meet in the view (pixels): the centroid of their
+// overlap, or the midpoint of their nearest vertices when they only come close.
+Eigen::Vector2d contactPointPx(const BoxPart& a, const BoxPart& b, BoxView view) {
+  const std::vector<cv::Point2f> ha = hullPx(a, view), hb = hullPx(b, view);
+  std::vector<cv::Point2f> inter;
+  if (cv::intersectConvexConvex(ha, hb, inter, true) > 0 && inter.size() >= 3) {
+    const cv::Moments m = cv::moments(inter);
+    if (m.m00 > 1e-9) return {m.m10 / m.m00, m.m01 / m.m00};
+  }
+  double best = 1e300;
+  Eigen::Vector2d mid = Eigen::Vector2d::Zero();
+  for (const auto& p : ha)
+    for (const auto& q : hb) {
+      const double d = std::hypot(p.x - q.x, p.y - q.y);
+      if (d < best) best = d, mid = Eigen::Vector2d(0.5 * (p.x + q.x), 0.5 * (p.y + q.y));
+    }
+  return mid;
+}
+
+// The middle of a box's extent along the view ray through a pixel (the view
+// frame's depth), the pixel first moved just inside the box's outline when the
+// ray would miss it. `inView` is the part's box in the view's frame.
+double midDepthAt(const BoxSolution& inView, const BoxPart& part, Eigen::Vector2d px, BoxView view) {
+  const std::vector<cv::Point2f> hull = hullPx(part, view);
+  if (cv::pointPolygonTest(hull, cv::Point2f(static_cast<float>(px.x()), static_cast<float>(px.y())), false) < 0) {
+    Eigen::Vector2d nearest = px, centre = Eigen::Vector2d::Zero();
+    double best = 1e300;
+    for (std::size_t i = 0; i < hull.size(); ++i) {
+      const Eigen::Vector2d a(hull[i].x, hull[i].y), b(hull[(i + 1) % hull.size()].x, hull[(i + 1) % hull.size()].y);
+      centre += a / static_cast<double>(hull.size());
+      const double t = std::clamp((px - a).dot(b - a) / std::max(1e-12, (b - a).squaredNorm()), 0.0, 1.0);
+      const Eigen::Vector2d c = a + t * (b - a);
+      if ((c - px).norm() < best) best = (c - px).norm(), nearest = c;
+    }
+    px = nearest + 0.5 * (centre - nearest).normalized();
+  }
+  const Eigen::Vector3d o = boxOrigin3(inView);
+  const Eigen::Vector3d ray(px.x(), -px.y(), 0.0); // view frame, z = 0; direction +z
+  double t0 = -1e300, t1 = 1e300;
+  for (int i = 0; i < 3; ++i) {
+    const Eigen::Vector3d axis = inView.rotation.col(i);
+    const double a = axis.dot(ray - o), b = axis.z();
+    if (std::abs(b) < 1e-12) {
+      if (a < -1e-9 || a > inView.lengths(i) + 1e-9) return boxCentre(inView).z();
+      continue;
+    }
+    double lo = -a / b, hi = (inView.lengths(i) - a) / b;
+    if (lo > hi) std::swap(lo, hi);
+    t0 = std::max(t0, lo), t1 = std::min(t1, hi);
+  }
+  return t0 <= t1 ? 0.5 * (t0 + t1) : boxCentre(inView).z();
+}
+
 void checkIndex(const std::vector<BoxPart>& parts, int i, const char* what) {
   if (i < 0 || i >= static_cast<int>(parts.size()))
     throw Error(ErrorCode::InvalidArgument, std::string(what) + " " + std::to_string(i) + " is not a part (there are " +
@@ -236,10 +296,33 @@ int connectPart(std::vector<BoxPart>& parts, int index, BoxView view, const Conn
   BoxPart& p = parts[static_cast<std::size_t>(index)];
   p.parent = best;
   if (best >= 0 && params.alignDepth) {
-    const Eigen::Matrix3d Rv = boxViewRotation(view);
-    const Eigen::Vector3d axis = Rv.col(2);
-    const double dz = axis.dot(boxCentre(parts[static_cast<std::size_t>(best)].box)) - axis.dot(boxCentre(p.box));
-    movePart(p, Eigen::Matrix3d::Identity(), dz * axis);
+    // Joined where they touch. The faces that meet are the pair facing each
+    // other (normals within 25 degrees of opposite) whose centres lie nearest
+    // in the view; the new box slides along the view until their planes meet
+    // (a leg under the pelvis, an arm against the chest, boxes drawn tilted
+    // stack along their tilt). Faces seen edge-on cannot be met by sliding
+    // along the view: then, where the outlines meet, both boxes get the same
+    // middle depth along the view ray (boxes square to the view: their centres').
+    const BoxPart& parent = parts[static_cast<std::size_t>(best)];
+    const BoxSolution a = boxToView(parent.box, view), b = boxToView(p.box, view);
+    double bestDist = 1e300, dz = 0;
+    bool facing = false;
+    for (int fa = 0; fa < 6; ++fa)
+      for (int fb = 0; fb < 6; ++fb) {
+        const Eigen::Vector3d na = (fa % 2 ? 1.0 : -1.0) * a.rotation.col(fa / 2), nb = (fb % 2 ? 1.0 : -1.0) * b.rotation.col(fb / 2);
+        if (na.dot(nb) > -std::cos(25.0 * M_PI / 180.0)) continue;
+        const Eigen::Vector3d ca = faceCentre(a, fa), cb = faceCentre(b, fb);
+        const double d = (ca - cb).head<2>().norm();
+        if (d >= bestDist) continue;
+        bestDist = d;
+        facing = std::abs(na.z()) >= 0.15;
+        dz = facing ? na.dot(ca - cb) / na.z() : 0.0;
+      }
+    if (!facing) {
+      const Eigen::Vector2d q = contactPointPx(parent, p, view);
+      dz = midDepthAt(a, parent, q, view) - midDepthAt(b, p, q, view);
+    }
+    movePart(p, Eigen::Matrix3d::Identity(), dz * boxViewRotation(view).col(2));
   }
   return best;
 }

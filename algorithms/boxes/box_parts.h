@@ -54,7 +54,7 @@ double partGap(const BoxPart& a, const BoxPart& b, BoxView view);
 
 struct ConnectParams {
   double tolerancePx = 6.0; // outlines within this are adjacent
-  bool alignDepth = true;   // move a connected part along the view axis so its centre has its parent's depth
+  bool alignDepth = true;   // slide a connected part along the view axis until the faces that meet lie in one plane
 };
 
 // Automatic connection (5.3.1.8): every part is joined to the earlier part

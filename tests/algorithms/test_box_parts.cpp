@@ -70,6 +70,37 @@ TEST(BoxParts, GapsAndAutomaticConnectionsFormATreeWithDepthsAligned) {
   EXPECT_EQ(partNearest(parts, Eigen::Vector2d(100, -55), BoxView::Front), 3);
 }
 
+TEST(BoxParts, TiltedBoxesSketchedInOneViewStackAlongTheirTiltWhenJoined) {
+  // A column of three boxes leaning 30 degrees towards the viewer (a figure seen
+  // from above), each on top of the last, all sketched at depth 0 as a view gives them.
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(30 * M_PI / 180, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  const Eigen::Vector3d L(60, 80, 40);
+  std::vector<BoxPart> parts(3);
+  std::vector<Eigen::Vector3d> truth(3);
+  for (int i = 0; i < 3; ++i) {
+    truth[static_cast<std::size_t>(i)] = Eigen::Vector3d(0, 0, 0) + R * Eigen::Vector3d(0, 80.0 * i, 0); // F of each
+    parts[static_cast<std::size_t>(i)].box.rotation = R;
+    parts[static_cast<std::size_t>(i)].box.lengths = L;
+    parts[static_cast<std::size_t>(i)].box.originPx = Eigen::Vector2d(truth[static_cast<std::size_t>(i)].x(), -truth[static_cast<std::size_t>(i)].y());
+    parts[static_cast<std::size_t>(i)].box.depth = 0;
+  }
+  EXPECT_EQ(connectParts(parts), 2);
+  EXPECT_EQ(parts[1].parent, 0);
+  EXPECT_EQ(parts[2].parent, 1);
+  // Where each box meets the next: the top face's centre of the lower one and the bottom face's of the upper one.
+  const auto faceCentre = [&](int i, double share) {
+    const BoxSolution& b = parts[static_cast<std::size_t>(i)].box;
+    return Eigen::Vector3d(Eigen::Vector3d(b.originPx.x(), -b.originPx.y(), b.depth) + b.rotation * L.cwiseProduct(Eigen::Vector3d(0.5, share, 0.5)));
+  };
+  for (int i = 0; i < 2; ++i) {
+    const double apart = (faceCentre(i, 1.0) - faceCentre(i + 1, 0.0)).norm();
+    // Centres at one depth would leave them 80 sin 30 = 40 px apart at every joint.
+    EXPECT_LT(apart, 15.0) << "joint " << i;
+  }
+  // The whole column leans as drawn: the top box nearer the viewer than the bottom one by most of 2 * 40 px.
+  EXPECT_GT(faceCentre(2, 0.5).z() - faceCentre(0, 0.5).z(), 60.0);
+}
+
 TEST(BoxParts, PosingAChainMovesItsDescendantsRigidlyAndLeavesTheRestAlone) {
   std::vector<BoxPart> parts = {part(0, 0, 0, 40, 80, 30), part(40, 50, 9, 50, 12, 12), part(90, 50, 9, 40, 12, 12),
                                 part(130, 48, 9, 12, 16, 12)}; // torso, upper arm, forearm, hand

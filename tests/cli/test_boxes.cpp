@@ -267,3 +267,33 @@ TEST(Cli, BoxesMuscleCanUseTheMakeHumanFittedDatabase) {
   const CliRun bad = sketchbench("boxes muscle --corners " + c + " --makehuman " + dir.file("nowhere"), dir);
   EXPECT_NE(bad.status, 0);
 }
+
+TEST(Cli, ScenarioRunReplaysTheBoxyFigureIntoFilesAndRenders) {
+  sb::test::TempDir dir;
+  const CliRun list = sketchbench("scenario list", dir);
+  ASSERT_EQ(list.status, 0) << list.err;
+  const json l = json::parse(list.out);
+  ASSERT_GE(l["scenarios"].size(), 1u);
+  EXPECT_EQ(l["scenarios"][0]["name"], "boxy-figure");
+  const CliRun r = sketchbench("scenario run boxy-figure --out " + dir.file("out"), dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = json::parse(r.out);
+  EXPECT_EQ(j["parts"], 16);
+  EXPECT_EQ(j["roots"], 1);
+  EXPECT_EQ(j["closed_parts"], 16);
+  EXPECT_EQ(j["muscles"], 5);
+  EXPECT_GT(j["user_actions"].get<int>(), 100);
+  EXPECT_EQ(j["steps"].size(), j["steps_run"].get<std::size_t>());
+  for (const char* f : {"character.obj", "character.gltf", "front.png", "side.png", "scenario.json"})
+    EXPECT_TRUE(std::filesystem::exists(dir.file("out/" + std::string(f)))) << f;
+  // The character's triangles come back from the OBJ.
+  const sb::TriMesh m = sb::readMesh(dir.file("out/character.obj"));
+  EXPECT_EQ(m.faceCount(), j["triangles"].get<int>());
+  // The first steps only; an unknown scenario names the shipped ones.
+  const CliRun part = sketchbench("scenario run boxy-figure --steps 3 --no-renders --out " + dir.file("three"), dir);
+  ASSERT_EQ(part.status, 0) << part.err;
+  EXPECT_EQ(json::parse(part.out)["parts"], 3);
+  const CliRun none = sketchbench("scenario run no-such --out " + dir.file("x"), dir);
+  EXPECT_NE(none.status, 0);
+  EXPECT_NE(none.err.find("boxy-figure"), std::string::npos) << none.err;
+}

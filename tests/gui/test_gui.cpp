@@ -61,6 +61,7 @@
 #include "datasets/box_drawings.h"
 #include "workbench/app/property_panel.h"
 #include "workbench/app/workspaces.h"
+#include "workbench/app/scenario_player.h"
 #include "workbench/app/sketch_pane.h"
 #include "workbench/app/status_progress.h"
 #include "workbench/app/vtk_view_widget.h"
@@ -662,6 +663,56 @@ private slots:
     w->undoStack()->undo();
     QVERIFY(w->document()->boxes().empty());
     QCOMPARE(w->undoStack()->index(), start);
+  }
+
+  void scenarioReplaysTheBoxyFigureStepByStepWithUndo() {
+    // File > Scenario > Open boxy-figure, a step, then the rest; the figure is built
+    // as a person builds it, every step one undo.
+    // On a new, empty project (File > New project), as a newcomer would watch it.
+    w->document()->newProject();
+    w->undoStack()->clear();
+    ScenarioPlayer* player = w->scenarioPlayer();
+    QVERIFY(player != nullptr);
+    QVERIFY(!player->open("no-such-scenario"));
+    QVERIFY(player->open("boxy-figure"));
+    QCOMPARE(w->workspace(), Workspace::Boxes);
+    const int steps = player->stepCount();
+    QVERIFY(steps >= 20);
+    const int start = w->undoStack()->index();
+    QVERIFY(player->next());
+    QCOMPARE(int(w->document()->boxes().size()), 1);
+    QCOMPARE(w->undoStack()->index(), start + 1);
+    QVERIFY(player->runToEnd());
+    QCOMPARE(player->nextStep(), steps);
+    QVERIFY(!player->next()); // at the end
+    const auto& parts = w->document()->boxes();
+    QCOMPARE(int(parts.size()), 16);
+    int roots = 0, muscles = 0;
+    for (const auto& p : parts) roots += p.parent < 0, muscles += !p.muscle.empty();
+    QCOMPARE(roots, 1);
+    QCOMPARE(muscles, 5);
+    QCOMPARE(w->undoStack()->index(), start + steps); // one undo step per scenario step
+    // The same character as the headless run (sketchbench scenario run): the same boxes.
+    const sb::ScenarioRun headless = sb::runScenario(player->scenario());
+    for (std::size_t i = 0; i < parts.size(); ++i)
+      QVERIFY2((parts[i].box.lengths - headless.parts[i].box.lengths).norm() < 1e-6 &&
+                   (parts[i].box.rotation - headless.parts[i].box.rotation).norm() < 1e-6,
+               qPrintable(QString("part %1").arg(i)));
+    QTest::qWait(200);
+    QVERIFY(grayVariance(w->modelView()->grabFramebuffer()) > 50.0);
+    QVERIFY(w->screen()->grabWindow(0).save(QString(SB_BINARY_DIR) + "/gui-test-scenario-screen.png"));
+    // Previous step: the last step (the leg's spline) undone; Edit > Undo past a step steps the player back too.
+    const Eigen::Matrix3d posed = parts[4].box.rotation; // the left thigh, drawn fifth
+    QVERIFY(player->previous());
+    QCOMPARE(player->nextStep(), steps - 1);
+    QVERIFY(!w->document()->boxes()[4].box.rotation.isApprox(posed, 1e-9));
+    w->undoStack()->undo();
+    QCOMPARE(player->nextStep(), steps - 2);
+    QVERIFY(player->next()); // and on again from there
+    QCOMPARE(player->nextStep(), steps - 1);
+    while (w->undoStack()->index() > start) w->undoStack()->undo();
+    QVERIFY(w->document()->boxes().empty());
+    QCOMPARE(player->nextStep(), 0);
   }
 
   void boxyCharacterIsConnectedRefinedSculptedAndUndoable() {

@@ -15,6 +15,7 @@ sb_library(sb_app
     main_window_boxes.cpp
     main_window_hybrid.cpp
     retrieval_controller.cpp
+    scenario_player.cpp
     gui_main.cpp
   PUBLIC
     sb_evaluation

@@ -80,6 +80,7 @@
 #include "workbench/app/document.h"
 #include "workbench/app/pipeline_controller.h"
 #include "workbench/app/retrieval_controller.h"
+#include "workbench/app/scenario_player.h"
 #include "workbench/app/property_panel.h"
 #include "workbench/app/sketch_pane.h"
 #include "workbench/app/vtk_view_widget.h"
@@ -431,6 +432,9 @@ void MainWindow::buildActions() {
     const QString p = QFileDialog::getSaveFileName(this, tr("Export mesh"), {}, tr("Meshes (*.obj *.ply *.stl *.off *.vtp *.gltf)"));
     if (!p.isEmpty()) exportMesh(p);
   });
+  file->addSeparator();
+  scenario_ = new ScenarioPlayer(this);
+  file->addMenu(scenario_->menu());
   file->addSeparator();
   file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
 

@@ -65,6 +65,7 @@ class VtkViewWidget;
 class PropertyPanel;
 class PipelineController;
 class RetrievalController;
+class ScenarioPlayer;
 class ChartView;
 class Workspaces;
 enum class Workspace;
@@ -181,7 +182,7 @@ public:
   // Muscle sculptor (5.3.2): Boxes > Retrieve muscle: for each selected box
   // (every box when none is selected) the best-matching muscle of the database
   // (a choice of the top five when interactive), fitted in by cage deformation.
-  bool retrieveMuscles();
+  bool retrieveMuscles(bool askUser = true); // askUser false: the best match without the ranked choice
   bool deleteSelectedParts();
   bool copySelectedParts();   // copies beside the originals
   bool mirrorSelectedParts(); // mirrored copies across the symmetry plane of the root box
@@ -233,6 +234,8 @@ public:
 
   // The Retrieval workspace's controller (retrieval_controller.h): index, live retrieval, precision-recall panel.
   RetrievalController* retrievalController() const { return retrieval_; }
+  // File > Scenario: the scenario player (scenario_player.h).
+  ScenarioPlayer* scenarioPlayer() const { return scenario_; }
   bool paintDetailAt(const Eigen::Vector3d& world);
   void clearPaint();
   int paintedVertexCount() const;
@@ -371,6 +374,7 @@ private:
   // Hybrid modeller state (main_window_hybrid.cpp).
   void buildHybridMenu();
   RetrievalController* retrieval_ = nullptr;
+  ScenarioPlayer* scenario_ = nullptr;
   // Long work: a modal progress dialog with Cancel (none when not interactive,
   // e.g. under the GUI tests) and the ProgressFn that drives it.
   StatusProgress* progress_ = nullptr; // long work's progress and Cancel, in the status bar

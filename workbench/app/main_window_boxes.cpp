@@ -57,23 +57,8 @@ const char* boxCornerHint(char c) {
   }
 }
 
-// Generated once: fitted to the MakeHuman body regions when the data sets hold
-// MakeHuman hm08 (about 0.2 s), else the procedural bellies (a few ms).
-const std::vector<sb::MuscleEntry>& muscleDb() {
-  static const std::vector<sb::MuscleEntry> db = [] {
-    const auto root = sb::datasetsRoot();
-    const std::string mh = root ? *root + "/makehuman-hm08" : "";
-    if (!mh.empty() && QFileInfo::exists(QString::fromStdString(mh + "/base/hm08/base.obj"))) {
-      try {
-        return sb::muscleDatabase(sb::loadMakeHuman(mh));
-      } catch (const sb::Error&) {
-        // unreadable MakeHuman data: the procedural database below
-      }
-    }
-    return sb::muscleDatabase();
-  }();
-  return db;
-}
+// The workbench's muscles: MakeHuman's when the data sets hold it (datasets/muscles.h).
+const std::vector<sb::MuscleEntry>& muscleDb() { return sb::defaultMuscleDatabase(); }
 
 } // namespace
 
@@ -357,7 +342,7 @@ void MainWindow::selectParts(const std::vector<int>& parts) {
   refreshBoxMeshes();
 }
 
-bool MainWindow::retrieveMuscles() {
+bool MainWindow::retrieveMuscles(bool askUser) {
   return guarded(tr("Retrieve muscle"), [&] {
     if (doc_->boxes().empty()) throw sb::Error(sb::ErrorCode::InvalidArgument, "draw a box first (Boxes > Draw box by corners)");
     std::vector<int> targets = selectedParts();
@@ -371,7 +356,7 @@ bool MainWindow::retrieveMuscles() {
       sb::BoxPart& p = parts[static_cast<std::size_t>(i)];
       const auto matches = sb::retrieveMuscles(db, p.box.lengths, "", 5);
       int pick = matches.front().entry;
-      if (interactive_ && matches.size() > 1) { // the users asked for an easier retrieval (Table 5): a ranked choice
+      if (interactive_ && askUser && matches.size() > 1) { // the users asked for an easier retrieval (Table 5): a ranked choice
         QStringList names;
         for (const auto& m : matches)
           names << tr("%1  (distance %2)").arg(QString::fromStdString(db[static_cast<std::size_t>(m.entry)].name)).arg(m.distance, 0, 'f', 3);

@@ -24,7 +24,8 @@ add_executable(sketchbench
   commands/filter.cpp
   commands/pipeline.cpp
   commands/retrieval.cpp
-  commands/model.cpp)
+  commands/model.cpp
+  commands/scenario.cpp)
 target_link_libraries(sketchbench PRIVATE sb_app CLI11::CLI11)
 sb_warnings(sketchbench)
 vtk_module_autoinit(TARGETS sketchbench MODULES ${SB_VTK_AUTOINIT_MODULES})

@@ -54,5 +54,6 @@ std::unique_ptr<Command> makeFilterCommand(CLI::App& app);     // filter.cpp
 std::unique_ptr<Command> makePipelineCommand(CLI::App& app);   // pipeline.cpp: run, show
 std::unique_ptr<Command> makeRetrievalCommands(CLI::App& app); // retrieval.cpp: index, retrieve, frames, views
 std::unique_ptr<Command> makeModelCommands(CLI::App& app);     // model.cpp: model, sketchset
+std::unique_ptr<Command> makeScenarioCommand(CLI::App& app);   // scenario.cpp: list, run, make
 
 } // namespace sb::cli

@@ -9,7 +9,7 @@ CommandList registerCommands(CLI::App& app) {
   for (auto make : {makeGuiCommand, makeInfoCommand, makeConvertCommand, makeRenderCommand, makeContoursCommand, makeSessionCommand,
                     makeDeformCommand, makeSkeletonCommand, makeTemplatesCommand, makeSfsCommand, makeDetailCommand,
                     makePrimitivesCommand, makeReportCommand, makeBoxesCommand, makeBenchCommand, makeFiltersCommand, makeFilterCommand, makePipelineCommand, makeRetrievalCommands,
-                    makeModelCommands})
+                    makeModelCommands, makeScenarioCommand})
     all.push_back(make(app));
   return all;
 }

@@ -1,0 +1,189 @@
+#include "datasets/scenarios.h"
+
+#include <filesystem>
+#include <map>
+#include <random>
+
+#include <Eigen/Geometry>
+#include <nlohmann/json.hpp>
+
+#include "algorithms/boxes/box_inference.h"
+#include "algorithms/boxes/box_parts.h"
+#include "algorithms/boxes/box_strokes.h"
+#include "algorithms/core/error.h"
+#include "datasets/box_drawings.h"
+
+namespace fs = std::filesystem;
+
+namespace sb {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+nlohmann::json pointsJson(const std::vector<Eigen::Vector2d>& pts) {
+  nlohmann::json a = nlohmann::json::array();
+  for (const auto& p : pts) a.push_back({std::round(p.x() * 100) / 100, std::round(p.y() * 100) / 100});
+  return a;
+}
+
+nlohmann::json polylineJson(const Polyline2& line) {
+  return pointsJson(std::vector<Eigen::Vector2d>(line.points.begin(), line.points.end()));
+}
+
+// A straight stroke of points every 3 px through the given corners (view pixels).
+std::vector<Eigen::Vector2d> strokeThrough(const std::vector<Eigen::Vector2d>& corners) {
+  std::vector<Eigen::Vector2d> out{corners.front()};
+  for (std::size_t k = 1; k < corners.size(); ++k) {
+    const int n = std::max(1, static_cast<int>((corners[k] - corners[k - 1]).norm() / 3.0));
+    for (int i = 1; i <= n; ++i) out.push_back(corners[k - 1] + (corners[k] - corners[k - 1]) * (i / static_cast<double>(n)));
+  }
+  return out;
+}
+
+// The boxy figure of thesis Figs. 65 and 81-82: sixteen boxes of a standing
+// figure (pixel units, 1024 px canvas), turned 25 degrees and seen from 20
+// degrees above so that every box shows three faces, each drawn as its nine
+// visible edges by the seeded drawing generator; the parts are joined by
+// adjacency as they are drawn, the right arm is raised by a line of action in
+// the front view and the left leg stepped forward along a spline in the side view,
+// five limbs are refined into muscles, and the head, a foot and a forearm are
+// sculpted. The later steps' strokes are placed on the parts as the run infers
+// them from the drawn strokes (inferred depth is the parents', not the truth's).
+nlohmann::json boxyFigure() {
+  struct Part {
+    const char* name;
+    Eigen::Vector3d centre, size; // figure frame: x to the figure's left, y up from the soles, z forwards
+  };
+  const std::vector<Part> parts = {
+      {"pelvis", {0, 350, 0}, {140, 60, 84}},          {"abdomen", {0, 420, 0}, {120, 80, 80}},
+      {"chest", {0, 520, 0}, {150, 120, 90}},          {"head", {0, 625, 0}, {70, 90, 76}},
+      {"left thigh", {42, 250, 0}, {56, 140, 56}},     {"left shin", {42, 110, 0}, {48, 140, 48}},
+      {"left foot", {42, 20, 18}, {48, 40, 92}},       {"right thigh", {-42, 250, 0}, {56, 140, 56}},
+      {"right shin", {-42, 110, 0}, {48, 140, 48}},    {"right foot", {-42, 20, 18}, {48, 40, 92}},
+      {"left upper arm", {106, 520, 0}, {42, 120, 44}}, {"left forearm", {106, 405, 0}, {38, 110, 42}},
+      {"left hand", {106, 325, 0}, {32, 50, 42}},      {"right upper arm", {-106, 520, 0}, {42, 120, 44}},
+      {"right forearm", {-106, 405, 0}, {38, 110, 42}}, {"right hand", {-106, 325, 0}, {32, 50, 42}}};
+  const Eigen::Matrix3d turn = (Eigen::AngleAxisd(20 * kPi / 180, Eigen::Vector3d::UnitX()) *
+                                Eigen::AngleAxisd(25 * kPi / 180, Eigen::Vector3d::UnitY())).toRotationMatrix();
+  const Eigen::Vector3d base(512, -930, 0); // the soles' centre in the view frame (y up): pixel (512, 930)
+  const auto view = [&](const Eigen::Vector3d& local) { return Eigen::Vector3d(base + turn * local); };
+  
+  BoxDrawingStyle style;
+  style.wobblePx = 1.0;
+  std::mt19937_64 rng(2026);
+  nlohmann::json steps = nlohmann::json::array();
+  // The parts as the scenario's run will infer and join them, for the later strokes.
+  std::vector<BoxPart> inferred;
+  std::map<std::string, int> index;
+  for (const auto& p : parts) {
+    BoxSolution b;
+    b.rotation = turn;
+    b.lengths = p.size;
+    const Eigen::Vector3d f = view(p.centre - 0.5 * p.size);
+    b.originPx = Eigen::Vector2d(f.x(), -f.y());
+    const std::vector<Polyline2> drawn = drawBoxStrokes(b, style, rng);
+    nlohmann::json strokes = nlohmann::json::array();
+    std::vector<Polyline2> kept;
+    for (const auto& st : drawn) {
+      strokes.push_back(polylineJson(st));
+      Polyline2 q; // as the file keeps them (0.01 px)
+      for (const auto& pt : strokes.back()) q.points.emplace_back(pt[0].get<double>(), pt[1].get<double>());
+      kept.push_back(q);
+    }
+    steps.push_back({{"action", "box"}, {"part", p.name}, {"view", "front"}, {"strokes", strokes}});
+    BoxPart part;
+    part.box = boxToWorld(boxFromStrokes(kept).box, BoxView::Front);
+    inferred.push_back(part);
+    connectPart(inferred, static_cast<int>(inferred.size()) - 1, BoxView::Front);
+    index[p.name] = static_cast<int>(inferred.size()) - 1;
+  }
+  // A point of an inferred part, by its share along each of its edges (0..1), in a view's pixels.
+  const auto at = [&](const std::string& name, const Eigen::Vector3d& share, BoxView v) {
+    const BoxSolution& b = inferred[static_cast<std::size_t>(index.at(name))].box;
+    const Eigen::Vector3d w = Eigen::Vector3d(b.originPx.x(), -b.originPx.y(), b.depth) + b.rotation * b.lengths.cwiseProduct(share);
+    const Eigen::Vector3d q = boxViewRotation(v).transpose() * w;
+    return Eigen::Vector2d(q.x(), -q.y());
+  };
+  // The inferred box's edge nearest a figure direction (0 x, 1 y, 2 z), and its sign.
+  const auto axisAlong = [&](const std::string& name, int figureAxis) {
+    const BoxSolution& b = inferred[static_cast<std::size_t>(index.at(name))].box;
+    int best = 0;
+    for (int i = 1; i < 3; ++i)
+      if (std::abs(b.rotation.col(i).dot(turn.col(figureAxis))) > std::abs(b.rotation.col(best).dot(turn.col(figureAxis)))) best = i;
+    return std::make_pair(best, b.rotation.col(best).dot(turn.col(figureAxis)) > 0 ? 1.0 : -1.0);
+  };
+  // A point of a part by figure-frame shares (-0.5..0.5 about its centre along the figure's x, y, z).
+  const auto figurePoint = [&](const std::string& name, const Eigen::Vector3d& figShare, BoxView v) {
+    Eigen::Vector3d share = Eigen::Vector3d::Constant(0.5);
+    for (int a = 0; a < 3; ++a) {
+      const auto [axis, sign] = axisAlong(name, a);
+      share(axis) = 0.5 + sign * figShare(a);
+    }
+    return at(name, share, v);
+  };
+  steps.push_back({{"action", "muscle"}, {"parts", {"left upper arm", "right upper arm", "left thigh", "right thigh", "left forearm"}}});
+  // The head's top corner cut off (front view, across its top right), the left
+  // forearm's muscle bent at the elbow, the left foot's front face extruded (side view).
+  {
+    const Eigen::Vector2d a = figurePoint("head", {-0.5, 0.2, 0.5}, BoxView::Front), b = figurePoint("head", {-0.1, 0.5, 0.5}, BoxView::Front);
+    steps.push_back({{"action", "sculpt"}, {"op", "cut"}, {"part", "head"}, {"view", "front"},
+                     {"stroke", pointsJson(strokeThrough({a + 0.6 * (a - b), b + 0.6 * (b - a)}))}});
+    const Eigen::Vector2d top = figurePoint("left forearm", {0, 0.5, 0}, BoxView::Front), mid = figurePoint("left forearm", {0, 0, 0}, BoxView::Front);
+    const Eigen::Vector2d end = mid + (mid - top).norm() * Eigen::Vector2d(std::sin(0.6), std::cos(0.6));
+    steps.push_back({{"action", "sculpt"}, {"op", "bend"}, {"part", "left forearm"}, {"view", "front"},
+                     {"stroke", pointsJson(strokeThrough({top, mid, end}))}});
+    const Eigen::Vector2d face = figurePoint("left foot", {0, 0, 0.5}, BoxView::Side), back = figurePoint("left foot", {0, 0, 0}, BoxView::Side);
+    steps.push_back({{"action", "sculpt"}, {"op", "extrude"}, {"part", "left foot"}, {"view", "side"},
+                     {"stroke", pointsJson(strokeThrough({face, face + 0.5 * (face - back)}))}});
+  }
+  // The right arm raised sideways by 55 degrees: a line of action from the shoulder along the raised arm.
+  {
+    const Eigen::Vector2d shoulder = figurePoint("right upper arm", {0, 0.4, 0}, BoxView::Front);
+    const double len = (figurePoint("right hand", {0, -0.5, 0}, BoxView::Front) - shoulder).norm();
+    const double a = 55 * kPi / 180;
+    steps.push_back({{"action", "pose"},
+                     {"view", "front"},
+                     {"note", "raise the right arm: a stroke from the shoulder out along the arm"},
+                     {"stroke", pointsJson(strokeThrough({shoulder, shoulder + len * Eigen::Vector2d(-std::sin(a), std::cos(a))}))}});
+  }
+  // The left leg stepped forward in the side view: a stroke through the hip,
+  // the knee swung 25 degrees forwards and the ankle below it; the foot follows.
+  {
+    const Eigen::Vector2d hip = figurePoint("left thigh", {0, 0.5, 0}, BoxView::Side);
+    const double thigh = (figurePoint("left thigh", {0, -0.5, 0}, BoxView::Side) - hip).norm();
+    const double shin = (figurePoint("left shin", {0, -0.5, 0}, BoxView::Side) - figurePoint("left shin", {0, 0.5, 0}, BoxView::Side)).norm();
+    Eigen::Vector2d forward = figurePoint("left foot", {0, 0, 0.5}, BoxView::Side) - figurePoint("left foot", {0, 0, 0}, BoxView::Side);
+    forward.y() = 0;
+    forward.normalize();
+    const double a = 25 * kPi / 180;
+    const Eigen::Vector2d knee = hip + thigh * (std::cos(a) * Eigen::Vector2d(0, 1) + std::sin(a) * forward);
+    const Eigen::Vector2d ankle = knee + shin * Eigen::Vector2d(0, 1);
+    steps.push_back({{"action", "align"},
+                     {"view", "side"},
+                     {"parts", {"left thigh", "left shin"}},
+                     {"note", "step the left leg forward: select thigh and shin, a stroke from the hip through the knee to the ankle in the side view"},
+                     {"stroke", pointsJson(strokeThrough({hip, knee, ankle}))}});
+  }
+  return {{"format", "sketchbench-scenario"},
+          {"version", 1},
+          {"name", "boxy-figure"},
+          {"title", "A boxy figure traced as strokes, joined, posed, refined into muscles and sculpted"},
+          {"system", "boxes"},
+          {"thesis_figures", "Figs. 65, 68, 81-82"},
+          {"generator", "sketchbench scenario make boxy-figure (seed 2026, wobble 1 px)"},
+          {"steps", steps}};
+}
+
+} // namespace
+
+std::string shippedScenarioDir() { return (fs::path(SB_SOURCE_DIR) / "datasets" / "scenarios").string(); }
+
+std::vector<std::string> scenarioGenerators() { return {"boxy-figure"}; }
+
+nlohmann::json makeScenario(const std::string& name) {
+  if (name == "boxy-figure") return boxyFigure();
+  throw Error(ErrorCode::InvalidArgument, "no scenario generator '" + name + "' (there is: boxy-figure)");
+}
+
+} // namespace sb

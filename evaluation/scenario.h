@@ -1,0 +1,78 @@
+#pragma once
+// Scenarios: a shipped script of a user's actions (the strokes drawn, the
+// commands chosen, their parameters) replayed through the same algorithms the
+// workbench's commands run, so that a newcomer gets a whole character from
+// one command and sees how it was built (`sketchbench scenario run NAME`).
+// The file (JSON, "format": "sketchbench-scenario", version 1):
+//   {"name", "title", "system", "thesis_figures", "steps": [STEP, ...]}
+// Steps of the Sketch-to-Box system (thesis chapter 5), parts named by the
+// box step that drew them:
+//   {"action": "box", "part": NAME, "view": "front|side|top", "strokes": [[[x, y], ...], ...]}
+//       Boxes > Draw box as strokes, the strokes, Finish box: the box read from
+//       its edges (box_strokes.h), joined to the part it touches (5.3.1.8).
+//   {"action": "muscle", "parts": [NAME, ...]}
+//       select the parts, Boxes > Retrieve muscle: each part's best muscle
+//       of the database fitted in by cage deformation (5.3.2.1).
+//   {"action": "sculpt", "op": "cut|bend|extrude|stretch", "part": NAME, "view": V, "stroke": [[x, y], ...]}
+//       Boxes > Sculpt tool and its stroke (5.3.2.2).
+//   {"action": "pose", "view": V, "stroke": [[x, y], ...]}
+//       a stroke, Boxes > Pose boxes along the last stroke (5.3.1.8-9).
+//   {"action": "align", "view": V, "parts": [NAME, ...], "stroke": [[x, y], ...]}
+//       select a chain, a stroke, Boxes > Align selected boxes to the last
+//       stroke (the spline of 5.3.1.7, e.g. legs in the side view).
+// Every step counts the user actions it stands for (each stroke, each click
+// or command) and is timed.
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "algorithms/boxes/box_parts.h"
+#include "algorithms/core/progress.h"
+#include "algorithms/core/tri_mesh.h"
+
+namespace sb {
+
+struct ScenarioStep {
+  std::string action;
+  nlohmann::json args; // the step's object, as in the file
+};
+
+struct Scenario {
+  std::string name, title, system, thesisFigures, generator;
+  std::vector<ScenarioStep> steps;
+};
+
+// Validates as it reads: the format and version, every step's action and its
+// fields (a part named before it is drawn, a stroke of fewer than two points,
+// an unknown view or operation); throws sb::Error (FileFormat) naming the step.
+Scenario scenarioFromJson(const nlohmann::json& j);
+Scenario loadScenario(const std::string& path); // errors prefixed with the path
+
+// The shipped scenarios' files (datasets/scenarios/*.json), sorted by name.
+std::vector<std::string> shippedScenarioFiles();
+// A shipped scenario by name, or a path to a scenario file.
+Scenario findScenario(const std::string& nameOrPath);
+
+struct ScenarioStepResult {
+  std::string action, summary;
+  int userActions = 0;
+  double ms = 0;
+};
+
+struct ScenarioRun {
+  std::vector<BoxPart> parts;   // Sketch-to-Box scenarios: the boxy character
+  std::vector<std::string> partNames;
+  TriMesh character;            // all parts' surfaces together (world frame, pixel units)
+  std::vector<ScenarioStepResult> steps;
+  int userActions = 0;
+  double totalMs = 0;
+  int closedParts = 0;          // parts whose surface is closed and manifold
+  int roots = 0;                // parts joined to none: 1 for one tree
+};
+
+// Runs the steps in order (`stepLimit` > 0: only the first so many). Throws
+// sb::Error naming the step that failed.
+ScenarioRun runScenario(const Scenario& scenario, const ProgressFn& progress = {}, int stepLimit = 0);
+
+} // namespace sb

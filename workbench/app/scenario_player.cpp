@@ -1,0 +1,160 @@
+#include "workbench/app/scenario_player.h"
+
+#include <filesystem>
+
+#include <QFileDialog>
+#include <QMenu>
+#include <QUndoStack>
+
+#include "algorithms/boxes/box_parts.h"
+#include "algorithms/core/error.h"
+#include "algorithms/core/sketch.h"
+#include "datasets/scenarios.h"
+#include "workbench/app/commands.h"
+#include "workbench/app/document.h"
+#include "workbench/app/main_window.h"
+#include "workbench/app/workspaces.h"
+
+namespace sb::app {
+
+namespace {
+
+Polyline2 polylineOf(const nlohmann::json& a) {
+  Polyline2 p;
+  for (const auto& q : a) p.points.emplace_back(q[0].get<double>(), q[1].get<double>());
+  return p;
+}
+
+Stroke strokeOf(const Polyline2& p) {
+  Stroke s;
+  for (std::size_t k = 0; k < p.points.size(); ++k) s.points.push_back({p.points[k], 0.01 * static_cast<double>(k), 1.0});
+  return s;
+}
+
+} // namespace
+
+ScenarioPlayer::ScenarioPlayer(MainWindow* window) : QObject(window), w_(window) {
+  // Undoing past a step's start steps the player back to that step.
+  connect(w_->undoStack(), &QUndoStack::indexChanged, this, [this](int index) {
+    while (next_ > 0 && index < stepStart_[static_cast<std::size_t>(next_ - 1)]) {
+      --next_;
+      if (scenario_.steps[static_cast<std::size_t>(next_)].action == "box" && !partNames_.empty()) partNames_.pop_back();
+    }
+  });
+}
+
+bool ScenarioPlayer::open(const QString& nameOrPath) {
+  try {
+    Scenario s = findScenario(nameOrPath.toStdString());
+    scenario_ = std::move(s);
+  } catch (const Error& e) {
+    w_->log(tr("Open scenario: %1").arg(QString::fromUtf8(e.what())));
+    return false;
+  }
+  next_ = 0;
+  stepStart_.assign(scenario_.steps.size(), 0);
+  partNames_.clear();
+  if (scenario_.system == "boxes") w_->setWorkspace(Workspace::Boxes);
+  w_->log(tr("scenario %1 (%2): %3 steps; File > Scenario > Next step (Ctrl+Shift+N) or Run to the end")
+              .arg(QString::fromStdString(scenario_.name))
+              .arg(QString::fromStdString(scenario_.thesisFigures))
+              .arg(scenario_.steps.size()));
+  return true;
+}
+
+int ScenarioPlayer::partIndex(const std::string& name) const {
+  for (std::size_t i = 0; i < partNames_.size(); ++i)
+    if (partNames_[i] == name) return static_cast<int>(i);
+  throw Error(ErrorCode::InvalidArgument, "the scenario's part '" + name + "' is not in the document");
+}
+
+bool ScenarioPlayer::runStep(const ScenarioStep& step) {
+  const nlohmann::json& a = step.args;
+  const BoxView view = boxViewFromName(a.value("view", std::string("front")));
+  const BoxView before = w_->boxView();
+  w_->setBoxView(view);
+  bool ok = false;
+  if (step.action == "box") {
+    w_->setBoxStrokeMode(true);
+    for (const auto& s : a["strokes"]) w_->addBoxStroke(polylineOf(s));
+    const std::size_t parts = w_->document()->boxes().size();
+    ok = w_->finishBox() && w_->document()->boxes().size() == parts + 1;
+    w_->setBoxStrokeMode(false);
+    if (ok) partNames_.push_back(a["part"].get<std::string>());
+  } else if (step.action == "muscle") {
+    std::vector<int> sel;
+    for (const auto& p : a["parts"]) sel.push_back(partIndex(p.get<std::string>()));
+    w_->selectParts(sel);
+    ok = w_->retrieveMuscles(false); // the scenario's choice: the best match
+  } else if (step.action == "sculpt") {
+    w_->selectParts({partIndex(a["part"].get<std::string>())});
+    ok = w_->sculptWithStroke(sculptOpFromName(a["op"].get<std::string>()), polylineOf(a["stroke"]));
+  } else if (step.action == "pose" || step.action == "align") {
+    std::vector<int> sel;
+    if (step.action == "align")
+      for (const auto& p : a["parts"]) sel.push_back(partIndex(p.get<std::string>()));
+    w_->selectParts(sel);
+    w_->undoStack()->push(new AddStrokeCommand(w_->document(), strokeOf(polylineOf(a["stroke"]))));
+    ok = step.action == "pose" ? w_->poseBoxesAlongLastStroke() : w_->alignSelectedToLastStroke();
+  }
+  w_->selectParts({});
+  w_->setBoxView(before);
+  return ok;
+}
+
+bool ScenarioPlayer::next() {
+  if (!isOpen() || next_ >= stepCount()) return false;
+  const ScenarioStep& step = scenario_.steps[static_cast<std::size_t>(next_)];
+  const int start = w_->undoStack()->index();
+  bool ok = false;
+  w_->undoStack()->beginMacro(tr("Scenario step %1 (%2)").arg(next_ + 1).arg(QString::fromStdString(step.action)));
+  try {
+    ok = runStep(step);
+  } catch (const Error& e) {
+    w_->log(tr("scenario step %1: %2").arg(next_ + 1).arg(QString::fromUtf8(e.what())));
+  }
+  w_->undoStack()->endMacro();
+  if (!ok) {
+    // A failed step leaves nothing behind: its macro (whatever it pushed) is undone.
+    if (w_->undoStack()->index() > start) w_->undoStack()->undo();
+    w_->log(tr("scenario %1: step %2 (%3) did not run").arg(QString::fromStdString(scenario_.name)).arg(next_ + 1).arg(QString::fromStdString(step.action)));
+    return false;
+  }
+  stepStart_[static_cast<std::size_t>(next_)] = start + 1; // the macro is one command: undoing it goes below start + 1
+  ++next_;
+  w_->log(tr("scenario %1: step %2 of %3 (%4) done").arg(QString::fromStdString(scenario_.name)).arg(next_).arg(stepCount()).arg(QString::fromStdString(step.action)));
+  return true;
+}
+
+bool ScenarioPlayer::runToEnd() {
+  while (next_ < stepCount())
+    if (!next()) return false;
+  return isOpen();
+}
+
+bool ScenarioPlayer::previous() {
+  if (next_ <= 0) return false;
+  w_->undoStack()->undo(); // one macro per step; the index watcher steps the player back
+  return true;
+}
+
+QMenu* ScenarioPlayer::menu() {
+  if (menu_) return menu_;
+  menu_ = new QMenu(tr("Scenario"), w_);
+  for (const auto& f : shippedScenarioFiles()) {
+    const QString name = QString::fromStdString(std::filesystem::path(f).stem().string());
+    menu_->addAction(tr("Open %1").arg(name), this, [this, name] { open(name); });
+  }
+  menu_->addAction(tr("Open scenario file..."), this, [this] {
+    const QString p = QFileDialog::getOpenFileName(w_, tr("Open scenario"), QString::fromStdString(shippedScenarioDir()), tr("Scenarios (*.json)"));
+    if (!p.isEmpty()) open(p);
+  });
+  menu_->addSeparator();
+  QAction* step = menu_->addAction(tr("Next step"), this, [this] { next(); });
+  step->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_N));
+  menu_->addAction(tr("Run to the end"), this, [this] { runToEnd(); });
+  menu_->addAction(tr("Previous step"), this, [this] { previous(); });
+  return menu_;
+}
+
+} // namespace sb::app
