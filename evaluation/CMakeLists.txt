@@ -11,6 +11,7 @@ sb_library(sb_evaluation
     sections/mesh_io.cpp
     sections/deformation.cpp
     sections/boxes.cpp
+    sections/gallery.cpp
     sections/sfs.cpp
     sections/reliability.cpp
     sections/retrieval.cpp

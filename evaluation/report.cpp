@@ -28,6 +28,7 @@ const std::vector<ReportSection>& reportSections() {
       {"retrieval", "Shape retrieval: 2D descriptors", retrievalSection},
       {"sketch_retrieval", "Sketch retrieval: sketch-like queries of the template collections", sketchRetrievalSection},
       {"modelling", "Modelling from a sketch: the whole online phase on the sketch set", modellingSection},
+      {"gallery", "Gallery: whole characters from the shipped scenarios", gallerySection},
       {"reliability", "Reliability: crash-safe saving", reliabilitySection},
   };
   return sections;

@@ -87,6 +87,8 @@ SectionResult environmentSection(const ReportContext& ctx);
 SectionResult meshIoSection(const ReportContext& ctx);
 SectionResult deformationSection(const ReportContext& ctx);
 SectionResult boxesSection(const ReportContext& ctx);
+// Every shipped scenario's character, replayed, with front and side renders.
+SectionResult gallerySection(const ReportContext& ctx);
 SectionResult sfsSection(const ReportContext& ctx);
 SectionResult reliabilitySection(const ReportContext& ctx);
 SectionResult retrievalSection(const ReportContext& ctx);

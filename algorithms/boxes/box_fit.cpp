@@ -8,8 +8,8 @@
 #include <ceres/rotation.h>
 
 #include "algorithms/boxes/box_inference.h"
+#include "algorithms/boxes/cuboid_params.h"
 #include "algorithms/boxes/small_dense_solve.h"
-#include <ceres/ceres.h>
 #include "algorithms/core/error.h"
 
 namespace sb {
@@ -40,15 +40,29 @@ struct CornerResidual {
   }
 };
 
-Eigen::Matrix3d matrixOf(const double w[3]) {
+} // namespace
+
+CuboidParams::CuboidParams(const BoxSolution& start) {
+  Eigen::Vector3d axis;
+  double angle = 0;
+  rotationAxisAngle(start.rotation, axis, angle);
+  for (int i = 0; i < 3; ++i) w[i] = axis(i) * angle, len[i] = start.lengths(i);
+  origin[0] = start.originPx.x();
+  origin[1] = -start.originPx.y();
+}
+
+BoxSolution CuboidParams::solution(const BoxSolution& start) const {
   double M[9];
   ceres::AngleAxisToRotationMatrix(w, ceres::ColumnMajorAdapter3x3(M));
-  Eigen::Matrix3d R;
+  BoxSolution s = start;
   for (int c = 0; c < 3; ++c)
-    for (int r = 0; r < 3; ++r) R(r, c) = M[3 * c + r];
-  return R;
+    for (int r = 0; r < 3; ++r) s.rotation(r, c) = M[3 * c + r];
+  s.lengths = Eigen::Vector3d(len[0], len[1], len[2]);
+  s.originPx = Eigen::Vector2d(origin[0], -origin[1]);
+  rotationAxisAngle(s.rotation, s.axis, s.angleDeg);
+  s.angleDeg *= 180.0 / M_PI;
+  return s;
 }
-} // namespace
 
 Eigen::Vector3d rotationAxisAngleLM(const Eigen::Matrix3d& R, int* iterations) {
   if (!R.allFinite() || std::abs(R.determinant() - 1.0) > 1e-6 || !(R.transpose() * R).isApprox(Eigen::Matrix3d::Identity(), 1e-6))
@@ -76,12 +90,10 @@ Eigen::Vector3d rotationAxisAngleLM(const Eigen::Matrix3d& R, int* iterations) {
 
 BoxSolution fitBox(const std::map<char, Eigen::Vector2d>& corners, const BoxSolution& start) {
   if (corners.size() < 6) throw Error(ErrorCode::InvalidSketch, "a least-squares box fit needs at least 6 corners");
-  Eigen::Vector3d axis;
-  double angle = 0;
-  rotationAxisAngle(start.rotation, axis, angle);
-  double w[3] = {axis.x() * angle, axis.y() * angle, axis.z() * angle};
-  double len[3] = {start.lengths.x(), start.lengths.y(), start.lengths.z()};
-  double origin[2] = {start.originPx.x(), -start.originPx.y()};
+  CuboidParams x(start);
+  double* w = x.w;
+  double* len = x.len;
+  double* origin = x.origin;
   ceres::Problem problem;
   for (const auto& [c, px] : corners) {
     if (!px.allFinite()) throw Error(ErrorCode::InvalidSketch, std::string("box corner ") + c + " is not a finite point");
@@ -92,13 +104,7 @@ BoxSolution fitBox(const std::map<char, Eigen::Vector2d>& corners, const BoxSolu
   for (int i = 0; i < 3; ++i) problem.SetParameterLowerBound(len, i, 1e-6);
   const SmallDenseSummary sum = solveSmallDense(problem);
   if (!sum.usable) throw Error(ErrorCode::NumericalFailure, "the box fit did not converge: " + sum.report);
-  BoxSolution s;
-  s.rotation = matrixOf(w);
-  s.lengths = Eigen::Vector3d(len[0], len[1], len[2]);
-  s.originPx = Eigen::Vector2d(origin[0], -origin[1]);
-  s.depth = start.depth;
-  rotationAxisAngle(s.rotation, s.axis, s.angleDeg);
-  s.angleDeg *= 180.0 / M_PI;
+  BoxSolution s = x.solution(start);
   s.residualPx = std::sqrt(2.0 * sum.finalCost / static_cast<double>(corners.size()));
   return s;
 }

@@ -15,6 +15,7 @@
 #include <ceres/ceres.h>
 #include <ceres/rotation.h>
 
+#include "algorithms/boxes/cuboid_params.h"
 #include "algorithms/boxes/small_dense_solve.h"
 #include "algorithms/core/error.h"
 
@@ -161,15 +162,6 @@ struct CornerAlongResidual { // a dangling corner: its distance from the stroke'
   }
 };
 
-Eigen::Matrix3d matrixOf(const double w[3]) {
-  double M[9];
-  ceres::AngleAxisToRotationMatrix(w, ceres::ColumnMajorAdapter3x3(M));
-  Eigen::Matrix3d R;
-  for (int c = 0; c < 3; ++c)
-    for (int r = 0; r < 3; ++r) R(r, c) = M[3 * c + r];
-  return R;
-}
-
 struct LabelledEdge {
   char from, to;
   const Points* points;
@@ -178,12 +170,10 @@ struct LabelledEdge {
 // The cuboid fitted to the edges' stroke points, started from `start`.
 BoxSolution fitToStrokes(const std::vector<LabelledEdge>& edges, const std::map<char, Eigen::Vector2d>& danglingEnds,
                          const BoxSolution& start, double* lineRms) {
-  Eigen::Vector3d axis;
-  double angle = 0;
-  rotationAxisAngle(start.rotation, axis, angle);
-  double w[3] = {axis.x() * angle, axis.y() * angle, axis.z() * angle};
-  double len[3] = {start.lengths.x(), start.lengths.y(), start.lengths.z()};
-  double origin[2] = {start.originPx.x(), -start.originPx.y()};
+  CuboidParams x(start);
+  double* w = x.w;
+  double* len = x.len;
+  double* origin = x.origin;
   ceres::Problem problem;
   int lineResiduals = 0;
   for (const auto& e : edges) {
@@ -208,12 +198,7 @@ BoxSolution fitToStrokes(const std::vector<LabelledEdge>& edges, const std::map<
   for (int i = 0; i < 3; ++i) problem.SetParameterLowerBound(len, i, 1e-3);
   const SmallDenseSummary sum = solveSmallDense(problem, {100, false});
   if (!sum.usable) throw Error(ErrorCode::NumericalFailure, "box strokes: the cuboid fit did not converge: " + sum.report);
-  BoxSolution s = start;
-  s.rotation = matrixOf(w);
-  s.lengths = Eigen::Vector3d(len[0], len[1], len[2]);
-  s.originPx = Eigen::Vector2d(origin[0], -origin[1]);
-  rotationAxisAngle(s.rotation, s.axis, s.angleDeg);
-  s.angleDeg *= 180.0 / kPi;
+  BoxSolution s = x.solution(start);
   // RMS distance of the stroke points from their projected edges.
   const auto proj = projectBox(s.originPx, s.rotation, s.lengths);
   double sq = 0;

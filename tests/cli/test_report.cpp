@@ -23,6 +23,13 @@ TEST(Cli, QuickReportWritesHtmlJsonAndCharts) {
   EXPECT_TRUE(j["sections"]["sfs"]["tables"].contains("sweep_light"));
   EXPECT_EQ(j["sections"]["sfs"]["charts"].size(), 6u);
   EXPECT_TRUE(fs::exists(dir.file("rep/sfs_previews.png")));
+  // The gallery: every shipped scenario's character, replayed and rendered front and side.
+  const json& g = j["sections"]["gallery"]["tables"]["scenarios"]["rows"];
+  ASSERT_GE(g.size(), 1u);
+  EXPECT_EQ(g[0]["scenario"], "boxy-figure");
+  EXPECT_EQ(g[0]["roots"], 1);
+  EXPECT_EQ(g[0]["parts"], g[0]["closed_parts"]);
+  EXPECT_TRUE(fs::exists(dir.file("rep/gallery_boxy-figure.png")));
   // Sketch retrieval: the CGAL set's sketch-query table (the research sets join in full runs).
   EXPECT_EQ(j["sections"]["sketch_retrieval"]["tables"]["sketch_queries_cgal"]["rows"].size(), 24u);
   // Modelling from a sketch: two CGAL sketches x three methods, the summary per method, the gallery.

@@ -44,6 +44,8 @@ public:
     def.sub->add_option("--dataset", def.dataset, "base template mesh (default: the CGAL man)");
     add("boxes", "boxes", sb::boxesSection, "box inference accuracy and speed against corner noise", "fewer boxes",
         "write a report folder (tables, CSV, charts) instead of JSON on stdout");
+    add("gallery", "gallery", sb::gallerySection, "every shipped scenario's character replayed, front and side renders (needs X for them)",
+        "smaller renders", "write a report folder (table, CSV, renders) instead of JSON on stdout");
     add("sfs", "sfs", sb::sfsSection, "shape from shading errors, parameter sweeps and hybrid-modeller speed (thesis ch. 4)",
         "64 px surfaces, 3 repeats", "write a report folder (tables, CSV, charts, previews) instead of JSON on stdout");
     BenchSection& ret = add("retrieval", "retrieval", sb::retrievalSection,

@@ -1,0 +1,58 @@
+// Report section "gallery": every shipped scenario's character (evaluation/
+// scenario.h), replayed, in front and side renders beside the numbers a
+// reader compares with the thesis figure it corresponds to (by number; no
+// copied images): parts, triangles, closed parts, joints, user actions, time.
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+#include <vtkPolyData.h>
+
+#include "algorithms/core/camera.h"
+#include "evaluation/report.h"
+#include "evaluation/scenario.h"
+#include "workbench/filters/offscreen_renderer.h"
+#include "workbench/filters/vtk_conversions.h"
+
+namespace sb {
+
+SectionResult gallerySection(const ReportContext& ctx) {
+  SectionResult out;
+  ResultsTable t;
+  t.name = "scenarios";
+  t.title = "Whole characters replayed from the shipped scenarios (sketchbench scenario run NAME)";
+  t.source = ctx.command.empty() ? "sketchbench bench gallery" : ctx.command;
+  t.addColumn("scenario").addColumn("thesis_figures").addColumn("steps").addColumn("user_actions").addColumn("parts")
+      .addColumn("closed_parts").addColumn("roots").addColumn("muscles").addColumn("triangles").addColumn("total_ms", "ms");
+  const std::vector<std::string> files = shippedScenarioFiles();
+  const bool render = hasDisplay();
+  std::unique_ptr<OffscreenRenderer> renderer;
+  if (render) renderer = std::make_unique<OffscreenRenderer>();
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    const Scenario s = loadScenario(files[i]);
+    reportProgress(ctx.progress, static_cast<double>(i) / static_cast<double>(files.size()), "gallery: " + s.name);
+    const ScenarioRun r = runScenario(s);
+    long long muscles = 0;
+    for (const auto& p : r.parts) muscles += !p.muscle.empty();
+    t.addRow({{"scenario", s.name}, {"thesis_figures", s.thesisFigures}, {"steps", static_cast<long long>(r.steps.size())},
+              {"user_actions", static_cast<long long>(r.userActions)}, {"parts", static_cast<long long>(r.parts.size())},
+              {"closed_parts", static_cast<long long>(r.closedParts)}, {"roots", static_cast<long long>(r.roots)}, {"muscles", muscles},
+              {"triangles", static_cast<long long>(r.character.faceCount())}, {"total_ms", r.totalMs}});
+    if (!render) continue;
+    const int size = ctx.quick ? 240 : 480;
+    cv::Mat front = renderer->render(toPolyData(r.character), cameraForView(ViewSpec{0, 0}, r.character, size));
+    cv::Mat side = renderer->render(toPolyData(r.character), cameraForView(ViewSpec{90, 0}, r.character, size));
+    cv::Mat both;
+    cv::hconcat(front, side, both);
+    out.images.push_back({both, "gallery_" + s.name + ".png",
+                          s.title + " (" + s.thesisFigures + "), front and side: " + std::to_string(r.parts.size()) + " parts, " +
+                              std::to_string(r.userActions) + " user actions"});
+  }
+  out.summary = "Each shipped scenario (datasets/scenarios/) replayed by the same runner as `sketchbench scenario run`, its "
+                "character rendered from the front and the side. closed_parts: parts whose surface is closed and manifold; "
+                "roots: parts joined to none (1 = one tree). Only Sketch-to-Box scenarios are shipped so far; template and "
+                "hybrid characters are not yet scenarios." +
+                std::string(render ? "" : " (No X display: the renders were skipped; run under xvfb-run.)");
+  out.tables.push_back(t);
+  return out;
+}
+
+} // namespace sb
