@@ -634,6 +634,7 @@ private slots:
       QTest::mouseRelease(pane, Qt::LeftButton, Qt::NoModifier, pane->toWidget(st.points.back()).toPoint());
     }
     QCOMPARE(w->pendingBoxStrokes(), int(strokes.size()));
+    QVERIFY(w->logText().contains("reads as a box (9 edges)")); // the log says when the drawing is a whole box
     QCOMPARE(int(w->document()->sketch().strokes.size()), sketchStrokes); // box strokes are not the sketch's
     QCOMPARE(int(pane->overlay().size()), int(strokes.size()));
     QTest::qWait(100);

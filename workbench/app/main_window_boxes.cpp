@@ -179,8 +179,16 @@ bool MainWindow::addBoxStroke(const sb::Polyline2& strokePx) {
   if (strokePx.points.size() < 2) return false;
   boxStrokes_.push_back(strokePx);
   refreshBoxOverlay();
-  log(boxStrokes_.size() == 1 ? tr("box: 1 stroke; Boxes > Finish box (Return) reads the box once its edges are drawn")
-                              : tr("box: %1 strokes").arg(boxStrokes_.size()));
+  // Read as it grows (a few ms): say when the drawing already makes a whole box.
+  QString state;
+  try {
+    const sb::BoxFromStrokes r = sb::boxFromStrokes(boxStrokes_);
+    if (r.messages.empty()) state = tr(": reads as a box (%1 edges); Boxes > Finish box (Return) adds it").arg(r.edges.size());
+  } catch (const sb::Error&) {
+    // not a box yet: more edges to come
+  }
+  log(boxStrokes_.size() == 1 ? tr("box: 1 stroke; Boxes > Finish box (Return) reads the box once its edges are drawn%1").arg(state)
+                              : tr("box: %1 strokes%2").arg(boxStrokes_.size()).arg(state));
   return true;
 }
 
