@@ -247,7 +247,33 @@ const std::vector<std::pair<char, char>>& boxEdgeLabels() {
   return edges;
 }
 
+namespace {
+BoxFromStrokes readBox(const std::vector<Polyline2>& strokes, const BoxStrokeParams& params);
+} // namespace
+
 BoxFromStrokes boxFromStrokes(const std::vector<Polyline2>& strokes, const BoxStrokeParams& params) {
+  try {
+    return readBox(strokes, params);
+  } catch (const Error& first) {
+    // A corner between two short edges whose directions differ little can read
+    // as one straight piece, leaving the drawing without a direction or a
+    // corner. Read once more with straightness and same-line tolerances at
+    // 60%, which cut such a corner; the first reading's reason stands if that
+    // fails too.
+    if (first.code() != ErrorCode::InvalidSketch) throw;
+    BoxStrokeParams finer = params;
+    finer.straightnessPx *= 0.6;
+    finer.sameLinePx *= 0.6;
+    try {
+      return readBox(strokes, finer);
+    } catch (const Error&) {
+      throw first;
+    }
+  }
+}
+
+namespace {
+BoxFromStrokes readBox(const std::vector<Polyline2>& strokes, const BoxStrokeParams& params) {
   BoxFromStrokes out;
   // 1. Straight pieces of every stroke.
   std::vector<Piece> pieces;
@@ -565,6 +591,7 @@ BoxFromStrokes boxFromStrokes(const std::vector<Polyline2>& strokes, const BoxSt
   }
   return out;
 }
+} // namespace
 
 BoxComparison compareBoxes(const Eigen::Matrix3d& truthRotation, const Eigen::Vector3d& truthLengths, const BoxSolution& got) {
   BoxComparison best{HUGE_VAL, HUGE_VAL};
