@@ -24,6 +24,11 @@
 //    right angles hold by construction) to every stroke point's distance from
 //    its edge's projected line, and dangling corners to their stroke ends.
 //
+// A drawing refused at this reading is read once more with the straightness
+// and same-line tolerances at 60% (a shallow corner between two short edges
+// can read as one straight piece); the first reading's reason stands if that
+// fails too.
+//
 // Refused with a clear sb::Error(InvalidSketch): no straight edges, strokes of
 // two separate drawings (two boxes), edges in more than three directions or
 // fewer, edges that do not connect as a box's, too few corners to root the
