@@ -209,8 +209,8 @@ BoxSolution fitToStrokes(const std::vector<LabelledEdge>& edges, const std::map<
       sq += std::pow(d.x() * v.y() - d.y() * v.x(), 2);
     }
   }
-  if (lineRms) *lineRms = lineResiduals ? std::sqrt(sq / lineResiduals) : 0.0;
-  s.residualPx = lineRms ? *lineRms : 0.0;
+  s.residualPx = lineResiduals ? std::sqrt(sq / lineResiduals) : 0.0;
+  if (lineRms) *lineRms = s.residualPx;
   return s;
 }
 

@@ -38,6 +38,8 @@ TEST(Cli, BoxesInferReadsABoxDrawnAsStrokes) {
   EXPECT_EQ(j["hidden"], "D");
   EXPECT_FALSE(j["necker_ambiguous"].get<bool>());
   EXPECT_LT(j["line_residual_px"].get<double>(), 1.5);
+  // The Necker reversal is fitted to the same wobbly strokes: its own residual, not a blank.
+  EXPECT_GT(j["alternative"]["residual"].get<double>(), 0.05);
   sb::BoxSolution got;
   for (int row = 0; row < 3; ++row)
     for (int col = 0; col < 3; ++col) got.rotation(row, col) = j["rotation"][row][col].get<double>();
