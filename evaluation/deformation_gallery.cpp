@@ -46,7 +46,7 @@ std::vector<Camera> galleryCameras(const Session& session, int tile) {
 }
 
 cv::Mat deformationGallery(const std::vector<GalleryColumn>& columns, const Session& session, int tile,
-                           OffscreenRenderer& renderer) {
+                           OffscreenRenderer& renderer, const Sketch* wholeSketch) {
   if (columns.empty()) throw Error(ErrorCode::InvalidArgument, "a deformation gallery needs at least one mesh");
   const std::vector<Camera> cams = galleryCameras(session, tile);
   const int label = 28;
@@ -59,18 +59,21 @@ cv::Mat deformationGallery(const std::vector<GalleryColumn>& columns, const Sess
     for (std::size_t row = 0; row < cams.size(); ++row) {
       cv::Mat img = renderer.render(poly, cams[row]);
       if (img.channels() == 1) cv::cvtColor(img, img, cv::COLOR_GRAY2BGR);
-      if (col == 0 && row < 2) {
-        // The sketch over the template, mapped from the session camera into this one.
-        for (const auto& curve : session.curves) {
-          const auto& pts = session.sketch.strokes.at(static_cast<std::size_t>(curve.sketchStroke)).points;
+      if (row < 2 && (col == 0 || wholeSketch)) {
+        // The sketch, mapped from the session camera into this one.
+        const double depth = (session.camera.focalPoint - session.camera.position).norm();
+        auto draw = [&](const Stroke& stroke) {
           std::vector<cv::Point> line;
-          const double depth = (session.camera.focalPoint - session.camera.position).norm();
-          for (const auto& p : pts) {
+          for (const auto& p : stroke.points) {
             const Eigen::Vector2d q = cams[row].project(session.camera.unproject(p.position, depth));
             line.emplace_back(static_cast<int>(std::lround(q.x())), static_cast<int>(std::lround(q.y())));
           }
           cv::polylines(img, line, false, cv::Scalar(30, 30, 220), 1, cv::LINE_AA);
-        }
+        };
+        if (wholeSketch)
+          for (const auto& stroke : wholeSketch->strokes) draw(stroke);
+        else
+          for (const auto& curve : session.curves) draw(session.sketch.strokes.at(static_cast<std::size_t>(curve.sketchStroke)));
       }
       cv::rectangle(img, cv::Rect(0, 0, img.cols, img.rows), cv::Scalar(210, 210, 210), 1);
       img.copyTo(out(cv::Rect(static_cast<int>(col) * tile, label + static_cast<int>(row) * tile, tile, tile)));

@@ -27,9 +27,12 @@ struct GalleryColumn {
 std::vector<Camera> galleryCameras(const Session& session, int tile);
 
 // One BGR image: a row per camera of galleryCameras, a column per entry; the
-// sketch (red) is drawn over the first column in the first two rows. Needs an
+// session's sketch strokes (red) are drawn over the first column in the first
+// two rows. With `wholeSketch` (model from sketch, whose session keeps only the
+// matched pieces), every stroke the user drew is drawn over every column in
+// those rows instead, so each stage is seen against the whole drawing. Needs an
 // X display (OffscreenRenderer). Throws sb::Error for an empty column list.
 cv::Mat deformationGallery(const std::vector<GalleryColumn>& columns, const Session& session, int tile,
-                           OffscreenRenderer& renderer);
+                           OffscreenRenderer& renderer, const Sketch* wholeSketch = nullptr);
 
 } // namespace sb

@@ -70,6 +70,7 @@ json toJson(const Session& s) {
             {"joint_pairs", jointPairsToJson(s.jointPairs)}};
   if (!s.templateMesh.empty()) j["template"] = s.templateMesh;
   if (!s.boneScales.empty()) j["bone_scales"] = s.boneScales;
+  if (!s.boneLengths.empty()) j["bone_lengths"] = s.boneLengths;
   if (!s.warp.pairs.empty()) {
     json pairs = json::array();
     for (const WarpPair& p : s.warp.pairs) pairs.push_back({p.from.x(), p.from.y(), p.to.x(), p.to.y()});
@@ -97,15 +98,20 @@ Session sessionFromJson(const json& j) {
     if (!curves.is_array() || curves.empty()) throw Error(ErrorCode::InvalidSketch, "the session has no curves");
     s.curves = curvesFromJson(curves, s.sketch, "session.curves");
     s.jointPairs = jointPairsFromJson(j.value("joint_pairs", json::array()));
-    if (j.contains("bone_scales")) {
-      const json& bs = j.at("bone_scales");
-      if (!bs.is_object()) throw Error(ErrorCode::FileFormat, "bone_scales must be an object of bone name -> factor");
+    // Bone name -> factor maps (bone_scales: thickness; bone_lengths: length), validated alike.
+    auto factors = [&](const char* key, std::map<std::string, double>& into) {
+      if (!j.contains(key)) return;
+      const json& bs = j.at(key);
+      if (!bs.is_object()) throw Error(ErrorCode::FileFormat, std::string(key) + " must be an object of bone name -> factor");
       for (const auto& [name, v] : bs.items()) {
+        if (!v.is_number()) throw Error(ErrorCode::FileFormat, std::string(key) + ": bone " + name + " has factor " + v.dump() + " (expected a number)");
         const double f = v.get<double>();
-        if (!(f > 0.05 && f < 20)) throw Error(ErrorCode::FileFormat, "bone_scales: bone " + name + " has factor " + v.dump() + " (expected 0.05 to 20)");
-        s.boneScales[name] = f;
+        if (!(f > 0.05 && f < 20)) throw Error(ErrorCode::FileFormat, std::string(key) + ": bone " + name + " has factor " + v.dump() + " (expected 0.05 to 20)");
+        into[name] = f;
       }
-    }
+    };
+    factors("bone_scales", s.boneScales);
+    factors("bone_lengths", s.boneLengths);
     if (j.contains("silhouette_warp")) {
       const json& w = j.at("silhouette_warp");
       if (!w.is_object()) throw Error(ErrorCode::FileFormat, "silhouette_warp must be an object with grid_px, depth_exponent and pairs");

@@ -51,6 +51,9 @@ struct Session {
   // The skeleton step's thickening of each bone about its axis (factor of
   // the cross-section; model_from_sketch.h measures them on the sketch).
   std::map<std::string, double> boneScales;
+  // The skeleton step's lengthening of each bone along its axis (a limb
+  // drawn longer or shorter than the template's; alignBonesInView).
+  std::map<std::string, double> boneLengths;
   // Applied after the skeleton step, before the curves (replays model from sketch).
   SessionWarp warp;
 };

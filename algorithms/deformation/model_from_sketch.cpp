@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <set>
 
@@ -68,6 +69,28 @@ Sketch regionOutlineSketch(const cv::Mat& region, const Sketch& like) {
   throw Error(e.code(), "model from sketch: " + stage + ": " + e.what());
 }
 
+// The width of `region` across a line: the run of inside pixels along
+// `across` (unit) that holds `centre`, or failing that the nearest run within
+// `searchPx` of it (a bone drawn a little beside its limb). 0 when none.
+double regionRunAcross(const cv::Mat& region, const Eigen::Vector2d& centre, const Eigen::Vector2d& across, double searchPx) {
+  auto inside = [&](double s) {
+    const Eigen::Vector2d p = centre + s * across;
+    const int x = static_cast<int>(std::floor(p.x())), y = static_cast<int>(std::floor(p.y()));
+    return x >= 0 && y >= 0 && x < region.cols && y < region.rows && region.at<std::uint8_t>(y, x) != 0;
+  };
+  double seed = std::numeric_limits<double>::quiet_NaN();
+  for (double s = 0; s <= searchPx && std::isnan(seed); s += 0.5) {
+    if (inside(s)) seed = s;
+    else if (inside(-s)) seed = -s;
+  }
+  if (std::isnan(seed)) return 0.0;
+  const double limit = std::max(region.cols, region.rows);
+  double lo = seed, hi = seed;
+  while (hi - seed < limit && inside(hi + 0.5)) hi += 0.5;
+  while (seed - lo < limit && inside(lo - 0.5)) lo -= 0.5;
+  return hi - lo + 0.5;
+}
+
 } // namespace
 
 std::map<std::string, double> boneThicknessFromSketch(const TriMesh& mesh, const Rig& rig, const Session& session, const cv::Mat& region,
@@ -76,19 +99,21 @@ std::map<std::string, double> boneThicknessFromSketch(const TriMesh& mesh, const
   for (const auto& jp : session.jointPairs)
     for (const auto& j : session.sketch.joints)
       if (j.name == jp.sketchJoint) targets[jp.templateJoint] = j.position;
-  const std::vector<Eigen::Affine3d> T = alignBonesInView(rig.bones, session.camera, targets);
+  const std::vector<Eigen::Affine3d> T = alignBonesInView(rig.bones, session.camera, targets, session.boneLengths);
   Session posedOnly = session;
   posedOnly.boneScales.clear();
   const TriMesh posed = skeletonDeform(mesh, rig, posedOnly);
-  const cv::Mat mask = depthBuffer(posed, session.camera) < std::numeric_limits<float>::infinity();
-  if (mask.size() != region.size()) throw Error(ErrorCode::Internal, "bone thickness: the sketch region and the camera differ in size");
-  cv::Mat dtT, dtS;
-  cv::distanceTransform(mask, dtT, cv::DIST_L2, 3);
-  cv::distanceTransform(region, dtS, cv::DIST_L2, 3);
-  auto at = [](const cv::Mat& m, const Eigen::Vector2d& p) {
-    const int x = static_cast<int>(std::floor(p.x())), y = static_cast<int>(std::floor(p.y()));
-    return x >= 0 && y >= 0 && x < m.cols && y < m.rows ? static_cast<double>(m.at<float>(y, x)) : 0.0;
-  };
+  if (region.empty() || region.cols != session.camera.width || region.rows != session.camera.height)
+    throw Error(ErrorCode::Internal, "bone thickness: the sketch region and the camera differ in size");
+  // Each vertex belongs to the bone that weighs most on it; its projection in the sketch's view.
+  std::vector<std::vector<Eigen::Vector2d>> skinOf(rig.bones.size());
+  for (int v = 0; v < posed.vertexCount(); ++v) {
+    int best = -1;
+    double w = 0.5; // a vertex shared about evenly lies in a joint: it says nothing about either bone's width
+    for (SkinWeights::InnerIterator it(rig.weights, v); it; ++it)
+      if (it.value() > w) w = it.value(), best = static_cast<int>(it.col());
+    if (best >= 0) skinOf[static_cast<std::size_t>(best)].push_back(session.camera.project(posed.V.row(v).transpose()));
+  }
   // Small bones (fingers, toes, a jaw) keep their size: the sketch's region says nothing reliable about them.
   double lo = HUGE_VAL, hi = -HUGE_VAL;
   for (std::size_t b = 0; b < rig.bones.size(); ++b)
@@ -97,15 +122,31 @@ std::map<std::string, double> boneThicknessFromSketch(const TriMesh& mesh, const
       lo = std::min(lo, y), hi = std::max(hi, y);
     }
   const double minLength = std::max(6.0, params.minThickenedBoneShare * (hi - lo));
+  // Per bone, at five stations along it: the skin's width across the bone in
+  // the image (the spread of its own vertices, so that a limb lying against
+  // the body or another limb is not read as wide as both), against the
+  // sketch region's run across the same line through the skin's middle.
   std::vector<double> scale(rig.bones.size(), 1.0);
   for (std::size_t b = 0; b < rig.bones.size(); ++b) {
     const Eigen::Vector2d h = session.camera.project(T[b] * rig.bones[b].head), t = session.camera.project(T[b] * rig.bones[b].tail);
-    if ((t - h).norm() < minLength) continue; // small, or seen end-on: no width across it in the image
+    const double length = (t - h).norm();
+    if (length < minLength) continue; // small, or seen end-on: no width across it in the image
+    const Eigen::Vector2d along = (t - h) / length, across(-along.y(), along.x());
     std::vector<double> ratios;
     for (double f = 0.2; f <= 0.81; f += 0.15) {
-      const Eigen::Vector2d p = h + f * (t - h);
-      const double a = at(dtT, p), s = at(dtS, p);
-      if (a >= 2.0 && s >= 2.0) ratios.push_back(s / a);
+      std::vector<double> offsets;
+      for (const Eigen::Vector2d& p : skinOf[b])
+        if (std::abs((p - h).dot(along) / length - f) < 0.075) offsets.push_back((p - h).dot(across));
+      if (offsets.size() < 6) continue;
+      std::sort(offsets.begin(), offsets.end());
+      const double a = offsets[offsets.size() / 50], z = offsets[offsets.size() - 1 - offsets.size() / 50];
+      const double skinWidth = z - a;
+      if (skinWidth < 4.0) continue;
+      const Eigen::Vector2d middle = h + f * (t - h) + 0.5 * (a + z) * across;
+      const double drawn = regionRunAcross(region, middle, across, 0.5 * skinWidth);
+      // A run far wider than any thickening crosses into another part (an
+      // arm drawn against the body, legs drawn as one): it says nothing.
+      if (drawn >= 2.0 && drawn <= 1.25 * params.maxThickening * skinWidth) ratios.push_back(drawn / skinWidth);
     }
     if (ratios.size() < 3) continue;
     std::nth_element(ratios.begin(), ratios.begin() + static_cast<std::ptrdiff_t>(ratios.size() / 2), ratios.end());
@@ -198,11 +239,24 @@ ModelFromSketchResult modelFromSketch(const TriMesh& mesh, const Rig* rig, const
     t.restart();
     try {
       // The skeleton of the region the strokes enclose, its gaps already bridged.
-      r.limbs = pairLimbs(sketchSkeleton(regionOutlineSketch(r.region, sketch), params.sketchSkeleton), r.rig.bones, session.camera, params.pairing);
+      // Half widths of the sketch's region and of the template's projection, for the limbs' reach.
+      cv::Mat toSketchBorder, toTemplateBorder;
+      cv::distanceTransform(r.region, toSketchBorder, cv::DIST_L2, 3);
+      cv::distanceTransform(depthBuffer(mesh, session.camera) < std::numeric_limits<float>::infinity(), toTemplateBorder, cv::DIST_L2, 3);
+      auto radiusIn = [](const cv::Mat& dt) {
+        return [&dt](const Eigen::Vector2d& p) {
+          const int x = std::clamp(static_cast<int>(std::floor(p.x())), 0, dt.cols - 1), y = std::clamp(static_cast<int>(std::floor(p.y())), 0, dt.rows - 1);
+          return static_cast<double>(dt.at<float>(y, x));
+        };
+      };
+      const LimbRadii radii{radiusIn(toSketchBorder), radiusIn(toTemplateBorder)};
+      r.limbs = pairLimbs(sketchSkeleton(regionOutlineSketch(r.region, sketch), params.sketchSkeleton), r.rig.bones, session.camera, params.pairing,
+                          &radii);
       if (r.limbs.pairs.empty())
         throw Error(ErrorCode::InvalidSketch, "no limb of the sketch's skeleton pairs with a limb of the template's (draw the character in the template's view)");
       session.sketch.joints = r.limbs.sketchJoints;
       session.jointPairs = r.limbs.jointPairs;
+      session.boneLengths = r.limbs.boneLengths;
       if (params.thickenBones) session.boneScales = boneThicknessFromSketch(mesh, r.rig, session, r.region, params);
       r.skinned = skeletonDeform(mesh, r.rig, session);
       // Thickening release: neighbouring bones thickened about different
@@ -310,6 +364,7 @@ ModelFromSketchResult modelFromSketch(const TriMesh& mesh, const Rig* rig, const
     curvesOnly.curves = matching.curves;
     curvesOnly.jointPairs.clear();
     curvesOnly.boneScales.clear();
+    curvesOnly.boneLengths.clear();
     curvesOnly.warp = {};
     TemplateDeformationResult attempt;
     try {
@@ -378,8 +433,10 @@ const ParamSchema<ModelFromSketchParams>& modelFromSketchSchema() {
               "limb segments turning less are left as they are")
         .real("LimbMaxCost", "Largest limb-pair cost", +[](P& p) -> double& { return p.pairing.maxCost; }, 0, 10, "",
               "limb pairs costing more (end distance / height + direction term) are not made")
+        .real("LimbMaxLengthFactor", "Limb length factor at most", +[](P& p) -> double& { return p.pairing.maxLengthFactor; }, 1, 3, "x",
+              "a limb is lengthened or shortened to the sketch limb's reach by at most this factor; 1 keeps the lengths")
         .flag("ThickenBones", "Thicken bones", +[](P& p) -> bool& { return p.thickenBones; },
-              "scale each bone about its axis by the sketch region's inscribed radius over the template's")
+              "scale each bone about its axis by the sketch region's width across it over its own skin's")
         .real("MinThickening", "Thickening at least", +[](P& p) -> double& { return p.minThickening; }, 0.1, 1, "x",
               "the smallest bone scale")
         .real("MaxThickening", "Thickening at most", +[](P& p) -> double& { return p.maxThickening; }, 1, 10, "x",

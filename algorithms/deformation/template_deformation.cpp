@@ -160,7 +160,7 @@ TriMesh skeletonDeform(const TriMesh& mesh, const Rig& rig, const Session& sessi
       throw Error(ErrorCode::InvalidSketch, "joint pair names sketch joint '" + jp.sketchJoint + "', which the sketch lacks");
     targets[jp.templateJoint] = it->position;
   }
-  std::vector<Eigen::Affine3d> transforms = alignBonesInView(rig.bones, session.camera, targets);
+  std::vector<Eigen::Affine3d> transforms = alignBonesInView(rig.bones, session.camera, targets, session.boneLengths);
   // Thickening about each bone's rest axis, applied before its pose (not inherited by children).
   for (const auto& [name, factor] : session.boneScales) {
     const auto it = std::find_if(rig.bones.begin(), rig.bones.end(), [&](const Bone& b) { return b.name == name; });
@@ -175,7 +175,7 @@ TriMesh skeletonDeform(const TriMesh& mesh, const Rig& rig, const Session& sessi
 }
 
 bool prepareSkeletonStep(const TriMesh& mesh, const Rig* rig, bool automaticJoints, Session& session, Rig& rigOut) {
-  if (session.jointPairs.empty() && session.boneScales.empty() && !automaticJoints) return false;
+  if (session.jointPairs.empty() && session.boneScales.empty() && session.boneLengths.empty() && !automaticJoints) return false;
   if (!rig) rigOut = curveSkeletonRig(mesh);
   if (automaticJoints) session = withAutomaticJointPairs(session, rig ? rig->bones : rigOut.bones);
   return true;

@@ -217,7 +217,8 @@ std::vector<Limb> rigLimbs(const std::vector<Bone>& bones, const Camera& camera,
   return out;
 }
 
-LimbPairing pairLimbs(const SketchSkeleton& sketch, const std::vector<Bone>& bones, const Camera& camera, const LimbPairingParams& params) {
+LimbPairing pairLimbs(const SketchSkeleton& sketch, const std::vector<Bone>& bones, const Camera& camera, const LimbPairingParams& params,
+                      const LimbRadii* radii) {
   if (bones.empty()) throw Error(ErrorCode::InvalidArgument, "limb pairing: the template has no bones");
   LimbPairing out;
   out.rig = rigLimbs(bones, camera, params.significantShare);
@@ -261,6 +262,7 @@ LimbPairing pairLimbs(const SketchSkeleton& sketch, const std::vector<Bone>& bon
     sl.erase(sl.begin(), sl.begin() + static_cast<std::ptrdiff_t>(from));
     const Eigen::Vector2d ds = sl.back() - sl.front(), dr = rl.path.back() - pivot0;
     out.turnDeg.push_back(ds.norm() > 0 && dr.norm() > 0 ? angleDeg(dr, ds) : 0.0);
+    out.lengthFactor.push_back(1.0);
     if (segments.empty()) continue;
     // Arc length of the rig limb from the first pivot to each path point.
     std::vector<double> run(rl.path.size(), 0.0);
@@ -271,6 +273,42 @@ LimbPairing pairLimbs(const SketchSkeleton& sketch, const std::vector<Bone>& bon
     // will: each segment turns about its pivot so that its end lands on the
     // sketch limb at the same share of length; everything beyond turns with it.
     std::vector<Eigen::Vector2d> P = rl.path;
+    // The limb's scale: from the pivot on, reaching as far as the sketch limb.
+    if (radii && radii->sketch && radii->rig && params.maxLengthFactor > 1.0) {
+      auto tip = [&](const std::vector<Eigen::Vector2d>& path, double radius) {
+        const Eigen::Vector2d dir = path.back() - along(path, 0.9);
+        return dir.norm() > 1e-9 ? Eigen::Vector2d(path.back() + radius * dir.normalized()) : path.back();
+      };
+      const double reachSketch = (tip(sl, radii->sketch(sl.back())) - pivot0).norm();
+      const double reachRig = (tip(rl.path, radii->rig(rl.path.back())) - pivot0).norm();
+      // The long bones of the chain from the pivot take the difference (a
+      // hand and its fingers are carried, not stretched).
+      const std::size_t a0 = static_cast<std::size_t>(segments.front().first);
+      std::vector<char> stretch(rl.bones.size(), 0);
+      double stretched = 0;
+      for (std::size_t k = a0; k < rl.bones.size(); ++k) {
+        const double len = (rl.path[k + 1] - rl.path[k]).norm();
+        if (len >= params.minStretchedBoneShare * reachRig) stretch[k] = 1, stretched += len;
+      }
+      // The reaches are measured to about a tenth (where a medial axis ends
+      // in a round tip, which bone ends a rig's limb): the first
+      // minLengthChange of the difference is left to the silhouette warp and
+      // the final deformation, the rest is stretched.
+      const double asked = stretched > 1e-9 ? (reachSketch - reachRig) / stretched : 0.0;
+      const double kept = std::copysign(std::max(0.0, std::abs(asked) - params.minLengthChange), asked);
+      const double f = std::clamp(1.0 + kept, 1.0 / params.maxLengthFactor, params.maxLengthFactor);
+      if (f != 1.0) {
+        Eigen::Vector2d shift = Eigen::Vector2d::Zero();
+        for (std::size_t k = a0; k < rl.bones.size(); ++k) {
+          if (stretch[k]) {
+            shift += (f - 1.0) * (rl.path[k + 1] - rl.path[k]);
+            out.boneLengths[bones[static_cast<std::size_t>(rl.bones[k])].name] = f;
+          }
+          P[k + 1] += shift;
+        }
+        out.lengthFactor.back() = f;
+      }
+    }
     // A base run that stays (a clavicle) follows a big turn of the first
     // segment by a third of the turn beyond baseFollowFromDeg: the
     // scapulohumeral rhythm (the shoulder rises as the arm goes up).

@@ -28,7 +28,19 @@
 //    position of the segment's first bone's tail is that bone's target
 //    (alignBonesInView turns it there, and the bones after it follow).
 //    Aiming every bone at the medial axis instead zig-zags the chain along
-//    the axis's wobble and folds the skin at each joint.
+//    the axis's wobble and folds the skin at each joint;
+//  - the scale of the thesis's alignment, per limb (when the caller gives
+//    LimbRadii): a paired rig limb is lengthened or shortened, from its
+//    first pivot on, so that its reach matches the sketch limb's, within
+//    maxLengthFactor. A reach is the straight distance from the rig limb's
+//    pivot to the limb's tip: the end of the path carried on by the part's
+//    half width there (a medial axis, and a curve skeleton, stop that short
+//    of the drawn or modelled tip). Chords, not path lengths: a sketch's
+//    medial axis and a rig branch at different places (a sketch's legs at
+//    the crotch, a rig's at the pelvis). The chain's long bones below the
+//    pivot take the difference alike (LimbPairing::boneLengths, for
+//    alignBonesInView); a hand, its fingers, a foot are carried along.
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -58,6 +70,13 @@ struct LimbPairingParams {
   // scapulohumeral rhythm: about one degree of shoulder girdle for two at the shoulder joint past the first
   // 30 degrees of abduction). 0: the base never turns.
   double baseFollowShare = 1.0 / 3.0, baseFollowFromDeg = 30.0;
+  // A limb is lengthened or shortened by at most this factor (or its
+  // inverse) to the sketch limb's reach; 1: limbs keep their length. The
+  // first minLengthChange of the asked change (a share of the stretched
+  // bones' length) is left to the warp and the final deformation.
+  // Only the chain's bones at least minStretchedBoneShare of the rig limb's
+  // reach long are stretched (the upper arm and forearm; not a hand).
+  double maxLengthFactor = 1.4, minLengthChange = 0.1, minStretchedBoneShare = 0.12;
 };
 
 struct Limb {
@@ -83,13 +102,21 @@ struct LimbPairing {
   std::vector<Limb> sketch, rig;
   std::vector<std::pair<int, int>> pairs; // (sketch limb, rig limb)
   std::vector<double> turnDeg;            // per pair: the angle between the limbs' directions (from the first pivot)
+  std::vector<double> lengthFactor;       // per pair: the factor the rig limb is lengthened by (1: kept)
+  BoneLengths boneLengths;                // the factors per bone (alignBonesInView)
   std::vector<SketchPoint> sketchJoints;  // the targets, named "limbK.J"
   std::vector<JointPair> jointPairs;      // "BONE:tail" <-> "limbK.J"
 };
 
+// The half widths (px) of the sketch's region and of the template's
+// projection at a pixel, for the limbs' reach.
+struct LimbRadii {
+  std::function<double(const Eigen::Vector2d&)> sketch, rig;
+};
+
 // Throws sb::Error (InvalidSketch) when the sketch skeleton has no limb, or
-// (InvalidArgument) when the rig has none.
+// (InvalidArgument) when the rig has none. Without `radii` limbs keep their length.
 LimbPairing pairLimbs(const SketchSkeleton& sketch, const std::vector<Bone>& bones, const Camera& camera,
-                      const LimbPairingParams& params = {});
+                      const LimbPairingParams& params = {}, const LimbRadii* radii = nullptr);
 
 } // namespace sb

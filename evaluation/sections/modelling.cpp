@@ -101,6 +101,7 @@ SectionResult modellingSection(const ReportContext& ctx) {
   struct Shown {
     std::string name;
     Session session;
+    Sketch sketch; // every stroke drawn, shown over each column
     std::vector<GalleryColumn> columns;
   };
   std::vector<Shown> gallery;
@@ -182,7 +183,7 @@ SectionResult modellingSection(const ReportContext& ctx) {
       }
       t.addRow(row);
     }
-    if (!columns.empty() && gallery.size() < (ctx.quick ? 1u : 4u) && i % 4 == 0) gallery.push_back({e.recipe.name, shownSession, columns});
+    if (!columns.empty() && gallery.size() < (ctx.quick ? 1u : 4u) && i % 4 == 0) gallery.push_back({e.recipe.name, shownSession, sketch, columns});
   }
 
   // Per method: the success rate and the typical figures.
@@ -257,8 +258,8 @@ SectionResult modellingSection(const ReportContext& ctx) {
   if (!gallery.empty() && hasDisplay()) {
     OffscreenRenderer renderer;
     for (const Shown& g : gallery)
-      out.images.push_back({deformationGallery(g.columns, g.session, ctx.quick ? 200 : 240, renderer), "modelling_gallery_" + g.name + ".png",
-                            g.name + ": the template with the sketch's silhouette pieces (red), after the skeleton step and the silhouette warp, then MVC, LME "
+      out.images.push_back({deformationGallery(g.columns, g.session, ctx.quick ? 200 : 240, renderer, &g.sketch), "modelling_gallery_" + g.name + ".png",
+                            g.name + ": the sketch (red) over the template, after the skeleton step and the silhouette warp, then MVC, LME "
                                      "and ARAP; rows: the fitted view, close up, from the side."});
   }
   out.tables.push_back(std::move(s));

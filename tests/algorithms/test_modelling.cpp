@@ -272,6 +272,40 @@ TEST(LimbPairing, RaisedArmsPairWithTheRigsArmsAndTurnThem) {
   EXPECT_EQ(p.turnDeg.size(), p.pairs.size());
 }
 
+TEST(LimbPairing, ALimbDrawnLongerIsLengthenedByTheDifferenceBeyondTheDeadBand) {
+  // One arm straight out sideways from the junction, 1 unit long; the sketch's arm 1.5 units.
+  const std::vector<Bone> bones = {{"spine", -1, {0, -1, 0}, {0, 1, 0}},
+                                   {"arm.L", 0, {0, 1, 0}, {-1, 1, 0}},
+                                   {"arm.R", 0, {0, 1, 0}, {1, 1, 0}},
+                                   {"head", 0, {0, 1, 0}, {0, 1.5, 0}}};
+  const Camera cam = cameraForView({0, 0}, Eigen::Vector3d(0, 0.25, 0), 2.0, 400);
+  const double ppu = (cam.project({1, 0, 0}) - cam.project({0, 0, 0})).norm(); // px per unit
+  SketchSkeleton sk;
+  const Eigen::Vector2d j = cam.project({0, 1, 0});
+  sk.joints = {j, cam.project({-1.5, 1, 0}), cam.project({1, 1, 0}), cam.project({0, 1.5, 0}), cam.project({0, -1, 0})};
+  sk.jointDegree = {4, 1, 1, 1, 1};
+  sk.jointRadius = {5, 5, 5, 5, 5};
+  for (int e = 1; e <= 4; ++e) {
+    sk.bones.emplace_back(0, e);
+    sk.branches.push_back({j, 0.5 * (j + sk.joints[static_cast<std::size_t>(e)]), sk.joints[static_cast<std::size_t>(e)]});
+  }
+  // Both tips lie at their path's end (no half width beyond it).
+  const LimbRadii radii{[](const Eigen::Vector2d&) { return 0.0; }, [](const Eigen::Vector2d&) { return 0.0; }};
+  LimbPairingParams params;
+  const LimbPairing p = pairLimbs(sk, bones, cam, params, &radii);
+  // Asked: +0.5 of the bone's length; the first 0.1 is left to the warp: 1.4.
+  ASSERT_EQ(p.boneLengths.count("arm.L"), 1u);
+  EXPECT_NEAR(p.boneLengths.at("arm.L"), 1.4, 0.02);
+  EXPECT_EQ(p.boneLengths.count("arm.R"), 0u); // drawn as long as the rig's
+  EXPECT_EQ(p.boneLengths.count("head"), 0u);
+  const auto T = alignBonesInView(bones, cam, limbTargets(p), p.boneLengths);
+  EXPECT_LT((cam.project(T[1] * bones[1].tail) - cam.project({-1.4, 1, 0})).norm(), 0.02 * ppu);
+  // Without radii (or with maxLengthFactor 1) limbs keep their length.
+  EXPECT_TRUE(pairLimbs(sk, bones, cam, params).boneLengths.empty());
+  params.maxLengthFactor = 1.0;
+  EXPECT_TRUE(pairLimbs(sk, bones, cam, params, &radii).boneLengths.empty());
+}
+
 TEST(LimbSegments, AClavicleStaysAndAStraightArmBendsAtItsMiddleJoint) {
   // A clavicle sideways, then four bones straight down: 10 + 4 x 20 px.
   Limb arm;
@@ -380,6 +414,55 @@ TEST(BoneThickening, ScalesAcrossTheAxisAndKeepsTheAxis) {
   EXPECT_LT((t * Eigen::Vector3d(5, 0, -1) - Eigen::Vector3d(5, 0, -2)).norm(), 1e-12);
 }
 
+namespace {
+// A square tube around the y axis (half width 0.1, from y = -1 to 1), one bone along it weighing 1 on every vertex.
+TriMesh boneTube(double x, Rig& rig, const std::string& name) {
+  TriMesh m;
+  const int rings = 41;
+  m.V.resize(4 * rings, 3);
+  for (int r = 0; r < rings; ++r) {
+    const double y = -1.0 + 2.0 * r / (rings - 1);
+    m.V.row(4 * r) << x - 0.1, y, -0.1;
+    m.V.row(4 * r + 1) << x + 0.1, y, -0.1;
+    m.V.row(4 * r + 2) << x + 0.1, y, 0.1;
+    m.V.row(4 * r + 3) << x - 0.1, y, 0.1;
+  }
+  m.F.resize(8 * (rings - 1), 3);
+  for (int r = 0; r + 1 < rings; ++r)
+    for (int k = 0; k < 4; ++k) {
+      const int a = 4 * r + k, b = 4 * r + (k + 1) % 4, c = b + 4, d = a + 4;
+      m.F.row(8 * r + 2 * k) << a, b, c;
+      m.F.row(8 * r + 2 * k + 1) << a, c, d;
+    }
+  rig.bones.push_back({name, -1, {x, -1, 0}, {x, 1, 0}});
+  return m;
+}
+} // namespace
+
+TEST(BoneThickening, TheRegionsWidthAcrossTheBoneOverItsSkinsWidth) {
+  Rig rig;
+  const TriMesh tube = boneTube(0.0, rig, "shin");
+  std::vector<Eigen::Triplet<double>> w;
+  for (int v = 0; v < tube.vertexCount(); ++v) w.emplace_back(v, 0, 1.0);
+  rig.weights.resize(tube.vertexCount(), 1);
+  rig.weights.setFromTriplets(w.begin(), w.end());
+  Session session;
+  session.camera = frontCamera(200);
+  const double skin = 0.2 * (session.camera.project({1, 0, 0}) - session.camera.project({0, 0, 0})).norm(); // about 15 px
+  const double cx = session.camera.project({0, 0, 0}).x();
+  // Drawn 1.5 times as wide, 3 px to one side of the bone (the run through the skin's middle counts).
+  const cv::Mat wide = filledBox(200, std::round(cx + 3 - 0.75 * skin), 0, std::round(cx + 3 + 0.75 * skin) - 1, 199);
+  auto scales = boneThicknessFromSketch(tube, rig, session, wide);
+  ASSERT_EQ(scales.count("shin"), 1u);
+  EXPECT_NEAR(scales.at("shin"), 1.5, 0.1);
+  // Drawn as one with a neighbouring part (a run five times the skin): not measured, not thickened.
+  const cv::Mat merged = filledBox(200, std::round(cx - 2.5 * skin), 0, std::round(cx + 2.5 * skin), 199);
+  EXPECT_EQ(boneThicknessFromSketch(tube, rig, session, merged).count("shin"), 0u);
+  // Drawn as thin: 0.75 at least.
+  const cv::Mat thin = filledBox(200, cx - 3, 0, cx + 3 - 1, 199);
+  EXPECT_NEAR(boneThicknessFromSketch(tube, rig, session, thin).at("shin"), 0.75, 1e-9);
+}
+
 TEST(BoneThickening, SessionsKeepTheirBoneScalesAndRefuseBadOnes) {
   Session s;
   s.sketch.strokes = {line({0, 0}, {10, 10})};
@@ -391,6 +474,13 @@ TEST(BoneThickening, SessionsKeepTheirBoneScalesAndRefuseBadOnes) {
   EXPECT_EQ(back.boneScales, s.boneScales);
   nlohmann::json j = toJson(s);
   j["bone_scales"]["spine"] = -1.0;
+  EXPECT_THROW(sessionFromJson(j), Error);
+  s.boneLengths = {{"upperarm.L", 1.25}};
+  EXPECT_EQ(sessionFromJson(toJson(s)).boneLengths, s.boneLengths);
+  j = toJson(s);
+  j["bone_lengths"]["upperarm.L"] = "long";
+  EXPECT_THROW(sessionFromJson(j), Error);
+  j["bone_lengths"]["upperarm.L"] = 30.0;
   EXPECT_THROW(sessionFromJson(j), Error);
 }
 

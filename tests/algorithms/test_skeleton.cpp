@@ -61,6 +61,24 @@ TEST(Skeleton, AChildTurnsAboutItsHeadAndChildrenFollowTheirParents) {
   EXPECT_LT((T[1] * bones[1].tail - Eigen::Vector3d(2.5, 0.25, 0)).norm(), 1e-9);
 }
 
+TEST(Skeleton, AStretchedBoneCarriesItsChildrenAndKeepsItsAim) {
+  const Camera cam = cameraForView({0, 0}, Eigen::Vector3d(1, 0, 0), 2.0, 512);
+  const auto bones = arm();
+  // The upper arm 1.5 times as long: the forearm's head rides to x = 1.5, the forearm keeps its length.
+  auto T = alignBonesInView(bones, cam, {}, {{"upper", 1.5}});
+  EXPECT_LT((T[0] * bones[0].tail - Eigen::Vector3d(1.5, 0, 0)).norm(), 1e-9);
+  EXPECT_LT((T[0] * Eigen::Vector3d(0.5, 0.2, 0) - Eigen::Vector3d(0.75, 0.2, 0)).norm(), 1e-9); // across the axis: unchanged
+  EXPECT_LT((T[1] * bones[1].head - Eigen::Vector3d(1.5, 0, 0)).norm(), 1e-9);
+  EXPECT_LT((T[1] * bones[1].tail - Eigen::Vector3d(2.5, 0, 0)).norm(), 1e-9);
+  // Stretched and turned down: the tail lies 1.5 below the shoulder, the forearm hangs on from there.
+  T = alignBonesInView(bones, cam, {{"upper:tail", cam.project({0, -1, 0})}}, {{"upper", 1.5}});
+  EXPECT_LT((T[0] * bones[0].tail - Eigen::Vector3d(0, -1.5, 0)).norm(), 1e-9);
+  EXPECT_LT((T[1] * bones[1].tail - Eigen::Vector3d(0, -2.5, 0)).norm(), 1e-9);
+  // Unknown bones and absurd factors are refused.
+  EXPECT_THROW(alignBonesInView(bones, cam, {}, {{"elbow", 1.2}}), Error);
+  EXPECT_THROW(alignBonesInView(bones, cam, {}, {{"upper", 0.0}}), Error);
+}
+
 TEST(Skeleton, UnknownJointsAndCyclesAreRefused) {
   const Camera cam = cameraForView({0, 0}, Eigen::Vector3d::Zero(), 2.0, 512);
   EXPECT_THROW(alignBonesInView(arm(), cam, {{"elbow", {1, 1}}}), Error);

@@ -50,7 +50,7 @@ struct TemplatePipelineOptions {
 // proposed automatically): then the template needs a rig (vtkSbSkeletonDeform builds the curve-skeleton
 // one when it is given none; the CLI and Python take it from the rig cache).
 inline bool skeletonStepSkins(const Session& session, bool automaticJoints) {
-  return !session.jointPairs.empty() || !session.boneScales.empty() || automaticJoints;
+  return !session.jointPairs.empty() || !session.boneScales.empty() || !session.boneLengths.empty() || automaticJoints;
 }
 
 TemplatePipelineRun runTemplatePipeline(const TriMesh& mesh, const Session& session,

@@ -195,7 +195,7 @@ bool ModelCommands::run(int& status) {
   if (!o.gallery.empty()) {
     requireDisplay("sketchbench model --gallery");
     OffscreenRenderer renderer;
-    writeImage(o.gallery, deformationGallery({{"template", mesh}, {"skeleton step", r.skinned}, {"silhouette warp", r.warped}, {o.method, r.mesh}}, session, 360, renderer));
+    writeImage(o.gallery, deformationGallery({{"template", mesh}, {"skeleton step", r.skinned}, {"silhouette warp", r.warped}, {o.method, r.mesh}}, session, 360, renderer, &sketch));
   }
   ojson pairs = ojson::array();
   for (const auto& jp : session.jointPairs) pairs.push_back({jp.templateJoint, jp.sketchJoint});
@@ -204,7 +204,8 @@ bool ModelCommands::run(int& status) {
     const auto& [s, t] = r.limbs.pairs[k];
     ojson bones = ojson::array();
     for (int b : r.limbs.rig[static_cast<std::size_t>(t)].bones) bones.push_back(r.rig.bones[static_cast<std::size_t>(b)].name);
-    limbs.push_back({{"sketch_limb", s}, {"rig_bones", bones}, {"turn_deg", k < r.limbs.turnDeg.size() ? r.limbs.turnDeg[k] : 0.0}});
+    limbs.push_back({{"sketch_limb", s}, {"rig_bones", bones}, {"turn_deg", k < r.limbs.turnDeg.size() ? r.limbs.turnDeg[k] : 0.0},
+                     {"length_factor", k < r.limbs.lengthFactor.size() ? r.limbs.lengthFactor[k] : 1.0}});
   }
   ojson scales = ojson::object();
   for (const auto& [bone, sc] : session.boneScales) scales[bone] = sc;
