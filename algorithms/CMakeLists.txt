@@ -34,6 +34,7 @@ sb_library(sb_algorithms
     deformation/template_deformation.cpp
     deformation/model_from_sketch.cpp
     deformation/silhouette_warp.cpp
+    deformation/fold_relaxation.cpp
     correspondence/outline_matching.cpp
     core/session.cpp
     boxes/box_inference.cpp

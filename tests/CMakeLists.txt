@@ -15,6 +15,7 @@ add_executable(sb_unit_tests
   algorithms/test_correspondence.cpp
   algorithms/test_skeleton.cpp
   algorithms/test_modelling.cpp
+  algorithms/test_fold_relaxation.cpp
   algorithms/test_silhouette_warp.cpp
   algorithms/test_skin_weights.cpp
   algorithms/test_boxes.cpp

@@ -144,9 +144,10 @@ std::map<std::string, double> boneThicknessFromSketch(const TriMesh& mesh, const
       if (skinWidth < 4.0) continue;
       const Eigen::Vector2d middle = h + f * (t - h) + 0.5 * (a + z) * across;
       const double drawn = regionRunAcross(region, middle, across, 0.5 * skinWidth);
-      // A run far wider than any thickening crosses into another part (an
-      // arm drawn against the body, legs drawn as one): it says nothing.
-      if (drawn >= 2.0 && drawn <= 1.25 * params.maxThickening * skinWidth) ratios.push_back(drawn / skinWidth);
+      // A run wider than any thickening (parts drawn as one: Homer's legs
+      // and belly) clamps at the largest; leaving such stations out measured
+      // worse on the sketch set (the CGAL sketches' fit 8-16 -> 15-21 px).
+      if (drawn >= 2.0) ratios.push_back(drawn / skinWidth);
     }
     if (ratios.size() < 3) continue;
     std::nth_element(ratios.begin(), ratios.begin() + static_cast<std::ptrdiff_t>(ratios.size() / 2), ratios.end());

@@ -109,8 +109,6 @@ struct ModelFromSketchResult {
 // the sketch region's run across the bone through the middle of the bone's
 // own skin (the vertices it weighs most on), over that skin's width across
 // it; the median, clamped, then averaged with the parent's and children's.
-// A run wider than 1.25 x maxThickening times the skin crosses into
-// another part (an arm drawn against the body) and is not counted.
 std::map<std::string, double> boneThicknessFromSketch(const TriMesh& mesh, const Rig& rig, const Session& session, const cv::Mat& region,
                                                       const ModelFromSketchParams& params = {});
 

@@ -8,6 +8,7 @@
 #include "algorithms/core/error.h"
 #include "algorithms/core/mesh_topology.h"
 #include "algorithms/core/timer.h"
+#include "algorithms/deformation/fold_relaxation.h"
 #include "algorithms/skeleton/joint_pairing.h"
 #include "algorithms/skeleton/skin_weights.h"
 
@@ -171,6 +172,8 @@ TriMesh skeletonDeform(const TriMesh& mesh, const Rig& rig, const Session& sessi
   TriMesh out = mesh;
   out.V = linearBlendSkinning(mesh.V, rig.weights, transforms);
   out.N.resize(0, 3);
+  // The skin the blend turned over (a groin as the legs close, an armpit) is relaxed (fold_relaxation.h).
+  relaxFolds(out, mesh, skinnedFrames(mesh, rig.weights, transforms));
   return out;
 }
 

@@ -251,7 +251,25 @@ LimbPairing pairLimbs(const SketchSkeleton& sketch, const std::vector<Bone>& bon
   for (const auto& [s, r] : out.pairs) {
     const Limb& rl = out.rig[static_cast<std::size_t>(r)];
     const Limb& whole = out.sketch[static_cast<std::size_t>(s)];
-    const std::vector<LimbSegment> segments = limbSegments(rl, params);
+    std::vector<LimbSegment> segments = limbSegments(rl, params);
+    // Twin limbs: another rig limb leaves the same junction the same way (a
+    // curve skeleton's legs from the pelvis). Turned about the shared
+    // junction, the two would sweep their inner skin through each other (the
+    // crotch turns over as the legs close); the first bone stays instead, as
+    // a hip bone does, and the limb turns about its tail.
+    if (!segments.empty() && segments.front().first == 0 && (segments.front().last > 0 || segments.size() > 1)) {
+      const Eigen::Vector2d d = rl.path.back() - rl.path.front();
+      for (std::size_t o = 0; o < out.rig.size(); ++o) {
+        const Limb& other = out.rig[o];
+        if (o == static_cast<std::size_t>(r) || other.path.size() < 2 || (other.path.front() - rl.path.front()).norm() > 2.0) continue;
+        const Eigen::Vector2d e = other.path.back() - other.path.front();
+        if (d.norm() > 0 && e.norm() > 0 && angleDeg(d, e) < params.twinLimbDeg) {
+          if (segments.front().last > 0) segments.front().first = 1;
+          else segments.erase(segments.begin()); // a segment of the first bone alone: it stays
+          break;
+        }
+      }
+    }
     // The sketch limb from where it passes the first turned segment's pivot:
     // a sketch's arm runs from the chest's junction, a rig's from the shoulder.
     const Eigen::Vector2d pivot0 = rl.path[static_cast<std::size_t>(segments.empty() ? 0 : segments.front().first)];

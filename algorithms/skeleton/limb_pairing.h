@@ -70,6 +70,9 @@ struct LimbPairingParams {
   // scapulohumeral rhythm: about one degree of shoulder girdle for two at the shoulder joint past the first
   // 30 degrees of abduction). 0: the base never turns.
   double baseFollowShare = 1.0 / 3.0, baseFollowFromDeg = 30.0;
+  // Rig limbs leaving one junction within this angle of each other (a curve
+  // skeleton's legs) keep their first bone still and turn about its tail.
+  double twinLimbDeg = 60.0;
   // A limb is lengthened or shortened by at most this factor (or its
   // inverse) to the sketch limb's reach; 1: limbs keep their length. The
   // first minLengthChange of the asked change (a share of the stretched

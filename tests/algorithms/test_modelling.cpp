@@ -306,6 +306,43 @@ TEST(LimbPairing, ALimbDrawnLongerIsLengthenedByTheDifferenceBeyondTheDeadBand) 
   EXPECT_TRUE(pairLimbs(sk, bones, cam, params, &radii).boneLengths.empty());
 }
 
+TEST(LimbPairing, TwinLegsFromOneJunctionTurnAboutTheirFirstBonesTail) {
+  // A curve skeleton's legs: a spine down to the pelvis junction, each leg a hip-to-thigh bone and a shin, spread.
+  const std::vector<Bone> bones = {{"spine", -1, {0, 1, 0}, {0, 0, 0}},
+                                   {"thighL", 0, {0, 0, 0}, {-0.3, -0.5, 0}}, {"shinL", 1, {-0.3, -0.5, 0}, {-0.5, -1.5, 0}},
+                                   {"thighR", 0, {0, 0, 0}, {0.3, -0.5, 0}},  {"shinR", 3, {0.3, -0.5, 0}, {0.5, -1.5, 0}}};
+  const Camera cam = cameraForView({0, 0}, Eigen::Vector3d(0, -0.25, 0), 2.0, 400);
+  // The sketch's legs closed: straight down from the junction.
+  SketchSkeleton sk;
+  const Eigen::Vector2d j = cam.project({0, 0, 0});
+  sk.joints = {j, cam.project({-0.1, -1.5, 0}), cam.project({0.1, -1.5, 0}), cam.project({0, 1, 0})};
+  sk.jointDegree = {3, 1, 1, 1};
+  sk.jointRadius = {5, 5, 5, 5};
+  for (int e = 1; e <= 3; ++e) {
+    sk.bones.emplace_back(0, e);
+    sk.branches.push_back({j, 0.5 * (j + sk.joints[static_cast<std::size_t>(e)]), sk.joints[static_cast<std::size_t>(e)]});
+  }
+  auto named = [](const LimbPairing& p, const std::string& joint) {
+    for (const auto& jp : p.jointPairs)
+      if (jp.templateJoint == joint) return true;
+    return false;
+  };
+  const LimbPairing twins = pairLimbs(sk, bones, cam);
+  EXPECT_TRUE(named(twins, "shinL:tail"));
+  EXPECT_TRUE(named(twins, "shinR:tail"));
+  EXPECT_FALSE(named(twins, "thighL:tail")); // the hip bone stays; the leg turns about its tail
+  EXPECT_FALSE(named(twins, "thighR:tail"));
+  const auto T = alignBonesInView(bones, cam, limbTargets(twins));
+  EXPECT_TRUE(T[1].matrix().isApprox(Eigen::Matrix4d::Identity()));
+  // The legs closed: each shin's tail lies nearer the middle than its hip.
+  EXPECT_LT(std::abs((T[2] * bones[2].tail).x()), 0.3);
+  // Without the twin rule the whole leg turns about the junction.
+  LimbPairingParams params;
+  params.twinLimbDeg = 0;
+  const LimbPairing apart = pairLimbs(sk, bones, cam, params);
+  EXPECT_TRUE(named(apart, "thighL:tail"));
+}
+
 TEST(LimbSegments, AClavicleStaysAndAStraightArmBendsAtItsMiddleJoint) {
   // A clavicle sideways, then four bones straight down: 10 + 4 x 20 px.
   Limb arm;
@@ -455,9 +492,9 @@ TEST(BoneThickening, TheRegionsWidthAcrossTheBoneOverItsSkinsWidth) {
   auto scales = boneThicknessFromSketch(tube, rig, session, wide);
   ASSERT_EQ(scales.count("shin"), 1u);
   EXPECT_NEAR(scales.at("shin"), 1.5, 0.1);
-  // Drawn as one with a neighbouring part (a run five times the skin): not measured, not thickened.
+  // Drawn as one with a neighbouring part (a run five times the skin): the largest thickening.
   const cv::Mat merged = filledBox(200, std::round(cx - 2.5 * skin), 0, std::round(cx + 2.5 * skin), 199);
-  EXPECT_EQ(boneThicknessFromSketch(tube, rig, session, merged).count("shin"), 0u);
+  EXPECT_NEAR(boneThicknessFromSketch(tube, rig, session, merged).at("shin"), ModelFromSketchParams{}.maxThickening, 1e-9);
   // Drawn as thin: 0.75 at least.
   const cv::Mat thin = filledBox(200, cx - 3, 0, cx + 3 - 1, 199);
   EXPECT_NEAR(boneThicknessFromSketch(tube, rig, session, thin).at("shin"), 0.75, 1e-9);
