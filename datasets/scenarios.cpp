@@ -11,6 +11,9 @@
 #include "algorithms/boxes/box_parts.h"
 #include "algorithms/boxes/box_strokes.h"
 #include "algorithms/core/error.h"
+#include "algorithms/core/file_util.h"
+#include "algorithms/core/sketch.h"
+#include "datasets/dataset_paths.h"
 #include "datasets/box_drawings.h"
 
 namespace fs = std::filesystem;
@@ -179,11 +182,39 @@ nlohmann::json boxyFigure() {
 
 std::string shippedScenarioDir() { return (fs::path(SB_SOURCE_DIR) / "datasets" / "scenarios").string(); }
 
-std::vector<std::string> scenarioGenerators() { return {"boxy-figure"}; }
+namespace {
+
+// The default project's sample sketch (datasets/default/sample_sketch.json,
+// make_sample_sketch.py) modelled on the CGAL man with LME: Template > Model
+// from sketch on the project a user first opens.
+nlohmann::json chunkyMan() {
+  const std::string path = (fs::path(defaultProjectPath()).parent_path() / "sample_sketch.json").string();
+  const Sketch sketch = sketchFromJson(nlohmann::json::parse(readFile(path)));
+  nlohmann::json strokes = nlohmann::json::array();
+  for (const auto& st : sketch.strokes) {
+    std::vector<Eigen::Vector2d> pts;
+    for (const auto& p : st.points) pts.push_back(p.position);
+    strokes.push_back(pointsJson(pts));
+  }
+  return {{"format", "sketchbench-scenario"},
+          {"version", 1},
+          {"name", "chunky-man"},
+          {"title", "A chunky character from the CGAL man: the default project's sample sketch (head, and body with arms and legs), "
+                    "Template > Model from sketch with LME"},
+          {"system", "template"},
+          {"thesis_figures", "Fig. 16, Fig. 30"},
+          {"generator", "sketchbench scenario make chunky-man (the strokes of datasets/default/sample_sketch.json)"},
+          {"steps", nlohmann::json::array({{{"action", "model"}, {"template", "cgal:man.off"}, {"view", "0,0"}, {"method", "lme"}, {"strokes", strokes}}})}};
+}
+
+} // namespace
+
+std::vector<std::string> scenarioGenerators() { return {"boxy-figure", "chunky-man"}; }
 
 nlohmann::json makeScenario(const std::string& name) {
   if (name == "boxy-figure") return boxyFigure();
-  throw Error(ErrorCode::InvalidArgument, "no scenario generator '" + name + "' (there is: boxy-figure)");
+  if (name == "chunky-man") return chunkyMan();
+  throw Error(ErrorCode::InvalidArgument, "no scenario generator '" + name + "' (there is: boxy-figure, chunky-man)");
 }
 
 } // namespace sb

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <set>
 
 #include "algorithms/boxes/box_strokes.h"
@@ -10,7 +11,12 @@
 #include "algorithms/core/file_util.h"
 #include "algorithms/core/mesh_validation.h"
 #include "algorithms/core/timer.h"
+#include "algorithms/deformation/model_from_sketch.h"
+#include "datasets/model_collection.h"
 #include "datasets/muscles.h"
+#include "datasets/rig_cache.h"
+#include "datasets/template_meshes.h"
+#include "evaluation/modelling_metrics.h"
 #include "datasets/scenarios.h"
 
 namespace fs = std::filesystem;
@@ -61,7 +67,8 @@ Scenario scenarioFromJson(const nlohmann::json& j) {
   s.thesisFigures = j.value("thesis_figures", std::string());
   s.generator = j.value("generator", std::string());
   if (s.name.empty()) throw Error(ErrorCode::FileFormat, "the scenario has no name");
-  if (s.system != "boxes") throw Error(ErrorCode::FileFormat, "scenario " + s.name + ": system '" + s.system + "' is not one this version runs (boxes)");
+  if (s.system != "boxes" && s.system != "template")
+    throw Error(ErrorCode::FileFormat, "scenario " + s.name + ": system '" + s.system + "' is not one this version runs (boxes, template)");
   if (!j.contains("steps") || !j["steps"].is_array() || j["steps"].empty()) throw Error(ErrorCode::FileFormat, "scenario " + s.name + " has no steps");
   std::set<std::string> parts;
   for (std::size_t i = 0; i < j["steps"].size(); ++i) {
@@ -71,7 +78,19 @@ Scenario scenarioFromJson(const nlohmann::json& j) {
     const auto needPart = [&](const std::string& name) {
       if (!parts.count(name)) bad(i, "part '" + name + "' is not drawn before this step");
     };
-    if (action == "box") {
+    if ((s.system == "template") != (action == "model")) bad(i, "action '" + action + "' is not one of the " + s.system + " system's");
+    if (action == "model") {
+      stringField(st, "template", i);
+      const std::string method = st.value("method", std::string("lme"));
+      if (method != "lme" && method != "mvc" && method != "arap") bad(i, "method '" + method + "' is not lme, mvc or arap");
+      try {
+        parseViewSpec(st.value("view", std::string("0,0")));
+      } catch (const Error& e) {
+        bad(i, e.what());
+      }
+      if (!st.contains("strokes") || !st["strokes"].is_array() || st["strokes"].empty()) bad(i, "a model step needs the sketch's strokes");
+      for (std::size_t k = 0; k < st["strokes"].size(); ++k) polylineOf(st["strokes"][k], i, "stroke " + std::to_string(k + 1));
+    } else if (action == "box") {
       const std::string name = stringField(st, "part", i);
       if (parts.count(name)) bad(i, "part '" + name + "' is drawn twice");
       viewOf(st, i);
@@ -101,7 +120,7 @@ Scenario scenarioFromJson(const nlohmann::json& j) {
         }
       }
     } else {
-      bad(i, "action '" + action + "' is not box, muscle, sculpt, pose or align");
+      bad(i, "action '" + action + "' is not model, box, muscle, sculpt, pose or align");
     }
     s.steps.push_back({action, st});
   }
@@ -137,6 +156,12 @@ Scenario findScenario(const std::string& nameOrPath) {
   throw Error(ErrorCode::FileNotFound, "no scenario '" + nameOrPath + "' (shipped: " + (names.empty() ? "none" : names) + ")");
 }
 
+Camera scenarioViewCamera(const ScenarioRun& run, double azimuthDeg, int size) {
+  if (run.character.empty()) throw Error(ErrorCode::InvalidArgument, "the scenario built no character to view");
+  const BoundingBox box = boundingBox(run.character);
+  return cameraForView(ViewSpec{azimuthDeg, 0}, box.center(), 0.5 * box.diagonal(), size, run.frame);
+}
+
 ScenarioRun runScenario(const Scenario& scenario, const ProgressFn& progress, int stepLimit) {
   ScenarioRun run;
   std::map<std::string, int> index;
@@ -150,8 +175,35 @@ ScenarioRun runScenario(const Scenario& scenario, const ProgressFn& progress, in
     r.action = step.action;
     Timer timer;
     try {
-      const BoxView view = viewOf(a, i);
-      if (step.action == "box") {
+      if (step.action == "model") {
+        // Template > Model from sketch (thesis 3.2, Fig. 16) on the template, in its view.
+        std::optional<Rig> rig;
+        const std::string spec = a["template"].get<std::string>();
+        const TriMesh mesh = loadTemplateMesh(spec, &rig);
+        const ModelFrame frame = spec.rfind("cgal:", 0) == 0 ? modelFrameOfFile(templateMeshPath(spec)) : ModelFrame{};
+        const BoundingBox box = boundingBox(mesh);
+        Sketch sketch;
+        for (std::size_t k = 0; k < a["strokes"].size(); ++k) {
+          Stroke stroke;
+          const Polyline2 p = polylineOf(a["strokes"][k], i, "stroke");
+          for (std::size_t q = 0; q < p.points.size(); ++q) stroke.points.push_back({p.points[q], 0.01 * static_cast<double>(q), 1.0});
+          sketch.strokes.push_back(std::move(stroke));
+        }
+        const Camera view = cameraForView(parseViewSpec(a.value("view", std::string("0,0"))), box.center(), 0.5 * box.diagonal(), sketch.canvasWidth, frame);
+        ModelFromSketchParams params;
+        params.deformation.method = parseDeformationMethod(a.value("method", std::string("lme")));
+        const Rig useRig = rig ? *rig : cachedCurveSkeletonRig(mesh, params.curveSkeleton);
+        const ModelFromSketchResult m = modelFromSketch(mesh, &useRig, view, sketch, params);
+        run.character = m.mesh;
+        run.modelled = true;
+        run.frame = frame;
+        run.iou = sketchIoU(m.region, projectionMask(m.mesh, m.session.camera));
+        run.fitMeanPx = summarizeFit(strokeToSilhouettePx(m.mesh, m.session.camera, sketch, &m.region)).meanPx;
+        r.userActions = static_cast<int>(sketch.strokes.size()) + 1; // the strokes and the command
+        r.summary = spec + ", " + a.value("method", std::string("lme")) + ": " + std::to_string(m.session.jointPairs.size()) + " joint pairs, " +
+                    std::to_string(m.session.curves.size()) + " guided contours, overlap " + std::to_string(run.iou).substr(0, 5) + ", fit " +
+                    std::to_string(run.fitMeanPx).substr(0, 4) + " px";
+      } else if (const BoxView view = viewOf(a, i); step.action == "box") {
         std::vector<Polyline2> strokes;
         for (std::size_t k = 0; k < a["strokes"].size(); ++k) strokes.push_back(polylineOf(a["strokes"][k], i, "stroke"));
         const BoxFromStrokes b = boxFromStrokes(strokes);
@@ -207,6 +259,13 @@ ScenarioRun runScenario(const Scenario& scenario, const ProgressFn& progress, in
     run.userActions += r.userActions;
     run.totalMs += r.ms;
     run.steps.push_back(r);
+  }
+  if (run.modelled) { // a template scenario: one closed character, or the template's own topology
+    const MeshReport rep = validateMesh(run.character);
+    run.closedParts = rep.closed() && rep.manifold();
+    run.roots = 1;
+    reportProgress(progress, 1.0, "scenario " + scenario.name + ": done");
+    return run;
   }
   std::vector<TriMesh> meshes;
   for (const auto& p : run.parts) {

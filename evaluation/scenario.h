@@ -20,6 +20,11 @@
 //   {"action": "align", "view": V, "parts": [NAME, ...], "stroke": [[x, y], ...]}
 //       select a chain, a stroke, Boxes > Align selected boxes to the last
 //       stroke (the spline of 5.3.1.7, e.g. legs in the side view).
+// Steps of the template system (thesis chapter 3):
+//   {"action": "model", "template": "cgal:NAME" or a path, "view": "AZIMUTH,ELEVATION",
+//    "method": "lme|mvc|arap", "strokes": [[[x, y], ...], ...]}
+//       the strokes drawn in the sketch pane (1024 x 1024) over the template
+//       in its view, Template > Model from sketch (model_from_sketch.h).
 // Every step counts the user actions it stands for (each stroke, each click
 // or command) and is timed.
 #include <string>
@@ -28,6 +33,7 @@
 #include <nlohmann/json.hpp>
 
 #include "algorithms/boxes/box_parts.h"
+#include "algorithms/core/camera.h"
 #include "algorithms/core/progress.h"
 #include "algorithms/core/tri_mesh.h"
 
@@ -69,7 +75,14 @@ struct ScenarioRun {
   double totalMs = 0;
   int closedParts = 0;          // parts whose surface is closed and manifold
   int roots = 0;                // parts joined to none: 1 for one tree
+  // Template scenarios: the model, and its overlap with the sketch and the strokes' fit (modelling_metrics.h).
+  bool modelled = false;
+  double iou = 0, fitMeanPx = 0;
+  ModelFrame frame; // the character's upright frame, for front and side views (the template's)
 };
+
+// The camera of a front (azimuth 0) or side (90) view of the run's character, in its upright frame.
+Camera scenarioViewCamera(const ScenarioRun& run, double azimuthDeg, int size);
 
 // Runs the steps in order (`stepLimit` > 0: only the first so many). Throws
 // sb::Error naming the step that failed.

@@ -2,6 +2,8 @@
 // scenario.h), replayed, in front and side renders beside the numbers a
 // reader compares with the thesis figure it corresponds to (by number; no
 // copied images): parts, triangles, closed parts, joints, user actions, time.
+#include <map>
+
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 #include <vtkPolyData.h>
@@ -21,7 +23,8 @@ SectionResult gallerySection(const ReportContext& ctx) {
   t.title = "Whole characters replayed from the shipped scenarios (sketchbench scenario run NAME)";
   t.source = ctx.command.empty() ? "sketchbench bench gallery" : ctx.command;
   t.addColumn("scenario").addColumn("thesis_figures").addColumn("steps").addColumn("user_actions").addColumn("parts")
-      .addColumn("closed_parts").addColumn("roots").addColumn("muscles").addColumn("triangles").addColumn("total_ms", "ms");
+      .addColumn("closed_parts").addColumn("roots").addColumn("muscles").addColumn("triangles").addColumn("sketch_overlap", "ratio")
+      .addColumn("fit_mean_px", "px").addColumn("total_ms", "ms");
   const std::vector<std::string> files = shippedScenarioFiles();
   const bool render = hasDisplay();
   std::unique_ptr<OffscreenRenderer> renderer;
@@ -32,24 +35,31 @@ SectionResult gallerySection(const ReportContext& ctx) {
     const ScenarioRun r = runScenario(s);
     long long muscles = 0;
     for (const auto& p : r.parts) muscles += !p.muscle.empty();
-    t.addRow({{"scenario", s.name}, {"thesis_figures", s.thesisFigures}, {"steps", static_cast<long long>(r.steps.size())},
-              {"user_actions", static_cast<long long>(r.userActions)}, {"parts", static_cast<long long>(r.parts.size())},
-              {"closed_parts", static_cast<long long>(r.closedParts)}, {"roots", static_cast<long long>(r.roots)}, {"muscles", muscles},
-              {"triangles", static_cast<long long>(r.character.faceCount())}, {"total_ms", r.totalMs}});
+    std::map<std::string, Cell> row{{"scenario", s.name}, {"thesis_figures", s.thesisFigures}, {"steps", static_cast<long long>(r.steps.size())},
+                                    {"user_actions", static_cast<long long>(r.userActions)}, {"parts", static_cast<long long>(r.parts.size())},
+                                    {"closed_parts", static_cast<long long>(r.closedParts)}, {"roots", static_cast<long long>(r.roots)}, {"muscles", muscles},
+                                    {"triangles", static_cast<long long>(r.character.faceCount())}, {"total_ms", r.totalMs}};
+    if (r.modelled) {
+      row["sketch_overlap"] = r.iou;
+      row["fit_mean_px"] = r.fitMeanPx;
+    }
+    t.addRow(row);
     if (!render) continue;
     const int size = ctx.quick ? 240 : 480;
-    cv::Mat front = renderer->render(toPolyData(r.character), cameraForView(ViewSpec{0, 0}, r.character, size));
-    cv::Mat side = renderer->render(toPolyData(r.character), cameraForView(ViewSpec{90, 0}, r.character, size));
+    cv::Mat front = renderer->render(toPolyData(r.character), scenarioViewCamera(r, 0, size));
+    cv::Mat side = renderer->render(toPolyData(r.character), scenarioViewCamera(r, 90, size));
     cv::Mat both;
     cv::hconcat(front, side, both);
     out.images.push_back({both, "gallery_" + s.name + ".png",
-                          s.title + " (" + s.thesisFigures + "), front and side: " + std::to_string(r.parts.size()) + " parts, " +
+                          s.title + " (" + s.thesisFigures + "), front and side: " +
+                              (r.modelled ? std::to_string(r.character.faceCount()) + " triangles" : std::to_string(r.parts.size()) + " parts") + ", " +
                               std::to_string(r.userActions) + " user actions"});
   }
   out.summary = "Each shipped scenario (datasets/scenarios/) replayed by the same runner as `sketchbench scenario run`, its "
                 "character rendered from the front and the side. closed_parts: parts whose surface is closed and manifold; "
-                "roots: parts joined to none (1 = one tree). Only Sketch-to-Box scenarios are shipped so far; template and "
-                "hybrid characters are not yet scenarios." +
+                "roots: parts joined to none (1 = one tree); for a template scenario (Template > Model from sketch) the model is one "
+                "part, and sketch_overlap and fit_mean_px are its IoU with the sketch's region and its strokes' mean distance to "
+                "the model's outline (sketchbench model's iou_final and fit_mean_px). Hybrid characters are not yet scenarios." +
                 std::string(render ? "" : " (No X display: the renders were skipped; run under xvfb-run.)");
   out.tables.push_back(t);
   return out;

@@ -1,6 +1,8 @@
 // End-to-end tests of sketchbench model (workbench/cli/commands/model.cpp): real processes, real files.
 #include "tests/cli/cli_test_util.h"
 
+#include <algorithm>
+
 TEST(Cli, ModelFromTheSampleSketchFollowsItAndReplaysAsASession) {
   SB_REQUIRE_CGAL();
   sb::test::TempDir dir;
@@ -20,8 +22,16 @@ TEST(Cli, ModelFromTheSampleSketchFollowsItAndReplaysAsASession) {
   // their depth (seen: IoU 0.63 -> 0.84 on the cached rig).
   EXPECT_GT(m["warp_pairs"].get<int>(), 100) << r.out;
   EXPECT_GT(m["iou_warp"].get<double>(), m["iou_skeleton"].get<double>() + 0.1) << r.out;
-  EXPECT_GT(m["iou_final"].get<double>(), 0.7) << r.out;
+  EXPECT_GT(m["iou_final"].get<double>(), 0.8) << r.out;
   EXPECT_LT(m["fit_mean_px"].get<double>(), m["fit_placed_mean_px"].get<double>()) << r.out;
+  // The sample's long arms: the skeleton step lengthens the man's (seen: 1.31-1.34) so they hang to the
+  // drawn hands; with the arms' reach and the legs turned about their hips the fit is 5.3 px and 12 faces
+  // stay turned over (on 2026-12-18, before both: 9.9 px and 98).
+  double longest = 0;
+  for (const auto& l : m["limbs"]) longest = std::max(longest, l["length_factor"].get<double>());
+  EXPECT_GT(longest, 1.15) << r.out;
+  EXPECT_LT(m["fit_mean_px"].get<double>(), 10.0) << r.out;
+  EXPECT_LT(m["flipped_faces"].get<int>(), 60) << r.out;
   EXPECT_GE(m["iou_final"].get<double>(), m["iou_skeleton"].get<double>() - 0.03) << r.out;
   EXPECT_GE(m["curves"].get<int>(), 1);
   EXPECT_GE(m["joint_pairs"].size(), 4u);
@@ -71,4 +81,25 @@ TEST(Cli, ModelRefusesSketchesThatEncloseNothingNamingTheStage) {
   EXPECT_NE(r.status, 0);
   EXPECT_NE(r.err.find("model from sketch: sketch region"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir.file("m.obj")));
+}
+
+TEST(Cli, ScenarioRunModelsTheChunkyManFromTheSampleSketch) {
+  SB_REQUIRE_CGAL();
+  sb::test::TempDir dir;
+  const CliRun r = sketchbench("scenario run chunky-man --out " + dir.file("out"), dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = json::parse(r.out);
+  EXPECT_EQ(j["system"], "template");
+  EXPECT_EQ(j["user_actions"], 3); // two strokes and Model from sketch
+  EXPECT_GT(j["sketch_overlap"].get<double>(), 0.8) << r.out;
+  EXPECT_LT(j["fit_mean_px"].get<double>(), 10.0) << r.out;
+  // The model is the man's mesh, vertex for vertex; the front render shows a figure taller than wide (z up).
+  const sb::TriMesh m = sb::readMesh(dir.file("out/character.obj"));
+  EXPECT_EQ(m.vertexCount(), sb::readMesh(cgal("man.off")).vertexCount());
+  const cv::Mat front = sb::readImage(dir.file("out/front.png"), sb::ImageReadMode::Gray8);
+  std::vector<cv::Point> ink;
+  cv::findNonZero(front < 200, ink);
+  ASSERT_FALSE(ink.empty());
+  const cv::Rect box = cv::boundingRect(ink);
+  EXPECT_GT(box.height, 1.5 * box.width) << box;
 }

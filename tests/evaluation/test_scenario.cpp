@@ -2,6 +2,9 @@
 // two-box scenario whose answer is known, and the shipped boxy figure run to
 // its end (one tree of sixteen closed parts, five muscles, the arm raised).
 #include <gtest/gtest.h>
+
+#include <filesystem>
+
 #include <Eigen/Geometry>
 #include <nlohmann/json.hpp>
 
@@ -9,6 +12,7 @@
 #include "algorithms/core/error.h"
 #include "datasets/box_drawings.h"
 #include "datasets/scenarios.h"
+#include "datasets/template_meshes.h"
 #include "evaluation/scenario.h"
 
 using namespace sb;
@@ -163,4 +167,55 @@ TEST(Scenario, TheShippedBoxyFigureIsOneTreeOfSixteenClosedPartsPosedAndRefined)
     for (std::size_t k = 0; k < a["stroke"].size(); ++k)
       for (int c = 0; c < 2; ++c) EXPECT_NEAR(a["stroke"][k][c].get<double>(), b["stroke"][k][c].get<double>(), 0.05) << i;
   }
+}
+
+TEST(Scenario, TemplateScenariosCheckTheirModelStepAndKeepToTheirSystem) {
+  json j = {{"format", "sketchbench-scenario"}, {"version", 1}, {"name", "t"}, {"system", "template"},
+            {"steps", json::array({{{"action", "model"}, {"template", "cgal:man.off"}, {"method", "lme"},
+                                    {"strokes", json::array({json::array({{10, 10}, {20, 20}})})}}})}};
+  EXPECT_EQ(scenarioFromJson(j).steps.size(), 1u);
+  auto refused = [](const json& bad, const std::string& words) {
+    try {
+      scenarioFromJson(bad);
+      ADD_FAILURE() << "accepted: " << bad.dump();
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
+    }
+  };
+  json bad = j;
+  bad["steps"][0]["method"] = "cage";
+  refused(bad, "method 'cage'");
+  bad = j;
+  bad["steps"][0]["view"] = "sideways";
+  refused(bad, "step 1");
+  bad = j;
+  bad["steps"][0].erase("strokes");
+  refused(bad, "strokes");
+  bad = j;
+  bad["steps"][0].erase("template");
+  refused(bad, "template");
+  bad = j;
+  bad["system"] = "boxes"; // a model step in a Sketch-to-Box scenario
+  refused(bad, "not one of the boxes system's");
+}
+
+TEST(Scenario, TheShippedChunkyManIsTheSampleSketchModelledOnTheCgalMan) {
+  if (!std::filesystem::exists(templateMeshPath("cgal:man.off"))) GTEST_SKIP() << "CGAL demo meshes absent (./run setup)";
+  const Scenario s = findScenario("chunky-man");
+  EXPECT_EQ(s.system, "template");
+  const ScenarioRun r = runScenario(s);
+  ASSERT_TRUE(r.modelled);
+  ASSERT_EQ(r.steps.size(), 1u);
+  EXPECT_EQ(r.userActions, 3); // two strokes and the command
+  // The man follows the chunky sketch (2026-12-25: IoU 0.87, fit 5.6 px with LME on the cached rig).
+  EXPECT_GT(r.iou, 0.8);
+  EXPECT_LT(r.fitMeanPx, 10.0);
+  EXPECT_EQ(r.character.vertexCount(), loadTemplateMesh("cgal:man.off").vertexCount());
+  // Its front view looks along the man's front (his upright frame is z up).
+  const Camera front = scenarioViewCamera(r, 0, 256);
+  EXPECT_GT(std::abs(front.up.z()), 0.99);
+  // The shipped file is what its generator makes.
+  const Scenario made = scenarioFromJson(makeScenario("chunky-man"));
+  ASSERT_EQ(made.steps.size(), 1u);
+  EXPECT_EQ(made.steps[0].args, s.steps[0].args);
 }

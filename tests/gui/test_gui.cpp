@@ -666,6 +666,29 @@ private slots:
     QCOMPARE(w->undoStack()->index(), start);
   }
 
+  void scenarioModelsTheChunkyManInTheTemplateWorkspaceInOneUndo() {
+    // File > Scenario > Open chunky-man on a new project: the man opened in his front view, the sample's
+    // strokes in the sketch pane, Template > Model from sketch; one undo step takes it all back.
+    w->document()->newProject();
+    w->undoStack()->clear();
+    ScenarioPlayer* player = w->scenarioPlayer();
+    QVERIFY(player->open("chunky-man"));
+    QCOMPARE(w->workspace(), Workspace::Template);
+    QCOMPARE(player->stepCount(), 1);
+    QVERIFY(player->runToEnd());
+    QCOMPARE(w->undoStack()->index(), 1);
+    QCOMPARE(int(w->document()->sketch().strokes.size()) >= 2, true);
+    const auto& run = w->lastModelRun();
+    QVERIFY2(run.iou > 0.8, qPrintable(QString("silhouette overlap %1").arg(run.iou)));
+    QVERIFY2(run.fitMeanPx < 10, qPrintable(QString("fit %1 px").arg(run.fitMeanPx)));
+    QTest::qWait(200);
+    QVERIFY(grayVariance(w->modelView()->grabFramebuffer()) > 50.0);
+    QVERIFY(w->screen()->grabWindow(0).save(QString(SB_BINARY_DIR) + "/gui-test-scenario-template-screen.png"));
+    QVERIFY(player->previous());
+    QVERIFY(!w->document()->hasMesh());
+    QVERIFY(w->document()->sketch().strokes.empty());
+  }
+
   void scenarioReplaysTheBoxyFigureStepByStepWithUndo() {
     // File > Scenario > Open boxy-figure, a step, then the rest; the figure is built
     // as a person builds it, every step one undo.
@@ -1242,11 +1265,11 @@ private slots:
     const int undoBefore = w->undoStack()->count();
     QVERIFY(w->modelFromSketch("arap"));
     const auto& run = w->lastModelRun();
-    // 0.44 before the skeleton step, 0.63 after it, 0.83 after the silhouette warp, 0.86 final (cached rig).
-    QVERIFY2(run.iou > 0.75, qPrintable(QString("silhouette overlap %1").arg(run.iou)));
+    // 0.44 before the skeleton step, 0.67 after it, 0.84 after the silhouette warp, 0.87 final (cached rig).
+    QVERIFY2(run.iou > 0.8, qPrintable(QString("silhouette overlap %1").arg(run.iou)));
     // Every silhouette stroke point counts, the big head of the chunky sample too (see docs/methods/model-from-sketch.md):
-    // 9.9 px, 18 px without the warp.
-    QVERIFY2(run.fitMeanPx < 15, qPrintable(QString("fit %1 px").arg(run.fitMeanPx)));
+    // 5.3 px (9.9 px before the limbs' lengths, 18 px without the warp).
+    QVERIFY2(run.fitMeanPx < 10, qPrintable(QString("fit %1 px").arg(run.fitMeanPx)));
     QVERIFY(run.curves >= 1);
     QVERIFY(run.jointPairs >= 4);
     const sb::TriMesh after = w->document()->displayedTriMesh();

@@ -692,6 +692,11 @@ void MainWindow::closeEvent(QCloseEvent* e) {
   e->accept();
 }
 
+void MainWindow::lookFrom(const sb::Camera& camera) {
+  doc_->setViewCamera(camera);
+  refreshMeshView(true);
+}
+
 void MainWindow::refreshMeshView(bool resetCamera) {
   vtkPolyData* pd = doc_->displayedMesh();
   const bool has = pd && pd->GetNumberOfPoints() > 0;

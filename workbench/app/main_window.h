@@ -104,6 +104,8 @@ public:
   // Template modelling (thesis 3.3): the sketch camera is the 3D view's camera;
   // strokes drawn along the silhouette shown under the sketch deform the mesh.
   bool useViewAsSketchCamera();
+  // Looks at the mesh from `camera`'s direction and up (the project's view camera; the scenario player).
+  void lookFrom(const sb::Camera& camera);
   bool deformToSketch(const QString& method); // "mvc", "lme" or "arap"; undoable
   // The whole online phase from the sketch (model_from_sketch.h):
   // the shown template placed under the sketch from the 3D view's direction,

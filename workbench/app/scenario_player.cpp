@@ -7,9 +7,12 @@
 #include <QUndoStack>
 
 #include "algorithms/boxes/box_parts.h"
+#include "algorithms/core/camera.h"
 #include "algorithms/core/error.h"
 #include "algorithms/core/sketch.h"
 #include "datasets/scenarios.h"
+#include "datasets/model_collection.h"
+#include "datasets/template_meshes.h"
 #include "workbench/app/commands.h"
 #include "workbench/app/document.h"
 #include "workbench/app/main_window.h"
@@ -55,6 +58,7 @@ bool ScenarioPlayer::open(const QString& nameOrPath) {
   stepStart_.assign(scenario_.steps.size(), 0);
   partNames_.clear();
   if (scenario_.system == "boxes") w_->setWorkspace(Workspace::Boxes);
+  if (scenario_.system == "template") w_->setWorkspace(Workspace::Template);
   w_->log(tr("scenario %1 (%2): %3 steps; File > Scenario > Next step (Ctrl+Shift+N) or Run to the end")
               .arg(QString::fromStdString(scenario_.name))
               .arg(QString::fromStdString(scenario_.thesisFigures))
@@ -68,8 +72,29 @@ int ScenarioPlayer::partIndex(const std::string& name) const {
   throw Error(ErrorCode::InvalidArgument, "the scenario's part '" + name + "' is not in the document");
 }
 
+bool ScenarioPlayer::runModelStep(const nlohmann::json& a) {
+  // The template in the 3D view (unless it is the document's already), seen in the step's view.
+  const std::string spec = a["template"].get<std::string>();
+  const std::string path = templateMeshPath(spec);
+  if (!w_->document()->hasMesh() || std::filesystem::path(w_->document()->meshPath().toStdString()) != std::filesystem::absolute(path))
+    if (!w_->openMesh(QString::fromStdString(path))) return false;
+  const sb::TriMesh mesh = w_->document()->sourceMesh();
+  const ModelFrame frame = spec.rfind("cgal:", 0) == 0 ? modelFrameOfFile(path) : ModelFrame{};
+  const BoundingBox box = boundingBox(mesh);
+  sb::Sketch sketch = w_->document()->sketch();
+  w_->lookFrom(cameraForView(parseViewSpec(a.value("view", std::string("0,0"))), box.center(), 0.5 * box.diagonal(), sketch.canvasWidth, frame));
+  // The strokes, drawn in the sketch pane on a clear sheet, then Template > Model from sketch.
+  sketch.strokes.clear();
+  sketch.joints.clear();
+  sketch.anchors.clear();
+  for (const auto& st : a["strokes"]) sketch.strokes.push_back(strokeOf(polylineOf(st)));
+  w_->undoStack()->push(new SetSketchCommand(w_->document(), sketch, tr("Scenario sketch")));
+  return w_->modelFromSketch(QString::fromStdString(a.value("method", std::string("lme"))));
+}
+
 bool ScenarioPlayer::runStep(const ScenarioStep& step) {
   const nlohmann::json& a = step.args;
+  if (step.action == "model") return runModelStep(a);
   const BoxView view = boxViewFromName(a.value("view", std::string("front")));
   const BoxView before = w_->boxView();
   w_->setBoxView(view);

@@ -2,7 +2,9 @@
 // The workbench's scenario player (File > Scenario): opens a shipped scenario
 // (evaluation/scenario.h) and replays it step by step through the very
 // commands a person uses (Boxes > Draw box as strokes, Retrieve muscle, the
-// sculpt tools, Pose / Align along a stroke), each step undoable like any
+// sculpt tools, Pose / Align along a stroke; for a template scenario the
+// template opened in its view, the strokes in the sketch pane and Template >
+// Model from sketch), each step undoable like any
 // edit, so a newcomer can watch how a character is built and take over at
 // any step. Undoing past a step's start (Edit > Undo) steps the player back.
 #include <vector>
@@ -39,6 +41,7 @@ public:
 
 private:
   bool runStep(const ScenarioStep& step);
+  bool runModelStep(const nlohmann::json& args);
   int partIndex(const std::string& name) const;
   MainWindow* w_;
   Scenario scenario_;

@@ -67,7 +67,7 @@ public:
       OffscreenRenderer renderer;
       for (const auto& [name, spec] : {std::pair<std::string, ViewSpec>{"front", {0, 0}}, {"side", {90, 0}}}) {
         const std::string file = (dir / (name + ".png")).string();
-        writeImage(file, renderer.render(toPolyData(r.character), cameraForView(spec, r.character, 720)));
+        writeImage(file, renderer.render(toPolyData(r.character), scenarioViewCamera(r, spec.azimuthDeg, 720)));
         renders.push_back(file);
       }
     }
@@ -86,6 +86,9 @@ public:
                      {"closed_parts", r.closedParts},
                      {"roots", r.roots},
                      {"triangles", r.character.faceCount()},
+                     {"system", s.system},
+                     {"sketch_overlap", r.modelled ? ojson(r.iou) : ojson(nullptr)},
+                     {"fit_mean_px", r.modelled ? ojson(r.fitMeanPx) : ojson(nullptr)},
                      {"files", {(dir / "character.obj").string(), (dir / "character.gltf").string()}},
                      {"renders", renders}};
     atomicWriteFile((dir / "scenario.json").string(), j.dump(2) + "\n");
