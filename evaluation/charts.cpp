@@ -134,7 +134,8 @@ vtkSmartPointer<vtkChartXY> makeChart(const ChartSpec& spec) {
     table->AddColumn(x);
     vtkNew<vtkStringArray> labels;
     vtkNew<vtkColorSeries> colours;
-    colours->SetColorScheme(vtkColorSeries::CUSTOM);
+    // A palette of our own (SetColorScheme(CUSTOM) is not a scheme of VTK 9.1's list: it warns "out of range").
+    colours->SetColorSchemeByName("SketchBench stacked series");
     colours->ClearColors();
     for (std::size_t si = 0; si < spec.series.size(); ++si) {
       const ChartSeries& s = spec.series[si];

@@ -434,6 +434,8 @@ const ParamSchema<ModelFromSketchParams>& modelFromSketchSchema() {
               "limb segments turning less are left as they are")
         .real("LimbMaxCost", "Largest limb-pair cost", +[](P& p) -> double& { return p.pairing.maxCost; }, 0, 10, "",
               "limb pairs costing more (end distance / height + direction term) are not made")
+        .real("LimbTwinDeg", "Twin limbs within", +[](P& p) -> double& { return p.pairing.twinLimbDeg; }, 0, 180, "degrees",
+              "rig limbs leaving one junction this close in direction (a curve skeleton's legs) keep their first bone still and turn about its tail; 0: never")
         .real("LimbMaxLengthFactor", "Limb length factor at most", +[](P& p) -> double& { return p.pairing.maxLengthFactor; }, 1, 3, "x",
               "a limb is lengthened or shortened to the sketch limb's reach by at most this factor; 1 keeps the lengths")
         .flag("ThickenBones", "Thicken bones", +[](P& p) -> bool& { return p.thickenBones; },
