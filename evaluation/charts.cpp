@@ -205,8 +205,12 @@ vtkSmartPointer<vtkChartXY> makeChart(const ChartSpec& spec) {
         hi = std::max(hi, sum);
       }
     if (!spec.logY) {
+      // Head room above the tallest bar for the legend (drawn inside the plot, top right): about a
+      // line of the plot's height per series, so that it does not cover the bars.
+      const bool legend = spec.series.size() > 1 || spec.stacked;
+      const double room = legend ? 1.15 + 0.045 * static_cast<double>(spec.series.size()) : 1.1;
       y->SetBehavior(vtkAxis::FIXED);
-      y->SetRange(0, hi > 0 ? hi * 1.1 : 1.0);
+      y->SetRange(0, hi > 0 ? hi * room : 1.0);
     }
   }
   return chart;

@@ -141,6 +141,18 @@ TEST(Charts, StackedBarsPutEachSeriesOnTopOfThePrevious) {
   ASSERT_LT(blue, img.rows);
   ASSERT_LT(orange, img.rows);
   EXPECT_LT(orange, blue);
+  // The legend (top right) sits above the bars, in the head room the y axis leaves it: its orange
+  // swatch is the topmost orange of the right quarter, well above the bars' top.
+  int swatch = img.rows;
+  for (int y = 0; y < img.rows && swatch == img.rows; ++y)
+    for (int x = img.cols * 3 / 4; x < img.cols; ++x) {
+      const cv::Vec3b v = img.at<cv::Vec3b>(y, x);
+      if (std::abs(v[0] - 0) < 8 && std::abs(v[1] - 159) < 8 && std::abs(v[2] - 230) < 8) {
+        swatch = y;
+        break;
+      }
+    }
+  EXPECT_LT(swatch, orange - 5);
   // The same series side by side: the orange bars end lower.
   c.stacked = false;
   renderChartPng(c, p, 400, 300);
