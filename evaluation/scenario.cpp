@@ -16,6 +16,7 @@
 #include "datasets/muscles.h"
 #include "datasets/rig_cache.h"
 #include "datasets/template_meshes.h"
+#include "evaluation/deformation_metrics.h"
 #include "evaluation/modelling_metrics.h"
 #include "datasets/scenarios.h"
 
@@ -199,10 +200,13 @@ ScenarioRun runScenario(const Scenario& scenario, const ProgressFn& progress, in
         run.frame = frame;
         run.iou = sketchIoU(m.region, projectionMask(m.mesh, m.session.camera));
         run.fitMeanPx = summarizeFit(strokeToSilhouettePx(m.mesh, m.session.camera, sketch, &m.region)).meanPx;
+        DeformationQuality damage;
+        meshDamage(mesh, m.mesh, m.handles.vertices, {}, damage);
+        run.flippedFaces = damage.flippedFaces;
         r.userActions = static_cast<int>(sketch.strokes.size()) + 1; // the strokes and the command
         r.summary = spec + ", " + a.value("method", std::string("lme")) + ": " + std::to_string(m.session.jointPairs.size()) + " joint pairs, " +
                     std::to_string(m.session.curves.size()) + " guided contours, overlap " + std::to_string(run.iou).substr(0, 5) + ", fit " +
-                    std::to_string(run.fitMeanPx).substr(0, 4) + " px";
+                    std::to_string(run.fitMeanPx).substr(0, 4) + " px, " + std::to_string(run.flippedFaces) + " faces turned over";
       } else if (const BoxView view = viewOf(a, i); step.action == "box") {
         std::vector<Polyline2> strokes;
         for (std::size_t k = 0; k < a["strokes"].size(); ++k) strokes.push_back(polylineOf(a["strokes"][k], i, "stroke"));

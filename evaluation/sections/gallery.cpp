@@ -24,7 +24,7 @@ SectionResult gallerySection(const ReportContext& ctx) {
   t.source = ctx.command.empty() ? "sketchbench bench gallery" : ctx.command;
   t.addColumn("scenario").addColumn("thesis_figures").addColumn("steps").addColumn("user_actions").addColumn("parts")
       .addColumn("closed_parts").addColumn("roots").addColumn("muscles").addColumn("triangles").addColumn("sketch_overlap", "ratio")
-      .addColumn("fit_mean_px", "px").addColumn("total_ms", "ms");
+      .addColumn("fit_mean_px", "px").addColumn("flipped_faces").addColumn("total_ms", "ms");
   const std::vector<std::string> files = shippedScenarioFiles();
   const bool render = hasDisplay();
   std::unique_ptr<OffscreenRenderer> renderer;
@@ -42,6 +42,7 @@ SectionResult gallerySection(const ReportContext& ctx) {
     if (r.modelled) {
       row["sketch_overlap"] = r.iou;
       row["fit_mean_px"] = r.fitMeanPx;
+      row["flipped_faces"] = static_cast<long long>(r.flippedFaces);
     }
     t.addRow(row);
     if (!render) continue;
@@ -58,8 +59,9 @@ SectionResult gallerySection(const ReportContext& ctx) {
   out.summary = "Each shipped scenario (datasets/scenarios/) replayed by the same runner as `sketchbench scenario run`, its "
                 "character rendered from the front and the side. closed_parts: parts whose surface is closed and manifold; "
                 "roots: parts joined to none (1 = one tree); for a template scenario (Template > Model from sketch) the model is one "
-                "part, and sketch_overlap and fit_mean_px are its IoU with the sketch's region and its strokes' mean distance to "
-                "the model's outline (sketchbench model's iou_final and fit_mean_px). Hybrid characters are not yet scenarios." +
+                "part, and sketch_overlap, fit_mean_px and flipped_faces are its IoU with the sketch's region, its strokes' mean "
+                "distance to the model's outline and its faces turned over against the template (sketchbench model's iou_final, "
+                "fit_mean_px and flipped_faces). Hybrid characters are not yet scenarios." +
                 std::string(render ? "" : " (No X display: the renders were skipped; run under xvfb-run.)");
   out.tables.push_back(t);
   return out;

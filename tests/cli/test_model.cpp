@@ -93,6 +93,7 @@ TEST(Cli, ScenarioRunModelsTheChunkyManFromTheSampleSketch) {
   EXPECT_EQ(j["user_actions"], 3); // two strokes and Model from sketch
   EXPECT_GT(j["sketch_overlap"].get<double>(), 0.8) << r.out;
   EXPECT_LT(j["fit_mean_px"].get<double>(), 10.0) << r.out;
+  EXPECT_LT(j["flipped_faces"].get<int>(), 60) << r.out;
   // The model is the man's mesh, vertex for vertex; the front render shows a figure taller than wide (z up).
   const sb::TriMesh m = sb::readMesh(dir.file("out/character.obj"));
   EXPECT_EQ(m.vertexCount(), sb::readMesh(cgal("man.off")).vertexCount());

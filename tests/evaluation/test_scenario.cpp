@@ -210,6 +210,8 @@ TEST(Scenario, TheShippedChunkyManIsTheSampleSketchModelledOnTheCgalMan) {
   // The man follows the chunky sketch (2026-12-25: IoU 0.87, fit 5.6 px with LME on the cached rig).
   EXPECT_GT(r.iou, 0.8);
   EXPECT_LT(r.fitMeanPx, 10.0);
+  // A few faces stay turned over, scattered over hands, head, shoulders, crotch and feet (2026-12-25: 14; 112 before the twin-leg rule).
+  EXPECT_LT(r.flippedFaces, 60);
   EXPECT_EQ(r.character.vertexCount(), loadTemplateMesh("cgal:man.off").vertexCount());
   // Its front view looks along the man's front (his upright frame is z up).
   const Camera front = scenarioViewCamera(r, 0, 256);

@@ -89,6 +89,7 @@ public:
                      {"system", s.system},
                      {"sketch_overlap", r.modelled ? ojson(r.iou) : ojson(nullptr)},
                      {"fit_mean_px", r.modelled ? ojson(r.fitMeanPx) : ojson(nullptr)},
+                     {"flipped_faces", r.modelled ? ojson(r.flippedFaces) : ojson(nullptr)},
                      {"files", {(dir / "character.obj").string(), (dir / "character.gltf").string()}},
                      {"renders", renders}};
     atomicWriteFile((dir / "scenario.json").string(), j.dump(2) + "\n");
