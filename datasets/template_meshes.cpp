@@ -11,6 +11,7 @@
 #include "algorithms/core/error.h"
 #include "datasets/dataset_paths.h"
 #include "datasets/makehuman.h"
+#include "datasets/model_collection.h"
 #include "workbench/filters/mesh_io.h"
 #include "algorithms/core/mesh_validation.h"
 #include "workbench/filters/vtk_conversions.h"
@@ -45,6 +46,10 @@ TriMesh templateOfSize(const TriMesh& mesh, int target) {
 
 std::string templateMeshPath(const std::string& spec) {
   return spec.rfind("cgal:", 0) == 0 ? cgalMesh(spec.substr(5)) : spec;
+}
+
+ModelFrame templateModelFrame(const std::string& spec) {
+  return spec.rfind("makehuman:", 0) == 0 ? ModelFrame{} : modelFrameOfFile(templateMeshPath(spec));
 }
 
 TriMesh loadTemplateMesh(const std::string& spec, std::optional<Rig>* rig) {

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "algorithms/core/camera.h"
 #include "algorithms/core/tri_mesh.h"
 #include "algorithms/skeleton/skeleton.h"
 
@@ -25,6 +26,9 @@ TriMesh templateOfSize(const TriMesh& mesh, int targetTriangles);
 TriMesh loadTemplateMesh(const std::string& spec, std::optional<Rig>* rig = nullptr);
 // The mesh path of a spec: cgal:NAME resolved, anything else unchanged.
 std::string templateMeshPath(const std::string& spec);
+// The upright frame a spec's views are taken in: a MakeHuman template's own
+// (y up, facing +z), a mesh file's from model_collection.h's frames.
+ModelFrame templateModelFrame(const std::string& spec);
 
 // The sessions shipped with the project (datasets/sessions/*.json), sorted.
 std::vector<std::string> shippedSessionFiles();

@@ -12,7 +12,6 @@
 #include "algorithms/core/mesh_validation.h"
 #include "algorithms/core/timer.h"
 #include "algorithms/deformation/model_from_sketch.h"
-#include "datasets/model_collection.h"
 #include "datasets/muscles.h"
 #include "datasets/rig_cache.h"
 #include "datasets/template_meshes.h"
@@ -181,7 +180,7 @@ ScenarioRun runScenario(const Scenario& scenario, const ProgressFn& progress, in
         std::optional<Rig> rig;
         const std::string spec = a["template"].get<std::string>();
         const TriMesh mesh = loadTemplateMesh(spec, &rig);
-        const ModelFrame frame = spec.rfind("cgal:", 0) == 0 ? modelFrameOfFile(templateMeshPath(spec)) : ModelFrame{};
+        const ModelFrame frame = templateModelFrame(spec);
         const BoundingBox box = boundingBox(mesh);
         Sketch sketch;
         for (std::size_t k = 0; k < a["strokes"].size(); ++k) {

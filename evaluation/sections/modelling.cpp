@@ -120,7 +120,7 @@ SectionResult modellingSection(const ReportContext& ctx) {
       mt.ownRig = rig.has_value();
       mt.rig = rig ? *rig : cachedCurveSkeletonRig(mt.mesh);
       mt.rigMs = tr.milliseconds();
-      const ModelFrame frame = e.recipe.templateSpec.rfind("cgal:", 0) == 0 ? modelFrameOfFile(templateMeshPath(e.recipe.templateSpec)) : ModelFrame{};
+      const ModelFrame frame = templateModelFrame(e.recipe.templateSpec);
       const BoundingBox box = boundingBox(mt.mesh);
       mt.view = cameraForView(ViewSpec{0, 0}, box.center(), 0.5 * box.diagonal(), 1024, frame);
       it = templates.emplace(e.recipe.templateSpec, std::move(mt)).first;

@@ -11,7 +11,6 @@
 #include "algorithms/core/error.h"
 #include "algorithms/core/sketch.h"
 #include "datasets/scenarios.h"
-#include "datasets/model_collection.h"
 #include "datasets/template_meshes.h"
 #include "workbench/app/commands.h"
 #include "workbench/app/document.h"
@@ -79,7 +78,7 @@ bool ScenarioPlayer::runModelStep(const nlohmann::json& a) {
   if (!w_->document()->hasMesh() || std::filesystem::path(w_->document()->meshPath().toStdString()) != std::filesystem::absolute(path))
     if (!w_->openMesh(QString::fromStdString(path))) return false;
   const sb::TriMesh mesh = w_->document()->sourceMesh();
-  const ModelFrame frame = spec.rfind("cgal:", 0) == 0 ? modelFrameOfFile(path) : ModelFrame{};
+  const ModelFrame frame = templateModelFrame(spec);
   const BoundingBox box = boundingBox(mesh);
   sb::Sketch sketch = w_->document()->sketch();
   w_->lookFrom(cameraForView(parseViewSpec(a.value("view", std::string("0,0"))), box.center(), 0.5 * box.diagonal(), sketch.canvasWidth, frame));

@@ -144,8 +144,7 @@ bool ModelCommands::run(int& status) {
   } else {
     if (o.templ.empty()) throw Error(ErrorCode::InvalidArgument, "model: give --template or --index");
     mesh = loadTemplateMesh(tplSpec, &rig);
-    const std::string path = templateMeshPath(tplSpec);
-    const ModelFrame frame = tplSpec.rfind("makehuman:", 0) == 0 ? ModelFrame{} : modelFrameOfFile(path);
+    const ModelFrame frame = templateModelFrame(tplSpec);
     const BoundingBox box = boundingBox(mesh);
     view = cameraForView(parseViewSpec(o.view), box.center(), 0.5 * box.diagonal(), 1024, frame);
   }
