@@ -25,17 +25,35 @@ std::vector<ViewSpec> viewSpecs(const ViewRing& ring) {
 
 namespace {
 
-// Keeps the visible runs of a 3D curve (visibility sampled at most a pixel apart).
-void appendVisibleRuns(const Polyline3& curve, const Camera& camera, const cv::Mat& depth, double tolerance,
-                       std::vector<Polyline2>& out) {
+// An occluding-contour point this close to the background (pixels) lies on the silhouette.
+constexpr float kOutlinePx = 1.5f;
+
+// How a line point is tested against the depth buffer's 3 x 3 pixels around it.
+enum class Visibility {
+  NothingNearer,   // no pixel nearer than the point (lines on the surface: suggestive contours)
+  SomethingFarther // some pixel not nearer (occluding contours, whose near side is always nearer)
+};
+
+// Keeps the visible runs of a 3D curve (visibility sampled at most a pixel
+// apart); with `toBackground` (pixels to the background), points within
+// kOutlinePx of it are left out.
+void appendVisibleRuns(const Polyline3& curve, const Camera& camera, const cv::Mat& depth, double tolerance, Visibility test,
+                       const cv::Mat& toBackground, std::vector<Polyline2>& out) {
   const std::size_t m = curve.points.size();
   if (m < 2) return;
   auto visible = [&](const Eigen::Vector2d& p, double d) {
     const int cx = static_cast<int>(std::floor(p.x())), cy = static_cast<int>(std::floor(p.y()));
-    float nearest = std::numeric_limits<float>::infinity();
+    if (!toBackground.empty() && (cx < 0 || cy < 0 || cx >= toBackground.cols || cy >= toBackground.rows ||
+                                  toBackground.at<float>(cy, cx) <= kOutlinePx))
+      return false;
+    float nearest = std::numeric_limits<float>::infinity(), farthest = -nearest;
     for (int y = cy - 1; y <= cy + 1; ++y)
       for (int x = cx - 1; x <= cx + 1; ++x)
-        if (x >= 0 && y >= 0 && x < depth.cols && y < depth.rows) nearest = std::min(nearest, depth.at<float>(y, x));
+        if (x >= 0 && y >= 0 && x < depth.cols && y < depth.rows) {
+          nearest = std::min(nearest, depth.at<float>(y, x));
+          farthest = std::max(farthest, depth.at<float>(y, x));
+        }
+    if (test == Visibility::SomethingFarther) return farthest == -std::numeric_limits<float>::infinity() || d <= farthest + tolerance;
     return !std::isfinite(nearest) || d <= nearest + tolerance;
   };
   Polyline2 run;
@@ -85,12 +103,25 @@ std::vector<Polyline2> visibleLines(const TriMesh& mesh, const Camera& camera, c
   }
   const double tolerance = params.depthTolerance * (camera.orthographic ? camera.parallelScale : 1.0);
   if (params.occluding) {
+    // Beside an occluding contour the surface turns away at a grazing angle, so
+    // the pixels on the contour's near side are much nearer than the contour
+    // point though nothing hides it (the test of the other lines dropped a
+    // ball's whole rim in front of a wall). A contour point is visible when its
+    // 3 x 3 pixels show something that is not nearer: its far side, the
+    // background or a surface behind it; an occluder covers all nine.
+    // Where the silhouette is drawn, the stretches along it would draw the
+    // outline twice, a pixel apart: those are left to the silhouette.
+    cv::Mat toBackground;
+    if (params.silhouette) {
+      const cv::Mat covered = depth < std::numeric_limits<float>::infinity();
+      cv::distanceTransform(covered, toBackground, cv::DIST_L2, 3);
+    }
     const OccludingContours oc = occludingContours(mesh, camera);
-    for (const Polyline3& c : oc.curves) appendVisibleRuns(c, camera, depth, tolerance, out);
+    for (const Polyline3& c : oc.curves) appendVisibleRuns(c, camera, depth, tolerance, Visibility::SomethingFarther, toBackground, out);
   }
   if (params.suggestive && curvatures) {
     const SuggestiveContours sc = suggestiveContours(mesh, camera, *curvatures, params.suggestiveParams);
-    for (const Polyline3& c : sc.curves) appendVisibleRuns(c, camera, depth, tolerance, out);
+    for (const Polyline3& c : sc.curves) appendVisibleRuns(c, camera, depth, tolerance, Visibility::NothingNearer, cv::Mat(), out);
   }
   return out;
 }

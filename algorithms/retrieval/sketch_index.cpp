@@ -51,6 +51,7 @@ json toJson(const IndexParams& p) {
             {"gap_max", p.layout.gapMax},
             {"min_fill", p.layout.minFill},
             {"ink_threshold", p.layout.inkThreshold}}},
+          {"outline_views", p.outlineViews},
           {"vocabulary", p.vocabulary},
           {"training_models", p.trainingModels},
           {"training_features", p.trainingFeatures},
@@ -98,6 +99,7 @@ IndexParams indexParamsFromJson(const json& j) {
     }
     if (p.layout.grid < 0 || p.layout.grid > 256 || !(p.layout.blurCells >= 0) || p.layout.gapMin < 1 || p.layout.gapMax < p.layout.gapMin)
       throw Error(ErrorCode::FileFormat, "index layout parameters out of range");
+    p.outlineViews = j.value("outline_views", false); // absent before format 3
     p.vocabulary = j.at("vocabulary").get<int>();
     p.trainingModels = j.at("training_models").get<int>();
     p.trainingFeatures = j.at("training_features").get<int>();
@@ -111,6 +113,8 @@ IndexParams indexParamsFromJson(const json& j) {
     throw Error(ErrorCode::FileFormat, std::string("index parameters are incomplete: ") + e.what());
   }
 }
+
+bool storesOutlines(const IndexParams& p) { return p.outlineViews && p.lines.silhouette && (p.lines.occluding || p.lines.suggestive); }
 
 std::pair<int, int> parseShard(const std::string& text) {
   const auto slash = text.find('/');
@@ -139,7 +143,14 @@ struct ModelViews {
   Eigen::Vector3d center;
   double radius = 1;
   std::vector<cv::Mat> drawings;
+  std::vector<cv::Mat> outlines; // with storesOutlines(params): each view's silhouette alone
 };
+
+// The view's lines fitted and drawn like a sketch (blank when there are none).
+cv::Mat drawFitted(const std::vector<Polyline2>& lines, const IndexParams& params) {
+  if (lines.empty()) return cv::Mat(params.views.size, params.views.size, CV_8U, cv::Scalar(255));
+  return rasterizeLines(applyFit(lines, fitDrawing(lines, params.views.size, params.lines.fill)), params.views.size, params.lines.lineWidth);
+}
 
 ModelViews renderViews(const TriMesh& mesh, const IndexParams& params, const ModelFrame& frame) {
   ModelViews out;
@@ -147,15 +158,13 @@ ModelViews renderViews(const TriMesh& mesh, const IndexParams& params, const Mod
   Curvatures curv;
   const bool suggestive = params.lines.suggestive;
   if (suggestive) curv = principalCurvatures(mesh);
+  LineDrawingParams outline = params.lines;
+  outline.occluding = outline.suggestive = false;
+  const bool outlines = storesOutlines(params);
   for (const ViewSpec& v : viewSpecs(params.views)) {
     const Camera cam = cameraForView(v, out.center, out.radius, params.views.size, frame);
-    std::vector<Polyline2> lines = visibleLines(mesh, cam, suggestive ? &curv : nullptr, params.lines);
-    if (lines.empty()) {
-      out.drawings.emplace_back(params.views.size, params.views.size, CV_8U, cv::Scalar(255));
-      continue;
-    }
-    out.drawings.push_back(rasterizeLines(applyFit(lines, fitDrawing(lines, params.views.size, params.lines.fill)), params.views.size,
-                                          params.lines.lineWidth));
+    out.drawings.push_back(drawFitted(visibleLines(mesh, cam, suggestive ? &curv : nullptr, params.lines), params));
+    if (outlines) out.outlines.push_back(drawFitted(visibleLines(mesh, cam, nullptr, outline), params));
   }
   return out;
 }
@@ -191,7 +200,8 @@ Eigen::MatrixXf trainIndexVocabulary(const std::vector<ModelSource>& collection,
       const ModelViews mv = renderViews(mesh, params, src.frame);
       std::vector<Eigen::MatrixXf> parts;
       Eigen::Index rows = 0;
-      for (const cv::Mat& d : mv.drawings) parts.push_back(galifFeatures(d, params.galif)), rows += parts.back().rows();
+      for (const auto* set : {&mv.drawings, &mv.outlines}) // the vocabulary knows the words of both drawings
+        for (const cv::Mat& d : *set) parts.push_back(galifFeatures(d, params.galif)), rows += parts.back().rows();
       Eigen::MatrixXf all(rows, galifDimension(params.galif));
       Eigen::Index r = 0;
       for (const auto& p : parts) all.middleRows(r, p.rows()) = p, r += p.rows();
@@ -226,6 +236,7 @@ IndexModel describeModel(const TriMesh& mesh, const ModelSource& source, const I
     const bool blank = cv::countNonZero(d < params.layout.inkThreshold) == 0;
     m.layouts.push_back(params.layout.grid > 0 && !blank ? drawingLayout(d, params.layout) : std::vector<std::uint8_t>{});
   }
+  for (const cv::Mat& d : mv.outlines) m.outlines.push_back(quantizeFeatures(galifFeatures(d, params.galif), vocabulary));
   return m;
 }
 
@@ -268,12 +279,9 @@ SketchIndex buildIndex(const std::vector<ModelSource>& collection, const MeshLoa
   return idx;
 }
 
-void SketchIndex::finalize() {
-  const int words = static_cast<int>(vocabulary.rows());
-  std::vector<const TermCounts*> docs;
-  for (const auto& m : models)
-    for (const auto& v : m.views) docs.push_back(&v);
-  idf = inverseDocumentFrequency(docs, words);
+namespace {
+// Unit tf-idf rows of `docs`.
+Eigen::SparseMatrix<float, Eigen::RowMajor> unitTfidfRows(const std::vector<const TermCounts*>& docs, const Eigen::VectorXf& idf, int words) {
   std::vector<Eigen::Triplet<float>> trips;
   int row = 0;
   for (const TermCounts* d : docs) {
@@ -284,8 +292,24 @@ void SketchIndex::finalize() {
         if (w[static_cast<Eigen::Index>(wc.first)] != 0.0f) trips.emplace_back(row, static_cast<int>(wc.first), w[static_cast<Eigen::Index>(wc.first)] / n);
     ++row;
   }
-  weights.resize(row, words);
-  weights.setFromTriplets(trips.begin(), trips.end());
+  Eigen::SparseMatrix<float, Eigen::RowMajor> out(row, words);
+  out.setFromTriplets(trips.begin(), trips.end());
+  return out;
+}
+} // namespace
+
+void SketchIndex::finalize() {
+  const int words = static_cast<int>(vocabulary.rows());
+  std::vector<const TermCounts*> docs, outlineDocs;
+  for (const auto& m : models) {
+    for (const auto& v : m.views) docs.push_back(&v);
+    for (const auto& v : m.outlines) outlineDocs.push_back(&v);
+  }
+  std::vector<const TermCounts*> all = docs;
+  all.insert(all.end(), outlineDocs.begin(), outlineDocs.end());
+  idf = inverseDocumentFrequency(all, words);
+  weights = unitTfidfRows(docs, idf, words);
+  outlineWeights = unitTfidfRows(outlineDocs, idf, words);
 }
 
 SketchIndex mergeIndices(const std::vector<SketchIndex>& parts) {
@@ -325,6 +349,11 @@ template <typename T> void put(std::string& out, T v) {
   char b[sizeof(T)];
   std::memcpy(b, &v, sizeof(T));
   out.append(b, sizeof(T));
+}
+
+void putTerms(std::string& out, const TermCounts& terms) {
+  put<std::uint32_t>(out, static_cast<std::uint32_t>(terms.size()));
+  for (const auto& [w, c] : terms) put<std::uint32_t>(out, w), put<float>(out, c);
 }
 
 struct Reader {
@@ -377,13 +406,15 @@ std::string serializeIndex(const SketchIndex& idx) {
     for (Eigen::Index c = 0; c < idx.vocabulary.cols(); ++c) put<float>(out, idx.vocabulary(r, c));
   for (const auto& m : idx.models)
     for (std::size_t k = 0; k < m.views.size(); ++k) {
-      const TermCounts& v = m.views[k];
-      put<std::uint32_t>(out, static_cast<std::uint32_t>(v.size()));
-      for (const auto& [w, c] : v) put<std::uint32_t>(out, w), put<float>(out, c);
+      putTerms(out, m.views[k]);
       const std::vector<std::uint8_t> none;
       const std::vector<std::uint8_t>& y = k < m.layouts.size() ? m.layouts[k] : none;
       put<std::uint32_t>(out, static_cast<std::uint32_t>(y.size()));
       out.append(reinterpret_cast<const char*>(y.data()), y.size());
+      if (storesOutlines(idx.params)) {
+        if (m.outlines.size() != m.views.size()) throw Error(ErrorCode::InvalidArgument, "model " + m.source.name + " lacks outline drawings");
+        putTerms(out, m.outlines[k]);
+      }
     }
   return out;
 }
@@ -396,7 +427,7 @@ SketchIndex parseIndex(const std::string& bytes, const std::string& what) {
   if (version > static_cast<std::uint32_t>(kIndexFormatVersion))
     throw Error(ErrorCode::FileFormat, what + " was written by a newer SketchBench (index format " + std::to_string(version) + ", this one reads " +
                                            std::to_string(kIndexFormatVersion) + "): update SketchBench");
-  if (version < static_cast<std::uint32_t>(kIndexFormatVersion))
+  if (version < 2) // format 2 is format 3 without outline drawings
     throw Error(ErrorCode::FileFormat, what + " is stale (index format " + std::to_string(version) + "): rebuild it with sketchbench index build");
   const auto hlen = rd.get<std::uint32_t>("the header length");
   rd.need(hlen, "the header");
@@ -416,6 +447,8 @@ SketchIndex parseIndex(const std::string& bytes, const std::string& what) {
     if (idx.shards < 1 || idx.shard < 0 || idx.shard >= idx.shards || idx.collectionSize < 0)
       throw Error(ErrorCode::FileFormat, what + ": shard numbers out of range");
     const int views = idx.viewCount();
+    if (version < 3 && idx.params.outlineViews) throw Error(ErrorCode::FileFormat, what + ": outline views in an index of format " + std::to_string(version));
+    const bool outlines = storesOutlines(idx.params);
     rd.need(static_cast<std::size_t>(words * dim) * sizeof(float), "the vocabulary");
     idx.vocabulary.resize(words, dim);
     for (Eigen::Index r = 0; r < words; ++r)
@@ -453,9 +486,9 @@ SketchIndex parseIndex(const std::string& bytes, const std::string& what) {
       }
       if (mj.at("views").get<long long>() != views) throw Error(ErrorCode::FileFormat, what + ": model " + m.source.name + " has the wrong number of views");
       if (!(m.radius > 0) || !std::isfinite(m.radius)) throw Error(ErrorCode::FileFormat, what + ": model " + m.source.name + " has a bad radius");
-      for (int v = 0; v < views; ++v) {
-        const auto n = rd.get<std::uint32_t>("a view's word count");
-        rd.need(static_cast<std::size_t>(n) * 8, "a view's words");
+      const auto readTerms = [&](const char* count, const char* list) {
+        const auto n = rd.get<std::uint32_t>(count);
+        rd.need(static_cast<std::size_t>(n) * 8, list);
         TermCounts tc;
         tc.reserve(n);
         for (std::uint32_t k = 0; k < n; ++k) {
@@ -465,13 +498,17 @@ SketchIndex parseIndex(const std::string& bytes, const std::string& what) {
             throw Error(ErrorCode::FileFormat, what + ": model " + m.source.name + " has a word or count out of range");
           tc.emplace_back(w, c);
         }
-        m.views.push_back(std::move(tc));
+        return tc;
+      };
+      for (int v = 0; v < views; ++v) {
+        m.views.push_back(readTerms("a view's word count", "a view's words"));
         const auto ln = rd.get<std::uint32_t>("a view's layout size");
         const std::uint32_t cells = static_cast<std::uint32_t>(idx.params.layout.grid * idx.params.layout.grid);
         if (ln != 0 && ln != cells) throw Error(ErrorCode::FileFormat, what + ": model " + m.source.name + " has a layout of the wrong size");
         rd.need(ln, "a view's layout");
         m.layouts.emplace_back(bytes.begin() + static_cast<std::ptrdiff_t>(rd.at), bytes.begin() + static_cast<std::ptrdiff_t>(rd.at + ln));
         rd.at += ln;
+        if (outlines) m.outlines.push_back(readTerms("an outline's word count", "an outline's words"));
       }
       idx.models.push_back(std::move(m));
     }
@@ -541,7 +578,15 @@ std::vector<RetrievalHit> retrieve(const SketchIndex& index, const TermCounts& q
   q /= n;
   const Eigen::VectorXf scores = index.weights * q;
   const int V = index.viewCount();
+  // A view scores the better of its drawings: the full one or its outline alone.
+  const bool outlines = index.outlineWeights.rows() == index.weights.rows() && index.outlineWeights.rows() > 0;
+  const Eigen::VectorXf outlineScores = outlines ? Eigen::VectorXf(index.outlineWeights * q) : Eigen::VectorXf();
   if (!(options.layoutWeight >= 0 && options.layoutWeight <= 1)) throw Error(ErrorCode::InvalidArgument, "the layout weight must be in [0, 1]");
+  if (!(options.steepViewWeight > 0 && options.steepViewWeight <= 1))
+    throw Error(ErrorCode::InvalidArgument, "the steep-view weight must be in (0, 1]");
+  std::vector<double> viewWeight;
+  for (const ViewSpec& spec : viewSpecs(index.params.views))
+    viewWeight.push_back(std::abs(spec.elevationDeg) > options.eyeLevelDeg ? options.steepViewWeight : 1.0);
   const double wl = options.layoutWeight;
   std::vector<RetrievalHit> hits(index.models.size());
   for (std::size_t m = 0; m < index.models.size(); ++m) {
@@ -551,12 +596,17 @@ std::vector<RetrievalHit> retrieve(const SketchIndex& index, const TermCounts& q
     const bool shaped = options.aspectWeight > 0 && options.queryAspect > 0 && aspects.size() == static_cast<std::size_t>(V);
     const bool laid = wl > 0 && !options.queryLayout.empty() && layouts.size() == static_cast<std::size_t>(V);
     for (int v = 0; v < V; ++v) {
-      const double g = scores[static_cast<Eigen::Index>(m * static_cast<std::size_t>(V) + static_cast<std::size_t>(v))];
+      const auto row = static_cast<Eigen::Index>(m * static_cast<std::size_t>(V) + static_cast<std::size_t>(v));
+      double g = scores[row];
+      bool outline = false;
+      if (outlines && options.fusion == DrawingFusion::Mean) g = 0.5 * (g + outlineScores[row]);
+      else if (outlines && outlineScores[row] > g) g = outlineScores[row], outline = true;
       const double l = laid ? layoutSimilarity(options.queryLayout, layouts[static_cast<std::size_t>(v)]) : -1.0;
       double s = laid ? (1 - wl) * g + wl * l : g;
+      s *= viewWeight[static_cast<std::size_t>(v)];
       if (shaped && aspects[static_cast<std::size_t>(v)] > 0)
         s *= std::exp(-options.aspectWeight * std::abs(std::log(options.queryAspect / aspects[static_cast<std::size_t>(v)])));
-      if (s > h.score) h.score = s, h.view = v, h.galif = g, h.layout = l;
+      if (s > h.score) h.score = s, h.view = v, h.galif = g, h.layout = l, h.outline = outline;
     }
     hits[m] = h;
   }

@@ -30,19 +30,31 @@
 namespace sb {
 
 // 2: per view the region layout (region_layout.h) after its words.
-constexpr int kIndexFormatVersion = 2;
+// 3: with IndexParams::outlineViews, per view the words of its outline
+//    drawing after the layout (format 2 files are read as without them).
+constexpr int kIndexFormatVersion = 3;
 
 struct IndexParams {
   ViewRing views;
   LineDrawingParams lines;
   GalifParams galif;
   LayoutParams layout;            // the views' region layouts (grid 0: none stored)
+  // Beside each view's line drawing (`lines`), the words of its outline alone
+  // (the silhouette, no interior lines): a person's sketch is mostly outline,
+  // a view's drawing has its interior lines too. A view scores the better of
+  // its two drawings (retrieve, DrawingFusion). Ignored when `lines` already
+  // draws the silhouette alone. Chosen on the CGAL set's sketch queries
+  // (docs/methods/sketch-retrieval.md).
+  bool outlineViews = true;
   int vocabulary = 1000;          // words
   int trainingModels = 24;        // models (spread over the whole collection) whose views train the vocabulary
   int trainingFeatures = 60000;   // at most this many features go into k-means
   std::uint64_t seed = 1;
 };
 nlohmann::json toJson(const IndexParams& params);
+// Whether an index of these parameters stores outline drawings beside its
+// views (outlineViews, and the views draw more than the silhouette).
+bool storesOutlines(const IndexParams& params);
 IndexParams indexParamsFromJson(const nlohmann::json& j);
 
 struct ModelSource {
@@ -59,6 +71,9 @@ struct IndexModel {
   Eigen::Vector3d center = Eigen::Vector3d::Zero();
   double radius = 1;
   std::vector<TermCounts> views;    // one per view spec of params.views
+  // With params.outlineViews: the words of each view's outline drawing (one
+  // per view spec; empty otherwise).
+  std::vector<TermCounts> outlines;
   // Width / height of each view's fitted drawing (its ink's bounding box);
   // empty for indices written before they were stored.
   std::vector<float> aspects;
@@ -76,9 +91,12 @@ struct SketchIndex {
   std::vector<IndexModel> models;
 
   // Derived by finalize() (called by build, load and merge): idf over all
-  // views, and the views' unit tf-idf vectors as rows (model-major).
+  // views (both drawings of each where outlines are stored), and the views'
+  // unit tf-idf vectors as rows (model-major); outlineWeights the same for
+  // the outline drawings (0 rows when there are none).
   Eigen::VectorXf idf;
   Eigen::SparseMatrix<float, Eigen::RowMajor> weights;
+  Eigen::SparseMatrix<float, Eigen::RowMajor> outlineWeights;
   void finalize();
   int viewCount() const { return static_cast<int>(viewSpecs(params.views).size()); }
 };
@@ -124,6 +142,7 @@ struct RetrievalHit {
   double score = 0;   // the best view's score: the cosine of eq 3.5, with the shape terms (ViewShapeOptions)
   double galif = 0;   // that view's GALIF cosine alone
   double layout = -1; // and its region-layout similarity (-1: not used)
+  bool outline = false; // the GALIF cosine is that of the view's outline drawing (IndexParams::outlineViews)
 };
 
 // Term counts of a query drawing (size x size, as rasterizeLines makes).
@@ -149,11 +168,22 @@ double drawingAspect(const cv::Mat& drawing);
 // wl = wa = 0 (or an index without layouts and aspects): plain GALIF (eq 3.5).
 // The defaults are chosen on the CGAL set's sketch queries and reported on
 // the PSB subset (bench retrieval's sketch_queries table; docs/methods/sketch-retrieval.md).
+// How a view with both drawings (IndexParams::outlineViews) scores a query.
+enum class DrawingFusion {
+  Better, // the better of its two GALIF cosines
+  Mean    // their mean
+};
 struct ViewShapeOptions {
   double queryAspect = 0;
   double aspectWeight = 0;
   std::vector<std::uint8_t> queryLayout;
   double layoutWeight = 0.75;
+  DrawingFusion fusion = DrawingFusion::Mean;
+  // People draw a character from near eye level: a view of a camera circle
+  // steeper than eyeLevelDeg (the rings at +-45 degrees) has its score scaled
+  // by steepViewWeight (1: every view alike, eq 3.5's best view).
+  double steepViewWeight = 1.0;
+  double eyeLevelDeg = 30;
 };
 // The query's aspect and layout for `index` (its layout parameters), with the given weights.
 ViewShapeOptions queryShape(const SketchIndex& index, const cv::Mat& drawing, double aspectWeight = ViewShapeOptions{}.aspectWeight,

@@ -395,8 +395,9 @@ DistanceRun meshDistances(const std::string& name, const std::vector<TriMesh>& m
 
 
 // The index variants the sketch-query table compares: the full
-// line drawing (silhouette, occluding and suggestive contours) and the
-// outline alone.
+// line drawing (silhouette, occluding and suggestive contours), the
+// outline alone, and both drawings of every view (IndexParams::outlineViews:
+// a view scores the better of the two).
 struct IndexVariant {
   std::string name;
   IndexParams params;
@@ -404,9 +405,11 @@ struct IndexVariant {
 std::vector<IndexVariant> sketchIndexVariants(bool quick) {
   IndexParams base;
   if (quick) base.views.azimuths = 4, base.vocabulary = 300, base.trainingModels = 12;
-  IndexParams outline = base;
-  outline.lines.occluding = false, outline.lines.suggestive = false;
-  return {{"full", base}, {"outline", outline}};
+  IndexParams full = base, outline = base, both = base;
+  full.outlineViews = false;
+  outline.lines.occluding = false, outline.lines.suggestive = false, outline.outlineViews = false;
+  both.outlineViews = true;
+  return {{"full", full}, {"outline", outline}, {"full+outline", both}};
 }
 
 // The class a collection calls its humans (-1: none).
@@ -435,7 +438,7 @@ ResultsTable sketchQueryTable(const std::string& spec, const MeshSet& set, const
   t.name = "sketch_queries_" + set.name;
   t.title = "Sketch-like queries on " + set.name + " (outline, or outline and half the interior lines; cameras between the views)";
   t.source = "sketchbench bench retrieval --dataset " + spec + " --descriptor galif" + (quick ? " --quick" : "");
-  t.addColumn("dataset").addColumn("index").addColumn("sketch").addColumn("layout_weight").addColumn("aspect_weight").addColumn("queries").addColumn("p_at_1")
+  t.addColumn("dataset").addColumn("index").addColumn("sketch").addColumn("layout_weight").addColumn("aspect_weight").addColumn("steep_view_weight").addColumn("queries").addColumn("p_at_1")
       .addColumn("p_at_5").addColumn("nn").addColumn("ft").addColumn("dcg").addColumn("goal_classes").addColumn("goal_p_at_1")
       .addColumn("held_out_p_at_1").addColumn("held_out_goal_p_at_1").addColumn("own_at_1").addColumn("own_median_rank").addColumn("human_at_1").addColumn("makehuman_human_at_1").addColumn("ms_median", "ms");
   std::vector<ModelSource> sources = modelCollection(spec, quick ? 4 : 0);
@@ -458,7 +461,7 @@ ResultsTable sketchQueryTable(const std::string& spec, const MeshSet& set, const
   const std::vector<IndexVariant> variants = sketchIndexVariants(quick);
   // (layout, aspect) weights: plain GALIF, each term alone, both, and the defaults.
   const ViewShapeOptions defaults;
-  std::vector<std::pair<double, double>> weightPairs = {{0.0, 0.0}, {0.0, 0.5}, {0.5, 0.0}, {0.75, 0.0}, {0.75, 0.5}, {0.5, 0.5}};
+  std::vector<std::pair<double, double>> weightPairs = {{0.0, 0.0}, {0.0, 0.5}, {0.5, 0.0}, {0.6, 0.0}, {0.75, 0.0}, {0.75, 0.5}, {0.5, 0.5}};
   if (std::find(weightPairs.begin(), weightPairs.end(), std::make_pair(defaults.layoutWeight, defaults.aspectWeight)) == weightPairs.end())
     weightPairs.emplace_back(defaults.layoutWeight, defaults.aspectWeight);
   int step = 0;
@@ -466,13 +469,33 @@ ResultsTable sketchQueryTable(const std::string& spec, const MeshSet& set, const
     reportProgress(progress, static_cast<double>(step++) / variants.size(), "sketch queries: building the " + v.name + " index");
     const SketchIndex idx = buildIndex(sources, [&](const ModelSource& s) { return models[static_cast<std::size_t>(&s - sources.data())]; }, v.params,
                                        set.name);
+    // The settings of the queries: per fusion of the two drawings (an index
+    // with outline views), every weight pair with all views alike; and on
+    // the default fusion the eye-level prior (steep views scaled by 0.9, 0.8).
+    struct Setting {
+      DrawingFusion fusion;
+      double layout, aspect, steep;
+    };
+    std::vector<Setting> settings;
+    const std::vector<DrawingFusion> fusions = storesOutlines(v.params) ? std::vector<DrawingFusion>{DrawingFusion::Better, DrawingFusion::Mean}
+                                                                        : std::vector<DrawingFusion>{DrawingFusion::Better};
+    for (const DrawingFusion fusion : fusions) {
+      for (const auto& [w, a] : weightPairs) settings.push_back({fusion, w, a, 1.0});
+      if (fusion == defaults.fusion && storesOutlines(v.params) == storesOutlines(IndexParams{}))
+        for (const double w : {0.5, 0.6, 0.75})
+          for (const double steep : {0.9, 0.8}) settings.push_back({fusion, w, 0.0, steep});
+    }
     for (const bool interior : {false, true}) {
-      for (const auto& [w, a] : weightPairs) {
+      for (const Setting& setting : settings) {
+        const DrawingFusion fusion = setting.fusion;
+        const double w = setting.layout, a = setting.aspect;
         SketchQueryOptions o;
         o.style.interior = interior;
         o.perModel = quick ? 1 : 3;
         o.shape.aspectWeight = a;
         o.shape.layoutWeight = w;
+        o.shape.fusion = fusion;
+        o.shape.steepViewWeight = setting.steep;
         const std::vector<SketchQueryRecord> rec = runSketchQueries(idx, models, o);
         const SketchQuerySummary all = summarizeSketchQueries(rec), g = summarizeSketchQueries(rec, goal);
         Cell humanAt1 = std::string("-"), foreignAt1 = std::string("-");
@@ -489,10 +512,11 @@ ResultsTable sketchQueryTable(const std::string& spec, const MeshSet& set, const
           }
         }
         t.addRow({{"dataset", set.name + (quick ? " (first 4 classes)" : "")},
-                  {"index", v.name},
+                  {"index", v.name + (fusion == DrawingFusion::Mean ? " (mean)" : "")},
                   {"sketch", std::string(interior ? "outline+interior" : "outline")},
                   {"layout_weight", w},
                   {"aspect_weight", a},
+                  {"steep_view_weight", setting.steep},
                   {"queries", static_cast<long long>(all.queries)},
                   {"p_at_1", all.p1},
                   {"p_at_5", all.p5},
@@ -858,7 +882,8 @@ SectionResult retrievalSection(const ReportContext& ctx) {
         "set (ours is a 14-class subset: compare the order, not the values). Distance matrices are cached (from_cache). "
         "With galif, the sketch_queries table: per model three sketch-like queries (a random camera between the views, "
         "elevation -20 to 30; the outline alone, or with half the interior lines; wobbled, broken, over-stroked; jittered fill and offset) "
-        "against the full and the outline index, with GALIF alone, the aspect term, the region layout (region_layout.h) and both; "
+        "against the full, the outline and the both-drawings index (IndexParams::outlineViews: the better or the mean of a view's two cosines), "
+        "with GALIF alone, the aspect term, the region layout (region_layout.h) and both, and the eye-level prior (steep_view_weight); "
         "p_at_1 etc. follow the sketch protocol (the query's own model is a target), held_out_* leave it out, human_at_1 is the share "
         "of human queries with a human first, makehuman_human_at_1 the same for MakeHuman bodies outside the index. Seeds: d2 " +
             std::to_string(D2Params{}.seed) + ", shd " + std::to_string(ShdParams{}.seed) + ", lfd " + std::to_string(LfdParams{}.seed) +
@@ -918,10 +943,12 @@ SectionResult sketchRetrievalSection(const ReportContext& ctx) {
   }
   out.summary = "Per model of each template collection, sketch-like queries (evaluation/sketch_queries.h: a random camera between the "
                 "indexed views, elevation -20 to 30 degrees; the outline alone or with half the interior lines; wobbled, broken and "
-                "over-stroked; jittered fill and offset) against the full and the outline index of the collection, with GALIF alone, "
-                "the aspect term, the region layout (the default, 0.75) and both. p_at_1 etc.: the sketch protocol (the query's own "
+                "over-stroked; jittered fill and offset) against the full, the outline and the both-drawings index of the collection "
+                "(outline views beside the full ones, a view scoring the better or the mean of its two cosines: the mean is the default), "
+                "with GALIF alone, the aspect term, the region layout (the default, 0.75) and both, and the eye-level prior "
+                "(steep_view_weight: the scores of the +-45 degree views scaled). p_at_1 etc.: the sketch protocol (the query's own "
                 "model is a target); held_out_*: without it; human_at_1: human queries with a human first; makehuman_human_at_1: "
-                "MakeHuman bodies outside the index drawn the same way, with a human first. The weights were chosen on the CGAL set. "
+                "MakeHuman bodies outside the index drawn the same way, with a human first. The defaults were chosen on the CGAL set (the highest mean p_at_1 of the two sketch kinds) and are reported on the PSB subset. "
                 "The PSB subset and the MakeHuman set are measured where ../shared/datasets (or SKETCHBENCH_DATASETS) holds them, "
                 "in full runs" + std::string(ctx.quick ? "; this quick run: the CGAL set's first 4 classes, 4 views per circle, 300 words." : ".");
   return out;

@@ -43,6 +43,7 @@ IndexParams tinyParams() {
   p.lines.suggestive = false;
   p.vocabulary = 24;
   p.trainingFeatures = 5000;
+  p.outlineViews = false; // one drawing per view (OutlineViewsScoreAViewsBetterDrawing turns them on)
   return p;
 }
 
@@ -94,6 +95,44 @@ TEST(LineDrawing, SilhouetteOfASphereIsACircleAndHiddenLinesAreRemoved) {
   const auto lines2 = visibleLines(both, cameraForView({0, 0}, Eigen::Vector3d::Zero(), 1.0, 128), nullptr);
   for (const auto& l : lines2)
     for (const auto& p : l.points) EXPECT_GT((p - Eigen::Vector2d(64, 64)).norm(), rPix - 2.5);
+}
+
+// An occluding contour in front of another part of the mesh is drawn: a ball
+// in front of a wall, seen head-on, shows its whole rim inside the wall's
+// outline (the surface beside the rim is nearer than the rim itself, at a
+// grazing angle, and must not hide it), and the outline alone leaves it out.
+TEST(LineDrawing, TheRimOfABallInFrontOfAWallIsDrawn) {
+  TriMesh ball = uvSphere(0.4, 24, 32);
+  ball.V.col(2).array() += 0.8;
+  const TriMesh scene = concatenateMeshes({boxPrimitive({0, 0, 0}, {2.0, 2.0, 0.2}), ball});
+  const Camera cam = cameraForView({0, 0}, Eigen::Vector3d::Zero(), 1.6, 256);
+  LineDrawingParams full;
+  full.suggestive = false;
+  LineDrawingParams outline = full;
+  outline.occluding = false;
+  const std::vector<Polyline2> lines = visibleLines(scene, cam, nullptr, full), rims = visibleLines(scene, cam, nullptr, outline);
+  const cv::Mat drawn = rasterizeLines(lines, 256), bare = rasterizeLines(rims, 256);
+  // The rim: the ball's centre and a point on its rim, projected.
+  const Eigen::Vector2d c = cam.project(Eigen::Vector3d(0, 0, 0.8)), r = cam.project(Eigen::Vector3d(0.4, 0, 0.8));
+  const double radius = (r - c).norm();
+  ASSERT_GT(radius, 20.0);
+  const auto inkNear = [](const cv::Mat& img, const Eigen::Vector2d& p) {
+    for (int dy = -2; dy <= 2; ++dy)
+      for (int dx = -2; dx <= 2; ++dx) {
+        const int x = static_cast<int>(std::lround(p.x())) + dx, y = static_cast<int>(std::lround(p.y())) + dy;
+        if (x >= 0 && y >= 0 && x < img.cols && y < img.rows && img.at<uchar>(y, x) < 128) return true;
+      }
+    return false;
+  };
+  int onFull = 0, onOutline = 0;
+  const int samples = 72;
+  for (int k = 0; k < samples; ++k) {
+    const double a = 2 * M_PI * k / samples;
+    const Eigen::Vector2d p = c + radius * Eigen::Vector2d(std::cos(a), std::sin(a));
+    onFull += inkNear(drawn, p), onOutline += inkNear(bare, p);
+  }
+  EXPECT_GE(onFull, samples * 9 / 10);
+  EXPECT_EQ(onOutline, 0);
 }
 
 TEST(LineDrawing, FitCentresTheBoundingBox) {
@@ -273,6 +312,68 @@ TEST(SketchIndex, ShardsMergeIntoTheWholeAndSavesRoundTrip) {
   refuses(older, "stale");
 }
 
+// IndexParams::outlineViews: beside each view's line drawing the index keeps
+// the words of its outline alone, and a view scores the better of the two. A
+// ball on either face of a slab draws an interior contour (the ball's rim inside the
+// slab's silhouette) that the outline leaves out: the outline drawing of a view
+// finds that view with its outline words (cosine 1), the full drawing with its
+// full ones, and the file keeps both.
+TEST(SketchIndex, OutlineViewsScoreAViewsBetterDrawing) {
+  TriMesh front = uvSphere(0.45, 16, 24), behind = front;
+  front.V.col(2).array() += 0.6;
+  behind.V.col(2).array() -= 0.6;
+  const std::vector<TriMesh> meshes = {concatenateMeshes({boxPrimitive({0, 0, 0}, {1.6, 1.6, 0.4}), front, behind}), uvSphere(1.0, 16, 24),
+                                       boxPrimitive({0, 0, 0}, {2.0, 0.5, 0.5})};
+  const auto sources = sourcesOf(static_cast<int>(meshes.size()));
+  const MeshLoader load = [&](const ModelSource& s) { return meshes[static_cast<std::size_t>(s.classId)]; };
+  IndexParams p = tinyParams();
+  p.outlineViews = true;
+  ASSERT_TRUE(storesOutlines(p));
+  const SketchIndex idx = buildIndex(sources, load, p, "test");
+  ASSERT_EQ(idx.outlineWeights.rows(), idx.weights.rows());
+  for (const auto& m : idx.models) EXPECT_EQ(m.outlines.size(), m.views.size());
+  LineDrawingParams outline = p.lines;
+  outline.occluding = outline.suggestive = false;
+  const Camera cam = viewCamera(idx, 0, 0);
+  const cv::Mat full = renderLineDrawing(meshes[0], cam, nullptr, p.lines), rim = renderLineDrawing(meshes[0], cam, nullptr, outline);
+  ASSERT_GT(cv::countNonZero(full != rim), 100); // the ball's rim is drawn in the full view only
+  const ViewShapeOptions plain{0, 0, {}, 0.0, DrawingFusion::Better};
+  const auto byOutline = retrieve(idx, describeDrawing(idx, rim), 1, plain), byFull = retrieve(idx, describeDrawing(idx, full), 1, plain);
+  EXPECT_EQ(byOutline[0].model, 0);
+  EXPECT_TRUE(byOutline[0].outline);
+  EXPECT_NEAR(byOutline[0].galif, 1.0, 1e-4);
+  EXPECT_EQ(byFull[0].model, 0);
+  EXPECT_FALSE(byFull[0].outline);
+  EXPECT_NEAR(byFull[0].galif, 1.0, 1e-4);
+  // DrawingFusion::Mean (the default) scores a view the mean of its two cosines.
+  ViewShapeOptions mean = plain;
+  mean.fusion = DrawingFusion::Mean;
+  const auto byMean = retrieve(idx, describeDrawing(idx, rim), 1, mean);
+  Eigen::VectorXf q = tfidf(describeDrawing(idx, rim), idx.idf);
+  q.normalize();
+  const Eigen::Index row = byMean[0].model * idx.viewCount() + byMean[0].view;
+  const Eigen::VectorXf fullCos = idx.weights.middleRows(row, 1) * q, outlineCos = idx.outlineWeights.middleRows(row, 1) * q;
+  EXPECT_NEAR(byMean[0].galif, 0.5 * (fullCos[0] + outlineCos[0]), 1e-5);
+  EXPECT_LT(byMean[0].galif, 0.9999);
+  // Without outline views the outline query finds the view less well.
+  IndexParams fullOnly = p;
+  fullOnly.outlineViews = false;
+  const SketchIndex plainIdx = buildIndex(sources, load, fullOnly, "test");
+  EXPECT_TRUE(plainIdx.models[0].outlines.empty());
+  EXPECT_LT(retrieve(plainIdx, describeDrawing(plainIdx, rim), 1, plain)[0].galif, 0.999);
+  // The file keeps the outline words; a format-2 file (no outlines) still reads.
+  const std::string bytes = serializeIndex(idx);
+  const SketchIndex back = parseIndex(bytes);
+  EXPECT_EQ(serializeIndex(back), bytes);
+  EXPECT_TRUE(back.outlineWeights.isApprox(idx.outlineWeights));
+  std::string v2 = serializeIndex(plainIdx);
+  v2[8] = 2;
+  EXPECT_TRUE(parseIndex(v2).models[0].outlines.empty());
+  std::string badV2 = bytes;
+  badV2[8] = 2;
+  EXPECT_THROW(parseIndex(badV2), Error); // outline views cannot be in a format-2 file
+}
+
 TEST(SketchIndex, SketchStrokesBecomeAFittedDrawing) {
   Sketch s;
   Stroke st;
@@ -342,6 +443,7 @@ SketchIndex oneViewIndex(int words) {
   idx.params.views.azimuths = 1;
   idx.params.views.elevationsDeg = {0};
   idx.params.vocabulary = words;
+  idx.params.outlineViews = false; // hand-made views of one drawing each
   idx.vocabulary = Eigen::MatrixXf::Zero(words, galifDimension(idx.params.galif));
   return idx;
 }

@@ -292,10 +292,19 @@ TEST(Cli, BenchRetrievalMeasuresSketchLikeQueriesAndSweepsGalif) {
   const CliRun r = sketchbench("bench retrieval --quick --no-cache --dataset cgal --descriptor galif --galif-sweep", dir);
   ASSERT_EQ(r.status, 0) << r.err;
   const json t = json::parse(r.out)["tables"]["sketch_queries"];
-  for (const char* col : {"index", "sketch", "layout_weight", "aspect_weight", "queries", "p_at_1", "p_at_5", "nn", "ft", "dcg", "goal_p_at_1",
+  for (const char* col : {"index", "sketch", "layout_weight", "aspect_weight", "steep_view_weight", "queries", "p_at_1", "p_at_5", "nn", "ft", "dcg", "goal_p_at_1",
                           "held_out_p_at_1", "own_at_1", "own_median_rank", "human_at_1", "makehuman_human_at_1", "ms_median"})
     EXPECT_TRUE(t["columns"].contains(col)) << col;
-  ASSERT_EQ(t["rows"].size(), 24u); // 2 indices x 2 sketch kinds x 6 weight pairs
+  // 2 sketch kinds x (7 weight pairs on the full, the outline and the both-drawings
+  // index with the better drawing, 7 with their mean + 3 layout weights x 2 steep-view weights)
+  ASSERT_EQ(t["rows"].size(), 68u);
+  int steep = 0;
+  for (const auto& row : t["rows"])
+    if (row["steep_view_weight"].get<double>() < 1.0) {
+      ++steep;
+      EXPECT_EQ(row["index"], "full+outline (mean)") << row;
+    }
+  EXPECT_EQ(steep, 12);
   double plain = -1, laid = -1;
   for (const auto& row : t["rows"]) {
     EXPECT_GT(row["queries"].get<int>(), 10);

@@ -31,7 +31,8 @@ TEST(Cli, QuickReportWritesHtmlJsonAndCharts) {
   EXPECT_EQ(g[0]["parts"], g[0]["closed_parts"]);
   EXPECT_TRUE(fs::exists(dir.file("rep/gallery_boxy-figure.png")));
   // Sketch retrieval: the CGAL set's sketch-query table (the research sets join in full runs).
-  EXPECT_EQ(j["sections"]["sketch_retrieval"]["tables"]["sketch_queries_cgal"]["rows"].size(), 24u);
+  // 2 sketch kinds x 34 settings (bench retrieval's table: Cli.BenchRetrievalMeasuresSketchLikeQueriesAndSweepsGalif).
+  EXPECT_EQ(j["sections"]["sketch_retrieval"]["tables"]["sketch_queries_cgal"]["rows"].size(), 68u);
   // Modelling from a sketch: two CGAL sketches x three methods, the summary per method, the gallery.
   const json& ms = j["sections"]["modelling"]["tables"];
   EXPECT_EQ(ms["sketches"]["rows"].size(), 6u);

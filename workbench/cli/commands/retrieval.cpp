@@ -33,8 +33,10 @@ struct RetrievalCommands::Options {
   std::vector<std::string> inputs;
   std::vector<double> elevations;
   int azimuths = 8, size = 256, vocabulary = 1000, trainingModels = 24, maxClasses = 0, top = 10;
-  double aspectWeight = ViewShapeOptions{}.aspectWeight, layoutWeight = ViewShapeOptions{}.layoutWeight;
-  bool noSuggestive = false, outline = false;
+  double aspectWeight = ViewShapeOptions{}.aspectWeight, layoutWeight = ViewShapeOptions{}.layoutWeight,
+         steepViewWeight = ViewShapeOptions{}.steepViewWeight;
+  std::string fusion = ViewShapeOptions{}.fusion == DrawingFusion::Mean ? "mean" : "better";
+  bool noSuggestive = false, outline = false, noOutlineViews = false;
 };
 
 RetrievalCommands::RetrievalCommands(CLI::App& app) : o_(std::make_unique<Options>()) {
@@ -54,6 +56,8 @@ RetrievalCommands::RetrievalCommands(CLI::App& app) : o_(std::make_unique<Option
   o.build->add_option("--max-classes", o.maxClasses, "only the first N classes (quick runs)");
   o.build->add_flag("--no-suggestive", o.noSuggestive, "silhouette and occluding contours only");
   o.build->add_flag("--outline", o.outline, "the silhouette alone (for outline sketches)");
+  o.build->add_flag("--no-outline-views", o.noOutlineViews,
+                    "only the full line drawing of each view, without its outline alone beside it (a view then scores its one drawing)");
   o.merge = idx->add_subcommand("merge", "merge the shards of one build into one index");
   o.merge->add_option("inputs", o.inputs, "shard index files")->required();
   o.merge->add_option("--out", o.out, "the merged index file")->required();
@@ -68,6 +72,12 @@ RetrievalCommands::RetrievalCommands(CLI::App& app) : o_(std::make_unique<Option
   o.retrieve->add_option("--layout-weight", o.layoutWeight,
                          "weight of the region-layout term in [0, 1] (0 = plain GALIF; default " + std::to_string(ViewShapeOptions{}.layoutWeight) + ")")
       ->check(CLI::Range(0.0, 1.0));
+  o.retrieve->add_option("--steep-view-weight", o.steepViewWeight,
+                         "scale of the scores of views from the steep camera circles (|elevation| > 30 degrees) in (0, 1]: people draw near eye "
+                         "level (default " + std::to_string(ViewShapeOptions{}.steepViewWeight) + ")")
+      ->check(CLI::Range(1e-6, 1.0));
+  o.retrieve->add_option("--fusion", o.fusion, "with an index of outline views: a view scores the mean of its two drawings' cosines (mean) or the better one (better); default " + o.fusion)
+      ->check(CLI::IsMember({"mean", "better"}));
   o.retrieve->add_option("--query-png", o.queryPng, "also write what the index compares: the fitted query drawing beside the region it encloses (PNG)");
   o.retrieve->add_option("--out", o.out, "write the JSON there instead of stdout");
   o.frames = app.add_subcommand("frames", "estimate each model's upright frame (up, front) and compare it with the data set's convention; "
@@ -118,6 +128,7 @@ ojson indexSummary(const SketchIndex& idx, const std::string& path) {
           {"collection_size", idx.collectionSize},
           {"models", idx.models.size()},
           {"views_per_model", idx.viewCount()},
+          {"outline_views", storesOutlines(idx.params)},
           {"words", idx.vocabulary.rows()},
           {"dimension", idx.vocabulary.cols()},
           {"stored_words", nnz},
@@ -145,6 +156,7 @@ bool RetrievalCommands::run(int& status, const std::string& commandLine) {
   params.trainingModels = o.trainingModels;
   params.lines.suggestive = !o.noSuggestive && !o.outline;
   params.lines.occluding = !o.outline;
+  if (o.noOutlineViews) params.outlineViews = false;
   if (o.build->parsed()) {
     const auto [shard, shards] = parseShard(o.shard);
     const std::vector<ModelSource> collection = modelCollection(o.dataset, o.maxClasses);
@@ -189,7 +201,9 @@ bool RetrievalCommands::run(int& status, const std::string& commandLine) {
     Timer tq;
     const cv::Mat drawing = queryDrawing(o.sketch, idx.params);
     const TermCounts q = describeDrawing(idx, drawing);
-    const ViewShapeOptions ro = queryShape(idx, drawing, o.aspectWeight, o.layoutWeight);
+    ViewShapeOptions ro = queryShape(idx, drawing, o.aspectWeight, o.layoutWeight);
+    ro.steepViewWeight = o.steepViewWeight;
+    ro.fusion = o.fusion == "better" ? DrawingFusion::Better : DrawingFusion::Mean;
     if (!o.queryPng.empty()) {
       cv::Mat both;
       cv::hconcat(drawing, 255 - drawingRegion(drawing, idx.params.layout), both);
@@ -213,6 +227,7 @@ bool RetrievalCommands::run(int& status, const std::string& commandLine) {
                          {"camera", ojson::parse(nlohmann::json(toJson(cam)).dump())},
                          {"score", h.score},
                          {"galif", h.galif},
+                         {"drawing", h.outline ? "outline" : "full"},
                          {"layout", h.layout >= 0 ? ojson(h.layout) : ojson(nullptr)}});
     }
     emit({{"index", o.index}, {"sketch", o.sketch}, {"features", q.size()}, {"load_ms", loadMs}, {"query_ms", queryMs}, {"results", results}}, o.out);
