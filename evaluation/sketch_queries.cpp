@@ -67,9 +67,7 @@ std::vector<int> classCounts(const SketchIndex& index) {
 void rankQuery(const SketchIndex& index, const cv::Mat& drawing, int own, int classId, const std::vector<int>& counts,
                const ViewShapeOptions& shape, SketchQueryRecord& rec) {
   Timer t;
-  ViewShapeOptions so = queryShape(index, drawing, shape.aspectWeight, shape.layoutWeight);
-  so.fusion = shape.fusion;
-  so.steepViewWeight = shape.steepViewWeight;
+  const ViewShapeOptions so = queryShape(index, drawing, shape);
   const std::vector<RetrievalHit> hits = retrieve(index, describeDrawing(index, drawing), 0, so);
   rec.ms = t.milliseconds();
   rec.model = own, rec.classId = classId;

@@ -5,8 +5,7 @@
 // and suggestive contours (DeCarlo et al. 2003) drawn as black lines on white.
 //
 // Hidden lines are removed with a depth buffer that this module rasterises on
-// the CPU (no GL context; occluding contours with silhouette.h's test, which
-// knows that the surface beside a contour is nearer at a grazing angle), so views render in parallel threads, without an X
+// the CPU (no GL context), so views render in parallel threads, without an X
 // display, and identically on every machine: index shards built on different
 // cluster nodes agree bit for bit. The GUI's VTK renderer
 // (workbench/filters/offscreen_renderer.h) is for on-screen pictures only.
@@ -35,7 +34,7 @@ std::vector<ViewSpec> viewSpecs(const ViewRing& ring);
 
 struct LineDrawingParams {
   bool silhouette = true;          // the outline of the projected mesh (depth-buffer mask boundary)
-  bool occluding = true;           // interior occluding contours n.v = 0 (eq 3.6), visible parts (silhouetteRuns' test)
+  bool occluding = true;           // interior occluding contours n.v = 0 (eq 3.6), visible parts (a point whose 3 x 3 pixels show something not nearer: its near side is always nearer)
   bool suggestive = true;          // suggestive contours, visible parts
   double depthTolerance = 0.02;    // a line point is visible within this fraction of the view's half height
   double fill = 0.9;               // fitDrawing: the drawing's bounding box fills this fraction of the image

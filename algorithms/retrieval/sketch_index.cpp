@@ -615,13 +615,19 @@ std::vector<RetrievalHit> retrieve(const SketchIndex& index, const TermCounts& q
   return hits;
 }
 
-ViewShapeOptions queryShape(const SketchIndex& index, const cv::Mat& drawing, double aspectWeight, double layoutWeight) {
-  ViewShapeOptions o;
+ViewShapeOptions queryShape(const SketchIndex& index, const cv::Mat& drawing, const ViewShapeOptions& weights) {
+  ViewShapeOptions o = weights;
   o.queryAspect = drawingAspect(drawing);
-  o.aspectWeight = aspectWeight;
-  o.layoutWeight = layoutWeight;
-  if (index.params.layout.grid > 0 && layoutWeight > 0) o.queryLayout = drawingLayout(drawing, index.params.layout);
+  o.queryLayout.clear();
+  if (index.params.layout.grid > 0 && o.layoutWeight > 0) o.queryLayout = drawingLayout(drawing, index.params.layout);
   return o;
+}
+
+ViewShapeOptions queryShape(const SketchIndex& index, const cv::Mat& drawing, double aspectWeight, double layoutWeight) {
+  ViewShapeOptions w;
+  w.aspectWeight = aspectWeight;
+  w.layoutWeight = layoutWeight;
+  return queryShape(index, drawing, w);
 }
 
 Camera viewCamera(const SketchIndex& index, int model, int view) {

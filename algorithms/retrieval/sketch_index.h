@@ -41,8 +41,8 @@ struct IndexParams {
   LayoutParams layout;            // the views' region layouts (grid 0: none stored)
   // Beside each view's line drawing (`lines`), the words of its outline alone
   // (the silhouette, no interior lines): a person's sketch is mostly outline,
-  // a view's drawing has its interior lines too. A view scores the better of
-  // its two drawings (retrieve, DrawingFusion). Ignored when `lines` already
+  // a view's drawing has its interior lines too. A view scores the mean (or
+  // the better) of its two drawings' cosines (retrieve, DrawingFusion). Ignored when `lines` already
   // draws the silhouette alone. Chosen on the CGAL set's sketch queries
   // (docs/methods/sketch-retrieval.md).
   bool outlineViews = true;
@@ -158,6 +158,12 @@ cv::Mat syntheticSketchQuery(const TriMesh& mesh, const IndexParams& params, con
 // Width / height of a drawing's ink (0 for a blank drawing).
 double drawingAspect(const cv::Mat& drawing);
 
+// How a view with both drawings (IndexParams::outlineViews) scores a query.
+enum class DrawingFusion {
+  Better, // the better of its two GALIF cosines
+  Mean    // their mean
+};
+
 // The bag of words forgets where the lines are: an edge-on turbine blade (one
 // tall thin rectangle) shares its long vertical strokes with a standing
 // person. Two terms put the drawing's shape back:
@@ -168,11 +174,6 @@ double drawingAspect(const cv::Mat& drawing);
 // wl = wa = 0 (or an index without layouts and aspects): plain GALIF (eq 3.5).
 // The defaults are chosen on the CGAL set's sketch queries and reported on
 // the PSB subset (bench retrieval's sketch_queries table; docs/methods/sketch-retrieval.md).
-// How a view with both drawings (IndexParams::outlineViews) scores a query.
-enum class DrawingFusion {
-  Better, // the better of its two GALIF cosines
-  Mean    // their mean
-};
 struct ViewShapeOptions {
   double queryAspect = 0;
   double aspectWeight = 0;
@@ -185,7 +186,10 @@ struct ViewShapeOptions {
   double steepViewWeight = 1.0;
   double eyeLevelDeg = 30;
 };
-// The query's aspect and layout for `index` (its layout parameters), with the given weights.
+// `weights` (every field but the query's) with the query's aspect and layout
+// for `index` (its layout parameters) filled in.
+ViewShapeOptions queryShape(const SketchIndex& index, const cv::Mat& drawing, const ViewShapeOptions& weights);
+// The same with the default options but the two weights.
 ViewShapeOptions queryShape(const SketchIndex& index, const cv::Mat& drawing, double aspectWeight = ViewShapeOptions{}.aspectWeight,
                             double layoutWeight = ViewShapeOptions{}.layoutWeight);
 

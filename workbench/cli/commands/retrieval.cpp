@@ -73,8 +73,8 @@ RetrievalCommands::RetrievalCommands(CLI::App& app) : o_(std::make_unique<Option
                          "weight of the region-layout term in [0, 1] (0 = plain GALIF; default " + std::to_string(ViewShapeOptions{}.layoutWeight) + ")")
       ->check(CLI::Range(0.0, 1.0));
   o.retrieve->add_option("--steep-view-weight", o.steepViewWeight,
-                         "scale of the scores of views from the steep camera circles (|elevation| > 30 degrees) in (0, 1]: people draw near eye "
-                         "level (default " + std::to_string(ViewShapeOptions{}.steepViewWeight) + ")")
+                         "scale of the scores of views from the steep camera circles (|elevation| > " + std::to_string(ViewShapeOptions{}.eyeLevelDeg) +
+                             " degrees) in (0, 1]: people draw near eye level (default " + std::to_string(ViewShapeOptions{}.steepViewWeight) + ")")
       ->check(CLI::Range(1e-6, 1.0));
   o.retrieve->add_option("--fusion", o.fusion, "with an index of outline views: a view scores the mean of its two drawings' cosines (mean) or the better one (better); default " + o.fusion)
       ->check(CLI::IsMember({"mean", "better"}));
@@ -201,9 +201,10 @@ bool RetrievalCommands::run(int& status, const std::string& commandLine) {
     Timer tq;
     const cv::Mat drawing = queryDrawing(o.sketch, idx.params);
     const TermCounts q = describeDrawing(idx, drawing);
-    ViewShapeOptions ro = queryShape(idx, drawing, o.aspectWeight, o.layoutWeight);
-    ro.steepViewWeight = o.steepViewWeight;
-    ro.fusion = o.fusion == "better" ? DrawingFusion::Better : DrawingFusion::Mean;
+    ViewShapeOptions weights;
+    weights.aspectWeight = o.aspectWeight, weights.layoutWeight = o.layoutWeight, weights.steepViewWeight = o.steepViewWeight;
+    weights.fusion = o.fusion == "better" ? DrawingFusion::Better : DrawingFusion::Mean;
+    const ViewShapeOptions ro = queryShape(idx, drawing, weights);
     if (!o.queryPng.empty()) {
       cv::Mat both;
       cv::hconcat(drawing, 255 - drawingRegion(drawing, idx.params.layout), both);
@@ -227,7 +228,8 @@ bool RetrievalCommands::run(int& status, const std::string& commandLine) {
                          {"camera", ojson::parse(nlohmann::json(toJson(cam)).dump())},
                          {"score", h.score},
                          {"galif", h.galif},
-                         {"drawing", h.outline ? "outline" : "full"},
+                         // Which drawing's cosine `galif` is: under the mean both count.
+                         {"drawing", !storesOutlines(idx.params) ? "full" : ro.fusion == DrawingFusion::Mean ? "mean" : h.outline ? "outline" : "full"},
                          {"layout", h.layout >= 0 ? ojson(h.layout) : ojson(nullptr)}});
     }
     emit({{"index", o.index}, {"sketch", o.sketch}, {"features", q.size()}, {"load_ms", loadMs}, {"query_ms", queryMs}, {"results", results}}, o.out);
