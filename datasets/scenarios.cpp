@@ -209,12 +209,148 @@ nlohmann::json chunkyMan() {
 
 } // namespace
 
-std::vector<std::string> scenarioGenerators() { return {"boxy-figure", "chunky-man"}; }
+namespace {
+
+// A closed stroke around an ellipse (centre, half width, half height), a point every 3 px.
+std::vector<Eigen::Vector2d> ellipseStroke(const Eigen::Vector2d& c, double a, double b) {
+  const int n = std::max(12, static_cast<int>(2 * kPi * std::max(a, b) / 3));
+  std::vector<Eigen::Vector2d> out;
+  for (int k = 0; k <= n; ++k) out.push_back(c + Eigen::Vector2d(a * std::cos(2 * kPi * k / n), b * std::sin(2 * kPi * k / n)));
+  return out;
+}
+
+// A rectangle drawn as one stroke from its top-left corner.
+std::vector<Eigen::Vector2d> rectangleStroke(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi) {
+  return strokeThrough({lo, {hi.x(), lo.y()}, hi, {lo.x(), hi.y()}, lo});
+}
+
+// A whole figure of the hybrid modeller (thesis Figs. 39 and 46): a
+// generalized-cylinder torso shaped by its sections, neck, arm and leg, an
+// ellipsoid head and hand, a box shoe, the limbs mirrored across the torso's
+// plane, the watertight union, and a relief by shape from shading laid on a
+// painted region. Pixel units of the 1024 px front view, x = 512 the figure's
+// plane of symmetry.
+struct HybridFigure {
+  const char* name;
+  const char* title;
+  const char* figures;
+  double torsoTop, torsoBottom, torsoRadius;
+  std::vector<Eigen::Vector3d> torsoSections; // (su, sv, 0) at the spine's four controls, top first
+  Eigen::Vector2d headHalf;                   // the head's half width and height
+  double neckRadius;
+  double headTop;
+  std::vector<Eigen::Vector2d> arm;           // the arm's stroke through its joints (shoulder first)
+  double armRadius;
+  std::vector<Eigen::Vector3d> armSections;
+  std::vector<Eigen::Vector2d> leg;
+  double legRadius;
+  std::vector<Eigen::Vector3d> legSections;
+  Eigen::Vector2d shoeLo, shoeHi;
+  const char* pattern;
+  Eigen::Vector2d reliefAt;                   // where the relief's region is painted
+  double reliefRadius, reliefScale;
+  std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> extraEllipsoids; // (centre, half size): hair, a bun
+};
+
+nlohmann::json hybridFigure(const HybridFigure& f) {
+  nlohmann::json steps = nlohmann::json::array();
+  const auto cylinder = [&](const std::string& part, const std::vector<Eigen::Vector2d>& through, double radius, const std::vector<Eigen::Vector3d>& sections,
+                            int level = 3) {
+    steps.push_back({{"action", "primitive"}, {"part", part}, {"type", "cylinder"}, {"radius", radius}, {"level", level}, {"stroke", pointsJson(strokeThrough(through))}});
+    for (std::size_t k = 0; k < sections.size(); ++k)
+      steps.push_back({{"action", "section"}, {"part", part}, {"control", static_cast<int>(k)}, {"su", sections[k].x()}, {"sv", sections[k].y()}});
+  };
+  const auto ellipsoid = [&](const std::string& part, const Eigen::Vector2d& c, const Eigen::Vector2d& half) {
+    steps.push_back({{"action", "primitive"}, {"part", part}, {"type", "ellipsoid"}, {"stroke", pointsJson(ellipseStroke(c, half.x(), half.y()))}});
+  };
+  cylinder("torso", {{512, f.torsoTop}, {512, f.torsoBottom}}, f.torsoRadius, f.torsoSections, 4); // finer rings where the detail goes
+  const double neckTop = f.headTop + 1.6 * f.headHalf.y(), neckBottom = f.torsoTop + 10;
+  cylinder("neck", {{512, neckTop}, {512, neckBottom}}, f.neckRadius, {});
+  ellipsoid("head", {512, f.headTop + f.headHalf.y()}, f.headHalf);
+  for (std::size_t k = 0; k < f.extraEllipsoids.size(); ++k) ellipsoid(k == 0 ? "hair" : "hair " + std::to_string(k + 1), f.extraEllipsoids[k].first, f.extraEllipsoids[k].second);
+  cylinder("left arm", f.arm, f.armRadius, f.armSections);
+  const Eigen::Vector2d wrist = f.arm.back(), dir = (f.arm.back() - f.arm[f.arm.size() - 2]).normalized();
+  const Eigen::Vector2d handHalf(0.75 * f.armRadius, 1.2 * f.armRadius);
+  ellipsoid("left hand", wrist + 0.9 * handHalf.y() * dir, handHalf);
+  cylinder("left leg", f.leg, f.legRadius, f.legSections);
+  steps.push_back({{"action", "primitive"}, {"part", "left shoe"}, {"type", "box"}, {"stroke", pointsJson(rectangleStroke(f.shoeLo, f.shoeHi))}});
+  steps.push_back({{"action", "mirror"},
+                   {"parts", {"left arm", "left hand", "left leg", "left shoe"}},
+                   {"names", {"right arm", "right hand", "right leg", "right shoe"}}});
+  steps.push_back({{"action", "union"}});
+  steps.push_back({{"action", "relief"}, {"pattern", f.pattern}, {"size", 96}, {"light", {0.35, -0.35, 1.0}}, {"method", "height-lm"}, {"height_scale", 1.0}});
+  // The region painted generously around where the relief goes, the relief's disk inside it.
+  steps.push_back({{"action", "paint"}, {"at", {f.reliefAt.x(), f.reliefAt.y()}}, {"radius", 2.2 * f.reliefRadius}});
+  steps.push_back({{"action", "transfer"}, {"radius", f.reliefRadius}, {"scale", f.reliefScale}});
+  return {{"format", "sketchbench-scenario"},
+          {"version", 1},
+          {"name", f.name},
+          {"title", f.title},
+          {"system", "hybrid"},
+          {"thesis_figures", f.figures},
+          {"generator", std::string("sketchbench scenario make ") + f.name},
+          {"steps", steps}};
+}
+
+nlohmann::json bodybuilder() {
+  HybridFigure f;
+  f.name = "bodybuilder";
+  f.title = "A bodybuilder from primitives: cylinder torso, neck, arms and legs shaped by their sections, ellipsoid head and hands, "
+            "box shoes, mirrored and unioned watertight, abdominals by shape from shading transferred onto the belly";
+  f.figures = "Figs. 39, 47-50";
+  f.torsoTop = 330, f.torsoBottom = 480, f.torsoRadius = 90;
+  f.torsoSections = {{122, 62, 0}, {112, 60, 0}, {82, 52, 0}, {92, 54, 0}};
+  f.headHalf = {40, 50};
+  f.neckRadius = 26;
+  f.headTop = 128;
+  f.arm = {{606, 282}, {648, 400}, {668, 515}};
+  f.armRadius = 30;
+  f.armSections = {{36, 36, 0}, {38, 36, 0}, {28, 28, 0}, {22, 22, 0}};
+  f.leg = {{562, 520}, {570, 700}, {576, 878}};
+  f.legRadius = 44;
+  f.legSections = {{48, 52, 0}, {42, 44, 0}, {38, 42, 0}, {28, 30, 0}}; // thighs meeting at the crotch, not merged into a web
+  f.shoeLo = {540, 880}, f.shoeHi = {620, 922};
+  f.pattern = "abdominals";
+  f.reliefAt = {512, 425};
+  f.reliefRadius = 62, f.reliefScale = 1.0;
+  return hybridFigure(f);
+}
+
+nlohmann::json femaleFigure() {
+  HybridFigure f;
+  f.name = "female-figure";
+  f.title = "A female character from primitives: an hourglass torso of sections, slender arms and long legs, ellipsoid head, hair "
+            "and hands, box shoes, mirrored and unioned watertight, an emblem by shape from shading on the chest";
+  f.figures = "Figs. 46, 47-50";
+  f.torsoTop = 330, f.torsoBottom = 500, f.torsoRadius = 70;
+  f.torsoSections = {{86, 50, 0}, {60, 40, 0}, {66, 42, 0}, {92, 52, 0}};
+  f.headHalf = {34, 44};
+  f.neckRadius = 16;
+  f.headTop = 150;
+  f.arm = {{578, 295}, {614, 410}, {632, 520}};
+  f.armRadius = 20;
+  f.armSections = {{22, 22, 0}, {19, 19, 0}, {16, 16, 0}, {14, 14, 0}};
+  f.leg = {{556, 540}, {562, 730}, {566, 905}};
+  f.legRadius = 36;
+  f.legSections = {{42, 44, 0}, {32, 32, 0}, {30, 32, 0}, {20, 22, 0}};
+  f.shoeLo = {538, 905}, f.shoeHi = {598, 935};
+  f.pattern = "emblem";
+  f.reliefAt = {512, 372};
+  f.reliefRadius = 34, f.reliefScale = 1.0;
+  f.extraEllipsoids = {{{512, 172}, {38, 34}}};
+  return hybridFigure(f);
+}
+
+} // namespace
+
+std::vector<std::string> scenarioGenerators() { return {"bodybuilder", "boxy-figure", "chunky-man", "female-figure"}; }
 
 nlohmann::json makeScenario(const std::string& name) {
+  if (name == "bodybuilder") return bodybuilder();
   if (name == "boxy-figure") return boxyFigure();
   if (name == "chunky-man") return chunkyMan();
-  throw Error(ErrorCode::InvalidArgument, "no scenario generator '" + name + "' (there is: boxy-figure, chunky-man)");
+  if (name == "female-figure") return femaleFigure();
+  throw Error(ErrorCode::InvalidArgument, "no scenario generator '" + name + "' (there is: bodybuilder, boxy-figure, chunky-man, female-figure)");
 }
 
 } // namespace sb

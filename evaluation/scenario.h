@@ -25,6 +25,32 @@
 //    "method": "lme|mvc|arap", "strokes": [[[x, y], ...], ...]}
 //       the strokes drawn in the sketch pane (1024 x 1024) over the template
 //       in its view, Template > Model from sketch (model_from_sketch.h).
+// Steps of the hybrid system (thesis chapter 4), parts named by the step that
+// made them; strokes in front-view pixels of the 1024 px sketch pane:
+//   {"action": "primitive", "part": NAME, "type": "cylinder|ellipsoid|box", "stroke": [[x, y], ...],
+//    "radius": R, "level": L}
+//       Hybrid > a primitive tool, the stroke (primitiveFromStroke), connected
+//       to the primitive its end touches (4.3.1.3); radius (px) and
+//       subdivision level as the dock's.
+//   {"action": "section", "part": NAME, "control": K (-1: every one), "su": A, "sv": B, "theta_deg": T}
+//       the section editor: the ellipse at a spine control (eq 4.2-4.3; su
+//       across the stroke in the view plane, sv in depth).
+//   {"action": "mirror", "parts": [NAME, ...], "names": [NEW, ...]}
+//       select the parts, Hybrid > Mirror: across the symmetry plane of the
+//       first primitive not selected.
+//   {"action": "union"}
+//       Hybrid > Build base mesh (the watertight union, CGAL corefinement).
+//   {"action": "relief", "pattern": "abdominals|emblem", "size": PX, "light": [x, y, z],
+//    "method": "height-lm|yang-han|tsai-shah", "height_scale": S}
+//       Hybrid > Open photo, Compute relief: the photo is the pattern's height
+//       (patternHeight) rendered under the light, a stand-in for the thesis's
+//       photographs; shape from shading reads its height back (4.3.2.1).
+//   {"action": "paint", "at": [x, y], "radius": R}
+//       Hybrid > Paint detail region, a click at a front-view pixel: a
+//       geodesic disk of R px about the nearest front vertex (the first
+//       click is the relief's centre).
+//   {"action": "transfer", "scale": S}
+//       Hybrid > Transfer detail (4.3.2.2): the relief onto the painted region.
 // Every step counts the user actions it stands for (each stroke, each click
 // or command) and is timed.
 #include <string>
@@ -34,8 +60,10 @@
 
 #include "algorithms/boxes/box_parts.h"
 #include "algorithms/core/camera.h"
+#include "algorithms/core/project.h"
 #include "algorithms/core/progress.h"
 #include "algorithms/core/tri_mesh.h"
+#include "algorithms/sfs/shape_from_shading.h"
 
 namespace sb {
 
@@ -80,7 +108,22 @@ struct ScenarioRun {
   double iou = 0, fitMeanPx = 0;
   int flippedFaces = 0; // faces of the model turned over against the template (sketchbench model's flipped_faces)
   ModelFrame frame; // the character's upright frame, for front and side views (the template's)
+  // Hybrid scenarios: the primitives (named in partNames), whether their union was built, the vertices detail moved.
+  std::vector<ProjectPrimitive> primitives;
+  bool unioned = false;
+  int detailed = 0;
+  double reliefNormalErrorDeg = -1; // the last relief's normals against the photo's own height (-1: none)
 };
+
+// A relief step's photo as the workbench opens it (8-bit grey, 0 outside the
+// object, every object pixel at least 1), the height it was rendered from,
+// and the shape-from-shading options and height scale the step chooses.
+struct ScenarioRelief {
+  cv::Mat photo, truth;
+  ShapeFromShadingOptions options;
+  double heightScale = 1;
+};
+ScenarioRelief scenarioRelief(const nlohmann::json& reliefStep);
 
 // The camera of a front (azimuth 0) or side (90) view of the run's character, in its upright frame.
 Camera scenarioViewCamera(const ScenarioRun& run, double azimuthDeg, int size);

@@ -117,7 +117,27 @@ ReliefSampler::ReliefSampler(const TriMesh& relief) {
     for (int k = 0; k < 3; ++k) sum += (relief.V.row(relief.F(f, k)) - relief.V.row(relief.F(f, (k + 1) % 3))).leftCols<2>().norm();
   spacing_ = sum / (3.0 * relief.faceCount());
   impl_ = new Impl(relief);
-  impl_->base = box_.min.z();
+  // Height 0 is the level of the relief's rim (the median z of its border
+  // vertices), so a relief on a ground meets the target where its disk ends;
+  // the lowest vertex for a relief without a border.
+  std::map<std::pair<int, int>, int> edgeUses;
+  for (int f = 0; f < relief.faceCount(); ++f)
+    for (int k = 0; k < 3; ++k) {
+      const int a = relief.F(f, k), b = relief.F(f, (k + 1) % 3);
+      ++edgeUses[{std::min(a, b), std::max(a, b)}];
+    }
+  std::vector<char> onRim(static_cast<std::size_t>(relief.vertexCount()), 0);
+  for (const auto& [e, uses] : edgeUses)
+    if (uses == 1) onRim[static_cast<std::size_t>(e.first)] = onRim[static_cast<std::size_t>(e.second)] = 1;
+  std::vector<double> rim;
+  for (int v = 0; v < relief.vertexCount(); ++v)
+    if (onRim[static_cast<std::size_t>(v)]) rim.push_back(relief.V(v, 2));
+  if (rim.empty()) {
+    impl_->base = box_.min.z();
+  } else {
+    std::nth_element(rim.begin(), rim.begin() + static_cast<std::ptrdiff_t>(rim.size() / 2), rim.end());
+    impl_->base = rim[rim.size() / 2];
+  }
   impl_->top = box_.max.z() + 1.0 + box_.diagonal();
 }
 
@@ -153,7 +173,9 @@ DetailResult transferDetail(const TriMesh& target, const TriMesh& relief, const 
   std::vector<std::pair<int, int>> parents; // of the refinement's new vertices
   {
     std::vector<char> region(target.vertexCount(), 0);
-    for (int v : geodesicRegion(target, {p.seed}, p.radius))
+    // Edge paths overestimate distances on a coarse mesh (a diamond instead of
+    // a disk): refine a margin beyond the radius so the whole mapped disk is fine.
+    for (int v : geodesicRegion(target, {p.seed}, 1.5 * p.radius))
       if (p.painted.empty() || p.painted[v]) region[v] = 1;
     std::vector<char> faces(target.faceCount(), 0);
     for (int f = 0; f < target.faceCount(); ++f)
@@ -169,14 +191,38 @@ DetailResult transferDetail(const TriMesh& target, const TriMesh& relief, const 
     painted.assign(p.painted.begin(), p.painted.end());
     for (const auto& [a, b] : parents) painted.push_back(painted[a] && painted[b]);
   }
+  // The map reaches past the radius (Dijkstra's edge paths overestimate, most
+  // along the diagonals of a refined grid: a disk of Dijkstra radius is a
+  // diamond); the disk itself is |u| <= radius, the map's own geodesic distance.
   ExpMapParams mp;
-  mp.radius = p.radius;
+  mp.radius = 1.5 * p.radius;
   mp.seedTangent = p.tangent;
   const ExponentialMap map = discreteExponentialMap(out.mesh, p.seed, mp, painted.empty() ? nullptr : &painted);
   out.rescaled = map.rescaled;
   out.msMap = t.milliseconds();
   t.restart();
-  const Eigen::MatrixX3d N = vertexNormals(out.mesh);
+  // The directions of displacement: vertex normals, averaged over their one
+  // rings inside the mapped region a few rounds. On a base mesh from a
+  // boolean union the raw normals jump along rows of slivers, and a relief
+  // pushed along them shows those rows as cracks.
+  Eigen::MatrixX3d N = vertexNormals(out.mesh);
+  if (p.normalSmoothing > 0) {
+    std::vector<char> inMap(static_cast<std::size_t>(out.mesh.vertexCount()), 0);
+    for (int v : map.order) inMap[static_cast<std::size_t>(v)] = 1;
+    for (int round = 0; round < p.normalSmoothing; ++round) {
+      Eigen::MatrixX3d sum = Eigen::MatrixX3d::Zero(N.rows(), 3);
+      for (int f = 0; f < out.mesh.faceCount(); ++f)
+        for (int k = 0; k < 3; ++k) {
+          const int a = out.mesh.F(f, k), b = out.mesh.F(f, (k + 1) % 3);
+          if (inMap[static_cast<std::size_t>(a)]) sum.row(a) += N.row(b);
+          if (inMap[static_cast<std::size_t>(b)]) sum.row(b) += N.row(a);
+        }
+      for (int v : map.order) {
+        const Eigen::RowVector3d n = N.row(v) + sum.row(v);
+        if (n.norm() > 1e-12) N.row(v) = n.normalized();
+      }
+    }
+  }
   const double c = std::cos(p.rotationDeg * M_PI / 180), sn = std::sin(p.rotationDeg * M_PI / 180);
   const double cx = 0.5 * (rb.min.x() + rb.max.x()), cy = 0.5 * (rb.min.y() + rb.max.y());
   Eigen::MatrixX3d moved = out.mesh.V;
@@ -192,11 +238,13 @@ DetailResult transferDetail(const TriMesh& target, const TriMesh& relief, const 
       x = cx + a * s;
       y = cy + b * s;
     }
+    const double dist = std::hypot(u0, u1);
+    if (dist > p.radius) continue;
     double h = 0;
     if (!sampler.sample(x, y, h)) continue;
     double fade = 1.0;
     const double rimStart = (1.0 - p.feather) * p.radius;
-    if (p.feather > 0 && map.distance[v] > rimStart) fade = std::max(0.0, (p.radius - map.distance[v]) / (p.radius - rimStart));
+    if (p.feather > 0 && dist > rimStart) fade = std::max(0.0, (p.radius - dist) / (p.radius - rimStart));
     fade = fade * fade * (3 - 2 * fade); // smoothstep
     const double d = p.scale * h / s * fade;
     if (d == 0) continue;
@@ -224,10 +272,25 @@ const ParamSchema<DetailParams>& detailTransferSchema() {
         .real("Feather", "Feather", +[](P& p) -> double& { return p.feather; }, 0, 1, "share of the radius",
               "the rim over which the displacement fades out")
         .real("EdgeLength", "Refinement edge", +[](P& p) -> double& { return p.edgeLength; }, -1, 1e9, "target units",
-              "refinement target; 0: one relief sample spacing; negative: no refinement");
+              "refinement target; 0: one relief sample spacing; negative: no refinement")
+        .integer("NormalSmoothing", "Normal smoothing", +[](P& p) -> int& { return p.normalSmoothing; }, 0, 100, "rounds",
+                 "one-ring averaging of the displacement normals (0: the raw vertex normals)");
     return s;
   }();
   return schema;
+}
+
+
+double paintedRegionRadius(const TriMesh& mesh, int seed, const std::vector<char>& painted) {
+  if (seed < 0 || seed >= mesh.vertexCount()) throw Error(ErrorCode::InvalidArgument, "painted region: the centre vertex " + std::to_string(seed) + " is not on the mesh");
+  if (static_cast<int>(painted.size()) != mesh.vertexCount())
+    throw Error(ErrorCode::InvalidArgument, "painted region: " + std::to_string(painted.size()) + " flags for " + std::to_string(mesh.vertexCount()) + " vertices");
+  const std::vector<double> d = geodesicDistances(mesh, {seed}, HUGE_VAL);
+  double r = 0;
+  for (int v = 0; v < mesh.vertexCount(); ++v)
+    if (painted[static_cast<std::size_t>(v)] && std::isfinite(d[static_cast<std::size_t>(v)])) r = std::max(r, d[static_cast<std::size_t>(v)]);
+  if (!(r > 0)) throw Error(ErrorCode::InvalidArgument, "painted region: nothing painted around its centre");
+  return r;
 }
 
 } // namespace sb

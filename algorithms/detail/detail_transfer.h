@@ -28,7 +28,9 @@ int refineFaces(TriMesh& mesh, std::vector<char>& faces, double edgeLength, int 
                 std::vector<std::pair<int, int>>* parents = nullptr);
 
 // Heights of a relief mesh seen from +z: h(x, y) = z of its first surface hit
-// from above, minus its lowest vertex z; none outside the relief.
+// from above, minus the level of its rim (the median z of its border
+// vertices; its lowest vertex when it has no border), so grooves below the
+// rim engrave; none outside the relief.
 class ReliefSampler {
 public:
   explicit ReliefSampler(const TriMesh& relief); // throws sb::Error for an empty or edge-on relief
@@ -47,7 +49,7 @@ private:
 
 struct DetailParams {
   int seed = 0;              // target vertex at the centre of the relief
-  double radius = 1;         // geodesic (Dijkstra) radius of the region, target units; > 0
+  double radius = 1;         // geodesic radius of the disk (the exponential map's |u|), target units; > 0
   std::vector<char> painted; // optional per-vertex painted region (the map stays inside it)
   double scale = 1.0;        // height multiplier (1: the relief's own proportions)
   Eigen::Vector3d tangent = Eigen::Vector3d::Zero(); // direction of the relief's x axis at the seed; zero: towards the seed's first neighbour
@@ -55,6 +57,7 @@ struct DetailParams {
   bool tile = false;         // repeat the relief (Fig. 49) instead of one copy over the disk
   double tileSize = 0;       // target units per relief width when tiling; 0: the radius
   double feather = 0.1;      // share of the radius over which the displacement fades out at the rim
+  int normalSmoothing = 3;   // rounds of one-ring averaging of the normals the region is displaced along (0: the raw vertex normals)
   double edgeLength = 0;     // refinement target; 0: one relief sample spacing on the target; < 0: no refinement
   int maxVertices = 4000000;
 };
@@ -62,6 +65,12 @@ struct DetailParams {
 // The published parameters (seed, radius, scale, rotation, tiling, feather,
 // refinement): vtkSbDetailTransfer's properties, `sketchbench detail`'s options.
 const ParamSchema<DetailParams>& detailTransferSchema();
+
+// The radius of a painted region about its centre: the farthest painted
+// vertex from `seed` along the mesh (edge-path distance), what a painted
+// region's transfer takes as DetailParams::radius. Throws sb::Error for a bad
+// seed, a mask of the wrong size or a region that reaches nothing.
+double paintedRegionRadius(const TriMesh& mesh, int seed, const std::vector<char>& painted);
 
 struct DetailResult {
   TriMesh mesh;

@@ -21,6 +21,7 @@ Eigen::Vector3d toWorld(const Eigen::Vector2d& px) { return Eigen::Vector3d(px.x
 struct Axis {
   std::vector<Eigen::Vector3d> points;
   std::vector<double> thickness; // cylinders: the section's larger semi-axis at each point
+  double capStart = 0, capEnd = 0; // cylinders: how far each end cap reaches past the spine's ends (its depth, 0.5 (su + sv))
 };
 
 Axis axisOf(const ProjectPrimitive& p) {
@@ -50,6 +51,8 @@ Axis axisOf(const ProjectPrimitive& p) {
       a.thickness.push_back(std::max(s.x(), s.y()));
     }
   }
+  a.capStart = 0.5 * (p.sections.front().x() + p.sections.front().y());
+  a.capEnd = 0.5 * (p.sections.back().x() + p.sections.back().y());
   return a;
 }
 
@@ -125,6 +128,16 @@ std::vector<int> connectToPrimitives(ProjectPrimitive& p, const std::vector<Proj
           if ((ax.points[j] - end).squaredNorm() < (ax.points[k] - end).squaredNorm()) k = j;
         a = ax.points[k];
         reach = ax.thickness[k];
+        // Past an end of the spine the surface is the end cap, whose depth is not the section's width.
+        const std::size_t n = ax.points.size();
+        if (n > 1 && (k == 0 || k + 1 == n)) {
+          const Eigen::Vector3d out = k == 0 ? Eigen::Vector3d(ax.points[0] - ax.points[1]) : Eigen::Vector3d(ax.points[n - 1] - ax.points[n - 2]);
+          const Eigen::Vector3d d = end - a;
+          if (out.norm() > 1e-12 && d.norm() > 1e-12 && d.dot(out) > 0) {
+            const double c = d.dot(out) / (d.norm() * out.norm()); // 1 straight out along the spine, 0 sideways
+            reach = c * (k == 0 ? ax.capStart : ax.capEnd) + (1 - c) * reach;
+          }
+        }
       } else {
         a = q.centre;
         const Eigen::Vector3d d = end - a;
@@ -136,7 +149,14 @@ std::vector<int> connectToPrimitives(ProjectPrimitive& p, const std::vector<Proj
     if (best < 0) continue;
     const Eigen::Vector3d d = end - bestAxis;
     const double len = d.norm();
-    if (len > 0.5 * bestReach && len > 1e-12) end = bestAxis + d / len * (0.5 * bestReach);
+    if (len > 0.5 * bestReach && len > 1e-12) {
+      const Eigen::Vector3d moved = bestAxis + d / len * (0.5 * bestReach);
+      // Never past the neighbouring control: that folds the spine back on itself.
+      const Eigen::Vector3d& next = front ? p.controls[1] : p.controls[p.controls.size() - 2];
+      const Eigen::Vector3d along = next - end;
+      if ((moved - end).dot(along) >= 0.9 * along.squaredNorm()) continue;
+      end = moved;
+    }
     connected.push_back(best);
   }
   return connected;
@@ -254,6 +274,28 @@ TriMesh falloffEdit(const TriMesh& mesh, int vertex, double radius, const Fallof
     out.V.row(v) = (c + p + w * t.translation).transpose();
   }
   return out;
+}
+
+
+int frontVertexAtPixel(const TriMesh& mesh, const Eigen::Vector2d& px) {
+  // The ray through the pixel runs along -z from the viewer: its first hit is the largest z over the triangles it crosses.
+  const Eigen::Vector2d q(px.x(), -px.y());
+  double bestZ = -HUGE_VAL;
+  Eigen::Vector3d hit = Eigen::Vector3d::Zero();
+  for (int f = 0; f < mesh.faceCount(); ++f) {
+    const Eigen::Vector3d a = mesh.V.row(mesh.F(f, 0)), b = mesh.V.row(mesh.F(f, 1)), c = mesh.V.row(mesh.F(f, 2));
+    const double det = (b.x() - a.x()) * (c.y() - a.y()) - (c.x() - a.x()) * (b.y() - a.y());
+    if (std::abs(det) < 1e-12) continue; // edge-on
+    const double u = ((q.x() - a.x()) * (c.y() - a.y()) - (c.x() - a.x()) * (q.y() - a.y())) / det;
+    const double v = ((b.x() - a.x()) * (q.y() - a.y()) - (q.x() - a.x()) * (b.y() - a.y())) / det;
+    if (u < 0 || v < 0 || u + v > 1) continue;
+    const Eigen::Vector3d p = a + u * (b - a) + v * (c - a);
+    if (p.z() > bestZ) bestZ = p.z(), hit = p;
+  }
+  if (!std::isfinite(bestZ)) return -1;
+  int best = -1;
+  (mesh.V.rowwise() - hit.transpose()).rowwise().squaredNorm().minCoeff(&best);
+  return best;
 }
 
 } // namespace sb

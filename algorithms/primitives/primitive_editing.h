@@ -49,6 +49,11 @@ Polyline2 primitiveOutlinePx(const ProjectPrimitive& p);
 // The topmost (last drawn) primitive whose outline contains the view pixel, or -1.
 int primitiveAt(const std::vector<ProjectPrimitive>& primitives, const Eigen::Vector2d& px);
 
+// The vertex a click at a front-view pixel picks: the vertex nearest to the
+// first surface point the pixel's ray meets (world (x, -y), coming from +z),
+// or -1 when the ray misses the mesh.
+int frontVertexAtPixel(const TriMesh& mesh, const Eigen::Vector2d& px);
+
 // Vertex manipulation with a smooth falloff (thesis 4.3.1.4): every vertex
 // within geodesic (edge-path) distance `radius` of `vertex` moves by the
 // transform blended with the weight w = (1 - (d / radius)^2)^2 (1 at the

@@ -13,11 +13,15 @@ namespace sb {
 
 namespace {
 
-// Any unit vector perpendicular to t.
+// The first frame's normal: the depth axis z made perpendicular to t, so that
+// a spine drawn in the view plane has n in depth and b = t x n across the
+// stroke in the view plane (the section's s_v is its depth, s_u its width);
+// x for a spine that runs in depth. A fixed rule: picking the smallest
+// component of t instead flips between x and z on rounding noise of a
+// vertical stroke's spline.
 Eigen::Vector3d perpendicular(const Eigen::Vector3d& t) {
-  Eigen::Index k = 0;
-  t.cwiseAbs().minCoeff(&k);
-  return t.cross(Eigen::Vector3d::Unit(k)).normalized();
+  const Eigen::Vector3d axis = std::abs(t.z()) < 0.9 ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d::UnitX();
+  return (axis - axis.dot(t) * t).normalized();
 }
 
 // Appends the triangles between two rings (or a ring and a pole) so that the

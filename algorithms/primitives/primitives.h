@@ -31,7 +31,9 @@ struct GeneralizedCylinderParams {
 
 // Rotation-minimising frames along a polyline (double reflection, Wang et
 // al. 2008): per point the unit tangent t, normal n and binormal b = t x n,
-// the first normal any unit vector perpendicular to the first tangent.
+// the first normal the depth axis z made perpendicular to the first tangent
+// (x when the tangent runs in depth): for a spine in the view plane n stays
+// in depth, so a section's s_u lies across the stroke and s_v in depth.
 struct Frame {
   Eigen::Vector3d t, n, b;
 };

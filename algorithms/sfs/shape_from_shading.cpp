@@ -114,6 +114,40 @@ void sphereHeight(int size, double r, cv::Mat& height, cv::Mat& mask) {
     }
 }
 
+std::vector<std::string> patternHeightNames() { return {"abdominals", "emblem"}; }
+
+void patternHeight(const std::string& name, int size, cv::Mat& height, cv::Mat& mask) {
+  if (size < 16) throw Error(ErrorCode::InvalidArgument, "pattern relief: needs size >= 16");
+  if (name != "abdominals" && name != "emblem") throw Error(ErrorCode::InvalidArgument, "no relief pattern '" + name + "' (there is: abdominals, emblem)");
+  height = cv::Mat(size, size, CV_64F, cv::Scalar(0));
+  mask = cv::Mat(size, size, CV_8U, cv::Scalar(0));
+  const double s = size - 1;
+  const auto dome = [](double d) { return d < 1 ? 0.5 * (1 + std::cos(M_PI * d)) : 0.0; }; // 1 at 0, flat 0 from 1 on, C1
+  for (int i = 0; i < size; ++i)
+    for (int j = 0; j < size; ++j) {
+      const double x = 2 * j / s - 1, y = 2 * i / s - 1; // [-1, 1], y down
+      double z = 0;
+      bool inside = false;
+      if (name == "abdominals") {
+        inside = true; // the photo is skin all over; the pads reach 0.95 of the inscribed circle's radius
+        // Pads centred at x = +-0.3, y = -0.5, 0, 0.5; each the larger of the pad domes (grooves where they meet).
+        for (double cx : {-0.3, 0.3})
+          for (double cy : {-0.5, 0.0, 0.5}) {
+            const double d = std::hypot((x - cx) / 0.28, (y - cy) / 0.25);
+            z = std::max(z, dome(d));
+          }
+        z *= 0.09 * size;
+      } else {
+        inside = true;
+        const double r = std::hypot(x, y);
+        z = 0.08 * size * (dome(std::abs(r - 0.7) / 0.18) + 0.8 * dome(r / 0.3));
+      }
+      if (!inside) continue;
+      height.at<double>(i, j) = z;
+      mask.at<uchar>(i, j) = 255;
+    }
+}
+
 void vaseHeight(int size, cv::Mat& height, cv::Mat& mask) {
   if (size < 8) throw Error(ErrorCode::InvalidArgument, "vase: needs size >= 8");
   height = cv::Mat(size, size, CV_64F, cv::Scalar(0));

@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 
 #include <string>
+#include <vector>
 
 #include "algorithms/core/param_schema.h"
 #include "algorithms/core/progress.h"
@@ -49,6 +50,19 @@ void sphereHeight(int size, double radiusPx, cv::Mat& height, cv::Mat& mask);
 // The vase z = sqrt(f(y)^2 - x^2), f(y) = 0.15 - 0.1 y (6y+1)^2 (y-1)^2 (3y-2), x in [-0.5, 0.5], y in [0, 1], scaled to the grid.
 void vaseHeight(int size, cv::Mat& height, cv::Mat& mask);
 
+// Reliefs for detail transfer (thesis 4.3.2.2, Figs. 47-50), synthetic
+// stand-ins for the photographs the thesis takes its reliefs from; rendered by
+// renderShading they are the "photos" that shape from shading reads back.
+// "abdominals": six rounded muscle pads in two columns of three, grooves
+// down the middle and across between the rows; "emblem": a round ridge (a
+// ring) with a boss in its centre. Both lie inside the square's inscribed
+// circle on a flat ground that fills the square (the mask is the whole
+// square), so a relief laid onto a disk fades to nothing at its rim. z in
+// pixels (at most about a tenth of the size). Throws sb::Error for an unknown
+// name or size < 16.
+void patternHeight(const std::string& name, int size, cv::Mat& height, cv::Mat& mask);
+// The names patternHeight knows.
+std::vector<std::string> patternHeightNames();
 // A height map of a real mesh seen from +z (orthographic, the mesh's x along
 // the columns and y up the rows), its xy bounds fitted into the grid with a
 // margin of `margin` of the size; z in pixels above the lowest hit, mask = the

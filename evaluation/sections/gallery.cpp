@@ -24,7 +24,8 @@ SectionResult gallerySection(const ReportContext& ctx) {
   t.source = ctx.command.empty() ? "sketchbench bench gallery" : ctx.command;
   t.addColumn("scenario").addColumn("thesis_figures").addColumn("steps").addColumn("user_actions").addColumn("parts")
       .addColumn("closed_parts").addColumn("roots").addColumn("muscles").addColumn("triangles").addColumn("sketch_overlap", "ratio")
-      .addColumn("fit_mean_px", "px").addColumn("flipped_faces").addColumn("total_ms", "ms");
+      .addColumn("fit_mean_px", "px").addColumn("flipped_faces").addColumn("detailed_vertices").addColumn("relief_normal_deg", "deg")
+      .addColumn("total_ms", "ms");
   const std::vector<std::string> files = shippedScenarioFiles();
   const bool render = hasDisplay();
   std::unique_ptr<OffscreenRenderer> renderer;
@@ -36,13 +37,18 @@ SectionResult gallerySection(const ReportContext& ctx) {
     long long muscles = 0;
     for (const auto& p : r.parts) muscles += !p.muscle.empty();
     std::map<std::string, Cell> row{{"scenario", s.name}, {"thesis_figures", s.thesisFigures}, {"steps", static_cast<long long>(r.steps.size())},
-                                    {"user_actions", static_cast<long long>(r.userActions)}, {"parts", static_cast<long long>(r.parts.size())},
+                                    {"user_actions", static_cast<long long>(r.userActions)},
+                                    {"parts", static_cast<long long>(s.system == "hybrid" ? r.primitives.size() : r.parts.size())},
                                     {"closed_parts", static_cast<long long>(r.closedParts)}, {"roots", static_cast<long long>(r.roots)}, {"muscles", muscles},
                                     {"triangles", static_cast<long long>(r.character.faceCount())}, {"total_ms", r.totalMs}};
     if (r.modelled) {
       row["sketch_overlap"] = r.iou;
       row["fit_mean_px"] = r.fitMeanPx;
       row["flipped_faces"] = static_cast<long long>(r.flippedFaces);
+    }
+    if (s.system == "hybrid") {
+      row["detailed_vertices"] = static_cast<long long>(r.detailed);
+      if (r.reliefNormalErrorDeg >= 0) row["relief_normal_deg"] = r.reliefNormalErrorDeg;
     }
     t.addRow(row);
     if (!render) continue;
@@ -53,7 +59,7 @@ SectionResult gallerySection(const ReportContext& ctx) {
     cv::hconcat(front, side, both);
     out.images.push_back({both, "gallery_" + s.name + ".png",
                           s.title + " (" + s.thesisFigures + "), front and side: " +
-                              (r.modelled ? std::to_string(r.character.faceCount()) + " triangles" : std::to_string(r.parts.size()) + " parts") + ", " +
+                              (r.modelled || s.system == "hybrid" ? std::to_string(r.character.faceCount()) + " triangles" : std::to_string(r.parts.size()) + " parts") + ", " +
                               std::to_string(r.userActions) + " user actions"});
   }
   out.summary = "Each shipped scenario (datasets/scenarios/) replayed by the same runner as `sketchbench scenario run`, its "
@@ -61,7 +67,9 @@ SectionResult gallerySection(const ReportContext& ctx) {
                 "roots: parts joined to none (1 = one tree); for a template scenario (Template > Model from sketch) the model is one "
                 "part, and sketch_overlap, fit_mean_px and flipped_faces are its IoU with the sketch's region, its strokes' mean "
                 "distance to the model's outline and its faces turned over against the template (sketchbench model's iou_final, "
-                "fit_mean_px and flipped_faces). Hybrid characters are not yet scenarios." +
+                "fit_mean_px and flipped_faces); for a hybrid scenario (thesis chapter 4) parts are its primitives, closed_parts is 1 when "
+                "their union is one closed manifold, detailed_vertices are the vertices the relief moved and relief_normal_deg the "
+                "mean angle between the relief's normals (shape from shading of the photo) and the photo's own height's." +
                 std::string(render ? "" : " (No X display: the renders were skipped; run under xvfb-run.)");
   out.tables.push_back(t);
   return out;

@@ -198,11 +198,29 @@ TEST(DetailTransfer, LaysAKnownReliefOntoAPlane) {
   EXPECT_NEAR(rf.maxDisplacement, 10.0 / s, 0.05);
   for (int v = rf.mesh.vertexCount() - rf.addedVertices; v < rf.mesh.vertexCount(); ++v) {
     const double d = std::hypot(rf.mesh.V(v, 0) - 10, rf.mesh.V(v, 1) + 10);
-    EXPECT_LT(d, 5.0 + 2.0);
+    EXPECT_LT(d, 1.5 * 5.0 + 2.0); // the disk and the margin refined beyond it
   }
   EXPECT_THROW(transferDetail(target, relief, [&] { DetailParams b = p; b.radius = 0; return b; }()), Error);
   EXPECT_THROW(transferDetail(target, relief, [&] { DetailParams b = p; b.seed = 9999; return b; }()), Error);
   EXPECT_THROW(transferDetail(target, TriMesh{}, p), Error);
+}
+
+// A painted region's radius is its farthest painted vertex along the mesh from the centre.
+TEST(DetailTransfer, APaintedRegionsRadiusIsItsFarthestVertexFromTheCentre) {
+  const TriMesh target = planeGrid(21, 0.0); // unit spacing
+  const int seed = nearestVertex(target, Eigen::Vector3d(10, -10, 0));
+  std::vector<char> painted(static_cast<std::size_t>(target.vertexCount()), 0);
+  painted[static_cast<std::size_t>(seed)] = 1;
+  painted[static_cast<std::size_t>(nearestVertex(target, Eigen::Vector3d(13, -10, 0)))] = 1;
+  painted[static_cast<std::size_t>(nearestVertex(target, Eigen::Vector3d(10, -8, 0)))] = 1;
+  const double r = paintedRegionRadius(target, seed, painted);
+  EXPECT_GE(r, 3.0 - 1e-9); // edge paths are never shorter than the straight line
+  EXPECT_LE(r, 3.0 * std::sqrt(2.0) + 1e-9);
+  EXPECT_THROW(paintedRegionRadius(target, -1, painted), Error);
+  EXPECT_THROW(paintedRegionRadius(target, seed, std::vector<char>(3, 1)), Error);
+  std::vector<char> only(static_cast<std::size_t>(target.vertexCount()), 0);
+  only[static_cast<std::size_t>(seed)] = 1;
+  EXPECT_THROW(paintedRegionRadius(target, seed, only), Error); // nothing painted around it
 }
 
 TEST(DetailTransfer, TilingRepeatsTheRelief) {

@@ -67,6 +67,46 @@ TEST(PrimitiveEditing, TouchingStrokesConnect) {
   EXPECT_LE(std::abs(foot.controls.front().x()), 5.0 + 1e-9);
 }
 
+// A neck drawn up from inside a torso whose top is a round cap: its lower
+// end is inside (left where it is), its upper end lies beyond the cap's reach
+// (the cap's depth, not the section's width, counts past the spine's end), so
+// it is not pulled back down through the neck, which would fold the spine and
+// make the cylinder intersect itself.
+TEST(PrimitiveEditing, AnEndBeyondACylindersCapIsNotPulledBackThroughItsOwnSpine) {
+  ProjectPrimitive torso = primitiveFromStroke("cylinder", line({512, 330}, {512, 480}), 90);
+  torso.sections = {Eigen::Vector3d(122, 62, 0), Eigen::Vector3d(112, 60, 0), Eigen::Vector3d(82, 52, 0), Eigen::Vector3d(92, 54, 0)};
+  // The cap reaches 0.5 (122 + 62) = 92 px above the spine's top (y 330): to y 238.
+  ProjectPrimitive neck = primitiveFromStroke("cylinder", line({512, 208}, {512, 340}), 26);
+  const ProjectPrimitive drawn = neck;
+  const std::vector<int> hit = connectToPrimitives(neck, {torso}, 13.0);
+  EXPECT_EQ(hit, std::vector<int>{0}); // the lower end, inside the torso
+  EXPECT_NEAR((neck.controls.front() - drawn.controls.front()).norm(), 0.0, 1e-9); // the top end stays at y 208
+  EXPECT_NEAR(neck.controls.back().y(), drawn.controls.back().y(), 1e-9);
+  EXPECT_NO_THROW(baseMesh({torso, neck}));
+  EXPECT_TRUE(validateMesh(baseMesh({torso, neck}).mesh).closed());
+  // An end near the cap's pole (within the tolerance of the cap's surface) still connects, moved along the axis only.
+  ProjectPrimitive head = primitiveFromStroke("cylinder", line({512, 150}, {512, 232}), 20);
+  ASSERT_EQ(connectToPrimitives(head, {torso}, 13.0), std::vector<int>{0});
+  EXPECT_NEAR(head.controls.back().x(), 512.0, 1e-6);
+  EXPECT_LT(head.controls.back().y(), head.controls[head.controls.size() - 2].y()); // still below its neighbour (world y up): no fold
+  EXPECT_LT(head.controls.back().y(), -238.0);                                        // drawn into the torso, past the cap's pole
+}
+
+// A click at a front-view pixel picks the vertex under it on the side facing the viewer.
+TEST(PrimitiveEditing, AFrontClickPicksTheVertexFacingTheViewer) {
+  const TriMesh ball = ellipsoidMesh(Eigen::Vector3d(50, 50, 50), 24, 48);
+  TriMesh moved = ball;
+  moved.V.rowwise() += Eigen::RowVector3d(200, -300, 0); // centred at pixel (200, 300)
+  const int v = frontVertexAtPixel(moved, Eigen::Vector2d(200, 300));
+  ASSERT_GE(v, 0);
+  EXPECT_NEAR(moved.V(v, 2), 50.0, 1e-9); // the pole facing +z, not the one behind
+  const int w = frontVertexAtPixel(moved, Eigen::Vector2d(230, 300));
+  ASSERT_GE(w, 0);
+  EXPECT_GT(moved.V(w, 2), 0.0);
+  EXPECT_NEAR(moved.V(w, 0), 230.0, 8.0);
+  EXPECT_EQ(frontVertexAtPixel(moved, Eigen::Vector2d(300, 300)), -1); // beside the ball
+}
+
 TEST(PrimitiveEditing, MirrorTransformAndOutline) {
   ProjectPrimitive arm = primitiveFromStroke("cylinder", line({60, 10}, {150, 30}), 8);
   arm.sections = {Eigen::Vector3d(8, 5, 0.3)};

@@ -61,6 +61,32 @@ TEST(Sfs, SyntheticSurfacesHaveTheirShapes) {
   EXPECT_THROW(sphereHeight(64, 40, z, m), Error);
 }
 
+// The scenarios' relief patterns: six pads in two columns of three, a ring with a boss.
+TEST(Sfs, PatternReliefsHaveTheirShapes) {
+  cv::Mat z, m;
+  patternHeight("abdominals", 97, z, m);
+  const double top = 0.09 * 97;
+  // Pad centres at x = +-0.3, y = -0.5, 0, 0.5 of the [-1, 1] square (pixel (1 + x) 48).
+  for (double cx : {-0.3, 0.3})
+    for (double cy : {-0.5, 0.0, 0.5}) {
+      const int j = static_cast<int>(std::lround((1 + cx) * 48)), i = static_cast<int>(std::lround((1 + cy) * 48));
+      EXPECT_GT(z.at<double>(i, j), 0.95 * top) << cx << "," << cy;
+      EXPECT_NE(m.at<uchar>(i, j), 0);
+    }
+  EXPECT_LT(z.at<double>(48, 48), 0.6 * top);                  // the groove down the middle
+  EXPECT_LT(z.at<double>(static_cast<int>(std::lround(0.75 * 48)), static_cast<int>(std::lround(0.7 * 48))), 0.6 * top); // and across between the rows
+  EXPECT_EQ(cv::countNonZero(m), 97 * 97);                     // the photo is the whole square
+  EXPECT_EQ(z.at<double>(0, 0), 0.0);                          // flat ground outside the pads
+  for (int i = 0; i < 97; ++i)                                 // symmetric about the middle column
+    for (int j = 0; j < 97; ++j) EXPECT_NEAR(z.at<double>(i, j), z.at<double>(i, 96 - j), 1e-9);
+  patternHeight("emblem", 97, z, m);
+  EXPECT_NEAR(z.at<double>(48, 48), 0.8 * 0.08 * 97, 1e-9);    // the boss
+  EXPECT_NEAR(z.at<double>(48, static_cast<int>(std::lround(1.7 * 48))), 0.08 * 97, 0.02 * 97); // the ring at r = 0.7
+  EXPECT_LT(z.at<double>(48, static_cast<int>(std::lround(1.45 * 48))), 0.02 * 97); // flat between them
+  EXPECT_THROW(patternHeight("dragon", 97, z, m), Error);
+  EXPECT_THROW(patternHeight("emblem", 8, z, m), Error);
+}
+
 TEST(Sfs, ErrorsVanishForTheTruthUpToScaleAndOffset) {
   cv::Mat z, m;
   sphereHeight(48, 20, z, m);

@@ -275,8 +275,10 @@ TEST(Cli, ScenarioRunReplaysTheBoxyFigureIntoFilesAndRenders) {
   const CliRun list = sketchbench("scenario list", dir);
   ASSERT_EQ(list.status, 0) << list.err;
   const json l = json::parse(list.out);
-  ASSERT_GE(l["scenarios"].size(), 1u);
-  EXPECT_EQ(l["scenarios"][0]["name"], "boxy-figure");
+  std::vector<std::string> names, systems;
+  for (const auto& row : l["scenarios"]) names.push_back(row["name"]), systems.push_back(row["system"]);
+  EXPECT_EQ(names, (std::vector<std::string>{"bodybuilder", "boxy-figure", "chunky-man", "female-figure"})); // sorted by name
+  EXPECT_EQ(systems, (std::vector<std::string>{"hybrid", "boxes", "template", "hybrid"}));
   const CliRun r = sketchbench("scenario run boxy-figure --out " + dir.file("out"), dir);
   ASSERT_EQ(r.status, 0) << r.err;
   const json j = json::parse(r.out);

@@ -1,4 +1,5 @@
 // End-to-end tests of sketchbench report (workbench/cli/commands/report.cpp): real processes, real files.
+#include <map>
 #include <set>
 
 #include "tests/cli/cli_test_util.h"
@@ -25,11 +26,18 @@ TEST(Cli, QuickReportWritesHtmlJsonAndCharts) {
   EXPECT_TRUE(fs::exists(dir.file("rep/sfs_previews.png")));
   // The gallery: every shipped scenario's character, replayed and rendered front and side.
   const json& g = j["sections"]["gallery"]["tables"]["scenarios"]["rows"];
-  ASSERT_GE(g.size(), 1u);
-  EXPECT_EQ(g[0]["scenario"], "boxy-figure");
-  EXPECT_EQ(g[0]["roots"], 1);
-  EXPECT_EQ(g[0]["parts"], g[0]["closed_parts"]);
+  std::map<std::string, json> rows;
+  for (const auto& row : g) rows[row["scenario"].get<std::string>()] = row;
+  ASSERT_EQ(rows.count("boxy-figure"), 1u);
+  EXPECT_EQ(rows["boxy-figure"]["roots"], 1);
+  EXPECT_EQ(rows["boxy-figure"]["parts"], rows["boxy-figure"]["closed_parts"]);
   EXPECT_TRUE(fs::exists(dir.file("rep/gallery_boxy-figure.png")));
+  // A hybrid character: its primitives unioned into one closed part, its relief's vertices counted.
+  ASSERT_EQ(rows.count("bodybuilder"), 1u);
+  EXPECT_EQ(rows["bodybuilder"]["parts"], 11);
+  EXPECT_EQ(rows["bodybuilder"]["closed_parts"], 1);
+  EXPECT_GT(rows["bodybuilder"]["detailed_vertices"].get<int>(), 1000);
+  EXPECT_TRUE(fs::exists(dir.file("rep/gallery_bodybuilder.png")));
   // Sketch retrieval: the CGAL set's sketch-query table (the research sets join in full runs).
   // 2 sketch kinds x 34 settings (bench retrieval's table: Cli.BenchRetrievalMeasuresSketchLikeQueriesAndSweepsGalif).
   EXPECT_EQ(j["sections"]["sketch_retrieval"]["tables"]["sketch_queries_cgal"]["rows"].size(), 68u);

@@ -10,6 +10,7 @@
 
 #include "algorithms/boxes/box_strokes.h"
 #include "algorithms/core/error.h"
+#include "algorithms/core/surface_locator.h"
 #include "datasets/box_drawings.h"
 #include "datasets/scenarios.h"
 #include "datasets/template_meshes.h"
@@ -220,4 +221,153 @@ TEST(Scenario, TheShippedChunkyManIsTheSampleSketchModelledOnTheCgalMan) {
   const Scenario made = scenarioFromJson(makeScenario("chunky-man"));
   ASSERT_EQ(made.steps.size(), 1u);
   EXPECT_EQ(made.steps[0].args, s.steps[0].args);
+}
+
+namespace {
+
+// A hand-made hybrid scenario whose answer is known: a torso drawn as a
+// vertical stroke, an arm whose stroke starts on its rim, the arm mirrored
+// across the torso's plane, the union, and the emblem laid on the torso's front.
+json threePrimitiveScenario() {
+  json steps = json::array();
+  const auto line = [](double x0, double y0, double x1, double y1) {
+    json s = json::array();
+    for (int k = 0; k <= 30; ++k) s.push_back({x0 + (x1 - x0) * k / 30.0, y0 + (y1 - y0) * k / 30.0});
+    return s;
+  };
+  steps.push_back({{"action", "primitive"}, {"part", "torso"}, {"type", "cylinder"}, {"radius", 60}, {"level", 4}, {"stroke", line(512, 300, 512, 600)}});
+  steps.push_back({{"action", "section"}, {"part", "torso"}, {"control", -1}, {"su", 70}, {"sv", 40}});
+  steps.push_back({{"action", "primitive"}, {"part", "arm"}, {"type", "cylinder"}, {"radius", 15}, {"stroke", line(575, 400, 700, 400)}});
+  steps.push_back({{"action", "mirror"}, {"parts", {"arm"}}, {"names", {"other arm"}}});
+  steps.push_back({{"action", "union"}});
+  steps.push_back({{"action", "relief"}, {"pattern", "emblem"}, {"size", 64}, {"light", {0.35, -0.35, 1.0}}});
+  steps.push_back({{"action", "paint"}, {"at", {512, 480}}, {"radius", 60}});
+  steps.push_back({{"action", "transfer"}, {"radius", 25}});
+  return {{"format", "sketchbench-scenario"}, {"version", 1}, {"name", "three-primitives"}, {"system", "hybrid"}, {"steps", steps}};
+}
+
+} // namespace
+
+TEST(Scenario, AHandMadeHybridScenarioBuildsOneWatertightSymmetricCharacterWithItsDetailInFront) {
+  const ScenarioRun r = runScenario(scenarioFromJson(threePrimitiveScenario()));
+  ASSERT_EQ(r.primitives.size(), 3u);
+  EXPECT_EQ(r.partNames, (std::vector<std::string>{"torso", "arm", "other arm"}));
+  EXPECT_TRUE(r.unioned);
+  EXPECT_EQ(r.closedParts, 1); // the union is one closed manifold
+  EXPECT_EQ(r.roots, 1);
+  // The section: 70 across the stroke (x), 40 in depth (z).
+  EXPECT_NEAR(r.primitives[0].sections[0].x(), 70.0, 1e-12);
+  // The arm was drawn from the torso's rim (x 575 of 512 + 70 - 7): connected, its start pulled into the torso.
+  EXPECT_LT(r.primitives[1].controls.front().x(), 575.0 - 1);
+  EXPECT_NEAR(r.primitives[2].controls.front().x(), 1024.0 - r.primitives[1].controls.front().x(), 1e-9); // mirrored about x = 512
+  const BoundingBox box = boundingBox(r.character);
+  EXPECT_NEAR(box.min.x() + box.max.x(), 1024.0, 1.0);
+  EXPECT_NEAR(box.max.x() - box.min.x(), 2 * (700 + 15 - 512), 2.0); // the arms' end caps reach their radius past the stroke
+  // The emblem is on the front (z > 0) around the click at (512, 480), within its radius (plus the map's reach).
+  EXPECT_GT(r.detailed, 100);
+  EXPECT_GE(r.reliefNormalErrorDeg, 0.0);
+  EXPECT_LT(r.reliefNormalErrorDeg, 30.0);
+  const ScenarioRun base = runScenario(scenarioFromJson(threePrimitiveScenario()), {}, 5); // up to the union
+  EXPECT_FALSE(base.character.empty());
+  EXPECT_GT(r.character.vertexCount(), base.character.vertexCount()); // refined where the detail went
+  // Every vertex off the base surface was moved by the relief: it lies in
+  // front of the torso, over the disk of 25 px about the painted centre (plus
+  // the map's stretch on the curved torso), and not far. (Measured against the
+  // surface, not vertex by vertex: CGAL's union numbers its vertices in no
+  // fixed order from one run to the next.)
+  const SurfaceLocator onBase(base.character);
+  int moved = 0;
+  for (int v = 0; v < r.character.vertexCount(); ++v) {
+    const SurfacePoint c = onBase.closest(r.character.V.row(v).transpose());
+    if (c.distance < 1e-6) continue;
+    ++moved;
+    EXPECT_GT(c.point.z(), 0.0) << v;
+    EXPECT_LT(std::hypot(c.point.x() - 512, c.point.y() + 480), 25.0 * 1.2) << v;
+    EXPECT_LT(c.distance, 0.2 * 64) << v; // the emblem's ring is 0.08 of the photo's 64 px, scaled onto the disk
+  }
+  EXPECT_GT(moved, 100);
+  ASSERT_EQ(r.steps.size(), 8u);
+  EXPECT_EQ(r.userActions, 2 + 2 + 2 + 2 + 1 + 3 + 1 + 1);
+  for (const auto& st : r.steps) EXPECT_FALSE(st.summary.empty()) << st.action;
+}
+
+TEST(Scenario, HybridScenariosCheckTheirStepsAndKeepToTheirSystem) {
+  const json good = threePrimitiveScenario();
+  EXPECT_EQ(scenarioFromJson(good).steps.size(), 8u);
+  json bad = good;
+  bad["steps"][0]["type"] = "cone";
+  expectRefused(bad, "primitive type 'cone'");
+  bad = good;
+  bad["steps"][1]["part"] = "tail";
+  expectRefused(bad, "part 'tail' is not drawn before this step");
+  bad = good;
+  bad["steps"][1]["su"] = -3;
+  expectRefused(bad, "positive");
+  bad = good;
+  bad["steps"][3]["names"] = json::array();
+  expectRefused(bad, "names");
+  bad = good;
+  bad["steps"][3]["names"] = {"torso"};
+  expectRefused(bad, "drawn twice");
+  bad = good;
+  bad["steps"][5]["pattern"] = "dragon";
+  expectRefused(bad, "no relief pattern 'dragon'");
+  bad = good;
+  bad["steps"][5]["light"] = {0, 0, -1};
+  expectRefused(bad, "viewer's side");
+  bad = good;
+  bad["steps"][5]["method"] = "magic";
+  expectRefused(bad, "method 'magic'");
+  bad = good;
+  bad["steps"][6].erase("radius");
+  expectRefused(bad, "radius");
+  bad = good;
+  bad["steps"][0]["level"] = 9;
+  expectRefused(bad, "level");
+  bad = good;
+  bad["system"] = "boxes"; // a primitive step in a Sketch-to-Box scenario
+  expectRefused(bad, "not one of the boxes system's");
+  // Steps that cannot run say which step and why.
+  json miss = good;
+  miss["steps"][6]["at"] = {20, 20}; // off the character
+  try {
+    runScenario(scenarioFromJson(miss));
+    ADD_FAILURE() << "a click beside the character painted something";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("step 7 (paint)"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("misses the mesh"), std::string::npos) << e.what();
+  }
+  json early = good;
+  early["steps"].erase(4); // no union: nothing to paint on
+  try {
+    runScenario(scenarioFromJson(early));
+    ADD_FAILURE() << "painted without a base mesh";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("build the base mesh first"), std::string::npos) << e.what();
+  }
+}
+
+// The shipped hybrid characters (thesis Figs. 39 and 46): each one watertight
+// union of its primitives, symmetric about the torso's plane, standing about
+// 800 px tall, with its relief on the front of the torso; the files are what
+// their generators make.
+TEST(Scenario, TheShippedHybridCharactersAreWholeWatertightFiguresWithTheirDetail) {
+  for (const std::string name : {"bodybuilder", "female-figure"}) {
+    SCOPED_TRACE(name);
+    const Scenario s = findScenario(name);
+    EXPECT_EQ(s.system, "hybrid");
+    const ScenarioRun r = runScenario(s);
+    EXPECT_EQ(r.primitives.size(), name == "bodybuilder" ? 11u : 12u);
+    EXPECT_EQ(r.closedParts, 1);
+    EXPECT_EQ(r.roots, 1);
+    const BoundingBox box = boundingBox(r.character);
+    EXPECT_NEAR(0.5 * (box.min.x() + box.max.x()), 512.0, 2.0);
+    EXPECT_GT(box.max.y() - box.min.y(), 750.0); // head to shoes
+    EXPECT_LT(box.max.z() - box.min.z(), 0.5 * (box.max.x() - box.min.x())); // a figure, not a ball: shallower than wide
+    EXPECT_GT(r.detailed, 1000);
+    EXPECT_LT(r.reliefNormalErrorDeg, 25.0);
+    ASSERT_EQ(r.steps.size(), s.steps.size());
+    EXPECT_EQ(scenarioFromJson(makeScenario(name)).steps.size(), s.steps.size());
+    for (std::size_t i = 0; i < s.steps.size(); ++i) EXPECT_EQ(scenarioFromJson(makeScenario(name)).steps[i].args, s.steps[i].args) << i;
+  }
 }

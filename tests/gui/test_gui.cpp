@@ -689,6 +689,53 @@ private slots:
     QVERIFY(w->document()->sketch().strokes.empty());
   }
 
+  void scenarioBuildsTheBodybuilderInTheHybridWorkspaceAsTheHeadlessRunDoes() {
+    // File > Scenario > Open bodybuilder on a new project: the primitive tools and their strokes, the section
+    // editor, Mirror, Build base mesh, the relief's photo, a painting click and Transfer detail, one undo step each.
+    w->document()->newProject();
+    w->undoStack()->clear();
+    ScenarioPlayer* player = w->scenarioPlayer();
+    QVERIFY(player->open("bodybuilder"));
+    QCOMPARE(w->workspace(), Workspace::Hybrid);
+    const int steps = player->stepCount();
+    QVERIFY(player->next()); // the torso's stroke
+    QCOMPARE(int(w->document()->primitives().size()), 1);
+    QVERIFY(player->runToEnd());
+    QCOMPARE(player->nextStep(), steps);
+    QCOMPARE(int(w->document()->primitives().size()), 11);
+    QCOMPARE(w->undoStack()->index(), steps); // one undo step per scenario step
+    // The same character as `sketchbench scenario run bodybuilder`: the same commands on the same input.
+    const sb::ScenarioRun headless = sb::runScenario(player->scenario());
+    const sb::TriMesh& shown = w->document()->sourceMesh();
+    QCOMPARE(shown.vertexCount(), headless.character.vertexCount());
+    QCOMPARE(shown.faceCount(), headless.character.faceCount());
+    // CGAL's union numbers its vertices in no fixed order, so the two meshes are compared as sets of points.
+    const auto sortedRows = [](const Eigen::MatrixX3d& V) {
+      std::vector<Eigen::Vector3d> rows(static_cast<std::size_t>(V.rows()));
+      for (Eigen::Index k = 0; k < V.rows(); ++k) rows[static_cast<std::size_t>(k)] = V.row(k);
+      std::sort(rows.begin(), rows.end(), [](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+        return std::lexicographical_compare(a.data(), a.data() + 3, b.data(), b.data() + 3);
+      });
+      return rows;
+    };
+    const auto a = sortedRows(shown.V), b = sortedRows(headless.character.V);
+    double worst = 0;
+    for (std::size_t k = 0; k < a.size(); ++k) worst = std::max(worst, (a[k] - b[k]).norm());
+    QVERIFY2(worst < 1e-6, qPrintable(QString("the workbench's detailed mesh is %1 px from the headless run's").arg(worst)));
+    const sb::MeshReport rep = sb::validateMesh(shown);
+    QVERIFY(rep.closed() && rep.manifold());
+    QTest::qWait(200);
+    QVERIFY(grayVariance(w->modelView()->grabFramebuffer()) > 50.0);
+    QVERIFY(w->screen()->grabWindow(0).save(QString(SB_BINARY_DIR) + "/gui-test-scenario-hybrid-screen.png"));
+    // Previous step: the transfer undone, the base mesh back; undoing everything leaves the empty project.
+    QVERIFY(player->previous());
+    QCOMPARE(player->nextStep(), steps - 1);
+    QVERIFY(w->document()->sourceMesh().vertexCount() < headless.character.vertexCount());
+    while (w->undoStack()->index() > 0) w->undoStack()->undo();
+    QVERIFY(w->document()->primitives().empty());
+    QCOMPARE(player->nextStep(), 0);
+  }
+
   void scenarioReplaysTheBoxyFigureStepByStepWithUndo() {
     // File > Scenario > Open boxy-figure, a step, then the rest; the figure is built
     // as a person builds it, every step one undo.

@@ -227,6 +227,13 @@ public:
   // with Hybrid > Paint detail region on: geodesic disks of the dock's radius,
   // the first click the relief's centre) receive it by detail transfer.
   bool openReliefPhoto(const QString& path);
+  bool setReliefPhoto(const cv::Mat& gray8, const QString& label); // a photo already read (8-bit grey, black the background)
+  // The dock's tool settings, as a user sets them before a stroke or a click.
+  void setPrimitiveToolSettings(double radiusPx, int level);
+  void setPaintRadius(double radius);
+  void setReliefHeightScale(double scale);
+  void setSfsOptions(const sb::ShapeFromShadingOptions& options); // the dock's shape-from-shading panel
+  const sb::ShapeFromShadingOptions& sfsOptions() const { return sfsOptions_; }
   bool computeRelief();
   const sb::TriMesh& reliefMesh() const { return relief_; }
   QLabel* reliefPreview() const { return reliefPreview_; }
@@ -241,7 +248,7 @@ public:
   bool paintDetailAt(const Eigen::Vector3d& world);
   void clearPaint();
   int paintedVertexCount() const;
-  bool transferDetail();
+  bool transferDetail(double radius = 0); // radius <= 0: the painted region's (paintedRegionRadius)
   // The SFS parameter sweeps panel (Evaluation tab): "mu", "iterations", "omega" or "light".
   bool runSfsSweep(const QString& sweep);
   ChartView* sweepChart() const { return sweepChart_; }

@@ -481,6 +481,30 @@ bool MainWindow::openReliefPhoto(const QString& path) {
   });
 }
 
+bool MainWindow::setReliefPhoto(const cv::Mat& gray8, const QString& label) {
+  return guarded(tr("Open photo %1").arg(label), [&] {
+    if (gray8.empty() || gray8.type() != CV_8U) throw sb::Error(sb::ErrorCode::InvalidArgument, label.toStdString() + ": an 8-bit grey photo is needed");
+    if (cv::countNonZero(gray8) == 0) throw sb::Error(sb::ErrorCode::InvalidArgument, label.toStdString() + ": the photo is black (no object pixels)");
+    photo_ = gray8.clone();
+    log(tr("photo %1: %2 x %3").arg(label).arg(gray8.cols).arg(gray8.rows));
+  });
+}
+
+void MainWindow::setPrimitiveToolSettings(double radiusPx, int level) {
+  primRadius_->setValue(radiusPx);
+  const QSignalBlocker block(primLevel_); // the level of new primitives, not of the selected ones
+  primLevel_->setValue(level);
+}
+
+void MainWindow::setPaintRadius(double radius) { paintRadius_->setValue(radius); }
+
+void MainWindow::setReliefHeightScale(double scale) { reliefScale_->setValue(scale); }
+
+void MainWindow::setSfsOptions(const sb::ShapeFromShadingOptions& options) {
+  sfsOptions_ = options;
+  sfsPanel_->refresh();
+}
+
 bool MainWindow::computeRelief() {
   return guarded(tr("Compute relief"), [&] {
     if (photo_.empty()) throw sb::Error(sb::ErrorCode::InvalidArgument, "open a photo first (Hybrid > Open photo for relief)");
@@ -529,7 +553,7 @@ void MainWindow::clearPaint() {
 
 int MainWindow::paintedVertexCount() const { return static_cast<int>(std::count(painted_.begin(), painted_.end(), 1)); }
 
-bool MainWindow::transferDetail() {
+bool MainWindow::transferDetail(double radius) {
   return guarded(tr("Transfer detail"), [&] {
     if (relief_.empty()) throw sb::Error(sb::ErrorCode::InvalidArgument, "compute a relief first (Hybrid > Open photo for relief)");
     if (paintSeed_ < 0 || paintedVertexCount() == 0) throw sb::Error(sb::ErrorCode::InvalidArgument, "paint the region first (Hybrid > Paint detail region)");
@@ -537,12 +561,14 @@ bool MainWindow::transferDetail() {
     sb::DetailParams p;
     p.seed = paintSeed_;
     p.painted = painted_;
-    // The region's radius: the farthest painted vertex from the centre along the mesh.
-    const std::vector<double> d = sb::geodesicDistances(m, {paintSeed_}, HUGE_VAL);
-    double r = 0;
-    for (int v = 0; v < m.vertexCount(); ++v)
-      if (painted_[v] && std::isfinite(d[v])) r = std::max(r, d[v]);
-    p.radius = std::max(r, 1e-9);
+    // The region's radius: the farthest painted vertex from the centre along the mesh (or the caller's).
+    p.radius = radius > 0 ? radius : sb::paintedRegionRadius(m, paintSeed_, painted_);
+    // The photo upright as the view shows the region: its columns along the view's horizontal.
+    vtkCamera* cam = view_->renderer()->GetActiveCamera();
+    double dir[3], up[3];
+    cam->GetDirectionOfProjection(dir);
+    cam->GetViewUp(up);
+    p.tangent = Eigen::Vector3d(dir[0], dir[1], dir[2]).cross(Eigen::Vector3d(up[0], up[1], up[2]));
     const sb::DetailResult out = sb::transferDetail(m, relief_, p);
     const QString name = isBaseMesh(doc_->meshName()) && !doc_->meshName().endsWith("(detailed)") ? doc_->meshName() + " (detailed)" : doc_->meshName();
     undo_->push(new ReplaceMeshCommand(doc_, out.mesh, name, QString(), false, tr("Transfer detail")));

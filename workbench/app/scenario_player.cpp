@@ -10,6 +10,8 @@
 #include "algorithms/core/camera.h"
 #include "algorithms/core/error.h"
 #include "algorithms/core/sketch.h"
+#include "algorithms/primitives/primitive_editing.h"
+#include "evaluation/scenario.h"
 #include "datasets/scenarios.h"
 #include "datasets/template_meshes.h"
 #include "workbench/app/commands.h"
@@ -40,7 +42,10 @@ ScenarioPlayer::ScenarioPlayer(MainWindow* window) : QObject(window), w_(window)
   connect(w_->undoStack(), &QUndoStack::indexChanged, this, [this](int index) {
     while (next_ > 0 && index < stepStart_[static_cast<std::size_t>(next_ - 1)]) {
       --next_;
-      if (scenario_.steps[static_cast<std::size_t>(next_)].action == "box" && !partNames_.empty()) partNames_.pop_back();
+      const ScenarioStep& undone = scenario_.steps[static_cast<std::size_t>(next_)];
+      if ((undone.action == "box" || undone.action == "primitive") && !partNames_.empty()) partNames_.pop_back();
+      if (undone.action == "mirror")
+        for (std::size_t k = 0; k < undone.args["names"].size() && !partNames_.empty(); ++k) partNames_.pop_back();
     }
   });
 }
@@ -58,6 +63,7 @@ bool ScenarioPlayer::open(const QString& nameOrPath) {
   partNames_.clear();
   if (scenario_.system == "boxes") w_->setWorkspace(Workspace::Boxes);
   if (scenario_.system == "template") w_->setWorkspace(Workspace::Template);
+  if (scenario_.system == "hybrid") w_->setWorkspace(Workspace::Hybrid);
   w_->log(tr("scenario %1 (%2): %3 steps; File > Scenario > Next step (Ctrl+Shift+N) or Run to the end")
               .arg(QString::fromStdString(scenario_.name))
               .arg(QString::fromStdString(scenario_.thesisFigures))
@@ -91,9 +97,56 @@ bool ScenarioPlayer::runModelStep(const nlohmann::json& a) {
   return w_->modelFromSketch(QString::fromStdString(a.value("method", std::string("lme"))));
 }
 
+bool ScenarioPlayer::runHybridStep(const ScenarioStep& step) {
+  // The Hybrid workspace's commands, with the dock's settings the step chooses.
+  const nlohmann::json& a = step.args;
+  if (step.action == "primitive") {
+    w_->setPrimitiveToolSettings(a.value("radius", 10.0), a.value("level", 3));
+    const std::size_t before = w_->document()->primitives().size();
+    const bool ok = w_->addPrimitiveFromStroke(QString::fromStdString(a["type"].get<std::string>()), polylineOf(a["stroke"]));
+    if (ok && w_->document()->primitives().size() == before + 1) partNames_.push_back(a["part"].get<std::string>());
+    return ok;
+  }
+  if (step.action == "section") {
+    const Eigen::Vector3d s(a["su"].get<double>(), a["sv"].get<double>(), a.value("theta_deg", 0.0) * M_PI / 180);
+    return w_->setPrimitiveSection(partIndex(a["part"].get<std::string>()), a.value("control", -1), s);
+  }
+  if (step.action == "mirror") {
+    std::vector<int> sel;
+    for (const auto& p : a["parts"]) sel.push_back(partIndex(p.get<std::string>()));
+    w_->selectPrimitives(sel);
+    const bool ok = w_->mirrorSelectedPrimitives();
+    w_->selectPrimitives({});
+    if (ok)
+      for (const auto& n : a["names"]) partNames_.push_back(n.get<std::string>());
+    return ok;
+  }
+  if (step.action == "union") return w_->buildBaseMesh();
+  if (step.action == "relief") {
+    const ScenarioRelief r = scenarioRelief(a);
+    w_->setSfsOptions(r.options);
+    w_->setReliefHeightScale(r.heightScale);
+    return w_->setReliefPhoto(r.photo, QString::fromStdString("'" + a["pattern"].get<std::string>() + "' (rendered by the scenario)")) && w_->computeRelief();
+  }
+  if (step.action == "paint") {
+    // A click on the mesh at the front-view pixel: the vertex under it, as the view's pick finds it.
+    w_->setPaintRadius(a["radius"].get<double>());
+    w_->setPaintMode(true);
+    const sb::TriMesh& m = w_->document()->sourceMesh();
+    const int v = frontVertexAtPixel(m, Eigen::Vector2d(a["at"][0].get<double>(), a["at"][1].get<double>()));
+    if (v < 0) throw Error(ErrorCode::InvalidArgument, "the click misses the mesh");
+    const bool ok = w_->paintDetailAt(m.V.row(v).transpose());
+    w_->setPaintMode(false);
+    return ok;
+  }
+  if (step.action == "transfer") return w_->transferDetail(a.value("radius", 0.0));
+  return false;
+}
+
 bool ScenarioPlayer::runStep(const ScenarioStep& step) {
   const nlohmann::json& a = step.args;
   if (step.action == "model") return runModelStep(a);
+  if (scenario_.system == "hybrid") return runHybridStep(step);
   const BoxView view = boxViewFromName(a.value("view", std::string("front")));
   const BoxView before = w_->boxView();
   w_->setBoxView(view);

@@ -4,7 +4,9 @@
 // commands a person uses (Boxes > Draw box as strokes, Retrieve muscle, the
 // sculpt tools, Pose / Align along a stroke; for a template scenario the
 // template opened in its view, the strokes in the sketch pane and Template >
-// Model from sketch), each step undoable like any
+// Model from sketch; for a hybrid scenario the primitive tools and their
+// strokes, the section editor, Mirror, Build base mesh, the relief's photo,
+// a painting click and Transfer detail), each step undoable like any
 // edit, so a newcomer can watch how a character is built and take over at
 // any step. Undoing past a step's start (Edit > Undo) steps the player back.
 #include <vector>
@@ -42,12 +44,13 @@ public:
 private:
   bool runStep(const ScenarioStep& step);
   bool runModelStep(const nlohmann::json& args);
+  bool runHybridStep(const ScenarioStep& step);
   int partIndex(const std::string& name) const;
   MainWindow* w_;
   Scenario scenario_;
   int next_ = 0;
   std::vector<int> stepStart_;       // the undo stack's index before each step run
-  std::vector<std::string> partNames_; // the parts the scenario's box steps drew, in order
+  std::vector<std::string> partNames_; // the parts (boxes, or primitives) the scenario's steps drew, in order
   QMenu* menu_ = nullptr;
 };
 

@@ -81,7 +81,7 @@ public:
                      {"steps_run", r.steps.size()},
                      {"user_actions", r.userActions},
                      {"total_ms", r.totalMs},
-                     {"parts", r.parts.size()},
+                     {"parts", s.system == "hybrid" ? r.primitives.size() : r.parts.size()},
                      {"muscles", std::count_if(r.parts.begin(), r.parts.end(), [](const BoxPart& p) { return !p.muscle.empty(); })},
                      {"closed_parts", r.closedParts},
                      {"roots", r.roots},
@@ -90,6 +90,9 @@ public:
                      {"sketch_overlap", r.modelled ? ojson(r.iou) : ojson(nullptr)},
                      {"fit_mean_px", r.modelled ? ojson(r.fitMeanPx) : ojson(nullptr)},
                      {"flipped_faces", r.modelled ? ojson(r.flippedFaces) : ojson(nullptr)},
+                     {"unioned", s.system == "hybrid" ? ojson(r.unioned) : ojson(nullptr)},
+                     {"detailed_vertices", s.system == "hybrid" ? ojson(r.detailed) : ojson(nullptr)},
+                     {"relief_normal_deg", r.reliefNormalErrorDeg >= 0 ? ojson(r.reliefNormalErrorDeg) : ojson(nullptr)},
                      {"files", {(dir / "character.obj").string(), (dir / "character.gltf").string()}},
                      {"renders", renders}};
     atomicWriteFile((dir / "scenario.json").string(), j.dump(2) + "\n");
