@@ -15,6 +15,7 @@
 #include "algorithms/core/sketch.h"
 #include "datasets/dataset_paths.h"
 #include "datasets/box_drawings.h"
+#include "datasets/sketch_set.h"
 
 namespace fs = std::filesystem;
 
@@ -341,16 +342,65 @@ nlohmann::json femaleFigure() {
   return hybridFigure(f);
 }
 
+// A template scenario whose sketch is drawn, by the sketch set's seeded
+// generator (datasets/sketch_set.h), from the CGAL man himself posed and
+// proportioned otherwise (arms raised, legs apart, limbs thickened or
+// lengthened): the outline in several strokes with gaps, over-sketched and
+// wobbly, as a person traces a figure, then modelled on the man in his
+// front view.
+nlohmann::json templateFromRecipe(const char* name, const char* title, const char* figures, SketchRecipe recipe, const char* method) {
+  recipe.name = name;
+  recipe.source = recipe.templateSpec = "cgal:man.off";
+  Camera camera;
+  const TriMesh truth = posedTruth(recipe, &camera);
+  const Sketch sketch = drawSketchOfTruth(truth, camera, recipe);
+  nlohmann::json strokes = nlohmann::json::array();
+  for (const auto& st : sketch.strokes) {
+    std::vector<Eigen::Vector2d> pts;
+    for (const auto& q : st.points) pts.push_back(q.position);
+    strokes.push_back(pointsJson(pts));
+  }
+  return {{"format", "sketchbench-scenario"},
+          {"version", 1},
+          {"name", name},
+          {"title", title},
+          {"system", "template"},
+          {"thesis_figures", figures},
+          {"generator", std::string("sketchbench scenario make ") + name + " (the sketch set's drawing of the CGAL man posed, seed " +
+                            std::to_string(recipe.seed) + ")"},
+          {"steps", nlohmann::json::array({{{"action", "model"}, {"template", "cgal:man.off"}, {"view", "0,0"}, {"method", method}, {"strokes", strokes}}})}};
+}
+
+nlohmann::json strongman() {
+  SketchRecipe r;
+  r.armDeg = 35, r.legDeg = 10, r.thickness = 1.25;
+  r.strokes = 5, r.gapPx = 8, r.wobblePx = 1.5, r.seed = 31;
+  return templateFromRecipe("strongman", "A strongman from the CGAL man: a sketch of thick limbs, arms raised 35 degrees and legs apart, "
+                                         "Template > Model from sketch with MVC",
+                            "Figs. 16, 31", r, "mvc");
+}
+
+nlohmann::json longLegs() {
+  SketchRecipe r;
+  r.armDeg = 15, r.legDeg = 6, r.limbLength = 1.12, r.thickness = 0.9;
+  r.strokes = 4, r.gapPx = 10, r.wobblePx = 1.5, r.seed = 47;
+  return templateFromRecipe("long-limbs", "A slender figure from the CGAL man: a sketch of longer, thinner limbs, arms a little out, "
+                                          "Template > Model from sketch with LME",
+                            "Figs. 16, 32", r, "lme");
+}
+
 } // namespace
 
-std::vector<std::string> scenarioGenerators() { return {"bodybuilder", "boxy-figure", "chunky-man", "female-figure"}; }
+std::vector<std::string> scenarioGenerators() { return {"bodybuilder", "boxy-figure", "chunky-man", "female-figure", "long-limbs", "strongman"}; }
 
 nlohmann::json makeScenario(const std::string& name) {
   if (name == "bodybuilder") return bodybuilder();
   if (name == "boxy-figure") return boxyFigure();
   if (name == "chunky-man") return chunkyMan();
   if (name == "female-figure") return femaleFigure();
-  throw Error(ErrorCode::InvalidArgument, "no scenario generator '" + name + "' (there is: bodybuilder, boxy-figure, chunky-man, female-figure)");
+  if (name == "long-limbs") return longLegs();
+  if (name == "strongman") return strongman();
+  throw Error(ErrorCode::InvalidArgument, "no scenario generator '" + name + "' (there is: bodybuilder, boxy-figure, chunky-man, female-figure, long-limbs, strongman)");
 }
 
 } // namespace sb

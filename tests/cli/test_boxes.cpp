@@ -277,8 +277,8 @@ TEST(Cli, ScenarioRunReplaysTheBoxyFigureIntoFilesAndRenders) {
   const json l = json::parse(list.out);
   std::vector<std::string> names, systems;
   for (const auto& row : l["scenarios"]) names.push_back(row["name"]), systems.push_back(row["system"]);
-  EXPECT_EQ(names, (std::vector<std::string>{"bodybuilder", "boxy-figure", "chunky-man", "female-figure"})); // sorted by name
-  EXPECT_EQ(systems, (std::vector<std::string>{"hybrid", "boxes", "template", "hybrid"}));
+  EXPECT_EQ(names, (std::vector<std::string>{"bodybuilder", "boxy-figure", "chunky-man", "female-figure", "long-limbs", "strongman"})); // sorted by name
+  EXPECT_EQ(systems, (std::vector<std::string>{"hybrid", "boxes", "template", "hybrid", "template", "template"}));
   const CliRun r = sketchbench("scenario run boxy-figure --out " + dir.file("out"), dir);
   ASSERT_EQ(r.status, 0) << r.err;
   const json j = json::parse(r.out);

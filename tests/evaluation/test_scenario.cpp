@@ -371,3 +371,24 @@ TEST(Scenario, TheShippedHybridCharactersAreWholeWatertightFiguresWithTheirDetai
     for (std::size_t i = 0; i < s.steps.size(); ++i) EXPECT_EQ(scenarioFromJson(makeScenario(name)).steps[i].args, s.steps[i].args) << i;
   }
 }
+
+// The two template scenarios whose sketches the sketch set's generator drew
+// from the CGAL man posed and proportioned otherwise: modelled on the man,
+// with MVC and with LME, they follow their sketches closely.
+TEST(Scenario, TheStrongmanAndTheLongLimbedFigureModelIntoTheirSketches) {
+  if (!std::filesystem::exists(templateMeshPath("cgal:man.off"))) GTEST_SKIP() << "CGAL demo meshes absent (./run setup)";
+  for (const std::string name : {"strongman", "long-limbs"}) {
+    SCOPED_TRACE(name);
+    const Scenario s = findScenario(name);
+    EXPECT_EQ(s.system, "template");
+    EXPECT_EQ(s.steps.at(0).args["method"], name == "strongman" ? "mvc" : "lme");
+    const ScenarioRun r = runScenario(s);
+    ASSERT_TRUE(r.modelled);
+    // 2026-12-25: overlap 0.946 / 0.954, fit 1.30 / 1.00 px, 17 / 5 faces turned over.
+    EXPECT_GT(r.iou, 0.9);
+    EXPECT_LT(r.fitMeanPx, 3.0);
+    EXPECT_LT(r.flippedFaces, 60);
+    EXPECT_GE(s.steps[0].args["strokes"].size(), 4u); // an outline in several strokes, as a person draws it
+    EXPECT_EQ(scenarioFromJson(makeScenario(name)).steps.at(0).args, s.steps[0].args); // the shipped file is the generator's
+  }
+}
