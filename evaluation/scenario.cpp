@@ -13,6 +13,7 @@
 #include "algorithms/core/timer.h"
 #include "algorithms/deformation/model_from_sketch.h"
 #include "algorithms/core/mesh_topology.h"
+#include "algorithms/core/surface_locator.h"
 #include "algorithms/detail/detail_transfer.h"
 #include "algorithms/primitives/primitive_editing.h"
 #include "algorithms/primitives/primitives.h"
@@ -362,13 +363,24 @@ void runHybridStep(const ScenarioStep& step, std::size_t i, HybridState& h, Scen
     p.scale = a.value("scale", 1.0);
     p.tangent = Eigen::Vector3d::UnitX(); // the photo upright as the front view shows the region: its columns along the view's x
     const DetailResult d = transferDetail(h.shown, h.relief, p);
+    // Faces the relief turned over: their normal against the base surface's
+    // where their centroid was (the closest point of the undetailed mesh).
+    {
+      const SurfaceLocator before(h.shown);
+      const Eigen::MatrixX3d was = faceNormals(h.shown), now = faceNormals(d.mesh);
+      for (int f = 0; f < d.mesh.faceCount(); ++f) {
+        const Eigen::Vector3d c = (d.mesh.V.row(d.mesh.F(f, 0)) + d.mesh.V.row(d.mesh.F(f, 1)) + d.mesh.V.row(d.mesh.F(f, 2))).transpose() / 3.0;
+        const SurfacePoint q = before.closest(c);
+        if (now.row(f).dot(was.row(q.face)) < 0) ++run.flippedFaces;
+      }
+    }
     h.shown = d.mesh;
     h.seed = -1;
     h.painted.clear();
     run.detailed += d.displaced;
     r.userActions = 1;
     r.summary = std::to_string(d.addedVertices) + " vertices added, " + std::to_string(d.displaced) + " displaced (max " +
-                std::to_string(d.maxDisplacement).substr(0, 4) + " px)";
+                std::to_string(d.maxDisplacement).substr(0, 4) + " px), " + std::to_string(run.flippedFaces) + " faces turned over";
   }
   if (!h.shown.empty()) run.character = h.shown;
 }

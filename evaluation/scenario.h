@@ -106,7 +106,8 @@ struct ScenarioRun {
   // Template scenarios: the model, and its overlap with the sketch and the strokes' fit (modelling_metrics.h).
   bool modelled = false;
   double iou = 0, fitMeanPx = 0;
-  int flippedFaces = 0; // faces of the model turned over against the template (sketchbench model's flipped_faces)
+  int flippedFaces = 0; // faces of the model turned over against the template (sketchbench model's flipped_faces);
+                        // hybrid: faces the detail transfer turned over against the base surface under them
   ModelFrame frame; // the character's upright frame, for front and side views (the template's)
   // Hybrid scenarios: the primitives (named in partNames), whether their union was built, the vertices detail moved.
   std::vector<ProjectPrimitive> primitives;

@@ -57,7 +57,8 @@ struct DetailParams {
   bool tile = false;         // repeat the relief (Fig. 49) instead of one copy over the disk
   double tileSize = 0;       // target units per relief width when tiling; 0: the radius
   double feather = 0.1;      // share of the radius over which the displacement fades out at the rim
-  int normalSmoothing = 3;   // rounds of one-ring averaging of the normals the region is displaced along (0: the raw vertex normals)
+  int normalSmoothing = 50;  // rounds of one-ring averaging of the normals the region is displaced along (0: the raw vertex normals;
+                             // a concave crease under the relief folds faces over along it otherwise)
   double edgeLength = 0;     // refinement target; 0: one relief sample spacing on the target; < 0: no refinement
   int maxVertices = 4000000;
 };

@@ -47,6 +47,7 @@ SectionResult gallerySection(const ReportContext& ctx) {
       row["flipped_faces"] = static_cast<long long>(r.flippedFaces);
     }
     if (s.system == "hybrid") {
+      row["flipped_faces"] = static_cast<long long>(r.flippedFaces);
       row["detailed_vertices"] = static_cast<long long>(r.detailed);
       if (r.reliefNormalErrorDeg >= 0) row["relief_normal_deg"] = r.reliefNormalErrorDeg;
     }
@@ -68,7 +69,7 @@ SectionResult gallerySection(const ReportContext& ctx) {
                 "part, and sketch_overlap, fit_mean_px and flipped_faces are its IoU with the sketch's region, its strokes' mean "
                 "distance to the model's outline and its faces turned over against the template (sketchbench model's iou_final, "
                 "fit_mean_px and flipped_faces); for a hybrid scenario (thesis chapter 4) parts are its primitives, closed_parts is 1 when "
-                "their union is one closed manifold, detailed_vertices are the vertices the relief moved and relief_normal_deg the "
+                "their union is one closed manifold, flipped_faces are the faces the relief turned over against the base surface, detailed_vertices are the vertices the relief moved and relief_normal_deg the "
                 "mean angle between the relief's normals (shape from shading of the photo) and the photo's own height's." +
                 std::string(render ? "" : " (No X display: the renders were skipped; run under xvfb-run.)");
   out.tables.push_back(t);

@@ -37,6 +37,7 @@ TEST(Cli, ScenarioRunBuildsTheBodybuilderFromPrimitivesWatertightWithItsRelief) 
   EXPECT_EQ(j["roots"], 1);
   EXPECT_GT(j["detailed_vertices"].get<int>(), 1000);
   EXPECT_LT(j["relief_normal_deg"].get<double>(), 25.0);
+  EXPECT_EQ(j["flipped_faces"], 0); // the relief turned no face over
   for (const char* f : {"character.obj", "character.gltf", "front.png", "side.png", "scenario.json"})
     EXPECT_TRUE(fs::exists(dir.file("out/" + std::string(f)))) << f;
   const sb::TriMesh m = sb::readMesh(dir.file("out/character.obj"));

@@ -265,6 +265,7 @@ TEST(Scenario, AHandMadeHybridScenarioBuildsOneWatertightSymmetricCharacterWithI
   EXPECT_NEAR(box.max.x() - box.min.x(), 2 * (700 + 15 - 512), 2.0); // the arms' end caps reach their radius past the stroke
   // The emblem is on the front (z > 0) around the click at (512, 480), within its radius (plus the map's reach).
   EXPECT_GT(r.detailed, 100);
+  EXPECT_EQ(r.flippedFaces, 0);
   EXPECT_GE(r.reliefNormalErrorDeg, 0.0);
   EXPECT_LT(r.reliefNormalErrorDeg, 30.0);
   const ScenarioRun base = runScenario(scenarioFromJson(threePrimitiveScenario()), {}, 5); // up to the union
@@ -366,6 +367,8 @@ TEST(Scenario, TheShippedHybridCharactersAreWholeWatertightFiguresWithTheirDetai
     EXPECT_LT(box.max.z() - box.min.z(), 0.5 * (box.max.x() - box.min.x())); // a figure, not a ball: shallower than wide
     EXPECT_GT(r.detailed, 1000);
     EXPECT_LT(r.reliefNormalErrorDeg, 25.0);
+    // No face turned over by the relief (2026-12-25: 103 / 70 with 3 rounds of normal smoothing, 0 / 0 with 50).
+    EXPECT_EQ(r.flippedFaces, 0);
     ASSERT_EQ(r.steps.size(), s.steps.size());
     EXPECT_EQ(scenarioFromJson(makeScenario(name)).steps.size(), s.steps.size());
     for (std::size_t i = 0; i < s.steps.size(); ++i) EXPECT_EQ(scenarioFromJson(makeScenario(name)).steps[i].args, s.steps[i].args) << i;

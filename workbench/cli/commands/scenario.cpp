@@ -89,7 +89,7 @@ public:
                      {"system", s.system},
                      {"sketch_overlap", r.modelled ? ojson(r.iou) : ojson(nullptr)},
                      {"fit_mean_px", r.modelled ? ojson(r.fitMeanPx) : ojson(nullptr)},
-                     {"flipped_faces", r.modelled ? ojson(r.flippedFaces) : ojson(nullptr)},
+                     {"flipped_faces", r.modelled || s.system == "hybrid" ? ojson(r.flippedFaces) : ojson(nullptr)},
                      {"unioned", s.system == "hybrid" ? ojson(r.unioned) : ojson(nullptr)},
                      {"detailed_vertices", s.system == "hybrid" ? ojson(r.detailed) : ojson(nullptr)},
                      {"relief_normal_deg", r.reliefNormalErrorDeg >= 0 ? ojson(r.reliefNormalErrorDeg) : ojson(nullptr)},
