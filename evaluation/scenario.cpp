@@ -518,6 +518,17 @@ ScenarioRun runScenario(const Scenario& scenario, const ProgressFn& progress, in
     run.roots += p.parent < 0;
   }
   run.character = concatenateMeshes(meshes);
+  // The parts' boolean union: one closed solid when every joint meets (thesis 5.3.1.8's joins).
+  if (!meshes.empty()) {
+    try {
+      const BaseMeshResult u = unionMeshes(meshes);
+      const MeshReport rep = validateMesh(u.mesh);
+      run.unioned = rep.closed() && rep.manifold();
+      run.unionComponents = rep.components;
+    } catch (const Error& e) {
+      run.unionFailure = e.what();
+    }
+  }
   reportProgress(progress, 1.0, "scenario " + scenario.name + ": done");
   return run;
 }

@@ -111,7 +111,9 @@ struct ScenarioRun {
   ModelFrame frame; // the character's upright frame, for front and side views (the template's)
   // Hybrid scenarios: the primitives (named in partNames), whether their union was built, the vertices detail moved.
   std::vector<ProjectPrimitive> primitives;
-  bool unioned = false;
+  bool unioned = false;  // hybrid: the union was built; Sketch-to-Box: the parts' union is a closed manifold
+  int unionComponents = 0;  // Sketch-to-Box: the pieces of the parts' union (1: the joints all meet)
+  std::string unionFailure; // Sketch-to-Box: why the union could not be built, when it could not
   int detailed = 0;
   double reliefNormalErrorDeg = -1; // the last relief's normals against the photo's own height (-1: none)
 };

@@ -24,7 +24,7 @@ SectionResult gallerySection(const ReportContext& ctx) {
   t.source = ctx.command.empty() ? "sketchbench bench gallery" : ctx.command;
   t.addColumn("scenario").addColumn("thesis_figures").addColumn("steps").addColumn("user_actions").addColumn("parts")
       .addColumn("closed_parts").addColumn("roots").addColumn("muscles").addColumn("triangles").addColumn("sketch_overlap", "ratio")
-      .addColumn("fit_mean_px", "px").addColumn("flipped_faces").addColumn("detailed_vertices").addColumn("relief_normal_deg", "deg")
+      .addColumn("fit_mean_px", "px").addColumn("flipped_faces").addColumn("union_pieces").addColumn("detailed_vertices").addColumn("relief_normal_deg", "deg")
       .addColumn("total_ms", "ms");
   const std::vector<std::string> files = shippedScenarioFiles();
   const bool render = hasDisplay();
@@ -46,7 +46,9 @@ SectionResult gallerySection(const ReportContext& ctx) {
       row["fit_mean_px"] = r.fitMeanPx;
       row["flipped_faces"] = static_cast<long long>(r.flippedFaces);
     }
+    if (s.system == "boxes" && r.unionFailure.empty()) row["union_pieces"] = static_cast<long long>(r.unionComponents);
     if (s.system == "hybrid") {
+      row["union_pieces"] = 1LL;
       row["flipped_faces"] = static_cast<long long>(r.flippedFaces);
       row["detailed_vertices"] = static_cast<long long>(r.detailed);
       if (r.reliefNormalErrorDeg >= 0) row["relief_normal_deg"] = r.reliefNormalErrorDeg;
@@ -65,7 +67,8 @@ SectionResult gallerySection(const ReportContext& ctx) {
   }
   out.summary = "Each shipped scenario (datasets/scenarios/) replayed by the same runner as `sketchbench scenario run`, its "
                 "character rendered from the front and the side. closed_parts: parts whose surface is closed and manifold; "
-                "roots: parts joined to none (1 = one tree); for a template scenario (Template > Model from sketch) the model is one "
+                "roots: parts joined to none (1 = one tree); union_pieces: the pieces of the parts' boolean union (1: one solid; the Sketch-to-Box "
+                "figure's refined muscles leave their joints open); for a template scenario (Template > Model from sketch) the model is one "
                 "part, and sketch_overlap, fit_mean_px and flipped_faces are its IoU with the sketch's region, its strokes' mean "
                 "distance to the model's outline and its faces turned over against the template (sketchbench model's iou_final, "
                 "fit_mean_px and flipped_faces); for a hybrid scenario (thesis chapter 4) parts are its primitives, closed_parts is 1 when "

@@ -297,6 +297,12 @@ TEST(Cli, ScenarioRunReplaysTheBoxyFigureIntoFilesAndRenders) {
   const CliRun part = sketchbench("scenario run boxy-figure --steps 3 --no-renders --out " + dir.file("three"), dir);
   ASSERT_EQ(part.status, 0) << part.err;
   EXPECT_EQ(json::parse(part.out)["parts"], 3);
+  // The sixteen drawn boxes, joined by their meeting faces, union into one solid; the refined muscles then open joints.
+  const CliRun boxes = sketchbench("scenario run boxy-figure --steps 16 --no-renders --out " + dir.file("sixteen"), dir);
+  ASSERT_EQ(boxes.status, 0) << boxes.err;
+  EXPECT_TRUE(json::parse(boxes.out)["unioned"].get<bool>());
+  EXPECT_EQ(json::parse(boxes.out)["union_components"], 1);
+  EXPECT_GT(j["union_components"].get<int>(), 1);
   const CliRun none = sketchbench("scenario run no-such --out " + dir.file("x"), dir);
   EXPECT_NE(none.status, 0);
   EXPECT_NE(none.err.find("boxy-figure"), std::string::npos) << none.err;

@@ -132,6 +132,12 @@ TEST(Scenario, TheShippedBoxyFigureIsOneTreeOfSixteenClosedPartsPosedAndRefined)
   ASSERT_EQ(r.parts.size(), 16u);
   EXPECT_EQ(r.roots, 1);
   EXPECT_EQ(r.closedParts, 16);
+  // The parts' boolean union is a closed manifold, in pieces: the five refined
+  // muscles touch their neighbours at most at a point (2026-12-25: 6 pieces).
+  EXPECT_TRUE(r.unionFailure.empty()) << r.unionFailure;
+  EXPECT_TRUE(r.unioned);
+  EXPECT_GE(r.unionComponents, 1);
+  EXPECT_LE(r.unionComponents, 6);
   int muscles = 0;
   for (const auto& p : r.parts) muscles += !p.muscle.empty();
   EXPECT_EQ(muscles, 5);
