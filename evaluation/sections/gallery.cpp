@@ -38,7 +38,7 @@ SectionResult gallerySection(const ReportContext& ctx) {
     for (const auto& p : r.parts) muscles += !p.muscle.empty();
     std::map<std::string, Cell> row{{"scenario", s.name}, {"thesis_figures", s.thesisFigures}, {"steps", static_cast<long long>(r.steps.size())},
                                     {"user_actions", static_cast<long long>(r.userActions)},
-                                    {"parts", static_cast<long long>(s.system == "hybrid" ? r.primitives.size() : r.parts.size())},
+                                    {"parts", static_cast<long long>(s.system == "hybrid" ? r.primitives.size() : r.modelled ? 1 : r.parts.size())},
                                     {"closed_parts", static_cast<long long>(r.closedParts)}, {"roots", static_cast<long long>(r.roots)}, {"muscles", muscles},
                                     {"triangles", static_cast<long long>(r.character.faceCount())}, {"total_ms", r.totalMs}};
     if (r.modelled) {

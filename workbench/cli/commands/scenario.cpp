@@ -81,7 +81,7 @@ public:
                      {"steps_run", r.steps.size()},
                      {"user_actions", r.userActions},
                      {"total_ms", r.totalMs},
-                     {"parts", s.system == "hybrid" ? r.primitives.size() : r.parts.size()},
+                     {"parts", s.system == "hybrid" ? r.primitives.size() : r.modelled ? std::size_t{1} : r.parts.size()}, // a template's model is one part
                      {"muscles", std::count_if(r.parts.begin(), r.parts.end(), [](const BoxPart& p) { return !p.muscle.empty(); })},
                      {"closed_parts", r.closedParts},
                      {"roots", r.roots},
