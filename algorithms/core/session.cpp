@@ -71,6 +71,8 @@ json toJson(const Session& s) {
   if (!s.templateMesh.empty()) j["template"] = s.templateMesh;
   if (!s.boneScales.empty()) j["bone_scales"] = s.boneScales;
   if (!s.boneLengths.empty()) j["bone_lengths"] = s.boneLengths;
+  if (s.foldRelaxRounds != Session{}.foldRelaxRounds || s.foldRelaxRings != Session{}.foldRelaxRings)
+    j["fold_relax"] = {{"rounds", s.foldRelaxRounds}, {"rings", s.foldRelaxRings}};
   if (!s.warp.pairs.empty()) {
     json pairs = json::array();
     for (const WarpPair& p : s.warp.pairs) pairs.push_back({p.from.x(), p.from.y(), p.to.x(), p.to.y()});
@@ -112,6 +114,20 @@ Session sessionFromJson(const json& j) {
     };
     factors("bone_scales", s.boneScales);
     factors("bone_lengths", s.boneLengths);
+    if (j.contains("fold_relax")) { // the ranges of FoldRelaxRounds and FoldRelaxRings in modelFromSketchSchema
+      const json& f = j.at("fold_relax");
+      if (!f.is_object()) throw Error(ErrorCode::FileFormat, "fold_relax must be an object with rounds and rings");
+      const auto count = [&](const char* key, int lo, int hi, int& into) {
+        if (!f.contains(key)) return;
+        if (!f.at(key).is_number_integer()) throw Error(ErrorCode::FileFormat, std::string("fold_relax.") + key + " is " + f.at(key).dump() + " (expected a whole number)");
+        const int v = f.at(key).get<int>();
+        if (v < lo || v > hi)
+          throw Error(ErrorCode::FileFormat, std::string("fold_relax.") + key + " is " + std::to_string(v) + " (expected " + std::to_string(lo) + " to " + std::to_string(hi) + ")");
+        into = v;
+      };
+      count("rounds", 0, 20, s.foldRelaxRounds);
+      count("rings", 0, 10, s.foldRelaxRings);
+    }
     if (j.contains("silhouette_warp")) {
       const json& w = j.at("silhouette_warp");
       if (!w.is_object()) throw Error(ErrorCode::FileFormat, "silhouette_warp must be an object with grid_px, depth_exponent and pairs");

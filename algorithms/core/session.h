@@ -54,6 +54,11 @@ struct Session {
   // The skeleton step's lengthening of each bone along its axis (a limb
   // drawn longer or shorter than the template's; alignBonesInView).
   std::map<std::string, double> boneLengths;
+  // The skeleton step's fold relaxation (fold_relaxation.h's FoldRelaxParams):
+  // rounds of rebuilding the skin the skinning turned over, and the rings of
+  // vertices about those faces in the first round. Stored so that a replay
+  // relaxes as the run that made the session did.
+  int foldRelaxRounds = 3, foldRelaxRings = 2;
   // Applied after the skeleton step, before the curves (replays model from sketch).
   SessionWarp warp;
 };

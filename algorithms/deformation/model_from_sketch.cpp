@@ -258,6 +258,8 @@ ModelFromSketchResult modelFromSketch(const TriMesh& mesh, const Rig* rig, const
       session.sketch.joints = r.limbs.sketchJoints;
       session.jointPairs = r.limbs.jointPairs;
       session.boneLengths = r.limbs.boneLengths;
+      session.foldRelaxRounds = params.foldRelaxRounds;
+      session.foldRelaxRings = params.foldRelaxRings;
       if (params.thickenBones) session.boneScales = boneThicknessFromSketch(mesh, r.rig, session, r.region, params);
       r.skinned = skeletonDeform(mesh, r.rig, session);
       // Thickening release: neighbouring bones thickened about different
@@ -448,6 +450,11 @@ const ParamSchema<ModelFromSketchParams>& modelFromSketchSchema() {
               "share of the rig's image height", "shorter bones keep their size")
         .integer("ThickeningReleaseRounds", "Thickening release rounds", +[](P& p) -> int& { return p.thickeningReleaseRounds; }, 0,
                  20, "", "bones under skin the thickening turned over go halfway back, at most this often")
+        .integer("FoldRelaxRounds", "Fold relaxation rounds", +[](P& p) -> int& { return p.foldRelaxRounds; }, 0, 20, "",
+                 "the skeleton step rebuilds the skin its skinning turned over, growing the region a ring a round; 0 = no relaxation",
+                 "beyond the thesis")
+        .integer("FoldRelaxRings", "Fold relaxation rings", +[](P& p) -> int& { return p.foldRelaxRings; }, 0, 10, "",
+                 "rings of vertices about the turned-over faces rebuilt in the first round")
         .integer("FoldReleaseRounds", "Fold release rounds", +[](P& p) -> int& { return p.foldReleaseRounds; }, 0, 20, "",
                  "final deformations run again without the outline near turned-over faces; 0 = no release")
         .real("FoldReleaseRadius", "Fold release radius", +[](P& p) -> double& { return p.foldReleaseRadius; }, 0, 1,

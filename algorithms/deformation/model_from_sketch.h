@@ -61,6 +61,7 @@ struct ModelFromSketchParams {
   double minThickening = 0.75, maxThickening = 1.6;
   double minThickenedBoneShare = 0.05; // shorter bones (share of the posed rig's image height) keep their size
   int thickeningReleaseRounds = 4;      // bones under skin the thickening turned over go halfway back, at most this often
+  int foldRelaxRounds = 3, foldRelaxRings = 2; // the skinning's fold relaxation (fold_relaxation.h), stored in the session
   // (each scale is then averaged twice with its parent's and children's, so neighbours blend without a fold)
   bool silhouetteWarp = true; // false: straight from the skeleton step to the contours
   SilhouetteWarpParams warp;

@@ -173,7 +173,10 @@ TriMesh skeletonDeform(const TriMesh& mesh, const Rig& rig, const Session& sessi
   out.V = linearBlendSkinning(mesh.V, rig.weights, transforms);
   out.N.resize(0, 3);
   // The skin the blend turned over (a groin as the legs close, an armpit) is relaxed (fold_relaxation.h).
-  relaxFolds(out, mesh, skinnedFrames(mesh, rig.weights, transforms));
+  FoldRelaxParams relax;
+  relax.rounds = session.foldRelaxRounds;
+  relax.rings = session.foldRelaxRings;
+  relaxFolds(out, mesh, skinnedFrames(mesh, rig.weights, transforms), relax);
   return out;
 }
 

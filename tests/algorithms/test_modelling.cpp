@@ -521,6 +521,35 @@ TEST(BoneThickening, SessionsKeepTheirBoneScalesAndRefuseBadOnes) {
   EXPECT_THROW(sessionFromJson(j), Error);
 }
 
+// The skeleton step's fold relaxation is kept in the session (written only
+// when it differs from the default, so older sessions read as they were made).
+TEST(FoldRelaxation, SessionsKeepTheRelaxationTheyWereMadeWithAndRefuseBadOnes) {
+  Session s;
+  s.sketch.strokes = {line({0, 0}, {10, 10})};
+  SessionCurve c;
+  c.guidedContour.points = {{0, 0, 0}, {1, 1, 0}};
+  s.curves = {c};
+  EXPECT_FALSE(toJson(s).contains("fold_relax")); // the default: 3 rounds, 2 rings
+  EXPECT_EQ(sessionFromJson(toJson(s)).foldRelaxRounds, 3);
+  s.foldRelaxRounds = 0;
+  s.foldRelaxRings = 4;
+  const Session back = sessionFromJson(toJson(s));
+  EXPECT_EQ(back.foldRelaxRounds, 0);
+  EXPECT_EQ(back.foldRelaxRings, 4);
+  nlohmann::json j = toJson(s);
+  j["fold_relax"]["rounds"] = 21;
+  try {
+    sessionFromJson(j);
+    ADD_FAILURE() << "21 rounds accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("fold_relax.rounds is 21 (expected 0 to 20)"), std::string::npos) << e.what();
+  }
+  j["fold_relax"]["rounds"] = 1.5;
+  EXPECT_THROW(sessionFromJson(j), Error);
+  j["fold_relax"] = "none";
+  EXPECT_THROW(sessionFromJson(j), Error);
+}
+
 TEST(FitCameraToRegion, TheMeshLandsOnTheRegionsHeightAndCentre) {
   const TriMesh m = squareFrame(false);
   const Camera view = frontCamera(100);
