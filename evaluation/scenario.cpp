@@ -277,11 +277,8 @@ void runHybridStep(const ScenarioStep& step, std::size_t i, HybridState& h, Scen
     // A primitive tool and its stroke: connected to the primitive its end touches (4.3.1.3).
     const std::string name = a["part"].get<std::string>(), type = a["type"].get<std::string>();
     const double radius = a.value("radius", 10.0);
-    ProjectPrimitive p = primitiveFromStroke(type, polylineOf(a["stroke"], i, "the stroke"), radius);
-    p.subdivisions = a.value("level", 3);
-    const std::vector<int> joined = connectToPrimitives(p, prims, 0.5 * radius);
-    (void)primitiveMesh(p);
-    prims.push_back(p);
+    std::vector<int> joined;
+    prims.push_back(drawnPrimitive(type, polylineOf(a["stroke"], i, "the stroke"), radius, a.value("level", 3), prims, &joined));
     h.index[name] = static_cast<int>(prims.size()) - 1;
     run.partNames.push_back(name);
     std::string to;
@@ -290,25 +287,16 @@ void runHybridStep(const ScenarioStep& step, std::size_t i, HybridState& h, Scen
     r.summary = name + ": " + (type == "ellipsoid" ? "an " : "a ") + type + (to.empty() ? std::string() : ", connected to " + to);
   } else if (step.action == "section") {
     // The section editor: one control's ellipse (or every one).
-    ProjectPrimitive& p = primitiveNamed(a["part"].get<std::string>());
-    if (p.type != "cylinder") throw Error(ErrorCode::InvalidArgument, "only generalized cylinders have sections");
     const int control = a.value("control", -1);
-    if (control >= static_cast<int>(p.controls.size())) throw Error(ErrorCode::InvalidArgument, "no control point " + std::to_string(control));
     const Eigen::Vector3d sec(a["su"].get<double>(), a["sv"].get<double>(), a.value("theta_deg", 0.0) * M_PI / 180);
-    if (control >= 0 && p.sections.size() == 1) p.sections.assign(p.controls.size(), p.sections.front());
-    if (control < 0) p.sections.assign(p.sections.size(), sec);
-    else p.sections[static_cast<std::size_t>(control)] = sec;
-    (void)primitiveMesh(p);
+    setPrimitiveSection(primitiveNamed(a["part"].get<std::string>()), control, sec);
     r.userActions = 2; // pick the control, set the section
     r.summary = a["part"].get<std::string>() + ": section " + (control < 0 ? std::string("of every control") : "at control " + std::to_string(control));
   } else if (step.action == "mirror") {
     // Select the parts, Hybrid > Mirror: across the symmetry plane of the first unselected primitive.
     std::vector<int> sel;
     for (const auto& n : a["parts"]) sel.push_back(h.index.at(n.get<std::string>()));
-    int plane = -1;
-    for (int k = 0; k < static_cast<int>(prims.size()) && plane < 0; ++k)
-      if (std::find(sel.begin(), sel.end(), k) == sel.end()) plane = k;
-    if (plane < 0) throw Error(ErrorCode::InvalidArgument, "mirroring needs another primitive whose symmetry plane to use");
+    const int plane = mirrorPlanePrimitive(prims, sel);
     const double x = primitiveCentre(prims[static_cast<std::size_t>(plane)]).x();
     for (std::size_t k = 0; k < sel.size(); ++k) {
       prims.push_back(mirrorPrimitive(prims[static_cast<std::size_t>(sel[k])], x));

@@ -162,6 +162,31 @@ std::vector<int> connectToPrimitives(ProjectPrimitive& p, const std::vector<Proj
   return connected;
 }
 
+ProjectPrimitive drawnPrimitive(const std::string& type, const Polyline2& strokePx, double radius, int level,
+                                const std::vector<ProjectPrimitive>& others, std::vector<int>* connected) {
+  ProjectPrimitive p = primitiveFromStroke(type, strokePx, radius);
+  p.subdivisions = level;
+  const std::vector<int> joined = connectToPrimitives(p, others, 0.5 * radius);
+  (void)primitiveMesh(p);
+  if (connected) *connected = joined;
+  return p;
+}
+
+void setPrimitiveSection(ProjectPrimitive& p, int control, const Eigen::Vector3d& s) {
+  if (p.type != "cylinder") throw Error(ErrorCode::InvalidArgument, "only generalized cylinders have sections");
+  if (control < -1 || control >= static_cast<int>(p.controls.size())) throw Error(ErrorCode::InvalidArgument, "no control point " + std::to_string(control));
+  if (control >= 0 && p.sections.size() == 1) p.sections.assign(p.controls.size(), p.sections.front()); // per control from now on
+  if (control < 0) p.sections.assign(p.sections.size(), s);
+  else p.sections[static_cast<std::size_t>(control)] = s;
+  (void)primitiveMesh(p);
+}
+
+int mirrorPlanePrimitive(const std::vector<ProjectPrimitive>& primitives, const std::vector<int>& selected) {
+  for (int i = 0; i < static_cast<int>(primitives.size()); ++i)
+    if (std::find(selected.begin(), selected.end(), i) == selected.end()) return i;
+  throw Error(ErrorCode::InvalidArgument, "mirroring needs another primitive whose symmetry plane to use");
+}
+
 ProjectPrimitive mirrorPrimitive(const ProjectPrimitive& p, double planeX) {
   ProjectPrimitive m = p;
   for (auto& c : m.controls) c.x() = 2 * planeX - c.x();

@@ -34,6 +34,22 @@ Eigen::Vector3d primitiveCentre(const ProjectPrimitive& p);
 // them. Returns the indices of `others` it connected to (one per snapped end).
 std::vector<int> connectToPrimitives(ProjectPrimitive& p, const std::vector<ProjectPrimitive>& others, double tolerance);
 
+// A primitive drawn with a tool as the Hybrid workspace adds it: from the
+// stroke (primitiveFromStroke) at the subdivision level, connected to the
+// primitive its end touches (tolerance half the radius; `connected`, when
+// given, receives their indices), and built once so a primitive that cannot
+// be built is refused (sb::Error) before it is kept.
+ProjectPrimitive drawnPrimitive(const std::string& type, const Polyline2& strokePx, double radius, int level,
+                                const std::vector<ProjectPrimitive>& others, std::vector<int>* connected = nullptr);
+// The section editor: the (s_u, s_v, theta) of one spine control, or of every
+// one (control -1); a cylinder with one section for all gets one per control
+// first. Throws sb::Error for a primitive that is not a cylinder, a control
+// out of range or a section that cannot be built.
+void setPrimitiveSection(ProjectPrimitive& p, int control, const Eigen::Vector3d& suSvTheta);
+// Mirror's symmetry plane: the first primitive not selected (its centre's x
+// is the plane). Throws sb::Error when every primitive is selected.
+int mirrorPlanePrimitive(const std::vector<ProjectPrimitive>& primitives, const std::vector<int>& selected);
+
 // The mirror image across the plane x = planeX (the symmetry plane of another primitive: its centre's x).
 ProjectPrimitive mirrorPrimitive(const ProjectPrimitive& p, double planeX);
 void translatePrimitive(ProjectPrimitive& p, const Eigen::Vector3d& t);

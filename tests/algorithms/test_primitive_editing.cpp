@@ -177,3 +177,28 @@ TEST(PrimitiveEditing, FalloffEditBlendsTheTransform) {
   EXPECT_THROW(falloffEdit(g, -1, 5.0, t), Error);
   EXPECT_THROW(falloffEdit(g, centre, 0.0, t), Error);
 }
+
+// The Hybrid workspace's editing rules, shared by its commands and the scenarios:
+// a section per control once one is edited, and Mirror's plane the first unselected primitive.
+TEST(PrimitiveEditing, SectionsAndTheMirrorPlaneFollowTheWorkspacesRules) {
+  ProjectPrimitive c = primitiveFromStroke("cylinder", line({0, 0}, {0, 200}), 10);
+  ASSERT_EQ(c.sections.size(), 1u);
+  setPrimitiveSection(c, 2, Eigen::Vector3d(20, 12, 0));
+  ASSERT_EQ(c.sections.size(), c.controls.size());
+  EXPECT_NEAR(c.sections[2].x(), 20.0, 1e-12);
+  EXPECT_NEAR(c.sections[0].x(), 10.0, 1e-12); // the others keep the old section
+  setPrimitiveSection(c, -1, Eigen::Vector3d(7, 5, 0));
+  for (const auto& s : c.sections) EXPECT_NEAR(s.x(), 7.0, 1e-12);
+  EXPECT_THROW(setPrimitiveSection(c, 99, Eigen::Vector3d(7, 5, 0)), Error);
+  ProjectPrimitive e = primitiveFromStroke("ellipsoid", line({0, 0}, {40, 30}));
+  EXPECT_THROW(setPrimitiveSection(e, -1, Eigen::Vector3d(7, 5, 0)), Error);
+  EXPECT_EQ(mirrorPlanePrimitive({c, e, c}, {0, 2}), 1);
+  EXPECT_EQ(mirrorPlanePrimitive({c, e}, {1}), 0);
+  EXPECT_THROW(mirrorPlanePrimitive({c, e}, {0, 1}), Error);
+  // A drawn primitive is connected as the tool connects it, and refused when it cannot be built.
+  std::vector<int> joined;
+  const ProjectPrimitive arm = drawnPrimitive("cylinder", line({5, 100}, {120, 100}), 6, 2, {c}, &joined);
+  EXPECT_EQ(joined, std::vector<int>{0});
+  EXPECT_EQ(arm.subdivisions, 2);
+  EXPECT_THROW(drawnPrimitive("cone", line({5, 100}, {120, 100}), 6, 2, {c}), Error);
+}

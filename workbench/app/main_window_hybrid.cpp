@@ -312,10 +312,8 @@ void MainWindow::setPrimitiveTool(const QString& type) {
 
 bool MainWindow::addPrimitiveFromStroke(const QString& type, const sb::Polyline2& strokePx) {
   return guarded(tr("Add %1").arg(type), [&] {
-    sb::ProjectPrimitive p = sb::primitiveFromStroke(type.toStdString(), strokePx, primRadius_->value());
-    p.subdivisions = primLevel_->value();
-    const std::vector<int> joined = sb::connectToPrimitives(p, doc_->primitives(), 0.5 * primRadius_->value());
-    (void)sb::primitiveMesh(p); // refuse a primitive that cannot be built before it enters the undo history
+    std::vector<int> joined;
+    const sb::ProjectPrimitive p = sb::drawnPrimitive(type.toStdString(), strokePx, primRadius_->value(), primLevel_->value(), doc_->primitives(), &joined);
     std::vector<sb::ProjectPrimitive> all = doc_->primitives();
     all.push_back(p);
     undo_->push(new SetPrimitivesCommand(doc_, all, tr("Add %1").arg(type)));
@@ -346,10 +344,7 @@ bool MainWindow::mirrorSelectedPrimitives() {
     const auto sel = selectedPrimitives();
     if (sel.empty()) throw sb::Error(sb::ErrorCode::InvalidArgument, "select the primitives to mirror");
     const auto& prims = doc_->primitives();
-    int plane = -1;
-    for (int i = 0; i < static_cast<int>(prims.size()) && plane < 0; ++i)
-      if (std::find(sel.begin(), sel.end(), i) == sel.end()) plane = i;
-    if (plane < 0) throw sb::Error(sb::ErrorCode::InvalidArgument, "mirroring needs another primitive whose symmetry plane to use");
+    const int plane = sb::mirrorPlanePrimitive(prims, sel);
     const double x = sb::primitiveCentre(prims[static_cast<std::size_t>(plane)]).x();
     std::vector<sb::ProjectPrimitive> all = prims;
     for (int i : sel) all.push_back(sb::mirrorPrimitive(prims[static_cast<std::size_t>(i)], x));
@@ -390,13 +385,7 @@ bool MainWindow::setPrimitiveSection(int primitive, int control, const Eigen::Ve
   return guarded(tr("Set section"), [&] {
     std::vector<sb::ProjectPrimitive> all = doc_->primitives();
     if (primitive < 0 || primitive >= static_cast<int>(all.size())) throw sb::Error(sb::ErrorCode::InvalidArgument, "no such primitive");
-    sb::ProjectPrimitive& p = all[static_cast<std::size_t>(primitive)];
-    if (p.type != "cylinder") throw sb::Error(sb::ErrorCode::InvalidArgument, "only generalized cylinders have sections");
-    if (control >= static_cast<int>(p.controls.size())) throw sb::Error(sb::ErrorCode::InvalidArgument, "no such control point");
-    if (control >= 0 && p.sections.size() == 1) p.sections.assign(p.controls.size(), p.sections.front()); // per control from now on
-    if (control < 0) p.sections.assign(p.sections.size(), s);
-    else p.sections[static_cast<std::size_t>(control)] = s;
-    (void)sb::primitiveMesh(p);
+    sb::setPrimitiveSection(all[static_cast<std::size_t>(primitive)], control, s);
     const auto sel = selectedPrimitives();
     undo_->push(new SetPrimitivesCommand(doc_, all, tr("Section of primitive %1").arg(primitive)));
     selectPrimitives(sel);
