@@ -164,8 +164,8 @@ Scenario scenarioFromJson(const nlohmann::json& j) {
       const std::string type = stringField(st, "type", i);
       if (type != "cylinder" && type != "ellipsoid" && type != "box") bad(i, "primitive type '" + type + "' is not cylinder, ellipsoid or box");
       polylineOf(st.value("stroke", nlohmann::json()), i, "the stroke");
-      if (!(numberField(st, "radius", 10, i) > 0)) bad(i, "the radius must be positive");
-      const double level = numberField(st, "level", 3, i);
+      if (!(numberField(st, "radius", CylinderStrokeParams{}.radius, i) > 0)) bad(i, "the radius must be positive");
+      const double level = numberField(st, "level", GeneralizedCylinderParams{}.subdivisions, i);
       if (level < 0 || level > 5 || level != std::floor(level)) bad(i, "the subdivision level must be 0..5");
       parts.insert(name);
     } else if (action == "section") {
@@ -276,9 +276,9 @@ void runHybridStep(const ScenarioStep& step, std::size_t i, HybridState& h, Scen
   if (step.action == "primitive") {
     // A primitive tool and its stroke: connected to the primitive its end touches (4.3.1.3).
     const std::string name = a["part"].get<std::string>(), type = a["type"].get<std::string>();
-    const double radius = a.value("radius", 10.0);
+    const double radius = a.value("radius", CylinderStrokeParams{}.radius);
     std::vector<int> joined;
-    prims.push_back(drawnPrimitive(type, polylineOf(a["stroke"], i, "the stroke"), radius, a.value("level", 3), prims, &joined));
+    prims.push_back(drawnPrimitive(type, polylineOf(a["stroke"], i, "the stroke"), radius, a.value("level", GeneralizedCylinderParams{}.subdivisions), prims, &joined));
     h.index[name] = static_cast<int>(prims.size()) - 1;
     run.partNames.push_back(name);
     std::string to;

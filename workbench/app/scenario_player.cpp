@@ -11,6 +11,7 @@
 #include "algorithms/core/error.h"
 #include "algorithms/core/sketch.h"
 #include "algorithms/primitives/primitive_editing.h"
+#include "algorithms/primitives/primitives.h"
 #include "evaluation/scenario.h"
 #include "datasets/scenarios.h"
 #include "datasets/template_meshes.h"
@@ -101,7 +102,7 @@ bool ScenarioPlayer::runHybridStep(const ScenarioStep& step) {
   // The Hybrid workspace's commands, with the dock's settings the step chooses.
   const nlohmann::json& a = step.args;
   if (step.action == "primitive") {
-    w_->setPrimitiveToolSettings(a.value("radius", 10.0), a.value("level", 3));
+    w_->setPrimitiveToolSettings(a.value("radius", CylinderStrokeParams{}.radius), a.value("level", GeneralizedCylinderParams{}.subdivisions));
     const std::size_t before = w_->document()->primitives().size();
     const bool ok = w_->addPrimitiveFromStroke(QString::fromStdString(a["type"].get<std::string>()), polylineOf(a["stroke"]));
     if (ok && w_->document()->primitives().size() == before + 1) partNames_.push_back(a["part"].get<std::string>());
