@@ -268,7 +268,7 @@ struct HybridState {
 };
 
 // One step of the hybrid modeller, as the Hybrid workspace's commands do it
-// (workbench/app/main_window_hybrid.cpp).
+// (workbench/app/hybrid_controller.cpp).
 void runHybridStep(const ScenarioStep& step, std::size_t i, HybridState& h, ScenarioRun& run, ScenarioStepResult& r) {
   const nlohmann::json& a = step.args;
   std::vector<ProjectPrimitive>& prims = run.primitives;

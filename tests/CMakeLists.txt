@@ -98,7 +98,7 @@ endforeach()
 
 # The controllers' GUI tests (workbench/app/*_controller.h), one ctest
 # entry per test function like the workbench tests.
-foreach(suite pipeline retrieval)
+foreach(suite pipeline retrieval boxes hybrid)
   set(exe sb_${suite}_gui_tests)
   add_executable(${exe} gui/test_${suite}_controller.cpp)
   target_link_libraries(${exe} PRIVATE sb_app Qt6::Test)

@@ -59,6 +59,9 @@
 #include <QSpinBox>
 #include "algorithms/boxes/box_strokes.h"
 #include "datasets/box_drawings.h"
+#include "workbench/app/boxes_controller.h"
+#include "workbench/app/hybrid_controller.h"
+#include "workbench/app/interaction_mode.h"
 #include "workbench/app/property_panel.h"
 #include "workbench/app/workspaces.h"
 #include "workbench/app/scenario_player.h"
@@ -70,7 +73,9 @@
 
 using namespace sb::app;
 
+using sb::test::drag;
 using sb::test::grayVariance;
+using sb::test::writeShadedSphere;
 
 namespace {
 void send(QWidget* w, QEvent::Type type, const QPointF& pos, Qt::MouseButtons buttons) {
@@ -79,13 +84,6 @@ void send(QWidget* w, QEvent::Type type, const QPointF& pos, Qt::MouseButtons bu
   QApplication::sendEvent(w, &e);
 }
 
-// A mouse drag in widget coordinates, as a user draws a stroke (QTest keeps the
-// pressed button in the move events).
-void drag(QWidget* w, const QPointF& from, const QPointF& to, int steps = 12) {
-  QTest::mousePress(w, Qt::LeftButton, Qt::NoModifier, from.toPoint());
-  for (int i = 1; i <= steps; ++i) QTest::mouseMove(w, (from + (to - from) * (double(i) / steps)).toPoint(), 5);
-  QTest::mouseRelease(w, Qt::LeftButton, Qt::NoModifier, to.toPoint());
-}
 
 // Figures for the report's reliability section (BUILD/reports/reliability/NAME.json,
 // read by evaluation/sections/reliability.cpp): what the last run measured.
@@ -102,18 +100,6 @@ void recordFigures(const QString& name, const QJsonObject& figures) {
   }
 }
 
-// A small retrieval index's parameters (one ring of 4 views at 128 px) for the retrieval panel's tests.
-// A Lambertian sphere of `radius` px in a `size` px photo lit from `light`: the
-// object's pixels stay above 0, the photo's default mask.
-bool writeShadedSphere(const QString& path, int size, double radius, const Eigen::Vector3d& light) {
-  cv::Mat z, m, img8;
-  sb::sphereHeight(size, radius, z, m);
-  cv::Mat shaded = sb::renderShading(z, sb::Reflectance::fromLight(light));
-  shaded.setTo(0, m == 0);
-  shaded.convertTo(img8, CV_8U, 255.0);
-  img8.setTo(1, (img8 == 0) & (m != 0));
-  return cv::imwrite(path.toStdString(), img8);
-}
 
 } // namespace
 
@@ -220,10 +206,10 @@ private slots:
   void longWorkShowsProgressAndCancelLeavesTheDocument() {
     QTemporaryDir dir;
     QVERIFY(writeShadedSphere(dir.filePath("photo.png"), 96, 40, Eigen::Vector3d(0, 0, 1)));
-    QVERIFY(w->openReliefPhoto(dir.filePath("photo.png")));
-    w->sfsProperties().set("Method", std::string("yang-han"));
-    w->sfsProperties().set("Iterations", sb::ParamValue(100000LL)); // minutes of work
-    QVERIFY(w->reliefMesh().empty());
+    QVERIFY(w->hybrid()->openReliefPhoto(dir.filePath("photo.png")));
+    w->hybrid()->sfsProperties().set("Method", std::string("yang-han"));
+    w->hybrid()->sfsProperties().set("Iterations", sb::ParamValue(100000LL)); // minutes of work
+    QVERIFY(w->hybrid()->reliefMesh().empty());
     StatusProgress* progress = w->statusProgress();
     QVERIFY(progress && !progress->isVisible());
     bool shownWhileRunning = false, lockedWhileRunning = false, insideScreen = false;
@@ -236,18 +222,18 @@ private slots:
       screen->grabWindow(0).save(QString(SB_BINARY_DIR) + "/gui-test-progress-screen.png"); // the whole screen, as a person sees it
       QTest::mouseClick(progress->cancelButton(), Qt::LeftButton);
     });
-    QVERIFY(!w->computeRelief()); // cancelled: reported, not a result
+    QVERIFY(!w->hybrid()->computeRelief()); // cancelled: reported, not a result
     QVERIFY(shownWhileRunning);
     QVERIFY(lockedWhileRunning);
     QVERIFY(insideScreen);
-    QVERIFY(w->reliefMesh().empty()); // nothing half-made was kept
+    QVERIFY(w->hybrid()->reliefMesh().empty()); // nothing half-made was kept
     QVERIFY(!progress->isVisible());
     QVERIFY(w->menuBar()->isEnabled() && w->centralWidget()->isEnabled());
     QVERIFY(w->logText().contains("cancelled"));
     // The window works on: a short run now succeeds.
-    w->sfsProperties().set("Iterations", sb::ParamValue(5LL));
-    QVERIFY(w->computeRelief());
-    QVERIFY(!w->reliefMesh().empty());
+    w->hybrid()->sfsProperties().set("Iterations", sb::ParamValue(5LL));
+    QVERIFY(w->hybrid()->computeRelief());
+    QVERIFY(!w->hybrid()->reliefMesh().empty());
   }
 
   void saveLoadAndCorruptFilesLoseNothing() {
@@ -548,122 +534,56 @@ private slots:
     QVERIFY(!w->openMakeHumanTemplate("female-averagemuscle-averageweight-Q")); // a bad variant name is refused
   }
 
-  void boxesAreInferredFromClickedCornersAndUndoable() {
-    const int start = w->undoStack()->index();
-    SketchPane* pane = w->sketchPane();
-    w->setBoxMode(true);
-    QCOMPARE(pane->tool(), SketchPane::Tool::Pick);
-    // A box 120 x 90 x 150 canvas px, turned, clicked corner by corner in the order F, G, E, B, H, C, A.
-    const Eigen::Matrix3d R = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 1.5, 0.4).normalized()).toRotationMatrix();
-    const Eigen::Vector3d L(120, 90, 150);
-    const auto corners = sb::projectBox({420, 620}, R, L);
-    for (char c : {'F', 'G', 'E', 'B', 'H', 'C', 'A'}) {
-      const QPointF wp = pane->toWidget(corners.at(c));
-      QTest::mouseClick(pane, Qt::LeftButton, Qt::NoModifier, wp.toPoint());
-    }
-    QCOMPARE(int(w->document()->boxes().size()), 1);
-    QCOMPARE(w->pendingBoxCorners(), 0);
-    QCOMPARE(int(pane->overlay().size()), 12); // the box's edges drawn over the sketch
-    const sb::BoxSolution& b = w->document()->boxes().front().box;
-    // Clicks land on whole widget pixels: the canvas corners are off by up to a canvas-per-widget pixel.
-    const double tol = 0.06 * L.maxCoeff();
-    QVERIFY2((b.lengths - L).cwiseAbs().maxCoeff() < tol, qPrintable(QString("lengths %1 %2 %3").arg(b.lengths.x()).arg(b.lengths.y()).arg(b.lengths.z())));
-    QVERIFY(Eigen::AngleAxisd(Eigen::Matrix3d(b.rotation.transpose() * R)).angle() < 0.1);
-    QTest::qWait(200);
-    QVERIFY(grayVariance(w->modelView()->grabFramebuffer()) > 50.0);
-    QVERIFY(w->grab().toImage().save(QString(SB_BINARY_DIR) + "/gui-test-boxes.png"));
-    // Four corners and Finish: the closed form alone; three corners: refused with the reason.
-    for (char c : {'F', 'G', 'E', 'B'}) QVERIFY(w->addBoxCorner(corners.at(c) + Eigen::Vector2d(300, 0)));
-    QVERIFY(w->finishBox());
-    QCOMPARE(int(w->document()->boxes().size()), 2);
-    for (char c : {'F', 'G', 'E'}) QVERIFY(w->addBoxCorner(corners.at(c)));
-    QVERIFY(!w->finishBox());
-    QCOMPARE(int(w->document()->boxes().size()), 2);
-    // Pose the two boxes along a stroke (the line of action), undoably.
-    w->setBoxMode(false);
-    sb::Stroke loa;
-    for (int k = 0; k <= 30; ++k) loa.points.push_back({Eigen::Vector2d(300 + 8 * k, 300 + 4 * k), 0.01 * k, 1.0});
-    w->undoStack()->push(new AddStrokeCommand(w->document(), loa));
-    const Eigen::Matrix3d before = w->document()->boxes().front().box.rotation;
-    QVERIFY(w->poseBoxesAlongLastStroke());
-    QVERIFY(!w->document()->boxes().front().box.rotation.isApprox(before, 1e-6));
-    w->undoStack()->undo(); // the pose
-    QVERIFY(w->document()->boxes().front().box.rotation.isApprox(before, 1e-12));
-    w->undoStack()->undo(); // the stroke
-    w->setBoxMode(true);
-    w->undoStack()->undo();
-    QCOMPARE(int(w->document()->boxes().size()), 1);
-    w->setBoxMode(false);
-    QCOMPARE(pane->tool(), SketchPane::Tool::Draw);
-    while (w->undoStack()->index() > start) w->undoStack()->undo();
-    QVERIFY(w->document()->boxes().empty());
-    // Boxes are saved with the project and come back with it.
-    QVERIFY(w->addBoxCorner(corners.at('F')) && w->addBoxCorner(corners.at('G')) && w->addBoxCorner(corners.at('E')) &&
-            w->addBoxCorner(corners.at('B')) && w->finishBox());
-    QTemporaryDir dir;
-    QVERIFY(w->saveProjectAs(dir.filePath("boxes.sbproj")));
-    w->undoStack()->undo();
-    QVERIFY(w->document()->boxes().empty());
-    QVERIFY(w->openProject(dir.filePath("boxes.sbproj")));
-    QCOMPARE(int(w->document()->boxes().size()), 1);
-    QVERIFY((w->document()->boxes().front().box.lengths - L).cwiseAbs().maxCoeff() < 0.06 * L.maxCoeff());
-    w->undoStack()->push(new SetBoxesCommand(w->document(), {}, "clear"));
-    QVERIFY(w->document()->boxes().empty());
-  }
 
-  void boxesAreReadFromDrawnStrokesAndUndoable() {
-    // A box drawn as a person draws it (Fig. 67): its visible edges as wobbly,
-    // overshooting mouse strokes in the sketch pane, then Finish box.
-    w->setWorkspace(Workspace::Boxes);
+
+  // One tool at a time across the workflows (interaction_mode.h): each tool
+  // turned on turns the previous one off, its menu action follows, strokes and
+  // clicks go to the tool that is on, and Esc or a workspace switch ends it.
+  void everyToolIsExclusiveAcrossWorkflowsAndEscEndsIt() {
     SketchPane* pane = w->sketchPane();
-    const int start = w->undoStack()->index();
-    const int sketchStrokes = int(w->document()->sketch().strokes.size());
-    w->setBoxStrokeMode(true);
+    ModeSwitch* modes = w->modes();
+    QVERIFY(modes->current() == nullptr);
+    auto* cornerAction = w->findChild<QAction*>("boxMode");
+    QVERIFY(cornerAction);
+    w->boxes()->setBoxMode(true);
+    QCOMPARE(modes->current()->name(), QString("draw box by corners"));
+    QVERIFY(cornerAction->isChecked());
+    QCOMPARE(pane->tool(), SketchPane::Tool::Pick);
+    QTest::mouseClick(pane, Qt::LeftButton, Qt::NoModifier, pane->toWidget(Eigen::Vector2d(200, 200)).toPoint());
+    QCOMPARE(w->boxes()->pendingBoxCorners(), 1); // the click went to the box tool
+    // A primitive tool takes over: the box tool ends (its corner dropped) and its action is unchecked.
+    w->hybrid()->setPrimitiveTool("cylinder");
+    QCOMPARE(w->hybrid()->primitiveTool(), QString("cylinder"));
+    QVERIFY(!cornerAction->isChecked());
+    QCOMPARE(w->boxes()->pendingBoxCorners(), 0);
     QCOMPARE(pane->tool(), SketchPane::Tool::Draw);
-    sb::BoxSolution truth;
-    truth.rotation = (Eigen::AngleAxisd(0.5, Eigen::Vector3d::UnitX()) * Eigen::AngleAxisd(-0.7, Eigen::Vector3d::UnitY())).toRotationMatrix();
-    truth.lengths = Eigen::Vector3d(220, 160, 180);
-    truth.originPx = Eigen::Vector2d(520, 640);
-    std::mt19937_64 rng(3);
-    sb::BoxDrawingStyle style;
-    style.wobblePx = 1.5;
-    const std::vector<sb::Polyline2> strokes = sb::drawBoxStrokes(truth, style, rng);
-    for (const auto& st : strokes) {
-      QTest::mousePress(pane, Qt::LeftButton, Qt::NoModifier, pane->toWidget(st.points.front()).toPoint());
-      for (std::size_t k = 1; k < st.points.size(); k += 2) QTest::mouseMove(pane, pane->toWidget(st.points[k]).toPoint(), 2);
-      QTest::mouseRelease(pane, Qt::LeftButton, Qt::NoModifier, pane->toWidget(st.points.back()).toPoint());
-    }
-    QCOMPARE(w->pendingBoxStrokes(), int(strokes.size()));
-    QVERIFY(w->logText().contains("reads as a box (9 edges)")); // the log says when the drawing is a whole box
-    QCOMPARE(int(w->document()->sketch().strokes.size()), sketchStrokes); // box strokes are not the sketch's
-    QCOMPARE(int(pane->overlay().size()), int(strokes.size()));
-    QTest::qWait(100);
-    QVERIFY(w->screen()->grabWindow(0).save(QString(SB_BINARY_DIR) + "/gui-test-box-strokes-drawn-screen.png"));
-    QVERIFY(w->finishBox());
-    QCOMPARE(int(w->document()->boxes().size()), 1);
-    QCOMPARE(w->pendingBoxStrokes(), 0);
-    QCOMPARE(int(pane->overlay().size()), 12); // the inferred box's edges replace the strokes
-    const sb::BoxSolution got = sb::boxToView(w->document()->boxes().front().box, w->boxView());
-    const sb::BoxComparison c = sb::compareBoxes(truth.rotation, truth.lengths, got);
-    // Mouse events land on whole widget pixels (a canvas pixel is about one): a little more than the drawing's own error.
-    QVERIFY2(c.rotationDeg < 5 && c.maxLengthError < 0.06, qPrintable(QString("rotation %1 deg, lengths %2").arg(c.rotationDeg).arg(c.maxLengthError)));
-    QTest::qWait(200);
-    QVERIFY(grayVariance(w->modelView()->grabFramebuffer()) > 50.0); // the box in the 3D view
-    QVERIFY(w->screen()->grabWindow(0).save(QString(SB_BINARY_DIR) + "/gui-test-box-strokes-screen.png"));
-    // A rectangle is not a box: refused with the reason, its strokes kept to be completed, nothing added.
-    for (const auto& [a, b] : std::vector<std::pair<QPointF, QPointF>>{{{100, 100}, {300, 100}}, {{300, 100}, {300, 200}},
-                                                                       {{300, 200}, {100, 200}}, {{100, 200}, {100, 100}}})
-      drag(pane, pane->toWidget(Eigen::Vector2d(a.x(), a.y())), pane->toWidget(Eigen::Vector2d(b.x(), b.y())));
-    QCOMPARE(w->pendingBoxStrokes(), 4);
-    QVERIFY(!w->finishBox());
-    QCOMPARE(w->pendingBoxStrokes(), 4);
-    QCOMPARE(int(w->document()->boxes().size()), 1);
-    w->setBoxStrokeMode(false);
-    QCOMPARE(w->pendingBoxStrokes(), 0);
-    // One undo removes the drawn box.
-    w->undoStack()->undo();
-    QVERIFY(w->document()->boxes().empty());
-    QCOMPARE(w->undoStack()->index(), start);
+    const std::size_t strokes = w->document()->sketch().strokes.size();
+    drag(pane, pane->toWidget(Eigen::Vector2d(300, 300)), pane->toWidget(Eigen::Vector2d(420, 330)));
+    QCOMPARE(int(w->document()->primitives().size()), 1); // the stroke became a cylinder
+    QCOMPARE(w->document()->sketch().strokes.size(), strokes);
+    // A sculpt tool, then a template tool: each ends the one before.
+    w->boxes()->setSculptTool(sb::SculptOp::Bend);
+    QCOMPARE(w->hybrid()->primitiveTool(), QString());
+    QCOMPARE(modes->current()->name(), QString::fromLatin1(sb::sculptOpName(sb::SculptOp::Bend)));
+    w->setAnchorMode(true);
+    QCOMPARE(modes->current()->name(), QString("add anchor pairs"));
+    QCOMPARE(pane->tool(), SketchPane::Tool::Pick);
+    // Esc ends it; strokes are sketch strokes again.
+    w->activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(w));
+    QTest::keyClick(w, Qt::Key_Escape);
+    QVERIFY(modes->current() == nullptr);
+    QCOMPARE(pane->tool(), SketchPane::Tool::Draw);
+    drag(pane, pane->toWidget(Eigen::Vector2d(300, 400)), pane->toWidget(Eigen::Vector2d(420, 430)));
+    QCOMPARE(w->document()->sketch().strokes.size(), strokes + 1);
+    QCOMPARE(int(w->document()->primitives().size()), 1);
+    // Switching workspaces ends the tool of the one left.
+    w->setWorkspace(Workspace::Boxes);
+    w->boxes()->setBoxStrokeMode(true);
+    QVERIFY(modes->current() != nullptr);
+    w->setWorkspace(Workspace::Hybrid);
+    QVERIFY(modes->current() == nullptr);
+    QVERIFY(!w->findChild<QAction*>("boxStrokeMode")->isChecked());
   }
 
   void scenarioModelsTheChunkyManInTheTemplateWorkspaceInOneUndo() {
@@ -786,315 +706,8 @@ private slots:
     QCOMPARE(player->nextStep(), 0);
   }
 
-  void boxyCharacterIsConnectedRefinedSculptedAndUndoable() {
-    const int start = w->undoStack()->index();
-    SketchPane* pane = w->sketchPane();
-    const int strokes = int(w->document()->sketch().strokes.size());
-    // A torso and an arm that starts at the torso's G corner: the arm is joined to the torso automatically.
-    const Eigen::Matrix3d R = Eigen::AngleAxisd(0.5, Eigen::Vector3d(0.3, 1, 0.2).normalized()).toRotationMatrix();
-    const auto torso = sb::projectBox({300, 600}, R, Eigen::Vector3d(110, 160, 90));
-    const auto arm = sb::projectBox(torso.at('G'), R, Eigen::Vector3d(120, 40, 40));
-    w->setBoxMode(true);
-    for (const auto* box : {&torso, &arm}) {
-      for (char c : {'F', 'G', 'E', 'B', 'H', 'C', 'A'}) QVERIFY(w->addBoxCorner(box->at(c)));
-    }
-    w->setBoxMode(false);
-    QCOMPARE(int(w->document()->boxes().size()), 2);
-    QCOMPARE(w->document()->boxes()[1].parent, 0);
-    // A click near a box's corner snaps onto it; one far from every corner stays where it is.
-    QVERIFY((w->snapBoxCorner(torso.at('G') + Eigen::Vector2d(3, -4)) - torso.at('G')).norm() < 1e-6);
-    const Eigen::Vector2d far(20, 20);
-    QVERIFY((w->snapBoxCorner(far) - far).norm() == 0.0);
-    QCOMPARE(w->partList()->count(), 2);
-    // The arm gets a muscle from the database, fitted by cage deformation (non-interactive: the best match).
-    w->selectParts({1});
-    QVERIFY(w->retrieveMuscles());
-    QVERIFY(!w->document()->boxes()[1].muscle.empty());
-    QVERIFY(w->document()->boxes()[1].shape.faceCount() > 100);
-    QVERIFY(w->partList()->item(1)->text().contains(QString::fromStdString(w->document()->boxes()[1].muscle)));
-    // The cut tool: a stroke drawn across the torso cuts it instead of joining the sketch.
-    w->selectParts({});
-    w->setSculptTool(sb::SculptOp::Cut);
-    QCOMPARE(pane->tool(), SketchPane::Tool::Draw);
-    Eigen::Vector2d c = Eigen::Vector2d::Zero();
-    for (const auto& [label, p] : torso) c += p / 8.0;
-    const double before = sb::meshVolume(sb::partMesh(w->document()->boxes()[0]));
-    drag(pane, pane->toWidget(c + Eigen::Vector2d(25, -70)), pane->toWidget(c + Eigen::Vector2d(25, 70)), 20);
-    QCOMPARE(int(w->document()->sketch().strokes.size()), strokes);
-    const sb::TriMesh cut = sb::partMesh(w->document()->boxes()[0]);
-    QVERIFY(cut.faceCount() > 12);
-    QVERIFY(sb::meshVolume(cut) < before - 1.0 && sb::meshVolume(cut) > 0.5 * before);
-    QVERIFY(sb::validateMesh(cut).closed());
-    w->undoStack()->undo();
-    QCOMPARE(w->document()->boxes()[0].shape.faceCount(), 0);
-    w->undoStack()->redo();
-    w->setSculptTool(std::nullopt);
-    // Break the torso with a stroke: three parts; undo.
-    sb::Polyline2 across;
-    for (int k = 0; k <= 20; ++k) across.points.push_back(c + Eigen::Vector2d(-10, -70 + 7 * k));
-    QVERIFY(w->sculptWithStroke(sb::SculptOp::Break, across));
-    QCOMPARE(int(w->document()->boxes().size()), 3);
-    w->undoStack()->undo();
-    QCOMPARE(int(w->document()->boxes().size()), 2);
-    // Copy and mirror the arm, then delete the copies: all undoable.
-    w->selectParts({1});
-    QVERIFY(w->copySelectedParts());
-    QCOMPARE(int(w->document()->boxes().size()), 3);
-    QCOMPARE(w->selectedParts(), std::vector<int>{2});
-    QVERIFY(w->deleteSelectedParts());
-    QCOMPARE(int(w->document()->boxes().size()), 2);
-    w->selectParts({1});
-    QVERIFY(w->mirrorSelectedParts());
-    QCOMPARE(int(w->document()->boxes().size()), 3);
-    const sb::BoxPart& mirrored = w->document()->boxes()[2];
-    QCOMPARE(mirrored.parent, 0);
-    QCOMPARE(mirrored.muscle, w->document()->boxes()[1].muscle);
-    QVERIFY(std::abs(sb::meshVolume(mirrored.shape) - sb::meshVolume(w->document()->boxes()[1].shape)) < 1e-6);
-    QTest::qWait(200);
-    const QImage shot = w->modelView()->grabFramebuffer();
-    QVERIFY(w->grab().toImage().save(QString(SB_BINARY_DIR) + "/gui-test-boxy-character.png"));
-    int orange = 0; // the selection (the mirrored arm) is drawn orange
-    for (int y = 0; y < shot.height(); y += 2)
-      for (int x = 0; x < shot.width(); x += 2) {
-        const QColor q = shot.pixelColor(x, y);
-        if (q.red() > 150 && q.red() > q.blue() + 60 && q.green() > q.blue() + 20) ++orange;
-      }
-    QVERIFY2(orange > 30, qPrintable(QString("orange pixels %1").arg(orange)));
-    // Saved and reopened with the connections, the muscle and the sculpted surface.
-    QTemporaryDir dir;
-    QVERIFY(w->saveProjectAs(dir.filePath("boxy.sbproj")));
-    const std::vector<sb::BoxPart> saved = w->document()->boxes();
-    QVERIFY(w->openProject(dir.filePath("boxy.sbproj")));
-    QCOMPARE(int(w->document()->boxes().size()), 3);
-    for (std::size_t i = 0; i < saved.size(); ++i) {
-      QCOMPARE(w->document()->boxes()[i].parent, saved[i].parent);
-      QCOMPARE(w->document()->boxes()[i].muscle, saved[i].muscle);
-      QCOMPARE(w->document()->boxes()[i].shape.faceCount(), saved[i].shape.faceCount());
-    }
-    QVERIFY(w->exportBoxyCharacter(dir.filePath("boxy.obj")));
-    QVERIFY(QFileInfo(dir.filePath("boxy.obj")).size() > 1000);
-    // Bad requests are refused with the reason and change nothing.
-    w->selectParts({});
-    QVERIFY(!w->joinSelectedParts());
-    QVERIFY(!w->deleteSelectedParts());
-    QCOMPARE(int(w->document()->boxes().size()), 3);
-    w->undoStack()->push(new SetBoxesCommand(w->document(), {}, "clear"));
-    QVERIFY(w->document()->boxes().empty());
-    (void)start;
-  }
 
-  void everySculptToolIsUndoneAndRedoneExactly() {
-    const int start = w->undoStack()->index();
-    const auto makePart = [](double lx, double ly, double lz, double turnY) {
-      sb::BoxPart p;
-      p.box.lengths = Eigen::Vector3d(lx, ly, lz);
-      p.box.rotation = Eigen::AngleAxisd(turnY, Eigen::Vector3d::UnitY()).toRotationMatrix();
-      return p;
-    };
-    // An oblique 40 x 20 x 20 box (its front face seen at an angle) and a 40 x 10 x 10 bar facing the viewer, at 200 px.
-    std::vector<sb::BoxPart> parts = {makePart(40, 20, 20, M_PI / 6), makePart(40, 10, 10, 0)};
-    parts[1].box.originPx = Eigen::Vector2d(200, 0);
-    w->undoStack()->push(new SetBoxesCommand(w->document(), parts, "two boxes"));
-    const auto line = [](Eigen::Vector2d a, Eigen::Vector2d b) {
-      sb::Polyline2 p;
-      for (int k = 0; k <= 20; ++k) p.points.push_back(a + (b - a) * (k / 20.0));
-      return p;
-    };
-    sb::Polyline2 bend;
-    bend.points = {Eigen::Vector2d(195, -5), Eigen::Vector2d(220, -5), Eigen::Vector2d(235, -25)};
-    const sb::Polyline2 second = line({30, -1}, {30, -19}); // on the front face; the first stroke on the x = 0 face
-    const struct {
-      sb::SculptOp op;
-      int target;
-      sb::Polyline2 stroke;
-      const sb::Polyline2* second;
-    } steps[] = {{sb::SculptOp::Cut, 0, line({30, -1}, {30, -19}), nullptr},
-                 {sb::SculptOp::Cut, 0, line({3, -1}, {3, -19}), &second},
-                 {sb::SculptOp::Break, 0, line({30, -1}, {30, -19}), nullptr},
-                 {sb::SculptOp::Stretch, 0, line({30, -10}, {40, -10}), nullptr},
-                 {sb::SculptOp::Bend, 1, bend, nullptr},
-                 {sb::SculptOp::Extrude, 1, line({239, -5}, {255, -5}), nullptr}};
-    const auto same = [](const std::vector<sb::BoxPart>& a, const std::vector<sb::BoxPart>& b) {
-      if (a.size() != b.size()) return false;
-      for (std::size_t i = 0; i < a.size(); ++i) {
-        const sb::TriMesh &u = a[i].shape, &v = b[i].shape;
-        if (u.V.rows() != v.V.rows() || u.F.rows() != v.F.rows() || u.V != v.V || u.F != v.F || a[i].box.lengths != b[i].box.lengths ||
-            a[i].parent != b[i].parent)
-          return false;
-      }
-      return true;
-    };
-    for (const auto& s : steps) {
-      const std::vector<sb::BoxPart> before = w->document()->boxes();
-      w->selectParts({s.target});
-      QVERIFY2(w->sculptWithStroke(s.op, s.stroke, s.second), sb::sculptOpName(s.op));
-      const std::vector<sb::BoxPart> after = w->document()->boxes();
-      QVERIFY2(!same(before, after), sb::sculptOpName(s.op));
-      for (const auto& p : after) QVERIFY(sb::validateMesh(sb::partMesh(p)).closed());
-      w->undoStack()->undo();
-      QVERIFY2(same(w->document()->boxes(), before), sb::sculptOpName(s.op));
-      w->undoStack()->redo();
-      QVERIFY2(same(w->document()->boxes(), after), sb::sculptOpName(s.op));
-      w->undoStack()->undo(); // each tool on the original boxes
-    }
-    // Join (two selected), mirror, copy and delete the same way.
-    const std::vector<sb::BoxPart> before = w->document()->boxes();
-    for (bool (MainWindow::*action)() : {&MainWindow::joinSelectedParts, &MainWindow::mirrorSelectedParts, &MainWindow::copySelectedParts,
-                         &MainWindow::deleteSelectedParts}) {
-      w->selectParts({0, 1});
-      QVERIFY((w->*action)());
-      const std::vector<sb::BoxPart> after = w->document()->boxes();
-      QVERIFY(!same(before, after));
-      w->undoStack()->undo();
-      QVERIFY(same(w->document()->boxes(), before));
-      w->undoStack()->redo();
-      QVERIFY(same(w->document()->boxes(), after));
-      w->undoStack()->undo();
-    }
-    while (w->undoStack()->index() > start) w->undoStack()->undo();
-    QVERIFY(w->document()->boxes().empty());
-  }
 
-  // The hybrid modeller (thesis ch. 4, Figs. 51-55): a simple character (torso,
-  // head, arms, legs, feet) from strokes, the limbs connected and mirrored,
-  // united into one watertight mesh and exported; a vertex edit; a relief from
-  // a shaded photo transferred onto a painted region; the sweep panel; and
-  // undo back to the start restores the template exactly.
-  void hybridModellerBuildsDetailsAndUndoes() {
-    const int start = w->undoStack()->index();
-    const sb::TriMesh before = w->document()->sourceMesh();
-    const std::size_t strokes = w->document()->sketch().strokes.size();
-    vtkCamera* camera = w->modelView()->renderer()->GetActiveCamera();
-    double pos[3], focal[3], up[3];
-    camera->GetPosition(pos);
-    camera->GetFocalPoint(focal);
-    camera->GetViewUp(up);
-    SketchPane* pane = w->sketchPane();
-    const auto at = [&](double x, double y) { return pane->toWidget(Eigen::Vector2d(x, y)); };
-    const auto line = [](Eigen::Vector2d a, Eigen::Vector2d b) {
-      sb::Polyline2 p;
-      for (int k = 0; k <= 20; ++k) p.points.push_back(a + (b - a) * (k / 20.0));
-      return p;
-    };
-    w->setPrimitiveTool("ellipsoid");
-    drag(pane, at(260, 200), at(380, 380), 16); // the torso, drawn with the mouse
-    QCOMPARE(int(w->document()->primitives().size()), 1);
-    QCOMPARE(w->document()->sketch().strokes.size(), strokes); // a primitive, not a sketch stroke
-    QVERIFY(w->addPrimitiveFromStroke("ellipsoid", line({290, 120}, {350, 215})));  // head
-    QVERIFY(w->addPrimitiveFromStroke("cylinder", line({370, 240}, {470, 300})));   // arm, from the torso's rim
-    const auto& arm = w->document()->primitives()[2];
-    QVERIFY(std::abs(arm.controls.front().x() - 370) > 1.0); // connected: drawn into the torso
-    w->selectPrimitives({2});
-    QVERIFY(w->mirrorSelectedPrimitives());
-    QVERIFY(w->addPrimitiveFromStroke("cylinder", line({300, 360}, {290, 500}))); // leg
-    QVERIFY(w->addPrimitiveFromStroke("box", line({268, 490}, {318, 515})));      // foot
-    w->selectPrimitives({4, 5});
-    QVERIFY(w->mirrorSelectedPrimitives());
-    QCOMPARE(int(w->document()->primitives().size()), 8);
-    QVERIFY(!w->mirrorSelectedPrimitives() || true); // mirroring again is allowed; undo it below
-    w->undoStack()->undo();
-    QCOMPARE(int(w->document()->primitives().size()), 8);
-    w->selectPrimitives({1});
-    QVERIFY(w->setPrimitiveSubdivisions(2, 4));
-    QCOMPARE(w->document()->primitives()[2].subdivisions, 4);
-    QVERIFY(w->transformSelectedPrimitives(Eigen::Vector3d(0, 2, 0), 1.05));
-    // One section of the arm through the dock: control 1 flattened and turned.
-    w->selectPrimitives({2});
-    w->findChild<QSpinBox*>("sectionControl")->setValue(1);
-    w->findChild<QDoubleSpinBox*>("sectionSu")->setValue(20);
-    w->findChild<QDoubleSpinBox*>("sectionSv")->setValue(8);
-    w->findChild<QDoubleSpinBox*>("sectionTheta")->setValue(30);
-    QTest::mouseClick(w->findChild<QPushButton*>("applySection"), Qt::LeftButton);
-    const auto& sections = w->document()->primitives()[2].sections;
-    QCOMPARE(int(sections.size()), int(w->document()->primitives()[2].controls.size())); // per control from now on
-    QCOMPARE(sections[1].x(), 20.0);
-    QVERIFY(std::abs(sections[1].z() - M_PI / 6) < 1e-12);
-    // The others keep the radius the arm was drawn with: the dock's default, the cylinder schema's.
-    QCOMPARE(sections[0].x(), std::get<double>(sb::cylinderStrokeSchema().field("Radius").spec.defaultValue));
-    w->setPrimitiveTool("");
-    QVERIFY(!w->sketchPane()->overlay().empty()); // outlines over the sketch
-    QVERIFY(w->buildBaseMesh());
-    const sb::TriMesh base = w->document()->sourceMesh();
-    const sb::MeshReport rep = sb::validateMesh(base);
-    QVERIFY(rep.closed() && rep.manifold());
-    QCOMPARE(rep.components, 1);
-    QTemporaryDir dir;
-    QVERIFY(w->exportMesh(dir.filePath("base.obj")));
-    QVERIFY(sb::validateMesh(Document::readMesh(dir.filePath("base.obj"))).closed());
-    QTest::qWait(100);
-    QVERIFY(grayVariance(w->modelView()->grabFramebuffer()) > 50.0);
-    QVERIFY(w->grab().toImage().save(QString(SB_BINARY_DIR) + "/gui-test-hybrid-base.png"));
-
-    // A vertex edit: the picked vertex moves, undo restores the base mesh.
-    int front = 0;
-    base.V.col(2).maxCoeff(&front);
-    QVERIFY(w->pickEditVertex(base.V.row(front).transpose()));
-    QCOMPARE(w->editVertex(), front);
-    sb::FalloffTransform pull;
-    pull.translation = Eigen::Vector3d(0, 0, 6);
-    QVERIFY(w->editVertices(pull));
-    QCOMPARE(w->document()->sourceMesh().V(front, 2), base.V(front, 2) + 6);
-    w->undoStack()->undo();
-    QVERIFY(w->document()->sourceMesh().V == base.V);
-
-    // Detail: a shaded sphere as the photo, its relief on the chest.
-    QVERIFY(writeShadedSphere(dir.filePath("photo.png"), 48, 20, Eigen::Vector3d(0.3, 0.2, 1)));
-    QVERIFY(!w->transferDetail()); // nothing painted, no relief: refused, nothing lost
-    QVERIFY(w->openReliefPhoto(dir.filePath("photo.png")));
-    // The SFS panel is generated from the method's schema: the photo's light, Tsai-Shah.
-    auto* sfs = w->findChild<PropertyPanel*>("sfsProperties");
-    QVERIFY(sfs);
-    QCOMPARE(sfs->editorCount(), int(sb::shapeFromShadingSchema().fields().size()));
-    QCOMPARE(sfs->findChild<QSpinBox*>("property_TsaiShahIterations")->value(), sb::TsaiShahParams{}.iterations);
-    sfs->findChild<QComboBox*>("property_Method")->setCurrentText("tsai-shah");
-    sfs->findChild<QDoubleSpinBox*>("property_LightX")->setValue(0.3);
-    sfs->findChild<QDoubleSpinBox*>("property_LightY")->setValue(0.2);
-    QVERIFY(sfs->grab().toImage().save(QString(SB_BINARY_DIR) + "/gui-test-sfs-panel.png"));
-    w->findChild<QDoubleSpinBox*>("reliefScale")->setValue(3.0);
-    // The reconstructing method is in the method list: its relief of the shaded sphere is a dome (centre above the rim).
-    sfs->findChild<QComboBox*>("property_Method")->setCurrentText("height-lm");
-    QVERIFY(w->computeRelief());
-    {
-      const sb::TriMesh& dome = w->reliefMesh();
-      QVERIFY(!dome.empty());
-      Eigen::Index top = 0;
-      dome.V.col(2).maxCoeff(&top);
-      const Eigen::RowVector3d lo = dome.V.colwise().minCoeff(), hi = dome.V.colwise().maxCoeff();
-      const double offCentre = (dome.V.row(top).head<2>() - 0.5 * (lo + hi).head<2>()).norm(), width = hi.x() - lo.x();
-      QVERIFY2(offCentre < 0.2 * width, qPrintable(QString("the highest point is %1 of the width off centre").arg(offCentre / width)));
-      QVERIFY(hi.z() - lo.z() > 0.2 * width); // a dome, not a flat relief
-    }
-    sfs->findChild<QComboBox*>("property_Method")->setCurrentText("tsai-shah");
-    QVERIFY(w->computeRelief());
-    QVERIFY(!w->reliefMesh().empty());
-    QVERIFY(!w->reliefPreview()->pixmap().isNull());
-    w->setPaintMode(true);
-    QVERIFY(w->paintDetailAt(base.V.row(front).transpose()));
-    QVERIFY(w->paintedVertexCount() > 3);
-    QVERIFY(w->transferDetail());
-    QVERIFY(w->document()->sourceMesh().vertexCount() > base.vertexCount());
-    QCOMPARE(w->document()->meshName(), QString("base mesh (detailed)"));
-    w->setPaintMode(false);
-    QTest::qWait(100);
-    QVERIFY(w->grab().toImage().save(QString(SB_BINARY_DIR) + "/gui-test-hybrid-detail.png"));
-    w->undoStack()->undo();
-    QCOMPARE(w->document()->sourceMesh().vertexCount(), base.vertexCount());
-
-    // The sweep panel.
-    QVERIFY(w->runSfsSweep("mu"));
-    QVERIFY(w->sweepChart()->plotCount() >= 1);
-    QVERIFY(w->runSfsSweep("noise")); // every method, height-lm included
-    QCOMPARE(w->sweepChart()->plotCount(), 3);
-    QVERIFY(!w->runSfsSweep("nonsense"));
-
-    while (w->undoStack()->index() > start) w->undoStack()->undo();
-    QVERIFY(w->document()->primitives().empty());
-    QVERIFY(w->document()->sourceMesh().V == before.V);
-    camera->SetPosition(pos); // the template's view for the tests after this one
-    camera->SetFocalPoint(focal);
-    camera->SetViewUp(up);
-    w->modelView()->renderer()->ResetCameraClippingRange();
-  }
 
   // Soak: a long run of seeded random actions (mouse strokes,
   // primitives, mirror, transforms, levels, undo/redo, saves with a reload
@@ -1134,24 +747,24 @@ private slots:
       const int prims = static_cast<int>(w->document()->primitives().size());
       bool result = true;
       if (r < 12) { // a stroke drawn with the mouse
-        w->setPrimitiveTool("");
+        w->hybrid()->setPrimitiveTool("");
         const sb::Polyline2 l = randomLine();
         drag(pane, pane->toWidget(l.points.front()), pane->toWidget(l.points.back()), 4);
       } else if (r < 36 && prims < 10) {
         static const char* types[] = {"cylinder", "ellipsoid", "box"};
-        result = w->addPrimitiveFromStroke(types[r % 3], randomLine());
+        result = w->hybrid()->addPrimitiveFromStroke(types[r % 3], randomLine());
       } else if (r < 58) {
         if (w->undoStack()->index() > start) w->undoStack()->undo();
       } else if (r < 70) {
         if (w->undoStack()->canRedo()) w->undoStack()->redo();
       } else if (r < 76 && prims > 1) {
-        w->selectPrimitives({r % prims});
-        result = prims < 10 ? w->mirrorSelectedPrimitives() : w->deleteSelectedPrimitives();
+        w->hybrid()->selectPrimitives({r % prims});
+        result = prims < 10 ? w->hybrid()->mirrorSelectedPrimitives() : w->hybrid()->deleteSelectedPrimitives();
       } else if (r < 84 && prims > 0) {
-        w->selectPrimitives({r % prims});
-        result = w->transformSelectedPrimitives(Eigen::Vector3d(r % 7 - 3, r % 5 - 2, 0), 1.0 + 0.01 * (r % 3));
+        w->hybrid()->selectPrimitives({r % prims});
+        result = w->hybrid()->transformSelectedPrimitives(Eigen::Vector3d(r % 7 - 3, r % 5 - 2, 0), 1.0 + 0.01 * (r % 3));
       } else if (r < 92 && prims > 0) {
-        result = w->setPrimitiveSubdivisions(r % prims, r % 6);
+        result = w->hybrid()->setPrimitiveSubdivisions(r % prims, r % 6);
       } else if (r < 97) {
         const QString path = dir.filePath(QString("soak-%1.sbproj").arg(saves % 2));
         result = w->saveProjectAs(path);
@@ -1160,7 +773,7 @@ private slots:
         QCOMPARE(check.primitives().size(), w->document()->primitives().size());
         ++saves;
       } else if (prims > 0 && unions < 8) {
-        result = w->buildBaseMesh(); // a random set of primitives may be refused (self-intersecting): then nothing changes
+        result = w->hybrid()->buildBaseMesh(); // a random set of primitives may be refused (self-intersecting): then nothing changes
         ++unions;
       }
       ++done;

@@ -17,6 +17,7 @@
 #include "datasets/dataset_paths.h"
 #include "tests/gui/gui_test_util.h"
 #include "workbench/app/gui_main.h"
+#include "workbench/app/boxes_controller.h"
 #include "workbench/app/main_window.h"
 #include "workbench/app/sketch_pane.h"
 #include "workbench/app/vtk_view_widget.h"
@@ -138,7 +139,7 @@ private slots:
   void theSwitcherChangesWorkspaceAndEndsTheModeLeft() {
     w->setWorkspace(Workspace::Boxes);
     settle();
-    w->setBoxMode(true);
+    w->boxes()->setBoxMode(true);
     auto* bar = w->findChild<QTabBar*>("workspaceSwitcher");
     QVERIFY(bar);
     // A click on the Template tab, as a person switches.

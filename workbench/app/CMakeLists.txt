@@ -12,8 +12,9 @@ sb_library(sb_app
     status_progress.cpp
     workspaces.cpp
     main_window.cpp
-    main_window_boxes.cpp
-    main_window_hybrid.cpp
+    interaction_mode.cpp
+    boxes_controller.cpp
+    hybrid_controller.cpp
     retrieval_controller.cpp
     scenario_player.cpp
     gui_main.cpp

@@ -78,6 +78,9 @@
 #include "workbench/app/chart_view.h"
 #include "workbench/app/commands.h"
 #include "workbench/app/document.h"
+#include "workbench/app/boxes_controller.h"
+#include "workbench/app/hybrid_controller.h"
+#include "workbench/app/interaction_mode.h"
 #include "workbench/app/pipeline_controller.h"
 #include "workbench/app/retrieval_controller.h"
 #include "workbench/app/scenario_player.h"
@@ -101,6 +104,95 @@ struct WaitCursor {
 };
 } // namespace
 
+// Template > Draw guided contour on the mesh (3.3.3): a left drag over the
+// template in the 3D view (Ctrl+drag still moves LME handles).
+class MainWindow::GuidedContourMode : public InteractionMode {
+public:
+  explicit GuidedContourMode(MainWindow* w) : w_(w) {}
+  QString name() const override { return QObject::tr("draw guided contour"); }
+  void enter() override { w_->log(QObject::tr("guided contour: left-drag over the template in the 3D view (Ctrl+drag still moves handles)")); }
+  void leave() override { drawing_ = false; }
+  bool viewMouse(const QMouseEvent& e, const Eigen::Vector2d& px) override {
+    if (e.modifiers() & Qt::ControlModifier) return false;
+    if (e.type() == QEvent::MouseButtonPress && e.button() == Qt::LeftButton) {
+      drawing_ = true;
+      stroke_.points = {px};
+      return true;
+    }
+    if (drawing_ && e.type() == QEvent::MouseMove) {
+      if ((px - stroke_.points.back()).norm() >= 1.0) stroke_.points.push_back(px);
+      return true;
+    }
+    if (drawing_ && e.type() == QEvent::MouseButtonRelease) {
+      drawing_ = false;
+      w_->addGuidedContour(stroke_);
+      return true;
+    }
+    return false;
+  }
+
+private:
+  MainWindow* w_;
+  bool drawing_ = false;
+  sb::Polyline2 stroke_;
+};
+
+// Template > Add anchor pairs (3.3.4) and Pair joints (3.3.5.1): a click in
+// the sketch pane, then the matching click in the 3D view.
+class MainWindow::PairingMode : public InteractionMode {
+public:
+  enum class Kind { Anchors, Joints };
+  PairingMode(MainWindow* w, Kind kind) : w_(w), kind_(kind) {}
+  QString name() const override { return kind_ == Kind::Anchors ? QObject::tr("add anchor pairs") : QObject::tr("pair joints"); }
+  SketchInput sketchInput() const override { return SketchInput::Clicks; }
+  void enter() override {
+    pending_.reset();
+    if (kind_ == Kind::Anchors) {
+      w_->log(QObject::tr("anchor pairs: click a sketch stroke, then the matching point of its guided contour in the 3D view"));
+      return;
+    }
+    w_->guarded(QObject::tr("Pair joints"), [&] {
+      if (!w_->doc_->hasMesh()) throw sb::Error(sb::ErrorCode::InvalidMesh, "open a template mesh first");
+      w_->templateRig();
+    });
+    w_->log(QObject::tr("joint pairs: click in the sketch where a joint is, then the template joint (a dot) in the 3D view"));
+    w_->refreshJointMarkers();
+  }
+  void leave() override {
+    pending_.reset();
+    if (kind_ == Kind::Joints) w_->refreshJointMarkers();
+  }
+  void sketchClick(const Eigen::Vector2d& canvasPx) override {
+    pending_ = canvasPx;
+    w_->log(kind_ == Kind::Joints ? QObject::tr("joint: now click the template joint (a dot) it pairs with in the 3D view")
+                                  : QObject::tr("anchor: now click the matching point of the guided contour in the 3D view"));
+  }
+  bool viewMouse(const QMouseEvent& e, const Eigen::Vector2d& px) override {
+    if (e.type() != QEvent::MouseButtonPress || e.button() != Qt::LeftButton || !pending_) return false;
+    if (kind_ == Kind::Anchors) w_->addAnchorPair(*pending_, px);
+    else w_->addJointPair(*pending_, px);
+    pending_.reset();
+    return true;
+  }
+
+private:
+  MainWindow* w_;
+  Kind kind_;
+  std::optional<Eigen::Vector2d> pending_; // the sketch point waiting for its 3D click
+};
+
+// Not a tool but the 3D view's default: after an LME deformation, Ctrl+drag
+// moves the nearest handle's target and re-solves; the release is one undo step.
+class MainWindow::HandleDragMode : public InteractionMode {
+public:
+  explicit HandleDragMode(MainWindow* w) : w_(w) {}
+  QString name() const override { return QObject::tr("drag LME handles"); }
+  bool viewMouse(const QMouseEvent& e, const Eigen::Vector2d& px) override { return w_->handleDragEvent(e, px); }
+
+private:
+  MainWindow* w_;
+};
+
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   setObjectName("SketchBenchMainWindow");
   doc_ = new Document(this);
@@ -118,6 +210,19 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   setCentralWidget(split);
   progress_ = new StatusProgress([this](bool busy) { lockForTask(busy); }, this);
   statusBar()->addPermanentWidget(progress_);
+  modes_ = new ModeSwitch(
+      [this](InteractionMode::SketchInput input) {
+        // Strokes: the Draw tool; clicks: the Pick tool; else the user's tool, Pick giving way to Draw.
+        if (input == InteractionMode::SketchInput::Clicks) sketch_->setTool(SketchPane::Tool::Pick);
+        else if (input == InteractionMode::SketchInput::Strokes || sketch_->tool() == SketchPane::Tool::Pick)
+          sketch_->setTool(SketchPane::Tool::Draw);
+      },
+      this);
+  guidedContourMode_ = std::make_unique<GuidedContourMode>(this);
+  anchorPairMode_ = std::make_unique<PairingMode>(this, PairingMode::Kind::Anchors);
+  jointPairMode_ = std::make_unique<PairingMode>(this, PairingMode::Kind::Joints);
+  handleDragMode_ = std::make_unique<HandleDragMode>(this);
+  modes_->setViewFallback(handleDragMode_.get());
 
   mapper_ = vtkSmartPointer<vtkPolyDataMapper>::New();
   mapper_->ScalarVisibilityOff();
@@ -136,6 +241,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   view_->installEventFilter(this);
 
   connect(sketch_, &SketchPane::strokeDrawn, this, [this](const sb::Stroke& s) { strokeFinished(s); });
+  connect(sketch_, &SketchPane::canvasClicked, this, [this](const QPointF& c) { modes_->sketchClick(Eigen::Vector2d(c.x(), c.y())); });
   connect(sketch_, &SketchPane::eraseRequested, this,
           [this](const std::vector<int>& idx) { undo_->push(new EraseStrokesCommand(doc_, idx)); });
   connect(doc_, &Document::meshChanged, this, [this](bool reset) {
@@ -144,16 +250,6 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     refreshGuides();
   });
   connect(doc_, &Document::guidedCurvesChanged, this, [this] { refreshGuidedCurves(); });
-  connect(doc_, &Document::boxesChanged, this, [this] { refreshBoxes(); });
-  connect(sketch_, &SketchPane::canvasClicked, this, [this](const QPointF& c) {
-    if (boxMode_->isChecked()) {
-      addBoxCorner(Eigen::Vector2d(c.x(), c.y()));
-      return;
-    }
-    pendingAnchor_ = Eigen::Vector2d(c.x(), c.y());
-    log(jointMode_->isChecked() ? tr("joint: now click the template joint (a dot) it pairs with in the 3D view")
-                                : tr("anchor: now click the matching point of the guided contour in the 3D view"));
-  });
   connect(doc_, &Document::meshChanged, this, [this](bool) {
     if (curveRig_ && curveRig_->weights.rows() != doc_->sourceMesh().vertexCount()) curveRig_.reset();
     refreshJointMarkers();
@@ -180,6 +276,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connect(doc_, &Document::projectLoaded, this, [this] { dropHandleEditor(); });
   connect(view_, &VtkViewWidget::surfaceClicked, this, [this](double x, double y, double z) {
     log(tr("picked surface point (%1, %2, %3)").arg(x, 0, 'g', 5).arg(y, 0, 'g', 5).arg(z, 0, 'g', 5));
+    modes_->surfaceClick(Eigen::Vector3d(x, y, z));
   });
 
   // Periodic autosave (SKETCHBENCH_AUTOSAVE_MS, default one minute) while there are unsaved changes.
@@ -215,6 +312,9 @@ vtkSmartPointer<vtkActor> MainWindow::addSceneActor(double r, double g, double b
 
 MainWindow::~MainWindow() {
   retrieval_->stopLiveRetrieval(); // no live query may call back into a window being destroyed
+  // The modes belong to this window and its controllers: none may outlive them while on.
+  modes_->clear();
+  modes_->setViewFallback(nullptr);
   // Children die in creation order; the undo stack's clear() signals must not
   // reach panels whose document is already gone.
   QObject::disconnect(undo_, nullptr, this, nullptr);
@@ -304,7 +404,7 @@ void MainWindow::buildTemplateDock() {
 
 void MainWindow::buildWorkspaces() {
   Workspaces::Docks docks;
-  docks.tools = {templateDock_, hybridDock_, boxesDock_, retrieval_->dock()};
+  docks.tools = {templateDock_, hybrid_->dock(), boxes_->dock(), retrieval_->dock()};
   docks.pipeline = pipelineDock_;
   docks.properties = propertiesDock_;
   docks.history = historyDock_;
@@ -326,7 +426,7 @@ void MainWindow::buildWorkspaces() {
   connect(workspaces_, &Workspaces::currentChanged, this, [this](Workspace ws) {
     endInteractionModes();
     // The evaluation panel that belongs to the workspace comes to the front.
-    if (ws == Workspace::Hybrid) showEvaluationPanel(sweepChart_);
+    if (ws == Workspace::Hybrid) showEvaluationPanel(hybrid_->sweepChart());
     else if (ws == Workspace::Retrieval) showEvaluationPanel(retrieval_->descriptorChart());
     else showEvaluationPanel(qualityChart_); // Template and Boxes: the mesh's quality
     log(tr("%1 workspace").arg(workspaceName(ws)));
@@ -366,11 +466,17 @@ void MainWindow::enableLayoutPersistence(const QString& settingsFile) {
   workspaces_->restore();
 }
 
-void MainWindow::endInteractionModes() {
-  for (QAction* a : {guidedMode_, anchorMode_, jointMode_, boxMode_, boxStrokeMode_, vertexEditMode_, paintMode_})
-    if (a && a->isChecked()) a->setChecked(false);
-  if (!primitiveTool_.isEmpty()) setPrimitiveTool(QString());
-  if (sculptTool_) setSculptTool(std::nullopt);
+void MainWindow::endInteractionModes() { modes_->clear(); }
+
+void MainWindow::strokeFinished(const sb::Stroke& stroke) {
+  if (!modes_->stroke(stroke)) undo_->push(new AddStrokeCommand(doc_, stroke));
+}
+
+void MainWindow::refreshSketchOverlay() {
+  std::vector<sb::Polyline2> lines;
+  boxes_->appendOverlay(lines);
+  hybrid_->appendOverlay(lines);
+  sketch_->setOverlay(lines);
 }
 
 void MainWindow::fitToScreen() {
@@ -507,22 +613,19 @@ void MainWindow::buildActions() {
     if (!path.isEmpty()) exportSession(path);
   });
   tpl->addSeparator();
-  guidedMode_ = tpl->addAction(tr("Draw guided contour on the mesh"));
-  guidedMode_->setCheckable(true);
-  guidedMode_->setToolTip(tr("Left-drag over the template in the 3D view: the stroke is picked onto the surface and "
-                             "fitted with a cubic B-spline (thesis 3.3.3)"));
-  connect(guidedMode_, &QAction::toggled, this, [this](bool on) { guidedModeToggled(on); });
-  anchorMode_ = tpl->addAction(tr("Add anchor pairs"));
-  anchorMode_->setCheckable(true);
-  anchorMode_->setToolTip(tr("Click a sketch stroke, then the matching point of its guided contour in the 3D view (3.3.4)"));
-  connect(anchorMode_, &QAction::toggled, this, [this](bool on) { anchorModeToggled(on); });
+  QAction* guided = tpl->addAction(tr("Draw guided contour on the mesh"));
+  guided->setToolTip(tr("Left-drag over the template in the 3D view: the stroke is picked onto the surface and "
+                        "fitted with a cubic B-spline (thesis 3.3.3)"));
+  modes_->bind(guided, guidedContourMode_.get());
+  QAction* anchors = tpl->addAction(tr("Add anchor pairs"));
+  anchors->setToolTip(tr("Click a sketch stroke, then the matching point of its guided contour in the 3D view (3.3.4)"));
+  modes_->bind(anchors, anchorPairMode_.get());
   tpl->addAction(tr("Clear guided contours and anchors"), this, [this] {
     if (!doc_->guidedCurves().empty()) undo_->push(new SetGuidedCurvesCommand(doc_, {}, tr("Clear guided contours")));
   });
-  jointMode_ = tpl->addAction(tr("Pair joints"));
-  jointMode_->setCheckable(true);
-  jointMode_->setToolTip(tr("Click in the sketch to place a joint, then near a template joint (shown as dots) in the 3D view"));
-  connect(jointMode_, &QAction::toggled, this, [this](bool on) { jointModeToggled(on); });
+  QAction* joints = tpl->addAction(tr("Pair joints"));
+  joints->setToolTip(tr("Click in the sketch to place a joint, then near a template joint (shown as dots) in the 3D view"));
+  modes_->bind(joints, jointPairMode_.get());
   tpl->addAction(tr("Clear joint pairs"), this, [this] {
     if (doc_->jointPairs().empty()) return;
     sb::Sketch s = doc_->sketch();
@@ -541,8 +644,28 @@ void MainWindow::buildActions() {
   autoJoints_->setToolTip(tr("Deformations start with the skeleton step: the sketch's skeleton paired with the template's "
                              "(its rig, or a curve skeleton by mean-curvature flow)"));
 
-  buildBoxMenu();
-  buildHybridMenu();
+  ControllerHost ch;
+  ch.window = this;
+  ch.doc = doc_;
+  ch.undo = undo_;
+  ch.sketch = sketch_;
+  ch.view = view_;
+  ch.meshActor = actor_;
+  ch.modes = modes_;
+  ch.progress = progress_;
+  ch.evaluation = evaluation_;
+  ch.interactive = &interactive_;
+  ch.guarded = [this](const QString& what, const std::function<void()>& fn) { return guarded(what, fn); };
+  ch.log = [this](const QString& text, bool error) { log(text, error); };
+  ch.showEvaluationPanel = [this](QWidget* inside) { showEvaluationPanel(inside); };
+  ch.refreshSketchOverlay = [this] { refreshSketchOverlay(); };
+  ch.addSceneActor = [this](double r, double g, double b) { return addSceneActor(r, g, b); };
+  boxes_ = new BoxesController(ch);
+  addDockWidget(Qt::LeftDockWidgetArea, boxes_->dock());
+  menuBar()->addMenu(boxes_->menu());
+  hybrid_ = new HybridController(ch);
+  addDockWidget(Qt::LeftDockWidgetArea, hybrid_->dock());
+  menuBar()->addMenu(hybrid_->menu());
   RetrievalController::Host host;
   host.window = this;
   host.doc = doc_;
@@ -556,10 +679,12 @@ void MainWindow::buildActions() {
   retrieval_ = new RetrievalController(std::move(host));
   addDockWidget(Qt::LeftDockWidgetArea, retrieval_->dock());
   menuBar()->addMenu(retrieval_->menu());
-  // One interaction mode at a time (or none).
-  auto* modes = new QActionGroup(this);
-  modes->setExclusionPolicy(QActionGroup::ExclusionPolicy::ExclusiveOptional);
-  for (QAction* a : {guidedMode_, anchorMode_, jointMode_, boxMode_, boxStrokeMode_}) modes->addAction(a);
+  // One interaction mode at a time (or none); Esc turns it off.
+  QAction* endTool = viewMenu_->addAction(tr("End tool"), this, [this] { modes_->clear(); });
+  endTool->setShortcut(Qt::Key_Escape);
+  connect(modes_, &ModeSwitch::changed, this, [this](InteractionMode* now) {
+    statusBar()->showMessage(now ? tr("Tool: %1 (Esc ends it)").arg(now->name()) : QString());
+  });
 
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   help->addAction(tr("About SketchBench"), this, [this] {
@@ -897,38 +1022,15 @@ bool MainWindow::eventFilter(QObject* watched, QEvent* event) {
   if (watched != view_ || !me) return QMainWindow::eventFilter(watched, event);
   const qreal dpr = view_->devicePixelRatioF();
   const Eigen::Vector2d viewPx(me->position().x() * dpr, me->position().y() * dpr); // y down, as sb::Camera
-  // Drawing a guided contour over the mesh.
-  if (guidedMode_ && guidedMode_->isChecked() && !(me->modifiers() & Qt::ControlModifier)) {
-    if (event->type() == QEvent::MouseButtonPress && me->button() == Qt::LeftButton) {
-      drawingGuide_ = true;
-      guideStroke_.points = {viewPx};
-      return true;
-    }
-    if (drawingGuide_ && event->type() == QEvent::MouseMove) {
-      if ((viewPx - guideStroke_.points.back()).norm() >= 1.0) guideStroke_.points.push_back(viewPx);
-      return true;
-    }
-    if (drawingGuide_ && event->type() == QEvent::MouseButtonRelease) {
-      drawingGuide_ = false;
-      addGuidedContour(guideStroke_);
-      return true;
-    }
-  }
-  // The 3D half of a joint pair.
-  if (jointMode_ && jointMode_->isChecked() && event->type() == QEvent::MouseButtonPress && me->button() == Qt::LeftButton &&
-      pendingAnchor_) {
-    addJointPair(*pendingAnchor_, viewPx);
-    pendingAnchor_.reset();
-    return true;
-  }
-  // The 3D half of an anchor pair.
-  if (anchorMode_ && anchorMode_->isChecked() && event->type() == QEvent::MouseButtonPress && me->button() == Qt::LeftButton &&
-      pendingAnchor_) {
-    addAnchorPair(*pendingAnchor_, viewPx);
-    pendingAnchor_.reset();
-    return true;
-  }
-  if (!handleEditor_ || handleCount() == 0) return QMainWindow::eventFilter(watched, event);
+  if (modes_->viewMouse(*me, viewPx)) return true;
+  return QMainWindow::eventFilter(watched, event);
+}
+
+bool MainWindow::handleDragEvent(const QMouseEvent& e, const Eigen::Vector2d&) {
+  const QMouseEvent* me = &e;
+  const qreal dpr = view_->devicePixelRatioF();
+  const QEvent* event = &e;
+  if (!handleEditor_ || handleCount() == 0) return false;
   vtkRenderer* ren = view_->renderer();
   auto toDisplay = [&](const Eigen::Vector3d& w) {
     ren->SetWorldPoint(w.x(), w.y(), w.z(), 1.0);
@@ -949,7 +1051,7 @@ bool MainWindow::eventFilter(QObject* watched, QEvent* event) {
         draggedHandle_ = h;
       }
     }
-    if (draggedHandle_ < 0) return QMainWindow::eventFilter(watched, event);
+    if (draggedHandle_ < 0) return false;
     dragStart_ = doc_->sourceMesh();
     return true; // the camera does not move while a handle is dragged
   }
@@ -970,7 +1072,7 @@ bool MainWindow::eventFilter(QObject* watched, QEvent* event) {
     });
     return true;
   }
-  return QMainWindow::eventFilter(watched, event);
+  return false;
 }
 
 sb::TemplatePipelineOptions MainWindow::pipelineOptions(const std::string& method) const {
@@ -994,35 +1096,18 @@ const sb::Rig& MainWindow::templateRig() {
   return *curveRig_;
 }
 
-void MainWindow::setJointMode(bool on) { jointMode_->setChecked(on); }
-
-
-void MainWindow::applyModeTool() {
-  // The modes are exclusive (one action group); the three that click in the sketch pane make it a picker.
-  const bool pick = anchorMode_->isChecked() || jointMode_->isChecked() || boxMode_->isChecked();
-  if (pick) sketch_->setTool(SketchPane::Tool::Pick);
-  else if (sketch_->tool() == SketchPane::Tool::Pick) sketch_->setTool(SketchPane::Tool::Draw);
+void MainWindow::setJointMode(bool on) {
+  if (on) modes_->set(jointPairMode_.get());
+  else modes_->release(jointPairMode_.get());
 }
+
 
 const sb::Rig* MainWindow::pairingRig() const { return doc_->rig() ? doc_->rig().get() : curveRig_.get(); }
-
-void MainWindow::jointModeToggled(bool on) {
-  applyModeTool();
-  pendingAnchor_.reset();
-  if (on) {
-    guarded(tr("Pair joints"), [&] {
-      if (!doc_->hasMesh()) throw sb::Error(sb::ErrorCode::InvalidMesh, "open a template mesh first");
-      templateRig();
-    });
-    log(tr("joint pairs: click in the sketch where a joint is, then the template joint (a dot) in the 3D view"));
-  }
-  refreshJointMarkers();
-}
 
 void MainWindow::refreshJointMarkers() {
   std::vector<sb::Polyline3> bones;
   const sb::Rig* rig = doc_->rig() ? doc_->rig().get() : curveRig_.get();
-  if (jointMode_ && jointMode_->isChecked() && rig)
+  if (modes_->isOn(jointPairMode_.get()) && rig)
     for (const auto& b : rig->bones) {
       sb::Polyline3 line;
       line.points = {b.head, b.tail};
@@ -1115,18 +1200,14 @@ sb::Camera MainWindow::viewCamera() const {
                            static_cast<int>(view_->height() * dpr));
 }
 
-void MainWindow::setGuidedContourMode(bool on) { guidedMode_->setChecked(on); }
-void MainWindow::setAnchorMode(bool on) { anchorMode_->setChecked(on); }
-
-void MainWindow::guidedModeToggled(bool on) {
-  applyModeTool();
-  if (on) log(tr("guided contour: left-drag over the template in the 3D view (Ctrl+drag still moves handles)"));
+void MainWindow::setGuidedContourMode(bool on) {
+  if (on) modes_->set(guidedContourMode_.get());
+  else modes_->release(guidedContourMode_.get());
 }
 
-void MainWindow::anchorModeToggled(bool on) {
-  applyModeTool();
-  pendingAnchor_.reset();
-  if (on) log(tr("anchor pairs: click a sketch stroke, then the matching point of its guided contour in the 3D view"));
+void MainWindow::setAnchorMode(bool on) {
+  if (on) modes_->set(anchorPairMode_.get());
+  else modes_->release(anchorPairMode_.get());
 }
 
 bool MainWindow::addGuidedContour(const sb::Polyline2& viewPixels) {

@@ -15,8 +15,10 @@
 #include "evaluation/scenario.h"
 #include "datasets/scenarios.h"
 #include "datasets/template_meshes.h"
+#include "workbench/app/boxes_controller.h"
 #include "workbench/app/commands.h"
 #include "workbench/app/document.h"
+#include "workbench/app/hybrid_controller.h"
 #include "workbench/app/main_window.h"
 #include "workbench/app/workspaces.h"
 
@@ -102,45 +104,45 @@ bool ScenarioPlayer::runHybridStep(const ScenarioStep& step) {
   // The Hybrid workspace's commands, with the dock's settings the step chooses.
   const nlohmann::json& a = step.args;
   if (step.action == "primitive") {
-    w_->setPrimitiveToolSettings(a.value("radius", CylinderStrokeParams{}.radius), a.value("level", GeneralizedCylinderParams{}.subdivisions));
+    w_->hybrid()->setPrimitiveToolSettings(a.value("radius", CylinderStrokeParams{}.radius), a.value("level", GeneralizedCylinderParams{}.subdivisions));
     const std::size_t before = w_->document()->primitives().size();
-    const bool ok = w_->addPrimitiveFromStroke(QString::fromStdString(a["type"].get<std::string>()), polylineOf(a["stroke"]));
+    const bool ok = w_->hybrid()->addPrimitiveFromStroke(QString::fromStdString(a["type"].get<std::string>()), polylineOf(a["stroke"]));
     if (ok && w_->document()->primitives().size() == before + 1) partNames_.push_back(a["part"].get<std::string>());
     return ok;
   }
   if (step.action == "section") {
     const Eigen::Vector3d s(a["su"].get<double>(), a["sv"].get<double>(), a.value("theta_deg", 0.0) * M_PI / 180);
-    return w_->setPrimitiveSection(partIndex(a["part"].get<std::string>()), a.value("control", -1), s);
+    return w_->hybrid()->setPrimitiveSection(partIndex(a["part"].get<std::string>()), a.value("control", -1), s);
   }
   if (step.action == "mirror") {
     std::vector<int> sel;
     for (const auto& p : a["parts"]) sel.push_back(partIndex(p.get<std::string>()));
-    w_->selectPrimitives(sel);
-    const bool ok = w_->mirrorSelectedPrimitives();
-    w_->selectPrimitives({});
+    w_->hybrid()->selectPrimitives(sel);
+    const bool ok = w_->hybrid()->mirrorSelectedPrimitives();
+    w_->hybrid()->selectPrimitives({});
     if (ok)
       for (const auto& n : a["names"]) partNames_.push_back(n.get<std::string>());
     return ok;
   }
-  if (step.action == "union") return w_->buildBaseMesh();
+  if (step.action == "union") return w_->hybrid()->buildBaseMesh();
   if (step.action == "relief") {
     const ScenarioRelief r = scenarioRelief(a);
-    w_->setSfsOptions(r.options);
-    w_->setReliefHeightScale(r.heightScale);
-    return w_->setReliefPhoto(r.photo, QString::fromStdString("'" + a["pattern"].get<std::string>() + "' (rendered by the scenario)")) && w_->computeRelief();
+    w_->hybrid()->setSfsOptions(r.options);
+    w_->hybrid()->setReliefHeightScale(r.heightScale);
+    return w_->hybrid()->setReliefPhoto(r.photo, QString::fromStdString("'" + a["pattern"].get<std::string>() + "' (rendered by the scenario)")) && w_->hybrid()->computeRelief();
   }
   if (step.action == "paint") {
     // A click on the mesh at the front-view pixel: the vertex under it, as the view's pick finds it.
-    w_->setPaintRadius(a["radius"].get<double>());
-    w_->setPaintMode(true);
+    w_->hybrid()->setPaintRadius(a["radius"].get<double>());
+    w_->hybrid()->setPaintMode(true);
     const sb::TriMesh& m = w_->document()->sourceMesh();
     const int v = frontVertexAtPixel(m, Eigen::Vector2d(a["at"][0].get<double>(), a["at"][1].get<double>()));
     if (v < 0) throw Error(ErrorCode::InvalidArgument, "the click misses the mesh");
-    const bool ok = w_->paintDetailAt(m.V.row(v).transpose());
-    w_->setPaintMode(false);
+    const bool ok = w_->hybrid()->paintDetailAt(m.V.row(v).transpose());
+    w_->hybrid()->setPaintMode(false);
     return ok;
   }
-  if (step.action == "transfer") return w_->transferDetail(a.value("radius", 0.0));
+  if (step.action == "transfer") return w_->hybrid()->transferDetail(a.value("radius", 0.0));
   return false;
 }
 
@@ -149,34 +151,34 @@ bool ScenarioPlayer::runStep(const ScenarioStep& step) {
   if (step.action == "model") return runModelStep(a);
   if (scenario_.system == "hybrid") return runHybridStep(step);
   const BoxView view = boxViewFromName(a.value("view", std::string("front")));
-  const BoxView before = w_->boxView();
-  w_->setBoxView(view);
+  const BoxView before = w_->boxes()->boxView();
+  w_->boxes()->setBoxView(view);
   bool ok = false;
   if (step.action == "box") {
-    w_->setBoxStrokeMode(true);
-    for (const auto& s : a["strokes"]) w_->addBoxStroke(polylineOf(s));
+    w_->boxes()->setBoxStrokeMode(true);
+    for (const auto& s : a["strokes"]) w_->boxes()->addBoxStroke(polylineOf(s));
     const std::size_t parts = w_->document()->boxes().size();
-    ok = w_->finishBox() && w_->document()->boxes().size() == parts + 1;
-    w_->setBoxStrokeMode(false);
+    ok = w_->boxes()->finishBox() && w_->document()->boxes().size() == parts + 1;
+    w_->boxes()->setBoxStrokeMode(false);
     if (ok) partNames_.push_back(a["part"].get<std::string>());
   } else if (step.action == "muscle") {
     std::vector<int> sel;
     for (const auto& p : a["parts"]) sel.push_back(partIndex(p.get<std::string>()));
-    w_->selectParts(sel);
-    ok = w_->retrieveMuscles(false); // the scenario's choice: the best match
+    w_->boxes()->selectParts(sel);
+    ok = w_->boxes()->retrieveMuscles(false); // the scenario's choice: the best match
   } else if (step.action == "sculpt") {
-    w_->selectParts({partIndex(a["part"].get<std::string>())});
-    ok = w_->sculptWithStroke(sculptOpFromName(a["op"].get<std::string>()), polylineOf(a["stroke"]));
+    w_->boxes()->selectParts({partIndex(a["part"].get<std::string>())});
+    ok = w_->boxes()->sculptWithStroke(sculptOpFromName(a["op"].get<std::string>()), polylineOf(a["stroke"]));
   } else if (step.action == "pose" || step.action == "align") {
     std::vector<int> sel;
     if (step.action == "align")
       for (const auto& p : a["parts"]) sel.push_back(partIndex(p.get<std::string>()));
-    w_->selectParts(sel);
+    w_->boxes()->selectParts(sel);
     w_->undoStack()->push(new AddStrokeCommand(w_->document(), strokeOf(polylineOf(a["stroke"]))));
-    ok = step.action == "pose" ? w_->poseBoxesAlongLastStroke() : w_->alignSelectedToLastStroke();
+    ok = step.action == "pose" ? w_->boxes()->poseBoxesAlongLastStroke() : w_->boxes()->alignSelectedToLastStroke();
   }
-  w_->selectParts({});
-  w_->setBoxView(before);
+  w_->boxes()->selectParts({});
+  w_->boxes()->setBoxView(before);
   return ok;
 }
 

@@ -1,14 +1,9 @@
-// The hybrid modeller side of the workbench (thesis chapter 4, Figs. 51-55):
-// primitives drawn as strokes in the sketch pane (generalized cylinders,
-// ellipsoids, boxes), connected when they touch, mirrored, transformed and
-// re-sectioned in the Hybrid dock, united into one watertight base mesh,
-// edited vertex by vertex with a smooth falloff, and detailed with a relief
-// computed from a photo by shape from shading and transferred onto a painted
-// region. Every change goes through an undo command.
+// The Hybrid workspace's controller (hybrid_controller.h).
+#include "workbench/app/hybrid_controller.h"
+
 #include <QAction>
 #include <QActionGroup>
 #include <QComboBox>
-#include <QCoreApplication>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QFileDialog>
@@ -16,13 +11,17 @@
 #include <QHeaderView>
 #include <QLabel>
 #include <QListWidget>
-#include <QMenuBar>
+#include <QMainWindow>
+#include <QMenu>
 #include <QPushButton>
+#include <QSignalBlocker>
 #include <QSpinBox>
 #include <QTabWidget>
 #include <QTableWidget>
+#include <QUndoStack>
 #include <QVBoxLayout>
 
+#include <algorithm>
 #include <cmath>
 
 #include <vtkActor.h>
@@ -36,6 +35,7 @@
 
 #include "algorithms/core/error.h"
 #include "algorithms/core/mesh_topology.h"
+#include "algorithms/core/sketch.h"
 #include "algorithms/detail/detail_transfer.h"
 #include "algorithms/primitives/primitives.h"
 #include "algorithms/sfs/shape_from_shading.h"
@@ -43,9 +43,10 @@
 #include "workbench/app/chart_view.h"
 #include "workbench/app/commands.h"
 #include "workbench/app/document.h"
-#include "workbench/app/main_window.h"
+#include "workbench/app/interaction_mode.h"
 #include "workbench/app/property_panel.h"
 #include "workbench/app/sketch_pane.h"
+#include "workbench/app/status_progress.h"
 #include "workbench/app/vtk_view_widget.h"
 #include "workbench/app/workspaces.h"
 #include "workbench/filters/image_io.h"
@@ -54,7 +55,6 @@
 namespace sb::app {
 
 namespace {
-
 
 QDoubleSpinBox* spin(double lo, double hi, double value, double step, int decimals, const QString& name) {
   auto* s = new QDoubleSpinBox;
@@ -78,7 +78,68 @@ bool isBaseMesh(const QString& name) { return name.startsWith("base mesh"); }
 
 } // namespace
 
-void MainWindow::buildHybridMenu() {
+// A primitive tool: each stroke in the sketch pane becomes a primitive of its type.
+class HybridController::PrimitiveMode : public InteractionMode {
+public:
+  PrimitiveMode(HybridController* c, QString type) : c_(c), type_(std::move(type)) {}
+  QString name() const override { return type_; }
+  const QString& type() const { return type_; }
+  SketchInput sketchInput() const override { return SketchInput::Strokes; }
+  void enter() override { c_->host_.log(QObject::tr("%1 tool: draw a stroke in the sketch pane").arg(type_), false); }
+  bool stroke(const sb::Stroke& s) override {
+    c_->addPrimitiveFromStroke(type_, sb::strokePolyline(s));
+    return true;
+  }
+
+private:
+  HybridController* c_;
+  QString type_;
+};
+
+// Edit vertices: a click on the shown mesh picks the vertex the Vertex edit actions move.
+class HybridController::VertexEditMode : public InteractionMode {
+public:
+  explicit VertexEditMode(HybridController* c) : c_(c) {}
+  QString name() const override { return QObject::tr("edit vertices"); }
+  void enter() override { c_->host_.log(QObject::tr("vertex edit: click the mesh to pick a vertex, then Hybrid > Vertex edit"), false); }
+  void surfaceClick(const Eigen::Vector3d& world) override { c_->pickEditVertex(world); }
+
+private:
+  HybridController* c_;
+};
+
+// Paint detail region: each click on the shown mesh paints a geodesic disk.
+class HybridController::PaintMode : public InteractionMode {
+public:
+  explicit PaintMode(HybridController* c) : c_(c) {}
+  QString name() const override { return QObject::tr("paint detail region"); }
+  void enter() override { c_->host_.log(QObject::tr("paint: click the mesh; the first click is the relief's centre"), false); }
+  void surfaceClick(const Eigen::Vector3d& world) override { c_->paintDetailAt(world); }
+
+private:
+  HybridController* c_;
+};
+
+HybridController::HybridController(ControllerHost host) : QObject(host.window), host_(std::move(host)) {
+  for (const char* type : {"cylinder", "ellipsoid", "box"}) primitiveModes_.push_back(std::make_unique<PrimitiveMode>(this, type));
+  vertexEditMode_ = std::make_unique<VertexEditMode>(this);
+  paintMode_ = std::make_unique<PaintMode>(this);
+  buildDock();
+  buildMenu();
+  buildSweepPanel();
+  connect(host_.doc, &Document::primitivesChanged, this, [this] { refreshPrimitives(); });
+  connect(host_.doc, &Document::meshChanged, this, [this](bool) {
+    editVertex_ = -1;
+    paintSeed_ = -1;
+    painted_.clear();
+    refreshPrimitiveMeshes();
+    refreshMarkers();
+  });
+}
+
+HybridController::~HybridController() = default; // the window turns every mode off before its controllers go
+
+void HybridController::buildDock() {
   // The dock: primitives, new-stroke radius, section editing, vertex edits, SFS and painting.
   auto* panel = new QWidget;
   auto* layout = new QVBoxLayout(panel);
@@ -128,7 +189,7 @@ void MainWindow::buildHybridMenu() {
   connect(applySection, &QPushButton::clicked, this, [this, sectionControl, su, sv, theta] {
     const auto sel = selectedPrimitives();
     if (sel.size() != 1) {
-      log(tr("Set section: select one generalized cylinder"), true);
+      host_.log(tr("Set section: select one generalized cylinder"), true);
       return;
     }
     setPrimitiveSection(sel.front(), sectionControl->value(), Eigen::Vector3d(su->value(), sv->value(), theta->value() * M_PI / 180));
@@ -159,19 +220,18 @@ void MainWindow::buildHybridMenu() {
   reliefPreview_->setMinimumHeight(140);
   reliefPreview_->setAlignment(Qt::AlignCenter);
   layout->addWidget(reliefPreview_);
-  hybridDock_ = new QDockWidget(tr("Hybrid"), this);
-  hybridDock_->setObjectName("hybridDock");
+  dock_ = new QDockWidget(tr("Hybrid"), host_.window);
+  dock_->setObjectName("hybridDock");
   panel->setObjectName("hybridPanel");
-  hybridDock_->setWidget(scrollable(panel));
-  addDockWidget(Qt::LeftDockWidgetArea, hybridDock_);
+  dock_->setWidget(scrollable(panel));
   connect(primitiveList_, &QListWidget::itemSelectionChanged, this, [this] {
     const auto sel = selectedPrimitives();
     if (sel.size() == 1) {
       const QSignalBlocker block(primLevel_);
-      primLevel_->setValue(doc_->primitives()[static_cast<std::size_t>(sel.front())].subdivisions);
+      primLevel_->setValue(host_.doc->primitives()[static_cast<std::size_t>(sel.front())].subdivisions);
     }
     refreshPrimitiveMeshes();
-    refreshBoxOverlay();
+    host_.refreshSketchOverlay();
   });
   connect(primLevel_, qOverload<int>(&QSpinBox::valueChanged), this, [this](int level) {
     for (int i : selectedPrimitives()) setPrimitiveSubdivisions(i, level);
@@ -180,29 +240,40 @@ void MainWindow::buildHybridMenu() {
     const double s = sectionScale->value();
     if (s == 1.0) return;
     for (int i : selectedPrimitives()) {
-      const auto& p = doc_->primitives()[static_cast<std::size_t>(i)];
+      const auto& p = host_.doc->primitives()[static_cast<std::size_t>(i)];
       if (p.type != "cylinder") continue;
       for (int k = 0; k < static_cast<int>(p.sections.size()); ++k) {
-        const Eigen::Vector3d v = doc_->primitives()[static_cast<std::size_t>(i)].sections[static_cast<std::size_t>(k)];
+        const Eigen::Vector3d v = host_.doc->primitives()[static_cast<std::size_t>(i)].sections[static_cast<std::size_t>(k)];
         setPrimitiveSection(i, k, Eigen::Vector3d(v.x() * s, v.y() * s, v.z()));
       }
     }
     const QSignalBlocker block(sectionScale);
     sectionScale->setValue(1.0);
   });
+}
 
-  QMenu* hybrid = menuBar()->addMenu(tr("&Hybrid"));
+void HybridController::buildMenu() {
+  QMenu* hybrid = menu_ = new QMenu(tr("&Hybrid"), host_.window);
   QMenu* tools = hybrid->addMenu(tr("Primitive tool"));
-  primitiveActions_ = new QActionGroup(this);
-  for (const auto& [label, type] : std::vector<std::pair<QString, QString>>{
-           {tr("None (strokes are sketch strokes)"), ""}, {tr("Generalized cylinder"), "cylinder"}, {tr("Ellipsoid"), "ellipsoid"}, {tr("Box"), "box"}}) {
-    QAction* a = tools->addAction(label);
-    a->setCheckable(true);
-    a->setChecked(type.isEmpty());
-    a->setData(type);
-    primitiveActions_->addAction(a);
-    connect(a, &QAction::triggered, this, [this, t = type] { setPrimitiveTool(t); });
+  noPrimitiveTool_ = tools->addAction(tr("None (strokes are sketch strokes)"));
+  noPrimitiveTool_->setCheckable(true);
+  noPrimitiveTool_->setChecked(true);
+  connect(noPrimitiveTool_, &QAction::triggered, this, [this] {
+    setPrimitiveTool(QString());
+    const QSignalBlocker block(noPrimitiveTool_);
+    noPrimitiveTool_->setChecked(true);
+  });
+  const QString labels[] = {tr("Generalized cylinder"), tr("Ellipsoid"), tr("Box")};
+  for (std::size_t i = 0; i < primitiveModes_.size(); ++i) {
+    QAction* a = tools->addAction(labels[i]);
+    a->setData(primitiveModes_[i]->type());
+    host_.modes->bind(a, primitiveModes_[i].get());
   }
+  // "None" is checked while no primitive tool is on.
+  connect(host_.modes, &ModeSwitch::changed, this, [this] {
+    const QSignalBlocker block(noPrimitiveTool_);
+    noPrimitiveTool_->setChecked(primitiveTool().isEmpty());
+  });
   hybrid->addAction(tr("Mirror selected primitives"), this, [this] { mirrorSelectedPrimitives(); });
   hybrid->addAction(tr("Delete selected primitives"), this, [this] { deleteSelectedPrimitives(); });
   QMenu* transform = hybrid->addMenu(tr("Transform selected"));
@@ -217,14 +288,12 @@ void MainWindow::buildHybridMenu() {
   transform->addAction(tr("Rotate 15 degrees"), this, [this] { transformSelectedPrimitives(Eigen::Vector3d::Zero(), 1.0, 15); });
   hybrid->addAction(tr("Build base mesh (union)"), this, [this] { buildBaseMesh(); });
   hybrid->addSeparator();
-  vertexEditMode_ = hybrid->addAction(tr("Edit vertices (click the mesh)"));
-  vertexEditMode_->setCheckable(true);
-  connect(vertexEditMode_, &QAction::toggled, this, [this](bool on) { setVertexEditMode(on); });
+  host_.modes->bind(hybrid->addAction(tr("Edit vertices (click the mesh)")), vertexEditMode_.get());
   QMenu* edits = hybrid->addMenu(tr("Vertex edit"));
   const auto normalEdit = [this](double sign) {
     guarded(tr("Edit vertices"), [&] {
       if (editVertex_ < 0) throw sb::Error(sb::ErrorCode::InvalidArgument, "pick a vertex first (Hybrid > Edit vertices, then click the mesh)");
-      const sb::TriMesh m = doc_->displayedTriMesh();
+      const sb::TriMesh m = host_.doc->displayedTriMesh();
       const Eigen::Vector3d n = sb::vertexNormals(m).row(editVertex_).transpose();
       sb::FalloffTransform t;
       t.translation = sign * 0.25 * falloffRadius_->value() * n;
@@ -250,16 +319,16 @@ void MainWindow::buildHybridMenu() {
   });
   hybrid->addSeparator();
   hybrid->addAction(tr("Open photo for relief..."), this, [this] {
-    const QString path = QFileDialog::getOpenFileName(this, tr("Photo for the relief"), QString(), tr("Images (*.png *.jpg *.jpeg *.tif *.tiff *.pgm *.bmp *.gif)"));
+    const QString path = QFileDialog::getOpenFileName(host_.window, tr("Photo for the relief"), QString(), tr("Images (*.png *.jpg *.jpeg *.tif *.tiff *.pgm *.bmp *.gif)"));
     if (!path.isEmpty() && openReliefPhoto(path)) computeRelief();
   });
   hybrid->addAction(tr("Compute relief"), this, [this] { computeRelief(); });
-  paintMode_ = hybrid->addAction(tr("Paint detail region (click the mesh)"));
-  paintMode_->setCheckable(true);
-  connect(paintMode_, &QAction::toggled, this, [this](bool on) { setPaintMode(on); });
+  host_.modes->bind(hybrid->addAction(tr("Paint detail region (click the mesh)")), paintMode_.get());
   hybrid->addAction(tr("Clear painted region"), this, [this] { clearPaint(); });
   hybrid->addAction(tr("Transfer detail"), this, [this] { transferDetail(); });
+}
 
+void HybridController::buildSweepPanel() {
   // The SFS parameter sweeps panel, beside the other evaluation panels.
   auto* sweep = new QWidget;
   auto* sl = new QVBoxLayout(sweep);
@@ -281,42 +350,33 @@ void MainWindow::buildHybridMenu() {
   sweepTable_->setObjectName("sweepTable");
   sweepTable_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
   sl->addWidget(sweepTable_, 2);
-  evaluation_->addTab(sweep, tr("SFS parameter sweeps"));
+  host_.evaluation->addTab(sweep, tr("SFS parameter sweeps"));
   connect(run, &QPushButton::clicked, this, [this] { runSfsSweep(sweepChoice_->currentText()); });
-
-  connect(doc_, &Document::primitivesChanged, this, [this] { refreshPrimitives(); });
-  connect(doc_, &Document::meshChanged, this, [this](bool) {
-    editVertex_ = -1;
-    paintSeed_ = -1;
-    painted_.clear();
-    refreshPrimitiveMeshes();
-    refreshHybridMarkers();
-  });
-  connect(view_, &VtkViewWidget::surfaceClicked, this, [this](double x, double y, double z) {
-    if (paintMode_->isChecked()) paintDetailAt(Eigen::Vector3d(x, y, z));
-    else if (vertexEditMode_->isChecked()) pickEditVertex(Eigen::Vector3d(x, y, z));
-  });
 }
 
-void MainWindow::setPrimitiveTool(const QString& type) {
-  primitiveTool_ = type;
-  for (QAction* a : primitiveActions_->actions()) a->setChecked(a->data().toString() == type);
-  if (!type.isEmpty()) {
-    if (boxMode_ && boxMode_->isChecked()) boxMode_->setChecked(false);
-    if (boxStrokeMode_ && boxStrokeMode_->isChecked()) boxStrokeMode_->setChecked(false);
-    setSculptTool(std::nullopt);
-    sketch_->setTool(SketchPane::Tool::Draw);
-    log(tr("%1 tool: draw a stroke in the sketch pane").arg(type));
+void HybridController::setPrimitiveTool(const QString& type) {
+  if (type.isEmpty()) {
+    for (const auto& m : primitiveModes_) host_.modes->release(m.get());
+    return;
   }
+  for (const auto& m : primitiveModes_)
+    if (m->type() == type) return host_.modes->set(m.get());
+  host_.log(tr("no primitive tool '%1' (cylinder, ellipsoid or box)").arg(type), true);
 }
 
-bool MainWindow::addPrimitiveFromStroke(const QString& type, const sb::Polyline2& strokePx) {
+QString HybridController::primitiveTool() const {
+  for (const auto& m : primitiveModes_)
+    if (host_.modes->isOn(m.get())) return m->type();
+  return {};
+}
+
+bool HybridController::addPrimitiveFromStroke(const QString& type, const sb::Polyline2& strokePx) {
   return guarded(tr("Add %1").arg(type), [&] {
     std::vector<int> joined;
-    const sb::ProjectPrimitive p = sb::drawnPrimitive(type.toStdString(), strokePx, primRadius_->value(), primLevel_->value(), doc_->primitives(), &joined);
-    std::vector<sb::ProjectPrimitive> all = doc_->primitives();
+    const sb::ProjectPrimitive p = sb::drawnPrimitive(type.toStdString(), strokePx, primRadius_->value(), primLevel_->value(), host_.doc->primitives(), &joined);
+    std::vector<sb::ProjectPrimitive> all = host_.doc->primitives();
     all.push_back(p);
-    undo_->push(new SetPrimitivesCommand(doc_, all, tr("Add %1").arg(type)));
+    host_.undo->push(new SetPrimitivesCommand(host_.doc, all, tr("Add %1").arg(type)));
     QStringList to;
     for (int j : joined) to << QString::number(j);
     log(joined.empty() ? tr("added %1 %2").arg(type).arg(all.size() - 1)
@@ -324,51 +384,51 @@ bool MainWindow::addPrimitiveFromStroke(const QString& type, const sb::Polyline2
   });
 }
 
-std::vector<int> MainWindow::selectedPrimitives() const {
+std::vector<int> HybridController::selectedPrimitives() const {
   std::vector<int> out;
   for (int i = 0; i < primitiveList_->count(); ++i)
     if (primitiveList_->item(i)->isSelected()) out.push_back(i);
   return out;
 }
 
-void MainWindow::selectPrimitives(const std::vector<int>& primitives) {
+void HybridController::selectPrimitives(const std::vector<int>& primitives) {
   const QSignalBlocker block(primitiveList_);
   for (int i = 0; i < primitiveList_->count(); ++i)
     primitiveList_->item(i)->setSelected(std::find(primitives.begin(), primitives.end(), i) != primitives.end());
   refreshPrimitiveMeshes();
-  refreshBoxOverlay();
+  host_.refreshSketchOverlay();
 }
 
-bool MainWindow::mirrorSelectedPrimitives() {
+bool HybridController::mirrorSelectedPrimitives() {
   return guarded(tr("Mirror primitives"), [&] {
     const auto sel = selectedPrimitives();
     if (sel.empty()) throw sb::Error(sb::ErrorCode::InvalidArgument, "select the primitives to mirror");
-    const auto& prims = doc_->primitives();
+    const auto& prims = host_.doc->primitives();
     const int plane = sb::mirrorPlanePrimitive(prims, sel);
     const double x = sb::primitiveCentre(prims[static_cast<std::size_t>(plane)]).x();
     std::vector<sb::ProjectPrimitive> all = prims;
     for (int i : sel) all.push_back(sb::mirrorPrimitive(prims[static_cast<std::size_t>(i)], x));
-    undo_->push(new SetPrimitivesCommand(doc_, all, tr("Mirror %1 primitives").arg(sel.size())));
+    host_.undo->push(new SetPrimitivesCommand(host_.doc, all, tr("Mirror %1 primitives").arg(sel.size())));
     log(tr("mirrored %1 primitives across x = %2 (the symmetry plane of primitive %3)").arg(sel.size()).arg(x).arg(plane));
   });
 }
 
-bool MainWindow::deleteSelectedPrimitives() {
+bool HybridController::deleteSelectedPrimitives() {
   return guarded(tr("Delete primitives"), [&] {
     const auto sel = selectedPrimitives();
     if (sel.empty()) throw sb::Error(sb::ErrorCode::InvalidArgument, "select the primitives to delete");
     std::vector<sb::ProjectPrimitive> kept;
-    for (int i = 0; i < static_cast<int>(doc_->primitives().size()); ++i)
-      if (std::find(sel.begin(), sel.end(), i) == sel.end()) kept.push_back(doc_->primitives()[static_cast<std::size_t>(i)]);
-    undo_->push(new SetPrimitivesCommand(doc_, kept, tr("Delete %1 primitives").arg(sel.size())));
+    for (int i = 0; i < static_cast<int>(host_.doc->primitives().size()); ++i)
+      if (std::find(sel.begin(), sel.end(), i) == sel.end()) kept.push_back(host_.doc->primitives()[static_cast<std::size_t>(i)]);
+    host_.undo->push(new SetPrimitivesCommand(host_.doc, kept, tr("Delete %1 primitives").arg(sel.size())));
   });
 }
 
-bool MainWindow::transformSelectedPrimitives(const Eigen::Vector3d& translation, double scale, double angleDeg) {
+bool HybridController::transformSelectedPrimitives(const Eigen::Vector3d& translation, double scale, double angleDeg) {
   return guarded(tr("Transform primitives"), [&] {
     const auto sel = selectedPrimitives();
     if (sel.empty()) throw sb::Error(sb::ErrorCode::InvalidArgument, "select the primitives to transform");
-    std::vector<sb::ProjectPrimitive> all = doc_->primitives();
+    std::vector<sb::ProjectPrimitive> all = host_.doc->primitives();
     for (int i : sel) {
       sb::ProjectPrimitive& p = all[static_cast<std::size_t>(i)];
       if (angleDeg != 0) sb::rotatePrimitive(p, Eigen::AngleAxisd(angleDeg * M_PI / 180, Eigen::Vector3d::UnitZ()).toRotationMatrix());
@@ -376,92 +436,88 @@ bool MainWindow::transformSelectedPrimitives(const Eigen::Vector3d& translation,
       sb::translatePrimitive(p, translation);
       (void)sb::primitiveMesh(p);
     }
-    undo_->push(new SetPrimitivesCommand(doc_, all, tr("Transform %1 primitives").arg(sel.size())));
+    host_.undo->push(new SetPrimitivesCommand(host_.doc, all, tr("Transform %1 primitives").arg(sel.size())));
     selectPrimitives(sel);
   });
 }
 
-bool MainWindow::setPrimitiveSection(int primitive, int control, const Eigen::Vector3d& s) {
+bool HybridController::setPrimitiveSection(int primitive, int control, const Eigen::Vector3d& s) {
   return guarded(tr("Set section"), [&] {
-    std::vector<sb::ProjectPrimitive> all = doc_->primitives();
+    std::vector<sb::ProjectPrimitive> all = host_.doc->primitives();
     if (primitive < 0 || primitive >= static_cast<int>(all.size())) throw sb::Error(sb::ErrorCode::InvalidArgument, "no such primitive");
     sb::setPrimitiveSection(all[static_cast<std::size_t>(primitive)], control, s);
     const auto sel = selectedPrimitives();
-    undo_->push(new SetPrimitivesCommand(doc_, all, tr("Section of primitive %1").arg(primitive)));
+    host_.undo->push(new SetPrimitivesCommand(host_.doc, all, tr("Section of primitive %1").arg(primitive)));
     selectPrimitives(sel);
   });
 }
 
-bool MainWindow::setPrimitiveSubdivisions(int primitive, int level) {
+bool HybridController::setPrimitiveSubdivisions(int primitive, int level) {
   return guarded(tr("Set subdivision level"), [&] {
-    std::vector<sb::ProjectPrimitive> all = doc_->primitives();
+    std::vector<sb::ProjectPrimitive> all = host_.doc->primitives();
     if (primitive < 0 || primitive >= static_cast<int>(all.size())) throw sb::Error(sb::ErrorCode::InvalidArgument, "no such primitive");
     all[static_cast<std::size_t>(primitive)].subdivisions = level;
     (void)sb::primitiveMesh(all[static_cast<std::size_t>(primitive)]);
     const auto sel = selectedPrimitives();
-    undo_->push(new SetPrimitivesCommand(doc_, all, tr("Subdivision level %1").arg(level)));
+    host_.undo->push(new SetPrimitivesCommand(host_.doc, all, tr("Subdivision level %1").arg(level)));
     selectPrimitives(sel);
   });
 }
 
-bool MainWindow::buildBaseMesh() {
+bool HybridController::buildBaseMesh() {
   return guarded(tr("Build base mesh"), [&] {
-    const sb::BaseMeshResult b = sb::baseMesh(doc_->primitives());
-    undo_->push(new ReplaceMeshCommand(doc_, b.mesh, "base mesh", QString(), true, tr("Build base mesh")));
-    vtkCamera* cam = view_->renderer()->GetActiveCamera(); // the front view the primitives were drawn in
+    const sb::BaseMeshResult b = sb::baseMesh(host_.doc->primitives());
+    host_.undo->push(new ReplaceMeshCommand(host_.doc, b.mesh, "base mesh", QString(), true, tr("Build base mesh")));
+    vtkCamera* cam = host_.view->renderer()->GetActiveCamera(); // the front view the primitives were drawn in
     cam->SetPosition(0, 0, 1);
     cam->SetFocalPoint(0, 0, 0);
     cam->SetViewUp(0, 1, 0);
-    view_->renderer()->ResetCamera();
-    view_->update();
+    host_.view->renderer()->ResetCamera();
+    host_.view->update();
     log(tr("base mesh: the union of %1 primitives, %2 triangles, in %3 ms%4")
-            .arg(doc_->primitives().size()).arg(b.mesh.faceCount()).arg(b.ms, 0, 'f', 1)
+            .arg(host_.doc->primitives().size()).arg(b.mesh.faceCount()).arg(b.ms, 0, 'f', 1)
             .arg(b.perturbed ? tr(" (%1 unions retried with a 1e-5 rad turn)").arg(b.perturbed) : QString()));
   });
 }
 
-int MainWindow::nearestShownVertex(const Eigen::Vector3d& world) const {
-  const sb::TriMesh& m = doc_->sourceMesh();
+int HybridController::nearestShownVertex(const Eigen::Vector3d& world) const {
+  const sb::TriMesh& m = host_.doc->sourceMesh();
   if (m.vertexCount() == 0) return -1;
   int best = 0;
   (m.V.rowwise() - world.transpose()).rowwise().squaredNorm().minCoeff(&best);
   return best;
 }
 
-void MainWindow::setVertexEditMode(bool on) {
-  if (vertexEditMode_->isChecked() != on) {
-    vertexEditMode_->setChecked(on); // toggled() comes back here
-    return;
-  }
-  if (on && paintMode_->isChecked()) paintMode_->setChecked(false);
-  if (on) log(tr("vertex edit: click the mesh to pick a vertex, then Hybrid > Vertex edit"));
+void HybridController::setVertexEditMode(bool on) {
+  if (on) host_.modes->set(vertexEditMode_.get());
+  else host_.modes->release(vertexEditMode_.get());
 }
 
-bool MainWindow::pickEditVertex(const Eigen::Vector3d& world) {
+bool HybridController::pickEditVertex(const Eigen::Vector3d& world) {
   return guarded(tr("Pick vertex"), [&] {
-    if (!doc_->hasMesh()) throw sb::Error(sb::ErrorCode::InvalidMesh, "there is no mesh to edit");
+    if (!host_.doc->hasMesh()) throw sb::Error(sb::ErrorCode::InvalidMesh, "there is no mesh to edit");
     editVertex_ = nearestShownVertex(world);
-    refreshHybridMarkers();
+    refreshMarkers();
     log(tr("vertex %1 picked").arg(editVertex_));
   });
 }
 
-bool MainWindow::editVertices(const sb::FalloffTransform& transform) {
+bool HybridController::editVertices(const sb::FalloffTransform& transform) {
   return guarded(tr("Edit vertices"), [&] {
-    if (!doc_->hasMesh()) throw sb::Error(sb::ErrorCode::InvalidMesh, "there is no mesh to edit");
+    if (!host_.doc->hasMesh()) throw sb::Error(sb::ErrorCode::InvalidMesh, "there is no mesh to edit");
     if (editVertex_ < 0) throw sb::Error(sb::ErrorCode::InvalidArgument, "pick a vertex first (Hybrid > Edit vertices, then click the mesh)");
     const int vertex = editVertex_;
     std::vector<double> w;
-    const sb::TriMesh out = sb::falloffEdit(doc_->sourceMesh(), vertex, falloffRadius_->value(), transform, &w);
+    const sb::TriMesh out = sb::falloffEdit(host_.doc->sourceMesh(), vertex, falloffRadius_->value(), transform, &w);
     const long moved = std::count_if(w.begin(), w.end(), [](double x) { return x > 0; });
-    undo_->push(new ReplaceMeshCommand(doc_, out, doc_->meshName(), doc_->meshPath(), false, tr("Edit vertices")));
+    host_.undo->push(new ReplaceMeshCommand(host_.doc, out, host_.doc->meshName(), host_.doc->meshPath(), false, tr("Edit vertices")));
     editVertex_ = vertex; // the mesh keeps its vertices: keep editing the same one
-    refreshHybridMarkers();
+    refreshMarkers();
     log(tr("moved %1 vertices around vertex %2").arg(moved).arg(vertex));
   });
 }
 
-bool MainWindow::openReliefPhoto(const QString& path) {
+bool HybridController::openReliefPhoto(const QString& path) {
   return guarded(tr("Open photo %1").arg(path), [&] {
     const cv::Mat img = sb::readImage(path.toStdString(), sb::ImageReadMode::Gray8);
     if (cv::countNonZero(img) == 0) throw sb::Error(sb::ErrorCode::InvalidArgument, path.toStdString() + ": the photo is black (no object pixels)");
@@ -470,7 +526,7 @@ bool MainWindow::openReliefPhoto(const QString& path) {
   });
 }
 
-bool MainWindow::setReliefPhoto(const cv::Mat& gray8, const QString& label) {
+bool HybridController::setReliefPhoto(const cv::Mat& gray8, const QString& label) {
   return guarded(tr("Open photo %1").arg(label), [&] {
     if (gray8.empty() || gray8.type() != CV_8U) throw sb::Error(sb::ErrorCode::InvalidArgument, label.toStdString() + ": an 8-bit grey photo is needed");
     if (cv::countNonZero(gray8) == 0) throw sb::Error(sb::ErrorCode::InvalidArgument, label.toStdString() + ": the photo is black (no object pixels)");
@@ -479,28 +535,28 @@ bool MainWindow::setReliefPhoto(const cv::Mat& gray8, const QString& label) {
   });
 }
 
-void MainWindow::setPrimitiveToolSettings(double radiusPx, int level) {
+void HybridController::setPrimitiveToolSettings(double radiusPx, int level) {
   primRadius_->setValue(radiusPx);
   const QSignalBlocker block(primLevel_); // the level of new primitives, not of the selected ones
   primLevel_->setValue(level);
 }
 
-void MainWindow::setPaintRadius(double radius) { paintRadius_->setValue(radius); }
+void HybridController::setPaintRadius(double radius) { paintRadius_->setValue(radius); }
 
-void MainWindow::setReliefHeightScale(double scale) { reliefScale_->setValue(scale); }
+void HybridController::setReliefHeightScale(double scale) { reliefScale_->setValue(scale); }
 
-void MainWindow::setSfsOptions(const sb::ShapeFromShadingOptions& options) {
+void HybridController::setSfsOptions(const sb::ShapeFromShadingOptions& options) {
   sfsOptions_ = options;
   sfsPanel_->refresh();
 }
 
-bool MainWindow::computeRelief() {
+bool HybridController::computeRelief() {
   return guarded(tr("Compute relief"), [&] {
     if (photo_.empty()) throw sb::Error(sb::ErrorCode::InvalidArgument, "open a photo first (Hybrid > Open photo for relief)");
     cv::Mat image;
     photo_.convertTo(image, CV_64F, 1.0 / 255);
     const cv::Mat mask = photo_ > 0;
-    const StatusProgress::Task task = progress_->begin(tr("Computing the relief"));
+    const StatusProgress::Task task = host_.progress->begin(tr("Computing the relief"));
     const sb::SfsResult r = sb::shapeFromShading(image, mask, sfsOptions_, task.progress());
     relief_ = sb::reliefMesh(r.height, mask, reliefScale_->value());
     const cv::Mat g = sb::heightPreview(r.height, mask);
@@ -512,67 +568,63 @@ bool MainWindow::computeRelief() {
   });
 }
 
-void MainWindow::setPaintMode(bool on) {
-  if (paintMode_->isChecked() != on) {
-    paintMode_->setChecked(on); // toggled() comes back here
-    return;
-  }
-  if (on && vertexEditMode_->isChecked()) vertexEditMode_->setChecked(false);
-  if (on) log(tr("paint: click the mesh; the first click is the relief's centre"));
+void HybridController::setPaintMode(bool on) {
+  if (on) host_.modes->set(paintMode_.get());
+  else host_.modes->release(paintMode_.get());
 }
 
-bool MainWindow::paintDetailAt(const Eigen::Vector3d& world) {
+bool HybridController::paintDetailAt(const Eigen::Vector3d& world) {
   return guarded(tr("Paint region"), [&] {
-    if (!doc_->hasMesh()) throw sb::Error(sb::ErrorCode::InvalidMesh, "there is no mesh to paint");
-    const sb::TriMesh& m = doc_->sourceMesh();
+    if (!host_.doc->hasMesh()) throw sb::Error(sb::ErrorCode::InvalidMesh, "there is no mesh to paint");
+    const sb::TriMesh& m = host_.doc->sourceMesh();
     const int v = nearestShownVertex(world);
     if (static_cast<int>(painted_.size()) != m.vertexCount()) painted_.assign(m.vertexCount(), 0);
     if (paintSeed_ < 0) paintSeed_ = v;
     for (int u : sb::geodesicRegion(m, {v}, paintRadius_->value())) painted_[u] = 1;
-    refreshHybridMarkers();
+    refreshMarkers();
     log(tr("painted %1 vertices (centre: vertex %2)").arg(paintedVertexCount()).arg(paintSeed_));
   });
 }
 
-void MainWindow::clearPaint() {
+void HybridController::clearPaint() {
   painted_.clear();
   paintSeed_ = -1;
-  refreshHybridMarkers();
+  refreshMarkers();
 }
 
-int MainWindow::paintedVertexCount() const { return static_cast<int>(std::count(painted_.begin(), painted_.end(), 1)); }
+int HybridController::paintedVertexCount() const { return static_cast<int>(std::count(painted_.begin(), painted_.end(), 1)); }
 
-bool MainWindow::transferDetail(double radius) {
+bool HybridController::transferDetail(double radius) {
   return guarded(tr("Transfer detail"), [&] {
     if (relief_.empty()) throw sb::Error(sb::ErrorCode::InvalidArgument, "compute a relief first (Hybrid > Open photo for relief)");
     if (paintSeed_ < 0 || paintedVertexCount() == 0) throw sb::Error(sb::ErrorCode::InvalidArgument, "paint the region first (Hybrid > Paint detail region)");
-    const sb::TriMesh& m = doc_->sourceMesh();
+    const sb::TriMesh& m = host_.doc->sourceMesh();
     sb::DetailParams p;
     p.seed = paintSeed_;
     p.painted = painted_;
     // The region's radius: the farthest painted vertex from the centre along the mesh (or the caller's).
     p.radius = radius > 0 ? radius : sb::paintedRegionRadius(m, paintSeed_, painted_);
     // The photo upright as the view shows the region: its columns along the view's horizontal.
-    vtkCamera* cam = view_->renderer()->GetActiveCamera();
+    vtkCamera* cam = host_.view->renderer()->GetActiveCamera();
     double dir[3], up[3];
     cam->GetDirectionOfProjection(dir);
     cam->GetViewUp(up);
     p.tangent = Eigen::Vector3d(dir[0], dir[1], dir[2]).cross(Eigen::Vector3d(up[0], up[1], up[2]));
     const sb::DetailResult out = sb::transferDetail(m, relief_, p);
-    const QString name = isBaseMesh(doc_->meshName()) && !doc_->meshName().endsWith("(detailed)") ? doc_->meshName() + " (detailed)" : doc_->meshName();
-    undo_->push(new ReplaceMeshCommand(doc_, out.mesh, name, QString(), false, tr("Transfer detail")));
+    const QString name = isBaseMesh(host_.doc->meshName()) && !host_.doc->meshName().endsWith("(detailed)") ? host_.doc->meshName() + " (detailed)" : host_.doc->meshName();
+    host_.undo->push(new ReplaceMeshCommand(host_.doc, out.mesh, name, QString(), false, tr("Transfer detail")));
     log(tr("detail: %1 vertices added by refinement, %2 displaced (max %3), %4 ms")
             .arg(out.addedVertices).arg(out.displaced).arg(out.maxDisplacement, 0, 'g', 4)
             .arg(out.msRefine + out.msMap + out.msDisplace, 0, 'f', 1));
   });
 }
 
-bool MainWindow::runSfsSweep(const QString& sweep) {
+bool HybridController::runSfsSweep(const QString& sweep) {
   return guarded(tr("SFS sweep"), [&] {
     const QStringList known = {"mu", "iterations", "omega", "light", "noise"};
     if (!known.contains(sweep))
       throw sb::Error(sb::ErrorCode::InvalidArgument, "unknown sweep '" + sweep.toStdString() + "' (mu, iterations, omega, light, noise)");
-    const StatusProgress::Task task = progress_->begin(tr("Running the SFS sweeps"));
+    const StatusProgress::Task task = host_.progress->begin(tr("Running the SFS sweeps"));
     sb::ReportContext ctx;
     ctx.quick = true;
     ctx.command = "workbench: SFS parameter sweeps";
@@ -583,14 +635,13 @@ bool MainWindow::runSfsSweep(const QString& sweep) {
       if (c.file == file) sweepChart_->setChart(c.spec);
     for (const auto& t : r.tables)
       if (t.name == table) fillResultsTable(sweepTable_, t);
-    showEvaluationPanel(sweepChart_);
+    host_.showEvaluationPanel(sweepChart_);
     log(tr("SFS sweep of %1 done").arg(sweep));
   });
 }
 
-void MainWindow::appendPrimitiveOverlay(std::vector<sb::Polyline2>& lines) const {
-  if (!primitiveList_) return;
-  for (const auto& p : doc_->primitives()) {
+void HybridController::appendOverlay(std::vector<sb::Polyline2>& lines) const {
+  for (const auto& p : host_.doc->primitives()) {
     try {
       lines.push_back(sb::primitiveOutlinePx(p));
       if (p.type == "cylinder") { // the spine's control polygon
@@ -604,27 +655,27 @@ void MainWindow::appendPrimitiveOverlay(std::vector<sb::Polyline2>& lines) const
   }
 }
 
-void MainWindow::refreshPrimitiveList() {
+void HybridController::refreshPrimitiveList() {
   const auto sel = selectedPrimitives();
   const QSignalBlocker block(primitiveList_);
   primitiveList_->clear();
-  for (int i = 0; i < static_cast<int>(doc_->primitives().size()); ++i) {
-    primitiveList_->addItem(primitiveLabel(doc_->primitives()[static_cast<std::size_t>(i)], i));
+  for (int i = 0; i < static_cast<int>(host_.doc->primitives().size()); ++i) {
+    primitiveList_->addItem(primitiveLabel(host_.doc->primitives()[static_cast<std::size_t>(i)], i));
     if (std::find(sel.begin(), sel.end(), i) != sel.end()) primitiveList_->item(i)->setSelected(true);
   }
 }
 
-void MainWindow::refreshPrimitiveMeshes() {
-  if (!primitiveActor_) primitiveActor_ = addSceneActor(0.62, 0.80, 0.62);
-  if (!selectedPrimitiveActor_) selectedPrimitiveActor_ = addSceneActor(0.98, 0.62, 0.25);
+void HybridController::refreshPrimitiveMeshes() {
+  if (!primitiveActor_) primitiveActor_ = host_.addSceneActor(0.62, 0.80, 0.62);
+  if (!selectedPrimitiveActor_) selectedPrimitiveActor_ = host_.addSceneActor(0.98, 0.62, 0.25);
   // The primitives stand in for the shown mesh until it is their base mesh.
-  const bool show = !doc_->primitives().empty() && !isBaseMesh(doc_->meshName());
+  const bool show = !host_.doc->primitives().empty() && !isBaseMesh(host_.doc->meshName());
   std::vector<sb::TriMesh> plain, selected;
   if (show) {
     const auto sel = selectedPrimitives();
-    for (int i = 0; i < static_cast<int>(doc_->primitives().size()); ++i) {
+    for (int i = 0; i < static_cast<int>(host_.doc->primitives().size()); ++i) {
       try {
-        (std::find(sel.begin(), sel.end(), i) != sel.end() ? selected : plain).push_back(sb::primitiveMesh(doc_->primitives()[static_cast<std::size_t>(i)]));
+        (std::find(sel.begin(), sel.end(), i) != sel.end() ? selected : plain).push_back(sb::primitiveMesh(host_.doc->primitives()[static_cast<std::size_t>(i)]));
       } catch (const sb::Error&) {
         // not buildable: left out of the view
       }
@@ -634,13 +685,13 @@ void MainWindow::refreshPrimitiveMeshes() {
   vtkPolyDataMapper::SafeDownCast(selectedPrimitiveActor_->GetMapper())->SetInputData(sb::toPolyData(concatenateMeshes(selected)));
   primitiveActor_->SetVisibility(!plain.empty());
   selectedPrimitiveActor_->SetVisibility(!selected.empty());
-  if (show) actor_->VisibilityOff();
-  else actor_->SetVisibility(doc_->hasMesh());
-  view_->renderer()->ResetCameraClippingRange();
-  view_->update();
+  if (show) host_.meshActor->VisibilityOff();
+  else host_.meshActor->SetVisibility(host_.doc->hasMesh());
+  host_.view->renderer()->ResetCameraClippingRange();
+  host_.view->update();
 }
 
-void MainWindow::refreshHybridMarkers() {
+void HybridController::refreshMarkers() {
   if (!markerActor_) {
     markerActor_ = vtkSmartPointer<vtkActor>::New();
     vtkNew<vtkPolyDataMapper> m;
@@ -649,9 +700,9 @@ void MainWindow::refreshHybridMarkers() {
     markerActor_->GetProperty()->SetPointSize(5);
     markerActor_->GetProperty()->SetColor(0.85, 0.2, 0.6);
     markerActor_->GetProperty()->LightingOff();
-    view_->renderer()->AddActor(markerActor_);
+    host_.view->renderer()->AddActor(markerActor_);
   }
-  const sb::TriMesh& m = doc_->sourceMesh();
+  const sb::TriMesh& m = host_.doc->sourceMesh();
   std::vector<int> ids;
   for (int v = 0; v < static_cast<int>(painted_.size()) && v < m.vertexCount(); ++v)
     if (painted_[v]) ids.push_back(v);
@@ -665,22 +716,22 @@ void MainWindow::refreshHybridMarkers() {
   pd->SetVerts(verts);
   vtkPolyDataMapper::SafeDownCast(markerActor_->GetMapper())->SetInputData(pd);
   markerActor_->SetVisibility(!ids.empty());
-  view_->update();
+  host_.view->update();
 }
 
-void MainWindow::refreshPrimitives() {
+void HybridController::refreshPrimitives() {
   refreshPrimitiveList();
   refreshPrimitiveMeshes();
-  refreshBoxOverlay();
-  if (!doc_->primitives().empty() && !primitivesFramed_) { // frame the scene on the first primitive
+  host_.refreshSketchOverlay();
+  if (!host_.doc->primitives().empty() && !primitivesFramed_) { // frame the scene on the first primitive
     primitivesFramed_ = true;
-    vtkCamera* cam = view_->renderer()->GetActiveCamera();
+    vtkCamera* cam = host_.view->renderer()->GetActiveCamera();
     cam->SetPosition(0, 0, 1);
     cam->SetFocalPoint(0, 0, 0);
     cam->SetViewUp(0, 1, 0);
-    view_->renderer()->ResetCamera();
+    host_.view->renderer()->ResetCamera();
   }
-  if (doc_->primitives().empty()) primitivesFramed_ = false;
+  if (host_.doc->primitives().empty()) primitivesFramed_ = false;
 }
 
 } // namespace sb::app

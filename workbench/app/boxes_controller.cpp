@@ -1,21 +1,21 @@
-// The Sketch-to-Box side of the workbench (thesis chapter 5, the two-pane
-// workflow of Fig. 65): boxes sketched by their corners in an orthographic
-// sketch view (front, side or top) over the reference image, joined
-// automatically, posed along a line of action or aligned to a spline, refined
-// into muscles retrieved from the database and sculpted with strokes.
-// Every change is one SetBoxesCommand, so undo/redo covers all of it.
+// The Boxes workspace's controller (boxes_controller.h).
+#include "workbench/app/boxes_controller.h"
+
 #include <QAction>
 #include <QActionGroup>
 #include <QDockWidget>
-#include <QVBoxLayout>
-#include <QLabel>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QInputDialog>
+#include <QLabel>
 #include <QListWidget>
-#include <QMenuBar>
+#include <QMainWindow>
+#include <QMenu>
 #include <QSignalBlocker>
+#include <QUndoStack>
+#include <QVBoxLayout>
 
+#include <algorithm>
 #include <cmath>
 
 #include <vtkActor.h>
@@ -27,16 +27,15 @@
 
 #include "algorithms/boxes/box_strokes.h"
 #include "algorithms/core/error.h"
+#include "algorithms/core/sketch.h"
 #include "algorithms/core/timer.h"
-#include "datasets/dataset_paths.h"
-#include "datasets/makehuman.h"
 #include "datasets/muscles.h"
 #include "workbench/app/commands.h"
 #include "workbench/app/document.h"
-#include "workbench/app/main_window.h"
-#include "workbench/app/workspaces.h"
+#include "workbench/app/interaction_mode.h"
 #include "workbench/app/sketch_pane.h"
 #include "workbench/app/vtk_view_widget.h"
+#include "workbench/app/workspaces.h"
 #include "workbench/filters/mesh_io.h"
 #include "workbench/filters/vtk_camera.h"
 #include "workbench/filters/vtk_conversions.h"
@@ -62,17 +61,110 @@ const std::vector<sb::MuscleEntry>& muscleDb() { return sb::defaultMuscleDatabas
 
 } // namespace
 
-void MainWindow::buildBoxMenu() {
+// Draw box by corners: clicks in the sketch pane are the box's corners.
+class BoxesController::CornerMode : public InteractionMode {
+public:
+  explicit CornerMode(BoxesController* c) : c_(c) {}
+  QString name() const override { return QObject::tr("draw box by corners"); }
+  SketchInput sketchInput() const override { return SketchInput::Clicks; }
+  void enter() override {
+    c_->boxCorners_.clear();
+    c_->host_.refreshSketchOverlay();
+    c_->log(QObject::tr("box: click corner %1").arg(boxCornerHint('F')));
+  }
+  void leave() override {
+    c_->boxCorners_.clear();
+    c_->host_.refreshSketchOverlay();
+  }
+  void sketchClick(const Eigen::Vector2d& canvasPx) override { c_->addBoxCorner(canvasPx); }
+
+private:
+  BoxesController* c_;
+};
+
+// Draw box as strokes: strokes in the sketch pane are the box's edges.
+class BoxesController::StrokeBoxMode : public InteractionMode {
+public:
+  explicit StrokeBoxMode(BoxesController* c) : c_(c) {}
+  QString name() const override { return QObject::tr("draw box as strokes"); }
+  SketchInput sketchInput() const override { return SketchInput::Strokes; }
+  void enter() override {
+    c_->boxStrokes_.clear();
+    c_->host_.refreshSketchOverlay();
+    c_->log(QObject::tr("box: draw its edges as strokes (the nine you see, in any order; over-sketching is fine), then Boxes > Finish box (Return)"));
+  }
+  void leave() override {
+    c_->boxStrokes_.clear();
+    c_->host_.refreshSketchOverlay();
+  }
+  bool stroke(const sb::Stroke& s) override {
+    c_->addBoxStroke(sb::strokePolyline(s));
+    return true;
+  }
+
+private:
+  BoxesController* c_;
+};
+
+// A Sculpt tool: each stroke sculpts the selected part (or the one under the
+// stroke); a two-stroke cut waits for its second stroke.
+class BoxesController::SculptMode : public InteractionMode {
+public:
+  SculptMode(BoxesController* c, sb::SculptOp op, bool twoStrokes) : c_(c), op_(op), two_(twoStrokes) {}
+  QString name() const override { return QString::fromLatin1(sb::sculptOpName(op_)); }
+  sb::SculptOp op() const { return op_; }
+  bool twoStrokes() const { return two_; }
+  SketchInput sketchInput() const override { return SketchInput::Strokes; }
+  void enter() override {
+    pending_.reset();
+    c_->log(QObject::tr("sculpt tool: %1%2; strokes in the sketch pane now sculpt the selected box (or the one under the stroke)")
+                .arg(sb::sculptOpName(op_))
+                .arg(two_ ? QObject::tr(" with two strokes") : QString()));
+  }
+  void leave() override { pending_.reset(); }
+  bool stroke(const sb::Stroke& s) override {
+    const sb::Polyline2 poly = sb::strokePolyline(s);
+    if (op_ == sb::SculptOp::Cut && two_) {
+      if (!pending_) {
+        pending_ = poly;
+        c_->log(QObject::tr("cut: now draw the second stroke"));
+        return true;
+      }
+      const sb::Polyline2 first = *pending_;
+      pending_.reset();
+      c_->sculptWithStroke(sb::SculptOp::Cut, first, &poly);
+      return true;
+    }
+    c_->sculptWithStroke(op_, poly);
+    return true;
+  }
+
+private:
+  BoxesController* c_;
+  sb::SculptOp op_;
+  bool two_;
+  std::optional<sb::Polyline2> pending_;
+};
+
+BoxesController::BoxesController(ControllerHost host) : QObject(host.window), host_(std::move(host)) {
+  cornerMode_ = std::make_unique<CornerMode>(this);
+  strokeBoxMode_ = std::make_unique<StrokeBoxMode>(this);
+  buildMenu();
+  connect(host_.doc, &Document::boxesChanged, this, [this] { refreshBoxes(); });
+}
+
+BoxesController::~BoxesController() = default; // the window turns every mode off before its controllers go
+
+void BoxesController::buildMenu() {
   // The parts of the boxy character, multi-selectable.
   partList_ = new QListWidget;
   partList_->setObjectName("partList");
   partList_->setSelectionMode(QAbstractItemView::ExtendedSelection);
-  boxesDock_ = new QDockWidget(tr("Boxes"), this);
-  boxesDock_->setObjectName("boxesDock");
-  addDockWidget(Qt::LeftDockWidgetArea, boxesDock_);
+  dock_ = new QDockWidget(tr("Boxes"), host_.window);
+  dock_->setObjectName("boxesDock");
   connect(partList_, &QListWidget::itemSelectionChanged, this, [this] { refreshBoxMeshes(); });
 
-  QMenu* boxes = menuBar()->addMenu(tr("&Boxes"));
+  QMenu* boxes = menu_ = new QMenu(tr("&Boxes"), host_.window);
   QMenu* viewMenu = boxes->addMenu(tr("Sketch view"));
   viewActions_ = new QActionGroup(this);
   for (sb::BoxView v : {sb::BoxView::Front, sb::BoxView::Side, sb::BoxView::Top}) {
@@ -83,32 +175,23 @@ void MainWindow::buildBoxMenu() {
     viewActions_->addAction(a);
     connect(a, &QAction::triggered, this, [this, v] { setBoxView(v); });
   }
-  boxMode_ = boxes->addAction(tr("Draw box by corners"));
-  boxMode_->setCheckable(true);
-  boxMode_->setToolTip(tr("Click the corners F, G, E, B, H, C, A of a box in the sketch pane (thesis Fig. 69)"));
-  connect(boxMode_, &QAction::toggled, this, [this](bool on) { boxModeToggled(on); });
-  boxStrokeMode_ = boxes->addAction(tr("Draw box as strokes"));
-  boxStrokeMode_->setObjectName("boxStrokeMode");
-  boxStrokeMode_->setCheckable(true);
-  boxStrokeMode_->setToolTip(tr("Draw a box's edges as strokes in the sketch pane, in any order, then Finish box (Return) (thesis Fig. 67)"));
-  connect(boxStrokeMode_, &QAction::toggled, this, [this](bool on) {
-    boxStrokes_.clear();
-    refreshBoxOverlay();
-    if (!on) return;
-    if (!primitiveTool_.isEmpty()) setPrimitiveTool(QString());
-    setSculptTool(std::nullopt);
-    sketch_->setTool(SketchPane::Tool::Draw);
-    log(tr("box: draw its edges as strokes (the nine you see, in any order; over-sketching is fine), then Boxes > Finish box (Return)"));
-  });
+  QAction* corners = boxes->addAction(tr("Draw box by corners"));
+  corners->setObjectName("boxMode");
+  corners->setToolTip(tr("Click the corners F, G, E, B, H, C, A of a box in the sketch pane (thesis Fig. 69)"));
+  host_.modes->bind(corners, cornerMode_.get());
+  QAction* strokes = boxes->addAction(tr("Draw box as strokes"));
+  strokes->setObjectName("boxStrokeMode");
+  strokes->setToolTip(tr("Draw a box's edges as strokes in the sketch pane, in any order, then Finish box (Return) (thesis Fig. 67)"));
+  host_.modes->bind(strokes, strokeBoxMode_.get());
   QAction* finish = boxes->addAction(tr("Finish box"), this, [this] { finishBox(); });
   finish->setShortcut(Qt::Key_Return);
   finish->setShortcutContext(Qt::WidgetWithChildrenShortcut); // Return in the sketch pane, not in the property editors
-  sketch_->addAction(finish);
+  host_.sketch->addAction(finish);
   boxes->addAction(tr("Connect boxes automatically"), this, [this] {
     guarded(tr("Connect boxes"), [&] {
-      std::vector<sb::BoxPart> parts = doc_->boxes();
+      std::vector<sb::BoxPart> parts = host_.doc->boxes();
       const int n = sb::connectParts(parts, boxView_);
-      undo_->push(new SetBoxesCommand(doc_, parts, tr("Connect boxes")));
+      host_.undo->push(new SetBoxesCommand(host_.doc, parts, tr("Connect boxes")));
       log(tr("%1 connections between %2 boxes").arg(n).arg(parts.size()));
     });
   });
@@ -117,22 +200,13 @@ void MainWindow::buildBoxMenu() {
   boxes->addSeparator();
   boxes->addAction(tr("Retrieve muscle for the selected boxes"), this, [this] { retrieveMuscles(); });
   QMenu* sculpt = boxes->addMenu(tr("Sculpt tool"));
-  sculptActions_ = new QActionGroup(this);
-  sculptActions_->setExclusionPolicy(QActionGroup::ExclusionPolicy::ExclusiveOptional);
   const std::pair<QString, std::pair<sb::SculptOp, bool>> tools[] = {
       {tr("Cut (one stroke)"), {sb::SculptOp::Cut, false}}, {tr("Cut (two strokes)"), {sb::SculptOp::Cut, true}},
       {tr("Break"), {sb::SculptOp::Break, false}},         {tr("Stretch face"), {sb::SculptOp::Stretch, false}},
       {tr("Bend"), {sb::SculptOp::Bend, false}},           {tr("Extrude face"), {sb::SculptOp::Extrude, false}}};
   for (const auto& [label, tool] : tools) {
-    QAction* a = sculpt->addAction(label);
-    a->setCheckable(true);
-    sculptActions_->addAction(a);
-    const sb::SculptOp op = tool.first;
-    const bool two = tool.second;
-    connect(a, &QAction::toggled, this, [this, op, two](bool on) {
-      if (on) setSculptTool(op, two);
-      else if (sculptTool_ == op && sculptTwoStrokes_ == two) setSculptTool(std::nullopt);
-    });
+    sculptModes_.push_back(std::make_unique<SculptMode>(this, tool.first, tool.second));
+    host_.modes->bind(sculpt->addAction(label), sculptModes_.back().get());
   }
   boxes->addAction(tr("Join the two selected parts"), this, [this] { joinSelectedParts(); });
   boxes->addSeparator();
@@ -144,16 +218,16 @@ void MainWindow::buildBoxMenu() {
   del->setShortcutContext(Qt::WidgetWithChildrenShortcut);
   partList_->addAction(del);
   boxes->addAction(tr("Delete last box"), this, [this] {
-    if (doc_->boxes().empty()) return;
-    undo_->push(new SetBoxesCommand(doc_, sb::removeParts(doc_->boxes(), {static_cast<int>(doc_->boxes().size()) - 1}),
+    if (host_.doc->boxes().empty()) return;
+    host_.undo->push(new SetBoxesCommand(host_.doc, sb::removeParts(host_.doc->boxes(), {static_cast<int>(host_.doc->boxes().size()) - 1}),
                                     tr("Delete box")));
   });
   boxes->addAction(tr("Clear boxes"), this, [this] {
-    if (!doc_->boxes().empty()) undo_->push(new SetBoxesCommand(doc_, {}, tr("Clear boxes")));
+    if (!host_.doc->boxes().empty()) host_.undo->push(new SetBoxesCommand(host_.doc, {}, tr("Clear boxes")));
   });
   boxes->addSeparator();
   boxes->addAction(tr("Export boxy character..."), this, [this] {
-    const QString path = QFileDialog::getSaveFileName(this, tr("Export boxy character"), QString(), tr("Meshes (*.obj *.ply *.stl *.off *.vtp)"));
+    const QString path = QFileDialog::getSaveFileName(host_.window, tr("Export boxy character"), QString(), tr("Meshes (*.obj *.ply *.stl *.off *.vtp)"));
     if (!path.isEmpty()) exportBoxyCharacter(path);
   });
 
@@ -168,17 +242,23 @@ void MainWindow::buildBoxMenu() {
   QWidget* buttons = actionButtons(boxes);
   buttons->setObjectName("boxesTools");
   layout->addWidget(buttons);
-  boxesDock_->setWidget(scrollable(panel));
+  dock_->setWidget(scrollable(panel));
 }
 
-void MainWindow::setBoxMode(bool on) { boxMode_->setChecked(on); }
+void BoxesController::setBoxMode(bool on) {
+  if (on) host_.modes->set(cornerMode_.get());
+  else host_.modes->release(cornerMode_.get());
+}
 
-void MainWindow::setBoxStrokeMode(bool on) { boxStrokeMode_->setChecked(on); }
+void BoxesController::setBoxStrokeMode(bool on) {
+  if (on) host_.modes->set(strokeBoxMode_.get());
+  else host_.modes->release(strokeBoxMode_.get());
+}
 
-bool MainWindow::addBoxStroke(const sb::Polyline2& strokePx) {
+bool BoxesController::addBoxStroke(const sb::Polyline2& strokePx) {
   if (strokePx.points.size() < 2) return false;
   boxStrokes_.push_back(strokePx);
-  refreshBoxOverlay();
+  host_.refreshSketchOverlay();
   // Read as it grows (a few ms): say when the drawing already makes a whole box.
   QString state;
   try {
@@ -192,19 +272,19 @@ bool MainWindow::addBoxStroke(const sb::Polyline2& strokePx) {
   return true;
 }
 
-bool MainWindow::finishBoxFromStrokes() {
+bool BoxesController::finishBoxFromStrokes() {
   return guarded(tr("Infer box from strokes"), [&] {
     if (boxStrokes_.empty()) throw sb::Error(sb::ErrorCode::InvalidSketch, "draw the box's edges as strokes first");
     sb::Timer t;
     const sb::BoxFromStrokes r = sb::boxFromStrokes(boxStrokes_); // refused: the strokes stay, to be completed
     const sb::BoxSolution& s = r.box;
-    std::vector<sb::BoxPart> all = doc_->boxes();
+    std::vector<sb::BoxPart> all = host_.doc->boxes();
     sb::BoxPart part;
     part.box = sb::boxToWorld(s, boxView_);
     all.push_back(part);
     const int parent = sb::connectPart(all, static_cast<int>(all.size()) - 1, boxView_);
     boxStrokes_.clear();
-    undo_->push(new SetBoxesCommand(doc_, all, tr("Add box (drawn)")));
+    host_.undo->push(new SetBoxesCommand(host_.doc, all, tr("Add box (drawn)")));
     QString notes;
     for (const auto& m : r.messages) notes += "; " + QString::fromStdString(m);
     log(tr("box %1 from %2 edges: %3 x %4 x %5 px, turned %6 deg, strokes %7 px off its edges%8%9%10 (%11 ms)")
@@ -222,26 +302,15 @@ bool MainWindow::finishBoxFromStrokes() {
   });
 }
 
-void MainWindow::setBoxView(sb::BoxView view) {
+void BoxesController::setBoxView(sb::BoxView view) {
   boxView_ = view;
   for (QAction* a : viewActions_->actions()) a->setChecked(a->data().toInt() == static_cast<int>(view));
   boxCorners_.clear();
-  refreshBoxOverlay();
+  host_.refreshSketchOverlay();
   log(tr("sketch view: %1 (boxes, strokes and sculpting act in this orthographic view)").arg(sb::boxViewName(view)));
 }
 
-void MainWindow::boxModeToggled(bool on) {
-  if (on && !primitiveTool_.isEmpty()) setPrimitiveTool(QString());
-  boxCorners_.clear();
-  refreshBoxOverlay();
-  applyModeTool();
-  if (on) {
-    setSculptTool(std::nullopt);
-    log(tr("box: click corner %1").arg(boxCornerHint('F')));
-  }
-}
-
-Eigen::Vector2d MainWindow::snapBoxCorner(const Eigen::Vector2d& px) const {
+Eigen::Vector2d BoxesController::snapBoxCorner(const Eigen::Vector2d& px) const {
   constexpr double kSnapPx = 8.0;
   Eigen::Vector2d best = px;
   double bestDist = kSnapPx;
@@ -252,7 +321,7 @@ Eigen::Vector2d MainWindow::snapBoxCorner(const Eigen::Vector2d& px) const {
       best = q;
     }
   };
-  for (const auto& part : doc_->boxes()) {
+  for (const auto& part : host_.doc->boxes()) {
     const sb::BoxSolution b = sb::boxToView(part.box, boxView_);
     for (const auto& [label, q] : sb::projectBox(b.originPx, b.rotation, b.lengths)) consider(q);
   }
@@ -260,11 +329,11 @@ Eigen::Vector2d MainWindow::snapBoxCorner(const Eigen::Vector2d& px) const {
   return best;
 }
 
-bool MainWindow::addBoxCorner(const Eigen::Vector2d& clicked) {
+bool BoxesController::addBoxCorner(const Eigen::Vector2d& clicked) {
   const char label = kBoxClickOrder[boxCorners_.size()];
   const Eigen::Vector2d px = snapBoxCorner(clicked);
   boxCorners_[label] = px;
-  refreshBoxOverlay();
+  host_.refreshSketchOverlay();
   if (boxCorners_.size() == 7) return finishBox();
   log(tr("box: corner %1 placed; click corner %2%3")
           .arg(label)
@@ -273,22 +342,22 @@ bool MainWindow::addBoxCorner(const Eigen::Vector2d& clicked) {
   return true;
 }
 
-bool MainWindow::finishBox() {
-  if (boxStrokeMode_->isChecked()) return finishBoxFromStrokes();
+bool BoxesController::finishBox() {
+  if (host_.modes->isOn(strokeBoxMode_.get())) return finishBoxFromStrokes();
   const std::map<char, Eigen::Vector2d> corners = boxCorners_;
   boxCorners_.clear();
-  refreshBoxOverlay();
+  host_.refreshSketchOverlay();
   return guarded(tr("Infer box"), [&] {
     if (corners.size() < 4) throw sb::Error(sb::ErrorCode::InvalidSketch, "a box needs at least its corners F, G, E and B");
     sb::Timer t;
     const sb::BoxInference b = sb::inferBox(corners);
     const sb::BoxSolution s = corners.size() >= 6 ? sb::fitBoxFromCorners(corners) : b.answer;
-    std::vector<sb::BoxPart> all = doc_->boxes();
+    std::vector<sb::BoxPart> all = host_.doc->boxes();
     sb::BoxPart part;
     part.box = sb::boxToWorld(s, boxView_);
     all.push_back(part);
     const int parent = sb::connectPart(all, static_cast<int>(all.size()) - 1, boxView_);
-    undo_->push(new SetBoxesCommand(doc_, all, tr("Add box")));
+    host_.undo->push(new SetBoxesCommand(host_.doc, all, tr("Add box")));
     log(tr("box %1: %2 x %3 x %4 px, turned %5 deg, residual %6 px%7%8 (%9 ms)")
             .arg(all.size())
             .arg(s.lengths.x(), 0, 'f', 1)
@@ -302,13 +371,13 @@ bool MainWindow::finishBox() {
   });
 }
 
-bool MainWindow::poseBoxesAlongLastStroke() {
+bool BoxesController::poseBoxesAlongLastStroke() {
   return guarded(tr("Pose boxes"), [&] {
-    if (doc_->boxes().empty()) throw sb::Error(sb::ErrorCode::InvalidArgument, "draw the boxes of a chain first (Boxes > Draw box by corners)");
-    if (doc_->sketch().strokes.empty()) throw sb::Error(sb::ErrorCode::InvalidSketch, "draw the line of action as a stroke first");
+    if (host_.doc->boxes().empty()) throw sb::Error(sb::ErrorCode::InvalidArgument, "draw the boxes of a chain first (Boxes > Draw box by corners)");
+    if (host_.doc->sketch().strokes.empty()) throw sb::Error(sb::ErrorCode::InvalidSketch, "draw the line of action as a stroke first");
     sb::Timer t;
-    const sb::PoseOutcome o = sb::poseParts(doc_->boxes(), sb::strokePolyline(doc_->sketch().strokes.back()), boxView_);
-    undo_->push(new SetBoxesCommand(doc_, o.parts, tr("Pose boxes along the line of action")));
+    const sb::PoseOutcome o = sb::poseParts(host_.doc->boxes(), sb::strokePolyline(host_.doc->sketch().strokes.back()), boxView_);
+    host_.undo->push(new SetBoxesCommand(host_.doc, o.parts, tr("Pose boxes along the line of action")));
     log(tr("posed a chain of %1 boxes (%2 following) along the line of action: fit %3 px, %4 iterations, %5 ms")
             .arg(o.chain.size())
             .arg(o.followers)
@@ -318,15 +387,15 @@ bool MainWindow::poseBoxesAlongLastStroke() {
   });
 }
 
-bool MainWindow::alignSelectedToLastStroke() {
+bool BoxesController::alignSelectedToLastStroke() {
   return guarded(tr("Align boxes"), [&] {
     std::vector<int> chain = selectedParts();
     if (chain.empty()) throw sb::Error(sb::ErrorCode::InvalidArgument, "select the boxes to align in the Boxes list first");
-    if (doc_->sketch().strokes.empty()) throw sb::Error(sb::ErrorCode::InvalidSketch, "draw the spline as a stroke first");
+    if (host_.doc->sketch().strokes.empty()) throw sb::Error(sb::ErrorCode::InvalidSketch, "draw the spline as a stroke first");
     sb::Timer t;
     const sb::PoseOutcome o =
-        sb::alignPartsToSpline(doc_->boxes(), chain, sb::strokePolyline(doc_->sketch().strokes.back()), boxView_);
-    undo_->push(new SetBoxesCommand(doc_, o.parts, tr("Align boxes to a spline")));
+        sb::alignPartsToSpline(host_.doc->boxes(), chain, sb::strokePolyline(host_.doc->sketch().strokes.back()), boxView_);
+    host_.undo->push(new SetBoxesCommand(host_.doc, o.parts, tr("Align boxes to a spline")));
     log(tr("aligned %1 boxes to the spline in the %2 view: fit %3 px (%4 ms)")
             .arg(chain.size())
             .arg(sb::boxViewName(boxView_))
@@ -335,14 +404,14 @@ bool MainWindow::alignSelectedToLastStroke() {
   });
 }
 
-std::vector<int> MainWindow::selectedParts() const {
+std::vector<int> BoxesController::selectedParts() const {
   std::vector<int> sel;
   for (int i = 0; i < partList_->count(); ++i)
     if (partList_->item(i)->isSelected()) sel.push_back(i);
   return sel;
 }
 
-void MainWindow::selectParts(const std::vector<int>& parts) {
+void BoxesController::selectParts(const std::vector<int>& parts) {
   const QSignalBlocker block(partList_);
   partList_->clearSelection();
   for (int i : parts)
@@ -350,13 +419,13 @@ void MainWindow::selectParts(const std::vector<int>& parts) {
   refreshBoxMeshes();
 }
 
-bool MainWindow::retrieveMuscles(bool askUser) {
+bool BoxesController::retrieveMuscles(bool askUser) {
   return guarded(tr("Retrieve muscle"), [&] {
-    if (doc_->boxes().empty()) throw sb::Error(sb::ErrorCode::InvalidArgument, "draw a box first (Boxes > Draw box by corners)");
+    if (host_.doc->boxes().empty()) throw sb::Error(sb::ErrorCode::InvalidArgument, "draw a box first (Boxes > Draw box by corners)");
     std::vector<int> targets = selectedParts();
     if (targets.empty())
-      for (int i = 0; i < static_cast<int>(doc_->boxes().size()); ++i) targets.push_back(i);
-    std::vector<sb::BoxPart> parts = doc_->boxes();
+      for (int i = 0; i < static_cast<int>(host_.doc->boxes().size()); ++i) targets.push_back(i);
+    std::vector<sb::BoxPart> parts = host_.doc->boxes();
     const auto& db = muscleDb();
     sb::Timer t;
     QStringList done;
@@ -364,12 +433,12 @@ bool MainWindow::retrieveMuscles(bool askUser) {
       sb::BoxPart& p = parts[static_cast<std::size_t>(i)];
       const auto matches = sb::retrieveMuscles(db, p.box.lengths, "", 5);
       int pick = matches.front().entry;
-      if (interactive_ && askUser && matches.size() > 1) { // the users asked for an easier retrieval (Table 5): a ranked choice
+      if (*host_.interactive && askUser && matches.size() > 1) { // the users asked for an easier retrieval (Table 5): a ranked choice
         QStringList names;
         for (const auto& m : matches)
           names << tr("%1  (distance %2)").arg(QString::fromStdString(db[static_cast<std::size_t>(m.entry)].name)).arg(m.distance, 0, 'f', 3);
         bool ok = false;
-        const QString chosen = QInputDialog::getItem(this, tr("Retrieve muscle"), tr("Muscle for box %1:").arg(i + 1), names, 0, false, &ok);
+        const QString chosen = QInputDialog::getItem(host_.window, tr("Retrieve muscle"), tr("Muscle for box %1:").arg(i + 1), names, 0, false, &ok);
         if (!ok) continue;
         pick = matches[static_cast<std::size_t>(names.indexOf(chosen))].entry;
       }
@@ -379,7 +448,7 @@ bool MainWindow::retrieveMuscles(bool askUser) {
       done << QString::fromStdString(e.name);
     }
     if (done.isEmpty()) return;
-    undo_->push(new SetBoxesCommand(doc_, parts, tr("Retrieve muscle")));
+    host_.undo->push(new SetBoxesCommand(host_.doc, parts, tr("Retrieve muscle")));
     log(tr("muscles fitted by cage deformation: %1 (database: %2; %3 ms)")
             .arg(done.join(", "))
             .arg(QString::fromStdString(db.front().source.rfind("makehuman", 0) == 0 ? "fitted to MakeHuman" : "procedural"))
@@ -387,30 +456,30 @@ bool MainWindow::retrieveMuscles(bool askUser) {
   });
 }
 
-bool MainWindow::deleteSelectedParts() {
+bool BoxesController::deleteSelectedParts() {
   return guarded(tr("Delete boxes"), [&] {
     const std::vector<int> sel = selectedParts();
     if (sel.empty()) throw sb::Error(sb::ErrorCode::InvalidArgument, "select the boxes to delete in the Boxes list first");
-    undo_->push(new SetBoxesCommand(doc_, sb::removeParts(doc_->boxes(), sel), tr("Delete %n box(es)", nullptr, int(sel.size()))));
+    host_.undo->push(new SetBoxesCommand(host_.doc, sb::removeParts(host_.doc->boxes(), sel), tr("Delete %n box(es)", nullptr, int(sel.size()))));
   });
 }
 
-bool MainWindow::copySelectedParts() {
+bool BoxesController::copySelectedParts() {
   return guarded(tr("Copy boxes"), [&] {
     const std::vector<int> sel = selectedParts();
     if (sel.empty()) throw sb::Error(sb::ErrorCode::InvalidArgument, "select the boxes to copy in the Boxes list first");
-    std::vector<sb::BoxPart> parts = doc_->boxes();
+    std::vector<sb::BoxPart> parts = host_.doc->boxes();
     const std::vector<int> added = sb::copyParts(parts, sel, Eigen::Vector3d(20, -20, 0));
-    undo_->push(new SetBoxesCommand(doc_, parts, tr("Copy %n box(es)", nullptr, int(sel.size()))));
+    host_.undo->push(new SetBoxesCommand(host_.doc, parts, tr("Copy %n box(es)", nullptr, int(sel.size()))));
     selectParts(added);
   });
 }
 
-bool MainWindow::mirrorSelectedParts() {
+bool BoxesController::mirrorSelectedParts() {
   return guarded(tr("Mirror boxes"), [&] {
     const std::vector<int> sel = selectedParts();
     if (sel.empty()) throw sb::Error(sb::ErrorCode::InvalidArgument, "select the boxes to mirror in the Boxes list first");
-    std::vector<sb::BoxPart> parts = doc_->boxes();
+    std::vector<sb::BoxPart> parts = host_.doc->boxes();
     // The symmetry plane: the vertical plane through the centre of the root of the first selected box.
     int root = sel.front();
     for (std::size_t guard = 0; parts[static_cast<std::size_t>(root)].parent >= 0 && guard < parts.size(); ++guard)
@@ -419,13 +488,13 @@ bool MainWindow::mirrorSelectedParts() {
     const double planeX = rb.originPx.x() + (rb.rotation * (0.5 * rb.lengths)).x();
     const std::vector<int> added = sb::copyParts(parts, sel, Eigen::Vector3d::Zero());
     for (int i : added) parts[static_cast<std::size_t>(i)] = sb::mirrorPart(parts[static_cast<std::size_t>(i)], planeX);
-    undo_->push(new SetBoxesCommand(doc_, parts, tr("Mirror %n box(es)", nullptr, int(sel.size()))));
+    host_.undo->push(new SetBoxesCommand(host_.doc, parts, tr("Mirror %n box(es)", nullptr, int(sel.size()))));
     selectParts(added);
     log(tr("mirrored %1 boxes across x = %2 (the centre of box %3)").arg(sel.size()).arg(planeX, 0, 'f', 1).arg(root + 1));
   });
 }
 
-bool MainWindow::joinSelectedParts() {
+bool BoxesController::joinSelectedParts() {
   return guarded(tr("Join"), [&] {
     const std::vector<int> sel = selectedParts();
     if (sel.size() != 2) throw sb::Error(sb::ErrorCode::InvalidArgument, "select exactly two parts to join in the Boxes list");
@@ -434,21 +503,21 @@ bool MainWindow::joinSelectedParts() {
     rq.target = sel[0];
     rq.other = sel[1];
     sb::Timer t;
-    const sb::SculptOutcome o = sb::sculptParts(doc_->boxes(), rq);
-    undo_->push(new SetBoxesCommand(doc_, o.parts, tr("Sculpt: join")));
+    const sb::SculptOutcome o = sb::sculptParts(host_.doc->boxes(), rq);
+    host_.undo->push(new SetBoxesCommand(host_.doc, o.parts, tr("Sculpt: join")));
     log(tr("%1 (%2 ms)").arg(QString::fromStdString(o.summary)).arg(t.milliseconds(), 0, 'f', 1));
   });
 }
 
-int MainWindow::sculptTarget(const sb::Polyline2& strokePx) const {
+int BoxesController::sculptTarget(const sb::Polyline2& strokePx) const {
   const std::vector<int> sel = selectedParts();
   if (sel.size() == 1) return sel.front();
-  return sb::partNearest(doc_->boxes(), strokePx.points.front(), boxView_);
+  return sb::partNearest(host_.doc->boxes(), strokePx.points.front(), boxView_);
 }
 
-bool MainWindow::sculptWithStroke(sb::SculptOp op, const sb::Polyline2& strokePx, const sb::Polyline2* second) {
+bool BoxesController::sculptWithStroke(sb::SculptOp op, const sb::Polyline2& strokePx, const sb::Polyline2* second) {
   return guarded(tr("Sculpt (%1)").arg(sb::sculptOpName(op)), [&] {
-    if (doc_->boxes().empty()) throw sb::Error(sb::ErrorCode::InvalidArgument, "there is no box to sculpt: draw one first");
+    if (host_.doc->boxes().empty()) throw sb::Error(sb::ErrorCode::InvalidArgument, "there is no box to sculpt: draw one first");
     if (strokePx.points.size() < 2) throw sb::Error(sb::ErrorCode::InvalidSketch, "the sculpt stroke needs two points or more");
     sb::SculptRequest rq;
     rq.op = op;
@@ -457,73 +526,37 @@ bool MainWindow::sculptWithStroke(sb::SculptOp op, const sb::Polyline2& strokePx
     if (second) rq.second = *second;
     rq.view = boxView_;
     sb::Timer t;
-    const sb::SculptOutcome o = sb::sculptParts(doc_->boxes(), rq);
-    undo_->push(new SetBoxesCommand(doc_, o.parts, tr("Sculpt: %1").arg(sb::sculptOpName(op))));
+    const sb::SculptOutcome o = sb::sculptParts(host_.doc->boxes(), rq);
+    host_.undo->push(new SetBoxesCommand(host_.doc, o.parts, tr("Sculpt: %1").arg(sb::sculptOpName(op))));
     log(tr("box %1: %2 (%3 ms)").arg(rq.target + 1).arg(QString::fromStdString(o.summary)).arg(t.milliseconds(), 0, 'f', 1));
   });
 }
 
-void MainWindow::setSculptTool(std::optional<sb::SculptOp> op, bool twoStrokes) {
-  sculptTool_ = op;
-  sculptTwoStrokes_ = twoStrokes;
-  pendingCutStroke_.reset();
-  if (op && !primitiveTool_.isEmpty()) setPrimitiveTool(QString());
-  if (op) {
-    for (QAction* a : {guidedMode_, anchorMode_, jointMode_, boxMode_, boxStrokeMode_})
-      if (a->isChecked()) a->setChecked(false);
-    sketch_->setTool(SketchPane::Tool::Draw);
-    log(tr("sculpt tool: %1%2; strokes in the sketch pane now sculpt the selected box (or the one under the stroke)")
-            .arg(sb::sculptOpName(*op))
-            .arg(twoStrokes ? tr(" with two strokes") : QString()));
-  } else if (sculptActions_ && sculptActions_->checkedAction()) {
-    sculptActions_->checkedAction()->setChecked(false);
+void BoxesController::setSculptTool(std::optional<sb::SculptOp> op, bool twoStrokes) {
+  if (!op) {
+    for (const auto& m : sculptModes_) host_.modes->release(m.get());
+    return;
   }
+  for (const auto& m : sculptModes_)
+    if (m->op() == *op && m->twoStrokes() == (twoStrokes && *op == sb::SculptOp::Cut)) return host_.modes->set(m.get());
+  log(tr("no sculpt tool %1%2").arg(sb::sculptOpName(*op)).arg(twoStrokes ? tr(" with two strokes") : QString()), true);
 }
 
-void MainWindow::strokeFinished(const sb::Stroke& stroke) {
-  if (boxStrokeMode_->isChecked()) {
-    addBoxStroke(sb::strokePolyline(stroke));
-    return;
-  }
-  if (!primitiveTool_.isEmpty()) {
-    addPrimitiveFromStroke(primitiveTool_, sb::strokePolyline(stroke));
-    return;
-  }
-  if (!sculptTool_) {
-    undo_->push(new AddStrokeCommand(doc_, stroke));
-    return;
-  }
-  const sb::Polyline2 poly = sb::strokePolyline(stroke);
-  if (*sculptTool_ == sb::SculptOp::Cut && sculptTwoStrokes_) {
-    if (!pendingCutStroke_) {
-      pendingCutStroke_ = poly;
-      log(tr("cut: now draw the second stroke"));
-      return;
-    }
-    const sb::Polyline2 first = *pendingCutStroke_;
-    pendingCutStroke_.reset();
-    sculptWithStroke(sb::SculptOp::Cut, first, &poly);
-    return;
-  }
-  sculptWithStroke(*sculptTool_, poly);
-}
-
-bool MainWindow::exportBoxyCharacter(const QString& path) {
+bool BoxesController::exportBoxyCharacter(const QString& path) {
   return guarded(tr("Export boxy character"), [&] {
-    if (doc_->boxes().empty()) throw sb::Error(sb::ErrorCode::InvalidArgument, "there are no boxes to export");
+    if (host_.doc->boxes().empty()) throw sb::Error(sb::ErrorCode::InvalidArgument, "there are no boxes to export");
     std::vector<sb::TriMesh> meshes;
-    for (const auto& p : doc_->boxes()) meshes.push_back(sb::partMesh(p));
+    for (const auto& p : host_.doc->boxes()) meshes.push_back(sb::partMesh(p));
     const sb::TriMesh all = sb::concatenateMeshes(meshes);
     sb::writeMesh(all, path.toStdString());
     log(tr("exported %1 parts (%2 triangles) to %3").arg(meshes.size()).arg(all.faceCount()).arg(path));
   });
 }
 
-void MainWindow::refreshBoxOverlay() {
-  std::vector<sb::Polyline2> lines;
+void BoxesController::appendOverlay(std::vector<sb::Polyline2>& lines) const {
   static const std::pair<char, char> edges[] = {{'F', 'G'}, {'F', 'E'}, {'F', 'B'}, {'G', 'H'}, {'G', 'C'}, {'E', 'H'},
                                                 {'E', 'A'}, {'B', 'C'}, {'B', 'A'}, {'H', 'D'}, {'C', 'D'}, {'A', 'D'}};
-  const auto& parts = doc_->boxes();
+  const auto& parts = host_.doc->boxes();
   std::vector<Eigen::Vector2d> centres;
   for (const auto& part : parts) {
     const sb::BoxSolution b = sb::boxToView(part.box, boxView_);
@@ -552,14 +585,12 @@ void MainWindow::refreshBoxOverlay() {
     }
   }
   for (const auto& s : boxStrokes_) lines.push_back(s); // the box being drawn
-  appendPrimitiveOverlay(lines);
-  sketch_->setOverlay(lines);
 }
 
-void MainWindow::refreshPartList() {
+void BoxesController::refreshPartList() {
   const std::vector<int> keep = selectedParts();
   const QSignalBlocker block(partList_);
-  const auto& parts = doc_->boxes();
+  const auto& parts = host_.doc->boxes();
   const bool sameCount = partList_->count() == static_cast<int>(parts.size());
   partList_->clear();
   for (std::size_t i = 0; i < parts.size(); ++i) {
@@ -577,21 +608,21 @@ void MainWindow::refreshPartList() {
     for (int i : keep) partList_->item(i)->setSelected(true);
 }
 
-void MainWindow::refreshBoxMeshes() {
-  if (!boxActor_) boxActor_ = addSceneActor(0.55, 0.75, 0.95);
-  if (!selectedBoxActor_) selectedBoxActor_ = addSceneActor(0.98, 0.62, 0.25); // the selection, orange as in Fig. 72
+void BoxesController::refreshBoxMeshes() {
+  if (!boxActor_) boxActor_ = host_.addSceneActor(0.55, 0.75, 0.95);
+  if (!selectedBoxActor_) selectedBoxActor_ = host_.addSceneActor(0.98, 0.62, 0.25); // the selection, orange as in Fig. 72
   // World (front view frame pixels) -> scene, through the sketch camera (else the 3D view's at the canvas size), at the focal depth.
-  const sb::Sketch& sk = doc_->sketch();
-  view_->renderer()->ResetCameraClippingRange();
+  const sb::Sketch& sk = host_.doc->sketch();
+  host_.view->renderer()->ResetCameraClippingRange();
   const sb::Camera cam = sk.camera ? *sk.camera
-                                   : sb::cameraFromVtk(view_->renderer()->GetActiveCamera(), sk.canvasWidth, sk.canvasHeight);
+                                   : sb::cameraFromVtk(host_.view->renderer()->GetActiveCamera(), sk.canvasWidth, sk.canvasHeight);
   const double focal = (cam.focalPoint - cam.position).norm();
   const double pixel = cam.orthographic ? 2.0 * cam.parallelScale / cam.height
                                         : 2.0 * focal * std::tan(cam.viewAngleDeg * M_PI / 360.0) / cam.height;
   std::vector<sb::TriMesh> plain, selected;
   const std::vector<int> sel = selectedParts();
-  for (std::size_t i = 0; i < doc_->boxes().size(); ++i) {
-    sb::TriMesh m = sb::partMesh(doc_->boxes()[i]);
+  for (std::size_t i = 0; i < host_.doc->boxes().size(); ++i) {
+    sb::TriMesh m = sb::partMesh(host_.doc->boxes()[i]);
     for (int v = 0; v < m.vertexCount(); ++v)
       m.V.row(v) = cam.unproject(Eigen::Vector2d(m.V(v, 0), -m.V(v, 1)), focal - m.V(v, 2) * pixel).transpose();
     (std::find(sel.begin(), sel.end(), static_cast<int>(i)) != sel.end() ? selected : plain).push_back(std::move(m));
@@ -600,12 +631,12 @@ void MainWindow::refreshBoxMeshes() {
   vtkPolyDataMapper::SafeDownCast(selectedBoxActor_->GetMapper())->SetInputData(sb::toPolyData(sb::concatenateMeshes(selected)));
   boxActor_->SetVisibility(!plain.empty());
   selectedBoxActor_->SetVisibility(!selected.empty());
-  view_->update();
+  host_.view->update();
 }
 
-void MainWindow::refreshBoxes() {
+void BoxesController::refreshBoxes() {
   refreshPartList();
-  refreshBoxOverlay();
+  host_.refreshSketchOverlay();
   refreshBoxMeshes();
 }
 
