@@ -23,7 +23,7 @@ struct ShapeSet {
 // `maxClasses` > 0 keeps the first classes only (quick runs).
 ShapeSet loadShapeSet(const std::string& spec, int maxClasses = 0);
 
-// A tuning split of a shape set by classes (the benchmark issue's rule: a
+// A tuning split of a shape set by classes (EVALUATION.md's rule: a
 // parameter is chosen on one half and reported on the other): "tuning" keeps
 // the 1st, 3rd, 5th, ... classes in the set's class order, "test" the 2nd,
 // 4th, ...; "" or "all" keeps every class. Class ids are renumbered from 0.

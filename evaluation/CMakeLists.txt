@@ -18,6 +18,7 @@ sb_library(sb_evaluation
     sections/modelling.cpp
     deformation_metrics.cpp
     deformation_gallery.cpp
+    deformation_comparison.cpp
     line_figures.cpp
     scenario.cpp
     crash_safety.cpp

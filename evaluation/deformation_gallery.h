@@ -1,6 +1,6 @@
 #pragma once
 // Pictures of template deformations, so that a reader sees each result and
-// not only its numbers (issue "Deformations that look right"): the template
+// not only its numbers: the template
 // with the sketch drawn over it and every method's result, each rendered from
 // the session's view, close up on the edited region, and from the side.
 #include <string>

@@ -1,5 +1,5 @@
 #pragma once
-// Committed reference results (issue 20 item 6): reports/reference/ keeps the
+// Committed reference results: reports/reference/ keeps the
 // results.json of the last full runs of the benchmarks, each with the date,
 // commit, machine and command that made it (results.json's "meta"). The
 // report shows a section's reference tables beside this run's, labelled as

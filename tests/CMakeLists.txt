@@ -50,6 +50,7 @@ add_executable(sb_unit_tests
   evaluation/test_sketch_queries.cpp
   evaluation/test_scenario.cpp
   evaluation/test_deformation_metrics.cpp
+  evaluation/test_deformation_comparison.cpp
   evaluation/test_modelling_metrics.cpp
   evaluation/test_line_figures.cpp
   reliability/test_bad_input.cpp
@@ -98,7 +99,7 @@ endforeach()
 
 # The controllers' GUI tests (workbench/app/*_controller.h), one ctest
 # entry per test function like the workbench tests.
-foreach(suite pipeline retrieval boxes hybrid)
+foreach(suite pipeline retrieval template boxes hybrid)
   set(exe sb_${suite}_gui_tests)
   add_executable(${exe} gui/test_${suite}_controller.cpp)
   target_link_libraries(${exe} PRIVATE sb_app Qt6::Test)
@@ -137,7 +138,7 @@ endforeach()
 add_test(NAME build.no_qt5_linked
   COMMAND sh -c "out=$(ldd \"$1\") || exit 2; echo \"$out\" | grep -q libQt6Widgets || { echo 'Qt 6 not linked'; exit 1; }; if echo \"$out\" | grep libQt5; then echo 'Qt 5 is linked'; exit 1; fi" sh $<TARGET_FILE:sketchbench>)
 
-# Security basics (issue 7): no process started with user-supplied strings.
+# Security basics: no process started with user-supplied strings.
 add_test(NAME reliability.no_shell_outs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/reliability/no_shell_outs.sh ${PROJECT_SOURCE_DIR})
 
 # Fuzz targets: corpus and crash-regression replays (and libFuzzer executables with SB_FUZZ=ON).

@@ -538,7 +538,7 @@ ResultsTable sketchQueryTable(const std::string& spec, const MeshSet& set, const
   return t;
 }
 
-// The GALIF parameter sweep (ALGORITHMS.md chapter 3 item 4; issue 20): the
+// The GALIF parameter sweep (ALGORITHMS.md chapter 3 item 4): the
 // vocabulary and the Gabor bandwidths around the defaults, each an index of
 // the whole collection queried by sketch-like outline drawings. The queries
 // of the tuning half's models (meshSetHalf's rule: the 1st, 3rd, ... model of
@@ -721,7 +721,7 @@ SectionResult retrievalSection(const ReportContext& ctx) {
   pr.yLabel = "precision";
   ResultsTable speed;
   speed.name = "galif_speed";
-  speed.title = "GALIF retrieval speed (medians; the issue's targets beside)";
+  speed.title = "GALIF retrieval speed (medians; the interactive targets beside)";
   speed.source = t.source;
   speed.addColumn("operation").addColumn("models").addColumn("views").addColumn("median_ms", "ms").addColumn("min_ms", "ms")
       .addColumn("per_100_models_ms", "ms").addColumn("target_ms", "ms").addColumn("within_target");

@@ -246,7 +246,7 @@ SectionResult sfsSection(const ReportContext& ctx) {
         c.y.push_back(o.errors.normalDegMean);
       }
 
-  // Speed (medians): the figures the issue sets.
+  // Speed (medians) of each method on the sweep photos.
   reportProgress(ctx.progress, 0.7, "sfs: speed");
   const int repeats = ctx.quick ? 3 : 7;
   ResultsTable speed;

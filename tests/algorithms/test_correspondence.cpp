@@ -189,7 +189,7 @@ TEST(HmmCorrespondence, FollowsTheSilhouetteOfASphere) {
   EXPECT_THROW(hmmCorrespondence(s, cam, Polyline2{}), Error);
 }
 
-// Kraevoy et al. 2009 as published (issue 20): the states are the whole
+// Kraevoy et al. 2009 as published: the states are the whole
 // contour band, for every sketch point. A stroke drawn inside the sphere's
 // disk has front-facing vertices right under it and the band 0.4 r away; a
 // matching that took its candidates from the nearest vertices in the image

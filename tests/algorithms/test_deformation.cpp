@@ -172,7 +172,7 @@ TEST(MeanValueEncoding, TranslationAndRotationAreReproduced) {
   EXPECT_EQ(mvc.iterationsRun(), 1); // converged at once
 }
 
-// The figures the deformation bench prints (issue 20): the unknowns are the
+// The figures the deformation bench prints: the unknowns are the
 // non-handle vertices, and the residual (the last proposed step) falls below
 // the tolerance exactly when the run stops before its iteration limit.
 TEST(MeanValueEncoding, ReportsItsUnknownsAndTheResidualItStoppedAt) {

@@ -93,7 +93,7 @@ TEST(Cli, BenchSfsWritesTheMethodAndSweepTables) {
   EXPECT_EQ(noiseMethods, (std::set<std::string>{"yang-han", "tsai-shah", "height-lm"}));
 }
 
-// Determinism (issue 20): two runs of the seeded descriptors on the embedded
+// Determinism: two runs of the seeded descriptors on the embedded
 // CGAL set (first 4 classes) give the same tables but for the timing columns.
 // ESF is among them: PCL 1.13's own instance reseeds std::rand from the clock
 // on every call (its FT read 0.603 and 0.623 in two runs of this quick set);
@@ -282,7 +282,7 @@ TEST(Cli, BenchRetrievalScoresDescriptorsOnMpeg7) {
   EXPECT_NE(bad.err.find("does not apply"), std::string::npos) << bad.err;
 }
 
-// With --galif-sweep (issue 20 item 3) the same run sweeps the vocabulary and
+// With --galif-sweep the same run sweeps the vocabulary and
 // the bandwidths around the defaults, each on the tuning half's and the test
 // half's sketch-like queries; the default and the tuning half's best are
 // marked; a sweep without galif is refused by name before anything runs.

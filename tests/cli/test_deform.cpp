@@ -13,7 +13,7 @@ TEST(Cli, DeformEveryShippedSessionWithEveryMethodIsPlausible) {
       const CliRun r = sketchbench("deform --session " + e.path().string() + " --method " + method + " --out " + out, dir);
       ASSERT_EQ(r.status, 0) << e.path() << " " << method << ": " << r.err;
       const json m = json::parse(r.out);
-      // A result that looks right (issue "Deformations that look right"): a sub-pixel fit, no face turned
+      // A result that looks right: a sub-pixel fit, no face turned
       // over, nothing far from the handles moved.
       EXPECT_LT(m["fit_mean_px"].get<double>(), 1.0) << e.path() << " " << method;
       EXPECT_EQ(m["flipped_faces"].get<int>(), 0) << e.path() << " " << method;

@@ -51,7 +51,7 @@ TEST(Cli, QuickReportWritesHtmlJsonAndCharts) {
     }
   }
   EXPECT_TRUE(fs::exists(dir.file("rep/modelling_stages.png")));
-  // Deformation (issue 20): every session kind and the full-mesh rows, the region's size and the unknowns,
+  // Deformation: every session kind and the full-mesh rows, the region's size and the unknowns,
   // MVC to its tolerance beside the thesis's 5 iterations, correspondence = contour extraction + matching.
   const json& dt = j["sections"]["deformation"]["tables"]["timings"]["rows"];
   ASSERT_FALSE(dt.empty());

@@ -118,4 +118,4 @@ TEST(Cli, ViewsOfTheZUpManAreUpright) {
   EXPECT_NE(sketchbench("views --mesh cgal:man.off --up +Q --front +Z --out " + dir.file("x"), dir).status, 0);
 }
 
-// Issue 19: the whole online phase from the shipped full-body sketch, end to end.
+// The whole online phase from the shipped full-body sketch, end to end.

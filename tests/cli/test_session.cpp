@@ -21,7 +21,7 @@ TEST(Cli, SessionSynthThenDeformAndBadSessions) {
   EXPECT_NE(sketchbench("deform --session " + dir.file("s.json") + " --method xyz --out " + dir.file("x.obj"), dir).status, 0);
 }
 
-// The session kinds of the deformation bench (issue 20): --edit crossing and
+// The session kinds of the deformation bench: --edit crossing and
 // stretch give sessions that deform; a stretch outside the generator's range
 // is refused by name.
 TEST(Cli, SessionSynthDrawsEachKindOfEdit) {

@@ -157,7 +157,7 @@ TEST(HandleShift, RefusesMismatchedTargetsAndUnknownVertices) {
   }
 }
 
-// The fit error reads only what the session's view shows (issue 20): a stroke
+// The fit error reads only what the session's view shows: a stroke
 // redrawing the big sphere's rim where the small sphere in front hides it is
 // 0.19-0.3 units (60-95 px at 1024) from every visible contour, though the
 // hidden rim itself lies under it; the same stroke on a visible stretch fits.

@@ -178,7 +178,7 @@ TEST(Report, EnvironmentSectionWritesAllFiles) {
   const auto j = nlohmann::json::parse(readFile(dir.file("r/results.json")));
   EXPECT_TRUE(j["sections"]["environment"]["tables"]["machine"]["rows"].size() >= 10);
   EXPECT_EQ(j["sections"]["environment"]["tables"]["machine"]["columns"]["value"], "");
-  // Its provenance (issue 20 item 6), and no reference beside it when the folder holds none for the section.
+  // Its provenance, and no reference beside it when the folder holds none for the section.
   EXPECT_FALSE(j["meta"]["commit"].get<std::string>().empty());
   EXPECT_NE(j["meta"]["machine"].get<std::string>().find("cores"), std::string::npos);
   o.only = {"nope"};
@@ -215,7 +215,7 @@ TEST(Report, ShowsTheReferenceRunBesideThisRun) {
   EXPECT_NE(md.find("commit f00ba12, the reference box"), std::string::npos);
 }
 
-// A table read back from its JSON is the table (issue 20 item 6: committed
+// A table read back from its JSON is the table (committed
 // reference results are read this way); what is not a table is named.
 TEST(ResultsTable, ReadsBackItsJson) {
   ResultsTable t;

@@ -1,4 +1,4 @@
-# Fuzzing (issue 7, item 2; docs/reliability.md). The targets (fuzz_targets.cpp)
+# Fuzzing (docs/reliability.md). The targets (fuzz_targets.cpp)
 # are a library; the normal build replays each target's seed corpus and crash
 # regressions (ctest fuzz.replay.NAME); with SB_FUZZ=ON (clang, ./run fuzz)
 # one libFuzzer executable per target is built.

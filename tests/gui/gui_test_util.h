@@ -1,6 +1,8 @@
 #pragma once
 // Helpers shared by the GUI tests.
+#include <QApplication>
 #include <QImage>
+#include <QMouseEvent>
 #include <QPointF>
 #include <QString>
 #include <QWidget>
@@ -25,6 +27,13 @@ inline double grayVariance(const QImage& img) {
     }
   const double mean = sum / n;
   return sum2 / n - mean * mean;
+}
+
+// One mouse event of `type` at `pos` (widget coordinates) with the left button.
+inline void send(QWidget* w, QEvent::Type type, const QPointF& pos, Qt::MouseButtons buttons) {
+  QMouseEvent e(type, pos, w->mapToGlobal(pos), type == QEvent::MouseMove ? Qt::NoButton : Qt::LeftButton, buttons,
+                Qt::NoModifier);
+  QApplication::sendEvent(w, &e);
 }
 
 // A mouse drag in widget coordinates, as a user draws a stroke (QTest keeps the

@@ -53,7 +53,7 @@ private slots:
   void boxesAreInferredFromClickedCornersAndUndoable() {
     const int start = w->undoStack()->index();
     SketchPane* pane = w->sketchPane();
-    w->boxes()->setBoxMode(true);
+    w->boxesController()->setBoxMode(true);
     QCOMPARE(pane->tool(), SketchPane::Tool::Pick);
     // A box 120 x 90 x 150 canvas px, turned, clicked corner by corner in the order F, G, E, B, H, C, A.
     const Eigen::Matrix3d R = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 1.5, 0.4).normalized()).toRotationMatrix();
@@ -64,7 +64,7 @@ private slots:
       QTest::mouseClick(pane, Qt::LeftButton, Qt::NoModifier, wp.toPoint());
     }
     QCOMPARE(int(w->document()->boxes().size()), 1);
-    QCOMPARE(w->boxes()->pendingBoxCorners(), 0);
+    QCOMPARE(w->boxesController()->pendingBoxCorners(), 0);
     QCOMPARE(int(pane->overlay().size()), 12); // the box's edges drawn over the sketch
     const sb::BoxSolution& b = w->document()->boxes().front().box;
     // Clicks land on whole widget pixels: the canvas corners are off by up to a canvas-per-widget pixel.
@@ -75,33 +75,33 @@ private slots:
     QVERIFY(grayVariance(w->modelView()->grabFramebuffer()) > 50.0);
     QVERIFY(w->grab().toImage().save(QString(SB_BINARY_DIR) + "/gui-test-boxes.png"));
     // Four corners and Finish: the closed form alone; three corners: refused with the reason.
-    for (char c : {'F', 'G', 'E', 'B'}) QVERIFY(w->boxes()->addBoxCorner(corners.at(c) + Eigen::Vector2d(300, 0)));
-    QVERIFY(w->boxes()->finishBox());
+    for (char c : {'F', 'G', 'E', 'B'}) QVERIFY(w->boxesController()->addBoxCorner(corners.at(c) + Eigen::Vector2d(300, 0)));
+    QVERIFY(w->boxesController()->finishBox());
     QCOMPARE(int(w->document()->boxes().size()), 2);
-    for (char c : {'F', 'G', 'E'}) QVERIFY(w->boxes()->addBoxCorner(corners.at(c)));
-    QVERIFY(!w->boxes()->finishBox());
+    for (char c : {'F', 'G', 'E'}) QVERIFY(w->boxesController()->addBoxCorner(corners.at(c)));
+    QVERIFY(!w->boxesController()->finishBox());
     QCOMPARE(int(w->document()->boxes().size()), 2);
     // Pose the two boxes along a stroke (the line of action), undoably.
-    w->boxes()->setBoxMode(false);
+    w->boxesController()->setBoxMode(false);
     sb::Stroke loa;
     for (int k = 0; k <= 30; ++k) loa.points.push_back({Eigen::Vector2d(300 + 8 * k, 300 + 4 * k), 0.01 * k, 1.0});
     w->undoStack()->push(new AddStrokeCommand(w->document(), loa));
     const Eigen::Matrix3d before = w->document()->boxes().front().box.rotation;
-    QVERIFY(w->boxes()->poseBoxesAlongLastStroke());
+    QVERIFY(w->boxesController()->poseBoxesAlongLastStroke());
     QVERIFY(!w->document()->boxes().front().box.rotation.isApprox(before, 1e-6));
     w->undoStack()->undo(); // the pose
     QVERIFY(w->document()->boxes().front().box.rotation.isApprox(before, 1e-12));
     w->undoStack()->undo(); // the stroke
-    w->boxes()->setBoxMode(true);
+    w->boxesController()->setBoxMode(true);
     w->undoStack()->undo();
     QCOMPARE(int(w->document()->boxes().size()), 1);
-    w->boxes()->setBoxMode(false);
+    w->boxesController()->setBoxMode(false);
     QCOMPARE(pane->tool(), SketchPane::Tool::Draw);
     while (w->undoStack()->index() > start) w->undoStack()->undo();
     QVERIFY(w->document()->boxes().empty());
     // Boxes are saved with the project and come back with it.
-    QVERIFY(w->boxes()->addBoxCorner(corners.at('F')) && w->boxes()->addBoxCorner(corners.at('G')) && w->boxes()->addBoxCorner(corners.at('E')) &&
-            w->boxes()->addBoxCorner(corners.at('B')) && w->boxes()->finishBox());
+    QVERIFY(w->boxesController()->addBoxCorner(corners.at('F')) && w->boxesController()->addBoxCorner(corners.at('G')) && w->boxesController()->addBoxCorner(corners.at('E')) &&
+            w->boxesController()->addBoxCorner(corners.at('B')) && w->boxesController()->finishBox());
     QTemporaryDir dir;
     QVERIFY(w->saveProjectAs(dir.filePath("boxes.sbproj")));
     w->undoStack()->undo();
@@ -120,7 +120,7 @@ private slots:
     SketchPane* pane = w->sketchPane();
     const int start = w->undoStack()->index();
     const int sketchStrokes = int(w->document()->sketch().strokes.size());
-    w->boxes()->setBoxStrokeMode(true);
+    w->boxesController()->setBoxStrokeMode(true);
     QCOMPARE(pane->tool(), SketchPane::Tool::Draw);
     sb::BoxSolution truth;
     truth.rotation = (Eigen::AngleAxisd(0.5, Eigen::Vector3d::UnitX()) * Eigen::AngleAxisd(-0.7, Eigen::Vector3d::UnitY())).toRotationMatrix();
@@ -135,17 +135,17 @@ private slots:
       for (std::size_t k = 1; k < st.points.size(); k += 2) QTest::mouseMove(pane, pane->toWidget(st.points[k]).toPoint(), 2);
       QTest::mouseRelease(pane, Qt::LeftButton, Qt::NoModifier, pane->toWidget(st.points.back()).toPoint());
     }
-    QCOMPARE(w->boxes()->pendingBoxStrokes(), int(strokes.size()));
+    QCOMPARE(w->boxesController()->pendingBoxStrokes(), int(strokes.size()));
     QVERIFY(w->logText().contains("reads as a box (9 edges)")); // the log says when the drawing is a whole box
     QCOMPARE(int(w->document()->sketch().strokes.size()), sketchStrokes); // box strokes are not the sketch's
     QCOMPARE(int(pane->overlay().size()), int(strokes.size()));
     QTest::qWait(100);
     QVERIFY(w->screen()->grabWindow(0).save(QString(SB_BINARY_DIR) + "/gui-test-box-strokes-drawn-screen.png"));
-    QVERIFY(w->boxes()->finishBox());
+    QVERIFY(w->boxesController()->finishBox());
     QCOMPARE(int(w->document()->boxes().size()), 1);
-    QCOMPARE(w->boxes()->pendingBoxStrokes(), 0);
+    QCOMPARE(w->boxesController()->pendingBoxStrokes(), 0);
     QCOMPARE(int(pane->overlay().size()), 12); // the inferred box's edges replace the strokes
-    const sb::BoxSolution got = sb::boxToView(w->document()->boxes().front().box, w->boxes()->boxView());
+    const sb::BoxSolution got = sb::boxToView(w->document()->boxes().front().box, w->boxesController()->boxView());
     const sb::BoxComparison c = sb::compareBoxes(truth.rotation, truth.lengths, got);
     // Mouse events land on whole widget pixels (a canvas pixel is about one): a little more than the drawing's own error.
     QVERIFY2(c.rotationDeg < 5 && c.maxLengthError < 0.06, qPrintable(QString("rotation %1 deg, lengths %2").arg(c.rotationDeg).arg(c.maxLengthError)));
@@ -156,12 +156,12 @@ private slots:
     for (const auto& [a, b] : std::vector<std::pair<QPointF, QPointF>>{{{100, 100}, {300, 100}}, {{300, 100}, {300, 200}},
                                                                        {{300, 200}, {100, 200}}, {{100, 200}, {100, 100}}})
       drag(pane, pane->toWidget(Eigen::Vector2d(a.x(), a.y())), pane->toWidget(Eigen::Vector2d(b.x(), b.y())));
-    QCOMPARE(w->boxes()->pendingBoxStrokes(), 4);
-    QVERIFY(!w->boxes()->finishBox());
-    QCOMPARE(w->boxes()->pendingBoxStrokes(), 4);
+    QCOMPARE(w->boxesController()->pendingBoxStrokes(), 4);
+    QVERIFY(!w->boxesController()->finishBox());
+    QCOMPARE(w->boxesController()->pendingBoxStrokes(), 4);
     QCOMPARE(int(w->document()->boxes().size()), 1);
-    w->boxes()->setBoxStrokeMode(false);
-    QCOMPARE(w->boxes()->pendingBoxStrokes(), 0);
+    w->boxesController()->setBoxStrokeMode(false);
+    QCOMPARE(w->boxesController()->pendingBoxStrokes(), 0);
     // One undo removes the drawn box.
     w->undoStack()->undo();
     QVERIFY(w->document()->boxes().empty());
@@ -176,27 +176,27 @@ private slots:
     const Eigen::Matrix3d R = Eigen::AngleAxisd(0.5, Eigen::Vector3d(0.3, 1, 0.2).normalized()).toRotationMatrix();
     const auto torso = sb::projectBox({300, 600}, R, Eigen::Vector3d(110, 160, 90));
     const auto arm = sb::projectBox(torso.at('G'), R, Eigen::Vector3d(120, 40, 40));
-    w->boxes()->setBoxMode(true);
+    w->boxesController()->setBoxMode(true);
     for (const auto* box : {&torso, &arm}) {
-      for (char c : {'F', 'G', 'E', 'B', 'H', 'C', 'A'}) QVERIFY(w->boxes()->addBoxCorner(box->at(c)));
+      for (char c : {'F', 'G', 'E', 'B', 'H', 'C', 'A'}) QVERIFY(w->boxesController()->addBoxCorner(box->at(c)));
     }
-    w->boxes()->setBoxMode(false);
+    w->boxesController()->setBoxMode(false);
     QCOMPARE(int(w->document()->boxes().size()), 2);
     QCOMPARE(w->document()->boxes()[1].parent, 0);
     // A click near a box's corner snaps onto it; one far from every corner stays where it is.
-    QVERIFY((w->boxes()->snapBoxCorner(torso.at('G') + Eigen::Vector2d(3, -4)) - torso.at('G')).norm() < 1e-6);
+    QVERIFY((w->boxesController()->snapBoxCorner(torso.at('G') + Eigen::Vector2d(3, -4)) - torso.at('G')).norm() < 1e-6);
     const Eigen::Vector2d far(20, 20);
-    QVERIFY((w->boxes()->snapBoxCorner(far) - far).norm() == 0.0);
-    QCOMPARE(w->boxes()->partList()->count(), 2);
+    QVERIFY((w->boxesController()->snapBoxCorner(far) - far).norm() == 0.0);
+    QCOMPARE(w->boxesController()->partList()->count(), 2);
     // The arm gets a muscle from the database, fitted by cage deformation (non-interactive: the best match).
-    w->boxes()->selectParts({1});
-    QVERIFY(w->boxes()->retrieveMuscles());
+    w->boxesController()->selectParts({1});
+    QVERIFY(w->boxesController()->retrieveMuscles());
     QVERIFY(!w->document()->boxes()[1].muscle.empty());
     QVERIFY(w->document()->boxes()[1].shape.faceCount() > 100);
-    QVERIFY(w->boxes()->partList()->item(1)->text().contains(QString::fromStdString(w->document()->boxes()[1].muscle)));
+    QVERIFY(w->boxesController()->partList()->item(1)->text().contains(QString::fromStdString(w->document()->boxes()[1].muscle)));
     // The cut tool: a stroke drawn across the torso cuts it instead of joining the sketch.
-    w->boxes()->selectParts({});
-    w->boxes()->setSculptTool(sb::SculptOp::Cut);
+    w->boxesController()->selectParts({});
+    w->boxesController()->setSculptTool(sb::SculptOp::Cut);
     QCOMPARE(pane->tool(), SketchPane::Tool::Draw);
     Eigen::Vector2d c = Eigen::Vector2d::Zero();
     for (const auto& [label, p] : torso) c += p / 8.0;
@@ -210,23 +210,23 @@ private slots:
     w->undoStack()->undo();
     QCOMPARE(w->document()->boxes()[0].shape.faceCount(), 0);
     w->undoStack()->redo();
-    w->boxes()->setSculptTool(std::nullopt);
+    w->boxesController()->setSculptTool(std::nullopt);
     // Break the torso with a stroke: three parts; undo.
     sb::Polyline2 across;
     for (int k = 0; k <= 20; ++k) across.points.push_back(c + Eigen::Vector2d(-10, -70 + 7 * k));
-    QVERIFY(w->boxes()->sculptWithStroke(sb::SculptOp::Break, across));
+    QVERIFY(w->boxesController()->sculptWithStroke(sb::SculptOp::Break, across));
     QCOMPARE(int(w->document()->boxes().size()), 3);
     w->undoStack()->undo();
     QCOMPARE(int(w->document()->boxes().size()), 2);
     // Copy and mirror the arm, then delete the copies: all undoable.
-    w->boxes()->selectParts({1});
-    QVERIFY(w->boxes()->copySelectedParts());
+    w->boxesController()->selectParts({1});
+    QVERIFY(w->boxesController()->copySelectedParts());
     QCOMPARE(int(w->document()->boxes().size()), 3);
-    QCOMPARE(w->boxes()->selectedParts(), std::vector<int>{2});
-    QVERIFY(w->boxes()->deleteSelectedParts());
+    QCOMPARE(w->boxesController()->selectedParts(), std::vector<int>{2});
+    QVERIFY(w->boxesController()->deleteSelectedParts());
     QCOMPARE(int(w->document()->boxes().size()), 2);
-    w->boxes()->selectParts({1});
-    QVERIFY(w->boxes()->mirrorSelectedParts());
+    w->boxesController()->selectParts({1});
+    QVERIFY(w->boxesController()->mirrorSelectedParts());
     QCOMPARE(int(w->document()->boxes().size()), 3);
     const sb::BoxPart& mirrored = w->document()->boxes()[2];
     QCOMPARE(mirrored.parent, 0);
@@ -253,12 +253,12 @@ private slots:
       QCOMPARE(w->document()->boxes()[i].muscle, saved[i].muscle);
       QCOMPARE(w->document()->boxes()[i].shape.faceCount(), saved[i].shape.faceCount());
     }
-    QVERIFY(w->boxes()->exportBoxyCharacter(dir.filePath("boxy.obj")));
+    QVERIFY(w->boxesController()->exportBoxyCharacter(dir.filePath("boxy.obj")));
     QVERIFY(QFileInfo(dir.filePath("boxy.obj")).size() > 1000);
     // Bad requests are refused with the reason and change nothing.
-    w->boxes()->selectParts({});
-    QVERIFY(!w->boxes()->joinSelectedParts());
-    QVERIFY(!w->boxes()->deleteSelectedParts());
+    w->boxesController()->selectParts({});
+    QVERIFY(!w->boxesController()->joinSelectedParts());
+    QVERIFY(!w->boxesController()->deleteSelectedParts());
     QCOMPARE(int(w->document()->boxes().size()), 3);
     w->undoStack()->push(new SetBoxesCommand(w->document(), {}, "clear"));
     QVERIFY(w->document()->boxes().empty());
@@ -308,8 +308,8 @@ private slots:
     };
     for (const auto& s : steps) {
       const std::vector<sb::BoxPart> before = w->document()->boxes();
-      w->boxes()->selectParts({s.target});
-      QVERIFY2(w->boxes()->sculptWithStroke(s.op, s.stroke, s.second), sb::sculptOpName(s.op));
+      w->boxesController()->selectParts({s.target});
+      QVERIFY2(w->boxesController()->sculptWithStroke(s.op, s.stroke, s.second), sb::sculptOpName(s.op));
       const std::vector<sb::BoxPart> after = w->document()->boxes();
       QVERIFY2(!same(before, after), sb::sculptOpName(s.op));
       for (const auto& p : after) QVERIFY(sb::validateMesh(sb::partMesh(p)).closed());
@@ -323,8 +323,8 @@ private slots:
     const std::vector<sb::BoxPart> before = w->document()->boxes();
     for (bool (BoxesController::*action)() : {&BoxesController::joinSelectedParts, &BoxesController::mirrorSelectedParts,
                                               &BoxesController::copySelectedParts, &BoxesController::deleteSelectedParts}) {
-      w->boxes()->selectParts({0, 1});
-      QVERIFY((w->boxes()->*action)());
+      w->boxesController()->selectParts({0, 1});
+      QVERIFY((w->boxesController()->*action)());
       const std::vector<sb::BoxPart> after = w->document()->boxes();
       QVERIFY(!same(before, after));
       w->undoStack()->undo();

@@ -48,6 +48,7 @@
 #include "workbench/app/document.h"
 #include "workbench/app/gui_main.h"
 #include "workbench/app/main_window.h"
+#include "workbench/app/template_controller.h"
 #include "algorithms/boxes/sculpt.h"
 #include "algorithms/core/mesh_validation.h"
 #include "algorithms/primitives/primitives.h"
@@ -75,14 +76,10 @@ using namespace sb::app;
 
 using sb::test::drag;
 using sb::test::grayVariance;
+using sb::test::send;
 using sb::test::writeShadedSphere;
 
 namespace {
-void send(QWidget* w, QEvent::Type type, const QPointF& pos, Qt::MouseButtons buttons) {
-  QMouseEvent e(type, pos, w->mapToGlobal(pos), type == QEvent::MouseMove ? Qt::NoButton : Qt::LeftButton, buttons,
-                Qt::NoModifier);
-  QApplication::sendEvent(w, &e);
-}
 
 
 // Figures for the report's reliability section (BUILD/reports/reliability/NAME.json,
@@ -206,10 +203,10 @@ private slots:
   void longWorkShowsProgressAndCancelLeavesTheDocument() {
     QTemporaryDir dir;
     QVERIFY(writeShadedSphere(dir.filePath("photo.png"), 96, 40, Eigen::Vector3d(0, 0, 1)));
-    QVERIFY(w->hybrid()->openReliefPhoto(dir.filePath("photo.png")));
-    w->hybrid()->sfsProperties().set("Method", std::string("yang-han"));
-    w->hybrid()->sfsProperties().set("Iterations", sb::ParamValue(100000LL)); // minutes of work
-    QVERIFY(w->hybrid()->reliefMesh().empty());
+    QVERIFY(w->hybridController()->openReliefPhoto(dir.filePath("photo.png")));
+    w->hybridController()->sfsProperties().set("Method", std::string("yang-han"));
+    w->hybridController()->sfsProperties().set("Iterations", sb::ParamValue(100000LL)); // minutes of work
+    QVERIFY(w->hybridController()->reliefMesh().empty());
     StatusProgress* progress = w->statusProgress();
     QVERIFY(progress && !progress->isVisible());
     bool shownWhileRunning = false, lockedWhileRunning = false, insideScreen = false;
@@ -222,18 +219,18 @@ private slots:
       screen->grabWindow(0).save(QString(SB_BINARY_DIR) + "/gui-test-progress-screen.png"); // the whole screen, as a person sees it
       QTest::mouseClick(progress->cancelButton(), Qt::LeftButton);
     });
-    QVERIFY(!w->hybrid()->computeRelief()); // cancelled: reported, not a result
+    QVERIFY(!w->hybridController()->computeRelief()); // cancelled: reported, not a result
     QVERIFY(shownWhileRunning);
     QVERIFY(lockedWhileRunning);
     QVERIFY(insideScreen);
-    QVERIFY(w->hybrid()->reliefMesh().empty()); // nothing half-made was kept
+    QVERIFY(w->hybridController()->reliefMesh().empty()); // nothing half-made was kept
     QVERIFY(!progress->isVisible());
     QVERIFY(w->menuBar()->isEnabled() && w->centralWidget()->isEnabled());
     QVERIFY(w->logText().contains("cancelled"));
     // The window works on: a short run now succeeds.
-    w->hybrid()->sfsProperties().set("Iterations", sb::ParamValue(5LL));
-    QVERIFY(w->hybrid()->computeRelief());
-    QVERIFY(!w->hybrid()->reliefMesh().empty());
+    w->hybridController()->sfsProperties().set("Iterations", sb::ParamValue(5LL));
+    QVERIFY(w->hybridController()->computeRelief());
+    QVERIFY(!w->hybridController()->reliefMesh().empty());
   }
 
   void saveLoadAndCorruptFilesLoseNothing() {
@@ -263,276 +260,9 @@ private slots:
     QVERIFY(QFileInfo(dir.filePath("out.obj")).size() > 1000);
   }
 
-  void templateWorkflowDeformsAndUndoes() {
-    {
-      // The sketch camera must not depend on the window's layout: the project's
-      // view direction, framed as VTK frames a square view (the bounding sphere
-      // fills the canvas height), whatever the 3D view's aspect.
-      vtkCamera* cam = w->modelView()->renderer()->GetActiveCamera();
-      const sb::TriMesh mesh = w->document()->displayedTriMesh();
-      const sb::BoundingBox box = sb::boundingBox(mesh);
-      const Eigen::Vector3d centre = 0.5 * (box.min + box.max);
-      const double radius = 0.5 * (box.max - box.min).norm();
-      Eigen::Vector3d pos, focal;
-      cam->GetPosition(pos.data());
-      cam->GetFocalPoint(focal.data());
-      const Eigen::Vector3d dir = (pos - focal).normalized();
-      cam->SetViewAngle(30);
-      cam->SetFocalPoint(centre.data());
-      const Eigen::Vector3d at = centre + radius / std::sin(M_PI / 12) * dir;
-      cam->SetPosition(at.data());
-    }
-    QVERIFY(w->useViewAsSketchCamera());
-    QVERIFY(w->document()->sketch().camera.has_value());
-    SketchPane* pane = w->sketchPane();
-    QVERIFY(!pane->guides().empty()); // the silhouette is shown under the sketch
-    // Clear the strokes (undoable) and redraw a stretch of the longest guide fuller: up to 10 px outside it,
-    // meeting it at both ends, as a person redraws a part of the outline.
-    sb::Sketch cleared = w->document()->sketch();
-    cleared.strokes.clear();
-    w->undoStack()->push(new SetSketchCommand(w->document(), cleared, "clear"));
-    const sb::Polyline2* longest = &pane->guides().front();
-    for (const auto& g : pane->guides())
-      if (g.length() > longest->length()) longest = &g;
-    QVERIFY(longest->size() > 60);
-    // The straightest stretch of 40 samples (least turning), so the offset
-    // along the normal is a smooth bulge wherever the view frames the figure.
-    const auto turning = [&](std::size_t a) {
-      double sum = 0;
-      for (std::size_t i = a; i + 2 <= a + 41; ++i) {
-        const Eigen::Vector2d u = longest->points[i + 1] - longest->points[i], v = longest->points[i + 2] - longest->points[i + 1];
-        sum += std::abs(std::atan2(u.x() * v.y() - u.y() * v.x(), u.dot(v)));
-      }
-      return sum;
-    };
-    std::size_t from = 1;
-    for (std::size_t a = 1; a + 42 < longest->size(); ++a)
-      if (turning(a) < turning(from)) from = a;
-    const std::size_t to = from + 40;
-    const Eigen::Vector2d centre(512, 512);
-    // The stroke enters the document as exact canvas points: mouse events would
-    // round it to the pane's pixels, and so make the result depend on the pane's
-    // size (drawing with the mouse is tested in drawStrokeIsUndoable).
-    sb::Stroke stroke;
-    for (std::size_t i = from; i <= to; ++i) {
-      const Eigen::Vector2d p = longest->points[i];
-      const Eigen::Vector2d t = (longest->points[i + 1] - longest->points[i - 1]).normalized();
-      Eigen::Vector2d n(-t.y(), t.x());
-      if (n.dot(p - centre) < 0) n = -n;
-      stroke.points.push_back({p + 10.0 * std::sin(M_PI * double(i - from) / double(to - from)) * n, 0.01 * double(i - from), 1.0});
-    }
-    w->undoStack()->push(new AddStrokeCommand(w->document(), stroke));
-    QCOMPARE(int(w->document()->sketch().strokes.size()), 1);
 
-    const Eigen::MatrixX3d before = w->document()->sourceMesh().V;
-    const int undoIndex = w->undoStack()->index();
-    QVERIFY(w->deformToSketch("lme"));
-    QCOMPARE(w->undoStack()->index(), undoIndex + 1);
-    const double moved = (w->document()->sourceMesh().V - before).rowwise().norm().maxCoeff();
-    QVERIFY2(moved > 1e-3, qPrintable(QString("the mesh did not move (%1)").arg(moved)));
-    // LME handles stay editable: drags re-solve from the stored factorisation.
-    QVERIFY(w->handleCount() > 0);
-    QCOMPARE(w->handleFactorisations(), 1);
-    const Eigen::MatrixX3d deformed = w->document()->sourceMesh().V;
-    const Eigen::Vector3d t0 = w->handleTarget(0);
-    QVERIFY(w->dragHandle(0, t0 + Eigen::Vector3d(0.01, 0.0, 0.0)));
-    QVERIFY(w->dragHandle(0, t0 + Eigen::Vector3d(0.02, 0.0, 0.0)));
-    QCOMPARE(w->handleFactorisations(), 1); // no new factorisation for a drag
-    QVERIFY((w->document()->sourceMesh().V - deformed).cwiseAbs().maxCoeff() > 1e-3);
-    QCOMPARE(w->undoStack()->index(), undoIndex + 3);
-    w->undoStack()->undo();                  // one drag
-    QCOMPARE(w->handleCount(), 0);           // undo ends the handle editing
-    w->undoStack()->undo();                  // the other drag
-    QCOMPARE((w->document()->sourceMesh().V - deformed).cwiseAbs().maxCoeff(), 0.0);
-    w->undoStack()->undo();                  // the deformation
-    QCOMPARE((w->document()->sourceMesh().V - before).cwiseAbs().maxCoeff(), 0.0);
 
-    QVERIFY(w->compareDeformations());
-    QVERIFY(w->deformationChart()->plotCount() >= 3);
-    QTest::qWait(200);
-    const QImage cmp = w->comparisonView()->grabFramebuffer();
-    QVERIFY(grayVariance(cmp) > 50.0);
-    // The comparison window: four columns (template + sketch, MVC, LME, ARAP), three rows, large tiles.
-    QVERIFY(w->comparisonWindow() && w->comparisonWindow()->isVisible());
-    const QPixmap gallery = w->comparisonGallery()->pixmap();
-    QVERIFY2(gallery.width() >= 4 * 160 && gallery.height() >= 3 * 160,
-             qPrintable(QString("gallery %1 x %2").arg(gallery.width()).arg(gallery.height())));
-    QVERIFY(grayVariance(gallery.toImage()) > 50.0);
-    {
-      // Each column shows a mesh: a tile of every column differs from the white paper.
-      const QImage g = gallery.toImage();
-      const int tile = g.width() / 4;
-      for (int c = 0; c < 4; ++c) {
-        int ink = 0;
-        for (int y = 28; y < 28 + tile; y += 3)
-          for (int x = c * tile; x < (c + 1) * tile; x += 3) ink += qGray(g.pixel(x, y)) < 200 ? 1 : 0;
-        QVERIFY2(ink > 50, qPrintable(QString("column %1 is empty").arg(c)));
-      }
-      QVERIFY(g.save(QString(SB_BINARY_DIR) + "/gui-test-comparison-gallery.png"));
-    }
-    QVERIFY(w->comparisonWindow()->grab().toImage().save(QString(SB_BINARY_DIR) + "/gui-test-comparison-window.png"));
-    // The whole screen, as a person sees it: the comparison window fits on it.
-    {
-      QTest::qWait(300);
-      const QRect screen = w->comparisonWindow()->screen()->availableGeometry();
-      const QRect frame = w->comparisonWindow()->frameGeometry();
-      QVERIFY2(frame.width() <= screen.width() && frame.height() <= screen.height(),
-               qPrintable(QString("comparison window %1 x %2 on a %3 x %4 screen").arg(frame.width()).arg(frame.height())
-                              .arg(screen.width()).arg(screen.height())));
-      QVERIFY(w->comparisonWindow()->screen()->grabWindow(0).save(QString(SB_BINARY_DIR) + "/gui-test-comparison-screen.png"));
-    }
-    // The same strokes as a session file for the command line.
-    const QString sessionFile = QString(SB_BINARY_DIR) + "/gui-test-session.json";
-    QVERIFY(w->exportSession(sessionFile));
-    QCOMPARE(sb::loadSession(sessionFile.toStdString()).curves.size(), std::size_t(1));
-    // Every method gives a plausible result for this stroke (no flipped face, nothing far moved, a fit).
-    QCOMPARE(w->deformationTable()->rowCount(), 3);
-    for (int row = 0; row < w->deformationTable()->rowCount(); ++row) {
-      const QString method = w->deformationTable()->item(row, 0)->text();
-      // Known defect: LME folds one face of the forearm (of 34,986) under this
-      // stroke, where MVC and ARAP fold none; the results look alike (gui-test-comparison-gallery.png).
-      if (method == "LME") QEXPECT_FAIL("", "LME folds one face of the forearm under the stroke", Continue);
-      QVERIFY2(w->deformationTable()->item(row, 8)->text() == "yes",
-               qPrintable(method + ": flipped " + w->deformationTable()->item(row, 5)->text() + ", fit " +
-                          w->deformationTable()->item(row, 4)->text() + " px, far moved " +
-                          w->deformationTable()->item(row, 7)->text()));
-    }
-    w->comparisonWindow()->hide();
-    QVERIFY(w->grab().toImage().save(QString(SB_BINARY_DIR) + "/gui-test-deformation.png"));
-    // Without a sketch camera the deformation says what to do.
-    w->undoStack()->undo(); // the stroke
-    w->undoStack()->undo(); // the clearing
-    w->undoStack()->undo(); // the sketch camera
-    QVERIFY(!w->document()->sketch().camera.has_value());
-    QVERIFY(!w->deformToSketch("mvc"));
-  }
 
-  void guidedContourAndAnchorsAreDrawnByHand() {
-    const int start = w->undoStack()->index();
-    QVERIFY(w->useViewAsSketchCamera());
-    SketchPane* pane = w->sketchPane();
-    sb::Sketch cleared = w->document()->sketch();
-    cleared.strokes.clear();
-    w->undoStack()->push(new SetSketchCommand(w->document(), cleared, "clear"));
-    // The 3D view's camera in device pixels, and a stretch of the mesh's longest occluding contour in it.
-    VtkViewWidget* view = w->modelView();
-    const qreal dpr = view->devicePixelRatioF();
-    const sb::Camera vc = sb::cameraFromVtk(view->renderer()->GetActiveCamera(), int(view->width() * dpr), int(view->height() * dpr));
-    const sb::TriMesh mesh = w->document()->displayedTriMesh();
-    const sb::OccludingContours oc = sb::occludingContours(mesh, vc);
-    const sb::Polyline3* longest = &oc.curves.front();
-    for (const auto& c : oc.curves)
-      if (c.length() > longest->length()) longest = &c;
-    QVERIFY(longest->size() > 60);
-    const std::size_t from = longest->size() / 3, to = from + 40;
-    Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
-    for (const auto& p : longest->points) centroid += vc.project(p) / double(longest->size());
-    // The sketch stroke: that stretch in the sketch camera, 8 px outside.
-    const sb::Camera& sc = *w->document()->sketch().camera;
-    sb::Stroke stroke;
-    for (std::size_t i = from; i <= to; ++i) {
-      const Eigen::Vector2d q = sc.project(longest->points[i]), c = sc.project(mesh.V.colwise().mean().transpose());
-      stroke.points.push_back({q + 8.0 * (q - c).normalized(), 0.0, 1.0});
-    }
-    w->undoStack()->push(new AddStrokeCommand(w->document(), stroke));
-    // The guided contour: dragged over the mesh just inside the silhouette, in the 3D view.
-    w->setGuidedContourMode(true);
-    QVector<QPointF> path;
-    for (std::size_t i = from; i <= to; ++i) {
-      const Eigen::Vector2d q = vc.project(longest->points[i]);
-      const Eigen::Vector2d inside = q + 3.0 * (centroid - q).normalized();
-      path << QPointF(inside.x() / dpr, inside.y() / dpr);
-    }
-    send(view, QEvent::MouseButtonPress, path.front(), Qt::LeftButton);
-    for (const auto& q : path) send(view, QEvent::MouseMove, q, Qt::LeftButton);
-    send(view, QEvent::MouseButtonRelease, path.back(), Qt::NoButton);
-    QCOMPARE(int(w->document()->guidedCurves().size()), 1);
-    const sb::SessionCurve curve = w->document()->guidedCurves().front();
-    QCOMPARE(curve.sketchStroke, 0);
-    QVERIFY2(curve.guidedContour.size() >= 4, qPrintable(QString::number(curve.guidedContour.size())));
-    for (const auto& p : curve.guidedContour.points) { // on the drawn path, in the view
-      double d = 1e9;
-      for (const auto& q : path) d = std::min(d, (vc.project(p) - Eigen::Vector2d(q.x() * dpr, q.y() * dpr)).norm());
-      QVERIFY2(d < 3.0, qPrintable(QString("guided contour point %1 px off the drawn path").arg(d)));
-    }
-    // An anchor pair: the stroke's middle point and the contour's middle point.
-    w->setAnchorMode(true);
-    QCOMPARE(pane->tool(), SketchPane::Tool::Pick);
-    const std::size_t mid = stroke.points.size() / 2;
-    QVERIFY(w->addAnchorPair(stroke.points[mid].position, vc.project(curve.guidedContour.points[curve.guidedContour.size() / 2])));
-    QCOMPARE(int(w->document()->guidedCurves().front().anchors.size()), 1);
-    QVERIFY(!w->addAnchorPair(Eigen::Vector2d(-500, -500), Eigen::Vector2d(0, 0))); // far from every stroke: refused
-    w->setAnchorMode(false);
-    w->setGuidedContourMode(false);
-    // The deformation uses the drawn contour and its anchor.
-    const Eigen::MatrixX3d before = w->document()->sourceMesh().V;
-    QVERIFY(w->deformToSketch("lme"));
-    QVERIFY((w->document()->sourceMesh().V - before).rowwise().norm().maxCoeff() > 1e-3);
-    QTest::qWait(200);
-    QVERIFY(grayVariance(view->grabFramebuffer()) > 50.0);
-    QVERIFY(w->grab().toImage().save(QString(SB_BINARY_DIR) + "/gui-test-guided-contour.png"));
-    w->undoStack()->undo(); // the deformation
-    w->undoStack()->undo(); // the anchor
-    QVERIFY(w->document()->guidedCurves().front().anchors.empty());
-    w->undoStack()->undo(); // the guided contour
-    QVERIFY(w->document()->guidedCurves().empty());
-    while (w->undoStack()->index() > start) w->undoStack()->undo();
-    QCOMPARE((w->document()->sourceMesh().V - before).cwiseAbs().maxCoeff(), 0.0);
-  }
-
-  void jointPairsAreClickedAndUndoable() {
-    const int start = w->undoStack()->index();
-    QVERIFY(w->useViewAsSketchCamera());
-    const std::size_t joints = w->document()->sketch().joints.size();
-    w->setJointMode(true); // builds the man's curve skeleton (no rig of its own)
-    QCOMPARE(w->sketchPane()->tool(), SketchPane::Tool::Pick);
-    VtkViewWidget* view = w->modelView();
-    const qreal dpr = view->devicePixelRatioF();
-    const sb::Camera vc = sb::cameraFromVtk(view->renderer()->GetActiveCamera(), int(view->width() * dpr), int(view->height() * dpr));
-    QVERIFY(!w->addJointPair(Eigen::Vector2d(600, 400), Eigen::Vector2d(-100, -100))); // no template joint there: refused
-    QCOMPARE(w->undoStack()->index(), start + 1);
-    // Click a sketch point, then a joint of the rig where it shows in the 3D view.
-    QVERIFY(w->pairingRig() != nullptr);
-    const auto tj = sb::projectedJoints(w->pairingRig()->bones, vc, 0.0);
-    QVERIFY(!tj.empty());
-    // A joint with no other joint within 12 px (the curve skeleton varies a little between runs), clicked 2 px off.
-    int pick = -1;
-    for (int i = 0; i < int(tj.size()) && pick < 0; ++i) {
-      bool alone = true;
-      for (int k = 0; k < int(tj.size()); ++k)
-        if (k != i && (tj[std::size_t(k)].pixel - tj[std::size_t(i)].pixel).norm() < 12.0) alone = false;
-      if (alone) pick = i;
-    }
-    QVERIFY(pick >= 0);
-    QVERIFY(w->addJointPair(Eigen::Vector2d(500, 500), tj[std::size_t(pick)].pixel + Eigen::Vector2d(2, -1)));
-    QTest::qWait(100);
-    QVERIFY(w->grab().toImage().save(QString(SB_BINARY_DIR) + "/gui-test-joints.png"));
-    QCOMPARE(w->document()->jointPairs().front().templateJoint, tj[std::size_t(pick)].key);
-    QCOMPARE(int(w->document()->jointPairs().size()), 1);
-    QCOMPARE(w->document()->sketch().joints.size(), joints + 1);
-    w->undoStack()->undo();
-    QVERIFY(w->document()->jointPairs().empty());
-    QCOMPARE(w->document()->sketch().joints.size(), joints);
-    w->setJointMode(false);
-    QCOMPARE(w->sketchPane()->tool(), SketchPane::Tool::Draw);
-    while (w->undoStack()->index() > start) w->undoStack()->undo();
-  }
-
-  void makeHumanTemplateOpensWithItsRig() {
-    if (!sb::datasetsRoot() || !QFileInfo::exists(QString::fromStdString(*sb::datasetsRoot() + "/makehuman-hm08")))
-      QSKIP("MakeHuman hm08 data absent (../shared/datasets)");
-    const int start = w->undoStack()->index();
-    const int faces = w->document()->sourceMesh().faceCount();
-    QVERIFY(w->openMakeHumanTemplate("female-averagemuscle-averageweight-A"));
-    QCOMPARE(w->document()->sourceMesh().faceCount(), 26756);
-    QVERIFY(w->document()->rig() != nullptr);
-    QCOMPARE(int(w->document()->rig()->bones.size()), 163);
-    w->undoStack()->undo();
-    QCOMPARE(w->document()->sourceMesh().faceCount(), faces);
-    QVERIFY(w->document()->rig() == nullptr);
-    QCOMPARE(w->undoStack()->index(), start);
-    QVERIFY(!w->openMakeHumanTemplate("female-averagemuscle-averageweight-Q")); // a bad variant name is refused
-  }
 
 
 
@@ -545,27 +275,27 @@ private slots:
     QVERIFY(modes->current() == nullptr);
     auto* cornerAction = w->findChild<QAction*>("boxMode");
     QVERIFY(cornerAction);
-    w->boxes()->setBoxMode(true);
+    w->boxesController()->setBoxMode(true);
     QCOMPARE(modes->current()->name(), QString("draw box by corners"));
     QVERIFY(cornerAction->isChecked());
     QCOMPARE(pane->tool(), SketchPane::Tool::Pick);
     QTest::mouseClick(pane, Qt::LeftButton, Qt::NoModifier, pane->toWidget(Eigen::Vector2d(200, 200)).toPoint());
-    QCOMPARE(w->boxes()->pendingBoxCorners(), 1); // the click went to the box tool
+    QCOMPARE(w->boxesController()->pendingBoxCorners(), 1); // the click went to the box tool
     // A primitive tool takes over: the box tool ends (its corner dropped) and its action is unchecked.
-    w->hybrid()->setPrimitiveTool("cylinder");
-    QCOMPARE(w->hybrid()->primitiveTool(), QString("cylinder"));
+    w->hybridController()->setPrimitiveTool("cylinder");
+    QCOMPARE(w->hybridController()->primitiveTool(), QString("cylinder"));
     QVERIFY(!cornerAction->isChecked());
-    QCOMPARE(w->boxes()->pendingBoxCorners(), 0);
+    QCOMPARE(w->boxesController()->pendingBoxCorners(), 0);
     QCOMPARE(pane->tool(), SketchPane::Tool::Draw);
     const std::size_t strokes = w->document()->sketch().strokes.size();
     drag(pane, pane->toWidget(Eigen::Vector2d(300, 300)), pane->toWidget(Eigen::Vector2d(420, 330)));
     QCOMPARE(int(w->document()->primitives().size()), 1); // the stroke became a cylinder
     QCOMPARE(w->document()->sketch().strokes.size(), strokes);
     // A sculpt tool, then a template tool: each ends the one before.
-    w->boxes()->setSculptTool(sb::SculptOp::Bend);
-    QCOMPARE(w->hybrid()->primitiveTool(), QString());
+    w->boxesController()->setSculptTool(sb::SculptOp::Bend);
+    QCOMPARE(w->hybridController()->primitiveTool(), QString());
     QCOMPARE(modes->current()->name(), QString::fromLatin1(sb::sculptOpName(sb::SculptOp::Bend)));
-    w->setAnchorMode(true);
+    w->templateController()->setAnchorMode(true);
     QCOMPARE(modes->current()->name(), QString("add anchor pairs"));
     QCOMPARE(pane->tool(), SketchPane::Tool::Pick);
     // Esc ends it; strokes are sketch strokes again.
@@ -579,7 +309,7 @@ private slots:
     QCOMPARE(int(w->document()->primitives().size()), 1);
     // Switching workspaces ends the tool of the one left.
     w->setWorkspace(Workspace::Boxes);
-    w->boxes()->setBoxStrokeMode(true);
+    w->boxesController()->setBoxStrokeMode(true);
     QVERIFY(modes->current() != nullptr);
     w->setWorkspace(Workspace::Hybrid);
     QVERIFY(modes->current() == nullptr);
@@ -598,7 +328,7 @@ private slots:
     QVERIFY(player->runToEnd());
     QCOMPARE(w->undoStack()->index(), 1);
     QCOMPARE(int(w->document()->sketch().strokes.size()) >= 2, true);
-    const auto& run = w->lastModelRun();
+    const auto& run = w->templateController()->lastModelRun();
     QVERIFY2(run.iou > 0.8, qPrintable(QString("silhouette overlap %1").arg(run.iou)));
     QVERIFY2(run.fitMeanPx < 10, qPrintable(QString("fit %1 px").arg(run.fitMeanPx)));
     QTest::qWait(200);
@@ -747,24 +477,24 @@ private slots:
       const int prims = static_cast<int>(w->document()->primitives().size());
       bool result = true;
       if (r < 12) { // a stroke drawn with the mouse
-        w->hybrid()->setPrimitiveTool("");
+        w->hybridController()->setPrimitiveTool("");
         const sb::Polyline2 l = randomLine();
         drag(pane, pane->toWidget(l.points.front()), pane->toWidget(l.points.back()), 4);
       } else if (r < 36 && prims < 10) {
         static const char* types[] = {"cylinder", "ellipsoid", "box"};
-        result = w->hybrid()->addPrimitiveFromStroke(types[r % 3], randomLine());
+        result = w->hybridController()->addPrimitiveFromStroke(types[r % 3], randomLine());
       } else if (r < 58) {
         if (w->undoStack()->index() > start) w->undoStack()->undo();
       } else if (r < 70) {
         if (w->undoStack()->canRedo()) w->undoStack()->redo();
       } else if (r < 76 && prims > 1) {
-        w->hybrid()->selectPrimitives({r % prims});
-        result = prims < 10 ? w->hybrid()->mirrorSelectedPrimitives() : w->hybrid()->deleteSelectedPrimitives();
+        w->hybridController()->selectPrimitives({r % prims});
+        result = prims < 10 ? w->hybridController()->mirrorSelectedPrimitives() : w->hybridController()->deleteSelectedPrimitives();
       } else if (r < 84 && prims > 0) {
-        w->hybrid()->selectPrimitives({r % prims});
-        result = w->hybrid()->transformSelectedPrimitives(Eigen::Vector3d(r % 7 - 3, r % 5 - 2, 0), 1.0 + 0.01 * (r % 3));
+        w->hybridController()->selectPrimitives({r % prims});
+        result = w->hybridController()->transformSelectedPrimitives(Eigen::Vector3d(r % 7 - 3, r % 5 - 2, 0), 1.0 + 0.01 * (r % 3));
       } else if (r < 92 && prims > 0) {
-        result = w->hybrid()->setPrimitiveSubdivisions(r % prims, r % 6);
+        result = w->hybridController()->setPrimitiveSubdivisions(r % prims, r % 6);
       } else if (r < 97) {
         const QString path = dir.filePath(QString("soak-%1.sbproj").arg(saves % 2));
         result = w->saveProjectAs(path);
@@ -773,7 +503,7 @@ private slots:
         QCOMPARE(check.primitives().size(), w->document()->primitives().size());
         ++saves;
       } else if (prims > 0 && unions < 8) {
-        result = w->hybrid()->buildBaseMesh(); // a random set of primitives may be refused (self-intersecting): then nothing changes
+        result = w->hybridController()->buildBaseMesh(); // a random set of primitives may be refused (self-intersecting): then nothing changes
         ++unions;
       }
       ++done;
@@ -917,46 +647,6 @@ private slots:
     qputenv("SKETCHBENCH_STATE_DIR", oldState);
   }
 
-  // Issue 19: Template > Model from sketch on the default project's sample
-  // sketch gives a character that follows it, in one undo step.
-  void modelFromSketchFollowsTheSampleSketchAndUndoes() {
-    QVERIFY(w->openProject(QString::fromStdString(sb::defaultProjectPath())));
-    const sb::TriMesh before = w->document()->displayedTriMesh();
-    const int undoBefore = w->undoStack()->count();
-    QVERIFY(w->modelFromSketch("arap"));
-    const auto& run = w->lastModelRun();
-    // 0.44 before the skeleton step, 0.67 after it, 0.84 after the silhouette warp, 0.87 final (cached rig).
-    QVERIFY2(run.iou > 0.8, qPrintable(QString("silhouette overlap %1").arg(run.iou)));
-    // Every silhouette stroke point counts, the big head of the chunky sample too (see docs/methods/model-from-sketch.md):
-    // 5.3 px (9.9 px before the limbs' lengths, 18 px without the warp).
-    QVERIFY2(run.fitMeanPx < 10, qPrintable(QString("fit %1 px").arg(run.fitMeanPx)));
-    QVERIFY(run.curves >= 1);
-    QVERIFY(run.jointPairs >= 4);
-    const sb::TriMesh after = w->document()->displayedTriMesh();
-    QCOMPARE(after.vertexCount(), before.vertexCount());
-    QVERIFY((after.V - before.V).norm() > 1e-3);
-    QCOMPARE(int(w->document()->guidedCurves().size()), run.curves);
-    QCOMPARE(int(w->document()->jointPairs().size()), run.jointPairs);
-    QCOMPARE(w->undoStack()->count(), undoBefore + 1);
-    QTest::qWait(200);
-    QVERIFY(w->grab().toImage().save(QString(SB_BINARY_DIR) + "/gui-test-model-from-sketch.png"));
-    // The whole screen, as a person sees it (the user guide's picture).
-    QVERIFY(w->screen()->grabWindow(0).save(QString(SB_BINARY_DIR) + "/gui-test-model-from-sketch-screen.png"));
-    // One undo restores the template, the sketch and its (empty) curves and joint pairs.
-    w->undoStack()->undo();
-    QVERIFY((w->document()->displayedTriMesh().V - before.V).norm() < 1e-9);
-    QCOMPARE(int(w->document()->sketch().strokes.size()), 2);
-    QVERIFY(w->document()->guidedCurves().empty());
-    QVERIFY(w->document()->jointPairs().empty());
-    // An empty sketch: a clear refusal, nothing changed.
-    w->undoStack()->redo();
-    const int count = w->undoStack()->count();
-    sb::Sketch empty = w->document()->sketch();
-    empty.strokes.clear();
-    w->document()->setSketch(empty);
-    QVERIFY(!w->modelFromSketch("lme"));
-    QCOMPARE(w->undoStack()->count(), count);
-  }
 
   void cleanup() {
     delete w;

@@ -68,31 +68,31 @@ private slots:
       for (int k = 0; k <= 20; ++k) p.points.push_back(a + (b - a) * (k / 20.0));
       return p;
     };
-    w->hybrid()->setPrimitiveTool("ellipsoid");
+    w->hybridController()->setPrimitiveTool("ellipsoid");
     drag(pane, at(260, 200), at(380, 380), 16); // the torso, drawn with the mouse
     QCOMPARE(int(w->document()->primitives().size()), 1);
     QCOMPARE(w->document()->sketch().strokes.size(), strokes); // a primitive, not a sketch stroke
-    QVERIFY(w->hybrid()->addPrimitiveFromStroke("ellipsoid", line({290, 120}, {350, 215})));  // head
-    QVERIFY(w->hybrid()->addPrimitiveFromStroke("cylinder", line({370, 240}, {470, 300})));   // arm, from the torso's rim
+    QVERIFY(w->hybridController()->addPrimitiveFromStroke("ellipsoid", line({290, 120}, {350, 215})));  // head
+    QVERIFY(w->hybridController()->addPrimitiveFromStroke("cylinder", line({370, 240}, {470, 300})));   // arm, from the torso's rim
     const auto& arm = w->document()->primitives()[2];
     QVERIFY(std::abs(arm.controls.front().x() - 370) > 1.0); // connected: drawn into the torso
-    w->hybrid()->selectPrimitives({2});
-    QVERIFY(w->hybrid()->mirrorSelectedPrimitives());
-    QVERIFY(w->hybrid()->addPrimitiveFromStroke("cylinder", line({300, 360}, {290, 500}))); // leg
-    QVERIFY(w->hybrid()->addPrimitiveFromStroke("box", line({268, 490}, {318, 515})));      // foot
-    w->hybrid()->selectPrimitives({4, 5});
-    QVERIFY(w->hybrid()->mirrorSelectedPrimitives());
+    w->hybridController()->selectPrimitives({2});
+    QVERIFY(w->hybridController()->mirrorSelectedPrimitives());
+    QVERIFY(w->hybridController()->addPrimitiveFromStroke("cylinder", line({300, 360}, {290, 500}))); // leg
+    QVERIFY(w->hybridController()->addPrimitiveFromStroke("box", line({268, 490}, {318, 515})));      // foot
+    w->hybridController()->selectPrimitives({4, 5});
+    QVERIFY(w->hybridController()->mirrorSelectedPrimitives());
     QCOMPARE(int(w->document()->primitives().size()), 8);
-    QVERIFY(w->hybrid()->mirrorSelectedPrimitives()); // mirroring again is allowed: two more; undone at once
+    QVERIFY(w->hybridController()->mirrorSelectedPrimitives()); // mirroring again is allowed: two more; undone at once
     QCOMPARE(int(w->document()->primitives().size()), 10);
     w->undoStack()->undo();
     QCOMPARE(int(w->document()->primitives().size()), 8);
-    w->hybrid()->selectPrimitives({1});
-    QVERIFY(w->hybrid()->setPrimitiveSubdivisions(2, 4));
+    w->hybridController()->selectPrimitives({1});
+    QVERIFY(w->hybridController()->setPrimitiveSubdivisions(2, 4));
     QCOMPARE(w->document()->primitives()[2].subdivisions, 4);
-    QVERIFY(w->hybrid()->transformSelectedPrimitives(Eigen::Vector3d(0, 2, 0), 1.05));
+    QVERIFY(w->hybridController()->transformSelectedPrimitives(Eigen::Vector3d(0, 2, 0), 1.05));
     // One section of the arm through the dock: control 1 flattened and turned.
-    w->hybrid()->selectPrimitives({2});
+    w->hybridController()->selectPrimitives({2});
     w->findChild<QSpinBox*>("sectionControl")->setValue(1);
     w->findChild<QDoubleSpinBox*>("sectionSu")->setValue(20);
     w->findChild<QDoubleSpinBox*>("sectionSv")->setValue(8);
@@ -104,9 +104,9 @@ private slots:
     QVERIFY(std::abs(sections[1].z() - M_PI / 6) < 1e-12);
     // The others keep the radius the arm was drawn with: the dock's default, the cylinder schema's.
     QCOMPARE(sections[0].x(), std::get<double>(sb::cylinderStrokeSchema().field("Radius").spec.defaultValue));
-    w->hybrid()->setPrimitiveTool("");
+    w->hybridController()->setPrimitiveTool("");
     QVERIFY(!w->sketchPane()->overlay().empty()); // outlines over the sketch
-    QVERIFY(w->hybrid()->buildBaseMesh());
+    QVERIFY(w->hybridController()->buildBaseMesh());
     const sb::TriMesh base = w->document()->sourceMesh();
     const sb::MeshReport rep = sb::validateMesh(base);
     QVERIFY(rep.closed() && rep.manifold());
@@ -121,19 +121,19 @@ private slots:
     // A vertex edit: the picked vertex moves, undo restores the base mesh.
     int front = 0;
     base.V.col(2).maxCoeff(&front);
-    QVERIFY(w->hybrid()->pickEditVertex(base.V.row(front).transpose()));
-    QCOMPARE(w->hybrid()->editVertex(), front);
+    QVERIFY(w->hybridController()->pickEditVertex(base.V.row(front).transpose()));
+    QCOMPARE(w->hybridController()->editVertex(), front);
     sb::FalloffTransform pull;
     pull.translation = Eigen::Vector3d(0, 0, 6);
-    QVERIFY(w->hybrid()->editVertices(pull));
+    QVERIFY(w->hybridController()->editVertices(pull));
     QCOMPARE(w->document()->sourceMesh().V(front, 2), base.V(front, 2) + 6);
     w->undoStack()->undo();
     QVERIFY(w->document()->sourceMesh().V == base.V);
 
     // Detail: a shaded sphere as the photo, its relief on the chest.
     QVERIFY(writeShadedSphere(dir.filePath("photo.png"), 48, 20, Eigen::Vector3d(0.3, 0.2, 1)));
-    QVERIFY(!w->hybrid()->transferDetail()); // nothing painted, no relief: refused, nothing lost
-    QVERIFY(w->hybrid()->openReliefPhoto(dir.filePath("photo.png")));
+    QVERIFY(!w->hybridController()->transferDetail()); // nothing painted, no relief: refused, nothing lost
+    QVERIFY(w->hybridController()->openReliefPhoto(dir.filePath("photo.png")));
     // The SFS panel is generated from the method's schema: the photo's light, Tsai-Shah.
     auto* sfs = w->findChild<PropertyPanel*>("sfsProperties");
     QVERIFY(sfs);
@@ -146,9 +146,9 @@ private slots:
     w->findChild<QDoubleSpinBox*>("reliefScale")->setValue(3.0);
     // The reconstructing method is in the method list: its relief of the shaded sphere is a dome (centre above the rim).
     sfs->findChild<QComboBox*>("property_Method")->setCurrentText("height-lm");
-    QVERIFY(w->hybrid()->computeRelief());
+    QVERIFY(w->hybridController()->computeRelief());
     {
-      const sb::TriMesh& dome = w->hybrid()->reliefMesh();
+      const sb::TriMesh& dome = w->hybridController()->reliefMesh();
       QVERIFY(!dome.empty());
       Eigen::Index top = 0;
       dome.V.col(2).maxCoeff(&top);
@@ -158,27 +158,27 @@ private slots:
       QVERIFY(hi.z() - lo.z() > 0.2 * width); // a dome, not a flat relief
     }
     sfs->findChild<QComboBox*>("property_Method")->setCurrentText("tsai-shah");
-    QVERIFY(w->hybrid()->computeRelief());
-    QVERIFY(!w->hybrid()->reliefMesh().empty());
-    QVERIFY(!w->hybrid()->reliefPreview()->pixmap().isNull());
-    w->hybrid()->setPaintMode(true);
-    QVERIFY(w->hybrid()->paintDetailAt(base.V.row(front).transpose()));
-    QVERIFY(w->hybrid()->paintedVertexCount() > 3);
-    QVERIFY(w->hybrid()->transferDetail());
+    QVERIFY(w->hybridController()->computeRelief());
+    QVERIFY(!w->hybridController()->reliefMesh().empty());
+    QVERIFY(!w->hybridController()->reliefPreview()->pixmap().isNull());
+    w->hybridController()->setPaintMode(true);
+    QVERIFY(w->hybridController()->paintDetailAt(base.V.row(front).transpose()));
+    QVERIFY(w->hybridController()->paintedVertexCount() > 3);
+    QVERIFY(w->hybridController()->transferDetail());
     QVERIFY(w->document()->sourceMesh().vertexCount() > base.vertexCount());
     QCOMPARE(w->document()->meshName(), QString("base mesh (detailed)"));
-    w->hybrid()->setPaintMode(false);
+    w->hybridController()->setPaintMode(false);
     QTest::qWait(100);
     QVERIFY(w->grab().toImage().save(QString(SB_BINARY_DIR) + "/gui-test-hybrid-detail.png"));
     w->undoStack()->undo();
     QCOMPARE(w->document()->sourceMesh().vertexCount(), base.vertexCount());
 
     // The sweep panel.
-    QVERIFY(w->hybrid()->runSfsSweep("mu"));
-    QVERIFY(w->hybrid()->sweepChart()->plotCount() >= 1);
-    QVERIFY(w->hybrid()->runSfsSweep("noise")); // every method, height-lm included
-    QCOMPARE(w->hybrid()->sweepChart()->plotCount(), 3);
-    QVERIFY(!w->hybrid()->runSfsSweep("nonsense"));
+    QVERIFY(w->hybridController()->runSfsSweep("mu"));
+    QVERIFY(w->hybridController()->sweepChart()->plotCount() >= 1);
+    QVERIFY(w->hybridController()->runSfsSweep("noise")); // every method, height-lm included
+    QCOMPARE(w->hybridController()->sweepChart()->plotCount(), 3);
+    QVERIFY(!w->hybridController()->runSfsSweep("nonsense"));
 
     while (w->undoStack()->index() > start) w->undoStack()->undo();
     QVERIFY(w->document()->primitives().empty());

@@ -50,7 +50,7 @@ sb::IndexParams smallIndexParams() {
   return p;
 }
 
-// Homer drawn as a person would (issue 20: never an indexed view): seen from
+// Homer drawn as a person would (never an indexed view): seen from
 // azimuth 60, elevation 5, between the small index's views (azimuths 0, 90,
 // ..., elevation 15), his visible lines wobbled, broken and over-stroked
 // (sketchify with the sketch-query benchmark's noise, seeded), as the strokes
@@ -178,7 +178,7 @@ private slots:
       const auto found = choices->findItems(name, Qt::MatchExactly);
       return found.isEmpty() ? nullptr : found.front();
     };
-    for (const char* slow : {"idsc", "idsc+diffusion", "sc+diffusion"}) { // beyond the thesis (issue 22), offered unchecked: long runs
+    for (const char* slow : {"idsc", "idsc+diffusion", "sc+diffusion"}) { // beyond the thesis, offered unchecked: long runs
       QVERIFY2(findChoice(slow), slow);
       QCOMPARE(findChoice(slow)->checkState(), Qt::Unchecked);
     }

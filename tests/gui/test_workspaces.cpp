@@ -139,7 +139,7 @@ private slots:
   void theSwitcherChangesWorkspaceAndEndsTheModeLeft() {
     w->setWorkspace(Workspace::Boxes);
     settle();
-    w->boxes()->setBoxMode(true);
+    w->boxesController()->setBoxMode(true);
     auto* bar = w->findChild<QTabBar*>("workspaceSwitcher");
     QVERIFY(bar);
     // A click on the Template tab, as a person switches.

@@ -15,6 +15,7 @@ sb_library(sb_app
     interaction_mode.cpp
     boxes_controller.cpp
     hybrid_controller.cpp
+    template_controller.cpp
     retrieval_controller.cpp
     scenario_player.cpp
     gui_main.cpp

@@ -20,6 +20,7 @@
 #include "workbench/app/document.h"
 #include "workbench/app/hybrid_controller.h"
 #include "workbench/app/main_window.h"
+#include "workbench/app/template_controller.h"
 #include "workbench/app/workspaces.h"
 
 namespace sb::app {
@@ -97,52 +98,52 @@ bool ScenarioPlayer::runModelStep(const nlohmann::json& a) {
   sketch.anchors.clear();
   for (const auto& st : a["strokes"]) sketch.strokes.push_back(strokeOf(polylineOf(st)));
   w_->undoStack()->push(new SetSketchCommand(w_->document(), sketch, tr("Scenario sketch")));
-  return w_->modelFromSketch(QString::fromStdString(a.value("method", std::string("lme"))));
+  return w_->templateController()->modelFromSketch(QString::fromStdString(a.value("method", std::string("lme"))));
 }
 
 bool ScenarioPlayer::runHybridStep(const ScenarioStep& step) {
   // The Hybrid workspace's commands, with the dock's settings the step chooses.
   const nlohmann::json& a = step.args;
   if (step.action == "primitive") {
-    w_->hybrid()->setPrimitiveToolSettings(a.value("radius", CylinderStrokeParams{}.radius), a.value("level", GeneralizedCylinderParams{}.subdivisions));
+    w_->hybridController()->setPrimitiveToolSettings(a.value("radius", CylinderStrokeParams{}.radius), a.value("level", GeneralizedCylinderParams{}.subdivisions));
     const std::size_t before = w_->document()->primitives().size();
-    const bool ok = w_->hybrid()->addPrimitiveFromStroke(QString::fromStdString(a["type"].get<std::string>()), polylineOf(a["stroke"]));
+    const bool ok = w_->hybridController()->addPrimitiveFromStroke(QString::fromStdString(a["type"].get<std::string>()), polylineOf(a["stroke"]));
     if (ok && w_->document()->primitives().size() == before + 1) partNames_.push_back(a["part"].get<std::string>());
     return ok;
   }
   if (step.action == "section") {
     const Eigen::Vector3d s(a["su"].get<double>(), a["sv"].get<double>(), a.value("theta_deg", 0.0) * M_PI / 180);
-    return w_->hybrid()->setPrimitiveSection(partIndex(a["part"].get<std::string>()), a.value("control", -1), s);
+    return w_->hybridController()->setPrimitiveSection(partIndex(a["part"].get<std::string>()), a.value("control", -1), s);
   }
   if (step.action == "mirror") {
     std::vector<int> sel;
     for (const auto& p : a["parts"]) sel.push_back(partIndex(p.get<std::string>()));
-    w_->hybrid()->selectPrimitives(sel);
-    const bool ok = w_->hybrid()->mirrorSelectedPrimitives();
-    w_->hybrid()->selectPrimitives({});
+    w_->hybridController()->selectPrimitives(sel);
+    const bool ok = w_->hybridController()->mirrorSelectedPrimitives();
+    w_->hybridController()->selectPrimitives({});
     if (ok)
       for (const auto& n : a["names"]) partNames_.push_back(n.get<std::string>());
     return ok;
   }
-  if (step.action == "union") return w_->hybrid()->buildBaseMesh();
+  if (step.action == "union") return w_->hybridController()->buildBaseMesh();
   if (step.action == "relief") {
     const ScenarioRelief r = scenarioRelief(a);
-    w_->hybrid()->setSfsOptions(r.options);
-    w_->hybrid()->setReliefHeightScale(r.heightScale);
-    return w_->hybrid()->setReliefPhoto(r.photo, QString::fromStdString("'" + a["pattern"].get<std::string>() + "' (rendered by the scenario)")) && w_->hybrid()->computeRelief();
+    w_->hybridController()->setSfsOptions(r.options);
+    w_->hybridController()->setReliefHeightScale(r.heightScale);
+    return w_->hybridController()->setReliefPhoto(r.photo, QString::fromStdString("'" + a["pattern"].get<std::string>() + "' (rendered by the scenario)")) && w_->hybridController()->computeRelief();
   }
   if (step.action == "paint") {
     // A click on the mesh at the front-view pixel: the vertex under it, as the view's pick finds it.
-    w_->hybrid()->setPaintRadius(a["radius"].get<double>());
-    w_->hybrid()->setPaintMode(true);
+    w_->hybridController()->setPaintRadius(a["radius"].get<double>());
+    w_->hybridController()->setPaintMode(true);
     const sb::TriMesh& m = w_->document()->sourceMesh();
     const int v = frontVertexAtPixel(m, Eigen::Vector2d(a["at"][0].get<double>(), a["at"][1].get<double>()));
     if (v < 0) throw Error(ErrorCode::InvalidArgument, "the click misses the mesh");
-    const bool ok = w_->hybrid()->paintDetailAt(m.V.row(v).transpose());
-    w_->hybrid()->setPaintMode(false);
+    const bool ok = w_->hybridController()->paintDetailAt(m.V.row(v).transpose());
+    w_->hybridController()->setPaintMode(false);
     return ok;
   }
-  if (step.action == "transfer") return w_->hybrid()->transferDetail(a.value("radius", 0.0));
+  if (step.action == "transfer") return w_->hybridController()->transferDetail(a.value("radius", 0.0));
   return false;
 }
 
@@ -151,34 +152,34 @@ bool ScenarioPlayer::runStep(const ScenarioStep& step) {
   if (step.action == "model") return runModelStep(a);
   if (scenario_.system == "hybrid") return runHybridStep(step);
   const BoxView view = boxViewFromName(a.value("view", std::string("front")));
-  const BoxView before = w_->boxes()->boxView();
-  w_->boxes()->setBoxView(view);
+  const BoxView before = w_->boxesController()->boxView();
+  w_->boxesController()->setBoxView(view);
   bool ok = false;
   if (step.action == "box") {
-    w_->boxes()->setBoxStrokeMode(true);
-    for (const auto& s : a["strokes"]) w_->boxes()->addBoxStroke(polylineOf(s));
+    w_->boxesController()->setBoxStrokeMode(true);
+    for (const auto& s : a["strokes"]) w_->boxesController()->addBoxStroke(polylineOf(s));
     const std::size_t parts = w_->document()->boxes().size();
-    ok = w_->boxes()->finishBox() && w_->document()->boxes().size() == parts + 1;
-    w_->boxes()->setBoxStrokeMode(false);
+    ok = w_->boxesController()->finishBox() && w_->document()->boxes().size() == parts + 1;
+    w_->boxesController()->setBoxStrokeMode(false);
     if (ok) partNames_.push_back(a["part"].get<std::string>());
   } else if (step.action == "muscle") {
     std::vector<int> sel;
     for (const auto& p : a["parts"]) sel.push_back(partIndex(p.get<std::string>()));
-    w_->boxes()->selectParts(sel);
-    ok = w_->boxes()->retrieveMuscles(false); // the scenario's choice: the best match
+    w_->boxesController()->selectParts(sel);
+    ok = w_->boxesController()->retrieveMuscles(false); // the scenario's choice: the best match
   } else if (step.action == "sculpt") {
-    w_->boxes()->selectParts({partIndex(a["part"].get<std::string>())});
-    ok = w_->boxes()->sculptWithStroke(sculptOpFromName(a["op"].get<std::string>()), polylineOf(a["stroke"]));
+    w_->boxesController()->selectParts({partIndex(a["part"].get<std::string>())});
+    ok = w_->boxesController()->sculptWithStroke(sculptOpFromName(a["op"].get<std::string>()), polylineOf(a["stroke"]));
   } else if (step.action == "pose" || step.action == "align") {
     std::vector<int> sel;
     if (step.action == "align")
       for (const auto& p : a["parts"]) sel.push_back(partIndex(p.get<std::string>()));
-    w_->boxes()->selectParts(sel);
+    w_->boxesController()->selectParts(sel);
     w_->undoStack()->push(new AddStrokeCommand(w_->document(), strokeOf(polylineOf(a["stroke"]))));
-    ok = step.action == "pose" ? w_->boxes()->poseBoxesAlongLastStroke() : w_->boxes()->alignSelectedToLastStroke();
+    ok = step.action == "pose" ? w_->boxesController()->poseBoxesAlongLastStroke() : w_->boxesController()->alignSelectedToLastStroke();
   }
-  w_->boxes()->selectParts({});
-  w_->boxes()->setBoxView(before);
+  w_->boxesController()->selectParts({});
+  w_->boxesController()->setBoxView(before);
   return ok;
 }
 
