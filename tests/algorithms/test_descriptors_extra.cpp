@@ -324,10 +324,12 @@ TEST(PclDescriptors, EsfAndVfhRepeatAndSeparateShapes) {
   TriMesh big = sphere;
   big.V *= 4.0;
   const TriMesh bar = boxPrimitive(Eigen::Vector3d::Zero(), Eigen::Vector3d(6, 1, 1));
-  for (const auto& describe : {esfDescriptor, vfhDescriptor}) {
+  // ESF: 10 histograms of 64 bins; VFH: 308 bins (PCL's VFHSignature308).
+  using Describe = Eigen::VectorXd (*)(const TriMesh&, const PclGlobalParams&);
+  for (const auto& [describe, bins] : std::vector<std::pair<Describe, int>>{{esfDescriptor, 640}, {vfhDescriptor, 308}}) {
     const Eigen::VectorXd a = describe(sphere, {}), b = describe(big, {}), c = describe(bar, {});
     EXPECT_NEAR(a.sum(), 1.0, 1e-9);
-    EXPECT_TRUE(a.size() == 640 || a.size() == 308);
+    EXPECT_EQ(a.size(), bins);
     EXPECT_DOUBLE_EQ((a - describe(sphere, {})).lpNorm<1>(), 0.0); // seeded samples (and ESF's triples): it repeats
     EXPECT_LT((a - b).lpNorm<1>(), 0.5 * (a - c).lpNorm<1>()) << a.size(); // scale barely matters; shape does
   }

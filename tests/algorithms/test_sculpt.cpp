@@ -57,7 +57,9 @@ TEST(Sculpt, AStrokeAcrossTheFrontFaceCutsPerpendicularToIt) {
   const TriMesh piece = cutMesh(c, p);
   expectClosed(piece);
   const double v = meshVolume(piece);
-  EXPECT_TRUE(std::abs(v - 6.0) < 1e-9 || std::abs(v - 2.0) < 1e-9) << v;
+  // The stroke runs up the view (+y) over the front face (+z): the plane's normal is y x z = +x, and the
+  // piece kept is the one opposite it, x < 1.5: 1.5 x 2 x 2.
+  EXPECT_NEAR(v, 6.0, 1e-9);
   Polyline2 miss;
   miss.points = {Eigen::Vector2d(10, -10), Eigen::Vector2d(12, -10)};
   EXPECT_THROW(cutPlaneFromStroke(c, miss), Error);

@@ -162,7 +162,9 @@ TEST(Cli, BoxesSculptCutsBreaksAndStretchesAClosedMesh) {
   const CliRun cut = sketchbench("boxes sculpt --mesh " + dir.file("box.obj") + " --op cut --stroke " + s + " --out " + dir.file("c.obj"), dir);
   ASSERT_EQ(cut.status, 0) << cut.err;
   const double v = json::parse(cut.out)["volume"].get<double>();
-  EXPECT_TRUE(std::abs(v - 4000) < 1e-3 || std::abs(v - 12000) < 1e-3) << v; // 10 or 30 of the 40 px
+  // The stroke runs down the view (pixels y grow) over the front face: normal -y x z = -x, so the piece kept,
+  // opposite the normal, is x > 110: 30 of the 40 px (30 x 20 x 20).
+  EXPECT_NEAR(v, 12000, 1e-3);
   const CliRun brk = sketchbench("boxes sculpt --mesh " + dir.file("box.obj") + " --op break --stroke " + s + " --out " + dir.file("b.obj"), dir);
   ASSERT_EQ(brk.status, 0) << brk.err;
   const json bj = json::parse(brk.out);

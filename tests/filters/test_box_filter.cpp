@@ -172,7 +172,8 @@ TEST(BoxSculptFilter, EachOperationGivesAClosedResultWithItsVolume) {
   f->SetInputData(1, strokeData({{{10, -1}, {10, -3}, {10, -5}, {10, -7}, {10, -9}}})); // a vertical cut at x = 10 on the front face
   updateOrThrow(f, "box sculpt");
   const double cut = f->GetOutput()->GetFieldData()->GetArray("volume")->GetTuple1(0);
-  EXPECT_TRUE(std::abs(cut - 1000) < 1e-6 || std::abs(cut - 3000) < 1e-6) << cut;
+  // The stroke runs up the view over the front face: normal y x z = +x, the piece kept is x < 10 (10 x 10 x 10).
+  EXPECT_NEAR(cut, 1000, 1e-6);
   f->properties().set("Operation", std::string("break"));
   updateOrThrow(f, "box sculpt");
   EXPECT_NEAR(f->GetOutput()->GetFieldData()->GetArray("volume")->GetTuple1(0), 4000, 1e-6);
