@@ -38,6 +38,7 @@ include(SbTargets)
 enable_testing()
 
 add_subdirectory(algorithms)
+add_subdirectory(workbench/project)
 add_subdirectory(workbench/filters)
 add_subdirectory(datasets)
 add_subdirectory(evaluation)

@@ -5,14 +5,12 @@ sb_library(sb_algorithms
     core/tri_mesh.cpp
     core/camera.cpp
     core/sketch.cpp
-    core/project.cpp
     core/file_util.cpp
     core/mesh_validation.cpp
     core/mesh_topology.cpp
     core/surface_locator.cpp
     core/bspline.cpp
     core/param_schema.cpp
-    core/pipeline_graph.cpp
     contours/occluding_contours.cpp
     contours/zero_set.cpp
     contours/silhouette.cpp

@@ -11,7 +11,7 @@
 
 #include "algorithms/core/error.h"
 #include "algorithms/core/file_util.h"
-#include "algorithms/core/project.h"
+#include "workbench/project/project.h"
 #include "algorithms/core/timer.h"
 
 namespace sb {
@@ -24,7 +24,7 @@ Project bigProject(const std::string& title, int primitives) {
   Project p;
   p.title = title;
   for (int i = 0; i < primitives; ++i) {
-    ProjectPrimitive c;
+    PrimitiveSpec c;
     c.type = "cylinder";
     for (int k = 0; k < 6; ++k) c.controls.emplace_back(i + 0.125 * k, 2.0 * k, 0.5);
     c.sections = {Eigen::Vector3d(3, 2, 0.1)};

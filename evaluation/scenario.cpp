@@ -271,8 +271,8 @@ struct HybridState {
 // (workbench/app/hybrid_controller.cpp).
 void runHybridStep(const ScenarioStep& step, std::size_t i, HybridState& h, ScenarioRun& run, ScenarioStepResult& r) {
   const nlohmann::json& a = step.args;
-  std::vector<ProjectPrimitive>& prims = run.primitives;
-  const auto primitiveNamed = [&](const std::string& name) -> ProjectPrimitive& { return prims[static_cast<std::size_t>(h.index.at(name))]; };
+  std::vector<PrimitiveSpec>& prims = run.primitives;
+  const auto primitiveNamed = [&](const std::string& name) -> PrimitiveSpec& { return prims[static_cast<std::size_t>(h.index.at(name))]; };
   if (step.action == "primitive") {
     // A primitive tool and its stroke: connected to the primitive its end touches (4.3.1.3).
     const std::string name = a["part"].get<std::string>(), type = a["type"].get<std::string>();

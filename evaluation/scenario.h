@@ -60,7 +60,7 @@
 
 #include "algorithms/boxes/box_parts.h"
 #include "algorithms/core/camera.h"
-#include "algorithms/core/project.h"
+#include "workbench/project/project.h"
 #include "algorithms/core/progress.h"
 #include "algorithms/core/tri_mesh.h"
 #include "algorithms/sfs/shape_from_shading.h"
@@ -110,7 +110,7 @@ struct ScenarioRun {
                         // hybrid: faces the detail transfer turned over against the base surface under them
   ModelFrame frame; // the character's upright frame, for front and side views (the template's)
   // Hybrid scenarios: the primitives (named in partNames), whether their union was built, the vertices detail moved.
-  std::vector<ProjectPrimitive> primitives;
+  std::vector<PrimitiveSpec> primitives;
   bool unioned = false;  // hybrid: the union was built; Sketch-to-Box: the parts' union is a closed manifold
   int unionComponents = 0;  // Sketch-to-Box: the pieces of the parts' union (1: the joints all meet)
   std::string unionFailure; // Sketch-to-Box: why the union could not be built, when it could not

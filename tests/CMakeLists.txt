@@ -8,10 +8,12 @@ set(SB_TEST_CACHE "SKETCHBENCH_CACHE_DIR=${CMAKE_BINARY_DIR}/test-cache")
 
 add_executable(sb_unit_tests
   algorithms/test_core.cpp
+  project/test_project.cpp
   algorithms/test_param_schema.cpp
   algorithms/test_mesh_validation.cpp
   algorithms/test_contours.cpp
   algorithms/test_deformation.cpp
+  algorithms/test_deformation_weights.cpp
   algorithms/test_correspondence.cpp
   algorithms/test_skeleton.cpp
   algorithms/test_modelling.cpp
@@ -155,12 +157,14 @@ endif()
 
 # CI's sanitizer subset (docs/reliability.md): the full ./run test --sanitize
 # needs an hour-long instrumented build, too long for CI; this compiles
-# algorithms/core (projects, sketches, sessions, atomic file writes, meshes and
-# their validation) once more with ASan + UBSan inside the normal build, with
+# algorithms/core and the project file (projects, sketches, sessions, atomic
+# file writes, meshes and their validation) once more with ASan + UBSan inside the normal build, with
 # its unit tests, in about a minute, and ctest runs it as sanitize.core.
 if(NOT SB_FUZZ AND NOT SB_SANITIZE AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   file(GLOB SB_CORE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/algorithms/core/*.cpp)
-  add_executable(sb_core_sanitized ${SB_CORE_SOURCES} algorithms/test_core.cpp algorithms/test_mesh_validation.cpp)
+  add_executable(sb_core_sanitized ${SB_CORE_SOURCES} ${PROJECT_SOURCE_DIR}/workbench/project/project.cpp
+                 ${PROJECT_SOURCE_DIR}/workbench/project/pipeline_graph.cpp
+                 algorithms/test_core.cpp project/test_project.cpp algorithms/test_mesh_validation.cpp)
   set_target_properties(sb_core_sanitized PROPERTIES AUTOMOC OFF AUTOUIC OFF AUTORCC OFF)
   target_include_directories(sb_core_sanitized PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(sb_core_sanitized PRIVATE Eigen3::Eigen nlohmann_json::nlohmann_json CGAL::CGAL GTest::gtest_main)

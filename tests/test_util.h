@@ -10,6 +10,7 @@
 
 #include "algorithms/core/camera.h"
 #include "algorithms/core/error.h"
+#include "algorithms/core/sketch.h"
 #include "algorithms/core/tri_mesh.h"
 
 namespace sb::test {
@@ -25,6 +26,19 @@ template <class Fn> void expectError(ErrorCode code, Fn&& fn, const std::string&
     EXPECT_EQ(errorCodeName(e.code()), std::string(errorCodeName(code))) << "message: " << e.what();
     EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << "message: " << e.what();
   }
+}
+
+// A small sketch: one stroke of two 3-4-5 segments (length 10), an anchor,
+// a joint and a front camera of 1024 px.
+inline Sketch sampleSketch() {
+  Sketch s;
+  Stroke a;
+  a.points = {{{10, 20}, 0.0, 0.5}, {{13, 24}, 0.01, 0.7}, {{16, 28}, 0.02, 1.0}};
+  s.strokes.push_back(a);
+  s.anchors.push_back({"a0", {10, 20}});
+  s.joints.push_back({"neck", {100, 50}});
+  s.camera = cameraForView({0, 0}, Eigen::Vector3d::Zero(), 1.0, 1024);
+  return s;
 }
 
 // A unit cube [0,1]^3: 8 vertices, 12 outward-facing triangles.

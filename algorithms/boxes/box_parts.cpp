@@ -167,38 +167,6 @@ PoseOutcome poseChain(const std::vector<BoxPart>& parts, const std::vector<int>&
 
 } // namespace
 
-std::vector<BoxPart> partsFromProject(const std::vector<ProjectBox>& boxes) {
-  std::vector<BoxPart> parts;
-  for (const auto& b : boxes) {
-    BoxPart p;
-    p.box.lengths = b.lengths;
-    p.box.rotation = b.rotation;
-    p.box.originPx = b.origin;
-    p.box.depth = b.depth;
-    refreshAxisAngle(p.box);
-    p.parent = b.parent;
-    p.muscle = b.muscle;
-    p.shape = b.shape;
-    parts.push_back(std::move(p));
-  }
-  return parts;
-}
-
-std::vector<ProjectBox> partsToProject(const std::vector<BoxPart>& parts) {
-  std::vector<ProjectBox> boxes;
-  for (const auto& p : parts) {
-    ProjectBox b;
-    b.lengths = p.box.lengths;
-    b.rotation = p.box.rotation;
-    b.origin = p.box.originPx;
-    b.depth = p.box.depth;
-    b.parent = p.parent;
-    b.muscle = p.muscle;
-    b.shape = p.shape;
-    boxes.push_back(std::move(b));
-  }
-  return boxes;
-}
 
 TriMesh partMesh(const BoxPart& part) { return part.shape.faceCount() > 0 ? part.shape : boxMesh(part.box); }
 

@@ -15,7 +15,6 @@
 #include "algorithms/boxes/box_inference.h"
 #include "algorithms/boxes/line_of_action.h"
 #include "algorithms/core/polyline.h"
-#include "algorithms/core/project.h"
 #include "algorithms/core/tri_mesh.h"
 
 namespace sb {
@@ -26,10 +25,6 @@ struct BoxPart {
   std::string muscle; // the retrieved muscle's name ("" for a plain box)
   TriMesh shape;      // world frame: the fitted or sculpted surface; empty = the box itself
 };
-
-// Project file boxes <-> parts.
-std::vector<BoxPart> partsFromProject(const std::vector<ProjectBox>& boxes);
-std::vector<ProjectBox> partsToProject(const std::vector<BoxPart>& parts);
 
 // The part's surface: its shape, or its box as a closed 12-triangle mesh.
 TriMesh partMesh(const BoxPart& part);

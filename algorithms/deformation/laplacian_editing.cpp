@@ -41,6 +41,57 @@ double cotangent(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen
 
 } // namespace
 
+std::vector<std::vector<std::pair<int, double>>> laplacianWeights(const TriMesh& mesh, LaplacianWeights weights) {
+  const int nv = mesh.vertexCount();
+  const auto nb = vertexNeighbours(mesh);
+  std::vector<std::vector<std::pair<int, double>>> rows(static_cast<std::size_t>(nv));
+  const auto uniform = [&](int v) {
+    auto& row = rows[static_cast<std::size_t>(v)];
+    row.clear();
+    for (int u : nb[v]) row.emplace_back(u, 1.0 / static_cast<double>(nb[v].size())); // nb[v] is sorted
+  };
+  if (weights == LaplacianWeights::Uniform) {
+    for (int v = 0; v < nv; ++v) uniform(v);
+    return rows;
+  }
+  // Accumulate (cot a + cot b)/2 per edge from the faces.
+  std::vector<std::vector<std::pair<int, double>>> cot(static_cast<std::size_t>(nv));
+  for (int f = 0; f < mesh.faceCount(); ++f)
+    for (int k = 0; k < 3; ++k) {
+      const int a = mesh.F(f, k), b = mesh.F(f, (k + 1) % 3), c = mesh.F(f, (k + 2) % 3);
+      const double w = 0.5 * cotangent(mesh.V.row(c), mesh.V.row(a), mesh.V.row(b));
+      cot[a].emplace_back(b, w);
+      cot[b].emplace_back(a, w);
+    }
+  for (int v = 0; v < nv; ++v) {
+    auto& row = rows[static_cast<std::size_t>(v)];
+    if (cot[v].empty()) {
+      uniform(v);
+      continue;
+    }
+    std::vector<std::pair<int, double>> acc = cot[v];
+    std::sort(acc.begin(), acc.end());
+    for (const auto& e : acc) {
+      if (!row.empty() && row.back().first == e.first) row.back().second += e.second;
+      else row.push_back(e);
+    }
+    // An edge opposite two obtuse angles has a negative cotangent weight: the
+    // Laplacian is then no longer an M-matrix and the solution overshoots
+    // (a wrist's far side moved by 17 mm for a 1 mm handle move). Clamp
+    // those weights at zero, as in the intrinsic-Delaunay-free practice of
+    // Pinkall & Polthier's weights on bad meshes.
+    double sum = 0;
+    for (auto& [u, w] : row) {
+      w = std::max(w, 0.0);
+      sum += w;
+    }
+    if (!(sum > 1e-12)) uniform(v); // a row of only clamped weights has nothing left
+    else
+      for (auto& [u, w] : row) w /= sum;
+  }
+  return rows;
+}
+
 LaplacianEditor::LaplacianEditor(const TriMesh& mesh, std::vector<int> handles, const LaplacianEditParams& params)
     : impl_(std::make_unique<Impl>()) {
   Timer timer;
@@ -106,51 +157,14 @@ LaplacianEditor::LaplacianEditor(const TriMesh& mesh, std::vector<int> handles, 
   }
 
   // Laplacian rows of the unknowns.
-  std::vector<std::vector<std::pair<int, double>>> cot;
-  if (params.weights == LaplacianWeights::Cotangent) {
-    // Accumulate (cot a + cot b)/2 per edge from the faces.
-    cot.assign(static_cast<std::size_t>(nv), {});
-    for (int f = 0; f < mesh.faceCount(); ++f)
-      for (int k = 0; k < 3; ++k) {
-        const int a = mesh.F(f, k), b = mesh.F(f, (k + 1) % 3), c = mesh.F(f, (k + 2) % 3);
-        const double w = 0.5 * cotangent(mesh.V.row(c), mesh.V.row(a), mesh.V.row(b));
-        cot[a].emplace_back(b, w);
-        cot[b].emplace_back(a, w);
-      }
-  }
+  const auto weights = laplacianWeights(mesh, params.weights);
   const int n = static_cast<int>(d.roi.size());
   d.rows.resize(static_cast<std::size_t>(n));
   std::vector<Eigen::Triplet<double>> tr, tc;
   for (int i = 0; i < n; ++i) {
     const int v = d.roi[static_cast<std::size_t>(i)];
     auto& row = d.rows[static_cast<std::size_t>(i)];
-    if (params.weights == LaplacianWeights::Uniform || cot[v].empty()) {
-      for (int u : nb[v]) row.emplace_back(u, 1.0 / nb[v].size());
-    } else {
-      std::vector<std::pair<int, double>> acc = cot[v];
-      std::sort(acc.begin(), acc.end());
-      double sum = 0;
-      for (std::size_t k = 0; k < acc.size(); ++k) {
-        if (!row.empty() && row.back().first == acc[k].first) row.back().second += acc[k].second;
-        else row.push_back(acc[k]);
-      }
-      // An edge opposite two obtuse angles has a negative cotangent weight: the
-      // Laplacian is then no longer an M-matrix and the solution overshoots
-      // (a wrist's far side moved by 17 mm for a 1 mm handle move). Clamp
-      // those weights at zero, as in the intrinsic-Delaunay-free practice of
-      // Pinkall & Polthier's weights on bad meshes.
-      for (auto& [u, w] : row) {
-        w = std::max(w, 0.0);
-        sum += w;
-      }
-      // A row of only clamped weights has nothing left: fall back to uniform there.
-      if (!(sum > 1e-12)) {
-        row.clear();
-        for (int u : nb[v]) row.emplace_back(u, 1.0 / nb[v].size());
-      } else {
-        for (auto& [u, w] : row) w /= sum;
-      }
-    }
+    row = weights[static_cast<std::size_t>(v)];
     tr.emplace_back(i, i, 1.0);
     for (const auto& [u, w] : row) {
       if (d.column[u] >= 0) tr.emplace_back(i, d.column[u], -w);

@@ -7,6 +7,7 @@
 // re-fits a rotation per vertex to its one-ring (Procrustes, as in Sorkine
 // 2004 / ARAP) and rotates delta accordingly, re-using the same factorisation.
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "algorithms/core/tri_mesh.h"
@@ -17,6 +18,14 @@ enum class LaplacianWeights {
   Uniform,  // L_ij = -1/deg(i)
   Cotangent // (cot a + cot b) / 2, normalised by the row sum (scale-free like Uniform)
 };
+
+// The rows of eq 3.12's normalised Laplacian (unit diagonal): row v lists
+// the weights w_vu of v's neighbours u, summing to 1, so that
+// (L x)_v = x_v - sum_u w_vu x_u. Uniform: 1/deg(v). Cotangent: the half sum
+// (cot a + cot b) / 2 of the two angles opposite each edge (Pinkall &
+// Polthier), negative weights clamped at 0, divided by the row's sum; a row
+// with nothing left is uniform. Neighbours in ascending order.
+std::vector<std::vector<std::pair<int, double>>> laplacianWeights(const TriMesh& mesh, LaplacianWeights weights);
 
 struct LaplacianEditParams {
   LaplacianWeights weights = LaplacianWeights::Uniform;

@@ -54,10 +54,6 @@ struct MeanValueDeformer::Impl {
   }
 };
 
-namespace {
-
-// 2D mean-value coordinates (Floater 2003) of x in the closed polygon p;
-// false when x lies on a vertex or edge (coordinates undefined there).
 bool meanValueCoordinates(const std::vector<Eigen::Vector2d>& p, const Eigen::Vector2d& x, std::vector<double>& w) {
   const std::size_t k = p.size();
   std::vector<Eigen::Vector2d> d(k);
@@ -86,8 +82,6 @@ bool meanValueCoordinates(const std::vector<Eigen::Vector2d>& p, const Eigen::Ve
   for (double& v : w) v /= sum;
   return true;
 }
-
-} // namespace
 
 MeanValueDeformer::MeanValueDeformer(const TriMesh& rest, std::vector<int> handles, const MeanValueParams& params)
     : impl_(std::make_unique<Impl>()) {

@@ -20,6 +20,13 @@
 
 namespace sb {
 
+// 2D mean-value coordinates (Floater 2003) of x in the closed polygon p, the
+// weights of the encoding's ring: w_j = (tan(a_{j-1}/2) + tan(a_j/2)) / |p_j - x|
+// normalised to sum 1, a_j the angle p_j x p_{j+1}. They reproduce x
+// (sum_j w_j p_j = x) and are barycentric on a triangle. False (w untouched
+// or partial) when x lies on a vertex or an edge, where they are undefined.
+bool meanValueCoordinates(const std::vector<Eigen::Vector2d>& p, const Eigen::Vector2d& x, std::vector<double>& w);
+
 struct MeanValueParams {
   int iterations = 5;          // Gauss-Newton steps (thesis: at most 5)
   bool fixedHeight = false;    // the thesis's reading: h_i = fixedHeightValue for every vertex

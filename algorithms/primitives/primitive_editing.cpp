@@ -24,7 +24,7 @@ struct Axis {
   double capStart = 0, capEnd = 0; // cylinders: how far each end cap reaches past the spine's ends (its depth, 0.5 (su + sv))
 };
 
-Axis axisOf(const ProjectPrimitive& p) {
+Axis axisOf(const PrimitiveSpec& p) {
   Axis a;
   if (p.type != "cylinder") {
     a.points = {primitiveCentre(p)};
@@ -57,7 +57,7 @@ Axis axisOf(const ProjectPrimitive& p) {
 }
 
 // Distance from the centre of an ellipsoid / box to its surface along the unit direction d.
-double reachAlong(const ProjectPrimitive& p, const Eigen::Vector3d& d) {
+double reachAlong(const PrimitiveSpec& p, const Eigen::Vector3d& d) {
   if (p.type == "ellipsoid") return 1.0 / std::sqrt((d.array() / p.size.array()).square().sum());
   double r = HUGE_VAL;
   for (int k = 0; k < 3; ++k)
@@ -67,7 +67,7 @@ double reachAlong(const ProjectPrimitive& p, const Eigen::Vector3d& d) {
 
 } // namespace
 
-ProjectPrimitive primitiveFromStroke(const std::string& type, const Polyline2& strokePx, double radius, int controlPoints) {
+PrimitiveSpec primitiveFromStroke(const std::string& type, const Polyline2& strokePx, double radius, int controlPoints) {
   if (strokePx.points.size() < 2) throw Error(ErrorCode::InvalidSketch, "a primitive needs a stroke of at least 2 points");
   Eigen::Vector2d lo = strokePx.points.front(), hi = lo;
   for (const auto& q : strokePx.points) {
@@ -75,7 +75,7 @@ ProjectPrimitive primitiveFromStroke(const std::string& type, const Polyline2& s
     lo = lo.cwiseMin(q), hi = hi.cwiseMax(q);
   }
   const Eigen::Vector2d ext = hi - lo;
-  ProjectPrimitive p;
+  PrimitiveSpec p;
   p.type = type;
   if (type == "cylinder") {
     if (strokePx.length() < 1e-6) throw Error(ErrorCode::InvalidSketch, "the cylinder's stroke has no length");
@@ -100,7 +100,7 @@ ProjectPrimitive primitiveFromStroke(const std::string& type, const Polyline2& s
   return p;
 }
 
-Eigen::Vector3d primitiveCentre(const ProjectPrimitive& p) {
+Eigen::Vector3d primitiveCentre(const PrimitiveSpec& p) {
   if (p.type != "cylinder") return p.centre;
   if (p.controls.empty()) throw Error(ErrorCode::InvalidArgument, "a cylinder without control points");
   Eigen::Vector3d c = Eigen::Vector3d::Zero();
@@ -108,7 +108,7 @@ Eigen::Vector3d primitiveCentre(const ProjectPrimitive& p) {
   return c / static_cast<double>(p.controls.size());
 }
 
-std::vector<int> connectToPrimitives(ProjectPrimitive& p, const std::vector<ProjectPrimitive>& others, double tolerance) {
+std::vector<int> connectToPrimitives(PrimitiveSpec& p, const std::vector<PrimitiveSpec>& others, double tolerance) {
   std::vector<int> connected;
   if (p.type != "cylinder" || p.controls.size() < 2) return connected;
   for (const bool front : {true, false}) {
@@ -118,7 +118,7 @@ std::vector<int> connectToPrimitives(ProjectPrimitive& p, const std::vector<Proj
     Eigen::Vector3d bestAxis = Eigen::Vector3d::Zero();
     double bestReach = 0;
     for (std::size_t i = 0; i < others.size(); ++i) {
-      const ProjectPrimitive& q = others[i];
+      const PrimitiveSpec& q = others[i];
       Eigen::Vector3d a;
       double reach = 0;
       if (q.type == "cylinder") {
@@ -162,9 +162,9 @@ std::vector<int> connectToPrimitives(ProjectPrimitive& p, const std::vector<Proj
   return connected;
 }
 
-ProjectPrimitive drawnPrimitive(const std::string& type, const Polyline2& strokePx, double radius, int level,
-                                const std::vector<ProjectPrimitive>& others, std::vector<int>* connected) {
-  ProjectPrimitive p = primitiveFromStroke(type, strokePx, radius);
+PrimitiveSpec drawnPrimitive(const std::string& type, const Polyline2& strokePx, double radius, int level,
+                                const std::vector<PrimitiveSpec>& others, std::vector<int>* connected) {
+  PrimitiveSpec p = primitiveFromStroke(type, strokePx, radius);
   p.subdivisions = level;
   const std::vector<int> joined = connectToPrimitives(p, others, 0.5 * radius);
   (void)primitiveMesh(p);
@@ -172,7 +172,7 @@ ProjectPrimitive drawnPrimitive(const std::string& type, const Polyline2& stroke
   return p;
 }
 
-void setPrimitiveSection(ProjectPrimitive& p, int control, const Eigen::Vector3d& s) {
+void setPrimitiveSection(PrimitiveSpec& p, int control, const Eigen::Vector3d& s) {
   if (p.type != "cylinder") throw Error(ErrorCode::InvalidArgument, "only generalized cylinders have sections");
   if (control < -1 || control >= static_cast<int>(p.controls.size())) throw Error(ErrorCode::InvalidArgument, "no control point " + std::to_string(control));
   if (control >= 0 && p.sections.size() == 1) p.sections.assign(p.controls.size(), p.sections.front()); // per control from now on
@@ -181,27 +181,27 @@ void setPrimitiveSection(ProjectPrimitive& p, int control, const Eigen::Vector3d
   (void)primitiveMesh(p);
 }
 
-int mirrorPlanePrimitive(const std::vector<ProjectPrimitive>& primitives, const std::vector<int>& selected) {
+int mirrorPlanePrimitive(const std::vector<PrimitiveSpec>& primitives, const std::vector<int>& selected) {
   for (int i = 0; i < static_cast<int>(primitives.size()); ++i)
     if (std::find(selected.begin(), selected.end(), i) == selected.end()) return i;
   throw Error(ErrorCode::InvalidArgument, "mirroring needs another primitive whose symmetry plane to use");
 }
 
-ProjectPrimitive mirrorPrimitive(const ProjectPrimitive& p, double planeX) {
-  ProjectPrimitive m = p;
+PrimitiveSpec mirrorPrimitive(const PrimitiveSpec& p, double planeX) {
+  PrimitiveSpec m = p;
   for (auto& c : m.controls) c.x() = 2 * planeX - c.x();
   for (auto& s : m.sections) s.z() = -s.z(); // a reflection turns the section's rotation the other way
   m.centre.x() = 2 * planeX - m.centre.x();
   return m;
 }
 
-void translatePrimitive(ProjectPrimitive& p, const Eigen::Vector3d& t) {
+void translatePrimitive(PrimitiveSpec& p, const Eigen::Vector3d& t) {
   if (!t.allFinite()) throw Error(ErrorCode::InvalidArgument, "translate: the offset is not finite");
   for (auto& c : p.controls) c += t;
   p.centre += t;
 }
 
-void scalePrimitive(ProjectPrimitive& p, double factor) {
+void scalePrimitive(PrimitiveSpec& p, double factor) {
   if (!(factor > 0) || !std::isfinite(factor)) throw Error(ErrorCode::InvalidArgument, "scale: the factor must be positive");
   const Eigen::Vector3d c = primitiveCentre(p);
   for (auto& q : p.controls) q = c + factor * (q - c);
@@ -209,7 +209,7 @@ void scalePrimitive(ProjectPrimitive& p, double factor) {
   p.size *= factor;
 }
 
-void rotatePrimitive(ProjectPrimitive& p, const Eigen::Matrix3d& R) {
+void rotatePrimitive(PrimitiveSpec& p, const Eigen::Matrix3d& R) {
   if (!R.allFinite() || (R.transpose() * R - Eigen::Matrix3d::Identity()).norm() > 1e-9 || R.determinant() < 0)
     throw Error(ErrorCode::InvalidArgument, "rotate: not a rotation matrix");
   const Eigen::Vector3d c = primitiveCentre(p);
@@ -224,7 +224,7 @@ void rotatePrimitive(ProjectPrimitive& p, const Eigen::Matrix3d& R) {
   p.size = (A.array().round().matrix() * p.size).eval();
 }
 
-Polyline2 primitiveOutlinePx(const ProjectPrimitive& p) {
+Polyline2 primitiveOutlinePx(const PrimitiveSpec& p) {
   const TriMesh m = primitiveMesh(p);
   Polyline2 out;
   const auto px = [](const Eigen::Vector3d& w) { return Eigen::Vector2d(w.x(), -w.y()); };
@@ -265,7 +265,7 @@ Polyline2 primitiveOutlinePx(const ProjectPrimitive& p) {
   return out;
 }
 
-int primitiveAt(const std::vector<ProjectPrimitive>& primitives, const Eigen::Vector2d& px) {
+int primitiveAt(const std::vector<PrimitiveSpec>& primitives, const Eigen::Vector2d& px) {
   for (int i = static_cast<int>(primitives.size()) - 1; i >= 0; --i) {
     const Polyline2 o = primitiveOutlinePx(primitives[static_cast<std::size_t>(i)]);
     std::vector<cv::Point2f> poly;

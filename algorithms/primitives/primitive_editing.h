@@ -12,7 +12,7 @@
 #include <Eigen/Core>
 
 #include "algorithms/core/polyline.h"
-#include "algorithms/core/project.h"
+#include "algorithms/primitives/primitive_spec.h"
 #include "algorithms/core/tri_mesh.h"
 
 namespace sb {
@@ -22,48 +22,48 @@ namespace sb {
 // semi-axes half its width and height, depth the smaller) or "box" (its
 // bounding rectangle, depth the smaller side). Throws sb::Error (InvalidSketch)
 // for a stroke with fewer than 2 points or no extent.
-ProjectPrimitive primitiveFromStroke(const std::string& type, const Polyline2& strokePx, double radius = 10, int controlPoints = 4);
+PrimitiveSpec primitiveFromStroke(const std::string& type, const Polyline2& strokePx, double radius = 10, int controlPoints = 4);
 
 // The primitive's centre: the controls' centroid (cylinder) or its centre.
-Eigen::Vector3d primitiveCentre(const ProjectPrimitive& p);
+Eigen::Vector3d primitiveCentre(const PrimitiveSpec& p);
 
 // Automatic connection (Gingold et al. 2009, thesis 4.3.1.3): each end of a
 // cylinder's spine that lies within `tolerance` of another primitive's surface
 // (or inside it) is drawn halfway into it, towards the nearest point of its
 // axis (a cylinder's spine, an ellipsoid's or box's centre), so the union joins
 // them. Returns the indices of `others` it connected to (one per snapped end).
-std::vector<int> connectToPrimitives(ProjectPrimitive& p, const std::vector<ProjectPrimitive>& others, double tolerance);
+std::vector<int> connectToPrimitives(PrimitiveSpec& p, const std::vector<PrimitiveSpec>& others, double tolerance);
 
 // A primitive drawn with a tool as the Hybrid workspace adds it: from the
 // stroke (primitiveFromStroke) at the subdivision level, connected to the
 // primitive its end touches (tolerance half the radius; `connected`, when
 // given, receives their indices), and built once so a primitive that cannot
 // be built is refused (sb::Error) before it is kept.
-ProjectPrimitive drawnPrimitive(const std::string& type, const Polyline2& strokePx, double radius, int level,
-                                const std::vector<ProjectPrimitive>& others, std::vector<int>* connected = nullptr);
+PrimitiveSpec drawnPrimitive(const std::string& type, const Polyline2& strokePx, double radius, int level,
+                                const std::vector<PrimitiveSpec>& others, std::vector<int>* connected = nullptr);
 // The section editor: the (s_u, s_v, theta) of one spine control, or of every
 // one (control -1); a cylinder with one section for all gets one per control
 // first. Throws sb::Error for a primitive that is not a cylinder, a control
 // out of range or a section that cannot be built.
-void setPrimitiveSection(ProjectPrimitive& p, int control, const Eigen::Vector3d& suSvTheta);
+void setPrimitiveSection(PrimitiveSpec& p, int control, const Eigen::Vector3d& suSvTheta);
 // Mirror's symmetry plane: the first primitive not selected (its centre's x
 // is the plane). Throws sb::Error when every primitive is selected.
-int mirrorPlanePrimitive(const std::vector<ProjectPrimitive>& primitives, const std::vector<int>& selected);
+int mirrorPlanePrimitive(const std::vector<PrimitiveSpec>& primitives, const std::vector<int>& selected);
 
 // The mirror image across the plane x = planeX (the symmetry plane of another primitive: its centre's x).
-ProjectPrimitive mirrorPrimitive(const ProjectPrimitive& p, double planeX);
-void translatePrimitive(ProjectPrimitive& p, const Eigen::Vector3d& t);
-void scalePrimitive(ProjectPrimitive& p, double factor); // about its centre; factor > 0
+PrimitiveSpec mirrorPrimitive(const PrimitiveSpec& p, double planeX);
+void translatePrimitive(PrimitiveSpec& p, const Eigen::Vector3d& t);
+void scalePrimitive(PrimitiveSpec& p, double factor); // about its centre; factor > 0
 // About its centre. Ellipsoids and boxes are stored axis-aligned: a rotation
 // other than a quarter turn about an axis is refused (sb::Error) for them.
-void rotatePrimitive(ProjectPrimitive& p, const Eigen::Matrix3d& R);
+void rotatePrimitive(PrimitiveSpec& p, const Eigen::Matrix3d& R);
 
 // The primitive's outline in the front view (view pixels, y down): a closed
 // polyline around its projection (per spine sample for cylinders, the convex
 // hull otherwise).
-Polyline2 primitiveOutlinePx(const ProjectPrimitive& p);
+Polyline2 primitiveOutlinePx(const PrimitiveSpec& p);
 // The topmost (last drawn) primitive whose outline contains the view pixel, or -1.
-int primitiveAt(const std::vector<ProjectPrimitive>& primitives, const Eigen::Vector2d& px);
+int primitiveAt(const std::vector<PrimitiveSpec>& primitives, const Eigen::Vector2d& px);
 
 // The vertex a click at a front-view pixel picks: the vertex nearest to the
 // first surface point the pixel's ray meets (world (x, -y), coming from +z),

@@ -194,7 +194,7 @@ TriMesh boxPrimitive(const Eigen::Vector3d& centre, const Eigen::Vector3d& lengt
   return boxMesh(b);
 }
 
-TriMesh primitiveMesh(const ProjectPrimitive& pr) {
+TriMesh primitiveMesh(const PrimitiveSpec& pr) {
   if (pr.type == "ellipsoid") {
     TriMesh m = ellipsoidMesh(pr.size);
     m.V.rowwise() += pr.centre.transpose();
@@ -209,7 +209,7 @@ TriMesh primitiveMesh(const ProjectPrimitive& pr) {
   return generalizedCylinder(pr.controls, sections, params).mesh;
 }
 
-BaseMeshResult baseMesh(const std::vector<ProjectPrimitive>& primitives) {
+BaseMeshResult baseMesh(const std::vector<PrimitiveSpec>& primitives) {
   if (primitives.empty()) throw Error(ErrorCode::InvalidArgument, "the project has no primitives");
   Timer t;
   std::vector<TriMesh> meshes;

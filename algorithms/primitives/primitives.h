@@ -10,7 +10,7 @@
 #include "algorithms/core/bspline.h"
 #include "algorithms/core/param_schema.h"
 #include "algorithms/core/polyline.h"
-#include "algorithms/core/project.h"
+#include "algorithms/primitives/primitive_spec.h"
 #include "algorithms/core/tri_mesh.h"
 
 namespace sb {
@@ -93,7 +93,7 @@ TriMesh ellipsoidMesh(const Eigen::Vector3d& semiAxes, int rings = 16, int segme
 TriMesh boxPrimitive(const Eigen::Vector3d& centre, const Eigen::Vector3d& lengths);
 
 // The mesh of a stored primitive (project.h), in place. Throws sb::Error naming the problem.
-TriMesh primitiveMesh(const ProjectPrimitive& primitive);
+TriMesh primitiveMesh(const PrimitiveSpec& primitive);
 
 struct BaseMeshResult {
   TriMesh mesh;
@@ -106,7 +106,7 @@ struct BaseMeshResult {
 // primitives, in order; a union that comes out open is retried once with the
 // primitive turned by 1e-5 rad (primitives on a shared symmetry plane). Throws sb::Error (InvalidMesh) naming the primitive
 // that intersects itself, (NumericalFailure) when a union fails.
-BaseMeshResult baseMesh(const std::vector<ProjectPrimitive>& primitives);
+BaseMeshResult baseMesh(const std::vector<PrimitiveSpec>& primitives);
 
 // The same union of ready meshes (placed in one frame); `names` (optional, one
 // per mesh) name them in errors. Throws as baseMesh does.

@@ -23,14 +23,14 @@ Polyline2 line(Eigen::Vector2d a, Eigen::Vector2d b, int n = 20) {
 } // namespace
 
 TEST(PrimitiveEditing, StrokesGiveTheirPrimitives) {
-  const ProjectPrimitive e = primitiveFromStroke("ellipsoid", line({100, 200}, {160, 240}));
+  const PrimitiveSpec e = primitiveFromStroke("ellipsoid", line({100, 200}, {160, 240}));
   EXPECT_EQ(e.type, "ellipsoid");
   EXPECT_NEAR((e.centre - Eigen::Vector3d(130, -220, 0)).norm(), 0.0, 1e-12); // world = (x, -y, 0)
   EXPECT_NEAR((e.size - Eigen::Vector3d(30, 20, 20)).norm(), 0.0, 1e-12);
-  const ProjectPrimitive b = primitiveFromStroke("box", line({0, 0}, {40, 10}));
+  const PrimitiveSpec b = primitiveFromStroke("box", line({0, 0}, {40, 10}));
   EXPECT_NEAR((b.size - Eigen::Vector3d(40, 10, 10)).norm(), 0.0, 1e-12);
   EXPECT_NEAR(meshVolume(primitiveMesh(b)), 4000.0, 1e-9);
-  const ProjectPrimitive c = primitiveFromStroke("cylinder", line({0, 100}, {200, 100}), 12, 5);
+  const PrimitiveSpec c = primitiveFromStroke("cylinder", line({0, 100}, {200, 100}), 12, 5);
   ASSERT_EQ(c.controls.size(), 5u);
   EXPECT_NEAR(c.controls.front().x(), 0.0, 1e-6);
   EXPECT_NEAR(c.controls.back().x(), 200.0, 1e-6);
@@ -46,11 +46,11 @@ TEST(PrimitiveEditing, StrokesGiveTheirPrimitives) {
 // An arm whose stroke starts on the torso's rim is drawn halfway into it; one
 // that starts far away is left alone.
 TEST(PrimitiveEditing, TouchingStrokesConnect) {
-  ProjectPrimitive torso;
+  PrimitiveSpec torso;
   torso.type = "ellipsoid";
   torso.centre = Eigen::Vector3d(0, 0, 0);
   torso.size = Eigen::Vector3d(50, 80, 40);
-  ProjectPrimitive arm = primitiveFromStroke("cylinder", line({52, 0}, {150, 0}), 8);
+  PrimitiveSpec arm = primitiveFromStroke("cylinder", line({52, 0}, {150, 0}), 8);
   const std::vector<int> hit = connectToPrimitives(arm, {torso}, 6.0);
   ASSERT_EQ(hit, std::vector<int>{0});
   EXPECT_NEAR(arm.controls.front().x(), 25.0, 1e-9); // halfway between the centre and the rim along x
@@ -58,11 +58,11 @@ TEST(PrimitiveEditing, TouchingStrokesConnect) {
   const BaseMeshResult u = baseMesh({torso, arm});
   EXPECT_TRUE(validateMesh(u.mesh).closed());
   EXPECT_EQ(validateMesh(u.mesh).components, 1);
-  ProjectPrimitive far = primitiveFromStroke("cylinder", line({80, 0}, {150, 0}), 8);
+  PrimitiveSpec far = primitiveFromStroke("cylinder", line({80, 0}, {150, 0}), 8);
   EXPECT_TRUE(connectToPrimitives(far, {torso}, 6.0).empty());
   // Onto a cylinder: the end goes to its spine's nearest sample, half its radius away.
-  const ProjectPrimitive leg = primitiveFromStroke("cylinder", line({0, 0}, {0, 200}), 10);
-  ProjectPrimitive foot = primitiveFromStroke("cylinder", line({8, 195}, {60, 195}), 5);
+  const PrimitiveSpec leg = primitiveFromStroke("cylinder", line({0, 0}, {0, 200}), 10);
+  PrimitiveSpec foot = primitiveFromStroke("cylinder", line({8, 195}, {60, 195}), 5);
   ASSERT_EQ(connectToPrimitives(foot, {leg}, 4.0).size(), 1u);
   EXPECT_LE(std::abs(foot.controls.front().x()), 5.0 + 1e-9);
 }
@@ -73,11 +73,11 @@ TEST(PrimitiveEditing, TouchingStrokesConnect) {
 // it is not pulled back down through the neck, which would fold the spine and
 // make the cylinder intersect itself.
 TEST(PrimitiveEditing, AnEndBeyondACylindersCapIsNotPulledBackThroughItsOwnSpine) {
-  ProjectPrimitive torso = primitiveFromStroke("cylinder", line({512, 330}, {512, 480}), 90);
+  PrimitiveSpec torso = primitiveFromStroke("cylinder", line({512, 330}, {512, 480}), 90);
   torso.sections = {Eigen::Vector3d(122, 62, 0), Eigen::Vector3d(112, 60, 0), Eigen::Vector3d(82, 52, 0), Eigen::Vector3d(92, 54, 0)};
   // The cap reaches 0.5 (122 + 62) = 92 px above the spine's top (y 330): to y 238.
-  ProjectPrimitive neck = primitiveFromStroke("cylinder", line({512, 208}, {512, 340}), 26);
-  const ProjectPrimitive drawn = neck;
+  PrimitiveSpec neck = primitiveFromStroke("cylinder", line({512, 208}, {512, 340}), 26);
+  const PrimitiveSpec drawn = neck;
   const std::vector<int> hit = connectToPrimitives(neck, {torso}, 13.0);
   EXPECT_EQ(hit, std::vector<int>{0}); // the lower end, inside the torso
   EXPECT_NEAR((neck.controls.front() - drawn.controls.front()).norm(), 0.0, 1e-9); // the top end stays at y 208
@@ -85,7 +85,7 @@ TEST(PrimitiveEditing, AnEndBeyondACylindersCapIsNotPulledBackThroughItsOwnSpine
   EXPECT_NO_THROW(baseMesh({torso, neck}));
   EXPECT_TRUE(validateMesh(baseMesh({torso, neck}).mesh).closed());
   // An end near the cap's pole (within the tolerance of the cap's surface) still connects, moved along the axis only.
-  ProjectPrimitive head = primitiveFromStroke("cylinder", line({512, 150}, {512, 232}), 20);
+  PrimitiveSpec head = primitiveFromStroke("cylinder", line({512, 150}, {512, 232}), 20);
   ASSERT_EQ(connectToPrimitives(head, {torso}, 13.0), std::vector<int>{0});
   EXPECT_NEAR(head.controls.back().x(), 512.0, 1e-6);
   EXPECT_LT(head.controls.back().y(), head.controls[head.controls.size() - 2].y()); // still below its neighbour (world y up): no fold
@@ -108,31 +108,31 @@ TEST(PrimitiveEditing, AFrontClickPicksTheVertexFacingTheViewer) {
 }
 
 TEST(PrimitiveEditing, MirrorTransformAndOutline) {
-  ProjectPrimitive arm = primitiveFromStroke("cylinder", line({60, 10}, {150, 30}), 8);
+  PrimitiveSpec arm = primitiveFromStroke("cylinder", line({60, 10}, {150, 30}), 8);
   arm.sections = {Eigen::Vector3d(8, 5, 0.3)};
-  const ProjectPrimitive m = mirrorPrimitive(arm, 0.0);
+  const PrimitiveSpec m = mirrorPrimitive(arm, 0.0);
   for (std::size_t k = 0; k < arm.controls.size(); ++k) {
     EXPECT_NEAR(m.controls[k].x(), -arm.controls[k].x(), 1e-12);
     EXPECT_NEAR(m.controls[k].y(), arm.controls[k].y(), 1e-12);
   }
   EXPECT_NEAR(m.sections[0].z(), -0.3, 1e-12);
   EXPECT_NEAR(meshVolume(primitiveMesh(m)), meshVolume(primitiveMesh(arm)), 1e-6 * meshVolume(primitiveMesh(arm)));
-  ProjectPrimitive s = arm;
+  PrimitiveSpec s = arm;
   scalePrimitive(s, 2.0);
   EXPECT_NEAR(meshVolume(primitiveMesh(s)), 8.0 * meshVolume(primitiveMesh(arm)), 1e-3 * meshVolume(primitiveMesh(s)));
   EXPECT_NEAR((primitiveCentre(s) - primitiveCentre(arm)).norm(), 0.0, 1e-9);
-  ProjectPrimitive t = arm;
+  PrimitiveSpec t = arm;
   translatePrimitive(t, Eigen::Vector3d(1, 2, 3));
   EXPECT_NEAR((primitiveCentre(t) - primitiveCentre(arm) - Eigen::Vector3d(1, 2, 3)).norm(), 0.0, 1e-12);
-  ProjectPrimitive r = arm;
+  PrimitiveSpec r = arm;
   rotatePrimitive(r, Eigen::AngleAxisd(0.5, Eigen::Vector3d::UnitZ()).toRotationMatrix());
   EXPECT_NEAR((r.controls.back() - r.controls.front()).norm(), (arm.controls.back() - arm.controls.front()).norm(), 1e-9);
-  ProjectPrimitive box = primitiveFromStroke("box", line({0, 0}, {40, 10}));
+  PrimitiveSpec box = primitiveFromStroke("box", line({0, 0}, {40, 10}));
   rotatePrimitive(box, Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix());
   EXPECT_NEAR((box.size - Eigen::Vector3d(10, 40, 10)).norm(), 0.0, 1e-9);
   EXPECT_THROW(rotatePrimitive(box, Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()).toRotationMatrix()), Error);
   // The outline encloses the primitive's projection; picking finds the last one drawn.
-  const ProjectPrimitive e = primitiveFromStroke("ellipsoid", line({100, 100}, {200, 160}));
+  const PrimitiveSpec e = primitiveFromStroke("ellipsoid", line({100, 100}, {200, 160}));
   const Polyline2 o = primitiveOutlinePx(e);
   EXPECT_GT(o.points.size(), 10u);
   EXPECT_EQ(o.points.front(), o.points.back());
@@ -181,7 +181,7 @@ TEST(PrimitiveEditing, FalloffEditBlendsTheTransform) {
 // The Hybrid workspace's editing rules, shared by its commands and the scenarios:
 // a section per control once one is edited, and Mirror's plane the first unselected primitive.
 TEST(PrimitiveEditing, SectionsAndTheMirrorPlaneFollowTheWorkspacesRules) {
-  ProjectPrimitive c = primitiveFromStroke("cylinder", line({0, 0}, {0, 200}), 10);
+  PrimitiveSpec c = primitiveFromStroke("cylinder", line({0, 0}, {0, 200}), 10);
   ASSERT_EQ(c.sections.size(), 1u);
   setPrimitiveSection(c, 2, Eigen::Vector3d(20, 12, 0));
   ASSERT_EQ(c.sections.size(), c.controls.size());
@@ -190,14 +190,14 @@ TEST(PrimitiveEditing, SectionsAndTheMirrorPlaneFollowTheWorkspacesRules) {
   setPrimitiveSection(c, -1, Eigen::Vector3d(7, 5, 0));
   for (const auto& s : c.sections) EXPECT_NEAR(s.x(), 7.0, 1e-12);
   EXPECT_THROW(setPrimitiveSection(c, 99, Eigen::Vector3d(7, 5, 0)), Error);
-  ProjectPrimitive e = primitiveFromStroke("ellipsoid", line({0, 0}, {40, 30}));
+  PrimitiveSpec e = primitiveFromStroke("ellipsoid", line({0, 0}, {40, 30}));
   EXPECT_THROW(setPrimitiveSection(e, -1, Eigen::Vector3d(7, 5, 0)), Error);
   EXPECT_EQ(mirrorPlanePrimitive({c, e, c}, {0, 2}), 1);
   EXPECT_EQ(mirrorPlanePrimitive({c, e}, {1}), 0);
   EXPECT_THROW(mirrorPlanePrimitive({c, e}, {0, 1}), Error);
   // A drawn primitive is connected as the tool connects it, and refused when it cannot be built.
   std::vector<int> joined;
-  const ProjectPrimitive arm = drawnPrimitive("cylinder", line({5, 100}, {120, 100}), 6, 2, {c}, &joined);
+  const PrimitiveSpec arm = drawnPrimitive("cylinder", line({5, 100}, {120, 100}), 6, 2, {c}, &joined);
   EXPECT_EQ(joined, std::vector<int>{0});
   EXPECT_EQ(arm.subdivisions, 2);
   EXPECT_THROW(drawnPrimitive("cone", line({5, 100}, {120, 100}), 6, 2, {c}), Error);

@@ -6,6 +6,7 @@
 #include "algorithms/core/error.h"
 #include "algorithms/core/mesh_validation.h"
 #include "algorithms/primitives/primitives.h"
+#include "workbench/project/project.h"
 
 using namespace sb;
 
@@ -108,16 +109,16 @@ TEST(Primitives, TheEllipsoidAndTheBoxAreClosedWithTheirVolumes) {
 
 TEST(Primitives, TheBaseMeshIsTheWatertightUnionOfTheProjectsPrimitives) {
   Project p;
-  ProjectPrimitive torso;
+  PrimitiveSpec torso;
   torso.type = "cylinder";
   torso.controls = {{0, 0, 0}, {0, 10, 0}, {0, 20, 0}, {0, 30, 0}};
   torso.sections = {{6, 4, 0}};
   torso.subdivisions = 2;
-  ProjectPrimitive head;
+  PrimitiveSpec head;
   head.type = "ellipsoid";
   head.centre = Eigen::Vector3d(0, 37, 0); // on the torso's planes of symmetry: the union needs the perturbed retry
   head.size = Eigen::Vector3d(4, 5, 4);
-  ProjectPrimitive foot;
+  PrimitiveSpec foot;
   foot.type = "box";
   foot.centre = Eigen::Vector3d(0.2, -8, 1.1);
   foot.size = Eigen::Vector3d(5, 8, 6);
@@ -138,7 +139,7 @@ TEST(Primitives, TheBaseMeshIsTheWatertightUnionOfTheProjectsPrimitives) {
   std::string text = projectToString(p, "/tmp");
   text.replace(text.find("\"ellipsoid\""), 11, "\"pyramid\"");
   EXPECT_THROW(projectFromString(text, "/tmp"), Error);
-  ProjectPrimitive knot = torso;
+  PrimitiveSpec knot = torso;
   knot.controls = {{0, 0, 0}, {10, 0, 0}, {0, 0.5, 0}, {10, 0.5, 0}};
   knot.sections = {{3, 3, 0}};
   try {

@@ -15,7 +15,7 @@
 
 #include "algorithms/boxes/box_inference.h"
 #include "algorithms/core/file_util.h"
-#include "algorithms/core/project.h"
+#include "workbench/project/project.h"
 #include "algorithms/core/session.h"
 #include "algorithms/primitives/primitives.h"
 #include "algorithms/sfs/shape_from_shading.h"

@@ -20,7 +20,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include "algorithms/core/project.h"
+#include "workbench/project/project.h"
 #include "algorithms/core/session.h"
 #include "tests/cli/cli_test_util.h"
 #include "workbench/filters/data_io.h"

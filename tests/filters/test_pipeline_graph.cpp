@@ -1,4 +1,4 @@
-// Pipeline graphs (algorithms/core/pipeline_graph.h) and their runner
+// Pipeline graphs (workbench/project/pipeline_graph.h) and their runner
 // (workbench/filters/pipeline_runner.h) on small hand-made graphs.
 #include <cmath>
 
@@ -10,8 +10,8 @@
 #include <vtkTrivialProducer.h>
 
 #include "algorithms/core/file_util.h"
-#include "algorithms/core/pipeline_graph.h"
-#include "algorithms/core/project.h"
+#include "workbench/project/pipeline_graph.h"
+#include "workbench/project/project.h"
 #include "tests/test_util.h"
 #include "workbench/filters/data_io.h"
 #include "workbench/filters/filter_registry.h"

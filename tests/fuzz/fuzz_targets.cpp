@@ -11,7 +11,7 @@
 #include "algorithms/boxes/box_io.h"
 #include "algorithms/core/error.h"
 #include "algorithms/core/json_util.h"
-#include "algorithms/core/project.h"
+#include "workbench/project/project.h"
 #include "algorithms/core/session.h"
 #include "algorithms/core/sketch.h"
 #include "algorithms/retrieval/sketch_index.h"

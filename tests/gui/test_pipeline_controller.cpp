@@ -24,7 +24,7 @@
 #include <vtkPolyData.h>
 
 #include "algorithms/core/file_util.h"
-#include "algorithms/core/project.h"
+#include "workbench/project/project.h"
 #include "datasets/dataset_paths.h"
 #include "datasets/template_meshes.h"
 #include "workbench/app/commands.h"

@@ -13,7 +13,7 @@
 #include "algorithms/boxes/sculpt.h"
 #include "algorithms/core/error.h"
 #include "algorithms/core/mesh_validation.h"
-#include "algorithms/core/project.h"
+#include "workbench/project/project.h"
 #include "algorithms/core/session.h"
 #include "algorithms/core/sketch.h"
 #include "algorithms/deformation/laplacian_editing.h"
@@ -149,9 +149,9 @@ TEST(BadInput, NonManifoldOpenAndDisconnectedMeshesAreReported) {
   m.F.row(4) << 0, 1, 4;
   m.F.row(5) << 5, 6, 7;
   const MeshReport r = validateMesh(m);
-  EXPECT_GT(r.nonManifoldEdges, 0);
+  EXPECT_EQ(r.nonManifoldEdges, 1); // 0-1, in three faces
   EXPECT_EQ(r.components, 2);
-  EXPECT_GT(r.boundaryLoops, 0);
+  EXPECT_EQ(r.boundaryLoops, 2); // the fin's free edges 1-4-0, and the lone triangle's rim
   EXPECT_FALSE(r.problems().empty());
   // Algorithms that need a closed solid say so.
   TriMesh open = tetra();
@@ -184,7 +184,7 @@ TEST(BadInput, SelfIntersectingStrokeGivesANamedRefusalNotABrokenMesh) {
     const double t = 2.2 * M_PI * k / 60;
     loop.points.emplace_back(100 + 12 * std::cos(t) + 2 * t, 100 + 12 * std::sin(t));
   }
-  ProjectPrimitive p = primitiveFromStroke("cylinder", loop, 15, 10);
+  PrimitiveSpec p = primitiveFromStroke("cylinder", loop, 15, 10);
   expectError(ErrorCode::InvalidMesh, [&] { baseMesh({p}); }, "intersects itself");
 }
 

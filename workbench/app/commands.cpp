@@ -45,7 +45,7 @@ SetBoxesCommand::SetBoxesCommand(Document* doc, std::vector<sb::BoxPart> after, 
 void SetBoxesCommand::redo() { doc_->setBoxes(after_); }
 void SetBoxesCommand::undo() { doc_->setBoxes(before_); }
 
-SetPrimitivesCommand::SetPrimitivesCommand(Document* doc, std::vector<sb::ProjectPrimitive> after, const QString& text)
+SetPrimitivesCommand::SetPrimitivesCommand(Document* doc, std::vector<sb::PrimitiveSpec> after, const QString& text)
     : QUndoCommand(text), doc_(doc), before_(doc->primitives()), after_(std::move(after)) {}
 void SetPrimitivesCommand::redo() { doc_->setPrimitives(after_); }
 void SetPrimitivesCommand::undo() { doc_->setPrimitives(before_); }

@@ -92,13 +92,13 @@ private:
 
 class SetPrimitivesCommand : public QUndoCommand {
 public:
-  SetPrimitivesCommand(Document* doc, std::vector<sb::ProjectPrimitive> after, const QString& text);
+  SetPrimitivesCommand(Document* doc, std::vector<sb::PrimitiveSpec> after, const QString& text);
   void redo() override;
   void undo() override;
 
 private:
   Document* doc_;
-  std::vector<sb::ProjectPrimitive> before_, after_;
+  std::vector<sb::PrimitiveSpec> before_, after_;
 };
 
 class SetReferenceImageCommand : public QUndoCommand {

@@ -358,7 +358,7 @@ void Document::setSketch(const sb::Sketch& sketch) {
   emit sketchChanged();
 }
 
-void Document::setPrimitives(std::vector<sb::ProjectPrimitive> primitives) {
+void Document::setPrimitives(std::vector<sb::PrimitiveSpec> primitives) {
   project_.primitives = std::move(primitives);
   emit primitivesChanged();
 }

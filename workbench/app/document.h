@@ -10,8 +10,8 @@
 #include <vtkSmartPointer.h>
 
 #include "algorithms/boxes/box_parts.h"
-#include "algorithms/core/pipeline_graph.h"
-#include "algorithms/core/project.h"
+#include "workbench/project/pipeline_graph.h"
+#include "workbench/project/project.h"
 #include "algorithms/core/session.h"
 #include "algorithms/core/tri_mesh.h"
 #include "algorithms/skeleton/skeleton.h"
@@ -95,8 +95,8 @@ public:
   const std::vector<sb::BoxPart>& boxes() const { return boxes_; }
   void setBoxes(std::vector<sb::BoxPart> boxes);
   // The hybrid modeller's primitives (thesis 4.3.1; stored in the project).
-  const std::vector<sb::ProjectPrimitive>& primitives() const { return project_.primitives; }
-  void setPrimitives(std::vector<sb::ProjectPrimitive> primitives);
+  const std::vector<sb::PrimitiveSpec>& primitives() const { return project_.primitives; }
+  void setPrimitives(std::vector<sb::PrimitiveSpec> primitives);
   // The joint pairs of the skeleton step ("BONE:tail" <-> a name of sketch().joints).
   const std::vector<sb::JointPair>& jointPairs() const { return jointPairs_; }
   void setJointPairs(std::vector<sb::JointPair> pairs) {

@@ -66,7 +66,7 @@ QDoubleSpinBox* spin(double lo, double hi, double value, double step, int decima
   return s;
 }
 
-QString primitiveLabel(const sb::ProjectPrimitive& p, int i) {
+QString primitiveLabel(const sb::PrimitiveSpec& p, int i) {
   if (p.type == "cylinder")
     return QObject::tr("%1: cylinder, %2 controls, level %3").arg(i).arg(p.controls.size()).arg(p.subdivisions);
   return QObject::tr("%1: %2 %3 x %4 x %5").arg(i).arg(QString::fromStdString(p.type)).arg(p.size.x(), 0, 'g', 4)
@@ -373,8 +373,8 @@ QString HybridController::primitiveTool() const {
 bool HybridController::addPrimitiveFromStroke(const QString& type, const sb::Polyline2& strokePx) {
   return guarded(tr("Add %1").arg(type), [&] {
     std::vector<int> joined;
-    const sb::ProjectPrimitive p = sb::drawnPrimitive(type.toStdString(), strokePx, primRadius_->value(), primLevel_->value(), host_.doc->primitives(), &joined);
-    std::vector<sb::ProjectPrimitive> all = host_.doc->primitives();
+    const sb::PrimitiveSpec p = sb::drawnPrimitive(type.toStdString(), strokePx, primRadius_->value(), primLevel_->value(), host_.doc->primitives(), &joined);
+    std::vector<sb::PrimitiveSpec> all = host_.doc->primitives();
     all.push_back(p);
     host_.undo->push(new SetPrimitivesCommand(host_.doc, all, tr("Add %1").arg(type)));
     QStringList to;
@@ -406,7 +406,7 @@ bool HybridController::mirrorSelectedPrimitives() {
     const auto& prims = host_.doc->primitives();
     const int plane = sb::mirrorPlanePrimitive(prims, sel);
     const double x = sb::primitiveCentre(prims[static_cast<std::size_t>(plane)]).x();
-    std::vector<sb::ProjectPrimitive> all = prims;
+    std::vector<sb::PrimitiveSpec> all = prims;
     for (int i : sel) all.push_back(sb::mirrorPrimitive(prims[static_cast<std::size_t>(i)], x));
     host_.undo->push(new SetPrimitivesCommand(host_.doc, all, tr("Mirror %1 primitives").arg(sel.size())));
     log(tr("mirrored %1 primitives across x = %2 (the symmetry plane of primitive %3)").arg(sel.size()).arg(x).arg(plane));
@@ -417,7 +417,7 @@ bool HybridController::deleteSelectedPrimitives() {
   return guarded(tr("Delete primitives"), [&] {
     const auto sel = selectedPrimitives();
     if (sel.empty()) throw sb::Error(sb::ErrorCode::InvalidArgument, "select the primitives to delete");
-    std::vector<sb::ProjectPrimitive> kept;
+    std::vector<sb::PrimitiveSpec> kept;
     for (int i = 0; i < static_cast<int>(host_.doc->primitives().size()); ++i)
       if (std::find(sel.begin(), sel.end(), i) == sel.end()) kept.push_back(host_.doc->primitives()[static_cast<std::size_t>(i)]);
     host_.undo->push(new SetPrimitivesCommand(host_.doc, kept, tr("Delete %1 primitives").arg(sel.size())));
@@ -428,9 +428,9 @@ bool HybridController::transformSelectedPrimitives(const Eigen::Vector3d& transl
   return guarded(tr("Transform primitives"), [&] {
     const auto sel = selectedPrimitives();
     if (sel.empty()) throw sb::Error(sb::ErrorCode::InvalidArgument, "select the primitives to transform");
-    std::vector<sb::ProjectPrimitive> all = host_.doc->primitives();
+    std::vector<sb::PrimitiveSpec> all = host_.doc->primitives();
     for (int i : sel) {
-      sb::ProjectPrimitive& p = all[static_cast<std::size_t>(i)];
+      sb::PrimitiveSpec& p = all[static_cast<std::size_t>(i)];
       if (angleDeg != 0) sb::rotatePrimitive(p, Eigen::AngleAxisd(angleDeg * M_PI / 180, Eigen::Vector3d::UnitZ()).toRotationMatrix());
       if (scale != 1) sb::scalePrimitive(p, scale);
       sb::translatePrimitive(p, translation);
@@ -443,7 +443,7 @@ bool HybridController::transformSelectedPrimitives(const Eigen::Vector3d& transl
 
 bool HybridController::setPrimitiveSection(int primitive, int control, const Eigen::Vector3d& s) {
   return guarded(tr("Set section"), [&] {
-    std::vector<sb::ProjectPrimitive> all = host_.doc->primitives();
+    std::vector<sb::PrimitiveSpec> all = host_.doc->primitives();
     if (primitive < 0 || primitive >= static_cast<int>(all.size())) throw sb::Error(sb::ErrorCode::InvalidArgument, "no such primitive");
     sb::setPrimitiveSection(all[static_cast<std::size_t>(primitive)], control, s);
     const auto sel = selectedPrimitives();
@@ -454,7 +454,7 @@ bool HybridController::setPrimitiveSection(int primitive, int control, const Eig
 
 bool HybridController::setPrimitiveSubdivisions(int primitive, int level) {
   return guarded(tr("Set subdivision level"), [&] {
-    std::vector<sb::ProjectPrimitive> all = host_.doc->primitives();
+    std::vector<sb::PrimitiveSpec> all = host_.doc->primitives();
     if (primitive < 0 || primitive >= static_cast<int>(all.size())) throw sb::Error(sb::ErrorCode::InvalidArgument, "no such primitive");
     all[static_cast<std::size_t>(primitive)].subdivisions = level;
     (void)sb::primitiveMesh(all[static_cast<std::size_t>(primitive)]);

@@ -17,7 +17,7 @@
 #include <QString>
 #include <vtkSmartPointer.h>
 
-#include "algorithms/core/pipeline_graph.h"
+#include "workbench/project/pipeline_graph.h"
 
 class QAction;
 class QDialog;

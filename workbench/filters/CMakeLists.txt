@@ -37,7 +37,7 @@ sb_library(sb_vtk
     template_pipeline.cpp
     offscreen_renderer.cpp
   PUBLIC
-    sb_algorithms
+    sb_project
     VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
     VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersHybrid
     VTK::IOGeometry VTK::IOPLY VTK::IOXML

@@ -20,7 +20,7 @@
 
 #include "algorithms/core/error.h"
 #include "algorithms/core/file_util.h"
-#include "algorithms/core/project.h"
+#include "workbench/project/project.h"
 #include "algorithms/core/session.h"
 #include "algorithms/core/timer.h"
 #include "workbench/filters/data_io.h"

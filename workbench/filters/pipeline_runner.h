@@ -1,5 +1,5 @@
 #pragma once
-// Runs a pipeline graph (algorithms/core/pipeline_graph.h) as a VTK pipeline:
+// Runs a pipeline graph (workbench/project/pipeline_graph.h) as a VTK pipeline:
 // a vtkTrivialProducer per file node (data_io.h reads it), a registered filter
 // per filter node with its properties set through its property table and its
 // session given when it reads one, connected port to port. Everything is
@@ -14,7 +14,7 @@
 
 #include <vtkSmartPointer.h>
 
-#include "algorithms/core/pipeline_graph.h"
+#include "workbench/project/pipeline_graph.h"
 #include "algorithms/core/progress.h"
 
 class vtkAlgorithm;

@@ -10,7 +10,7 @@
 #include <vtkDataObject.h>
 #include <vtkPythonUtil.h>
 
-#include "algorithms/core/project.h"
+#include "workbench/project/project.h"
 #include "algorithms/core/session.h"
 #include "workbench/filters/filter_registry.h"
 #include "workbench/filters/pipeline_runner.h"

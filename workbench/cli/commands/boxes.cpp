@@ -12,7 +12,7 @@
 #include "algorithms/boxes/line_of_action.h"
 #include "algorithms/boxes/sculpt.h"
 #include "algorithms/core/error.h"
-#include "algorithms/core/project.h"
+#include "workbench/project/project.h"
 #include "algorithms/core/timer.h"
 #include "datasets/makehuman.h"
 #include "datasets/muscles.h"

@@ -14,7 +14,7 @@
 
 #include "algorithms/core/error.h"
 #include "algorithms/core/file_util.h"
-#include "algorithms/core/project.h"
+#include "workbench/project/project.h"
 #include "algorithms/core/timer.h"
 #include "algorithms/deformation/model_from_sketch.h"
 #include "algorithms/retrieval/sketch_index.h"

@@ -1,5 +1,5 @@
 // sketchbench pipeline run|show FILE: a saved pipeline graph (a pipeline JSON,
-// algorithms/core/pipeline_graph.h, or a project's filter chain) executed
+// workbench/project/pipeline_graph.h, or a project's filter chain) executed
 // headless by the same PipelineRunner and filters as everywhere else; every
 // filter node's every output written to --out.
 #include <filesystem>
@@ -12,8 +12,8 @@
 
 #include "algorithms/core/error.h"
 #include "algorithms/core/file_util.h"
-#include "algorithms/core/pipeline_graph.h"
-#include "algorithms/core/project.h"
+#include "workbench/project/pipeline_graph.h"
+#include "workbench/project/project.h"
 #include "workbench/cli/commands/common.h"
 #include "workbench/cli/commands/subcommand.h"
 #include "workbench/filters/data_io.h"

@@ -1,7 +1,7 @@
 // sketchbench primitives: the hybrid modeller's base mesh (thesis 4.3.1), the union of a project's primitives.
 #include "algorithms/boxes/sculpt.h"
 #include "algorithms/core/mesh_validation.h"
-#include "algorithms/core/project.h"
+#include "workbench/project/project.h"
 #include "algorithms/primitives/primitives.h"
 #include "workbench/cli/commands/common.h"
 #include "workbench/cli/commands/subcommand.h"

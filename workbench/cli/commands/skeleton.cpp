@@ -1,7 +1,7 @@
 // sketchbench skeleton SKETCH: the 2D skeleton of a sketch's enclosed region, as JSON or a figure.
 #include "algorithms/core/error.h"
 #include "algorithms/core/file_util.h"
-#include "algorithms/core/project.h"
+#include "workbench/project/project.h"
 #include "algorithms/core/session.h"
 #include "algorithms/core/timer.h"
 #include "algorithms/skeleton/sketch_skeleton.h"

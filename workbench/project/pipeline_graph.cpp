@@ -1,4 +1,4 @@
-#include "algorithms/core/pipeline_graph.h"
+#include "workbench/project/pipeline_graph.h"
 
 #include <filesystem>
 #include <functional>

@@ -1,4 +1,4 @@
-#include "algorithms/core/project.h"
+#include "workbench/project/project.h"
 
 #include <cmath>
 #include <filesystem>
@@ -267,7 +267,7 @@ Project projectFromJsonUnchecked(const json& j, const std::string& projectDir) {
       return v;
     };
     for (const auto& jp : j.value("primitives", json::array())) {
-      ProjectPrimitive pr;
+      PrimitiveSpec pr;
       const std::string what = "primitive " + std::to_string(p.primitives.size());
       pr.type = jp.at("type").get<std::string>();
       if (pr.type == "cylinder") {

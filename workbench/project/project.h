@@ -1,5 +1,8 @@
 #pragma once
-// The project file: the one model format (ARCHITECTURE.md, Data types).
+// The project file: the one model format (ARCHITECTURE.md, Data types). Its
+// types are the workbench's, not the methods': a project holds the methods'
+// inputs (sketch, camera, guided curves, joint pairs, boxes, primitives) and
+// the pipeline graph, and reads and writes them atomically.
 // JSON, versioned; meshes and images by path relative to the project file.
 // In memory every path is absolute; saveProject() writes them relative.
 #include <optional>
@@ -7,12 +10,15 @@
 #include <vector>
 
 #include "algorithms/core/camera.h"
-#include "algorithms/core/pipeline_graph.h"
+#include "workbench/project/pipeline_graph.h"
 #include "algorithms/core/session.h"
 #include "algorithms/core/sketch.h"
 #include "algorithms/core/tri_mesh.h"
+#include "algorithms/primitives/primitive_spec.h"
 
 namespace sb {
+
+struct BoxPart; // algorithms/boxes/box_parts.h
 
 struct ProjectMesh {
   std::string name; // shown in the pipeline browser
@@ -49,17 +55,6 @@ struct ProjectBox {
   TriMesh shape; // empty: the box itself
 };
 
-// A primitive of the hybrid modeller (thesis 4.3.1), as stored: a generalized
-// cylinder (its spine's control points and one (s_u, s_v, theta) section per
-// control point or one for all, and its subdivision level), an ellipsoid
-// (centre, semi-axes) or a box (centre, edge lengths). World units.
-struct ProjectPrimitive {
-  std::string type = "cylinder"; // cylinder | ellipsoid | box
-  std::vector<Eigen::Vector3d> controls;
-  std::vector<Eigen::Vector3d> sections; // (s_u, s_v, theta radians)
-  int subdivisions = 3;
-  Eigen::Vector3d centre = Eigen::Vector3d::Zero(), size = Eigen::Vector3d::Ones();
-};
 
 struct Project {
   std::string title = "Untitled";
@@ -75,7 +70,7 @@ struct Project {
   std::vector<SessionCurve> guidedCurves;
   std::vector<JointPair> jointPairs;
   std::vector<ProjectBox> boxes; // Sketch-to-Box
-  std::vector<ProjectPrimitive> primitives; // the hybrid modeller's base mesh
+  std::vector<PrimitiveSpec> primitives; // the hybrid modeller's base mesh
   // Set in an autosave only: the project file it was taken from (absolute;
   // "" for an untitled project), so that a recovered session saves back there.
   std::string autosaveOf;
@@ -94,5 +89,9 @@ Project projectFromString(const std::string& text, const std::string& projectDir
 Project loadProject(const std::string& path);
 // Atomic (temp file + fsync + rename): a crash never destroys the previous file.
 void saveProject(const Project& project, const std::string& path);
+
+// Project file boxes <-> Sketch-to-Box parts (algorithms/boxes/box_parts.h).
+std::vector<BoxPart> partsFromProject(const std::vector<ProjectBox>& boxes);
+std::vector<ProjectBox> partsToProject(const std::vector<BoxPart>& parts);
 
 } // namespace sb
