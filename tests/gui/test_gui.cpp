@@ -281,6 +281,10 @@ private slots:
     QCOMPARE(pane->tool(), SketchPane::Tool::Pick);
     QTest::mouseClick(pane, Qt::LeftButton, Qt::NoModifier, pane->toWidget(Eigen::Vector2d(200, 200)).toPoint());
     QCOMPARE(w->boxesController()->pendingBoxCorners(), 1); // the click went to the box tool
+    QTest::keyClick(pane, Qt::Key_Backspace); // keys reach the tool too: Backspace takes the corner back
+    QCOMPARE(w->boxesController()->pendingBoxCorners(), 0);
+    QTest::mouseClick(pane, Qt::LeftButton, Qt::NoModifier, pane->toWidget(Eigen::Vector2d(200, 200)).toPoint());
+    QCOMPARE(w->boxesController()->pendingBoxCorners(), 1);
     // A primitive tool takes over: the box tool ends (its corner dropped) and its action is unchecked.
     w->hybridController()->setPrimitiveTool("cylinder");
     QCOMPARE(w->hybridController()->primitiveTool(), QString("cylinder"));

@@ -7,6 +7,7 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QInputDialog>
+#include <QKeyEvent>
 #include <QLabel>
 #include <QListWidget>
 #include <QMainWindow>
@@ -77,6 +78,15 @@ public:
     c_->host_.refreshSketchOverlay();
   }
   void sketchClick(const Eigen::Vector2d& canvasPx) override { c_->addBoxCorner(canvasPx); }
+  // Backspace takes the last corner back.
+  bool key(const QKeyEvent& e) override {
+    if (e.key() != Qt::Key_Backspace || c_->boxCorners_.empty()) return false;
+    const char last = kBoxClickOrder[c_->boxCorners_.size() - 1];
+    c_->boxCorners_.erase(last);
+    c_->host_.refreshSketchOverlay();
+    c_->log(QObject::tr("box: corner %1 taken back; click corner %2").arg(last).arg(boxCornerHint(last)));
+    return true;
+  }
 
 private:
   BoxesController* c_;
@@ -99,6 +109,14 @@ public:
   }
   bool stroke(const sb::Stroke& s) override {
     c_->addBoxStroke(sb::strokePolyline(s));
+    return true;
+  }
+  // Backspace takes the last edge stroke back.
+  bool key(const QKeyEvent& e) override {
+    if (e.key() != Qt::Key_Backspace || c_->boxStrokes_.empty()) return false;
+    c_->boxStrokes_.pop_back();
+    c_->host_.refreshSketchOverlay();
+    c_->log(QObject::tr("box: last stroke taken back (%1 left)").arg(c_->boxStrokes_.size()));
     return true;
   }
 

@@ -60,4 +60,6 @@ void ModeSwitch::surfaceClick(const Eigen::Vector3d& world) {
   if (current_) current_->surfaceClick(world);
 }
 
+bool ModeSwitch::key(const QKeyEvent& e) { return current_ && current_->key(e); }
+
 } // namespace sb::app

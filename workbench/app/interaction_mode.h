@@ -15,6 +15,7 @@
 #include <Eigen/Core>
 
 class QAction;
+class QKeyEvent;
 class QMouseEvent;
 
 namespace sb {
@@ -47,6 +48,8 @@ public:
   virtual bool viewMouse(const QMouseEvent&, const Eigen::Vector2d&) { return false; }
   // A click on the shown surface in the 3D view (world coordinates).
   virtual void surfaceClick(const Eigen::Vector3d&) {}
+  // A key pressed in the sketch pane or the 3D view; true: consumed.
+  virtual bool key(const QKeyEvent&) { return false; }
 };
 
 // The mode that is on, and the switching between modes: turning one on turns
@@ -77,6 +80,7 @@ public:
   void setViewFallback(InteractionMode* fallback) { fallback_ = fallback; }
   bool viewMouse(const QMouseEvent& e, const Eigen::Vector2d& viewPx);
   void surfaceClick(const Eigen::Vector3d& world);
+  bool key(const QKeyEvent& e);
 
 signals:
   void changed(sb::app::InteractionMode* now);

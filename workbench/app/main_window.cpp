@@ -39,6 +39,7 @@
 #include "algorithms/core/error.h"
 #include <QScreen>
 #include <QApplication>
+#include <QKeyEvent>
 #include <QMouseEvent>
 #include "evaluation/mesh_quality.h"
 #include "workbench/app/chart_view.h"
@@ -102,6 +103,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   buildActions();
   buildWorkspaces();
   view_->installEventFilter(this);
+  sketch_->installEventFilter(this);
 
   connect(sketch_, &SketchPane::strokeDrawn, this, [this](const sb::Stroke& s) { strokeFinished(s); });
   connect(sketch_, &SketchPane::canvasClicked, this, [this](const QPointF& c) { modes_->sketchClick(Eigen::Vector2d(c.x(), c.y())); });
@@ -679,6 +681,9 @@ void MainWindow::refreshSketchChart() {
 }
 
 bool MainWindow::eventFilter(QObject* watched, QEvent* event) {
+  // Keys in the sketch pane or the 3D view go to the tool that is on first (e.g. Backspace drops a box's last corner).
+  if ((watched == view_ || watched == sketch_) && event->type() == QEvent::KeyPress && modes_->key(*static_cast<QKeyEvent*>(event)))
+    return true;
   auto* me = dynamic_cast<QMouseEvent*>(event);
   if (watched != view_ || !me) return QMainWindow::eventFilter(watched, event);
   const qreal dpr = view_->devicePixelRatioF();
