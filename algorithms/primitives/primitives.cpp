@@ -209,7 +209,7 @@ TriMesh primitiveMesh(const PrimitiveSpec& pr) {
   return generalizedCylinder(pr.controls, sections, params).mesh;
 }
 
-BaseMeshResult baseMesh(const std::vector<PrimitiveSpec>& primitives) {
+BaseMeshResult baseMesh(const std::vector<PrimitiveSpec>& primitives, const ProgressFn& progress) {
   if (primitives.empty()) throw Error(ErrorCode::InvalidArgument, "the project has no primitives");
   Timer t;
   std::vector<TriMesh> meshes;
@@ -222,12 +222,13 @@ BaseMeshResult baseMesh(const std::vector<PrimitiveSpec>& primitives) {
       throw Error(e.code(), names.back() + ": " + e.what());
     }
   }
-  BaseMeshResult out = unionMeshes(meshes, names);
+  BaseMeshResult out = unionMeshes(meshes, names, progress);
   out.ms = t.milliseconds();
   return out;
 }
 
-BaseMeshResult unionMeshes(const std::vector<TriMesh>& meshes, const std::vector<std::string>& names) {
+BaseMeshResult unionMeshes(const std::vector<TriMesh>& meshes, const std::vector<std::string>& names,
+                           const ProgressFn& progress) {
   if (meshes.empty()) throw Error(ErrorCode::InvalidArgument, "union: no meshes");
   if (!names.empty() && names.size() != meshes.size()) throw Error(ErrorCode::InvalidArgument, "union: one name per mesh");
   Timer t;
@@ -242,6 +243,7 @@ BaseMeshResult unionMeshes(const std::vector<TriMesh>& meshes, const std::vector
       out.mesh = m;
       continue;
     }
+    reportProgress(progress, static_cast<double>(i) / static_cast<double>(meshes.size()), "union with " + what);
     try {
       out.mesh = joinMeshes(out.mesh, m);
     } catch (const Error& first) {
@@ -261,6 +263,7 @@ BaseMeshResult unionMeshes(const std::vector<TriMesh>& meshes, const std::vector
       }
     }
   }
+  reportProgress(progress, 1.0, "union done");
   out.ms = t.milliseconds();
   return out;
 }

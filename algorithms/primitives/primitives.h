@@ -10,6 +10,7 @@
 #include "algorithms/core/bspline.h"
 #include "algorithms/core/param_schema.h"
 #include "algorithms/core/polyline.h"
+#include "algorithms/core/progress.h"
 #include "algorithms/primitives/primitive_spec.h"
 #include "algorithms/core/tri_mesh.h"
 
@@ -105,11 +106,14 @@ struct BaseMeshResult {
 // One watertight base mesh: the boolean union (CGAL corefinement) of all
 // primitives, in order; a union that comes out open is retried once with the
 // primitive turned by 1e-5 rad (primitives on a shared symmetry plane). Throws sb::Error (InvalidMesh) naming the primitive
-// that intersects itself, (NumericalFailure) when a union fails.
-BaseMeshResult baseMesh(const std::vector<PrimitiveSpec>& primitives);
+// that intersects itself, (NumericalFailure) when a union fails. `progress`
+// hears of each union before it runs (fraction k / n for the k-th of n
+// primitives, then 1); a cancel there throws sb::Error (Cancelled).
+BaseMeshResult baseMesh(const std::vector<PrimitiveSpec>& primitives, const ProgressFn& progress = {});
 
 // The same union of ready meshes (placed in one frame); `names` (optional, one
-// per mesh) name them in errors. Throws as baseMesh does.
-BaseMeshResult unionMeshes(const std::vector<TriMesh>& meshes, const std::vector<std::string>& names = {});
+// per mesh) name them in errors. Throws and reports progress as baseMesh does.
+BaseMeshResult unionMeshes(const std::vector<TriMesh>& meshes, const std::vector<std::string>& names = {},
+                           const ProgressFn& progress = {});
 
 } // namespace sb

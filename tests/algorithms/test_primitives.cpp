@@ -6,6 +6,7 @@
 #include "algorithms/core/error.h"
 #include "algorithms/core/mesh_validation.h"
 #include "algorithms/primitives/primitives.h"
+#include "tests/test_util.h"
 #include "workbench/project/project.h"
 
 using namespace sb;
@@ -148,4 +149,34 @@ TEST(Primitives, TheBaseMeshIsTheWatertightUnionOfTheProjectsPrimitives) {
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("primitive 0"), std::string::npos) << e.what();
   }
+}
+
+// The union reports each join before it runs (k / n for the k-th of n
+// meshes, then 1) and stops at a cancel with ErrorCode::Cancelled, naming the
+// union it did not start.
+TEST(Primitives, TheUnionReportsEachJoinAndACancelStopsItByName) {
+  PrimitiveSpec a, b, c;
+  for (PrimitiveSpec* s : {&a, &b, &c}) {
+    s->type = "ellipsoid";
+    s->size = Eigen::Vector3d(3, 3, 3);
+  }
+  b.centre = Eigen::Vector3d(4, 0.3, 0.2);
+  c.centre = Eigen::Vector3d(-4, 0.2, -0.3);
+  std::vector<std::pair<double, std::string>> heard;
+  const BaseMeshResult r = baseMesh({a, b, c}, [&](double f, const std::string& m) {
+    heard.emplace_back(f, m);
+    return true;
+  });
+  EXPECT_EQ(validateMesh(r.mesh).components, 1);
+  ASSERT_EQ(heard.size(), 3u);
+  EXPECT_DOUBLE_EQ(heard[0].first, 1.0 / 3.0);
+  EXPECT_EQ(heard[0].second, "union with primitive 1 (ellipsoid)");
+  EXPECT_DOUBLE_EQ(heard[1].first, 2.0 / 3.0);
+  EXPECT_EQ(heard[1].second, "union with primitive 2 (ellipsoid)");
+  EXPECT_DOUBLE_EQ(heard[2].first, 1.0);
+  int calls = 0;
+  test::expectError(ErrorCode::Cancelled,
+                    [&] { baseMesh({a, b, c}, [&](double, const std::string&) { return ++calls < 2; }); },
+                    "union with primitive 2");
+  EXPECT_EQ(calls, 2);
 }

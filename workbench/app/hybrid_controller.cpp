@@ -466,7 +466,8 @@ bool HybridController::setPrimitiveSubdivisions(int primitive, int level) {
 
 bool HybridController::buildBaseMesh() {
   return guarded(tr("Build base mesh"), [&] {
-    const sb::BaseMeshResult b = sb::baseMesh(host_.doc->primitives());
+    const StatusProgress::Task task = host_.progress->begin(tr("Building the base mesh"));
+    const sb::BaseMeshResult b = sb::baseMesh(host_.doc->primitives(), task.progress());
     host_.undo->push(new ReplaceMeshCommand(host_.doc, b.mesh, "base mesh", QString(), true, tr("Build base mesh")));
     vtkCamera* cam = host_.view->renderer()->GetActiveCamera(); // the front view the primitives were drawn in
     cam->SetPosition(0, 0, 1);

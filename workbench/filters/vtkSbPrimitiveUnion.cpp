@@ -29,7 +29,7 @@ int vtkSbPrimitiveUnion::RequestData(vtkInformation*, vtkInformationVector** in,
     std::vector<sb::TriMesh> meshes;
     for (int k = 0; k < in[0]->GetNumberOfInformationObjects(); ++k) meshes.push_back(sb::fromPolyData(vtkPolyData::GetData(in[0], k)));
     if (meshes.empty()) throw sb::Error(sb::ErrorCode::InvalidArgument, "primitive union: no input primitives");
-    const sb::BaseMeshResult r = sb::unionMeshes(meshes);
+    const sb::BaseMeshResult r = sb::unionMeshes(meshes, {}, sb::filterProgress(this));
     output->ShallowCopy(sb::toPolyData(r.mesh));
     sb::addFieldValues(output, "perturbed", {static_cast<double>(r.perturbed)});
     sb::addFieldValues(output, "ms", {r.ms});
