@@ -39,23 +39,22 @@ double cotangent(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen
   return s > 1e-300 ? u.dot(v) / s : 0.0;
 }
 
-} // namespace
-
-std::vector<std::vector<std::pair<int, double>>> laplacianWeights(const TriMesh& mesh, LaplacianWeights weights) {
-  const int nv = mesh.vertexCount();
-  const auto nb = vertexNeighbours(mesh);
-  std::vector<std::vector<std::pair<int, double>>> rows(static_cast<std::size_t>(nv));
-  const auto uniform = [&](int v) {
-    auto& row = rows[static_cast<std::size_t>(v)];
+// The Laplacian rows of `vertices` (laplacianWeights), in their order, from the
+// mesh's sorted one-rings `nb`: the editor asks for its region's rows only.
+std::vector<std::vector<std::pair<int, double>>> laplacianRows(const TriMesh& mesh, LaplacianWeights weights,
+                                                               const std::vector<std::vector<int>>& nb,
+                                                               const std::vector<int>& vertices) {
+  std::vector<std::vector<std::pair<int, double>>> rows(vertices.size());
+  const auto uniform = [&](int v, std::vector<std::pair<int, double>>& row) {
     row.clear();
     for (int u : nb[v]) row.emplace_back(u, 1.0 / static_cast<double>(nb[v].size())); // nb[v] is sorted
   };
   if (weights == LaplacianWeights::Uniform) {
-    for (int v = 0; v < nv; ++v) uniform(v);
+    for (std::size_t i = 0; i < vertices.size(); ++i) uniform(vertices[i], rows[i]);
     return rows;
   }
   // Accumulate (cot a + cot b)/2 per edge from the faces.
-  std::vector<std::vector<std::pair<int, double>>> cot(static_cast<std::size_t>(nv));
+  std::vector<std::vector<std::pair<int, double>>> cot(static_cast<std::size_t>(mesh.vertexCount()));
   for (int f = 0; f < mesh.faceCount(); ++f)
     for (int k = 0; k < 3; ++k) {
       const int a = mesh.F(f, k), b = mesh.F(f, (k + 1) % 3), c = mesh.F(f, (k + 2) % 3);
@@ -63,13 +62,14 @@ std::vector<std::vector<std::pair<int, double>>> laplacianWeights(const TriMesh&
       cot[a].emplace_back(b, w);
       cot[b].emplace_back(a, w);
     }
-  for (int v = 0; v < nv; ++v) {
-    auto& row = rows[static_cast<std::size_t>(v)];
-    if (cot[v].empty()) {
-      uniform(v);
+  for (std::size_t i = 0; i < vertices.size(); ++i) {
+    const int v = vertices[i];
+    auto& row = rows[i];
+    auto& acc = cot[static_cast<std::size_t>(v)];
+    if (acc.empty()) {
+      uniform(v, row);
       continue;
     }
-    std::vector<std::pair<int, double>> acc = cot[v];
     std::sort(acc.begin(), acc.end());
     for (const auto& e : acc) {
       if (!row.empty() && row.back().first == e.first) row.back().second += e.second;
@@ -85,11 +85,19 @@ std::vector<std::vector<std::pair<int, double>>> laplacianWeights(const TriMesh&
       w = std::max(w, 0.0);
       sum += w;
     }
-    if (!(sum > 1e-12)) uniform(v); // a row of only clamped weights has nothing left
+    if (!(sum > 1e-12)) uniform(v, row); // a row of only clamped weights has nothing left
     else
       for (auto& [u, w] : row) w /= sum;
   }
   return rows;
+}
+
+} // namespace
+
+std::vector<std::vector<std::pair<int, double>>> laplacianWeights(const TriMesh& mesh, LaplacianWeights weights) {
+  std::vector<int> all(static_cast<std::size_t>(mesh.vertexCount()));
+  for (int v = 0; v < mesh.vertexCount(); ++v) all[static_cast<std::size_t>(v)] = v;
+  return laplacianRows(mesh, weights, vertexNeighbours(mesh), all);
 }
 
 LaplacianEditor::LaplacianEditor(const TriMesh& mesh, std::vector<int> handles, const LaplacianEditParams& params)
@@ -157,14 +165,11 @@ LaplacianEditor::LaplacianEditor(const TriMesh& mesh, std::vector<int> handles, 
   }
 
   // Laplacian rows of the unknowns.
-  const auto weights = laplacianWeights(mesh, params.weights);
+  d.rows = laplacianRows(mesh, params.weights, nb, d.roi);
   const int n = static_cast<int>(d.roi.size());
-  d.rows.resize(static_cast<std::size_t>(n));
   std::vector<Eigen::Triplet<double>> tr, tc;
   for (int i = 0; i < n; ++i) {
-    const int v = d.roi[static_cast<std::size_t>(i)];
-    auto& row = d.rows[static_cast<std::size_t>(i)];
-    row = weights[static_cast<std::size_t>(v)];
+    const auto& row = d.rows[static_cast<std::size_t>(i)];
     tr.emplace_back(i, i, 1.0);
     for (const auto& [u, w] : row) {
       if (d.column[u] >= 0) tr.emplace_back(i, d.column[u], -w);
