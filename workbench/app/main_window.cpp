@@ -447,17 +447,7 @@ void MainWindow::buildActions() {
   hybrid_ = new HybridController(ch);
   addDockWidget(Qt::LeftDockWidgetArea, hybrid_->dock());
   menuBar()->addMenu(hybrid_->menu());
-  RetrievalController::Host host;
-  host.window = this;
-  host.doc = doc_;
-  host.undo = undo_;
-  host.progress = progress_;
-  host.evaluation = evaluation_;
-  host.guarded = [this](const QString& what, const std::function<void()>& fn) { return guarded(what, fn); };
-  host.log = [this](const QString& text) { log(text); };
-  host.showRetrieval = [this] { setWorkspace(Workspace::Retrieval); };
-  host.showEvaluationPanel = [this](QWidget* inside) { showEvaluationPanel(inside); };
-  retrieval_ = new RetrievalController(std::move(host));
+  retrieval_ = new RetrievalController(ch, [this] { setWorkspace(Workspace::Retrieval); });
   addDockWidget(Qt::LeftDockWidgetArea, retrieval_->dock());
   menuBar()->addMenu(retrieval_->menu());
   // One interaction mode at a time (or none); Esc turns it off.

@@ -88,7 +88,8 @@ std::vector<sb::RetrievalHit> rankSketch(const sb::SketchIndex& idx, const sb::S
 }
 } // namespace
 
-RetrievalController::RetrievalController(Host host) : QObject(host.window), host_(std::move(host)) {
+RetrievalController::RetrievalController(ControllerHost host, std::function<void()> showRetrieval)
+    : QObject(host.window), host_(std::move(host)), showRetrieval_(std::move(showRetrieval)) {
   state_ = std::make_shared<State>();
   doc_ = host_.doc;
   auto* panel = new QWidget;
@@ -226,7 +227,7 @@ bool RetrievalController::runDescriptorComparison(const QString& dataset, const 
     prChart_->setChart(r.charts.front().spec);
     fillResultsTable(prTable_, r.tables.front());
     host_.showEvaluationPanel(prChart_);
-    host_.log(tr("%1 descriptors compared on %2 in %3 s").arg(descriptors.size()).arg(dataset).arg(t.milliseconds() / 1000.0, 0, 'f', 1));
+    host_.log(tr("%1 descriptors compared on %2 in %3 s").arg(descriptors.size()).arg(dataset).arg(t.milliseconds() / 1000.0, 0, 'f', 1), false);
   });
 }
 
@@ -245,7 +246,7 @@ bool RetrievalController::buildRetrievalIndex(const QString& dataset, const sb::
                                   .arg(state_->index->models.size())
                                   .arg(state_->index->viewCount())
                                   .arg(t.milliseconds() / 1000.0, 0, 'f', 1));
-    host_.log(retrievalStatus_->text());
+    host_.log(retrievalStatus_->text(), false);
   });
 }
 
@@ -255,7 +256,7 @@ bool RetrievalController::openRetrievalIndex(const QString& path) {
     state_->reset(std::move(idx), path);
     retrievalList_->clear();
     retrievalStatus_->setText(tr("index %1: %2 models x %3 views").arg(QFileInfo(path).fileName()).arg(state_->index->models.size()).arg(state_->index->viewCount()));
-    host_.log(retrievalStatus_->text());
+    host_.log(retrievalStatus_->text(), false);
   });
 }
 
@@ -263,7 +264,7 @@ bool RetrievalController::saveRetrievalIndex(const QString& path) {
   return host_.guarded(tr("Save index %1").arg(path), [&] {
     if (!state_->index) throw sb::Error(sb::ErrorCode::InvalidArgument, "there is no index to save: build or open one first");
     sb::saveIndex(*state_->index, path.toStdString());
-    host_.log(tr("saved index %1").arg(path));
+    host_.log(tr("saved index %1").arg(path), false);
   });
 }
 
@@ -277,7 +278,7 @@ bool RetrievalController::retrieveFromSketch(int topK) {
     for (const sb::RetrievalHit& h : hits)
       if (!state_->thumbs.count({h.model, h.view})) state_->thumbs[{h.model, h.view}] = hitThumbnail(*state_->index, h);
     // Show the ranking: in the Retrieval workspace unless the user keeps the Retrieval dock in this one.
-    if (!retrievalDock_->isVisibleTo(host_.window)) host_.showRetrieval();
+    if (!retrievalDock_->isVisibleTo(host_.window)) showRetrieval_();
     retrievalDock_->raise();
     showRetrievalHits(hits, ms, tr("retrieved"));
   });
@@ -303,7 +304,7 @@ void RetrievalController::showRetrievalHits(const std::vector<sb::RetrievalHit>&
                                 .arg(how)
                                 .arg(ms, 0, 'f', 1)
                                 .arg(best));
-  host_.log(tr("%1 %2 models in %3 ms; best: %4 (score %5)").arg(how).arg(hits.size()).arg(ms, 0, 'f', 1).arg(best).arg(hits.empty() ? 0.0 : hits[0].score, 0, 'f', 3));
+  host_.log(tr("%1 %2 models in %3 ms; best: %4 (score %5)").arg(how).arg(hits.size()).arg(ms, 0, 'f', 1).arg(best).arg(hits.empty() ? 0.0 : hits[0].score, 0, 'f', 3), false);
 }
 
 void RetrievalController::scheduleLiveRetrieval() {
@@ -375,7 +376,7 @@ bool RetrievalController::loadRetrievedTemplate(int rank) {
     doc_->setViewCamera(cam); // the retrieved view fixes the template workflow's camera (thesis 3.3.2.2)
     host_.undo->push(new ReplaceMeshCommand(doc_, std::move(mesh), QString::fromStdString(m.source.name), QString::fromStdString(m.source.file), true,
                                        tr("Load retrieved template %1").arg(QString::fromStdString(m.source.name)), std::shared_ptr<const sb::Rig>()));
-    host_.log(tr("loaded template %1 (%2) from view %3").arg(QString::fromStdString(m.source.name), QString::fromStdString(m.source.className)).arg(h.view));
+    host_.log(tr("loaded template %1 (%2) from view %3").arg(QString::fromStdString(m.source.name), QString::fromStdString(m.source.className)).arg(h.view), false);
   });
 }
 

@@ -16,6 +16,8 @@
 #include <QString>
 #include <QStringList>
 
+#include "workbench/app/controller_host.h"
+
 class QCheckBox;
 class QComboBox;
 class QDockWidget;
@@ -42,19 +44,8 @@ class StatusProgress;
 class RetrievalController : public QObject {
   Q_OBJECT
 public:
-  // What the controller needs of the window it lives in.
-  struct Host {
-    QMainWindow* window = nullptr; // parent of the dock, menu and file dialogs
-    Document* doc = nullptr;
-    QUndoStack* undo = nullptr;
-    StatusProgress* progress = nullptr; // the status bar's progress and Cancel
-    QTabWidget* evaluation = nullptr;   // gets the precision-recall tab
-    std::function<bool(const QString& what, const std::function<void()>& fn)> guarded; // runs fn, reports errors
-    std::function<void(const QString& text)> log;
-    std::function<void()> showRetrieval;                  // switch to the Retrieval workspace
-    std::function<void(QWidget* inside)> showEvaluationPanel; // bring that evaluation tab to the front
-  };
-  explicit RetrievalController(Host host);
+  // The window's services (controller_host.h), and how to bring the Retrieval workspace to the front.
+  RetrievalController(ControllerHost host, std::function<void()> showRetrieval);
   ~RetrievalController() override; // waits for a live query
 
   QDockWidget* dock() const { return retrievalDock_; }
@@ -88,7 +79,8 @@ private:
   void showRetrievalHits(const std::vector<sb::RetrievalHit>& hits, double ms, const QString& how);
   void refreshDescriptorChoices();
 
-  Host host_;
+  ControllerHost host_;
+  std::function<void()> showRetrieval_;
   Document* doc_ = nullptr;
   std::shared_ptr<State> state_;
   QDockWidget* retrievalDock_ = nullptr;
